@@ -1,0 +1,24 @@
+# forcechains: reproduce "The Roles of Size, Packing, and Cohesion in the Emergence of
+# Force Chains in Granular Packings" as a parameter sweep. See README.md.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/packing.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/extract.smk"
+include: "workflow/rules/chains.smk"
+include: "workflow/rules/rdf.smk"
+include: "workflow/rules/aggregate.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    input:
+        dataset="results/forcechains.nc",
+        figures=FIGURES,

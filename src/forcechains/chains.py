@@ -1,0 +1,97 @@
+"""Force-chain networks (paper section 2.4, SPEC.md "Force chains").
+
+1. Nodes: grains whose normalized stress s_i = sigma_yy,i / mean_j sigma_yy,j exceeds 1.
+   Both stresses carry the same sign, so s is sign-free: compression everywhere gives
+   s ≈ 1 on average, a grain in tension under cohesion gives s < 0.
+2. Edges: interacting pairs of two nodes whose signed force (repulsion positive)
+   exceeds the mean signed force over all interacting grain-grain pairs.
+3. Connected components with fewer than ``min_size`` (4) nodes are removed.
+
+N_F = nodes left / number of grains.
+
+Ties. "Exceeds" means by more than a relative ``tie_tol`` (*assumption*, default
+1e-3): a value equal to its mean within the precision of the equilibrium is not above
+it. In the perfect lattice every force equals the column load to ~1e-5, and without
+this tolerance round-off alone would pick the edges.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import networkx as nx
+import numpy as np
+
+
+@dataclass(frozen=True)
+class ChainResult:
+    """Outcome of the force-chain analysis of one packing."""
+
+    N_F: float
+    n_chains: int
+    chain_sizes: list[int]
+    n_nodes_before: int
+    graph_before: nx.Graph
+    graph: nx.Graph
+    normalized_stress: np.ndarray
+
+
+def normalized_stress(sigma_yy: np.ndarray) -> np.ndarray:
+    """s_i = sigma_yy,i / mean(sigma_yy); raises if the mean stress vanishes."""
+    sigma_yy = np.asarray(sigma_yy, dtype=float)
+    mean = sigma_yy.mean()
+    if not np.isfinite(mean) or mean == 0.0:
+        raise ValueError(f"mean sigma_yy = {mean!r}: cannot normalize stresses (is the packing loaded?)")
+    return sigma_yy / mean
+
+
+def exceeds(values: np.ndarray, threshold: float, tie_tol: float) -> np.ndarray:
+    """values > threshold by more than tie_tol * |threshold|."""
+    return np.asarray(values) > threshold + tie_tol * abs(threshold)
+
+
+def force_chains(
+    ids: np.ndarray,
+    sigma_yy: np.ndarray,
+    pair_i: np.ndarray,
+    pair_j: np.ndarray,
+    force: np.ndarray,
+    *,
+    min_size: int = 4,
+    tie_tol: float = 1e-3,
+) -> ChainResult:
+    """Build the force-chain network of one packing.
+
+    Parameters
+    ----------
+    ids, sigma_yy
+        Grain ids and their sigma_yy (any consistent sign convention).
+    pair_i, pair_j, force
+        Interacting grain-grain pairs and their signed normal force (repulsion positive).
+    """
+    ids = np.asarray(ids)
+    s = normalized_stress(sigma_yy)
+    node_mask = exceeds(s, 1.0, tie_tol)
+    g0 = nx.Graph()
+    for i, si in zip(ids[node_mask], s[node_mask], strict=True):
+        g0.add_node(int(i), s=float(si))
+    force = np.asarray(force, dtype=float)
+    if force.size:
+        strong = exceeds(force, float(force.mean()), tie_tol)
+        for i, j, f in zip(np.asarray(pair_i)[strong], np.asarray(pair_j)[strong], force[strong], strict=True):
+            if int(i) in g0 and int(j) in g0:
+                g0.add_edge(int(i), int(j), force=float(f))
+    g = g0.copy()
+    for comp in list(nx.connected_components(g0)):
+        if len(comp) < min_size:
+            g.remove_nodes_from(comp)
+    sizes = sorted((len(c) for c in nx.connected_components(g)), reverse=True)
+    return ChainResult(
+        N_F=g.number_of_nodes() / ids.size,
+        n_chains=len(sizes),
+        chain_sizes=sizes,
+        n_nodes_before=g0.number_of_nodes(),
+        graph_before=g0,
+        graph=g,
+        normalized_stress=s,
+    )

@@ -1,0 +1,162 @@
+"""Sweep configuration: validation against the JSON schema, and the list of cases.
+
+A case is (D_size, D_cohesion, seed). The cases of a config are the union of every
+sweep's grid times the seeds; a point shared by two sweeps is one case.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import re
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+import yaml
+
+from .params import Case, Physics, Protocol, System
+
+
+class ConfigError(ValueError):
+    """The configuration is invalid; the message names key, value and what is allowed."""
+
+
+def _allowed(error: jsonschema.ValidationError) -> str:
+    s = error.schema if isinstance(error.schema, dict) else {}
+    v = error.validator
+    if v in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum", "type"):
+        parts = []
+        if "type" in s:
+            parts.append(f"a value of type {s['type']}")
+        for key, word in (
+            ("minimum", ">="),
+            ("exclusiveMinimum", ">"),
+            ("maximum", "<="),
+            ("exclusiveMaximum", "<"),
+        ):
+            if key in s:
+                parts.append(f"{word} {s[key]}")
+        return " ".join(parts) or error.message
+    if v == "enum":
+        return f"one of {s.get('enum')}"
+    if v == "required":
+        return f"the keys {s.get('required')} must all be present"
+    if v == "additionalProperties":
+        return f"only the keys {sorted(s.get('properties', {}))}"
+    if v == "minItems":
+        return f"a list of at least {s.get('minItems')} value(s)"
+    if v == "uniqueItems":
+        return "a list without duplicate values"
+    if v == "minProperties":
+        return "at least one entry"
+    return error.message
+
+
+def _key(path: Any) -> str:
+    out = ""
+    for p in path:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
+    return out or "<top level>"
+
+
+def _fill_defaults(instance: dict, schema: dict) -> None:
+    for key, sub in schema.get("properties", {}).items():
+        if key not in instance and "default" in sub:
+            instance[key] = json.loads(json.dumps(sub["default"]))
+        if isinstance(instance.get(key), dict):
+            _fill_defaults(instance[key], sub)
+
+
+def _reject_nonfinite(value: Any, path: list) -> None:
+    if isinstance(value, float) and not math.isfinite(value):
+        raise ConfigError(f"config key {_key(path)} = {value!r}: allowed is a finite number")
+    if isinstance(value, dict):
+        for k, v in value.items():
+            _reject_nonfinite(v, [*path, k])
+    if isinstance(value, list):
+        for k, v in enumerate(value):
+            _reject_nonfinite(v, [*path, k])
+
+
+#: YAML 1.2 floats in exponent form without a dot or exponent sign ("1.0e5", "1e-4"),
+#: which PyYAML (YAML 1.1) loads as strings.
+_YAML12_FLOAT = re.compile(r"^[-+]?(\d+(\.\d*)?|\.\d+)[eE][-+]?\d+$")
+
+
+def _coerce_exponent_floats(value: Any) -> Any:
+    if isinstance(value, str) and _YAML12_FLOAT.match(value):
+        return float(value)
+    if isinstance(value, dict):
+        return {k: _coerce_exponent_floats(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_coerce_exponent_floats(v) for v in value]
+    return value
+
+
+def validate(config: dict, schema_path: str | Path) -> dict:
+    """Validate ``config`` against the schema and fill defaults (in place; returned).
+
+    Raises :class:`ConfigError` with one message naming the key, the value and what
+    is allowed, for the first violation found.
+    """
+    schema = yaml.safe_load(Path(schema_path).read_text())
+    config.update(_coerce_exponent_floats(dict(config)))
+    _reject_nonfinite(config, [])
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.path), list(map(str, e.path))))
+    if errors:
+        e = errors[0]
+        if e.validator == "additionalProperties":
+            extra = sorted(set(e.instance) - set(e.schema.get("properties", {})))
+            raise ConfigError(
+                f"config key {_key([*e.path, extra[0]])} is unknown: allowed keys in "
+                f"{_key(e.path)} are {sorted(e.schema.get('properties', {}))}"
+            )
+        if e.validator == "required":
+            missing = [k for k in e.schema["required"] if k not in e.instance]
+            raise ConfigError(f"config key {_key([*e.path, missing[0]])} is missing: it is required")
+        raise ConfigError(f"config key {_key(e.path)} = {e.instance!r}: allowed is {_allowed(e)}")
+    _fill_defaults(config, schema)
+    return config
+
+
+def cases(config: dict) -> list[Case]:
+    """Union of every sweep's grid times the seeds, sorted, each case once."""
+    points = {
+        (float(ds), float(dc), int(seed))
+        for sweep in config["sweeps"].values()
+        for ds in sweep["D_size"]
+        for dc in sweep["D_cohesion"]
+        for seed in config["seeds"]
+    }
+    return [Case(*p) for p in sorted(points)]
+
+
+def system(config: dict) -> System:
+    return System(**config["system"])
+
+
+def physics(config: dict) -> Physics:
+    return Physics(**config["physics"])
+
+
+def protocol(config: dict) -> Protocol:
+    p = dict(config["protocol"])
+    p.pop("tasks", None)
+    return Protocol(**p)
+
+
+def case_physics(config: dict, D_cohesion: float) -> dict:
+    """The physics values a case depends on: delta_cohesion only where D_cohesion > 0,
+    so editing it re-runs only cohesive cases."""
+    phys = dict(config["physics"])
+    if D_cohesion == 0.0:
+        phys.pop("delta_cohesion")
+    return phys
+
+
+def config_hash(config: dict) -> str:
+    """SHA-256 (first 16 hex digits) of the canonical JSON of the config."""
+    return hashlib.sha256(json.dumps(config, sort_keys=True).encode()).hexdigest()[:16]

@@ -1,0 +1,115 @@
+"""All cases of a sweep in one xarray dataset, coords (D_size, D_cohesion, seed, r).
+
+Grid points that were not run are NaN (and ``converged`` is -1 there: "not run").
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+#: variable -> (description, units), scalar per case
+SCALARS = {
+    "N_F": ("fraction of grains in force chains", "1"),
+    "n_chains": ("number of force chains (components with >= min_chain_size nodes)", "1"),
+    "largest_chain": ("nodes in the largest force chain", "1"),
+    "fraction_tension": ("fraction of grains with normalized sigma_yy < 0 (tension)", "1"),
+    "steps": ("LAMMPS steps run", "1"),
+    "wall_seconds": ("wall time of the LAMMPS run", "s"),
+    "ke_per_particle": ("final kinetic energy per particle", "K_rep d^2"),
+    "wall_residual": ("|wall reaction - P Lx| / (P Lx) at the end", "1"),
+    "indenter_residual": ("|grain reaction on indenter - P Lx| / (P Lx) at the end", "1"),
+    "y_indenter": ("final indenter height above the wall", "d"),
+    "mean_sigma_yy": ("mean per-particle sigma_yy (tension positive)", "K_rep"),
+}
+
+
+class AggregationError(ValueError):
+    """Cases that cannot be combined into one dataset."""
+
+
+def assemble(
+    cases: Sequence[dict],
+    *,
+    physics_keys: Sequence[str] = ("K_rep", "pressure"),
+    attrs: dict | None = None,
+) -> xr.Dataset:
+    """Combine per-case records into one dataset.
+
+    Each record is a dict with keys ``D_size, D_cohesion, seed, converged``, the
+    SCALARS, ``r`` and ``g_r`` (arrays), and ``attrs`` (the case's state attributes).
+    Cases must agree on every ``physics_keys`` attribute.
+    """
+    if not cases:
+        raise AggregationError("no cases to aggregate")
+    for key in physics_keys:
+        values = {c["attrs"].get(key) for c in cases}
+        if len(values) > 1:
+            raise AggregationError(f"cases disagree on {key}: {sorted(map(str, values))}; run them as separate sweeps")
+    r = np.asarray(cases[0]["r"])
+    for c in cases:
+        if not np.array_equal(np.asarray(c["r"]), r):
+            raise AggregationError(f"case {c['name']}: g(r) bins differ from the first case's")
+    ds_vals = sorted({c["D_size"] for c in cases})
+    dc_vals = sorted({c["D_cohesion"] for c in cases})
+    seeds = sorted({c["seed"] for c in cases})
+    shape = (len(ds_vals), len(dc_vals), len(seeds))
+    data = {k: np.full(shape, np.nan) for k in SCALARS}
+    converged = np.full(shape, -1, dtype=np.int8)
+    g_r = np.full((*shape, r.size), np.nan)
+    reasons = np.full(shape, "", dtype=object)
+    for c in cases:
+        idx = (ds_vals.index(c["D_size"]), dc_vals.index(c["D_cohesion"]), seeds.index(c["seed"]))
+        for k in SCALARS:
+            data[k][idx] = c[k]
+        converged[idx] = int(c["converged"])
+        g_r[idx] = c["g_r"]
+        reasons[idx] = c.get("reason", "")
+    dims = ("D_size", "D_cohesion", "seed")
+    out = xr.Dataset(
+        {k: (dims, v) for k, v in data.items()},
+        coords={"D_size": ds_vals, "D_cohesion": dc_vals, "seed": seeds, "r": r},
+    )
+    for k, (desc, units) in SCALARS.items():
+        out[k].attrs.update(description=desc, units=units)
+    out["converged"] = (dims, converged)
+    out["converged"].attrs.update(description="1 = equilibrium reached and checked, 0 = not converged, -1 = not run")
+    out["not_converged_reason"] = (dims, reasons.astype(str))
+    out["g_r"] = ((*dims, "r"), g_r)
+    out["g_r"].attrs.update(description="radial distribution function of grain centres", units="1")
+    out["r"].attrs.update(description="centre distance", units="d")
+    out["D_size"].attrs.update(description="size disorder: R_A,B = 0.5 (1 +- 0.1 D_size)", units="1")
+    out["D_cohesion"].attrs.update(description="cohesion factor K_att / K_rep", units="1")
+    first = cases[0]["attrs"]
+    for key in physics_keys:
+        out.attrs[key] = first[key]
+    out.attrs.update(attrs or {})
+    return out
+
+
+def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | Path) -> dict:
+    """Read one case's outputs into the record ``assemble`` takes."""
+    chains = json.loads(Path(chains_file).read_text())
+    with xr.open_dataset(state_file) as st, xr.open_dataset(rdf_file) as rd:
+        a = dict(st.attrs)
+        rec = {
+            "name": Path(state_file).parent.name,
+            "D_size": float(a["D_size"]),
+            "D_cohesion": float(a["D_cohesion"]),
+            "seed": int(a["seed"]),
+            "converged": int(a["converged"]),
+            "reason": a.get("not_converged_reason", ""),
+            "r": rd["r"].values,
+            "g_r": rd["g_r"].values,
+            "mean_sigma_yy": float(st["sigma_yy"].mean()),
+            "attrs": a,
+        }
+    for k in ("steps", "wall_seconds", "ke_per_particle", "wall_residual", "indenter_residual", "y_indenter"):
+        rec[k] = float(a[k])
+    for k in ("N_F", "n_chains", "largest_chain", "fraction_tension"):
+        rec[k] = float(chains[k])
+    return rec

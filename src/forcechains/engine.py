@@ -1,0 +1,59 @@
+"""Run the real LAMMPS binary (``lmp`` from the ``lammps`` PyPI package) on an input.
+
+A run that LAMMPS reports as failed (ERROR line, non-zero exit, lost atoms, blow-up)
+raises :class:`SimulationError` naming the case and the cause.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+
+class SimulationError(RuntimeError):
+    """LAMMPS failed or produced a state that must not be used."""
+
+
+def lmp_executable() -> str:
+    """Path of ``lmp``: next to this Python interpreter first, then on PATH."""
+    here = Path(sys.executable).with_name("lmp")
+    if here.exists():
+        return str(here)
+    found = shutil.which("lmp")
+    if found is None:
+        raise SimulationError("LAMMPS executable 'lmp' not found (pip install 'lammps[mpi]')")
+    return found
+
+
+def lammps_version() -> str:
+    """Version string of the LAMMPS binary, e.g. '22 Jul 2025 - Update 4'."""
+    out = subprocess.run([lmp_executable(), "-h"], capture_output=True, text=True, check=False).stdout
+    m = re.search(r"Large-scale Atomic/Molecular Massively Parallel Simulator - (.+)", out)
+    return m.group(1).strip() if m else "unknown"
+
+
+def command(input_file: str, log_file: str, tasks: int = 1) -> list[str]:
+    """The command line for ``tasks`` MPI ranks (1 = no mpiexec)."""
+    lmp = lmp_executable()
+    cmd = [lmp, "-in", input_file, "-log", log_file, "-screen", "none", "-nocite"]
+    if tasks > 1:
+        mpiexec = Path(lmp).with_name("mpiexec")
+        cmd = [str(mpiexec) if mpiexec.exists() else "mpiexec", "-n", str(tasks), *cmd]
+    return cmd
+
+
+def run(input_file: str | Path, log_file: str | Path, *, cwd: str | Path, tasks: int = 1, label: str = "") -> None:
+    """Run LAMMPS; raise :class:`SimulationError` with the LAMMPS error text on failure."""
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    proc = subprocess.run(
+        command(str(input_file), str(log_file), tasks), cwd=cwd, env=env, capture_output=True, text=True
+    )
+    log_text = Path(cwd, log_file).read_text() if Path(cwd, log_file).exists() else ""
+    errors = [ln for ln in (log_text + proc.stdout + proc.stderr).splitlines() if "ERROR" in ln]
+    if proc.returncode != 0 or errors:
+        cause = errors[0].strip() if errors else (proc.stderr.strip().splitlines() or ["no message"])[-1]
+        raise SimulationError(f"LAMMPS failed for case {label or input_file}: {cause} (exit {proc.returncode})")

@@ -1,0 +1,102 @@
+"""Render the LAMMPS compression input for one case from the Jinja2 template."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import jinja2
+
+from .contact import ramps
+from .lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing
+from .params import Case, Physics, Protocol
+
+TEMPLATE = Path(__file__).with_name("templates") / "compress.lmp.j2"
+
+
+def pair_coefficients(R_A: float, R_B: float, physics: Physics, D_cohesion: float) -> tuple[int, list[str]]:
+    """``pair_coeff`` lines realising the contact law with ``harmonic/cut`` terms.
+
+    Grain pairs get the ramps of ``contact.ramps``; grain-indenter pairs a single
+    repulsive ramp with r_rep = R_grain (the indenter particles have radius 0) and no
+    cohesion. Returns (number of sub-styles, lines). With one sub-style the lines carry
+    no sub-style name (plain ``pair_style harmonic/cut``).
+    """
+    K_att = D_cohesion * physics.K_rep
+    radius = {TYPE_A: R_A, TYPE_B: R_B}
+    grain_terms = {
+        (i, j): ramps(radius[i], radius[j], physics.K_rep, K_att, physics.delta_cohesion)
+        for i, j in ((TYPE_A, TYPE_A), (TYPE_A, TYPE_B), (TYPE_B, TYPE_B))
+    }
+    n_terms = max(len(t) for t in grain_terms.values())
+    lines: list[str] = []
+
+    def sub(m: int) -> str:
+        return f"harmonic/cut {m} " if n_terms > 1 else ""
+
+    for (i, j), terms in grain_terms.items():
+        for m, t in enumerate(terms, start=1):
+            lines.append(f"{i} {j} {sub(m)}{t.coefficient / 2!r} {t.r0!r}")
+    for i in (TYPE_A, TYPE_B):
+        lines.append(f"{i} {TYPE_INDENTER} {sub(1)}{physics.K_rep / 2!r} {radius[i]!r}")
+    # Indenter-indenter pairs are excluded from the neighbour list; a zero entry is
+    # still required so that every type pair has coefficients.
+    lines.append(f"{TYPE_INDENTER} {TYPE_INDENTER} {sub(1)}0.0 0.0")
+    return n_terms, lines
+
+
+def ke_blowup_bound(packing: Packing, physics: Physics, D_cohesion: float) -> float:
+    """Kinetic energy per particle that no stable run can reach.
+
+    Energy balance: KE <= work of the indenter (load x its initial height) + the
+    largest cohesive energy released (at most 3 bonds per grain, each at most
+    K_att (r_cut - r_rep)^2 / 4). A factor 10 above that bound means a numerical
+    blow-up, not physics.
+    """
+    load = physics.pressure * packing.Lx
+    work = load * packing.y_indenter
+    r_rep = 2.0 * max(packing.R_A, packing.R_B)
+    cohesive = 3 * packing.n_grains * D_cohesion * physics.K_rep * (physics.delta_cohesion * r_rep) ** 2 / 4
+    return 10.0 * (work + cohesive) / packing.x.size
+
+
+def render(
+    case: Case,
+    packing: Packing,
+    physics: Physics,
+    protocol: Protocol,
+    *,
+    data_file: str,
+    atoms_dump: str,
+    pairs_dump: str,
+    summary_file: str,
+    skin: float = 0.3,
+) -> str:
+    """The complete LAMMPS input text for one case."""
+    n_terms, lines = pair_coefficients(packing.R_A, packing.R_B, physics, case.D_cohesion)
+    env = jinja2.Environment(undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
+    template = env.from_string(TEMPLATE.read_text())
+    return template.render(
+        case=case,
+        data_file=data_file,
+        atoms_dump=atoms_dump,
+        pairs_dump=pairs_dump,
+        summary_file=summary_file,
+        n_terms=n_terms,
+        pair_coeffs=lines,
+        skin=skin,
+        K_rep=physics.K_rep,
+        R_A=packing.R_A,
+        R_B=packing.R_B,
+        load=physics.pressure * packing.Lx,
+        n_indenter=packing.n_indenter,
+        indenter_id=packing.n_grains + 1,
+        thermostat=protocol.thermostat,
+        damping=protocol.damping,
+        timestep=protocol.timestep,
+        ke_threshold=protocol.ke_threshold,
+        balance_tol=protocol.balance_tol,
+        check_every=protocol.check_every,
+        thermo_every=protocol.thermo_every,
+        max_steps=protocol.max_steps,
+        ke_blowup=ke_blowup_bound(packing, physics, case.D_cohesion),
+    )

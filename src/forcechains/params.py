@@ -1,0 +1,105 @@
+"""Parameters of one case, and the derived geometry (SPEC.md, "Particles and packing").
+
+Units are the paper's reduced units: length d̂ = 1, mass m = 1 per particle, force
+in units of the stiffness K_rep times length. Pressure is force per unit length (2D).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+#: Largest D_cohesion the paper accepts; values above 1 are called unrealistic.
+D_COHESION_MAX = 1.0
+
+
+@dataclass(frozen=True)
+class Case:
+    """One point of a sweep: size disorder, cohesion factor and seed."""
+
+    D_size: float
+    D_cohesion: float
+    seed: int
+
+    def __post_init__(self) -> None:
+        check_range("D_size", self.D_size, 0.0, 1.0)
+        check_range("D_cohesion", self.D_cohesion, 0.0, D_COHESION_MAX)
+        if int(self.seed) != self.seed or self.seed < 0:
+            raise ValueError(f"seed = {self.seed!r}: allowed are integers >= 0")
+
+    @property
+    def name(self) -> str:
+        """Directory name of the case under ``results/cases/``."""
+        return case_name(self.D_size, self.D_cohesion, self.seed)
+
+
+def fmt(value: float) -> str:
+    """Shortest float text that round-trips (used in case names)."""
+    return repr(float(value))
+
+
+def case_name(D_size: float, D_cohesion: float, seed: int) -> str:
+    """Name of a case directory, e.g. ``Dsize0.1_Dcoh0.0_seed1``."""
+    return f"Dsize{fmt(D_size)}_Dcoh{fmt(D_cohesion)}_seed{int(seed)}"
+
+
+def check_range(key: str, value: float, lo: float, hi: float) -> None:
+    """Raise ``ValueError`` naming key, value and the allowed range."""
+    if not (isinstance(value, (int, float)) and math.isfinite(value) and lo <= value <= hi):
+        raise ValueError(f"{key} = {value!r}: allowed is a number in [{lo}, {hi}]")
+
+
+def radii(D_size: float) -> tuple[float, float]:
+    """Radii (R_A, R_B) of the two classes, paper eq. (2.2) with d̂ = 1."""
+    check_range("D_size", D_size, 0.0, 1.0)
+    return 0.5 * (1.0 + 0.1 * D_size), 0.5 * (1.0 - 0.1 * D_size)
+
+
+@dataclass(frozen=True)
+class Physics:
+    """Material and loading constants (SPEC.md, "Units and constants").
+
+    K_rep: repulsive stiffness (force per length). pressure: indenter load per unit
+    width (force per length), applied downwards. delta_cohesion: cohesive range as a
+    fraction of r_rep (*assumption*, SPEC: 0.01).
+    """
+
+    K_rep: float = 1.0e5
+    pressure: float = 4.0
+    delta_cohesion: float = 0.01
+
+
+@dataclass(frozen=True)
+class System:
+    """Lattice size and composition (SPEC: 100 x 100 in the paper)."""
+
+    sites_per_row: int = 100
+    rows: int = 100
+    fraction_A: float = 0.5
+    indenter_spacing: float = 0.1
+
+    @property
+    def n_grains(self) -> int:
+        return self.sites_per_row * self.rows
+
+
+@dataclass(frozen=True)
+class Protocol:
+    """Damped-dynamics compression protocol (SPEC.md, "Loading").
+
+    timestep and damping (Langevin damping time) in the paper's time units;
+    ke_threshold is kinetic energy per particle (LAMMPS ``thermo ke``, LJ norm);
+    balance_tol is the relative tolerance on indenter and wall force balance.
+    """
+
+    timestep: float = 1.0e-4
+    damping: float = 0.1
+    ke_threshold: float = 1.0e-9
+    max_steps: int = 2_000_000
+    check_every: int = 100
+    balance_tol: float = 1.0e-4
+    thermostat: str = "langevin"
+    thermo_every: int = 1000
+
+    def as_dict(self) -> dict:
+        return asdict(self)

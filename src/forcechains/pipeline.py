@@ -1,0 +1,199 @@
+"""One function per workflow step: files in, files out. The Snakemake scripts are thin
+adapters around these; tests and benchmarks call them directly."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from . import __version__, engine
+from .chains import force_chains
+from .lammps_input import render
+from .lattice import build_packing, write_data_file
+from .params import Case, Physics, Protocol, System
+from .rdf import rdf
+from .state import atomic_write_netcdf, build_state
+
+
+def project_version() -> str:
+    """``git describe`` of the project checkout, else the package version."""
+    try:
+        out = subprocess.run(
+            ["git", "describe", "--always", "--dirty", "--tags"],
+            cwd=Path(__file__).parent,
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        return out.stdout.strip() or __version__
+    except (OSError, subprocess.CalledProcessError):
+        return __version__
+
+
+def make_packing(system: System, case: Case, data_file: str | Path, meta_file: str | Path) -> None:
+    """Write the initial LAMMPS data file and a JSON of its geometry."""
+    packing = build_packing(system, case.D_size, case.seed)
+    write_data_file(packing, data_file)
+    meta = {
+        "Lx": packing.Lx,
+        "a": packing.a,
+        "R_A": packing.R_A,
+        "R_B": packing.R_B,
+        "y_indenter": packing.y_indenter,
+        "n_grains": packing.n_grains,
+        "n_indenter": packing.n_indenter,
+    }
+    Path(meta_file).write_text(json.dumps(meta, indent=1))
+
+
+def simulate(
+    system: System,
+    physics: Physics,
+    protocol: Protocol,
+    case: Case,
+    data_file: str | Path,
+    *,
+    atoms_dump: str | Path,
+    pairs_dump: str | Path,
+    run_file: str | Path,
+    input_file: str | Path,
+    log_file: str | Path,
+    tasks: int = 1,
+) -> dict:
+    """Run the LAMMPS compression of one case in a scratch directory, then move its
+    outputs into place (the run record last, so it marks a complete run)."""
+    packing = build_packing(system, case.D_size, case.seed)
+    with tempfile.TemporaryDirectory(prefix="forcechains-") as tmp:
+        work = Path(tmp)
+        shutil.copy(data_file, work / "in.data")
+        text = render(
+            case,
+            packing,
+            physics,
+            protocol,
+            data_file="in.data",
+            atoms_dump="atoms.dump",
+            pairs_dump="pairs.dump",
+            summary_file="summary.json",
+        )
+        (work / "in.lmp").write_text(text)
+        t0 = time.perf_counter()
+        try:
+            engine.run("in.lmp", "log.lammps", cwd=work, tasks=tasks, label=case.name)
+        finally:
+            if (work / "log.lammps").exists():
+                Path(log_file).parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy(work / "log.lammps", log_file)
+        seconds = time.perf_counter() - t0
+        from .readers import read_summary
+
+        run = read_summary(work / "summary.json")
+        run.update(
+            wall_seconds=seconds,
+            max_steps=protocol.max_steps,
+            tasks=tasks,
+            lammps_version=engine.lammps_version(),
+            project_version=project_version(),
+        )
+        for src, dst in (("in.lmp", input_file), ("atoms.dump", atoms_dump), ("pairs.dump", pairs_dump)):
+            Path(dst).parent.mkdir(parents=True, exist_ok=True)
+            shutil.move(work / src, dst)
+        tmp_run = Path(f"{run_file}.tmp")
+        tmp_run.write_text(json.dumps(run, indent=1))
+        os.replace(tmp_run, run_file)
+    return run
+
+
+def extract(
+    atoms_dump: str | Path,
+    pairs_dump: str | Path,
+    run_file: str | Path,
+    meta_file: str | Path,
+    state_file: str | Path,
+    attrs: dict,
+) -> xr.Dataset:
+    """Dumps + run record → ``state.nc``."""
+    run = json.loads(Path(run_file).read_text())
+    meta = json.loads(Path(meta_file).read_text())
+    attrs = {
+        **attrs,
+        "Lx": meta["Lx"],
+        "lattice_spacing": meta["a"],
+        "R_A": meta["R_A"],
+        "R_B": meta["R_B"],
+        "lammps_version": run.get("lammps_version", ""),
+        "project_version": run.get("project_version", ""),
+    }
+    ds = build_state(atoms_dump, pairs_dump, run, attrs)
+    atomic_write_netcdf(ds, state_file)
+    return ds
+
+
+def chains(state_file: str | Path, out_file: str | Path, graph_file: str | Path, *, min_size: int, tie_tol: float) -> dict:
+    """Force chains of one case → JSON summary and the graph (GraphML, before/after)."""
+    import networkx as nx
+
+    with xr.open_dataset(state_file) as ds:
+        res = force_chains(
+            ds["id"].values,
+            ds["sigma_yy"].values,
+            ds["pair_i"].values,
+            ds["pair_j"].values,
+            ds["force"].values,
+            min_size=min_size,
+            tie_tol=tie_tol,
+        )
+        n_tension = int(np.count_nonzero(res.normalized_stress < 0))
+        n = int(ds.sizes["particle"])
+    summary = {
+        "N_F": res.N_F,
+        "n_chains": res.n_chains,
+        "chain_sizes": res.chain_sizes,
+        "largest_chain": max(res.chain_sizes, default=0),
+        "n_nodes_before_pruning": res.n_nodes_before,
+        "fraction_tension": n_tension / n,
+        "min_chain_size": min_size,
+        "tie_tol": tie_tol,
+    }
+    g = nx.Graph()
+    g.add_nodes_from((n, {**d, "kept": int(n in res.graph)}) for n, d in res.graph_before.nodes(data=True))
+    g.add_edges_from(res.graph_before.edges(data=True))
+    tmp = Path(f"{graph_file}.tmp")
+    nx.write_graphml(g, tmp)
+    os.replace(tmp, graph_file)
+    tmp = Path(f"{out_file}.tmp")
+    tmp.write_text(json.dumps(summary, indent=1))
+    os.replace(tmp, out_file)
+    return summary
+
+
+def radial_distribution(state_file: str | Path, out_file: str | Path, *, r_max: float, dr: float) -> None:
+    """g(r) of one case → netCDF with coordinate r."""
+    with xr.open_dataset(state_file) as ds:
+        r, g = rdf(ds["x"].values, ds["y"].values, ds.attrs["Lx"], ds.attrs["y_indenter"], r_max=r_max, dr=dr)
+        a = ds.attrs["lattice_spacing"]
+    out = xr.Dataset({"g_r": ("r", g)}, coords={"r": r})
+    out["r"].attrs.update(units="d", description="centre distance")
+    out["g_r"].attrs.update(units="1", description="radial distribution of grain centres (2D)")
+    out.attrs.update(lattice_spacing=a)
+    atomic_write_netcdf(out, out_file)
+
+
+def log_to(path: str | Path):
+    """Send this process's logging and Python warnings to ``path``; return a logger."""
+    import logging
+
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    logging.basicConfig(
+        filename=str(path), level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s", force=True
+    )
+    logging.captureWarnings(True)
+    return logging.getLogger("forcechains")

@@ -1,0 +1,43 @@
+"""Radial distribution function g(r) of grain centres in the 2D slab.
+
+The packing is periodic in x (width L_x) and bounded by the wall (y = 0) and the
+indenter (y = H). Walls are handled by restricting the *reference* grains to the
+interior band r_max <= y <= H - r_max: every circle of radius <= r_max around a
+reference then lies inside the slab, so the 2D shell normalisation 2 pi r dr needs no
+edge correction. Neighbours are all grains (minimum image in x). The density is that
+of the interior band, so g(r) -> 1 at large r.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def rdf(
+    x: np.ndarray, y: np.ndarray, Lx: float, H: float, r_max: float = 5.0, dr: float = 0.02
+) -> tuple[np.ndarray, np.ndarray]:
+    """g(r) at bin centres r = dr/2, 3dr/2, ... < r_max.
+
+    Raises ``ValueError`` if the slab is too thin for any interior reference or the
+    box too narrow (r_max must be below L_x/2 and (H - 2 r_max) > 0).
+    """
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if r_max >= Lx / 2:
+        raise ValueError(f"rdf r_max = {r_max}: allowed is below half the box width {Lx / 2}")
+    ref = (y >= r_max) & (y <= H - r_max)
+    if not ref.any():
+        raise ValueError(f"rdf r_max = {r_max}: no grain is farther than r_max from wall and indenter (H = {H})")
+    edges = np.arange(0.0, r_max + 0.5 * dr, dr)
+    counts = np.zeros(edges.size - 1)
+    for k in np.flatnonzero(ref):
+        dx = x - x[k]
+        dx -= Lx * np.round(dx / Lx)
+        d = np.hypot(dx, y - y[k])
+        d = d[(d > 0) & (d < edges[-1])]
+        counts += np.histogram(d, bins=edges)[0]
+    band_area = Lx * (H - 2 * r_max)
+    density = np.count_nonzero(ref) / band_area
+    shell = np.pi * (edges[1:] ** 2 - edges[:-1] ** 2)
+    g = counts / (np.count_nonzero(ref) * density * shell)
+    return 0.5 * (edges[1:] + edges[:-1]), g

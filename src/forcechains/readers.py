@@ -1,0 +1,113 @@
+"""Readers for what LAMMPS writes: custom per-atom dumps, local dumps, the run summary,
+and thermo blocks of the log. Each raises :class:`ReadError` naming the file and what
+is wrong, never returns a partial result."""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+
+class ReadError(ValueError):
+    """A LAMMPS output file is missing, truncated or malformed."""
+
+
+def _read_dump(path: str | Path, count_item: str, columns_item: str) -> tuple[int, pd.DataFrame]:
+    path = Path(path)
+    if not path.exists():
+        raise ReadError(f"{path}: file does not exist")
+    lines = path.read_text().splitlines()
+    try:
+        step = int(lines[lines.index("ITEM: TIMESTEP") + 1])
+        n = int(lines[lines.index(f"ITEM: {count_item}") + 1])
+        header = next(k for k, ln in enumerate(lines) if ln.startswith(f"ITEM: {columns_item} "))
+    except (ValueError, IndexError, StopIteration) as err:
+        raise ReadError(f"{path}: not a LAMMPS dump with {count_item} and {columns_item} ({err})") from err
+    names = lines[header].split()[2:]
+    body = lines[header + 1 :]
+    if len(body) != n:
+        raise ReadError(f"{path}: header announces {n} rows but {len(body)} follow (truncated?)")
+    if n == 0:
+        return step, pd.DataFrame({c: np.array([], dtype=float) for c in names})
+    try:
+        table = pd.read_csv(io.StringIO("\n".join(body)), sep=r"\s+", header=None, names=names)
+    except (pd.errors.ParserError, ValueError) as err:
+        raise ReadError(f"{path}: unreadable rows ({err})") from err
+    if table.shape != (n, len(names)):
+        raise ReadError(f"{path}: expected {n} rows of {len(names)} columns, got {table.shape}")
+    numeric = table.apply(pd.to_numeric, errors="coerce")
+    bad = ~np.isfinite(numeric.to_numpy(dtype=float))
+    if bad.any():
+        row, col = np.argwhere(bad)[0]
+        raise ReadError(f"{path}: non-finite or non-numeric value in row {row + 1}, column {names[col]!r}")
+    return step, numeric
+
+
+def read_atoms_dump(path: str | Path) -> tuple[int, pd.DataFrame]:
+    """Per-atom dump → (timestep, table with the dump's columns, sorted by id)."""
+    step, table = _read_dump(path, "NUMBER OF ATOMS", "ATOMS")
+    if "id" not in table:
+        raise ReadError(f"{path}: no 'id' column")
+    table["id"] = table["id"].astype(np.int64)
+    table["type"] = table["type"].astype(np.int32)
+    return step, table.sort_values("id").reset_index(drop=True)
+
+
+def read_local_dump(path: str | Path) -> tuple[int, pd.DataFrame]:
+    """Local (pair) dump → (timestep, table with the dump's columns)."""
+    return _read_dump(path, "NUMBER OF ENTRIES", "ENTRIES")
+
+
+SUMMARY_KEYS = (
+    "steps",
+    "ke_per_particle",
+    "wall_reaction",
+    "indenter_reaction",
+    "indenter_load",
+    "y_indenter",
+    "wall_residual",
+    "indenter_residual",
+    "done",
+)
+
+
+def read_summary(path: str | Path) -> dict:
+    """The JSON line the LAMMPS input prints after the run."""
+    path = Path(path)
+    try:
+        summary = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as err:
+        raise ReadError(f"{path}: not a readable run summary ({err})") from err
+    missing = [k for k in SUMMARY_KEYS if k not in summary]
+    if missing:
+        raise ReadError(f"{path}: run summary lacks {missing}")
+    return summary
+
+
+def read_thermo(path: str | Path) -> pd.DataFrame:
+    """All thermo blocks of a LAMMPS log, concatenated (duplicate steps dropped)."""
+    path = Path(path)
+    lines = path.read_text().splitlines()
+    blocks, k = [], 0
+    while k < len(lines):
+        if lines[k].split()[:1] == ["Step"]:
+            names = lines[k].split()
+            rows = []
+            k += 1
+            while k < len(lines) and not lines[k].startswith("Loop time"):
+                parts = lines[k].split()
+                if len(parts) == len(names):
+                    try:
+                        rows.append([float(p) for p in parts])
+                    except ValueError:
+                        break
+                k += 1
+            blocks.append(pd.DataFrame(rows, columns=names))
+        k += 1
+    if not blocks:
+        raise ReadError(f"{path}: no thermo output found")
+    return pd.concat(blocks).drop_duplicates("Step", keep="last").reset_index(drop=True)

@@ -1,0 +1,131 @@
+"""Equilibrium state of one case: dumps + run summary → ``state.nc`` (the data contract).
+
+Sign conventions. ``sigma_*`` are per-particle stresses (LAMMPS ``stress/atom``
+virial, pair + bottom-wall terms, divided by the disc area pi R^2) in LAMMPS'
+convention, **tension positive**: a compressed grain has sigma_yy < 0. ``force`` is the
+signed normal pair force, **repulsion positive**.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from .lattice import TYPE_INDENTER
+from .readers import ReadError, read_atoms_dump, read_local_dump
+
+
+def atomic_write_netcdf(ds: xr.Dataset, path: str | Path) -> None:
+    """Write ``ds`` to a temporary file beside ``path``, then rename it into place,
+    so that a crash never leaves a half-written netCDF under the final name."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        ds.to_netcdf(tmp, engine="netcdf4")
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def build_state(atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs: dict) -> xr.Dataset:
+    """Assemble the per-case dataset.
+
+    Parameters
+    ----------
+    atoms_dump, pairs_dump
+        The equilibrium dumps written by the compression input.
+    run
+        The run record (LAMMPS summary plus ``wall_seconds``, ``max_steps``).
+    attrs
+        Case parameters, physics and protocol values to store as attributes.
+    """
+    step_a, atoms = read_atoms_dump(atoms_dump)
+    step_p, pairs = read_local_dump(pairs_dump)
+    if step_a != step_p:
+        raise ReadError(f"{pairs_dump}: timestep {step_p} differs from {atoms_dump} ({step_a})")
+    need = {"id", "type", "v_radius", "x", "y", "c_st[1]", "c_st[2]", "c_st[4]"}
+    if missing := need - set(atoms.columns):
+        raise ReadError(f"{atoms_dump}: missing columns {sorted(missing)}")
+    need_p = {"c_pa[1]", "c_pa[2]", "c_pa[3]", "c_pa[4]", "c_pl[1]", "c_pl[2]"}
+    if missing := need_p - set(pairs.columns):
+        raise ReadError(f"{pairs_dump}: missing columns {sorted(missing)}")
+
+    grains = atoms[atoms["type"] != TYPE_INDENTER]
+    indenter = atoms[atoms["type"] == TYPE_INDENTER]
+    area = np.pi * grains["v_radius"].to_numpy() ** 2
+    gg = pairs[(pairs["c_pa[3]"] != TYPE_INDENTER) & (pairs["c_pa[4]"] != TYPE_INDENTER)]
+
+    y_ind = float(indenter["y"].mean()) if len(indenter) else float(run["y_indenter"])
+    y_grain = grains["y"].to_numpy()
+    n_above = int(np.count_nonzero(y_grain > y_ind))
+    n_below = int(np.count_nonzero(y_grain < 0.0))
+    indenter_tilt = float(np.ptp(indenter["y"])) if len(indenter) else 0.0
+
+    converged = bool(run["done"]) and n_above == 0 and n_below == 0 and indenter_tilt == 0.0
+    reasons = []
+    if not run["done"]:
+        reasons.append(f"stop criterion not met in {run['steps']} steps")
+    if n_above or n_below:
+        reasons.append(f"{n_above} grains above the indenter, {n_below} below the wall")
+    if indenter_tilt:
+        reasons.append(f"indenter not flat (height spread {indenter_tilt:.3g})")
+
+    ds = xr.Dataset(
+        {
+            "id": ("particle", grains["id"].to_numpy(np.int64)),
+            "type": ("particle", grains["type"].to_numpy(np.int32)),
+            "radius": ("particle", grains["v_radius"].to_numpy()),
+            "x": ("particle", grains["x"].to_numpy()),
+            "y": ("particle", y_grain),
+            "sigma_xx": ("particle", grains["c_st[1]"].to_numpy() / area),
+            "sigma_yy": ("particle", grains["c_st[2]"].to_numpy() / area),
+            "sigma_xy": ("particle", grains["c_st[4]"].to_numpy() / area),
+            "pair_i": ("pair", gg["c_pa[1]"].to_numpy(np.int64)),
+            "pair_j": ("pair", gg["c_pa[2]"].to_numpy(np.int64)),
+            "distance": ("pair", gg["c_pl[1]"].to_numpy()),
+            "force": ("pair", gg["c_pl[2]"].to_numpy()),
+        }
+    )
+    meta = {
+        "id": ("LAMMPS atom id", "1"),
+        "type": ("grain class: 1 = A (large), 2 = B (small)", "1"),
+        "radius": ("disc radius", "d"),
+        "x": ("x position (periodic in x)", "d"),
+        "y": ("y position above the bottom wall", "d"),
+        "sigma_xx": ("per-particle stress xx = virial / (pi R^2); tension positive", "K_rep"),
+        "sigma_yy": ("per-particle stress yy = virial / (pi R^2); tension positive", "K_rep"),
+        "sigma_xy": ("per-particle stress xy = virial / (pi R^2); tension positive", "K_rep"),
+        "pair_i": ("id of the first grain of an interacting pair", "1"),
+        "pair_j": ("id of the second grain of an interacting pair", "1"),
+        "distance": ("centre distance of the pair", "d"),
+        "force": ("signed normal pair force; repulsion positive", "K_rep d"),
+    }
+    for name, (desc, units) in meta.items():
+        ds[name].attrs.update(description=desc, units=units)
+    ds.attrs.update(attrs)
+    ds.attrs.update(
+        stress_sign="tension positive (LAMMPS); compression gives sigma_yy < 0",
+        force_sign="repulsion positive",
+        steps=int(run["steps"]),
+        ke_per_particle=float(run["ke_per_particle"]),
+        indenter_load=float(run["indenter_load"]),
+        indenter_reaction=float(run["indenter_reaction"]),
+        wall_reaction=float(run["wall_reaction"]),
+        wall_residual=float(run["wall_residual"]),
+        indenter_residual=float(run["indenter_residual"]),
+        y_indenter=y_ind,
+        Lx=float(attrs.get("Lx", np.nan)),
+        grains_above_indenter=n_above,
+        grains_below_wall=n_below,
+        wall_seconds=float(run.get("wall_seconds", np.nan)),
+        converged=int(converged),
+        not_converged_reason="; ".join(reasons),
+    )
+    return ds

@@ -1,0 +1,15 @@
+rule extract:
+    """Dumps → results/cases/<case>/state.nc (the per-case data contract)."""
+    input:
+        atoms=f"{CASE_DIR}/atoms.dump",
+        pairs=f"{CASE_DIR}/pairs.dump",
+        run=f"{CASE_DIR}/run.json",
+        meta=f"{CASE_DIR}/packing.json",
+    output:
+        state=f"{CASE_DIR}/state.nc",
+    params:
+        attrs=case_attrs,
+    log:
+        f"logs/extract/{CASE_LOG}.log",
+    script:
+        "../scripts/extract.py"

@@ -1,0 +1,11 @@
+rule packing:
+    """Hex lattice of SPEC.md with A/B assignment from the seed → LAMMPS data file."""
+    output:
+        data=f"{CASE_DIR}/initial.data",
+        meta=f"{CASE_DIR}/packing.json",
+    params:
+        packing=packing_params,
+    log:
+        f"logs/packing/{CASE_LOG}.log",
+    script:
+        "../scripts/packing.py"

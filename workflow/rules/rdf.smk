@@ -1,0 +1,13 @@
+rule rdf:
+    """Radial distribution function of grain centres (2D, periodic in x)."""
+    input:
+        state=f"{CASE_DIR}/state.nc",
+    output:
+        rdf=f"{CASE_DIR}/rdf.nc",
+    params:
+        r_max=config["analysis"]["rdf_r_max"],
+        dr=config["analysis"]["rdf_dr"],
+    log:
+        f"logs/rdf/{CASE_LOG}.log",
+    script:
+        "../scripts/rdf.py"

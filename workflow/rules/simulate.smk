@@ -1,0 +1,19 @@
+rule simulate:
+    """Constant-pressure compression in LAMMPS until the checked equilibrium (SPEC.md)."""
+    input:
+        data=f"{CASE_DIR}/initial.data",
+    output:
+        atoms=f"{CASE_DIR}/atoms.dump",
+        pairs=f"{CASE_DIR}/pairs.dump",
+        run=f"{CASE_DIR}/run.json",
+        lmp=f"{CASE_DIR}/in.lmp",
+    params:
+        sim=simulate_params,
+    threads: config["protocol"]["tasks"]
+    resources:
+        tasks=config["protocol"]["tasks"],
+    log:
+        lammps=f"logs/simulate/{CASE_LOG}.lammps.log",
+        log=f"logs/simulate/{CASE_LOG}.log",
+    script:
+        "../scripts/simulate.py"

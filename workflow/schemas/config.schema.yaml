@@ -1,0 +1,75 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Configuration of a forcechains sweep (see README "Configuration").
+type: object
+additionalProperties: false
+required: [system, physics, protocol, sweeps, seeds]
+properties:
+  system:
+    type: object
+    additionalProperties: false
+    required: [sites_per_row, rows, fraction_A]
+    properties:
+      sites_per_row: {type: integer, minimum: 4, maximum: 1000, description: lattice sites per row (box width / a)}
+      rows: {type: integer, minimum: 4, maximum: 1000, description: lattice rows}
+      fraction_A: {type: number, minimum: 0, maximum: 1, description: fraction of large (A) grains}
+      indenter_spacing: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 0.1,
+                         description: spacing of the indenter's point particles (SPEC - at most 0.1)}
+  physics:
+    type: object
+    additionalProperties: false
+    required: [K_rep, pressure, delta_cohesion]
+    properties:
+      K_rep: {type: number, exclusiveMinimum: 0, description: repulsive stiffness}
+      pressure: {type: number, exclusiveMinimum: 0, description: indenter load per unit width}
+      delta_cohesion: {type: number, minimum: 0.001, maximum: 0.5,
+                       description: cohesive range as a fraction of r_rep (assumption 0.01)}
+  protocol:
+    type: object
+    additionalProperties: false
+    required: [timestep, damping, ke_threshold, max_steps]
+    properties:
+      timestep: {type: number, exclusiveMinimum: 0, maximum: 0.002,
+                 description: MD timestep; above 2e-3 the stiffest contact mode is unstable}
+      damping: {type: number, exclusiveMinimum: 0, description: Langevin damping time (assumption 0.1)}
+      ke_threshold: {type: number, exclusiveMinimum: 0, description: kinetic energy per particle at equilibrium}
+      max_steps: {type: integer, minimum: 1, description: steps after which a case is flagged not converged}
+      balance_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-4,
+                    description: relative tolerance on wall and indenter force balance}
+      check_every: {type: integer, minimum: 1, default: 100, description: steps between stop-criterion checks}
+      thermo_every: {type: integer, minimum: 1, default: 1000, description: steps between thermo lines}
+      thermostat: {enum: [langevin, viscous], default: langevin,
+                   description: "langevin at T = 0, or viscous: the same drag m/damping without random numbers"}
+      tasks: {type: integer, minimum: 1, default: 1, description: MPI ranks per LAMMPS run}
+  analysis:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      min_chain_size: {type: integer, minimum: 1, default: 4, description: smallest component kept as a chain}
+      tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 1.0e-3,
+                description: relative margin by which a value must exceed its mean (assumption)}
+      rdf_r_max: {type: number, exclusiveMinimum: 0, default: 5.0, description: largest r of g(r)}
+      rdf_dr: {type: number, exclusiveMinimum: 0, default: 0.02, description: bin width of g(r)}
+  sweeps:
+    type: object
+    minProperties: 1
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [D_size, D_cohesion]
+      properties:
+        D_size:
+          type: array
+          minItems: 1
+          uniqueItems: true
+          items: {type: number, minimum: 0, maximum: 1}
+        D_cohesion:
+          type: array
+          minItems: 1
+          uniqueItems: true
+          items: {type: number, minimum: 0, maximum: 1}
+  seeds:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: integer, minimum: 0}

@@ -1,0 +1,20 @@
+"""Snakemake adapter: all cases → results/forcechains.nc."""
+
+from forcechains.dataset import assemble, load_case
+from forcechains.engine import lammps_version
+from forcechains.pipeline import log_to, project_version
+from forcechains.state import atomic_write_netcdf
+
+log = log_to(snakemake.log[0])
+i = snakemake.input
+records = [load_case(s, c, r) for s, c, r in zip(i.states, i.chains, i.rdfs, strict=True)]
+ds = assemble(
+    records,
+    attrs={
+        "config_hash": snakemake.params.config_hash,
+        "project_version": project_version(),
+        "lammps_version": lammps_version(),
+    },
+)
+atomic_write_netcdf(ds, snakemake.output.dataset)
+log.info("%d cases, %d converged", len(records), int((ds["converged"] == 1).sum()))

@@ -1,0 +1,34 @@
+"""Snakemake adapter: LAMMPS compression of one case."""
+
+from forcechains.engine import SimulationError
+from forcechains.params import Case, Physics, Protocol, System
+from forcechains.pipeline import log_to, simulate
+
+log = log_to(snakemake.log.log)
+s = snakemake.params.sim
+protocol = dict(s["protocol"])
+tasks = protocol.pop("tasks", 1)
+physics = {"delta_cohesion": Physics().delta_cohesion, **s["physics"]}
+case = Case(**s["case"])
+try:
+    run = simulate(
+        System(**s["system"]),
+        Physics(**physics),
+        Protocol(**protocol),
+        case,
+        snakemake.input.data,
+        atoms_dump=snakemake.output.atoms,
+        pairs_dump=snakemake.output.pairs,
+        run_file=snakemake.output.run,
+        input_file=snakemake.output.lmp,
+        log_file=snakemake.log.lammps,
+        tasks=tasks,
+    )
+except SimulationError as err:
+    log.error("%s", err)
+    raise
+log.info(
+    "%s: %d steps, %.1f s, converged criterion=%s", case.name, run["steps"], run["wall_seconds"], run["done"]
+)
+if not run["done"]:
+    log.warning("%s did not reach equilibrium in %d steps: flagged not converged", case.name, run["steps"])
