@@ -160,3 +160,13 @@ def case_physics(config: dict, D_cohesion: float) -> dict:
 def config_hash(config: dict) -> str:
     """SHA-256 (first 16 hex digits) of the canonical JSON of the config."""
     return hashlib.sha256(json.dumps(config, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def canonical(value: Any) -> Any:
+    """Nested dicts with sorted keys: Snakemake compares params by their text, so key
+    order in a hand-edited config must not trigger re-runs."""
+    if isinstance(value, dict):
+        return {k: canonical(value[k]) for k in sorted(value)}
+    if isinstance(value, list):
+        return [canonical(v) for v in value]
+    return value

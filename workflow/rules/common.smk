@@ -30,19 +30,23 @@ def case_of(wildcards):
 
 def packing_params(wildcards):
     """Everything the initial packing depends on (system, D_size, seed)."""
-    return {"system": config["system"], "D_size": float(wildcards.D_size), "seed": int(wildcards.seed)}
+    return fcc.canonical(
+        {"system": config["system"], "D_size": float(wildcards.D_size), "seed": int(wildcards.seed)}
+    )
 
 
 def simulate_params(wildcards):
     """Everything a compression run depends on, and nothing else: delta_cohesion only
     for cohesive cases, so editing it re-runs exactly those."""
     c = case_of(wildcards)
-    return {
-        "case": {"D_size": c.D_size, "D_cohesion": c.D_cohesion, "seed": c.seed},
-        "system": config["system"],
-        "physics": fcc.case_physics(config, c.D_cohesion),
-        "protocol": config["protocol"],
-    }
+    return fcc.canonical(
+        {
+            "case": {"D_size": c.D_size, "D_cohesion": c.D_cohesion, "seed": c.seed},
+            "system": config["system"],
+            "physics": fcc.case_physics(config, c.D_cohesion),
+            "protocol": config["protocol"],
+        }
+    )
 
 
 def case_attrs(wildcards):
@@ -52,7 +56,7 @@ def case_attrs(wildcards):
     attrs.update(config["physics"])
     attrs.update({f"protocol_{k}": v for k, v in config["protocol"].items()})
     attrs.update({f"system_{k}": v for k, v in config["system"].items()})
-    return attrs
+    return fcc.canonical(attrs)
 
 
 def case_files(name):

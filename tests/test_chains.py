@@ -1,0 +1,70 @@
+"""Force-chain criteria (SPEC.md "Force chains") on hand-built systems."""
+
+import numpy as np
+import pytest
+
+from forcechains.chains import force_chains, normalized_stress
+
+
+def chain_system():
+    """Ten grains. Grains 1-5 carry twice the mean stress in a path 1-2-3-4-5 of strong
+    pairs; grains 6-7 are a strong pair of nodes (component of 2: removed); 8-10 are
+    weak (s < 1). Stresses are negative (LAMMPS: compression)."""
+    ids = np.arange(1, 11)
+    sigma = -np.array([2, 2, 2, 2, 2, 2, 2, 0.1, 0.1, 0.1])  # mean -1.43
+    pairs = [(1, 2, 10), (2, 3, 10), (3, 4, 10), (4, 5, 10), (6, 7, 10), (5, 6, 0.1), (8, 9, 1), (9, 10, 1)]
+    pi, pj, f = (np.array(c) for c in zip(*pairs, strict=True))
+    return ids, sigma, pi, pj, f.astype(float)
+
+
+def test_counted_by_hand():
+    res = force_chains(*chain_system())
+    # mean force = 42.1/8 = 5.26: strong edges are the five with F = 10; 5-6 is weak.
+    assert res.n_nodes_before == 7
+    assert res.n_chains == 1 and res.chain_sizes == [5]
+    assert res.N_F == pytest.approx(5 / 10)
+
+
+def test_fewer_than_four_nodes_removed():
+    ids, sigma, pi, pj, f = chain_system()
+    res = force_chains(ids, sigma, pi[1:], pj[1:], f[1:])  # drop edge 1-2: path 2-3-4-5 of 4 stays
+    assert res.chain_sizes == [4]
+    res = force_chains(ids, sigma, pi[2:], pj[2:], f[2:])  # path 3-4-5 of 3 nodes: removed
+    assert res.N_F == 0.0 and res.n_chains == 0
+
+
+def test_attractive_pairs_count_in_mean_and_never_form_edges():
+    """Signed mean (SPEC assumption): attractive pairs lower the mean and never pass it."""
+    ids = np.arange(1, 6)
+    sigma = -np.array([2.0, 2.0, 2.0, 2.0, 0.0])
+    pi = np.array([1, 2, 3, 1])
+    pj = np.array([2, 3, 4, 4])
+    f = np.array([1.0, 1.0, 1.0, -9.0])  # mean = -1.5: every repulsive pair passes
+    res = force_chains(ids, sigma, pi, pj, f)
+    assert res.chain_sizes == [4]
+    assert not res.graph.has_edge(1, 4)
+    # with the attractive pair omitted the mean is 1.0 and no edge passes (ties)
+    res2 = force_chains(ids, sigma, pi[:3], pj[:3], f[:3])
+    assert res2.N_F == 0.0
+
+
+def test_uniform_lattice_has_no_chains():
+    """All stresses and forces equal (to round-off) on a 30 x 30 grid: nothing exceeds
+    its mean, N_F = 0. The literal criterion (tie_tol = 0) lets round-off make chains."""
+    rng = np.random.default_rng(0)
+    n = 30
+    ids = np.arange(n * n) + 1
+    grid = ids.reshape(n, n)
+    pi = np.concatenate([grid[:, :-1].ravel(), grid[:-1, :].ravel()])
+    pj = np.concatenate([grid[:, 1:].ravel(), grid[1:, :].ravel()])
+    sigma = -1.0 * (1 + 1e-9 * rng.standard_normal(ids.size))
+    f = 2.3 * (1 + 1e-9 * rng.standard_normal(pi.size))
+    assert force_chains(ids, sigma, pi, pj, f).N_F == 0.0
+    assert force_chains(ids, sigma, pi, pj, f, tie_tol=0.0).N_F > 0.0
+
+
+def test_tension_gives_negative_normalized_stress():
+    s = normalized_stress(np.array([-3.0, -2.0, 1.0]))
+    assert s[2] < 0 and s.mean() == pytest.approx(1.0)
+    with pytest.raises(ValueError, match="mean sigma_yy"):
+        normalized_stress(np.zeros(3))

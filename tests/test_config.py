@@ -1,0 +1,73 @@
+"""Config validation: one clear message naming the key, the value and what is allowed."""
+
+import copy
+
+import pytest
+
+from forcechains.config import ConfigError, case_physics, cases, validate
+from tests.conftest import SCHEMA
+
+
+def check(config, *fragments):
+    with pytest.raises(ConfigError) as err:
+        validate(config, SCHEMA)
+    for f in fragments:
+        assert f in str(err.value), str(err.value)
+
+
+def test_default_configs_are_valid(default_config):
+    validate(default_config, SCHEMA)
+    assert default_config["analysis"]["min_chain_size"] == 4  # defaults filled
+
+
+@pytest.mark.parametrize(
+    "path, value, fragments",
+    [
+        (("sweeps", "disorder", "D_size", 2), 1.5, ["sweeps.disorder.D_size[2]", "1.5", "<= 1"]),
+        (("sweeps", "cohesion", "D_cohesion", 1), 1.2, ["sweeps.cohesion.D_cohesion[1]", "1.2", "<= 1"]),
+        (("sweeps", "disorder", "D_size", 0), -0.1, ["D_size[0]", "-0.1", ">= 0"]),
+        (("protocol", "timestep"), 0.0, ["protocol.timestep", "0.0", "> 0"]),
+        (("protocol", "timestep"), -1e-4, ["protocol.timestep", "> 0"]),
+        (("physics", "pressure"), 0, ["physics.pressure", "> 0"]),
+        (("physics", "pressure"), "four", ["physics.pressure", "'four'", "number"]),
+        (("system", "rows"), 10.5, ["system.rows", "10.5", "integer"]),
+        (("protocol", "thermostat"), "nose-hoover", ["protocol.thermostat", "langevin", "viscous"]),
+        (("seeds",), [1, 1], ["seeds", "duplicate"]),
+        (("physics", "K_rep"), float("nan"), ["physics.K_rep", "nan", "finite"]),
+    ],
+)
+def test_bad_values(default_config, path, value, fragments):
+    cfg = copy.deepcopy(default_config)
+    node = cfg
+    for p in path[:-1]:
+        node = node[p]
+    node[path[-1]] = value
+    check(cfg, *fragments)
+
+
+def test_missing_and_unknown_keys(default_config):
+    cfg = copy.deepcopy(default_config)
+    del cfg["physics"]["pressure"]
+    check(cfg, "physics.pressure", "missing")
+    cfg = copy.deepcopy(default_config)
+    cfg["physics"]["gravity"] = 9.8
+    check(cfg, "physics.gravity", "unknown", "delta_cohesion")
+
+
+def test_exponent_floats_from_yaml11_are_numbers(default_config):
+    cfg = copy.deepcopy(default_config)
+    cfg["physics"]["K_rep"] = "1.0e5"  # what PyYAML makes of an unquoted 1.0e5
+    validate(cfg, SCHEMA)
+    assert cfg["physics"]["K_rep"] == 1.0e5
+
+
+def test_cases_are_the_union_of_sweeps(default_config):
+    cs = cases(default_config)
+    # 8 disorder points + 3 x 5 cohesion points, 3 shared (D_cohesion = 0), x 3 seeds
+    assert len(cs) == (8 + 15 - 3) * 3
+    assert len({c.name for c in cs}) == len(cs)
+
+
+def test_delta_cohesion_only_for_cohesive_cases(default_config):
+    assert "delta_cohesion" not in case_physics(default_config, 0.0)
+    assert case_physics(default_config, 0.5)["delta_cohesion"] == 0.01

@@ -1,0 +1,77 @@
+"""Real LAMMPS runs on small systems: equilibrium checks, flags and failures."""
+
+import math
+
+import numpy as np
+import pytest
+
+from forcechains.chains import force_chains
+from forcechains.engine import SimulationError
+from forcechains.params import Case, Physics, Protocol, System
+from forcechains.pipeline import extract, make_packing, simulate
+
+pytestmark = pytest.mark.lammps
+
+FAST = dict(timestep=5e-4, damping=1.0, thermostat="viscous")
+
+
+def run_case(tmp_path, case, system=System(8, 8), **protocol):
+    make_packing(system, case, tmp_path / "in.data", tmp_path / "packing.json")
+    run = simulate(
+        system,
+        Physics(),
+        Protocol(**{**FAST, "max_steps": 300_000, **protocol}),
+        case,
+        tmp_path / "in.data",
+        atoms_dump=tmp_path / "atoms.dump",
+        pairs_dump=tmp_path / "pairs.dump",
+        run_file=tmp_path / "run.json",
+        input_file=tmp_path / "in.lmp",
+        log_file=tmp_path / "log.lammps",
+    )
+    attrs = {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed, "K_rep": 1e5, "pressure": 4.0}
+    ds = extract(
+        tmp_path / "atoms.dump", tmp_path / "pairs.dump", tmp_path / "run.json", tmp_path / "packing.json",
+        tmp_path / "state.nc", attrs,
+    )
+    return run, ds
+
+
+def test_perfect_lattice_analytic_limit(tmp_path):
+    """D_size = 0, D_cohesion = 0: each column carries P a, so every diagonal contact
+    carries P a / (2 cos 30°); sigma_yy is uniform in the bulk; N_F = 0."""
+    run, ds = run_case(tmp_path, Case(0.0, 0.0, 1))
+    assert run["done"] == 1 and ds.attrs["converged"] == 1
+    f = ds["force"].values
+    expected = 4.0 * 1.0 / (2 * math.cos(math.radians(30)))
+    assert f == pytest.approx(expected, rel=1e-4)
+    y = ds["y"].values
+    bulk = (y > 1.0) & (y < ds.attrs["y_indenter"] - 1.0)
+    s = ds["sigma_yy"].values[bulk]
+    assert np.ptp(s) / abs(s.mean()) < 1e-4
+    res = force_chains(ds["id"].values, ds["sigma_yy"].values, ds["pair_i"].values, ds["pair_j"].values, f)
+    assert res.N_F == 0.0
+
+
+def test_not_converged_is_flagged(tmp_path):
+    """A run stopped by max_steps is kept but flagged, with the reason."""
+    run, ds = run_case(tmp_path, Case(1.0, 0.0, 1), max_steps=2000)
+    assert run["done"] == 0 and run["steps"] == 2000
+    assert ds.attrs["converged"] == 0
+    assert "not met in 2000 steps" in ds.attrs["not_converged_reason"]
+
+
+def test_start_cannot_pass_for_equilibrium(tmp_path):
+    """The motionless start has KE = 0 < threshold, but the wall carries nothing yet:
+    the force-balance part of the criterion keeps the run going."""
+    run, _ = run_case(tmp_path, Case(0.1, 0.0, 1), check_every=1, max_steps=50)
+    assert run["done"] == 0
+
+
+def test_unstable_timestep_fails_clearly(tmp_path):
+    """dt = 0.02 is far beyond the Verlet limit 2/sqrt(2 K/m) ~ 4.5e-3: LAMMPS must
+    stop with an error naming the case, and no run record may be left behind."""
+    case = Case(1.0, 1.0, 1)
+    with pytest.raises(SimulationError, match=r"Dsize1.0_Dcoh1.0_seed1.*(Lost atoms|halt|Fix halt)"):
+        run_case(tmp_path, case, timestep=0.02, max_steps=20000)
+    assert not (tmp_path / "run.json").exists()

@@ -1,0 +1,116 @@
+"""The real pipeline through Snakemake on a tiny config (3 cases of 144 discs)."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from tests.conftest import ROOT
+
+pytestmark = [pytest.mark.lammps, pytest.mark.pipeline]
+SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
+
+
+def smk(workdir, *args, check=True):
+    proc = subprocess.run(
+        [SNAKEMAKE, "--cores", "2", *args], cwd=workdir, capture_output=True, text=True
+    )
+    if check and proc.returncode != 0:
+        raise AssertionError(proc.stdout[-3000:] + proc.stderr[-3000:])
+    return proc
+
+
+def job_counts(output: str) -> dict:
+    lines = output.split("Job stats:")[1].splitlines()[3:]
+    counts = {}
+    for ln in lines:
+        parts = ln.split()
+        if len(parts) != 2:
+            break
+        counts[parts[0]] = int(parts[1])
+    return counts
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    """A fresh copy of the workflow, run once on the tiny config."""
+    wd = tmp_path_factory.mktemp("wf")
+    for item in ("Snakefile", "workflow", "config"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, wd / item)
+    shutil.copy(ROOT / "tests" / "configs" / "tiny.yaml", wd / "tiny.yaml")
+    smk(wd, "--configfile", "tiny.yaml")
+    return wd
+
+
+def test_dataset(workdir):
+    with xr.open_dataset(workdir / "results" / "forcechains.nc") as ds:
+        assert set(ds["D_size"].values) == {0.0, 1.0}
+        assert set(ds["D_cohesion"].values) == {0.0, 0.5}
+        conv = ds["converged"]
+        assert int((conv == 1).sum()) == 3
+        # the grid point (0, 0.5) was not run: NaN, converged = -1
+        assert np.isnan(ds["N_F"].sel(D_size=0.0, D_cohesion=0.5, seed=1))
+        assert conv.sel(D_size=0.0, D_cohesion=0.5, seed=1) == -1
+        assert ds["N_F"].sel(D_size=0.0, D_cohesion=0.0, seed=1) == 0.0  # perfect lattice
+        assert 0.0 < float(ds["N_F"].sel(D_size=1.0, D_cohesion=0.0, seed=1)) < 1.0
+        assert ds["g_r"].dims == ("D_size", "D_cohesion", "seed", "r")
+        for v in ("N_F", "n_chains", "g_r", "converged", "steps", "wall_seconds"):
+            assert v in ds and "description" in ds[v].attrs
+        assert ds.attrs["lammps_version"].startswith("22 Jul 2025")
+    for stem in ("fig4_1_nf_vs_disorder", "fig4_2_rdf", "fig4_3_nf_vs_cohesion"):
+        for ext in ("png", "pdf"):
+            assert (workdir / "results" / "figures" / f"{stem}.{ext}").stat().st_size > 1000
+    assert (workdir / "logs" / "simulate" / "Dsize1.0_Dcoh0.5_seed1.lammps.log").exists()
+
+
+def test_nothing_to_do_after_a_run(workdir):
+    out = smk(workdir, "-n", "--configfile", "tiny.yaml").stdout
+    assert "Nothing to be done" in out
+
+
+def test_adding_a_value_runs_only_new_cases(workdir):
+    cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
+    cfg["sweeps"]["disorder"]["D_size"].append(0.1)
+    (workdir / "more.yaml").write_text(yaml.safe_dump(cfg))
+    counts = job_counts(smk(workdir, "-n", "--configfile", "more.yaml").stdout)
+    assert counts["simulate"] == 1 and counts["packing"] == 1
+
+
+def test_editing_delta_cohesion_reruns_only_cohesive_cases(workdir):
+    cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
+    cfg["physics"]["delta_cohesion"] = 0.02
+    (workdir / "delta.yaml").write_text(yaml.safe_dump(cfg))
+    out = smk(workdir, "-n", "--configfile", "delta.yaml").stdout
+    counts = job_counts(out)
+    assert counts["simulate"] == 1  # only the D_cohesion = 0.5 case
+    assert "Dsize1.0_Dcoh0.5_seed1/atoms.dump" in out
+    assert counts.get("packing", 0) == 0
+
+
+def test_editing_the_timestep_reruns_every_case(workdir):
+    cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
+    cfg["protocol"]["timestep"] = 4.0e-4
+    (workdir / "dt.yaml").write_text(yaml.safe_dump(cfg))
+    counts = job_counts(smk(workdir, "-n", "--configfile", "dt.yaml").stdout)
+    assert counts["simulate"] == 3 and counts.get("packing", 0) == 0
+
+
+def test_bad_config_stops_before_any_job(workdir, tmp_path):
+    wd = tmp_path / "bad"
+    shutil.copytree(workdir / "workflow", wd / "workflow")
+    shutil.copytree(workdir / "config", wd / "config")
+    shutil.copy(workdir / "Snakefile", wd / "Snakefile")
+    cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
+    cfg["sweeps"]["cohesion"]["D_cohesion"] = [0.5, 1.5]
+    (wd / "bad.yaml").write_text(yaml.safe_dump(cfg))
+    proc = smk(wd, "--configfile", "bad.yaml", check=False)
+    assert proc.returncode != 0
+    msg = proc.stdout + proc.stderr
+    assert "sweeps.cohesion.D_cohesion[1] = 1.5" in msg and "<= 1" in msg
+    assert not (wd / "results").exists() and not (wd / "logs").exists()

@@ -1,0 +1,37 @@
+"""g(r) of a perfect hex lattice: peaks at a, sqrt(3) a, 2a, sqrt(7) a, 3a."""
+
+import math
+
+import numpy as np
+import pytest
+
+from forcechains.lattice import hex_lattice
+from forcechains.rdf import rdf
+
+
+def test_hex_peaks_and_large_r_limit():
+    a = 1.1
+    x, y = hex_lattice(40, 40, a, 0.5 * a)
+    H = y.max() + 0.5 * a
+    r, g = rdf(x, y, 40 * a, H, r_max=4.0, dr=0.02)
+    peaks = r[np.flatnonzero((g[1:-1] > g[:-2]) & (g[1:-1] >= g[2:]) & (g[1:-1] > 0)) + 1]
+    expected = [a * v for v in (1, math.sqrt(3), 2, math.sqrt(7), 3, 2 * math.sqrt(3))]
+    assert peaks[:6] == pytest.approx(expected, abs=0.011)
+    assert np.all(g[r < 0.98 * a] == 0)
+    # coordination: integral of rho g(r) 2 pi r dr over the first shell = 6 neighbours
+    rho = 1 / (a * a * math.sqrt(3) / 2)
+    shell = (r > 0.9 * a) & (r < 1.1 * a)
+    assert np.sum(rho * g[shell] * 2 * math.pi * r[shell] * 0.02) == pytest.approx(6.0, rel=0.02)
+
+
+def test_random_gas_is_flat():
+    rng = np.random.default_rng(1)
+    x = rng.uniform(0, 60, 20000)
+    y = rng.uniform(0, 60, 20000)
+    r, g = rdf(x, y, 60.0, 60.0, r_max=3.0, dr=0.1)
+    assert np.mean(g[5:]) == pytest.approx(1.0, abs=0.03)
+
+
+def test_too_thin_slab_is_refused():
+    with pytest.raises(ValueError, match="r_max"):
+        rdf(np.zeros(3), np.array([0.5, 1.0, 1.5]), 10.0, 2.0, r_max=3.0)

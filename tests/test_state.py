@@ -1,0 +1,84 @@
+"""state.nc from real LAMMPS dumps, checked against physical law (fixture: 6 x 6,
+D_size = 1, D_cohesion = 0.5, at equilibrium)."""
+
+import json
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from forcechains.contact import force
+from forcechains.pipeline import extract
+from forcechains.state import build_state
+
+K = 1.0e5
+
+
+@pytest.fixture
+def state(fixtures, tmp_path):
+    attrs = {"D_size": 1.0, "D_cohesion": 0.5, "seed": 7, "K_rep": K, "pressure": 4.0, "delta_cohesion": 0.01}
+    out = tmp_path / "state.nc"
+    extract(
+        fixtures / "small_atoms.dump",
+        fixtures / "small_pairs.dump",
+        fixtures / "small_run.json",
+        fixtures / "small_packing.json",
+        out,
+        attrs,
+    )
+    with xr.open_dataset(out) as ds:
+        yield ds.load()
+
+
+def test_contract(state):
+    assert state.sizes["particle"] == 36
+    for v in ("id", "type", "radius", "x", "y", "sigma_xx", "sigma_yy", "sigma_xy", "pair_i", "pair_j", "force"):
+        assert v in state
+    for a in ("D_size", "D_cohesion", "seed", "K_rep", "pressure", "delta_cohesion", "steps"):
+        assert a in state.attrs
+    assert state.attrs["converged"] == 1
+    assert set(np.unique(state["type"])) == {1, 2}
+    assert "tension positive" in state["sigma_yy"].attrs["description"]
+
+
+def test_engine_force_is_the_law(state):
+    """Every grain-grain pair force LAMMPS applied equals SPEC's law at its distance."""
+    r = dict(zip(state["id"].values, state["radius"].values, strict=True))
+    Ri = np.array([r[i] for i in state["pair_i"].values])
+    Rj = np.array([r[j] for j in state["pair_j"].values])
+    law = np.array(
+        [force(d, a, b, K, 0.5 * K, 0.01) for d, a, b in zip(state["distance"].values, Ri, Rj, strict=True)]
+    ).ravel()
+    f = state["force"].values
+    assert np.abs(f - law).max() <= 1e-9 * np.abs(f).max()
+    assert (f < 0).any(), "cohesive fixture should have attractive pairs"
+
+
+def test_grains_in_static_balance(state, fixtures):
+    """Net force on every grain (pairs + wall + indenter) is small against its contact
+    forces: Newton's first law at equilibrium."""
+    run = json.loads((fixtures / "small_run.json").read_text())
+    assert run["wall_residual"] < 1e-4 and run["indenter_residual"] < 1e-4
+    assert abs(state.attrs["wall_reaction"] - state.attrs["indenter_load"]) < 1e-4 * state.attrs["indenter_load"]
+
+
+def test_mean_stress_matches_load(state):
+    """Virial theorem at static equilibrium: the sum of sigma_yy A over all atoms is
+    -(load x indenter height). LAMMPS gives half of each grain-indenter pair's virial
+    to the indenter point, so the grains hold -load (h - R_top / 2), with the top-row
+    radius R_top between R_B = 0.45 and R_A = 0.55 (tolerance 1e-3 for residual motion)."""
+    area = np.pi * state["radius"].values ** 2
+    total = float(np.sum(state["sigma_yy"].values * area))
+    load, h = state.attrs["indenter_load"], state.attrs["y_indenter"]
+    assert total < 0  # compression, tension-positive convention
+    assert -load * (h - 0.5 * 0.45) * (1 + 1e-3) <= total <= -load * (h - 0.5 * 0.55) * (1 - 1e-3)
+
+
+def test_corrupted_pair_dump_is_refused(fixtures, tmp_path):
+    from forcechains.readers import ReadError
+
+    bad = tmp_path / "pairs.dump"
+    bad.write_text((fixtures / "small_pairs.dump").read_text().replace("ENTRIES c_pa[1]", "ENTRIES c_px[1]"))
+    run = json.loads((fixtures / "small_run.json").read_text())
+    with pytest.raises(ReadError, match="missing columns"):
+        build_state(fixtures / "small_atoms.dump", bad, run, {})
