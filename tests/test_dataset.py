@@ -23,7 +23,9 @@ def record(ds, dc, seed, nf, converged=1, K=1e5):
 
 
 def test_grid_and_nan_for_missing():
-    out = assemble([record(0.0, 0.0, 1, 0.0), record(1.0, 0.5, 1, 0.3), record(1.0, 0.0, 2, 0.4, converged=0)])
+    out = assemble(
+        [record(0.0, 0.0, 1, 0.0), record(1.0, 0.5, 1, 0.3), record(1.0, 0.0, 2, 0.4, converged=0)]
+    )
     assert out.sizes == {"D_size": 2, "D_cohesion": 2, "seed": 2, "r": 2}
     assert out["N_F"].sel(D_size=1.0, D_cohesion=0.5, seed=1) == 0.3
     assert np.isnan(out["N_F"].sel(D_size=0.0, D_cohesion=0.5, seed=1))

@@ -15,7 +15,10 @@ pytestmark = pytest.mark.lammps
 FAST = dict(timestep=5e-4, damping=1.0, thermostat="viscous")
 
 
-def run_case(tmp_path, case, system=System(8, 8), **protocol):
+SMALL = System(8, 8)
+
+
+def run_case(tmp_path, case, system=SMALL, **protocol):
     make_packing(system, case, tmp_path / "in.data", tmp_path / "packing.json")
     run = simulate(
         system,
@@ -29,10 +32,20 @@ def run_case(tmp_path, case, system=System(8, 8), **protocol):
         input_file=tmp_path / "in.lmp",
         log_file=tmp_path / "log.lammps",
     )
-    attrs = {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed, "K_rep": 1e5, "pressure": 4.0}
+    attrs = {
+        "D_size": case.D_size,
+        "D_cohesion": case.D_cohesion,
+        "seed": case.seed,
+        "K_rep": 1e5,
+        "pressure": 4.0,
+    }
     ds = extract(
-        tmp_path / "atoms.dump", tmp_path / "pairs.dump", tmp_path / "run.json", tmp_path / "packing.json",
-        tmp_path / "state.nc", attrs,
+        tmp_path / "atoms.dump",
+        tmp_path / "pairs.dump",
+        tmp_path / "run.json",
+        tmp_path / "packing.json",
+        tmp_path / "state.nc",
+        attrs,
     )
     return run, ds
 
@@ -75,3 +88,19 @@ def test_unstable_timestep_fails_clearly(tmp_path):
     with pytest.raises(SimulationError, match=r"Dsize1.0_Dcoh1.0_seed1.*(Lost atoms|halt|Fix halt)"):
         run_case(tmp_path, case, timestep=0.02, max_steps=20000)
     assert not (tmp_path / "run.json").exists()
+
+
+def test_viscous_equals_langevin_at_zero_temperature(tmp_path):
+    """Langevin at T = 0 is the drag -m v / damping with a random force of amplitude
+    sqrt(T) = 0, i.e. fix viscous with gamma = m / damping: same trajectory."""
+    case = Case(1.0, 0.5, 2)
+    out = {}
+    for thermostat in ("langevin", "viscous"):
+        d = tmp_path / thermostat
+        d.mkdir()
+        run, ds = run_case(d, case, thermostat=thermostat, max_steps=5000)
+        out[thermostat] = (run, ds)
+    (r1, d1), (r2, d2) = out["langevin"], out["viscous"]
+    assert r1["steps"] == r2["steps"] == 5000
+    assert np.abs(d1["y"].values - d2["y"].values).max() < 1e-12
+    assert np.abs(d1["sigma_yy"].values - d2["sigma_yy"].values).max() < 1e-9 * np.abs(d1["sigma_yy"]).max()

@@ -17,9 +17,7 @@ SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
 
 
 def smk(workdir, *args, check=True):
-    proc = subprocess.run(
-        [SNAKEMAKE, "--cores", "2", *args], cwd=workdir, capture_output=True, text=True
-    )
+    proc = subprocess.run([SNAKEMAKE, "--cores", "2", *args], cwd=workdir, capture_output=True, text=True)
     if check and proc.returncode != 0:
         raise AssertionError(proc.stdout[-3000:] + proc.stderr[-3000:])
     return proc

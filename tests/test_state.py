@@ -32,7 +32,19 @@ def state(fixtures, tmp_path):
 
 def test_contract(state):
     assert state.sizes["particle"] == 36
-    for v in ("id", "type", "radius", "x", "y", "sigma_xx", "sigma_yy", "sigma_xy", "pair_i", "pair_j", "force"):
+    for v in (
+        "id",
+        "type",
+        "radius",
+        "x",
+        "y",
+        "sigma_xx",
+        "sigma_yy",
+        "sigma_xy",
+        "pair_i",
+        "pair_j",
+        "force",
+    ):
         assert v in state
     for a in ("D_size", "D_cohesion", "seed", "K_rep", "pressure", "delta_cohesion", "steps"):
         assert a in state.attrs
@@ -59,7 +71,9 @@ def test_grains_in_static_balance(state, fixtures):
     forces: Newton's first law at equilibrium."""
     run = json.loads((fixtures / "small_run.json").read_text())
     assert run["wall_residual"] < 1e-4 and run["indenter_residual"] < 1e-4
-    assert abs(state.attrs["wall_reaction"] - state.attrs["indenter_load"]) < 1e-4 * state.attrs["indenter_load"]
+    assert (
+        abs(state.attrs["wall_reaction"] - state.attrs["indenter_load"]) < 1e-4 * state.attrs["indenter_load"]
+    )
 
 
 def test_mean_stress_matches_load(state):

@@ -78,7 +78,9 @@ def force_chains(
     force = np.asarray(force, dtype=float)
     if force.size:
         strong = exceeds(force, float(force.mean()), tie_tol)
-        for i, j, f in zip(np.asarray(pair_i)[strong], np.asarray(pair_j)[strong], force[strong], strict=True):
+        for i, j, f in zip(
+            np.asarray(pair_i)[strong], np.asarray(pair_j)[strong], force[strong], strict=True
+        ):
             if int(i) in g0 and int(j) in g0:
                 g0.add_edge(int(i), int(j), force=float(f))
     g = g0.copy()

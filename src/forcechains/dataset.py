@@ -49,7 +49,9 @@ def assemble(
     for key in physics_keys:
         values = {c["attrs"].get(key) for c in cases}
         if len(values) > 1:
-            raise AggregationError(f"cases disagree on {key}: {sorted(map(str, values))}; run them as separate sweeps")
+            raise AggregationError(
+                f"cases disagree on {key}: {sorted(map(str, values))}; run them as separate sweeps"
+            )
     r = np.asarray(cases[0]["r"])
     for c in cases:
         if not np.array_equal(np.asarray(c["r"]), r):
@@ -77,7 +79,9 @@ def assemble(
     for k, (desc, units) in SCALARS.items():
         out[k].attrs.update(description=desc, units=units)
     out["converged"] = (dims, converged)
-    out["converged"].attrs.update(description="1 = equilibrium reached and checked, 0 = not converged, -1 = not run")
+    out["converged"].attrs.update(
+        description="1 = equilibrium reached and checked, 0 = not converged, -1 = not run"
+    )
     out["not_converged_reason"] = (dims, reasons.astype(str))
     out["g_r"] = ((*dims, "r"), g_r)
     out["g_r"].attrs.update(description="radial distribution function of grain centres", units="1")

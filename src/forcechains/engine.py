@@ -46,7 +46,9 @@ def command(input_file: str, log_file: str, tasks: int = 1) -> list[str]:
     return cmd
 
 
-def run(input_file: str | Path, log_file: str | Path, *, cwd: str | Path, tasks: int = 1, label: str = "") -> None:
+def run(
+    input_file: str | Path, log_file: str | Path, *, cwd: str | Path, tasks: int = 1, label: str = ""
+) -> None:
     """Run LAMMPS; raise :class:`SimulationError` with the LAMMPS error text on failure."""
     env = dict(os.environ, OMP_NUM_THREADS="1")
     proc = subprocess.run(
@@ -56,4 +58,6 @@ def run(input_file: str | Path, log_file: str | Path, *, cwd: str | Path, tasks:
     errors = [ln for ln in (log_text + proc.stdout + proc.stderr).splitlines() if "ERROR" in ln]
     if proc.returncode != 0 or errors:
         cause = errors[0].strip() if errors else (proc.stderr.strip().splitlines() or ["no message"])[-1]
-        raise SimulationError(f"LAMMPS failed for case {label or input_file}: {cause} (exit {proc.returncode})")
+        raise SimulationError(
+            f"LAMMPS failed for case {label or input_file}: {cause} (exit {proc.returncode})"
+        )

@@ -14,7 +14,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import seaborn as sns  # noqa: E402
 import xarray as xr  # noqa: E402
@@ -43,7 +42,9 @@ def _table(ds: xr.Dataset, var: str) -> pd.DataFrame:
 def _mark_unconverged(ax: plt.Axes, df: pd.DataFrame, x: str, var: str) -> None:
     bad = df[df["converged"] == 0]
     if len(bad):
-        ax.scatter(bad[x], bad[var], marker="x", color="red", s=40, zorder=5, label="not converged (excluded)")
+        ax.scatter(
+            bad[x], bad[var], marker="x", color="red", s=40, zorder=5, label="not converged (excluded)"
+        )
 
 
 def _seeds_note(ds: xr.Dataset) -> str:

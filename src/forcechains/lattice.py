@@ -120,7 +120,5 @@ def write_data_file(packing: Packing, path: str | Path) -> None:
         "Atoms # atomic",
         "",
     ]
-    lines += [
-        f"{k + 1} {packing.type[k]} {packing.x[k]:.17g} {packing.y[k]:.17g} 0.0" for k in range(n)
-    ]
+    lines += [f"{k + 1} {packing.type[k]} {packing.x[k]:.17g} {packing.y[k]:.17g} 0.0" for k in range(n)]
     Path(path).write_text("\n".join(lines) + "\n")

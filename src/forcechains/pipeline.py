@@ -137,7 +137,9 @@ def extract(
     return ds
 
 
-def chains(state_file: str | Path, out_file: str | Path, graph_file: str | Path, *, min_size: int, tie_tol: float) -> dict:
+def chains(
+    state_file: str | Path, out_file: str | Path, graph_file: str | Path, *, min_size: int, tie_tol: float
+) -> dict:
     """Force chains of one case → JSON summary and the graph (GraphML, before/after)."""
     import networkx as nx
 

@@ -27,7 +27,9 @@ def rdf(
         raise ValueError(f"rdf r_max = {r_max}: allowed is below half the box width {Lx / 2}")
     ref = (y >= r_max) & (y <= H - r_max)
     if not ref.any():
-        raise ValueError(f"rdf r_max = {r_max}: no grain is farther than r_max from wall and indenter (H = {H})")
+        raise ValueError(
+            f"rdf r_max = {r_max}: no grain is farther than r_max from wall and indenter (H = {H})"
+        )
     edges = np.arange(0.0, r_max + 0.5 * dr, dr)
     counts = np.zeros(edges.size - 1)
     for k in np.flatnonzero(ref):

@@ -6,9 +6,11 @@ rule aggregate:
         rdfs=case_files("rdf.nc"),
     output:
         dataset="results/forcechains.nc",
-    params:
-        config_hash=fcc.config_hash(config),
     log:
         "logs/aggregate.log",
+    conda:
+        "../envs/analysis.yaml"
+    params:
+        config_hash=fcc.config_hash(config),
     script:
         "../scripts/aggregate.py"

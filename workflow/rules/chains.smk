@@ -5,10 +5,12 @@ rule chains:
     output:
         chains=f"{CASE_DIR}/chains.json",
         graph=f"{CASE_DIR}/chains.graphml",
+    log:
+        f"logs/chains/{CASE_LOG}.log",
+    conda:
+        "../envs/analysis.yaml"
     params:
         min_size=config["analysis"]["min_chain_size"],
         tie_tol=config["analysis"]["tie_tol"],
-    log:
-        f"logs/chains/{CASE_LOG}.log",
     script:
         "../scripts/chains.py"

@@ -2,7 +2,6 @@
 import forcechains.config as fcc
 from forcechains.params import case_name
 
-
 # Validate before any job is scheduled: a bad config stops here with one message.
 try:
     fcc.validate(config, workflow.source_path("../schemas/config.schema.yaml"))
@@ -25,13 +24,19 @@ wildcard_constraints:
 
 def case_of(wildcards):
     """The Case of a job's wildcards (validated ranges)."""
-    return fcc.Case(float(wildcards.D_size), float(wildcards.D_cohesion), int(wildcards.seed))
+    return fcc.Case(
+        float(wildcards.D_size), float(wildcards.D_cohesion), int(wildcards.seed)
+    )
 
 
 def packing_params(wildcards):
     """Everything the initial packing depends on (system, D_size, seed)."""
     return fcc.canonical(
-        {"system": config["system"], "D_size": float(wildcards.D_size), "seed": int(wildcards.seed)}
+        {
+            "system": config["system"],
+            "D_size": float(wildcards.D_size),
+            "seed": int(wildcards.seed),
+        }
     )
 
 

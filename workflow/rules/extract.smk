@@ -7,9 +7,11 @@ rule extract:
         meta=f"{CASE_DIR}/packing.json",
     output:
         state=f"{CASE_DIR}/state.nc",
-    params:
-        attrs=case_attrs,
     log:
         f"logs/extract/{CASE_LOG}.log",
+    conda:
+        "../envs/analysis.yaml"
+    params:
+        attrs=case_attrs,
     script:
         "../scripts/extract.py"

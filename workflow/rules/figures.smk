@@ -4,11 +4,13 @@ rule figures:
         dataset="results/forcechains.nc",
     output:
         figures=FIGURES,
+    log:
+        "logs/figures.log",
+    conda:
+        "../envs/analysis.yaml"
     params:
         disorder_sizes=sweep_sizes("disorder"),
         cohesion_sizes=sweep_sizes("cohesion"),
         stems=FIGURE_STEMS,
-    log:
-        "logs/figures.log",
     script:
         "../scripts/figures.py"

@@ -3,9 +3,11 @@ rule packing:
     output:
         data=f"{CASE_DIR}/initial.data",
         meta=f"{CASE_DIR}/packing.json",
-    params:
-        packing=packing_params,
     log:
         f"logs/packing/{CASE_LOG}.log",
+    conda:
+        "../envs/lammps.yaml"
+    params:
+        packing=packing_params,
     script:
         "../scripts/packing.py"

@@ -4,10 +4,12 @@ rule rdf:
         state=f"{CASE_DIR}/state.nc",
     output:
         rdf=f"{CASE_DIR}/rdf.nc",
+    log:
+        f"logs/rdf/{CASE_LOG}.log",
+    conda:
+        "../envs/analysis.yaml"
     params:
         r_max=config["analysis"]["rdf_r_max"],
         dr=config["analysis"]["rdf_dr"],
-    log:
-        f"logs/rdf/{CASE_LOG}.log",
     script:
         "../scripts/rdf.py"

@@ -7,13 +7,15 @@ rule simulate:
         pairs=f"{CASE_DIR}/pairs.dump",
         run=f"{CASE_DIR}/run.json",
         lmp=f"{CASE_DIR}/in.lmp",
-    params:
-        sim=simulate_params,
-    threads: config["protocol"]["tasks"]
-    resources:
-        tasks=config["protocol"]["tasks"],
     log:
         lammps=f"logs/simulate/{CASE_LOG}.lammps.log",
         log=f"logs/simulate/{CASE_LOG}.log",
+    conda:
+        "../envs/lammps.yaml"
+    threads: config["protocol"]["tasks"]
+    resources:
+        tasks=config["protocol"]["tasks"],
+    params:
+        sim=simulate_params,
     script:
         "../scripts/simulate.py"

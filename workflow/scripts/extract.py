@@ -5,4 +5,10 @@ from forcechains.pipeline import extract, log_to
 log = log_to(snakemake.log[0])
 i = snakemake.input
 ds = extract(i.atoms, i.pairs, i.run, i.meta, snakemake.output.state, dict(snakemake.params.attrs))
-log.info("%s: %d grains, %d pairs, converged=%d", snakemake.output.state, ds.sizes["particle"], ds.sizes["pair"], ds.attrs["converged"])
+log.info(
+    "%s: %d grains, %d pairs, converged=%d",
+    snakemake.output.state,
+    ds.sizes["particle"],
+    ds.sizes["pair"],
+    ds.attrs["converged"],
+)

@@ -1,7 +1,6 @@
 """Snakemake adapter: initial packing of one case."""
 
-from forcechains.params import System
-from forcechains.params import Case
+from forcechains.params import Case, System
 from forcechains.pipeline import log_to, make_packing
 
 log = log_to(snakemake.log[0])

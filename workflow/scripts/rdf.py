@@ -3,5 +3,7 @@
 from forcechains.pipeline import log_to, radial_distribution
 
 log = log_to(snakemake.log[0])
-radial_distribution(snakemake.input.state, snakemake.output.rdf, r_max=snakemake.params.r_max, dr=snakemake.params.dr)
+radial_distribution(
+    snakemake.input.state, snakemake.output.rdf, r_max=snakemake.params.r_max, dr=snakemake.params.dr
+)
 log.info("g(r) written to %s", snakemake.output.rdf)

@@ -1,0 +1,37 @@
+# Quick start (fresh machine with Python >= 3.11 and pip):
+#   make run    set up .venv and run the default sweep with its figures
+#   make test   set up .venv and run the test suite
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: setup run paper test lint dry-run clean
+
+$(STAMP): pyproject.toml
+	$(PY) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+run: $(STAMP)
+	$(BIN)/snakemake --cores 2
+
+paper: $(STAMP)
+	$(BIN)/snakemake --cores 2 --configfile config/paper.yaml
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+	$(BIN)/snakefmt --check Snakefile workflow/rules
+	$(BIN)/snakemake --lint
+	$(BIN)/snakemake -n --cores 2 -q
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/paper.yaml
+
+clean:
+	rm -rf results logs .snakemake
