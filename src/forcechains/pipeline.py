@@ -7,6 +7,7 @@ import json
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -198,4 +199,11 @@ def log_to(path: str | Path):
         filename=str(path), level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s", force=True
     )
     logging.captureWarnings(True)
-    return logging.getLogger("forcechains")
+    log = logging.getLogger("forcechains")
+
+    def hook(kind, value, tb):
+        log.error("failed: %s: %s", kind.__name__, value, exc_info=(kind, value, tb))
+        sys.__excepthook__(kind, value, tb)
+
+    sys.excepthook = hook
+    return log
