@@ -96,3 +96,29 @@ def test_corrupted_pair_dump_is_refused(fixtures, tmp_path):
     run = json.loads((fixtures / "small_run.json").read_text())
     with pytest.raises(ReadError, match="missing columns"):
         build_state(fixtures / "small_atoms.dump", bad, run, {})
+
+
+def test_nan_pair_force_is_recomputed_from_the_law(fixtures, tmp_path):
+    """LAMMPS' harmonic/cut single() returns 0/0 for a pair exactly on a cutoff; such a
+    NaN is replaced by the law at the pair's distance and counted, nothing else."""
+    lines = (fixtures / "small_pairs.dump").read_text().splitlines()
+    row = 9 + 3  # a grain-grain pair
+    parts = lines[row].split()
+    assert parts[2] != "3" and parts[3] != "3"
+    original = float(parts[5])
+    lines[row] = " ".join(parts[:5] + ["-nan"])
+    bad = tmp_path / "pairs.dump"
+    bad.write_text("\n".join(lines) + "\n")
+    run = json.loads((fixtures / "small_run.json").read_text())
+    attrs = {"K_rep": K, "D_cohesion": 0.5, "delta_cohesion": 0.01}
+    ds = build_state(fixtures / "small_atoms.dump", bad, run, attrs)
+    assert ds.attrs["pair_forces_from_law"] == 1
+    same = (ds["pair_i"] == int(parts[0])).values & (ds["pair_j"] == int(parts[1])).values
+    k = int(np.flatnonzero(same)[0])
+    assert ds["force"].values[k] == pytest.approx(original, rel=1e-9, abs=1e-9)
+    lines[row] = " ".join(parts[:5] + ["inf"])
+    bad.write_text("\n".join(lines) + "\n")
+    from forcechains.readers import ReadError
+
+    with pytest.raises(ReadError, match="non-finite"):
+        build_state(fixtures / "small_atoms.dump", bad, run, attrs)

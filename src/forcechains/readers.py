@@ -16,7 +16,9 @@ class ReadError(ValueError):
     """A LAMMPS output file is missing, truncated or malformed."""
 
 
-def _read_dump(path: str | Path, count_item: str, columns_item: str) -> tuple[int, pd.DataFrame]:
+def _read_dump(
+    path: str | Path, count_item: str, columns_item: str, nan_ok: tuple[str, ...] = ()
+) -> tuple[int, pd.DataFrame]:
     path = Path(path)
     if not path.exists():
         raise ReadError(f"{path}: file does not exist")
@@ -34,13 +36,25 @@ def _read_dump(path: str | Path, count_item: str, columns_item: str) -> tuple[in
     if n == 0:
         return step, pd.DataFrame({c: np.array([], dtype=float) for c in names})
     try:
-        table = pd.read_csv(io.StringIO("\n".join(body)), sep=r"\s+", header=None, names=names)
+        table = pd.read_csv(
+            io.StringIO("\n".join(body)),
+            sep=r"\s+",
+            header=None,
+            names=names,
+            dtype=str,
+            keep_default_na=False,
+        )
     except (pd.errors.ParserError, ValueError) as err:
         raise ReadError(f"{path}: unreadable rows ({err})") from err
     if table.shape != (n, len(names)):
         raise ReadError(f"{path}: expected {n} rows of {len(names)} columns, got {table.shape}")
     numeric = table.apply(pd.to_numeric, errors="coerce")
-    bad = ~np.isfinite(numeric.to_numpy(dtype=float))
+    values = numeric.to_numpy(dtype=float)
+    bad = ~np.isfinite(values)
+    for col in nan_ok:  # literal "nan"/"-nan" tolerated where the caller repairs it
+        k = names.index(col)
+        text = table[col].astype(str).str.strip().str.lower()
+        bad[:, k] &= ~text.isin(["nan", "-nan", "+nan"]).to_numpy()
     if bad.any():
         row, col = np.argwhere(bad)[0]
         raise ReadError(f"{path}: non-finite or non-numeric value in row {row + 1}, column {names[col]!r}")
@@ -57,9 +71,10 @@ def read_atoms_dump(path: str | Path) -> tuple[int, pd.DataFrame]:
     return step, table.sort_values("id").reset_index(drop=True)
 
 
-def read_local_dump(path: str | Path) -> tuple[int, pd.DataFrame]:
-    """Local (pair) dump → (timestep, table with the dump's columns)."""
-    return _read_dump(path, "NUMBER OF ENTRIES", "ENTRIES")
+def read_local_dump(path: str | Path, nan_ok: tuple[str, ...] = ()) -> tuple[int, pd.DataFrame]:
+    """Local (pair) dump → (timestep, table with the dump's columns). Columns in
+    ``nan_ok`` may hold NaN (every other non-finite value is refused)."""
+    return _read_dump(path, "NUMBER OF ENTRIES", "ENTRIES", nan_ok)
 
 
 SUMMARY_KEYS = (

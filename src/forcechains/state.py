@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from .contact import force as contact_force
 from .lattice import TYPE_INDENTER
 from .readers import ReadError, read_atoms_dump, read_local_dump
 
@@ -34,6 +35,37 @@ def atomic_write_netcdf(ds: xr.Dataset, path: str | Path) -> None:
         raise
 
 
+def repair_pair_forces(pairs, atoms, attrs: dict, source) -> int:
+    """Replace NaN pair forces by the contact law at the pair's distance; return how many.
+
+    LAMMPS' ``harmonic/cut`` ``single()`` (used by ``compute pair/local``) computes
+    2 k delta^2 / (r delta), which is 0/0 when a pair sits exactly on a cutoff to the
+    last bit (delta = 0 while rsq < cutsq by rounding); its ``compute()``, which drives
+    the dynamics, is unaffected. The law itself is tested equal to LAMMPS' forces.
+    """
+    nan = pairs["c_pl[2]"].isna().to_numpy()
+    if not nan.any():
+        return 0
+    need = ("K_rep", "D_cohesion", "delta_cohesion")
+    if missing := [k for k in need if k not in attrs]:
+        raise ReadError(f"{source}: {nan.sum()} NaN pair forces and no {missing} to recompute them")
+    radius = atoms.set_index("id")["v_radius"]
+    K = float(attrs["K_rep"])
+    for row in np.flatnonzero(nan):
+        i, j, r = pairs.iloc[row][["c_pa[1]", "c_pa[2]", "c_pl[1]"]]
+        pairs.iloc[row, pairs.columns.get_loc("c_pl[2]")] = float(
+            contact_force(
+                r,
+                radius[int(i)],
+                radius[int(j)],
+                K,
+                float(attrs["D_cohesion"]) * K,
+                float(attrs["delta_cohesion"]),
+            )
+        )
+    return int(nan.sum())
+
+
 def build_state(atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs: dict) -> xr.Dataset:
     """Assemble the per-case dataset.
 
@@ -47,7 +79,7 @@ def build_state(atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs
         Case parameters, physics and protocol values to store as attributes.
     """
     step_a, atoms = read_atoms_dump(atoms_dump)
-    step_p, pairs = read_local_dump(pairs_dump)
+    step_p, pairs = read_local_dump(pairs_dump, nan_ok=("c_pl[2]",))
     if step_a != step_p:
         raise ReadError(f"{pairs_dump}: timestep {step_p} differs from {atoms_dump} ({step_a})")
     need = {"id", "type", "v_radius", "x", "y", "c_st[1]", "c_st[2]", "c_st[4]"}
@@ -60,7 +92,8 @@ def build_state(atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs
     grains = atoms[atoms["type"] != TYPE_INDENTER]
     indenter = atoms[atoms["type"] == TYPE_INDENTER]
     area = np.pi * grains["v_radius"].to_numpy() ** 2
-    gg = pairs[(pairs["c_pa[3]"] != TYPE_INDENTER) & (pairs["c_pa[4]"] != TYPE_INDENTER)]
+    gg = pairs[(pairs["c_pa[3]"] != TYPE_INDENTER) & (pairs["c_pa[4]"] != TYPE_INDENTER)].copy()
+    n_repaired = repair_pair_forces(gg, atoms, attrs, pairs_dump)
 
     y_ind = float(indenter["y"].mean()) if len(indenter) else float(run["y_indenter"])
     y_grain = grains["y"].to_numpy()
@@ -125,6 +158,7 @@ def build_state(atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs
         grains_above_indenter=n_above,
         grains_below_wall=n_below,
         wall_seconds=float(run.get("wall_seconds", np.nan)),
+        pair_forces_from_law=n_repaired,
         converged=int(converged),
         not_converged_reason="; ".join(reasons),
     )
