@@ -10,7 +10,15 @@ from .contact import ramps
 from .lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing
 from .params import Case, Physics, Protocol
 
-TEMPLATE = Path(__file__).with_name("templates") / "compress.lmp.j2"
+TEMPLATES = Path(__file__).with_name("templates")
+
+
+def _environment() -> jinja2.Environment:
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(TEMPLATES),
+        undefined=jinja2.StrictUndefined,
+        keep_trailing_newline=True,
+    )
 
 
 def pair_coefficients(R_A: float, R_B: float, physics: Physics, D_cohesion: float) -> tuple[int, list[str]]:
@@ -73,30 +81,69 @@ def render(
 ) -> str:
     """The complete LAMMPS input text for one case."""
     n_terms, lines = pair_coefficients(packing.R_A, packing.R_B, physics, case.D_cohesion)
-    env = jinja2.Environment(undefined=jinja2.StrictUndefined, keep_trailing_newline=True)
-    template = env.from_string(TEMPLATE.read_text())
-    return template.render(
-        case=case,
-        data_file=data_file,
-        atoms_dump=atoms_dump,
-        pairs_dump=pairs_dump,
-        summary_file=summary_file,
-        n_terms=n_terms,
-        pair_coeffs=lines,
-        skin=skin,
-        K_rep=physics.K_rep,
-        R_A=packing.R_A,
-        R_B=packing.R_B,
-        load=physics.pressure * packing.Lx,
-        n_indenter=packing.n_indenter,
-        indenter_id=packing.n_grains + 1,
-        thermostat=protocol.thermostat,
-        damping=protocol.damping,
-        timestep=protocol.timestep,
-        ke_threshold=protocol.ke_threshold,
-        balance_tol=protocol.balance_tol,
-        check_every=protocol.check_every,
-        thermo_every=protocol.thermo_every,
-        max_steps=protocol.max_steps,
-        ke_blowup=ke_blowup_bound(packing, physics, case.D_cohesion),
+    return (
+        _environment()
+        .get_template("compress.lmp.j2")
+        .render(
+            case=case,
+            data_file=data_file,
+            atoms_dump=atoms_dump,
+            pairs_dump=pairs_dump,
+            summary_file=summary_file,
+            n_terms=n_terms,
+            pair_coeffs=lines,
+            skin=skin,
+            K_rep=physics.K_rep,
+            R_A=packing.R_A,
+            R_B=packing.R_B,
+            load=physics.pressure * packing.Lx,
+            n_indenter=packing.n_indenter,
+            indenter_id=packing.n_grains + 1,
+            thermostat=protocol.thermostat,
+            damping=protocol.damping,
+            timestep=protocol.timestep,
+            ke_threshold=protocol.ke_threshold,
+            balance_tol=protocol.balance_tol,
+            check_every=protocol.check_every,
+            thermo_every=protocol.thermo_every,
+            max_steps=protocol.max_steps,
+            ke_blowup=ke_blowup_bound(packing, physics, case.D_cohesion),
+        )
+    )
+
+
+def render_probe(
+    R_A: float,
+    R_B: float,
+    physics: Physics,
+    D_cohesion: float,
+    *,
+    data_file: str,
+    forces_dump: str,
+    timestep: float = 1e-4,
+    nve_steps: int = 0,
+    velocities: list[str] | None = None,
+    thermo_every: int = 100,
+    skin: float = 0.3,
+) -> str:
+    """Input that evaluates the production interactions on a given configuration:
+    ``run 0`` (forces), or ``nve_steps`` of undamped NVE (energy conservation)."""
+    n_terms, lines = pair_coefficients(R_A, R_B, physics, D_cohesion)
+    return (
+        _environment()
+        .get_template("probe.lmp.j2")
+        .render(
+            data_file=data_file,
+            forces_dump=forces_dump,
+            n_terms=n_terms,
+            pair_coeffs=lines,
+            skin=skin,
+            K_rep=physics.K_rep,
+            R_A=R_A,
+            R_B=R_B,
+            timestep=timestep,
+            nve_steps=nve_steps,
+            velocities=velocities or [],
+            thermo_every=thermo_every,
+        )
     )
