@@ -145,3 +145,160 @@ def test_energy_conserved_in_cohesive_contacts():
     err_half = cohesive_nve(5e-5, 200_000)
     assert err < 1e-3, err
     assert err / err_half > 3.0, (err, err_half)
+
+
+# ---------------------------------------------------------------------------------
+# Compression runs: balance, stress from forces, analytic limits, stability, criterion
+
+import math  # noqa: E402
+
+from forcechains.engine import SimulationError  # noqa: E402
+from forcechains.lattice import TYPE_INDENTER, Packing, write_data_file  # noqa: E402
+from forcechains.params import Case, Protocol, System  # noqa: E402
+from forcechains.pipeline import extract, simulate  # noqa: E402
+from forcechains.readers import read_thermo  # noqa: E402
+from tests.test_engine import run_case  # noqa: E402
+
+
+def test_equilibrium_balances_and_stress_from_forces(tmp_path):
+    """D_size = 1, D_cohesion = 1 at equilibrium: indenter load, wall reaction and grain
+    reaction all equal P Lx to balance_tol (1e-4); the virial sum equals -P Lx h to the
+    stress tolerance (1e-3); sigma recomputed from the pair list and wall contacts equals
+    LAMMPS' stress/atom to 1e-8; the indenter is flat, did not move in x; no grain escaped."""
+    run, ds = run_case(tmp_path, Case(1.0, 1.0, 3))
+    a = ds.attrs
+    assert a["converged"] == 1, a["not_converged_reason"]
+    load = 4.0 * a["Lx"]
+    assert a["indenter_load"] == pytest.approx(load, rel=1e-12)
+    assert a["wall_reaction"] == pytest.approx(load, rel=1e-4)
+    assert a["indenter_reaction"] == pytest.approx(load, rel=1e-4)
+    assert a["stress_balance_residual"] < 1e-3
+    assert a["stress_recompute_residual"] < 1e-8
+    assert a["indenter_tilt"] == 0.0 and a["indenter_x_drift"] == 0.0
+    assert a["grains_above_indenter"] == 0 and a["grains_below_wall"] == 0
+
+
+def column_packing(rows: int, Lx: float = 2.0) -> Packing:
+    """One vertical column of equal discs (R = 0.5) on the wall, directly under one
+    indenter point, in a periodic box of width Lx; the whole load P Lx goes down it."""
+    R = 0.5
+    n_ind = round(Lx / 0.1)
+    xi = (np.arange(n_ind) + 0.5) * (Lx / n_ind)
+    xc = xi[n_ind // 2]
+    yg = R + 2 * R * np.arange(rows)
+    y_ind = yg[-1] + R
+    return Packing(
+        x=np.concatenate([np.full(rows, xc), xi]),
+        y=np.concatenate([yg, np.full(n_ind, y_ind)]),
+        type=np.concatenate([np.ones(rows, np.int32), np.full(n_ind, TYPE_INDENTER, np.int32)]),
+        radius=np.concatenate([np.full(rows, R), np.zeros(n_ind)]),
+        Lx=Lx,
+        y_indenter=y_ind,
+        y_box_hi=y_ind + 2.0,
+        a=1.0,
+        R_A=R,
+        R_B=R,
+    )
+
+
+def test_single_column_carries_its_share_exactly(tmp_path):
+    """Every contact of a column under the whole indenter carries F = P Lx; the wall
+    reacts P Lx; interior grains have sigma_yy = -r F / (pi R^2), r = 2R - F/K_rep."""
+    packing = column_packing(6)
+    write_data_file(packing, tmp_path / "in.data")
+    (tmp_path / "packing.json").write_text(
+        f'{{"Lx": {packing.Lx}, "a": 1.0, "R_A": 0.5, "R_B": 0.5, "y_indenter": {packing.y_indenter}}}'
+    )
+    case = Case(0.0, 0.0, 1)
+    simulate(
+        System(1, 6),
+        Physics(),
+        Protocol(timestep=5e-4, damping=1.0, max_steps=300_000, thermostat="viscous"),
+        case,
+        tmp_path / "in.data",
+        atoms_dump=tmp_path / "a.dump",
+        pairs_dump=tmp_path / "p.dump",
+        run_file=tmp_path / "run.json",
+        input_file=tmp_path / "in.lmp",
+        log_file=tmp_path / "log",
+        packing=packing,
+    )
+    attrs = {"D_size": 0.0, "D_cohesion": 0.0, "seed": 1, "K_rep": K, "pressure": 4.0}
+    ds = extract(
+        tmp_path / "a.dump",
+        tmp_path / "p.dump",
+        tmp_path / "run.json",
+        tmp_path / "packing.json",
+        tmp_path / "state.nc",
+        attrs,
+    )
+    F = 4.0 * packing.Lx
+    assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
+    assert len(ds["force"]) == 5
+    assert ds["force"].values == pytest.approx(F, rel=1e-4)
+    assert ds.attrs["wall_reaction"] == pytest.approx(F, rel=1e-4)
+    r = 1.0 - F / K
+    assert ds["sigma_yy"].values[1:-1] == pytest.approx(-r * F / (math.pi * 0.25), rel=1e-4)
+    assert np.all(ds["x"].values == packing.x[0])  # no lateral motion at all
+
+
+@pytest.mark.parametrize(
+    "D_coh, delta",
+    [(1.0, 0.01), (1.0, 0.001)],  # the stiffest cohesive well, and the smallest delta allowed
+)
+def test_schema_timestep_limit_is_stable_on_hard_cases(tmp_path, D_coh, delta):
+    """dt = 2e-3, the schema's maximum, is stable for D_size = 1 at full cohesion.
+    Measured limits (benchmarks/stable_timestep.py): 2.30e-3 (delta 0.01), 3.30e-3
+    (delta 0.001), 3.26e-3 (cohesionless), 2.55e-3 (perfect lattice)."""
+    system = System(20, 20)
+    case = Case(1.0, D_coh, 1)
+    from forcechains.pipeline import make_packing
+
+    make_packing(system, case, tmp_path / "in.data", tmp_path / "packing.json")
+    run = simulate(
+        system,
+        Physics(delta_cohesion=delta),
+        Protocol(timestep=2e-3, damping=1.0, max_steps=20_000, thermostat="viscous"),
+        case,
+        tmp_path / "in.data",
+        atoms_dump=tmp_path / "a.dump",
+        pairs_dump=tmp_path / "p.dump",
+        run_file=tmp_path / "run.json",
+        input_file=tmp_path / "in.lmp",
+        log_file=tmp_path / "log",
+    )
+    assert math.isfinite(run["ke_per_particle"]) and run["ke_per_particle"] < 1e-3
+
+
+def test_beyond_the_limit_fails_with_cause_and_leaves_no_result(tmp_path):
+    """dt = 3e-3 > 2.34e-3 (first unstable dt of the stiffest well): LAMMPS fails; the
+    message names the case and the cause; no run record is written."""
+    with pytest.raises(SimulationError, match=r"Dsize1.0_Dcoh1.0_seed1: .*numerical instability"):
+        run_case(tmp_path, Case(1.0, 1.0, 1), system=System(20, 20), timestep=3e-3, max_steps=20_000)
+    assert not (tmp_path / "run.json").exists()
+    assert not (tmp_path / "atoms.dump").exists()
+
+
+def test_criterion_is_not_fooled_by_start_or_turning_points(tmp_path):
+    """Nearly undamped compression of the perfect lattice (damping time 1000), thermo
+    every step. (1) At the motionless start KE = 0, but the wall carries nothing: wall
+    residual 1. (2) At each turning point of the oscillation KE falls below 1 % of its
+    peak, but the wall and indenter are far from balance (residual > 0.1, against
+    balance_tol = 1e-4), so KE AND balance stays false. A KE-only test with a threshold
+    relative to the peak would have stopped there."""
+    run, _ = run_case(
+        tmp_path,
+        Case(0.0, 0.0, 1),
+        damping=1e3,
+        max_steps=2000,
+        thermo_every=1,
+        check_every=1,
+    )
+    assert run["done"] == 0
+    th = read_thermo(tmp_path / "log.lammps")
+    ke, wall, ind = (th[c].to_numpy() for c in ("v_ke_pp", "v_wall_res", "v_ind_res"))
+    assert ke[0] == 0.0 and wall[0] == 1.0
+    turning = np.flatnonzero((ke[1:-1] < ke[:-2]) & (ke[1:-1] <= ke[2:])) + 1
+    deep = turning[ke[turning] < 0.01 * ke.max()]
+    assert len(deep) >= 3
+    assert np.all(np.maximum(wall[deep], ind[deep]) > 0.1)

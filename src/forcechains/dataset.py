@@ -25,6 +25,11 @@ SCALARS = {
     "indenter_residual": ("|grain reaction on indenter - P Lx| / (P Lx) at the end", "1"),
     "y_indenter": ("final indenter height above the wall", "d"),
     "mean_sigma_yy": ("mean per-particle sigma_yy (tension positive)", "K_rep"),
+    "stress_balance_residual": ("|sum S_yy / (Lx h) + P| / P over grains and indenter (virial theorem)", "1"),
+    "stress_recompute_residual": ("max relative difference of sigma from the pair list vs LAMMPS", "1"),
+    "indenter_x_drift": ("largest x displacement of an indenter particle", "d"),
+    "indenter_tilt": ("spread of indenter particle heights", "d"),
+    "grains_outside": ("grains above the indenter or below the wall at the end", "1"),
 }
 
 
@@ -112,8 +117,20 @@ def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | P
             "mean_sigma_yy": float(st["sigma_yy"].mean()),
             "attrs": a,
         }
-    for k in ("steps", "wall_seconds", "ke_per_particle", "wall_residual", "indenter_residual", "y_indenter"):
+    for k in (
+        "steps",
+        "wall_seconds",
+        "ke_per_particle",
+        "wall_residual",
+        "indenter_residual",
+        "y_indenter",
+        "stress_balance_residual",
+        "stress_recompute_residual",
+        "indenter_x_drift",
+        "indenter_tilt",
+    ):
         rec[k] = float(a[k])
+    rec["grains_outside"] = float(a["grains_above_indenter"] + a["grains_below_wall"])
     for k in ("N_F", "n_chains", "largest_chain", "fraction_tension"):
         rec[k] = float(chains[k])
     return rec

@@ -18,6 +18,23 @@ class SimulationError(RuntimeError):
     """LAMMPS failed or produced a state that must not be used."""
 
 
+#: What a LAMMPS error means for this model, by a fragment of its text.
+DIAGNOSES = {
+    "Lost atoms": "grains left the box: a numerical instability (timestep above the stable limit?)",
+    "Fix halt condition": "kinetic energy exceeded what the load and cohesion can supply, or became NaN: "
+    "a numerical instability (timestep above the stable limit?)",
+    "Out of range atoms": "an atom moved too far in one step: a numerical instability",
+}
+
+
+def diagnose(error_line: str) -> str:
+    """The LAMMPS error line followed by what it means here, if known."""
+    for fragment, meaning in DIAGNOSES.items():
+        if fragment in error_line:
+            return f"{meaning} [{error_line}]"
+    return error_line
+
+
 def lmp_executable() -> str:
     """Path of ``lmp``: next to this Python interpreter first, then on PATH."""
     here = Path(sys.executable).with_name("lmp")
@@ -59,5 +76,5 @@ def run(
     if proc.returncode != 0 or errors:
         cause = errors[0].strip() if errors else (proc.stderr.strip().splitlines() or ["no message"])[-1]
         raise SimulationError(
-            f"LAMMPS failed for case {label or input_file}: {cause} (exit {proc.returncode})"
+            f"LAMMPS failed for case {label or input_file}: {diagnose(cause)} (exit {proc.returncode})"
         )

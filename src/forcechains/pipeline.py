@@ -18,7 +18,7 @@ import xarray as xr
 from . import __version__, engine
 from .chains import force_chains
 from .lammps_input import render
-from .lattice import build_packing, write_data_file
+from .lattice import Packing, build_packing, write_data_file
 from .params import Case, Physics, Protocol, System
 from .rdf import rdf
 from .state import atomic_write_netcdf, build_state
@@ -68,10 +68,15 @@ def simulate(
     input_file: str | Path,
     log_file: str | Path,
     tasks: int = 1,
+    packing: Packing | None = None,
 ) -> dict:
     """Run the LAMMPS compression of one case in a scratch directory, then move its
-    outputs into place (the run record last, so it marks a complete run)."""
-    packing = build_packing(system, case.D_size, case.seed)
+    outputs into place (the run record last, so it marks a complete run).
+
+    ``packing`` overrides the lattice of ``system`` (tests of hand-built geometries);
+    it must be the packing that ``data_file`` holds.
+    """
+    packing = packing or build_packing(system, case.D_size, case.seed)
     with tempfile.TemporaryDirectory(prefix="forcechains-") as tmp:
         work = Path(tmp)
         shutil.copy(data_file, work / "in.data")
@@ -120,6 +125,7 @@ def extract(
     meta_file: str | Path,
     state_file: str | Path,
     attrs: dict,
+    stress_tol: float = 1e-3,
 ) -> xr.Dataset:
     """Dumps + run record → ``state.nc``."""
     run = json.loads(Path(run_file).read_text())
@@ -133,7 +139,7 @@ def extract(
         "lammps_version": run.get("lammps_version", ""),
         "project_version": run.get("project_version", ""),
     }
-    ds = build_state(atoms_dump, pairs_dump, run, attrs)
+    ds = build_state(atoms_dump, pairs_dump, run, attrs, stress_tol=stress_tol)
     atomic_write_netcdf(ds, state_file)
     return ds
 

@@ -18,6 +18,7 @@ import xarray as xr
 from .contact import force as contact_force
 from .lattice import TYPE_INDENTER
 from .readers import ReadError, read_atoms_dump, read_local_dump
+from .stress import stress_balance_residual, virial_stress
 
 
 def atomic_write_netcdf(ds: xr.Dataset, path: str | Path) -> None:
@@ -66,7 +67,13 @@ def repair_pair_forces(pairs, atoms, attrs: dict, source) -> int:
     return int(nan.sum())
 
 
-def build_state(atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs: dict) -> xr.Dataset:
+#: Recomputing sigma from the pair list must reproduce LAMMPS to this (relative).
+RECOMPUTE_TOL = 1e-8
+
+
+def build_state(
+    atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs: dict, stress_tol: float = 1e-3
+) -> xr.Dataset:
     """Assemble the per-case dataset.
 
     Parameters
@@ -92,8 +99,8 @@ def build_state(atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs
     grains = atoms[atoms["type"] != TYPE_INDENTER]
     indenter = atoms[atoms["type"] == TYPE_INDENTER]
     area = np.pi * grains["v_radius"].to_numpy() ** 2
-    gg = pairs[(pairs["c_pa[3]"] != TYPE_INDENTER) & (pairs["c_pa[4]"] != TYPE_INDENTER)].copy()
-    n_repaired = repair_pair_forces(gg, atoms, attrs, pairs_dump)
+    n_repaired = repair_pair_forces(pairs, atoms, attrs, pairs_dump)
+    gg = pairs[(pairs["c_pa[3]"] != TYPE_INDENTER) & (pairs["c_pa[4]"] != TYPE_INDENTER)]
 
     y_ind = float(indenter["y"].mean()) if len(indenter) else float(run["y_indenter"])
     y_grain = grains["y"].to_numpy()
@@ -101,7 +108,29 @@ def build_state(atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs
     n_below = int(np.count_nonzero(y_grain < 0.0))
     indenter_tilt = float(np.ptp(indenter["y"])) if len(indenter) else 0.0
 
-    converged = bool(run["done"]) and n_above == 0 and n_below == 0 and indenter_tilt == 0.0
+    n_ind = len(indenter)
+    Lx = float(attrs.get("Lx", np.nan))
+    x0 = (np.arange(n_ind) + 0.5) * (Lx / max(n_ind, 1))
+    indenter_x_drift = float(np.abs(indenter["x"].to_numpy() - x0).max()) if n_ind else 0.0
+
+    S = virial_stress(atoms, pairs, Lx, float(attrs.get("K_rep", np.nan)))
+    recompute = max(
+        float(np.abs(S[k] - atoms[c]).max() / max(np.abs(atoms[c]).max(), 1e-300))
+        for k, c in (("xx", "c_st[1]"), ("yy", "c_st[2]"), ("xy", "c_st[4]"))
+    )
+    balance = stress_balance_residual(
+        float(atoms["c_st[2]"].sum()), float(attrs.get("pressure", np.nan)), Lx, y_ind
+    )
+
+    converged = (
+        bool(run["done"])
+        and n_above == 0
+        and n_below == 0
+        and indenter_tilt == 0.0
+        and indenter_x_drift < 1e-9
+        and balance < stress_tol
+        and recompute < RECOMPUTE_TOL
+    )
     reasons = []
     if not run["done"]:
         reasons.append(f"stop criterion not met in {run['steps']} steps")
@@ -109,6 +138,12 @@ def build_state(atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs
         reasons.append(f"{n_above} grains above the indenter, {n_below} below the wall")
     if indenter_tilt:
         reasons.append(f"indenter not flat (height spread {indenter_tilt:.3g})")
+    if indenter_x_drift >= 1e-9:
+        reasons.append(f"indenter moved in x by {indenter_x_drift:.3g}")
+    if not balance < stress_tol:
+        reasons.append(f"stress balance residual {balance:.3g} >= {stress_tol}")
+    if not recompute < RECOMPUTE_TOL:
+        reasons.append(f"stress from forces differs from LAMMPS by {recompute:.3g}")
 
     ds = xr.Dataset(
         {
@@ -154,7 +189,12 @@ def build_state(atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs
         wall_residual=float(run["wall_residual"]),
         indenter_residual=float(run["indenter_residual"]),
         y_indenter=y_ind,
-        Lx=float(attrs.get("Lx", np.nan)),
+        Lx=Lx,
+        indenter_tilt=indenter_tilt,
+        indenter_x_drift=indenter_x_drift,
+        stress_balance_residual=balance,
+        stress_tol=stress_tol,
+        stress_recompute_residual=recompute,
         grains_above_indenter=n_above,
         grains_below_wall=n_below,
         wall_seconds=float(run.get("wall_seconds", np.nan)),

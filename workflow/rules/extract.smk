@@ -13,5 +13,6 @@ rule extract:
         "../envs/analysis.yaml"
     params:
         attrs=case_attrs,
+        stress_tol=config["analysis"]["stress_tol"],
     script:
         "../scripts/extract.py"

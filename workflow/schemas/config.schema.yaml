@@ -48,6 +48,8 @@ properties:
       min_chain_size: {type: integer, minimum: 1, default: 4, description: smallest component kept as a chain}
       tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 1.0e-3,
                 description: relative margin by which a value must exceed its mean (assumption)}
+      stress_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-3,
+                   description: "tolerance on the virial stress balance |sum S_yy/(Lx h) + P|/P"}
       rdf_r_max: {type: number, exclusiveMinimum: 0, default: 5.0, description: largest r of g(r)}
       rdf_dr: {type: number, exclusiveMinimum: 0, default: 0.02, description: bin width of g(r)}
   sweeps:

@@ -4,7 +4,15 @@ from forcechains.pipeline import extract, log_to
 
 log = log_to(snakemake.log[0])
 i = snakemake.input
-ds = extract(i.atoms, i.pairs, i.run, i.meta, snakemake.output.state, dict(snakemake.params.attrs))
+ds = extract(
+    i.atoms,
+    i.pairs,
+    i.run,
+    i.meta,
+    snakemake.output.state,
+    dict(snakemake.params.attrs),
+    snakemake.params.stress_tol,
+)
 log.info(
     "%s: %d grains, %d pairs, converged=%d",
     snakemake.output.state,

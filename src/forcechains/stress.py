@@ -1,0 +1,52 @@
+"""Per-particle stress recomputed from forces, and the stress balance of a packing.
+
+Convention (LAMMPS ``compute stress/atom ... virial``): the per-atom virial of a pair
+is split equally, W_i = 1/2 sum_j r_ij (x) f_ij with r_ij = x_i - x_j (minimum image in
+x) and f_ij the force on i from j; a bottom-wall contact adds F_wall y_i to W_yy,i (the
+wall at y = 0 takes no share). The stress is S_i = -W_i, **tension positive**, and
+sigma_i = S_i / (pi R_i^2).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+
+def virial_stress(atoms: pd.DataFrame, pairs: pd.DataFrame, Lx: float, K_rep: float) -> dict[str, np.ndarray]:
+    """S_xx, S_yy, S_xy (stress x area, tension positive) of every atom, in ``atoms`` order.
+
+    ``atoms`` has id, type, v_radius, x, y; ``pairs`` has c_pa[1], c_pa[2] (ids) and
+    c_pl[2] (signed normal force, repulsion positive) for every interacting pair,
+    indenter pairs included.
+    """
+    index = pd.Series(np.arange(len(atoms)), index=atoms["id"].to_numpy())
+    i = index.loc[pairs["c_pa[1]"].astype(int)].to_numpy()
+    j = index.loc[pairs["c_pa[2]"].astype(int)].to_numpy()
+    x = atoms["x"].to_numpy()
+    y = atoms["y"].to_numpy()
+    dx = x[i] - x[j]
+    dx -= Lx * np.round(dx / Lx)
+    dy = y[i] - y[j]
+    r = np.hypot(dx, dy)
+    F = pairs["c_pl[2]"].to_numpy()
+    fx, fy = F * dx / r, F * dy / r  # force on i from j (repulsion pushes i away from j)
+    S = {k: np.zeros(len(atoms)) for k in ("xx", "yy", "xy")}
+    for k, w in (("xx", 0.5 * dx * fx), ("yy", 0.5 * dy * fy), ("xy", 0.5 * dx * fy)):
+        np.add.at(S[k], i, -w)
+        np.add.at(S[k], j, -w)
+    R = atoms["v_radius"].to_numpy()
+    grain = atoms["type"].to_numpy() != 3
+    F_wall = np.where(grain, K_rep * np.clip(R - y, 0.0, None), 0.0)
+    S["yy"] -= F_wall * y
+    return S
+
+
+def stress_balance_residual(S_yy_total: float, pressure: float, Lx: float, height: float) -> float:
+    """|sum S_yy / (L_x h) + P| / P over all atoms (grains and indenter points).
+
+    For a static packing between the wall (y = 0) and an indenter at height h that
+    pushes with P L_x, the virial theorem gives sum_i S_yy,i = -P L_x h: the mean
+    stress over the slab equals minus the applied pressure.
+    """
+    return abs(S_yy_total / (Lx * height) + pressure) / pressure
