@@ -114,10 +114,9 @@ def build_state(
     indenter_x_drift = float(np.abs(indenter["x"].to_numpy() - x0).max()) if n_ind else 0.0
 
     S = virial_stress(atoms, pairs, Lx, float(attrs.get("K_rep", np.nan)))
-    recompute = max(
-        float(np.abs(S[k] - atoms[c]).max() / max(np.abs(atoms[c]).max(), 1e-300))
-        for k, c in (("xx", "c_st[1]"), ("yy", "c_st[2]"), ("xy", "c_st[4]"))
-    )
+    components = (("xx", "c_st[1]"), ("yy", "c_st[2]"), ("xy", "c_st[4]"))
+    scale = max(float(np.abs(atoms[c]).max()) for _, c in components) or 1.0
+    recompute = max(float(np.abs(S[k] - atoms[c]).max()) for k, c in components) / scale
     balance = stress_balance_residual(
         float(atoms["c_st[2]"].sum()), float(attrs.get("pressure", np.nan)), Lx, y_ind
     )
