@@ -1,6 +1,7 @@
 """Config validation: one clear message naming the key, the value and what is allowed."""
 
 import copy
+import pathlib
 
 import pytest
 
@@ -71,3 +72,23 @@ def test_cases_are_the_union_of_sweeps(default_config):
 def test_delta_cohesion_only_for_cohesive_cases(default_config):
     assert "delta_cohesion" not in case_physics(default_config, 0.0)
     assert case_physics(default_config, 0.5)["delta_cohesion"] == 0.01
+
+
+def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
+    """Editing a file a step depends on changes that step's fingerprint only."""
+    import forcechains.pipeline as pl
+
+    before = {s: pl.code_fingerprint(s) for s in pl.STEP_CODE}
+    assert len(set(before.values())) == len(before)
+    fake = tmp_path / "pkg"
+    fake.mkdir()
+    for names in pl.STEP_CODE.values():
+        for n in names:
+            (fake / n).parent.mkdir(parents=True, exist_ok=True)
+            (fake / n).write_bytes((pathlib.Path(pl.__file__).parent / n).read_bytes())
+    monkeypatch.setattr(pl, "__file__", str(fake / "pipeline.py"))
+    assert {s: pl.code_fingerprint(s) for s in pl.STEP_CODE} == before
+    (fake / "templates" / "interactions.lmp.j2").write_text("# edited\n")
+    after = {s: pl.code_fingerprint(s) for s in pl.STEP_CODE}
+    assert after["simulate"] != before["simulate"]
+    assert all(after[s] == before[s] for s in pl.STEP_CODE if s != "simulate")

@@ -213,3 +213,34 @@ def log_to(path: str | Path):
 
     sys.excepthook = hook
     return log
+
+
+#: Package files each step's results depend on (besides its params).
+STEP_CODE = {
+    "packing": ("lattice.py", "params.py"),
+    "simulate": (
+        "lattice.py",
+        "contact.py",
+        "lammps_input.py",
+        "engine.py",
+        "templates/compress.lmp.j2",
+        "templates/interactions.lmp.j2",
+    ),
+    "extract": ("state.py", "readers.py", "stress.py", "contact.py"),
+    "chains": ("chains.py",),
+    "rdf": ("rdf.py",),
+}
+
+
+def code_fingerprint(step: str) -> str:
+    """SHA-256 (16 hex digits) of the package files ``step`` depends on. Given to the
+    rule as a param, so editing e.g. the LAMMPS template re-runs exactly the steps it
+    affects (Snakemake's own code trigger sees only the rule's script)."""
+    import hashlib
+
+    here = Path(__file__).parent
+    h = hashlib.sha256()
+    for name in STEP_CODE[step]:
+        h.update(name.encode())
+        h.update((here / name).read_bytes())
+    return h.hexdigest()[:16]

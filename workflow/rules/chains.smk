@@ -10,6 +10,7 @@ rule chains:
     conda:
         "../envs/analysis.yaml"
     params:
+        code=code_fingerprint("chains"),
         min_size=config["analysis"]["min_chain_size"],
         tie_tol=config["analysis"]["tie_tol"],
     script:

@@ -1,6 +1,7 @@
 # Helpers shared by all rules: config validation, the case list, per-case params.
 import forcechains.config as fcc
 from forcechains.params import case_name
+from forcechains.pipeline import code_fingerprint
 
 # Validate before any job is scheduled: a bad config stops here with one message.
 try:

@@ -12,6 +12,7 @@ rule extract:
     conda:
         "../envs/analysis.yaml"
     params:
+        code=code_fingerprint("extract"),
         attrs=case_attrs,
         stress_tol=config["analysis"]["stress_tol"],
     script:

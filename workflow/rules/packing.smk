@@ -8,6 +8,7 @@ rule packing:
     conda:
         "../envs/lammps.yaml"
     params:
+        code=code_fingerprint("packing"),
         packing=packing_params,
     script:
         "../scripts/packing.py"

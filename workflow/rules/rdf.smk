@@ -9,6 +9,7 @@ rule rdf:
     conda:
         "../envs/analysis.yaml"
     params:
+        code=code_fingerprint("rdf"),
         r_max=config["analysis"]["rdf_r_max"],
         dr=config["analysis"]["rdf_dr"],
     script:

@@ -16,6 +16,7 @@ rule simulate:
     resources:
         tasks=config["protocol"]["tasks"],
     params:
+        code=code_fingerprint("simulate"),
         sim=simulate_params,
     script:
         "../scripts/simulate.py"
