@@ -35,3 +35,20 @@ def test_random_gas_is_flat():
 def test_too_thin_slab_is_refused():
     with pytest.raises(ValueError, match="r_max"):
         rdf(np.zeros(3), np.array([0.5, 1.0, 1.5]), 10.0, 2.0, r_max=3.0)
+
+
+def test_hexatic_order_limits():
+    """|psi_6| = 1 on a perfect triangular lattice (any spacing), ~0.4 or less for a
+    random gas, and it drops when the lattice is scrambled."""
+    from forcechains.order import mean_hexatic
+
+    for a in (1.0, 1.1):
+        x, y = hex_lattice(20, 20, a, 0.5 * a)
+        assert mean_hexatic(x, y, 20 * a, y.max() + 0.5 * a) == pytest.approx(1.0, abs=1e-12)
+    rng = np.random.default_rng(3)
+    xr, yr = rng.uniform(0, 30, 900), rng.uniform(0, 30, 900)
+    assert mean_hexatic(xr, yr, 30.0, 30.0) < 0.45
+    x, y = hex_lattice(20, 20, 1.0, 0.5)
+    x2 = x + rng.normal(0, 0.15, x.size)
+    y2 = y + rng.normal(0, 0.15, y.size)
+    assert 0.3 < mean_hexatic(x2, y2, 20.0, y.max() + 0.5) < 0.95

@@ -1,0 +1,119 @@
+"""Per-case pictures: packings, stress maps and force-chain networks, discs drawn at
+their true radii (matplotlib collections in data units, so they stay exact at any size)."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import networkx as nx  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E402
+from matplotlib.colors import Normalize, TwoSlopeNorm  # noqa: E402
+
+from .lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing  # noqa: E402
+
+COLOURS = {TYPE_A: "tab:red", TYPE_B: "tab:blue"}
+
+
+def discs(ax: plt.Axes, x, y, radius, colors=None, values=None, cmap=None, norm=None, lw=0.0):
+    """Draw discs of the given radii in data units; returns the collection."""
+    d = 2 * np.asarray(radius)
+    coll = EllipseCollection(
+        d,
+        d,
+        np.zeros_like(d),
+        units="xy",
+        offsets=np.column_stack([x, y]),
+        offset_transform=ax.transData,
+        edgecolors="k",
+        linewidths=lw,
+    )
+    if values is not None:
+        coll.set_array(np.asarray(values))
+        coll.set_cmap(cmap)
+        coll.set_norm(norm)
+    else:
+        coll.set_facecolors(colors)
+    ax.add_collection(coll)
+    return coll
+
+
+def _frame(ax: plt.Axes, Lx: float, top: float) -> None:
+    ax.axhline(0.0, color="k", lw=1.5)
+    ax.set_xlim(0, Lx)
+    ax.set_ylim(-0.5, top + 0.5)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x  [d]")
+    ax.set_ylabel("y  [d]")
+
+
+def _edge_lw(n: int) -> float:
+    return 0.3 if n <= 3000 else 0.0
+
+
+def packing_picture(ax: plt.Axes, packing: Packing, title: str = "") -> None:
+    """Fig. 2.2: initial packing, A red, B blue, indenter yellow."""
+    g = packing.type != TYPE_INDENTER
+    colors = [COLOURS[int(t)] for t in packing.type[g]]
+    discs(ax, packing.x[g], packing.y[g], packing.radius[g], colors=colors, lw=_edge_lw(int(g.sum())))
+    ax.fill_between([0, packing.Lx], packing.y_indenter, packing.y_indenter + 0.6, color="gold", lw=0)
+    _frame(ax, packing.Lx, packing.y_indenter + 0.6)
+    ax.set_title(title, fontsize=9)
+
+
+def stress_map(ax: plt.Axes, state, pressure: float, vlim: float | None = None):
+    """Fig. 2.3: sigma_yy / P per grain (tension positive: compression is negative)."""
+    s = state["sigma_yy"].values / pressure
+    lim = vlim or float(np.percentile(np.abs(s), 99))
+    norm = TwoSlopeNorm(vcenter=0.0, vmin=-lim, vmax=lim) if s.max() > 0 else Normalize(-lim, 0.0)
+    coll = discs(
+        ax, state["x"].values, state["y"].values, state["radius"].values, values=s, cmap="RdBu_r", norm=norm
+    )
+    y_ind = state.attrs["y_indenter"]
+    ax.fill_between([0, state.attrs["Lx"]], y_ind, y_ind + 0.6, color="gold", lw=0)
+    _frame(ax, state.attrs["Lx"], y_ind + 0.6)
+    return coll
+
+
+def network_picture(ax: plt.Axes, state, graph: nx.Graph, kept_only: bool, smax: float | None = None):
+    """Fig. 2.4: force-chain network; edge width proportional to force, node colour =
+    normalized stress s (black = highest). ``kept_only``: after removing small subgraphs."""
+    pos = dict(
+        zip(state["id"].values.tolist(), zip(state["x"].values, state["y"].values, strict=True), strict=True)
+    )
+    Lx = state.attrs["Lx"]
+    nodes = [n for n, d in graph.nodes(data=True) if (d.get("kept", 1) == 1 or not kept_only)]
+    sub = graph.subgraph(nodes)
+    segs, widths = [], []
+    for i, j, d in sub.edges(data=True):
+        (x1, y1), (x2, y2) = pos[int(i)], pos[int(j)]
+        if abs(x2 - x1) > Lx / 2:  # periodic image: draw to the nearer copy
+            x2 -= np.sign(x2 - x1) * Lx
+        segs.append([(x1, y1), (x2, y2)])
+        widths.append(d["force"])
+    if widths:
+        w = np.asarray(widths)
+        ax.add_collection(LineCollection(segs, linewidths=0.3 + 2.5 * w / w.max(), colors="0.35", zorder=1))
+    s = np.array([sub.nodes[n]["s"] for n in sub.nodes])
+    xy = np.array([pos[int(n)] for n in sub.nodes]).reshape(-1, 2)
+    sc = ax.scatter(
+        xy[:, 0],
+        xy[:, 1],
+        c=s,
+        cmap="gray_r",
+        vmin=1.0,
+        vmax=smax or max(float(s.max(initial=1.0)), 1.01),
+        s=6 if len(s) > 3000 else 14,
+        zorder=2,
+        linewidths=0,
+    )
+    _frame(ax, Lx, state.attrs["y_indenter"])
+    return sc
+
+
+def cumulative(ax: plt.Axes, values: np.ndarray, label: str) -> None:
+    """Empirical cumulative distribution of ``values``."""
+    v = np.sort(np.asarray(values))
+    ax.step(v, np.arange(1, v.size + 1) / v.size, where="post", label=label, lw=1.2)
