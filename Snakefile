@@ -16,9 +16,11 @@ include: "workflow/rules/chains.smk"
 include: "workflow/rules/rdf.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:
     input:
         dataset="results/forcechains.nc",
         figures=FIGURES,
+        claims="results/claims.md",

@@ -61,9 +61,22 @@ def test_dataset(workdir):
         for v in ("N_F", "n_chains", "g_r", "converged", "steps", "wall_seconds"):
             assert v in ds and "description" in ds[v].attrs
         assert ds.attrs["lammps_version"].startswith("22 Jul 2025")
-    for stem in ("fig4_1_nf_vs_disorder", "fig4_2_rdf", "fig4_3_nf_vs_cohesion"):
+    stems = [
+        "fig2_1_contact_law",
+        "fig2_2_initial_packings",
+        "fig2_3_stress_maps",
+        "fig2_4_network",
+        "fig4_1_nf_vs_disorder",
+        "fig4_2_rdf",
+        "fig4_3_nf_vs_cohesion",
+        "fig4_4_stress_cdf",
+        "fig_nf_vs_order",
+    ]
+    for stem in stems:
         for ext in ("png", "pdf"):
             assert (workdir / "results" / "figures" / f"{stem}.{ext}").stat().st_size > 1000
+    claims = (workdir / "results" / "claims.md").read_text()
+    assert "N_F = 0 at D_size = 0 (perfect lattice) | **holds**" in claims
     assert (workdir / "logs" / "simulate" / "Dsize1.0_Dcoh0.5_seed1.lammps.log").exists()
 
 

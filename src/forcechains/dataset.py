@@ -30,6 +30,7 @@ SCALARS = {
     "indenter_x_drift": ("largest x displacement of an indenter particle", "d"),
     "indenter_tilt": ("spread of indenter particle heights", "d"),
     "grains_outside": ("grains above the indenter or below the wall at the end", "1"),
+    "psi6": ("mean hexatic order |psi_6| of interior grains (1 = triangular lattice)", "1"),
 }
 
 
@@ -115,6 +116,7 @@ def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | P
             "r": rd["r"].values,
             "g_r": rd["g_r"].values,
             "mean_sigma_yy": float(st["sigma_yy"].mean()),
+            "psi6": float(rd.attrs["psi6"]),
             "attrs": a,
         }
     for k in (

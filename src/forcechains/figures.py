@@ -14,6 +14,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import seaborn as sns  # noqa: E402
 import xarray as xr  # noqa: E402
@@ -109,4 +110,120 @@ def rdf_panels(ds: xr.Dataset, D_sizes: list[float], D_cohesion: float = 0.0) ->
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
     fig.tight_layout()
+    return fig
+
+
+# ---------------------------------------------------------------------------------
+# Per-case figures of the paper (2.1b, 2.2, 2.3, 2.4, 4.4) and N_F against order
+
+
+def contact_law(delta: float) -> plt.Figure:
+    """Paper fig. 2.1b: the force law for R_i = R_j = 0.5, K_rep = K_att = 1, drawn
+    from ``contact.force``; repulsion positive."""
+    from .contact import distances, force
+
+    r_rep, r_mid, r_cut = distances(0.5, 0.5, delta)
+    r = np.linspace(r_rep - 3 * (r_cut - r_rep), r_cut + (r_cut - r_rep), 1201)
+    fig, ax = plt.subplots(figsize=(5, 3.4))
+    ax.plot(r, force(r, 0.5, 0.5, 1.0, 1.0, delta), color="k")
+    ax.axhline(0, color="0.6", lw=0.6)
+    for v, name in ((r_rep, r"$r_\mathrm{rep}$"), (r_mid, r"$r_\mathrm{mid}$"), (r_cut, r"$r_\mathrm{cut}$")):
+        ax.axvline(v, color="tab:orange", lw=0.6, ls=":")
+        ax.annotate(name, (v, ax.get_ylim()[1]), ha="center", va="bottom", fontsize=8)
+    ax.set_xlabel(r"centre distance $r_{ij}$  [d]")
+    ax.set_ylabel(r"normal force $F$ (repulsion > 0)  [$K$ d]")
+    ax.set_title(
+        rf"$R_i = R_j = 0.5$, $K_\mathrm{{rep}} = K_\mathrm{{att}} = 1$, $\delta = {delta:g}$", fontsize=9
+    )
+    return fig
+
+
+def case_title(attrs: dict) -> str:
+    """'D_size = ..., D_cohesion = ...' in mathtext."""
+    return rf"$D_\mathrm{{size}} = {attrs['D_size']:g}$, $D_\mathrm{{cohesion}} = {attrs['D_cohesion']:g}$"
+
+
+def _grid(n: int, width: float, height: float):
+    fig, axes = plt.subplots(1, n, figsize=(width * n, height), squeeze=False)
+    return fig, list(axes.flat)
+
+
+def initial_packings(packings: list[tuple[float, object]]) -> plt.Figure:
+    """Paper fig. 2.2: initial packings (A red, B blue, indenter yellow)."""
+    from .maps import packing_picture
+
+    fig, axes = _grid(len(packings), 5.0, 5.0)
+    for ax, (dsz, p) in zip(axes, packings, strict=True):
+        packing_picture(ax, p, rf"$D_\mathrm{{size}} = {dsz:g}$: {p.n_grains} discs (A red, B blue)")
+    fig.tight_layout()
+    return fig
+
+
+def stress_maps(states: list, pressure: float) -> plt.Figure:
+    """Paper fig. 2.3: sigma_yy / P at equilibrium, tension positive."""
+    from .maps import stress_map
+
+    fig, axes = _grid(len(states), 5.0, 5.2)
+    lim = max(float(np.percentile(np.abs(s["sigma_yy"].values / pressure), 99)) for s in states)
+    coll = None
+    for ax, s in zip(axes, states, strict=True):
+        coll = stress_map(ax, s, pressure, vlim=lim)
+        ax.set_title(case_title(s.attrs), fontsize=9)
+    cb = fig.colorbar(coll, ax=axes, shrink=0.8)
+    cb.set_label(r"$\sigma_{yy}/P$ (tension positive: compression < 0)")
+    return fig
+
+
+def network(state, graph) -> plt.Figure:
+    """Paper fig. 2.4: force-chain network before and after removing small subgraphs."""
+    from .maps import network_picture
+
+    fig, axes = _grid(2, 5.0, 5.2)
+    smax = float(np.percentile([d["s"] for _, d in graph.nodes(data=True)] or [1.0], 99))
+    sc = None
+    for ax, kept, title in (
+        (axes[0], False, "nodes and strong edges"),
+        (axes[1], True, "after removing subgraphs < 4"),
+    ):
+        sc = network_picture(ax, state, graph, kept_only=kept, smax=smax)
+        ax.set_title(title, fontsize=9)
+    cb = fig.colorbar(sc, ax=axes, shrink=0.8)
+    cb.set_label(r"normalized stress $s = \sigma_{yy}/\langle\sigma_{yy}\rangle$ (black = highest)")
+    fig.suptitle(f"{case_title(state.attrs)}; edge width ∝ force", fontsize=9)
+    return fig
+
+
+def stress_cdfs(groups: dict[float, dict[float, np.ndarray]], n_seeds: int) -> plt.Figure:
+    """Paper fig. 4.4: cumulative distribution of s per cohesion, one panel per D_size.
+    ``groups[D_size][D_cohesion]`` holds s of all converged seeds pooled."""
+    from .maps import cumulative
+
+    fig, axes = _grid(len(groups), 4.6, 3.6)
+    for ax, (dsz, by_coh) in zip(axes, sorted(groups.items()), strict=True):
+        for dc, s in sorted(by_coh.items()):
+            cumulative(ax, s, rf"$D_\mathrm{{cohesion}} = {dc:g}$")
+        ax.axvline(1.0, color="0.5", lw=0.6, ls="--")
+        ax.axvline(0.0, color="0.5", lw=0.6, ls=":")
+        ax.set_xlabel(r"normalized stress $s$ ($s < 0$: tension; $s > 1$: chain candidates)")
+        ax.set_ylabel("cumulative fraction of grains")
+        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$ ({n_seeds} seeds pooled)", fontsize=9)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def nf_vs_order(ds: xr.Dataset) -> plt.Figure:
+    """N_F against the packing order |psi_6| (cohesionless cases), one colour per D_size."""
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    df = ds.sel(D_cohesion=0.0)[["N_F", "psi6", "converged"]].to_dataframe().reset_index()
+    good = df[df["converged"] == 1].copy()
+    good["D_size"] = good["D_size"].map(lambda v: f"{v:g}")
+    sns.scatterplot(data=good, x="psi6", y="N_F", hue="D_size", ax=ax, s=30)
+    bad = df[df["converged"] == 0]
+    if len(bad):
+        ax.scatter(bad["psi6"], bad["N_F"], marker="x", color="red", label="not converged")
+    ax.set_xlabel(r"packing order $\langle|\psi_6|\rangle$ (1 = triangular lattice)")
+    ax.set_ylabel(r"$N_F$")
+    ax.set_title(rf"$D_\mathrm{{cohesion}} = 0$; {_seeds_note(ds)}", fontsize=9)
+    ax.legend(title=r"$D_\mathrm{size}$", fontsize=7)
     return fig

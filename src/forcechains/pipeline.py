@@ -19,6 +19,7 @@ from . import __version__, engine
 from .chains import force_chains
 from .lammps_input import render
 from .lattice import Packing, build_packing, write_data_file
+from .order import mean_hexatic
 from .params import Case, Physics, Protocol, System
 from .rdf import rdf
 from .state import atomic_write_netcdf, build_state
@@ -187,12 +188,14 @@ def chains(
 def radial_distribution(state_file: str | Path, out_file: str | Path, *, r_max: float, dr: float) -> None:
     """g(r) of one case → netCDF with coordinate r."""
     with xr.open_dataset(state_file) as ds:
-        r, g = rdf(ds["x"].values, ds["y"].values, ds.attrs["Lx"], ds.attrs["y_indenter"], r_max=r_max, dr=dr)
+        x, y, Lx, H = ds["x"].values, ds["y"].values, ds.attrs["Lx"], ds.attrs["y_indenter"]
+        r, g = rdf(x, y, Lx, H, r_max=r_max, dr=dr)
         a = ds.attrs["lattice_spacing"]
+        psi6 = mean_hexatic(x, y, Lx, H)
     out = xr.Dataset({"g_r": ("r", g)}, coords={"r": r})
     out["r"].attrs.update(units="d", description="centre distance")
     out["g_r"].attrs.update(units="1", description="radial distribution of grain centres (2D)")
-    out.attrs.update(lattice_spacing=a)
+    out.attrs.update(lattice_spacing=a, psi6=psi6)
     atomic_write_netcdf(out, out_file)
 
 
@@ -228,7 +231,7 @@ STEP_CODE = {
     ),
     "extract": ("state.py", "readers.py", "stress.py", "contact.py"),
     "chains": ("chains.py",),
-    "rdf": ("rdf.py",),
+    "rdf": ("rdf.py", "order.py"),
 }
 
 
@@ -244,3 +247,67 @@ def code_fingerprint(step: str) -> str:
         h.update(name.encode())
         h.update((here / name).read_bytes())
     return h.hexdigest()[:16]
+
+
+def make_figure(name: str, inputs: dict, output_png: str | Path, params: dict) -> list[Path]:
+    """Draw figure ``name`` from its input files; write PNG and PDF (same stem)."""
+    import networkx as nx
+
+    from . import figures as fg
+
+    stem = str(output_png).removesuffix(".png")
+
+    def states(paths):
+        out = []
+        for p in paths:
+            with xr.open_dataset(p) as ds:
+                out.append(ds.load())
+        return out
+
+    def dataset():
+        with xr.open_dataset(inputs["dataset"][0]) as ds:
+            return ds.load()
+
+    if name == "fig2_1_contact_law":
+        fig = fg.contact_law(params["delta_cohesion"])
+    elif name == "fig2_2_initial_packings":
+        system = System(**params["system"])
+        fig = fg.initial_packings([(d, build_packing(system, d, params["seed"])) for d in params["D_sizes"]])
+    elif name == "fig2_3_stress_maps":
+        fig = fg.stress_maps(states(inputs["states"]), params["pressure"])
+    elif name == "fig2_4_network":
+        (state,) = states(inputs["states"])
+        fig = fg.network(state, nx.read_graphml(inputs["graph"][0], node_type=int))
+    elif name == "fig4_4_stress_cdf":
+        groups: dict = {}
+        for st in states(inputs["states"]):
+            if st.attrs["converged"] != 1:
+                continue
+            s = st["sigma_yy"].values / st["sigma_yy"].values.mean()
+            by = groups.setdefault(float(st.attrs["D_size"]), {})
+            by[float(st.attrs["D_cohesion"])] = np.concatenate([by.get(float(st.attrs["D_cohesion"]), []), s])
+        fig = fg.stress_cdfs(groups, params["n_seeds"])
+    elif name == "fig4_1_nf_vs_disorder":
+        fig = fg.nf_vs_disorder(dataset())
+    elif name == "fig4_2_rdf":
+        fig = fg.rdf_panels(dataset(), params["D_sizes"])
+    elif name == "fig4_3_nf_vs_cohesion":
+        fig = fg.nf_vs_cohesion(dataset(), params["D_sizes"])
+    elif name == "fig_nf_vs_order":
+        fig = fg.nf_vs_order(dataset())
+    else:
+        raise ValueError(f"figure {name!r}: unknown")
+    return fg.save(fig, stem)
+
+
+def write_claims(dataset_file: str | Path, out_file: str | Path) -> list:
+    """results/claims.md from the dataset."""
+    from .claims import check, to_markdown
+
+    with xr.open_dataset(dataset_file) as ds:
+        ds = ds.load()
+    claims = check(ds)
+    tmp = Path(f"{out_file}.tmp")
+    tmp.write_text(to_markdown(claims, ds))
+    os.replace(tmp, out_file)
+    return claims

@@ -13,8 +13,6 @@ CASES = fcc.cases(config)
 CASE_DIR = "results/cases/Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
 CASE_LOG = "Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
 CASE_NAMES = [c.name for c in CASES]
-FIGURE_STEMS = ["fig4_1_nf_vs_disorder", "fig4_2_rdf", "fig4_3_nf_vs_cohesion"]
-FIGURES = expand("results/figures/{stem}.{ext}", stem=FIGURE_STEMS, ext=["png", "pdf"])
 
 
 wildcard_constraints:
@@ -72,3 +70,51 @@ def case_files(name):
 def sweep_sizes(name):
     """D_size values of a sweep (for figures)."""
     return sorted({float(v) for v in config["sweeps"].get(name, {}).get("D_size", [])})
+
+
+def nearest(values, target):
+    """The value of ``values`` closest to ``target``."""
+    return sorted(values, key=lambda v: (abs(v - target), v))[0]
+
+
+def state_file(D_size, D_cohesion, seed):
+    return f"results/cases/{case_name(D_size, D_cohesion, seed)}/state.nc"
+
+
+# Which cases the per-case figures show: the paper's D_size 0.1 and 1 (or the nearest
+# in this sweep), cohesionless, first seed; the stress CDFs use every seed.
+SEEDS = sorted(int(s) for s in config["seeds"])
+COHESIONLESS_SIZES = sorted({c.D_size for c in CASES if c.D_cohesion == 0.0})
+PICTURE_SIZES = (
+    sorted({nearest(COHESIONLESS_SIZES, t) for t in (0.1, 1.0)})
+    if COHESIONLESS_SIZES
+    else []
+)
+NETWORK_SIZE = nearest(COHESIONLESS_SIZES, 1.0) if COHESIONLESS_SIZES else None
+COHESION_SIZES = sweep_sizes("cohesion")
+CDF_SIZES = (
+    sorted({nearest(COHESION_SIZES, t) for t in (0.1, 1.0)}) if COHESION_SIZES else []
+)
+CDF_CASES = [c for c in CASES if c.D_size in CDF_SIZES]
+RDF_SIZES = [
+    d for d in sweep_sizes("disorder") if d in (0.0, 0.005, 0.01, 0.05, 0.1, 1.0)
+] or sweep_sizes("disorder")
+
+FIGURE_STEMS = [
+    "fig2_1_contact_law",
+    "fig4_1_nf_vs_disorder",
+    "fig4_2_rdf",
+    "fig4_3_nf_vs_cohesion",
+]
+if PICTURE_SIZES:
+    FIGURE_STEMS += [
+        "fig2_2_initial_packings",
+        "fig2_3_stress_maps",
+        "fig2_4_network",
+        "fig_nf_vs_order",
+    ]
+if CDF_SIZES:
+    FIGURE_STEMS += ["fig4_4_stress_cdf"]
+FIGURES = expand(
+    "results/figures/{stem}.{ext}", stem=sorted(FIGURE_STEMS), ext=["png", "pdf"]
+)

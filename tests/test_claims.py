@@ -1,0 +1,80 @@
+"""Claims checker: verdicts follow the numbers, both ways, with the seed spread."""
+
+import numpy as np
+import xarray as xr
+
+from forcechains.claims import FAILS, HOLDS, UNCHECKED, check, to_markdown
+
+
+def dataset(nf_dis, nf_coh, tension, psi6, noise=0.005):
+    """Synthetic sweep, 3 seeds: N_F per D_size at D_cohesion 0 (``nf_dis``), and at
+    D_size 0.1 and 1 for D_cohesion 0.5 and 1 (``nf_coh[s][1:]``; index 0 is unused, the
+    cohesionless value comes from ``nf_dis``), tension per D_cohesion."""
+    sizes = [0.0, 0.005, 0.05, 0.1, 1.0]
+    coh = [0.0, 0.5, 1.0]
+    seeds = [1, 2, 3]
+    rng = np.random.default_rng(0)
+    shape = (len(sizes), len(coh), len(seeds))
+    NF = np.full(shape, np.nan)
+    T = np.full(shape, np.nan)
+    P = np.full(shape, np.nan)
+    conv = np.full(shape, -1)
+    for i, s in enumerate(sizes):
+        NF[i, 0] = nf_dis[s] + noise * rng.standard_normal(3) * (s > 0)
+        T[i, 0] = 0.0
+        P[i, 0] = psi6[s]
+        conv[i, 0] = 1
+    for i, s in enumerate(sizes):
+        if s in (0.1, 1.0):
+            for k in (1, 2):
+                NF[i, k] = nf_coh[s][k] + noise * rng.standard_normal(3)
+                T[i, k] = tension[k]
+                P[i, k] = psi6[s]
+                conv[i, k] = 1
+    dims = ("D_size", "D_cohesion", "seed")
+    return xr.Dataset(
+        {"N_F": (dims, NF), "fraction_tension": (dims, T), "psi6": (dims, P), "converged": (dims, conv)},
+        coords={"D_size": sizes, "D_cohesion": coh, "seed": seeds},
+    )
+
+
+PAPER = dict(
+    nf_dis={0.0: 0.0, 0.005: 0.4, 0.05: 0.4, 0.1: 0.4, 1.0: 0.25},
+    nf_coh={0.1: [0.4, 0.3, 0.2], 1.0: [0.25, 0.2, 0.1]},
+    tension=[0.0, 0.3, 0.5],
+    psi6={0.0: 1.0, 0.005: 1.0, 0.05: 0.99, 0.1: 0.98, 1.0: 0.6},
+)
+
+
+def verdicts(ds):
+    return {c.name: c.verdict for c in check(ds)}
+
+
+def test_paper_like_data_satisfies_every_claim():
+    assert set(verdicts(dataset(**PAPER)).values()) == {HOLDS}
+
+
+def test_each_claim_can_fail():
+    bad = dict(PAPER)
+    bad["nf_dis"] = {0.0: 0.0, 0.005: 0.1, 0.05: 0.3, 0.1: 0.4, 1.0: 0.5}  # no sharp rise, rising
+    bad["nf_coh"] = {0.1: [0.4, 0.45, 0.5], 1.0: [0.5, 0.6, 0.7]}
+    bad["tension"] = [0.0, 0.0, 0.0]
+    bad["psi6"] = {0.0: 1.0, 0.005: 1.0, 0.05: 0.8, 0.1: 0.7, 1.0: 0.6}
+    v = verdicts(dataset(**bad))
+    for name in ("rise", "plateau", "decrease", "cohesion", "tension", "order"):
+        assert v[name] == FAILS, name
+    assert v["zero"] == HOLDS
+
+
+def test_noise_larger_than_the_difference_is_not_a_decrease():
+    noisy = dict(PAPER)
+    noisy["nf_dis"] = {**PAPER["nf_dis"], 1.0: 0.39}
+    assert verdicts(dataset(**noisy, noise=0.05))["decrease"] == FAILS
+
+
+def test_missing_cases_are_unchecked_and_markdown_lists_all():
+    ds = dataset(**PAPER).sel(D_size=[0.1, 1.0])
+    v = verdicts(ds)
+    assert v["zero"] == UNCHECKED and v["rise"] == UNCHECKED
+    md = to_markdown(check(ds), ds)
+    assert md.count("\n| ") == 1 + 7  # header + one row per claim
