@@ -5,7 +5,11 @@ from snakemake.utils import min_version
 min_version("9.0")
 
 
-configfile: "config/config.yaml"
+# The default sweep, unless --configfile names another config: that one then replaces
+# it whole (Snakemake would otherwise merge the two, adding the default's sweeps).
+if not workflow.overwrite_configfiles:
+
+    configfile: "config/config.yaml"
 
 
 include: "workflow/rules/common.smk"
@@ -17,10 +21,9 @@ include: "workflow/rules/rdf.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/study.smk"
 
 
 rule all:
     input:
-        dataset="results/forcechains.nc",
-        figures=FIGURES,
-        claims="results/claims.md",
+        ALL_TARGETS,

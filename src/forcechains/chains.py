@@ -59,6 +59,7 @@ def force_chains(
     *,
     min_size: int = 4,
     tie_tol: float = 1e-3,
+    edge_mean: str = "signed",
 ) -> ChainResult:
     """Build the force-chain network of one packing.
 
@@ -68,7 +69,12 @@ def force_chains(
         Grain ids and their sigma_yy (any consistent sign convention).
     pair_i, pair_j, force
         Interacting grain-grain pairs and their signed normal force (repulsion positive).
+    edge_mean
+        "signed": the edge threshold is the mean over all pairs, attractive ones counting
+        negative (SPEC assumption); "repulsive": the mean over repulsive pairs only.
     """
+    if edge_mean not in ("signed", "repulsive"):
+        raise ValueError(f"edge_mean = {edge_mean!r}: allowed are 'signed', 'repulsive'")
     ids = np.asarray(ids)
     s = normalized_stress(sigma_yy)
     node_mask = exceeds(s, 1.0, tie_tol)
@@ -77,7 +83,8 @@ def force_chains(
         g0.add_node(int(i), s=float(si))
     force = np.asarray(force, dtype=float)
     if force.size:
-        strong = exceeds(force, float(force.mean()), tie_tol)
+        reference = force if edge_mean == "signed" else force[force > 0]
+        strong = exceeds(force, float(reference.mean()) if reference.size else np.inf, tie_tol)
         for i, j, f in zip(
             np.asarray(pair_i)[strong], np.asarray(pair_j)[strong], force[strong], strict=True
         ):

@@ -170,3 +170,33 @@ def canonical(value: Any) -> Any:
     if isinstance(value, list):
         return [canonical(v) for v in value]
     return value
+
+
+def deep_merge(base: dict, overrides: dict) -> dict:
+    """A copy of ``base`` with ``overrides`` applied key by key (nested dicts merged)."""
+    out = json.loads(json.dumps(base))
+    for k, v in overrides.items():
+        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def variant_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
+    """Configs of the sweep's variants, keyed by their results sub-directory.
+
+    Without ``variants`` that is just ``{"": config}`` (results/cases/...). With
+    ``variants: {name: overrides}`` each name gives ``"variants/<name>/"`` with the
+    overrides merged into the config and validated like a config of its own.
+    """
+    variants = config.get("variants")
+    if not variants:
+        return {"": config}
+    if "study" not in config:
+        raise ConfigError("config key study is missing: it is required when variants are given")
+    out = {}
+    base = {k: v for k, v in config.items() if k not in ("variants", "study")}
+    for name, overrides in variants.items():
+        try:
+            out[f"variants/{name}/"] = validate(deep_merge(base, overrides or {}), schema_path)
+        except ConfigError as err:
+            raise ConfigError(f"in variants.{name}: {err}") from err
+    return out

@@ -136,3 +136,20 @@ def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | P
     for k in ("N_F", "n_chains", "largest_chain", "fraction_tension"):
         rec[k] = float(chains[k])
     return rec
+
+
+def combine_variants(
+    paths: Sequence[str | Path], names: Sequence[str], n_grains: Sequence[int]
+) -> xr.Dataset:
+    """Stack variant datasets along a ``variant`` dimension (coordinate ``n_grains``
+    per variant). Variants may differ in any setting; attributes that differ are dropped."""
+    parts = []
+    for p in paths:
+        with xr.open_dataset(p) as ds:
+            parts.append(ds.load())
+    out = xr.concat(
+        parts, dim="variant", join="outer", combine_attrs="drop_conflicts", fill_value={"converged": -1}
+    )
+    out = out.assign_coords(variant=list(names), n_grains=("variant", list(n_grains)))
+    out["n_grains"].attrs.update(description="grains per case in this variant", units="1")
+    return out

@@ -227,3 +227,46 @@ def nf_vs_order(ds: xr.Dataset) -> plt.Figure:
     ax.set_title(rf"$D_\mathrm{{cohesion}} = 0$; {_seeds_note(ds)}", fontsize=9)
     ax.legend(title=r"$D_\mathrm{size}$", fontsize=7)
     return fig
+
+
+def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
+    """How N_F responds to a study's variants, per (D_size, D_cohesion); mean and 95 %
+    CI over converged seeds. With ``x = n_grains`` a second panel shows the seed spread
+    (standard deviation of N_F) against system size."""
+    df = ds[["N_F", "converged", "n_grains"]].to_dataframe().reset_index()
+    df = df[df["converged"] == 1].copy()
+    df["case"] = [f"D_size {a:g}, D_coh {b:g}" for a, b in zip(df["D_size"], df["D_cohesion"], strict=True)]
+    n_bad = int((ds["converged"] == 0).sum())
+    note = f"; {n_bad} not converged (excluded)" if n_bad else ""
+    if x == "n_grains":
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.8))
+        sns.lineplot(data=df, x="n_grains", y="N_F", hue="case", marker="o", errorbar=("ci", 95), ax=a1)
+        a1.set_xscale("log")
+        a1.set_xlabel("grains per case")
+        a1.set_title(f"{title}: mean and 95 % CI over seeds{note}", fontsize=9)
+        spread = df.groupby(["case", "n_grains"])["N_F"].std(ddof=1).reset_index()
+        sns.lineplot(data=spread, x="n_grains", y="N_F", hue="case", marker="o", ax=a2, legend=False)
+        a2.set_xscale("log")
+        a2.set_yscale("log")
+        a2.set_xlabel("grains per case")
+        a2.set_ylabel(r"seed-to-seed std of $N_F$")
+        a2.set_title("seed spread", fontsize=9)
+    else:
+        fig, a1 = plt.subplots(figsize=(max(5, 0.9 * ds.sizes["variant"] + 2), 3.8))
+        sns.pointplot(
+            data=df,
+            x="variant",
+            y="N_F",
+            hue="case",
+            errorbar=("ci", 95),
+            dodge=0.4,
+            ax=a1,
+            linestyle="none",
+            markersize=4,
+        )
+        a1.tick_params(axis="x", rotation=30)
+        a1.set_title(f"{title}: mean and 95 % CI over seeds{note}", fontsize=9)
+    a1.set_ylabel(r"$N_F$")
+    a1.legend(fontsize=7)
+    fig.tight_layout()
+    return fig

@@ -146,7 +146,13 @@ def extract(
 
 
 def chains(
-    state_file: str | Path, out_file: str | Path, graph_file: str | Path, *, min_size: int, tie_tol: float
+    state_file: str | Path,
+    out_file: str | Path,
+    graph_file: str | Path,
+    *,
+    min_size: int,
+    tie_tol: float,
+    edge_mean: str = "signed",
 ) -> dict:
     """Force chains of one case → JSON summary and the graph (GraphML, before/after)."""
     import networkx as nx
@@ -160,6 +166,7 @@ def chains(
             ds["force"].values,
             min_size=min_size,
             tie_tol=tie_tol,
+            edge_mean=edge_mean,
         )
         n_tension = int(np.count_nonzero(res.normalized_stress < 0))
         n = int(ds.sizes["particle"])
@@ -172,6 +179,7 @@ def chains(
         "fraction_tension": n_tension / n,
         "min_chain_size": min_size,
         "tie_tol": tie_tol,
+        "edge_mean": edge_mean,
     }
     g = nx.Graph()
     g.add_nodes_from((n, {**d, "kept": int(n in res.graph)}) for n, d in res.graph_before.nodes(data=True))

@@ -1,16 +1,15 @@
 rule aggregate:
-    """Every case into one xarray dataset (netCDF4), NaN where a grid point was not run."""
+    """Every case of a sweep (or of one variant) into one xarray dataset (netCDF4),
+    NaN where a grid point was not run."""
     input:
-        states=case_files("state.nc"),
-        chains=case_files("chains.json"),
-        rdfs=case_files("rdf.nc"),
+        unpack(variant_case_files),
     output:
-        dataset="results/forcechains.nc",
+        dataset="results/{vdir}forcechains.nc",
     log:
-        "logs/aggregate.log",
+        "logs/{vdir}aggregate.log",
     conda:
         "../envs/analysis.yaml"
     params:
-        config_hash=fcc.config_hash(config),
+        config_hash=variant_hash,
     script:
         "../scripts/aggregate.py"

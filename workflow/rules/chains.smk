@@ -11,7 +11,6 @@ rule chains:
         "../envs/analysis.yaml"
     params:
         code=code_fingerprint("chains"),
-        min_size=config["analysis"]["min_chain_size"],
-        tie_tol=config["analysis"]["tie_tol"],
+        analysis=analysis,
     script:
         "../scripts/chains.py"

@@ -4,18 +4,24 @@ from forcechains.params import case_name
 from forcechains.pipeline import code_fingerprint
 
 # Validate before any job is scheduled: a bad config stops here with one message.
+SCHEMA = workflow.source_path("../schemas/config.schema.yaml")
 try:
-    fcc.validate(config, workflow.source_path("../schemas/config.schema.yaml"))
+    fcc.validate(config, SCHEMA)
+    VARIANTS = fcc.variant_configs(config, SCHEMA)
 except fcc.ConfigError as err:
     raise WorkflowError(f"invalid configuration: {err}")
 
+# {vdir} is "" for the sweep itself (results/cases/...) and "variants/<name>/" for a
+# variant of a study config (results/variants/<name>/cases/...).
 CASES = fcc.cases(config)
-CASE_DIR = "results/cases/Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
-CASE_LOG = "Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
+CASE_DIR = "results/{vdir}cases/Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
+CASE_LOG = "{vdir}Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
 CASE_NAMES = [c.name for c in CASES]
+STUDY_NAME = config.get("study", {}).get("name", "study")
 
 
 wildcard_constraints:
+    vdir=r"(variants/[A-Za-z0-9_.-]+/)?",
     D_size=r"[0-9.e+-]+",
     D_cohesion=r"[0-9.e+-]+",
     seed=r"\d+",
@@ -28,11 +34,16 @@ def case_of(wildcards):
     )
 
 
+def cfg(wildcards):
+    """The (validated) config of the job's variant."""
+    return VARIANTS[wildcards.vdir]
+
+
 def packing_params(wildcards):
     """Everything the initial packing depends on (system, D_size, seed)."""
     return fcc.canonical(
         {
-            "system": config["system"],
+            "system": cfg(wildcards)["system"],
             "D_size": float(wildcards.D_size),
             "seed": int(wildcards.seed),
         }
@@ -43,12 +54,13 @@ def simulate_params(wildcards):
     """Everything a compression run depends on, and nothing else: delta_cohesion only
     for cohesive cases, so editing it re-runs exactly those."""
     c = case_of(wildcards)
+    conf = cfg(wildcards)
     return fcc.canonical(
         {
             "case": {"D_size": c.D_size, "D_cohesion": c.D_cohesion, "seed": c.seed},
-            "system": config["system"],
-            "physics": fcc.case_physics(config, c.D_cohesion),
-            "protocol": config["protocol"],
+            "system": conf["system"],
+            "physics": fcc.case_physics(conf, c.D_cohesion),
+            "protocol": conf["protocol"],
         }
     )
 
@@ -56,15 +68,34 @@ def simulate_params(wildcards):
 def case_attrs(wildcards):
     """Attributes stored in state.nc: case, physics and protocol values."""
     c = case_of(wildcards)
+    conf = cfg(wildcards)
     attrs = {"D_size": c.D_size, "D_cohesion": c.D_cohesion, "seed": c.seed}
-    attrs.update(config["physics"])
-    attrs.update({f"protocol_{k}": v for k, v in config["protocol"].items()})
-    attrs.update({f"system_{k}": v for k, v in config["system"].items()})
+    attrs.update(conf["physics"])
+    attrs.update({f"protocol_{k}": v for k, v in conf["protocol"].items()})
+    attrs.update({f"system_{k}": v for k, v in conf["system"].items()})
     return fcc.canonical(attrs)
 
 
-def case_files(name):
-    return [f"results/cases/{c}/{name}" for c in CASE_NAMES]
+def analysis(wildcards):
+    """The analysis settings of the job's variant."""
+    return fcc.canonical(cfg(wildcards)["analysis"])
+
+
+def variant_case_files(wildcards):
+    """Per-case outputs the aggregate of a variant needs."""
+    names = [c.name for c in fcc.cases(cfg(wildcards))]
+    return {
+        kind: [f"results/{wildcards.vdir}cases/{n}/{file}" for n in names]
+        for kind, file in (
+            ("states", "state.nc"),
+            ("chains", "chains.json"),
+            ("rdfs", "rdf.nc"),
+        )
+    }
+
+
+def variant_hash(wildcards):
+    return fcc.config_hash(cfg(wildcards))
 
 
 def sweep_sizes(name):
@@ -118,3 +149,11 @@ if CDF_SIZES:
 FIGURES = expand(
     "results/figures/{stem}.{ext}", stem=sorted(FIGURE_STEMS), ext=["png", "pdf"]
 )
+
+if len(VARIANTS) > 1 or "" not in VARIANTS:
+    ALL_TARGETS = [
+        f"results/study/{STUDY_NAME}.nc",
+        f"results/figures/study_{STUDY_NAME}.png",
+    ]
+else:
+    ALL_TARGETS = ["results/forcechains.nc", "results/claims.md", *FIGURES]

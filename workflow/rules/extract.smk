@@ -14,6 +14,6 @@ rule extract:
     params:
         code=code_fingerprint("extract"),
         attrs=case_attrs,
-        stress_tol=config["analysis"]["stress_tol"],
+        analysis=analysis,
     script:
         "../scripts/extract.py"

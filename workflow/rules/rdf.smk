@@ -10,7 +10,6 @@ rule rdf:
         "../envs/analysis.yaml"
     params:
         code=code_fingerprint("rdf"),
-        r_max=config["analysis"]["rdf_r_max"],
-        dr=config["analysis"]["rdf_dr"],
+        analysis=analysis,
     script:
         "../scripts/rdf.py"

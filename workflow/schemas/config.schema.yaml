@@ -50,6 +50,8 @@ properties:
                 description: relative margin by which a value must exceed its mean (assumption)}
       stress_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-3,
                    description: "tolerance on the virial stress balance |sum S_yy/(Lx h) + P|/P"}
+      edge_mean: {enum: [signed, repulsive], default: signed,
+                  description: "mean force of the edge criterion over all pairs (signed, SPEC) or repulsive pairs only"}
       rdf_r_max: {type: number, exclusiveMinimum: 0, default: 5.0, description: largest r of g(r)}
       rdf_dr: {type: number, exclusiveMinimum: 0, default: 0.02, description: bin width of g(r)}
   sweeps:
@@ -75,3 +77,25 @@ properties:
     minItems: 1
     uniqueItems: true
     items: {type: integer, minimum: 0}
+  variants:
+    description: >-
+      Optional: named sets of overrides (system/physics/protocol/analysis); each variant is a
+      whole sweep under results/variants/<name>/, combined by the study rule.
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z0-9_.-]+$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      properties:
+        system: {type: object}
+        physics: {type: object}
+        protocol: {type: object}
+        analysis: {type: object}
+  study:
+    type: object
+    additionalProperties: false
+    required: [name, x]
+    properties:
+      name: {type: string, pattern: "^[A-Za-z0-9_-]+$", description: output name of the study}
+      x: {enum: [variant, n_grains], description: "x axis of the study figure"}

@@ -11,7 +11,7 @@ ds = extract(
     i.meta,
     snakemake.output.state,
     dict(snakemake.params.attrs),
-    snakemake.params.stress_tol,
+    snakemake.params.analysis["stress_tol"],
 )
 log.info(
     "%s: %d grains, %d pairs, converged=%d",

@@ -4,6 +4,9 @@ from forcechains.pipeline import log_to, radial_distribution
 
 log = log_to(snakemake.log[0])
 radial_distribution(
-    snakemake.input.state, snakemake.output.rdf, r_max=snakemake.params.r_max, dr=snakemake.params.dr
+    snakemake.input.state,
+    snakemake.output.rdf,
+    r_max=snakemake.params.analysis["rdf_r_max"],
+    dr=snakemake.params.analysis["rdf_dr"],
 )
 log.info("g(r) written to %s", snakemake.output.rdf)

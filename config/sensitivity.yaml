@@ -1,0 +1,19 @@
+# Sensitivity of N_F to what the paper leaves open (SPEC.md assumptions): the cohesive range
+# delta_cohesion, the damping time, the edge-mean definition, and the indenter's make-up.
+# `snakemake --cores 2 --configfile config/sensitivity.yaml` writes results/study/sensitivity.nc
+# and results/figures/study_sensitivity.png (about 5 minutes).
+system: {sites_per_row: 30, rows: 30, fraction_A: 0.5}
+physics: {K_rep: 1.0e+5, pressure: 4.0, delta_cohesion: 0.01}
+protocol: {timestep: 5.0e-4, damping: 1.0, ke_threshold: 1.0e-9, max_steps: 2000000, thermostat: viscous}
+sweeps:
+  main: {D_size: [0.1, 1.0], D_cohesion: [0.0, 0.5]}
+seeds: [1, 2, 3]
+study: {name: sensitivity, x: variant}
+variants:
+  base: {}
+  delta_0.005: {physics: {delta_cohesion: 0.005}}
+  delta_0.02: {physics: {delta_cohesion: 0.02}}
+  damping_0.3: {protocol: {damping: 0.3}}
+  damping_3: {protocol: {damping: 3.0}}
+  edge_mean_repulsive: {analysis: {edge_mean: repulsive}}
+  indenter_spacing_0.05: {system: {indenter_spacing: 0.05}}

@@ -1,0 +1,31 @@
+# Studies: a config with `variants` runs each variant as a whole sweep under
+# results/variants/<name>/ and compares them here (config/size.yaml, config/sensitivity.yaml).
+
+
+rule study:
+    """Every variant's dataset stacked along `variant`, and the study figure."""
+    input:
+        datasets=[f"results/{v}forcechains.nc" for v in VARIANTS if v],
+    output:
+        dataset=f"results/study/{STUDY_NAME}.nc",
+        png=report(
+            f"results/figures/study_{STUDY_NAME}.png",
+            caption="../report/study.rst",
+            category="Studies",
+        ),
+        pdf=f"results/figures/study_{STUDY_NAME}.pdf",
+    log:
+        f"logs/study_{STUDY_NAME}.log",
+    conda:
+        "../envs/analysis.yaml"
+    params:
+        names=[v.split("/")[1] for v in VARIANTS if v],
+        n_grains=[
+            c["system"]["sites_per_row"] * c["system"]["rows"]
+            for v, c in VARIANTS.items()
+            if v
+        ],
+        x=config.get("study", {}).get("x", "variant"),
+        title=STUDY_NAME,
+    script:
+        "../scripts/study.py"
