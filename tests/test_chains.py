@@ -68,3 +68,15 @@ def test_tension_gives_negative_normalized_stress():
     assert s[2] < 0 and s.mean() == pytest.approx(1.0)
     with pytest.raises(ValueError, match="mean sigma_yy"):
         normalized_stress(np.zeros(3))
+
+
+def test_edge_mean_repulsive_ignores_attractive_pairs():
+    """With edge_mean = repulsive the threshold is the mean of repulsive pairs only."""
+    ids = np.arange(1, 6)
+    sigma = -np.array([2.0, 2.0, 2.0, 2.0, 0.0])
+    pi, pj = np.array([1, 2, 3, 1]), np.array([2, 3, 4, 4])
+    f = np.array([1.0, 1.0, 1.0, -9.0])
+    assert force_chains(ids, sigma, pi, pj, f, edge_mean="signed").N_F == pytest.approx(0.8)
+    assert force_chains(ids, sigma, pi, pj, f, edge_mean="repulsive").N_F == 0.0  # 1.0 is not above 1.0
+    with pytest.raises(ValueError, match="edge_mean"):
+        force_chains(ids, sigma, pi, pj, f, edge_mean="median")

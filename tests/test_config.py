@@ -92,3 +92,41 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
     after = {s: pl.code_fingerprint(s) for s in pl.STEP_CODE}
     assert after["simulate"] != before["simulate"]
     assert all(after[s] == before[s] for s in pl.STEP_CODE if s != "simulate")
+
+
+def test_variants_merge_validate_and_name_the_variant(default_config):
+    from forcechains.config import variant_configs
+
+    cfg = copy.deepcopy(default_config)
+    assert list(variant_configs(cfg, SCHEMA)) == [""]
+    cfg["study"] = {"name": "s", "x": "variant"}
+    cfg["variants"] = {"small": {"system": {"rows": 10}}, "wide": {"physics": {"delta_cohesion": 0.02}}}
+    validate(cfg, SCHEMA)
+    v = variant_configs(cfg, SCHEMA)
+    assert set(v) == {"variants/small/", "variants/wide/"}
+    assert (
+        v["variants/small/"]["system"]["rows"] == 10 and v["variants/small/"]["system"]["sites_per_row"] == 50
+    )
+    assert v["variants/wide/"]["physics"]["delta_cohesion"] == 0.02
+    assert "variants" not in v["variants/wide/"]
+    cfg["variants"]["bad"] = {"physics": {"pressure": -1}}
+    with pytest.raises(ConfigError, match=r"in variants.bad: config key physics.pressure = -1"):
+        variant_configs(cfg, SCHEMA)
+    del cfg["variants"]["bad"]
+    del cfg["study"]
+    with pytest.raises(ConfigError, match="study is missing"):
+        variant_configs(cfg, SCHEMA)
+
+
+def test_shipped_configs_are_valid():
+    import yaml
+
+    from forcechains.config import variant_configs
+    from tests.conftest import ROOT
+
+    for name in ("config.yaml", "paper.yaml", "size.yaml", "sensitivity.yaml"):
+        cfg = yaml.safe_load((ROOT / "config" / name).read_text())
+        validate(cfg, SCHEMA)
+        assert variant_configs(cfg, SCHEMA)
+    paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
+    assert paper["system"]["sites_per_row"] * paper["system"]["rows"] == 10_000 and len(paper["seeds"]) >= 5

@@ -125,3 +125,30 @@ def test_bad_config_stops_before_any_job(workdir, tmp_path):
     msg = proc.stdout + proc.stderr
     assert "sweeps.cohesion.D_cohesion[1] = 1.5" in msg and "<= 1" in msg
     assert not (wd / "results").exists() and not (wd / "logs").exists()
+
+
+def test_report_bundles_figures_and_claims(workdir):
+    smk(workdir, "--configfile", "tiny.yaml", "--report", "report.html")
+    html = (workdir / "report.html").read_text(errors="replace")
+    assert "fig4_1_nf_vs_disorder.png" in html and "claims.md" in html
+
+
+def test_a_study_config_runs_its_variants(workdir):
+    """A tiny size study: two variants, each its own sweep under results/variants/."""
+    cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
+    cfg["sweeps"] = {"disorder": {"D_size": [1.0], "D_cohesion": [0.0]}}
+    cfg["study"] = {"name": "tinysize", "x": "n_grains"}
+    cfg["variants"] = {"n100": {"system": {"sites_per_row": 10, "rows": 10}}, "n144": {}}
+    cfg["seeds"] = [1, 2]
+    (workdir / "study.yaml").write_text(yaml.safe_dump(cfg))
+    smk(workdir, "--configfile", "study.yaml")
+    with xr.open_dataset(workdir / "results" / "study" / "tinysize.nc") as ds:
+        assert list(ds["variant"].values) == ["n100", "n144"]
+        assert list(ds["n_grains"].values) == [100, 144]
+        assert int((ds["converged"] == 1).sum()) == 4
+    assert (
+        workdir / "results" / "variants" / "n100" / "cases" / "Dsize1.0_Dcoh0.0_seed2" / "state.nc"
+    ).exists()
+    assert (workdir / "results" / "figures" / "study_tinysize.png").stat().st_size > 1000
+    # the main sweep of this workdir was not touched by the study
+    assert (workdir / "results" / "forcechains.nc").exists()
