@@ -69,6 +69,25 @@ def _fill_defaults(instance: dict, schema: dict) -> None:
             _fill_defaults(instance[key], sub)
 
 
+def _integers_as_int(instance: Any, schema: dict) -> None:
+    """JSON Schema accepts 10.0 as an integer; hand such values on as int (e.g. to
+    ``mpiexec -n``)."""
+    if isinstance(instance, dict):
+        for key, sub in schema.get("properties", {}).items():
+            if key not in instance:
+                continue
+            if sub.get("type") == "integer" and isinstance(instance[key], float):
+                instance[key] = int(instance[key])
+            elif sub.get("type") == "array" and sub.get("items", {}).get("type") == "integer":
+                instance[key] = [int(v) if isinstance(v, float) else v for v in instance[key]]
+            else:
+                _integers_as_int(instance[key], sub)
+        extra = schema.get("additionalProperties")
+        if isinstance(extra, dict):
+            for key in set(instance) - set(schema.get("properties", {})):
+                _integers_as_int(instance[key], extra)
+
+
 def _reject_nonfinite(value: Any, path: list) -> None:
     if isinstance(value, float) and not math.isfinite(value):
         raise ConfigError(f"config key {_key(path)} = {value!r}: allowed is a finite number")
@@ -119,6 +138,7 @@ def validate(config: dict, schema_path: str | Path) -> dict:
             raise ConfigError(f"config key {_key([*e.path, missing[0]])} is missing: it is required")
         raise ConfigError(f"config key {_key(e.path)} = {e.instance!r}: allowed is {_allowed(e)}")
     _fill_defaults(config, schema)
+    _integers_as_int(config, schema)
     return config
 
 

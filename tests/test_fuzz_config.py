@@ -1,0 +1,197 @@
+"""Fuzz the config validation against an oracle written independently of the schema:
+the pipeline refuses exactly the configs it should, with a message naming the key."""
+
+import copy
+import math
+import re
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from forcechains.config import ConfigError, validate
+from tests.conftest import SCHEMA
+
+BASE = {
+    "system": {"sites_per_row": 10, "rows": 10, "fraction_A": 0.5},
+    "physics": {"K_rep": 1.0e5, "pressure": 4.0, "delta_cohesion": 0.01},
+    "protocol": {"timestep": 5e-4, "damping": 1.0, "ke_threshold": 1e-9, "max_steps": 1000},
+    "sweeps": {"disorder": {"D_size": [0.0, 0.1], "D_cohesion": [0.0]}},
+    "seeds": [1, 2],
+}
+EXP = re.compile(r"^[-+]?(\d+(\.\d*)?|\.\d+)[eE][-+]?\d+$")
+
+
+def num(v):
+    """The number a config value stands for, or None (bools and other strings are not)."""
+    if isinstance(v, bool):
+        return None
+    if isinstance(v, str) and EXP.match(v):
+        return float(v)
+    if isinstance(v, (int, float)) and math.isfinite(v):
+        return v
+    return None
+
+
+def integer(v):
+    """Integral numbers, 10.0 and "1e2" included (JSON Schema: 10.0 is an integer)."""
+    n = num(v)
+    return n is not None and float(n).is_integer()
+
+
+def in_range(v, lo=None, hi=None, lo_open=False, hi_open=False):
+    n = num(v)
+    if n is None:
+        return False
+    if lo is not None and (n <= lo if lo_open else n < lo):
+        return False
+    return not (hi is not None and (n >= hi if hi_open else n > hi))
+
+
+def oracle(c) -> bool:
+    """Whether ``c`` is a valid config, by the rules the README states."""
+    if not isinstance(c, dict) or set(c) - {"system", "physics", "protocol", "analysis", "sweeps", "seeds"}:
+        return False
+    if not {"system", "physics", "protocol", "sweeps", "seeds"} <= set(c):
+        return False
+    s, p, q = c["system"], c["physics"], c["protocol"]
+    if not all(isinstance(d, dict) for d in (s, p, q)):
+        return False
+    if set(s) - {"sites_per_row", "rows", "fraction_A", "indenter_spacing"} or not {
+        "sites_per_row",
+        "rows",
+        "fraction_A",
+    } <= set(s):
+        return False
+    if not all(integer(s[k]) and in_range(s[k], 4, 1000) for k in ("sites_per_row", "rows")):
+        return False
+    if not in_range(s["fraction_A"], 0, 1) or (
+        "indenter_spacing" in s and not in_range(s["indenter_spacing"], 0, 0.1, lo_open=True)
+    ):
+        return False
+    if set(p) != {"K_rep", "pressure", "delta_cohesion"}:
+        return False
+    if not (
+        in_range(p["K_rep"], 0, lo_open=True)
+        and in_range(p["pressure"], 0, lo_open=True)
+        and in_range(p["delta_cohesion"], 0.001, 0.5)
+    ):
+        return False
+    required = {"timestep", "damping", "ke_threshold", "max_steps"}
+    optional = {"balance_tol", "check_every", "thermo_every", "thermostat", "tasks"}
+    if not required <= set(q) or set(q) - required - optional:
+        return False
+    if not (
+        in_range(q["timestep"], 0, 0.002, lo_open=True)
+        and in_range(q["damping"], 0, lo_open=True)
+        and in_range(q["ke_threshold"], 0, lo_open=True)
+        and integer(q["max_steps"])
+        and in_range(q["max_steps"], 1)
+    ):
+        return False
+    if "thermostat" in q and q["thermostat"] not in ("langevin", "viscous"):
+        return False
+    for k in ("check_every", "thermo_every", "tasks"):
+        if k in q and not (integer(q[k]) and in_range(q[k], 1)):
+            return False
+    if "balance_tol" in q and not in_range(q["balance_tol"], 0, 0.1, lo_open=True):
+        return False
+    sw = c["sweeps"]
+    if not isinstance(sw, dict) or not sw:
+        return False
+    for v in sw.values():
+        if not isinstance(v, dict) or set(v) != {"D_size", "D_cohesion"}:
+            return False
+        for k in ("D_size", "D_cohesion"):
+            lst = v[k]
+            if not isinstance(lst, list) or not lst or not all(in_range(x, 0, 1) for x in lst):
+                return False
+            if len({num(x) for x in lst}) != len(lst):
+                return False
+    seeds = c["seeds"]
+    if not isinstance(seeds, list) or not seeds or not all(integer(x) and in_range(x, 0) for x in seeds):
+        return False
+    return len({num(x) for x in seeds}) == len(seeds)
+
+
+VALUES = st.one_of(
+    st.integers(-5, 2000),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.sampled_from(
+        [
+            0,
+            1,
+            4,
+            0.5,
+            1.0,
+            1.5,
+            -1,
+            1e-3,
+            2e-3,
+            3e-3,
+            0.1,
+            "1.0e5",
+            "4",
+            "abc",
+            None,
+            True,
+            [],
+            [0.5],
+            [0.5, 0.5],
+            [1, 2],
+            [-1],
+            {},
+            "langevin",
+            "viscous",
+            "nose",
+        ]
+    ),
+)
+
+
+def paths(node, prefix=()):
+    yield prefix
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield from paths(v, (*prefix, k))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield from paths(v, (*prefix, i))
+
+
+@st.composite
+def configs(draw):
+    cfg = copy.deepcopy(BASE)
+    if draw(st.booleans()):
+        key = draw(st.sampled_from(["balance_tol", "thermostat", "tasks", "check_every"]))
+        cfg["protocol"][key] = copy.deepcopy(draw(VALUES))
+    for _ in range(draw(st.integers(0, 2))):
+        all_paths = [p for p in paths(cfg) if p]
+        path = draw(st.sampled_from(all_paths))
+        node = cfg
+        for k in path[:-1]:
+            node = node[k]
+        action = draw(st.sampled_from(["set", "set", "delete", "add"]))
+        if action == "set":
+            node[path[-1]] = copy.deepcopy(draw(VALUES))
+        elif action == "delete" and isinstance(node, dict):
+            del node[path[-1]]
+        elif isinstance(node, dict):
+            node["unknown_key"] = 1
+    return cfg
+
+
+@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(configs())
+def test_validation_matches_oracle(cfg):
+    expected = oracle(copy.deepcopy(cfg))
+    try:
+        validate(copy.deepcopy(cfg), SCHEMA)
+        accepted = True
+    except ConfigError as err:
+        accepted = False
+        assert str(err).startswith("config key"), str(err)
+    assert accepted == expected, cfg
+    if accepted:  # integer fields are handed on as int
+        out = validate(copy.deepcopy(cfg), SCHEMA)
+        assert all(isinstance(s, int) for s in out["seeds"])
+        assert isinstance(out["system"]["rows"], int) and isinstance(out["protocol"]["max_steps"], int)
