@@ -78,8 +78,12 @@ def render(
     pairs_dump: str,
     summary_file: str,
     skin: float = 0.3,
+    restart_file: str | None = None,
+    checkpoint_pattern: str | None = None,
 ) -> str:
-    """The complete LAMMPS input text for one case."""
+    """The complete LAMMPS input text for one case; ``restart_file`` resumes from a
+    checkpoint, ``checkpoint_pattern`` (``dir/ckpt.*``) writes them every
+    ``protocol.checkpoint_every`` steps."""
     n_terms, lines = pair_coefficients(packing.R_A, packing.R_B, physics, case.D_cohesion)
     return (
         _environment()
@@ -108,6 +112,9 @@ def render(
             thermo_every=protocol.thermo_every,
             max_steps=protocol.max_steps,
             ke_blowup=ke_blowup_bound(packing, physics, case.D_cohesion),
+            restart_file=restart_file,
+            checkpoint_pattern=checkpoint_pattern,
+            checkpoint_every=protocol.checkpoint_every,
         )
     )
 

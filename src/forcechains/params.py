@@ -100,6 +100,7 @@ class Protocol:
     balance_tol: float = 1.0e-4
     thermostat: str = "langevin"
     thermo_every: int = 1000
+    checkpoint_every: int = 100_000
 
     def as_dict(self) -> dict:
         return asdict(self)

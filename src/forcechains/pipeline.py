@@ -21,8 +21,8 @@ from .lammps_input import render
 from .lattice import Packing, build_packing, write_data_file
 from .order import mean_hexatic
 from .params import Case, Physics, Protocol, System
-from .rdf import rdf
-from .state import atomic_write_netcdf, build_state
+from .rdf import bin_centres, rdf
+from .state import atomic_write_netcdf, build_state, failed_state
 
 
 def project_version() -> str:
@@ -56,6 +56,42 @@ def make_packing(system: System, case: Case, data_file: str | Path, meta_file: s
     Path(meta_file).write_text(json.dumps(meta, indent=1))
 
 
+FAILED_DUMP = "# FAILED: this case did not produce a state; see run.json\n"
+
+
+def _checkpoint_key(system: System, physics: Physics, protocol: Protocol, case: Case, tasks: int) -> str:
+    """What a checkpoint must share with a run to be resumed by it: everything but the
+    step budget and output cadence (raising max_steps continues a run)."""
+    import hashlib
+    from dataclasses import asdict
+
+    proto = {
+        k: v
+        for k, v in asdict(protocol).items()
+        if k not in ("max_steps", "thermo_every", "checkpoint_every")
+    }
+    blob = json.dumps(
+        {
+            "system": asdict(system),
+            "physics": asdict(physics),
+            "protocol": proto,
+            "case": asdict(case),
+            "tasks": tasks,
+            "code": code_fingerprint("simulate"),
+        },
+        sort_keys=True,
+    )
+    return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def _checkpoints(directory: Path, key: str) -> list[Path]:
+    """Restart files of ``directory`` usable for ``key``, newest first."""
+    if not (directory / "key").exists() or (directory / "key").read_text() != key:
+        return []
+    files = [f for f in directory.glob("ckpt.*") if f.suffix[1:].isdigit() and f.stat().st_size > 0]
+    return sorted(files, key=lambda f: int(f.suffix[1:]), reverse=True)
+
+
 def simulate(
     system: System,
     physics: Physics,
@@ -70,52 +106,94 @@ def simulate(
     log_file: str | Path,
     tasks: int = 1,
     packing: Packing | None = None,
+    checkpoint_dir: str | Path | None = None,
+    on_failure: str = "raise",
 ) -> dict:
-    """Run the LAMMPS compression of one case in a scratch directory, then move its
-    outputs into place (the run record last, so it marks a complete run).
+    """Run the LAMMPS compression of one case, then move its outputs into place (the
+    run record last, so that it marks a complete run).
 
-    ``packing`` overrides the lattice of ``system`` (tests of hand-built geometries);
-    it must be the packing that ``data_file`` holds.
+    The scratch directory sits beside ``run_file`` so every move is an atomic rename.
+    With ``checkpoint_dir`` LAMMPS writes restart files every
+    ``protocol.checkpoint_every`` steps, and a later call with the same parameters
+    (``max_steps`` may grow) resumes from the newest readable one. Checkpoints are removed
+    once the case converged. ``on_failure = "record"`` turns a LAMMPS failure into a run
+    record with ``failed = 1`` and its reason (the sweep goes on); ``"raise"`` raises
+    :class:`engine.SimulationError`. ``packing`` overrides the lattice of ``system`` (tests
+    of hand-built geometries); it must be the packing ``data_file`` holds.
     """
     packing = packing or build_packing(system, case.D_size, case.seed)
-    with tempfile.TemporaryDirectory(prefix="forcechains-") as tmp:
+    out_dir = Path(run_file).parent
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for stale in out_dir.glob(".simulate-*"):  # scratch of a killed run: never a result
+        shutil.rmtree(stale, ignore_errors=True)
+    ckpt = Path(checkpoint_dir).resolve() if checkpoint_dir and protocol.checkpoint_every else None
+    key = _checkpoint_key(system, physics, protocol, case, tasks)
+    candidates = _checkpoints(ckpt, key) if ckpt else []
+    if ckpt:
+        if not candidates and ckpt.exists():
+            shutil.rmtree(ckpt)
+        ckpt.mkdir(parents=True, exist_ok=True)
+        (ckpt / "key").write_text(key)
+    with tempfile.TemporaryDirectory(prefix=".simulate-", dir=out_dir) as tmp:
         work = Path(tmp)
         shutil.copy(data_file, work / "in.data")
-        text = render(
-            case,
-            packing,
-            physics,
-            protocol,
-            data_file="in.data",
-            atoms_dump="atoms.dump",
-            pairs_dump="pairs.dump",
-            summary_file="summary.json",
-        )
-        (work / "in.lmp").write_text(text)
         t0 = time.perf_counter()
-        try:
-            engine.run("in.lmp", "log.lammps", cwd=work, tasks=tasks, label=case.name)
-        finally:
-            if (work / "log.lammps").exists():
-                Path(log_file).parent.mkdir(parents=True, exist_ok=True)
-                shutil.copy(work / "log.lammps", log_file)
+        error: engine.SimulationError | None = None
+        for restart in [*candidates, None]:
+            text = render(
+                case,
+                packing,
+                physics,
+                protocol,
+                data_file="in.data",
+                atoms_dump="atoms.dump",
+                pairs_dump="pairs.dump",
+                summary_file="summary.json",
+                restart_file=str(restart) if restart else None,
+                checkpoint_pattern=str(ckpt / "ckpt.*") if ckpt else None,
+            )
+            (work / "in.lmp").write_text(text)
+            try:
+                engine.run("in.lmp", "log.lammps", cwd=work, tasks=tasks, label=case.name)
+                error = None
+                break
+            except engine.SimulationError as err:
+                error = err
+                if restart is not None and "restart" in str(err).lower():
+                    restart.unlink()  # unreadable (cut short by a kill): try the previous one
+                    continue
+                break
+            finally:
+                if (work / "log.lammps").exists():
+                    Path(log_file).parent.mkdir(parents=True, exist_ok=True)
+                    shutil.copy(work / "log.lammps", log_file)
         seconds = time.perf_counter() - t0
-        from .readers import read_summary
-
-        run = read_summary(work / "summary.json")
-        run.update(
+        meta = dict(
             wall_seconds=seconds,
             max_steps=protocol.max_steps,
             tasks=tasks,
             lammps_version=engine.lammps_version(),
             project_version=project_version(),
+            resumed_from_step=int(restart.suffix[1:]) if restart else 0,
         )
+        if error is not None:
+            if ckpt:
+                shutil.rmtree(ckpt, ignore_errors=True)
+            if on_failure != "record":
+                raise error
+            run = {"failed": 1, "reason": str(error), "done": 0, "steps": -1, **meta}
+            for name in ("atoms.dump", "pairs.dump"):
+                (work / name).write_text(FAILED_DUMP)
+        else:
+            from .readers import read_summary
+
+            run = {"failed": 0, "reason": "", **read_summary(work / "summary.json"), **meta}
+            if ckpt and run["done"]:
+                shutil.rmtree(ckpt, ignore_errors=True)
         for src, dst in (("in.lmp", input_file), ("atoms.dump", atoms_dump), ("pairs.dump", pairs_dump)):
-            Path(dst).parent.mkdir(parents=True, exist_ok=True)
-            shutil.move(work / src, dst)
-        tmp_run = Path(f"{run_file}.tmp")
-        tmp_run.write_text(json.dumps(run, indent=1))
-        os.replace(tmp_run, run_file)
+            os.replace(work / src, dst)
+        (work / "run.json").write_text(json.dumps(run, indent=1))
+        os.replace(work / "run.json", run_file)
     return run
 
 
@@ -140,7 +218,10 @@ def extract(
         "lammps_version": run.get("lammps_version", ""),
         "project_version": run.get("project_version", ""),
     }
-    ds = build_state(atoms_dump, pairs_dump, run, attrs, stress_tol=stress_tol)
+    if run.get("failed"):
+        ds = failed_state(run, attrs)
+    else:
+        ds = build_state(atoms_dump, pairs_dump, run, attrs, stress_tol=stress_tol)
     atomic_write_netcdf(ds, state_file)
     return ds
 
@@ -157,6 +238,21 @@ def chains(
     """Force chains of one case → JSON summary and the graph (GraphML, before/after)."""
     import networkx as nx
 
+    with xr.open_dataset(state_file) as ds:
+        failed = bool(ds.attrs.get("failed", 0))
+    if failed:
+        summary = {
+            k: float("nan")
+            for k in ("N_F", "n_chains", "largest_chain", "n_nodes_before_pruning", "fraction_tension")
+        }
+        summary.update(
+            chain_sizes=[], min_chain_size=min_size, tie_tol=tie_tol, edge_mean=edge_mean, failed=1
+        )
+        nx.write_graphml(nx.Graph(), f"{graph_file}.tmp")
+        os.replace(f"{graph_file}.tmp", graph_file)
+        Path(f"{out_file}.tmp").write_text(json.dumps(summary, indent=1))
+        os.replace(f"{out_file}.tmp", out_file)
+        return summary
     with xr.open_dataset(state_file) as ds:
         res = force_chains(
             ds["id"].values,
@@ -196,10 +292,14 @@ def chains(
 def radial_distribution(state_file: str | Path, out_file: str | Path, *, r_max: float, dr: float) -> None:
     """g(r) of one case → netCDF with coordinate r."""
     with xr.open_dataset(state_file) as ds:
-        x, y, Lx, H = ds["x"].values, ds["y"].values, ds.attrs["Lx"], ds.attrs["y_indenter"]
-        r, g = rdf(x, y, Lx, H, r_max=r_max, dr=dr)
         a = ds.attrs["lattice_spacing"]
-        psi6 = mean_hexatic(x, y, Lx, H)
+        if ds.attrs.get("failed", 0):
+            r = bin_centres(r_max, dr)
+            g, psi6 = np.full(r.size, np.nan), float("nan")
+        else:
+            x, y, Lx, H = ds["x"].values, ds["y"].values, ds.attrs["Lx"], ds.attrs["y_indenter"]
+            r, g = rdf(x, y, Lx, H, r_max=r_max, dr=dr)
+            psi6 = mean_hexatic(x, y, Lx, H)
     out = xr.Dataset({"g_r": ("r", g)}, coords={"r": r})
     out["r"].attrs.update(units="d", description="centre distance")
     out["g_r"].attrs.update(units="1", description="radial distribution of grain centres (2D)")

@@ -13,6 +13,17 @@ from __future__ import annotations
 import numpy as np
 
 
+def bin_edges(r_max: float, dr: float) -> np.ndarray:
+    """Edges of the g(r) histogram: 0, dr, 2 dr, ... up to r_max."""
+    return np.arange(0.0, r_max + 0.5 * dr, dr)
+
+
+def bin_centres(r_max: float, dr: float) -> np.ndarray:
+    """Centres of the g(r) bins (the ``r`` coordinate)."""
+    e = bin_edges(r_max, dr)
+    return 0.5 * (e[1:] + e[:-1])
+
+
 def rdf(
     x: np.ndarray, y: np.ndarray, Lx: float, H: float, r_max: float = 5.0, dr: float = 0.02
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -30,7 +41,7 @@ def rdf(
         raise ValueError(
             f"rdf r_max = {r_max}: no grain is farther than r_max from wall and indenter (H = {H})"
         )
-    edges = np.arange(0.0, r_max + 0.5 * dr, dr)
+    edges = bin_edges(r_max, dr)
     counts = np.zeros(edges.size - 1)
     for k in np.flatnonzero(ref):
         dx = x - x[k]

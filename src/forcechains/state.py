@@ -36,6 +36,62 @@ def atomic_write_netcdf(ds: xr.Dataset, path: str | Path) -> None:
         raise
 
 
+def failed_state(run: dict, attrs: dict) -> xr.Dataset:
+    """The state of a case whose simulation failed: no particles, no pairs, every
+    measurement NaN, ``converged = 0``, ``failed = 1`` and LAMMPS' reason."""
+    ds = xr.Dataset(
+        {
+            name: (dim, np.array([], dtype=dtype))
+            for name, dim, dtype in (
+                ("id", "particle", np.int64),
+                ("type", "particle", np.int32),
+                ("radius", "particle", float),
+                ("x", "particle", float),
+                ("y", "particle", float),
+                ("sigma_xx", "particle", float),
+                ("sigma_yy", "particle", float),
+                ("sigma_xy", "particle", float),
+                ("pair_i", "pair", np.int64),
+                ("pair_j", "pair", np.int64),
+                ("distance", "pair", float),
+                ("force", "pair", float),
+            )
+        }
+    )
+    ds.attrs.update(attrs)
+    nan = float("nan")
+    ds.attrs.update(
+        {
+            k: nan
+            for k in (
+                "steps",
+                "ke_per_particle",
+                "indenter_load",
+                "indenter_reaction",
+                "wall_reaction",
+                "wall_residual",
+                "indenter_residual",
+                "y_indenter",
+                "indenter_tilt",
+                "indenter_x_drift",
+                "stress_balance_residual",
+                "stress_recompute_residual",
+                "grains_above_indenter",
+                "grains_below_wall",
+                "max_overlap",
+            )
+        }
+    )
+    ds.attrs.update(
+        wall_seconds=float(run.get("wall_seconds", nan)),
+        converged=0,
+        failed=1,
+        not_converged_reason=f"simulation failed: {run.get('reason', '')}",
+        pair_forces_from_law=0,
+    )
+    return ds
+
+
 def repair_pair_forces(pairs, atoms, attrs: dict, source) -> int:
     """Replace NaN pair forces by the contact law at the pair's distance; return how many.
 
@@ -199,6 +255,7 @@ def build_state(
         wall_seconds=float(run.get("wall_seconds", np.nan)),
         pair_forces_from_law=n_repaired,
         converged=int(converged),
+        failed=0,
         not_converged_reason="; ".join(reasons),
     )
     return ds

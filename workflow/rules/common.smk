@@ -65,6 +65,12 @@ def simulate_params(wildcards):
     )
 
 
+def checkpoint_dir(wildcards):
+    """Where a case's LAMMPS restart files live (not an output: they survive a failed or
+    killed job, and are removed once the case converged)."""
+    return f"results/{wildcards.vdir}checkpoints/{case_of(wildcards).name}"
+
+
 def case_attrs(wildcards):
     """Attributes stored in state.nc: case, physics and protocol values."""
     c = case_of(wildcards)

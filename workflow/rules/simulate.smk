@@ -18,5 +18,6 @@ rule simulate:
     params:
         code=code_fingerprint("simulate"),
         sim=simulate_params,
+        checkpoints=checkpoint_dir,
     script:
         "../scripts/simulate.py"

@@ -40,6 +40,8 @@ properties:
       thermostat: {enum: [langevin, viscous], default: langevin,
                    description: "langevin at T = 0, or viscous: the same drag m/damping without random numbers"}
       tasks: {type: integer, minimum: 1, default: 1, description: MPI ranks per LAMMPS run}
+      checkpoint_every: {type: integer, minimum: 0, default: 100000,
+                         description: "steps between LAMMPS restart files (0 = none); a rerun resumes from the last"}
   analysis:
     type: object
     additionalProperties: false

@@ -23,10 +23,14 @@ try:
         input_file=snakemake.output.lmp,
         log_file=snakemake.log.lammps,
         tasks=tasks,
+        checkpoint_dir=snakemake.params.checkpoints,
+        on_failure="record",
     )
 except SimulationError as err:
     log.error("%s", err)
     raise
+if run["failed"]:
+    log.error("%s failed and is recorded as failed: %s", case.name, run["reason"])
 log.info(
     "%s: %d steps, %.1f s, converged criterion=%s", case.name, run["steps"], run["wall_seconds"], run["done"]
 )

@@ -1,0 +1,154 @@
+"""Faults: failures recorded not lost, checkpoints resumed, kills leave nothing that
+looks complete, reruns are deterministic (real LAMMPS)."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from forcechains.dataset import assemble, load_case
+from forcechains.params import Case, Physics, Protocol, System
+from forcechains.pipeline import chains, extract, make_packing, radial_distribution, simulate
+
+pytestmark = pytest.mark.lammps
+SYSTEM = System(12, 12)
+ATTRS = {"K_rep": 1e5, "pressure": 4.0, "delta_cohesion": 0.01}
+
+
+def run(tmp, case, *, on_failure="raise", checkpoint=True, system=SYSTEM, **protocol):
+    tmp.mkdir(parents=True, exist_ok=True)
+    make_packing(system, case, tmp / "in.data", tmp / "packing.json")
+    proto = Protocol(
+        **{"timestep": 5e-4, "damping": 1.0, "thermostat": "viscous", "max_steps": 400_000, **protocol}
+    )
+    return simulate(
+        system,
+        Physics(),
+        proto,
+        case,
+        tmp / "in.data",
+        atoms_dump=tmp / "atoms.dump",
+        pairs_dump=tmp / "pairs.dump",
+        run_file=tmp / "run.json",
+        input_file=tmp / "in.lmp",
+        log_file=tmp / "log.lammps",
+        checkpoint_dir=(tmp / "ckpt") if checkpoint else None,
+        on_failure=on_failure,
+    )
+
+
+def downstream(tmp, case):
+    attrs = {**ATTRS, "D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed}
+    extract(
+        tmp / "atoms.dump",
+        tmp / "pairs.dump",
+        tmp / "run.json",
+        tmp / "packing.json",
+        tmp / "state.nc",
+        attrs,
+    )
+    chains(tmp / "state.nc", tmp / "chains.json", tmp / "chains.graphml", min_size=4, tie_tol=1e-3)
+    radial_distribution(tmp / "state.nc", tmp / "rdf.nc", r_max=3.0, dr=0.05)
+    return load_case(tmp / "state.nc", tmp / "chains.json", tmp / "rdf.nc")
+
+
+def test_failure_is_recorded_with_its_reason_and_flows_to_the_dataset(tmp_path):
+    """An unstable case (dt = 0.02) in record mode: run.json says failed with LAMMPS'
+    reason, the dumps are marked FAILED, state.nc has no particles and converged = 0,
+    N_F and g(r) are NaN, and the dataset shows the case as failed beside a good one."""
+    bad, good = Case(1.0, 1.0, 1), Case(1.0, 0.0, 1)
+    r = run(tmp_path / "bad", bad, on_failure="record", timestep=0.02, max_steps=20_000)
+    assert (
+        r["failed"] == 1
+        and "numerical instability" in r["reason"]
+        and "Dsize1.0_Dcoh1.0_seed1" in r["reason"]
+    )
+    assert (tmp_path / "bad" / "atoms.dump").read_text().startswith("# FAILED")
+    assert not (tmp_path / "bad" / "ckpt").exists()
+    rec_bad = downstream(tmp_path / "bad", bad)
+    run(tmp_path / "good", good)
+    rec_good = downstream(tmp_path / "good", good)
+    ds = assemble([rec_bad, rec_good])
+    b = ds.sel(D_size=1.0, D_cohesion=1.0, seed=1)
+    assert int(b["converged"]) == 0 and float(b["failed"]) == 1.0 and np.isnan(float(b["N_F"]))
+    assert "simulation failed" in str(b["not_converged_reason"].values)
+    assert np.all(np.isnan(b["g_r"].values))
+    g = ds.sel(D_size=1.0, D_cohesion=0.0, seed=1)
+    assert int(g["converged"]) == 1 and float(g["failed"]) == 0.0
+
+
+def test_raising_max_steps_resumes_from_the_checkpoint(tmp_path):
+    """A run stopped by max_steps keeps its checkpoints; the rerun with a larger budget
+    starts from the newest one and reaches the same equilibrium as an uninterrupted
+    run: same N_F; every load-bearing grain within 1e-4 d (measured 2.4e-5); indenter
+    height within 1e-5 d. The resumed run differs only in summation order once the
+    neighbour lists are rebuilt; rattlers (grains without contacts) carry no force and
+    may settle anywhere in their cage at KE < 1e-9 (measured up to 3e-3 d)."""
+    case = Case(0.1, 0.0, 1)
+    run(tmp_path / "ref", case, checkpoint=False)
+    ref_rec = downstream(tmp_path / "ref", case)
+    first = run(tmp_path / "res", case, max_steps=20_000, checkpoint_every=5_000)
+    assert first["done"] == 0 and sorted(p.name for p in (tmp_path / "res" / "ckpt").glob("ckpt.*"))[-1]
+    second = run(tmp_path / "res", case, checkpoint_every=5_000)
+    assert second["resumed_from_step"] == 20_000 and second["done"] == 1
+    assert "read_restart" in (tmp_path / "res" / "in.lmp").read_text()
+    assert not (tmp_path / "res" / "ckpt").exists()  # removed once converged
+    rec = downstream(tmp_path / "res", case)
+    assert rec["N_F"] == ref_rec["N_F"]
+    with (
+        xr.open_dataset(tmp_path / "ref" / "state.nc") as a,
+        xr.open_dataset(tmp_path / "res" / "state.nc") as b,
+    ):
+        d = np.hypot(a["x"].values - b["x"].values, a["y"].values - b["y"].values)
+        loaded = np.ones(d.size, bool)
+        for s in (a, b):
+            loaded &= np.isin(s["id"].values, np.concatenate([s["pair_i"].values, s["pair_j"].values]))
+        assert loaded.sum() > 0.8 * d.size
+        assert d[loaded].max() < 1e-4
+        assert abs(a.attrs["y_indenter"] - b.attrs["y_indenter"]) < 1e-5
+
+
+def test_checkpoint_of_other_parameters_is_not_resumed(tmp_path):
+    case = Case(0.1, 0.0, 1)
+    run(tmp_path, case, max_steps=10_000, checkpoint_every=5_000)
+    again = run(tmp_path, case, checkpoint_every=5_000, timestep=4e-4)  # different physics of time
+    assert again["resumed_from_step"] == 0 and again["done"] == 1
+
+
+KILL_SCRIPT = """
+import sys
+from pathlib import Path
+from tests.test_faults import run
+from forcechains.params import Case, System
+run(Path(sys.argv[1]), Case(1.0, 0.0, 2), checkpoint_every=2_000, system=System(20, 20))
+"""
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
+def test_killed_run_leaves_no_result_and_resumes(tmp_path, sig):
+    """Kill a compression after its first checkpoint: no run record (the mark of a
+    complete run) exists; the rerun resumes from the checkpoint and converges."""
+    work = tmp_path / "case"
+    proc = subprocess.Popen(
+        [sys.executable, "-c", KILL_SCRIPT, str(work)],
+        cwd=Path(__file__).resolve().parents[1],
+        start_new_session=True,
+    )
+    deadline = time.time() + 60
+    while time.time() < deadline and not list((work / "ckpt").glob("ckpt.*")):
+        time.sleep(0.05)
+    os.killpg(proc.pid, sig)
+    proc.wait(timeout=30)
+    assert not (work / "run.json").exists() and not (work / "atoms.dump").exists()
+    assert list((work / "ckpt").glob("ckpt.*"))
+    resumed = run(work, Case(1.0, 0.0, 2), checkpoint_every=2_000, system=System(20, 20))
+    assert resumed["resumed_from_step"] > 0 and resumed["done"] == 1
+    assert json.loads((work / "run.json").read_text())["failed"] == 0
+    assert not list(work.glob(".simulate-*"))  # the killed run's scratch directory is gone
