@@ -130,3 +130,13 @@ def test_shipped_configs_are_valid():
         assert variant_configs(cfg, SCHEMA)
     paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
     assert paper["system"]["sites_per_row"] * paper["system"]["rows"] == 10_000 and len(paper["seeds"]) >= 5
+
+
+def test_pressure_outside_the_small_overlap_model_is_refused(default_config):
+    """P = 4000 with K_rep = 1e5: the mean overlap P a/(sqrt(3) K) = 0.025 is over 1 % of
+    R_B = 0.45: refused with the reason and the largest allowed pressure."""
+    cfg = copy.deepcopy(default_config)
+    cfg["physics"]["pressure"] = 4000.0
+    check(cfg, "physics.pressure = 4000.0", "overlap", "allowed is pressure <=")
+    cfg["physics"]["pressure"] = 400.0  # 0.25 % of R_B: accepted
+    validate(cfg, SCHEMA)

@@ -110,7 +110,16 @@ def oracle(c) -> bool:
     seeds = c["seeds"]
     if not isinstance(seeds, list) or not seeds or not all(integer(x) and in_range(x, 0) for x in seeds):
         return False
-    return len({num(x) for x in seeds}) == len(seeds)
+    if len({num(x) for x in seeds}) != len(seeds):
+        return False
+    # small-overlap model: mean lattice overlap P a / (sqrt(3) K) <= 1 % of the small radius
+    P, K = num(p["pressure"]), num(p["K_rep"])
+    for sweep in sw.values():
+        for D in sweep["D_size"]:
+            D = num(D)
+            if P * (1 + 0.1 * D) / (math.sqrt(3) * K) > 0.01 * 0.5 * (1 - 0.1 * D):
+                return False
+    return True
 
 
 VALUES = st.one_of(

@@ -16,7 +16,7 @@ from typing import Any
 import jsonschema
 import yaml
 
-from .params import Case, Physics, Protocol, System
+from .params import Case, Physics, Protocol, System, radii
 
 
 class ConfigError(ValueError):
@@ -139,7 +139,34 @@ def validate(config: dict, schema_path: str | Path) -> dict:
         raise ConfigError(f"config key {_key(e.path)} = {e.instance!r}: allowed is {_allowed(e)}")
     _fill_defaults(config, schema)
     _integers_as_int(config, schema)
+    check_physics(config)
     return config
+
+
+#: Largest mean contact overlap accepted, as a fraction of the smallest radius.
+MAX_MEAN_OVERLAP = 0.01
+
+
+def check_physics(config: dict) -> None:
+    """Refuse loads outside the small-overlap contact model, with the reason.
+
+    In the triangular lattice each contact carries F = P a / sqrt(3), so the mean
+    overlap is F / K_rep; it must stay below MAX_MEAN_OVERLAP of the smallest radius
+    (force chains carry several times the mean).
+    """
+    P, K = config["physics"]["pressure"], config["physics"]["K_rep"]
+    sizes = [d for sw in config["sweeps"].values() for d in sw["D_size"]]
+    for D in sorted(set(sizes)):
+        R_A, R_B = radii(D)
+        overlap = P * 2 * R_A / (math.sqrt(3) * K)
+        if overlap > MAX_MEAN_OVERLAP * R_B:
+            limit = MAX_MEAN_OVERLAP * R_B * math.sqrt(3) * K / (2 * R_A)
+            raise ConfigError(
+                f"config key physics.pressure = {P!r} with physics.K_rep = {K!r}: at D_size = {D} the mean "
+                f"contact overlap P a / (sqrt(3) K_rep) = {overlap:.3g} exceeds {MAX_MEAN_OVERLAP:.0%} of "
+                f"the smallest radius {R_B:g}, outside the small-overlap contact model; "
+                f"allowed is pressure <= {limit:.4g}"
+            )
 
 
 def cases(config: dict) -> list[Case]:

@@ -30,6 +30,7 @@ SCALARS = {
     "indenter_x_drift": ("largest x displacement of an indenter particle", "d"),
     "indenter_tilt": ("spread of indenter particle heights", "d"),
     "grains_outside": ("grains above the indenter or below the wall at the end", "1"),
+    "max_overlap": ("largest pair overlap / smaller radius", "1"),
     "failed": ("1 = the simulation failed (no state), 0 = it ran", "1"),
     "psi6": ("mean hexatic order |psi_6| of interior grains (1 = triangular lattice)", "1"),
 }
@@ -131,6 +132,7 @@ def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | P
         "stress_recompute_residual",
         "indenter_x_drift",
         "indenter_tilt",
+        "max_overlap",
     ):
         rec[k] = float(a[k])
     rec["grains_outside"] = float(a["grains_above_indenter"] + a["grains_below_wall"])

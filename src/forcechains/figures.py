@@ -250,6 +250,10 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
         a2.set_yscale("log")
         a2.set_xlabel("grains per case")
         a2.set_ylabel(r"seed-to-seed std of $N_F$")
+        sizes = sorted(set(int(n) for n in df["n_grains"]))
+        for ax in (a1, a2):
+            ax.set_xticks(sizes, [str(n) for n in sizes])
+            ax.minorticks_off()
         a2.set_title("seed spread", fontsize=9)
     else:
         fig, a1 = plt.subplots(figsize=(max(5, 0.9 * ds.sizes["variant"] + 2), 3.8))

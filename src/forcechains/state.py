@@ -125,6 +125,9 @@ def repair_pair_forces(pairs, atoms, attrs: dict, source) -> int:
 
 #: Recomputing sigma from the pair list must reproduce LAMMPS to this (relative).
 RECOMPUTE_TOL = 1e-8
+#: Largest overlap (R_i + R_j - r) / min(R_i, R_j) of a converged state: beyond it the
+#: small-overlap contact model does not hold.
+MAX_OVERLAP = 0.05
 
 
 def build_state(
@@ -177,8 +180,15 @@ def build_state(
         float(atoms["c_st[2]"].sum()), float(attrs.get("pressure", np.nan)), Lx, y_ind
     )
 
+    radius = dict(zip(grains["id"].to_numpy(), grains["v_radius"].to_numpy(), strict=True))
+    Ri = np.array([radius[int(i)] for i in gg["c_pa[1]"]])
+    Rj = np.array([radius[int(j)] for j in gg["c_pa[2]"]])
+    overlap = (Ri + Rj - gg["c_pl[1]"].to_numpy()) / np.minimum(Ri, Rj) if len(gg) else np.zeros(1)
+    max_overlap = float(max(overlap.max(), 0.0))
+
     converged = (
-        bool(run["done"])
+        max_overlap < MAX_OVERLAP
+        and bool(run["done"])
         and n_above == 0
         and n_below == 0
         and indenter_tilt == 0.0
@@ -197,6 +207,8 @@ def build_state(
         reasons.append(f"indenter moved in x by {indenter_x_drift:.3g}")
     if not balance < stress_tol:
         reasons.append(f"stress balance residual {balance:.3g} >= {stress_tol}")
+    if not max_overlap < MAX_OVERLAP:
+        reasons.append(f"largest overlap {max_overlap:.3g} of a radius exceeds {MAX_OVERLAP}")
     if not recompute < RECOMPUTE_TOL:
         reasons.append(f"stress from forces differs from LAMMPS by {recompute:.3g}")
 
@@ -250,6 +262,7 @@ def build_state(
         stress_balance_residual=balance,
         stress_tol=stress_tol,
         stress_recompute_residual=recompute,
+        max_overlap=max_overlap,
         grains_above_indenter=n_above,
         grains_below_wall=n_below,
         wall_seconds=float(run.get("wall_seconds", np.nan)),
