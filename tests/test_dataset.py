@@ -39,3 +39,50 @@ def test_refuses_mixed_physics():
         assemble([record(0.0, 0.0, 1, 0.0), record(1.0, 0.0, 1, 0.1, K=2e5)])
     with pytest.raises(AggregationError, match="no cases"):
         assemble([])
+
+
+def test_refuses_mixed_protocol_and_cohesive_range():
+    a, b = record(0.0, 0.0, 1, 0.0), record(1.0, 0.0, 1, 0.1)
+    a["attrs"]["protocol_timestep"], b["attrs"]["protocol_timestep"] = 5e-4, 1e-4
+    with pytest.raises(AggregationError, match="protocol_timestep"):
+        assemble([a, b])
+    c, d = record(1.0, 0.5, 1, 0.1), record(1.0, 1.0, 1, 0.1)
+    c["attrs"]["delta_cohesion"], d["attrs"]["delta_cohesion"] = 0.01, 0.02
+    with pytest.raises(AggregationError, match="delta_cohesion"):
+        assemble([c, d])
+    e = record(0.0, 0.0, 1, 0.0)
+    e["attrs"]["delta_cohesion"] = 0.02  # irrelevant without cohesion: accepted
+    assemble([e, c])
+
+
+def test_state_missing_a_variable_is_named(fixtures, tmp_path):
+    import xarray as xr
+
+    from forcechains.pipeline import chains, extract
+    from forcechains.readers import ReadError
+
+    attrs = {
+        "D_size": 1.0,
+        "D_cohesion": 0.5,
+        "seed": 7,
+        "K_rep": 1e5,
+        "pressure": 4.0,
+        "delta_cohesion": 0.01,
+    }
+    f = fixtures
+    extract(
+        f / "small_atoms.dump",
+        f / "small_pairs.dump",
+        f / "small_run.json",
+        f / "small_packing.json",
+        tmp_path / "state.nc",
+        attrs,
+    )
+    with xr.open_dataset(tmp_path / "state.nc") as ds:
+        ds.load().drop_vars("sigma_yy").to_netcdf(tmp_path / "broken.nc")
+    with pytest.raises(ReadError, match=r"broken.nc: state lacks variables \['sigma_yy'\]"):
+        chains(tmp_path / "broken.nc", tmp_path / "c.json", tmp_path / "g.graphml", min_size=4, tie_tol=1e-3)
+    assert not (tmp_path / "c.json").exists()
+    (tmp_path / "garbage.nc").write_text("not netcdf")
+    with pytest.raises(ReadError, match="garbage.nc: not a readable netCDF"):
+        chains(tmp_path / "garbage.nc", tmp_path / "c.json", tmp_path / "g.graphml", min_size=4, tie_tol=1e-3)

@@ -12,6 +12,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from .state import open_state
+
 #: variable -> (description, units), scalar per case
 SCALARS = {
     "N_F": ("fraction of grains in force chains", "1"),
@@ -54,12 +56,16 @@ def assemble(
     """
     if not cases:
         raise AggregationError("no cases to aggregate")
-    for key in physics_keys:
-        values = {c["attrs"].get(key) for c in cases}
+    keys = set(physics_keys) | {
+        k for c in cases for k in c["attrs"] if k.startswith(("protocol_", "system_"))
+    }
+    for key in sorted(keys):
+        values = {str(c["attrs"].get(key)) for c in cases}
         if len(values) > 1:
-            raise AggregationError(
-                f"cases disagree on {key}: {sorted(map(str, values))}; run them as separate sweeps"
-            )
+            raise AggregationError(f"cases disagree on {key}: {sorted(values)}; run them as separate sweeps")
+    cohesive = {str(c["attrs"].get("delta_cohesion")) for c in cases if c["D_cohesion"] > 0}
+    if len(cohesive) > 1:
+        raise AggregationError(f"cohesive cases disagree on delta_cohesion: {sorted(cohesive)}")
     r = np.asarray(cases[0]["r"])
     for c in cases:
         if not np.array_equal(np.asarray(c["r"]), r):
@@ -106,7 +112,8 @@ def assemble(
 def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | Path) -> dict:
     """Read one case's outputs into the record ``assemble`` takes."""
     chains = json.loads(Path(chains_file).read_text())
-    with xr.open_dataset(state_file) as st, xr.open_dataset(rdf_file) as rd:
+    st = open_state(state_file)
+    with xr.open_dataset(rdf_file) as rd:
         a = dict(st.attrs)
         rec = {
             "name": Path(state_file).parent.name,

@@ -22,7 +22,7 @@ from .lattice import Packing, build_packing, write_data_file
 from .order import mean_hexatic
 from .params import Case, Physics, Protocol, System
 from .rdf import bin_centres, rdf
-from .state import atomic_write_netcdf, build_state, failed_state
+from .state import atomic_write_netcdf, build_state, failed_state, open_state
 
 
 def project_version() -> str:
@@ -38,6 +38,19 @@ def project_version() -> str:
         return out.stdout.strip() or __version__
     except (OSError, subprocess.CalledProcessError):
         return __version__
+
+
+def provenance(attrs: dict) -> dict:
+    """What identifies where a per-case result came from (copied from its state)."""
+    keys = ("project_version", "lammps_version", "params_hash", "D_size", "D_cohesion", "seed")
+    return {k: (attrs[k].item() if hasattr(attrs[k], "item") else attrs[k]) for k in keys if k in attrs}
+
+
+def params_hash(params: dict) -> str:
+    """SHA-256 (16 hex digits) of a case's complete parameters (canonical JSON)."""
+    import hashlib
+
+    return hashlib.sha256(json.dumps(params, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
 def make_packing(system: System, case: Case, data_file: str | Path, meta_file: str | Path) -> None:
@@ -217,6 +230,7 @@ def extract(
         "R_B": meta["R_B"],
         "lammps_version": run.get("lammps_version", ""),
         "project_version": run.get("project_version", ""),
+        "params_hash": params_hash(attrs),
     }
     if run.get("failed"):
         ds = failed_state(run, attrs)
@@ -238,9 +252,8 @@ def chains(
     """Force chains of one case → JSON summary and the graph (GraphML, before/after)."""
     import networkx as nx
 
-    with xr.open_dataset(state_file) as ds:
-        failed = bool(ds.attrs.get("failed", 0))
-    if failed:
+    ds = open_state(state_file)
+    if ds.attrs.get("failed", 0):
         summary = {
             k: float("nan")
             for k in ("N_F", "n_chains", "largest_chain", "n_nodes_before_pruning", "fraction_tension")
@@ -253,19 +266,18 @@ def chains(
         Path(f"{out_file}.tmp").write_text(json.dumps(summary, indent=1))
         os.replace(f"{out_file}.tmp", out_file)
         return summary
-    with xr.open_dataset(state_file) as ds:
-        res = force_chains(
-            ds["id"].values,
-            ds["sigma_yy"].values,
-            ds["pair_i"].values,
-            ds["pair_j"].values,
-            ds["force"].values,
-            min_size=min_size,
-            tie_tol=tie_tol,
-            edge_mean=edge_mean,
-        )
-        n_tension = int(np.count_nonzero(res.normalized_stress < 0))
-        n = int(ds.sizes["particle"])
+    res = force_chains(
+        ds["id"].values,
+        ds["sigma_yy"].values,
+        ds["pair_i"].values,
+        ds["pair_j"].values,
+        ds["force"].values,
+        min_size=min_size,
+        tie_tol=tie_tol,
+        edge_mean=edge_mean,
+    )
+    n_tension = int(np.count_nonzero(res.normalized_stress < 0))
+    n = int(ds.sizes["particle"])
     summary = {
         "N_F": res.N_F,
         "n_chains": res.n_chains,
@@ -276,6 +288,7 @@ def chains(
         "min_chain_size": min_size,
         "tie_tol": tie_tol,
         "edge_mean": edge_mean,
+        **provenance(ds.attrs),
     }
     g = nx.Graph()
     g.add_nodes_from((n, {**d, "kept": int(n in res.graph)}) for n, d in res.graph_before.nodes(data=True))
@@ -291,19 +304,19 @@ def chains(
 
 def radial_distribution(state_file: str | Path, out_file: str | Path, *, r_max: float, dr: float) -> None:
     """g(r) of one case → netCDF with coordinate r."""
-    with xr.open_dataset(state_file) as ds:
-        a = ds.attrs["lattice_spacing"]
-        if ds.attrs.get("failed", 0):
-            r = bin_centres(r_max, dr)
-            g, psi6 = np.full(r.size, np.nan), float("nan")
-        else:
-            x, y, Lx, H = ds["x"].values, ds["y"].values, ds.attrs["Lx"], ds.attrs["y_indenter"]
-            r, g = rdf(x, y, Lx, H, r_max=r_max, dr=dr)
-            psi6 = mean_hexatic(x, y, Lx, H)
+    ds = open_state(state_file)
+    a = ds.attrs["lattice_spacing"]
+    if ds.attrs.get("failed", 0):
+        r = bin_centres(r_max, dr)
+        g, psi6 = np.full(r.size, np.nan), float("nan")
+    else:
+        x, y, Lx, H = ds["x"].values, ds["y"].values, ds.attrs["Lx"], ds.attrs["y_indenter"]
+        r, g = rdf(x, y, Lx, H, r_max=r_max, dr=dr)
+        psi6 = mean_hexatic(x, y, Lx, H)
     out = xr.Dataset({"g_r": ("r", g)}, coords={"r": r})
     out["r"].attrs.update(units="d", description="centre distance")
     out["g_r"].attrs.update(units="1", description="radial distribution of grain centres (2D)")
-    out.attrs.update(lattice_spacing=a, psi6=psi6)
+    out.attrs.update(lattice_spacing=a, psi6=psi6, **provenance(ds.attrs))
     atomic_write_netcdf(out, out_file)
 
 

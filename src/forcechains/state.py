@@ -36,6 +36,49 @@ def atomic_write_netcdf(ds: xr.Dataset, path: str | Path) -> None:
         raise
 
 
+#: What every state.nc holds (the data contract).
+STATE_VARIABLES = (
+    "id",
+    "type",
+    "radius",
+    "x",
+    "y",
+    "sigma_xx",
+    "sigma_yy",
+    "sigma_xy",
+    "pair_i",
+    "pair_j",
+    "force",
+)
+STATE_ATTRS = (
+    "D_size",
+    "D_cohesion",
+    "seed",
+    "K_rep",
+    "pressure",
+    "converged",
+    "steps",
+    "Lx",
+    "y_indenter",
+    "lattice_spacing",
+)
+
+
+def open_state(path: str | Path) -> xr.Dataset:
+    """Load a state.nc, checking the contract: raises ReadError naming the file and
+    every missing variable or attribute."""
+    try:
+        with xr.open_dataset(path) as ds:
+            ds = ds.load()
+    except (OSError, ValueError) as err:
+        raise ReadError(f"{path}: not a readable netCDF state ({err})") from err
+    missing = [v for v in STATE_VARIABLES if v not in ds]
+    missing_attrs = [a for a in STATE_ATTRS if a not in ds.attrs]
+    if missing or missing_attrs:
+        raise ReadError(f"{path}: state lacks variables {missing} and attributes {missing_attrs}")
+    return ds
+
+
 def failed_state(run: dict, attrs: dict) -> xr.Dataset:
     """The state of a case whose simulation failed: no particles, no pairs, every
     measurement NaN, ``converged = 0``, ``failed = 1`` and LAMMPS' reason."""
