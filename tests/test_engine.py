@@ -104,3 +104,12 @@ def test_viscous_equals_langevin_at_zero_temperature(tmp_path):
     assert r1["steps"] == r2["steps"] == 5000
     assert np.abs(d1["y"].values - d2["y"].values).max() < 1e-12
     assert np.abs(d1["sigma_yy"].values - d2["sigma_yy"].values).max() < 1e-9 * np.abs(d1["sigma_yy"]).max()
+
+
+def test_lammps_error_in_the_log_names_the_case_and_the_line(tmp_path):
+    """An input LAMMPS rejects: SimulationError carries LAMMPS' ERROR line."""
+    from forcechains import engine
+
+    (tmp_path / "bad.lmp").write_text("units lj\nfix oops all nonsense_style 1\n")
+    with pytest.raises(SimulationError, match=r"case demo: ERROR.*(nonsense_style|Unrecognized)"):
+        engine.run("bad.lmp", "log.lammps", cwd=tmp_path, label="demo")

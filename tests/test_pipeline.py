@@ -75,6 +75,19 @@ def test_dataset(workdir):
     for stem in stems:
         for ext in ("png", "pdf"):
             assert (workdir / "results" / "figures" / f"{stem}.{ext}").stat().st_size > 1000
+    from PIL import Image
+
+    info = Image.open(workdir / "results" / "figures" / "fig4_1_nf_vs_disorder.png").info
+    assert "project_version=" in info["Comment"] and "config_hash=" in info["Comment"]
+    with xr.open_dataset(workdir / "results" / "cases" / "Dsize1.0_Dcoh0.5_seed1" / "state.nc") as st:
+        for key in (
+            "project_version",
+            "lammps_version",
+            "params_hash",
+            "delta_cohesion",
+            "protocol_timestep",
+        ):
+            assert key in st.attrs, key
     claims = (workdir / "results" / "claims.md").read_text()
     assert "N_F = 0 at D_size = 0 (perfect lattice) | **holds**" in claims
     assert (workdir / "logs" / "simulate" / "Dsize1.0_Dcoh0.5_seed1.lammps.log").exists()
@@ -152,3 +165,45 @@ def test_a_study_config_runs_its_variants(workdir):
     assert (workdir / "results" / "figures" / "study_tinysize.png").stat().st_size > 1000
     # the main sweep of this workdir was not touched by the study
     assert (workdir / "results" / "forcechains.nc").exists()
+
+
+@pytest.mark.parametrize("sig", ["SIGTERM", "SIGKILL"])
+def test_killed_sweep_finishes_on_rerun_with_the_same_dataset(workdir, tmp_path, sig):
+    """Kill Snakemake and its LAMMPS children while a simulation runs: no case output
+    is left looking complete; after `snakemake --unlock` (needed after SIGKILL) the same
+    command finishes the sweep and the dataset equals the uninterrupted run's."""
+    import os
+    import signal
+    import time
+
+    wd = tmp_path / "killed"
+    wd.mkdir()
+    for item in ("Snakefile", "workflow", "config"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, wd / item)
+    shutil.copy(workdir / "tiny.yaml", wd / "tiny.yaml")
+    proc = subprocess.Popen(
+        [SNAKEMAKE, "--cores", "2", "--configfile", "tiny.yaml"],
+        cwd=wd,
+        start_new_session=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    deadline = time.time() + 120
+    while time.time() < deadline and not list(wd.glob("results/cases/*/.simulate-*")):
+        time.sleep(0.05)
+    time.sleep(0.5)
+    os.killpg(proc.pid, getattr(signal, sig))
+    proc.wait(timeout=60)
+    for case in (wd / "results" / "cases").iterdir():
+        if (case / "run.json").exists():
+            continue  # finished before the kill
+        assert not (case / "state.nc").exists() and not (case / "atoms.dump").exists()
+    smk(wd, "--unlock", "--configfile", "tiny.yaml")
+    smk(wd, "--configfile", "tiny.yaml")
+    with (
+        xr.open_dataset(workdir / "results" / "forcechains.nc") as a,
+        xr.open_dataset(wd / "results" / "forcechains.nc") as b,
+    ):
+        for v in ("N_F", "n_chains", "steps", "converged", "g_r", "y_indenter"):
+            assert np.array_equal(a[v].values, b[v].values, equal_nan=True), v

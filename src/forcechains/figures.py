@@ -24,13 +24,24 @@ from .params import radii  # noqa: E402
 HEX_PEAKS = (1.0, math.sqrt(3.0), 2.0, math.sqrt(7.0), 3.0)
 
 
-def save(fig: plt.Figure, stem: str | Path) -> list[Path]:
-    """Save as ``stem.png`` (200 dpi) and ``stem.pdf``; close the figure."""
+def save(fig: plt.Figure, stem: str | Path, provenance: dict | None = None) -> list[Path]:
+    """Save as ``stem.png`` (200 dpi) and ``stem.pdf``, each written to a temporary
+    name and renamed into place; ``provenance`` goes into the files' metadata."""
+    import os
+
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
-    paths = [stem.with_suffix(".png"), stem.with_suffix(".pdf")]
-    fig.savefig(paths[0], dpi=200, bbox_inches="tight")
-    fig.savefig(paths[1], bbox_inches="tight")
+    text = "; ".join(f"{k}={v}" for k, v in sorted((provenance or {}).items()))
+    paths = []
+    for ext, meta in (
+        ("png", {"Software": "forcechains", "Comment": text}),
+        ("pdf", {"Creator": "forcechains", "Subject": text}),
+    ):
+        final = stem.with_suffix(f".{ext}")
+        tmp = final.with_name(f".{final.name}.tmp")
+        fig.savefig(tmp, format=ext, dpi=200, bbox_inches="tight", metadata=meta)
+        os.replace(tmp, final)
+        paths.append(final)
     plt.close(fig)
     return paths
 

@@ -418,7 +418,11 @@ def make_figure(name: str, inputs: dict, output_png: str | Path, params: dict) -
         fig = fg.nf_vs_order(dataset())
     else:
         raise ValueError(f"figure {name!r}: unknown")
-    return fg.save(fig, stem)
+    prov = {"project_version": project_version(), "figure": name}
+    if "dataset" in inputs:
+        with xr.open_dataset(inputs["dataset"][0]) as ds:
+            prov.update({k: ds.attrs[k] for k in ("config_hash", "lammps_version") if k in ds.attrs})
+    return fg.save(fig, stem, prov)
 
 
 def write_claims(dataset_file: str | Path, out_file: str | Path) -> list:
