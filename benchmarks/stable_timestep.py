@@ -16,7 +16,7 @@ from pathlib import Path
 
 from forcechains.engine import SimulationError
 from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import make_packing, simulate
+from forcechains.pipeline import simulate_in
 
 CASES = [
     # label, D_size, D_cohesion, delta_cohesion
@@ -28,23 +28,11 @@ CASES = [
 
 
 def stable(D_size: float, D_cohesion: float, delta: float, dt: float, steps: int) -> bool:
-    system = System(20, 20)
-    case = Case(D_size, D_cohesion, 1)
+    protocol = Protocol(timestep=dt, damping=1.0, max_steps=steps, thermostat="viscous")
     with tempfile.TemporaryDirectory() as tmp:
-        t = Path(tmp)
-        make_packing(system, case, t / "in.data", t / "p.json")
         try:
-            simulate(
-                system,
-                Physics(delta_cohesion=delta),
-                Protocol(timestep=dt, damping=1.0, max_steps=steps, thermostat="viscous"),
-                case,
-                t / "in.data",
-                atoms_dump=t / "a.dump",
-                pairs_dump=t / "p.dump",
-                run_file=t / "run.json",
-                input_file=t / "in.lmp",
-                log_file=t / "log",
+            simulate_in(
+                tmp, System(20, 20), Physics(delta_cohesion=delta), protocol, Case(D_size, D_cohesion, 1)
             )
         except SimulationError:
             return False

@@ -78,3 +78,22 @@ def test_missing_cases_are_unchecked_and_markdown_lists_all():
     assert v["zero"] == UNCHECKED and v["rise"] == UNCHECKED
     md = to_markdown(check(ds), ds)
     assert md.count("\n| ") == 1 + 7  # header + one row per claim
+
+
+def test_figures_mark_unconverged_and_failed_cases():
+    """A not-converged case is a red cross at its value; a failed one (NaN) a red
+    triangle at N_F = 0; neither enters the mean line."""
+    import matplotlib
+
+    from forcechains.figures import nf_vs_disorder
+
+    matplotlib.use("Agg")
+    ds = dataset(**PAPER)
+    ds["converged"].loc[dict(D_size=0.05, D_cohesion=0.0, seed=1)] = 0
+    ds["converged"].loc[dict(D_size=1.0, D_cohesion=0.0, seed=2)] = 0
+    ds["N_F"].loc[dict(D_size=1.0, D_cohesion=0.0, seed=2)] = np.nan
+    ax = nf_vs_disorder(ds).axes[0]
+    labels = [c.get_label() for c in ax.collections]
+    assert "not converged (excluded)" in labels and "failed: no result (see dataset)" in labels
+    failed = ax.collections[labels.index("failed: no result (see dataset)")]
+    assert failed.get_offsets().tolist() == [[1.0, 0.0]]

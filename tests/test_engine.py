@@ -8,7 +8,7 @@ import pytest
 from forcechains.chains import force_chains
 from forcechains.engine import SimulationError
 from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import extract, make_packing, simulate
+from forcechains.pipeline import extract, simulate_in
 
 pytestmark = pytest.mark.lammps
 
@@ -19,18 +19,8 @@ SMALL = System(8, 8)
 
 
 def run_case(tmp_path, case, system=SMALL, **protocol):
-    make_packing(system, case, tmp_path / "in.data", tmp_path / "packing.json")
-    run = simulate(
-        system,
-        Physics(),
-        Protocol(**{**FAST, "max_steps": 300_000, **protocol}),
-        case,
-        tmp_path / "in.data",
-        atoms_dump=tmp_path / "atoms.dump",
-        pairs_dump=tmp_path / "pairs.dump",
-        run_file=tmp_path / "run.json",
-        input_file=tmp_path / "in.lmp",
-        log_file=tmp_path / "log.lammps",
+    run = simulate_in(
+        tmp_path, system, Physics(), Protocol(**{**FAST, "max_steps": 300_000, **protocol}), case
     )
     attrs = {
         "D_size": case.D_size,

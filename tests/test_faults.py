@@ -15,7 +15,7 @@ import xarray as xr
 
 from forcechains.dataset import assemble, load_case
 from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import chains, extract, make_packing, radial_distribution, simulate
+from forcechains.pipeline import chains, extract, radial_distribution, simulate_in
 
 pytestmark = pytest.mark.lammps
 SYSTEM = System(12, 12)
@@ -23,25 +23,10 @@ ATTRS = {"K_rep": 1e5, "pressure": 4.0, "delta_cohesion": 0.01}
 
 
 def run(tmp, case, *, on_failure="raise", checkpoint=True, system=SYSTEM, **protocol):
-    tmp.mkdir(parents=True, exist_ok=True)
-    make_packing(system, case, tmp / "in.data", tmp / "packing.json")
     proto = Protocol(
         **{"timestep": 5e-4, "damping": 1.0, "thermostat": "viscous", "max_steps": 400_000, **protocol}
     )
-    return simulate(
-        system,
-        Physics(),
-        proto,
-        case,
-        tmp / "in.data",
-        atoms_dump=tmp / "atoms.dump",
-        pairs_dump=tmp / "pairs.dump",
-        run_file=tmp / "run.json",
-        input_file=tmp / "in.lmp",
-        log_file=tmp / "log.lammps",
-        checkpoint_dir=(tmp / "ckpt") if checkpoint else None,
-        on_failure=on_failure,
-    )
+    return simulate_in(tmp, system, Physics(), proto, case, checkpoints=checkpoint, on_failure=on_failure)
 
 
 def downstream(tmp, case):
@@ -178,21 +163,8 @@ def test_two_mpi_ranks_agree_with_one_within_bound(tmp_path):
     one = tmp_path / "one"
     two = tmp_path / "two"
     run(one, case, checkpoint=False)
-    make_packing(SYSTEM, case, two / "in.data", two / "packing.json") if two.mkdir() is None else None
     proto = Protocol(timestep=5e-4, damping=1.0, thermostat="viscous", max_steps=400_000)
-    r2 = simulate(
-        SYSTEM,
-        Physics(),
-        proto,
-        case,
-        two / "in.data",
-        atoms_dump=two / "atoms.dump",
-        pairs_dump=two / "pairs.dump",
-        run_file=two / "run.json",
-        input_file=two / "in.lmp",
-        log_file=two / "log.lammps",
-        tasks=2,
-    )
+    r2 = simulate_in(two, SYSTEM, Physics(), proto, case, tasks=2)
     assert r2["done"] == 1 and r2["tasks"] == 2
     a, b = downstream(one, case), downstream(two, case)
     assert abs(a["N_F"] - b["N_F"]) <= 0.02

@@ -153,9 +153,9 @@ def test_energy_conserved_in_cohesive_contacts():
 import math  # noqa: E402
 
 from forcechains.engine import SimulationError  # noqa: E402
-from forcechains.lattice import TYPE_INDENTER, Packing, write_data_file  # noqa: E402
+from forcechains.lattice import TYPE_INDENTER, Packing  # noqa: E402
 from forcechains.params import Case, Protocol, System  # noqa: E402
-from forcechains.pipeline import extract, simulate  # noqa: E402
+from forcechains.pipeline import extract, simulate_in  # noqa: E402
 from forcechains.readers import read_thermo  # noqa: E402
 from tests.test_engine import run_case  # noqa: E402
 
@@ -205,32 +205,15 @@ def test_single_column_carries_its_share_exactly(tmp_path):
     """Every contact of a column under the whole indenter carries F = P Lx; the wall
     reacts P Lx; interior grains have sigma_yy = -r F / (pi R^2), r = 2R - F/K_rep."""
     packing = column_packing(6)
-    write_data_file(packing, tmp_path / "in.data")
     (tmp_path / "packing.json").write_text(
         f'{{"Lx": {packing.Lx}, "a": 1.0, "R_A": 0.5, "R_B": 0.5, "y_indenter": {packing.y_indenter}}}'
     )
-    case = Case(0.0, 0.0, 1)
-    simulate(
-        System(1, 6),
-        Physics(),
-        Protocol(timestep=5e-4, damping=1.0, max_steps=300_000, thermostat="viscous"),
-        case,
-        tmp_path / "in.data",
-        atoms_dump=tmp_path / "a.dump",
-        pairs_dump=tmp_path / "p.dump",
-        run_file=tmp_path / "run.json",
-        input_file=tmp_path / "in.lmp",
-        log_file=tmp_path / "log",
-        packing=packing,
-    )
+    proto = Protocol(timestep=5e-4, damping=1.0, max_steps=300_000, thermostat="viscous")
+    simulate_in(tmp_path, System(1, 6), Physics(), proto, Case(0.0, 0.0, 1), packing=packing)
     attrs = {"D_size": 0.0, "D_cohesion": 0.0, "seed": 1, "K_rep": K, "pressure": 4.0}
+    t_ = tmp_path
     ds = extract(
-        tmp_path / "a.dump",
-        tmp_path / "p.dump",
-        tmp_path / "run.json",
-        tmp_path / "packing.json",
-        tmp_path / "state.nc",
-        attrs,
+        t_ / "atoms.dump", t_ / "pairs.dump", t_ / "run.json", t_ / "packing.json", t_ / "state.nc", attrs
     )
     F = 4.0 * packing.Lx
     assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
@@ -250,23 +233,8 @@ def test_schema_timestep_limit_is_stable_on_hard_cases(tmp_path, D_coh, delta):
     """dt = 2e-3, the schema's maximum, is stable for D_size = 1 at full cohesion.
     Measured limits (benchmarks/stable_timestep.py): 2.30e-3 (delta 0.01), 3.30e-3
     (delta 0.001), 3.26e-3 (cohesionless), 2.55e-3 (perfect lattice)."""
-    system = System(20, 20)
-    case = Case(1.0, D_coh, 1)
-    from forcechains.pipeline import make_packing
-
-    make_packing(system, case, tmp_path / "in.data", tmp_path / "packing.json")
-    run = simulate(
-        system,
-        Physics(delta_cohesion=delta),
-        Protocol(timestep=2e-3, damping=1.0, max_steps=20_000, thermostat="viscous"),
-        case,
-        tmp_path / "in.data",
-        atoms_dump=tmp_path / "a.dump",
-        pairs_dump=tmp_path / "p.dump",
-        run_file=tmp_path / "run.json",
-        input_file=tmp_path / "in.lmp",
-        log_file=tmp_path / "log",
-    )
+    proto = Protocol(timestep=2e-3, damping=1.0, max_steps=20_000, thermostat="viscous")
+    run = simulate_in(tmp_path, System(20, 20), Physics(delta_cohesion=delta), proto, Case(1.0, D_coh, 1))
     assert math.isfinite(run["ke_per_particle"]) and run["ke_per_particle"] < 1e-3
 
 

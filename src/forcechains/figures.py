@@ -52,10 +52,25 @@ def _table(ds: xr.Dataset, var: str) -> pd.DataFrame:
 
 
 def _mark_unconverged(ax: plt.Axes, df: pd.DataFrame, x: str, var: str) -> None:
-    bad = df[df["converged"] == 0]
+    """Red crosses at their value for cases that ran but did not converge; red
+    triangles on the x axis for cases that failed (no value)."""
+    ran = df["converged"] == 0
+    bad = df[ran & np.isfinite(df[var])]
     if len(bad):
         ax.scatter(
             bad[x], bad[var], marker="x", color="red", s=40, zorder=5, label="not converged (excluded)"
+        )
+    failed = df[ran & ~np.isfinite(df[var])]
+    if len(failed):
+        ax.scatter(
+            failed[x],
+            np.zeros(len(failed)),
+            marker="v",
+            color="red",
+            s=40,
+            zorder=5,
+            clip_on=False,
+            label="failed: no result (see dataset)",
         )
 
 

@@ -436,3 +436,40 @@ def write_claims(dataset_file: str | Path, out_file: str | Path) -> list:
     tmp.write_text(to_markdown(claims, ds))
     os.replace(tmp, out_file)
     return claims
+
+
+def simulate_in(
+    directory: str | Path,
+    system: System,
+    physics: Physics,
+    protocol: Protocol,
+    case: Case,
+    *,
+    packing: Packing | None = None,
+    checkpoints: bool = False,
+    **kwargs,
+) -> dict:
+    """Packing (unless already there) and compression of one case in ``directory``,
+    with the pipeline's file names (in.data, atoms.dump, pairs.dump, run.json, in.lmp,
+    log.lammps; checkpoints in ckpt/). For tests, benchmarks and scripts."""
+    d = Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    if packing is not None:
+        write_data_file(packing, d / "in.data")
+    elif not (d / "in.data").exists():
+        make_packing(system, case, d / "in.data", d / "packing.json")
+    return simulate(
+        system,
+        physics,
+        protocol,
+        case,
+        d / "in.data",
+        atoms_dump=d / "atoms.dump",
+        pairs_dump=d / "pairs.dump",
+        run_file=d / "run.json",
+        input_file=d / "in.lmp",
+        log_file=d / "log.lammps",
+        packing=packing,
+        checkpoint_dir=d / "ckpt" if checkpoints else None,
+        **kwargs,
+    )
