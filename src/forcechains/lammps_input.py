@@ -52,6 +52,12 @@ def pair_coefficients(R_A: float, R_B: float, physics: Physics, D_cohesion: floa
     return n_terms, lines
 
 
+def interaction_context(R_A: float, R_B: float, physics: Physics, D_cohesion: float, skin: float) -> dict:
+    """Template variables of ``interactions.lmp.j2`` (pair law, neighbour list, walls)."""
+    n_terms, lines = pair_coefficients(R_A, R_B, physics, D_cohesion)
+    return dict(n_terms=n_terms, pair_coeffs=lines, skin=skin, K_rep=physics.K_rep, R_A=R_A, R_B=R_B)
+
+
 def ke_blowup_bound(packing: Packing, physics: Physics, D_cohesion: float) -> float:
     """Kinetic energy per particle that no stable run can reach.
 
@@ -84,22 +90,16 @@ def render(
     """The complete LAMMPS input text for one case; ``restart_file`` resumes from a
     checkpoint, ``checkpoint_pattern`` (``dir/ckpt.*``) writes them every
     ``protocol.checkpoint_every`` steps."""
-    n_terms, lines = pair_coefficients(packing.R_A, packing.R_B, physics, case.D_cohesion)
     return (
         _environment()
         .get_template("compress.lmp.j2")
         .render(
+            **interaction_context(packing.R_A, packing.R_B, physics, case.D_cohesion, skin),
             case=case,
             data_file=data_file,
             atoms_dump=atoms_dump,
             pairs_dump=pairs_dump,
             summary_file=summary_file,
-            n_terms=n_terms,
-            pair_coeffs=lines,
-            skin=skin,
-            K_rep=physics.K_rep,
-            R_A=packing.R_A,
-            R_B=packing.R_B,
             load=physics.pressure * packing.Lx,
             n_indenter=packing.n_indenter,
             indenter_id=packing.n_grains + 1,
@@ -135,19 +135,13 @@ def render_probe(
 ) -> str:
     """Input that evaluates the production interactions on a given configuration:
     ``run 0`` (forces), or ``nve_steps`` of undamped NVE (energy conservation)."""
-    n_terms, lines = pair_coefficients(R_A, R_B, physics, D_cohesion)
     return (
         _environment()
         .get_template("probe.lmp.j2")
         .render(
+            **interaction_context(R_A, R_B, physics, D_cohesion, skin),
             data_file=data_file,
             forces_dump=forces_dump,
-            n_terms=n_terms,
-            pair_coeffs=lines,
-            skin=skin,
-            K_rep=physics.K_rep,
-            R_A=R_A,
-            R_B=R_B,
             timestep=timestep,
             nve_steps=nve_steps,
             velocities=velocities or [],
