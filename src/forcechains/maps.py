@@ -67,9 +67,15 @@ def stress_map(ax: plt.Axes, state, pressure: float, vlim: float | None = None):
     """Fig. 2.3: sigma_yy / P per grain (tension positive: compression is negative)."""
     s = state["sigma_yy"].values / pressure
     lim = vlim or float(np.percentile(np.abs(s), 99))
-    norm = TwoSlopeNorm(vcenter=0.0, vmin=-lim, vmax=lim) if s.max() > 0 else Normalize(-lim, 0.0)
+    # white = unloaded, blue = compression, red = tension (only when there is tension);
+    # a grey background keeps the pale discs visible
+    if s.max() > 0:
+        cmap, norm = "RdBu_r", TwoSlopeNorm(vcenter=0.0, vmin=-lim, vmax=lim)
+    else:
+        cmap, norm = "Blues_r", Normalize(vmin=-lim, vmax=0.0)
+    ax.set_facecolor("0.55")
     coll = discs(
-        ax, state["x"].values, state["y"].values, state["radius"].values, values=s, cmap="RdBu_r", norm=norm
+        ax, state["x"].values, state["y"].values, state["radius"].values, values=s, cmap=cmap, norm=norm
     )
     y_ind = state.attrs["y_indenter"]
     ax.fill_between([0, state.attrs["Lx"]], y_ind, y_ind + 0.6, color="gold", lw=0)

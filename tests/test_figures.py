@@ -1,0 +1,49 @@
+"""Figure kernels: true radii, and colour scales that put zero stress at white."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import xarray as xr  # noqa: E402
+
+from forcechains.maps import discs, stress_map  # noqa: E402
+
+
+def state(sigma):
+    n = len(sigma)
+    return xr.Dataset(
+        {
+            "x": ("particle", np.arange(n) + 0.5),
+            "y": ("particle", np.full(n, 0.5)),
+            "radius": ("particle", np.full(n, 0.5)),
+            "sigma_yy": ("particle", np.asarray(sigma, float)),
+        },
+        attrs={"y_indenter": 1.0, "Lx": float(n)},
+    )
+
+
+def test_discs_are_drawn_at_their_radius():
+    """A disc of radius 0.5 covers the same pixels as a matplotlib Circle of radius 0.5."""
+    from matplotlib.patches import Circle
+
+    fig, ax = plt.subplots(figsize=(4, 4))
+    ax.set_xlim(-1, 3)
+    ax.set_ylim(-1, 3)
+    ax.set_aspect("equal")
+    discs(ax, [0.0], [0.0], [0.5], colors=["red"])
+    ax.add_patch(Circle((2, 0), 0.5, color="blue"))
+    fig.canvas.draw()
+    img = np.asarray(fig.canvas.buffer_rgba()).astype(int)
+    red = ((img[..., 0] > 200) & (img[..., 2] < 50)).sum()
+    blue = ((img[..., 2] > 200) & (img[..., 0] < 50)).sum()
+    assert abs(red - blue) < 0.06 * blue
+
+
+def test_stress_colour_scale_has_zero_at_white():
+    fig, ax = plt.subplots()
+    coll = stress_map(ax, state([-4.0, -8.0, -2.0]), pressure=4.0)
+    assert coll.norm.vmax == 0.0 and coll.get_cmap().name == "Blues_r"  # compression only
+    fig, ax = plt.subplots()
+    coll = stress_map(ax, state([-4.0, 8.0, -2.0]), pressure=4.0)
+    assert coll.get_cmap().name == "RdBu_r" and coll.norm.vcenter == 0.0  # tension shown in red
