@@ -51,7 +51,17 @@ def verdicts(ds):
 
 
 def test_paper_like_data_satisfies_every_claim():
-    assert set(verdicts(dataset(**PAPER)).values()) == {HOLDS}
+    v = verdicts(dataset(**PAPER))
+    assert v.pop("transition") == "measured"
+    assert set(v.values()) == {HOLDS}
+
+
+def test_transition_is_interpolated_where_psi6_crosses():
+    """psi6 0.98 at D_size 0.1 and 0.6 at 1: crossing 0.95 at 0.1 + 0.03/0.38 x 0.9."""
+    from forcechains.claims import check
+
+    (c,) = [c for c in check(dataset(**PAPER)) if c.name == "transition"]
+    assert f"D_size ≈ {0.1 + 0.03 / 0.38 * 0.9:.2f}" in c.numbers
 
 
 def test_each_claim_can_fail():
@@ -61,6 +71,7 @@ def test_each_claim_can_fail():
     bad["tension"] = [0.0, 0.0, 0.0]
     bad["psi6"] = {0.0: 1.0, 0.005: 1.0, 0.05: 0.8, 0.1: 0.7, 1.0: 0.6}
     v = verdicts(dataset(**bad))
+    assert "0.05" in next(c.numbers for c in check(dataset(**bad)) if c.name == "transition")
     for name in ("rise", "plateau", "decrease", "cohesion", "tension", "order"):
         assert v[name] == FAILS, name
     assert v["zero"] == HOLDS
@@ -77,7 +88,7 @@ def test_missing_cases_are_unchecked_and_markdown_lists_all():
     v = verdicts(ds)
     assert v["zero"] == UNCHECKED and v["rise"] == UNCHECKED
     md = to_markdown(check(ds), ds)
-    assert md.count("\n| ") == 1 + 7  # header + one row per claim
+    assert md.count("\n| ") == 1 + 8  # header + one row per claim and the transition
 
 
 def test_figures_mark_unconverged_and_failed_cases():

@@ -12,7 +12,10 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-HOLDS, FAILS, UNCHECKED = "holds", "does not hold", "not checked"
+HOLDS, FAILS, UNCHECKED, MEASURED = "holds", "does not hold", "not checked", "measured"
+
+#: |psi_6| below which a packing counts as positionally disordered (the transition marker).
+PSI6_TRANSITION = 0.95
 
 
 @dataclass
@@ -176,7 +179,32 @@ def check(ds: xr.Dataset) -> list[Claim]:
                 "order", "near-hexagonal g(r) up to D_size 0.1, disordered at 1", UNCHECKED, "cases missing"
             )
         )
+    out.append(
+        transition(converged_sizes, lambda s: at("psi6", D_size=s, D_cohesion=0.0)[0])
+        if "psi6" in ds
+        else Claim("transition", TRANSITION, UNCHECKED, "no psi6")
+    )
     return out
+
+
+TRANSITION = f"size -> positional disorder: D_size where mean |psi6| = {PSI6_TRANSITION}"
+
+
+def transition(sizes: list[float], psi6) -> Claim:
+    """Where size disorder turns positional: mean |psi6| falls through PSI6_TRANSITION
+    (linear interpolation between the neighbouring D_size of the sweep)."""
+    pts = [(s, psi6(s)) for s in sizes]
+    for (a, pa), (b, pb) in zip(pts, pts[1:], strict=False):
+        if pa >= PSI6_TRANSITION > pb:
+            d = a + (pa - PSI6_TRANSITION) / (pa - pb) * (b - a)
+            return Claim(
+                "transition",
+                TRANSITION,
+                MEASURED,
+                f"D_size ≈ {d:.2f} (linear between {a:g}: {pa:.3f} and {b:g}: {pb:.3f})",
+            )
+    span = f"{pts[0][0]:g}–{pts[-1][0]:g}" if pts else "no cases"
+    return Claim("transition", TRANSITION, MEASURED, f"no crossing in D_size {span}")
 
 
 def to_markdown(claims: list[Claim], ds: xr.Dataset) -> str:
