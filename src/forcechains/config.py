@@ -16,7 +16,7 @@ from typing import Any
 import jsonschema
 import yaml
 
-from .params import Case, Physics, Protocol, System, radii
+from .params import Case, radii
 
 
 class ConfigError(ValueError):
@@ -179,20 +179,6 @@ def cases(config: dict) -> list[Case]:
         for seed in config["seeds"]
     }
     return [Case(*p) for p in sorted(points)]
-
-
-def system(config: dict) -> System:
-    return System(**config["system"])
-
-
-def physics(config: dict) -> Physics:
-    return Physics(**config["physics"])
-
-
-def protocol(config: dict) -> Protocol:
-    p = dict(config["protocol"])
-    p.pop("tasks", None)
-    return Protocol(**p)
 
 
 def case_physics(config: dict, D_cohesion: float) -> dict:

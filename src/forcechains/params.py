@@ -7,7 +7,7 @@ in units of the stiffness K_rep times length. Pressure is force per unit length 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 #: Largest D_cohesion the paper accepts; values above 1 are called unrealistic.
 D_COHESION_MAX = 1.0
@@ -101,6 +101,3 @@ class Protocol:
     thermostat: str = "langevin"
     thermo_every: int = 1000
     checkpoint_every: int = 100_000
-
-    def as_dict(self) -> dict:
-        return asdict(self)

@@ -16,7 +16,6 @@ except fcc.ConfigError as err:
 CASES = fcc.cases(config)
 CASE_DIR = "results/{vdir}cases/Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
 CASE_LOG = "{vdir}Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
-CASE_NAMES = [c.name for c in CASES]
 STUDY_NAME = config.get("study", {}).get("name", "study")
 
 
