@@ -34,13 +34,19 @@ def job_counts(output: str) -> dict:
     return counts
 
 
+def copy_workflow(wd):
+    """A fresh copy of the workflow (Snakefile, workflow/, config/, the profiles link)."""
+    for item in ("Snakefile", "workflow", "config"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, wd / item)
+    (wd / "profiles").symlink_to("workflow/profiles")
+
+
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory):
     """A fresh copy of the workflow, run once on the tiny config."""
     wd = tmp_path_factory.mktemp("wf")
-    for item in ("Snakefile", "workflow", "config"):
-        src = ROOT / item
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, wd / item)
+    copy_workflow(wd)
     shutil.copy(ROOT / "tests" / "configs" / "tiny.yaml", wd / "tiny.yaml")
     smk(wd, "--configfile", "tiny.yaml")
     return wd
@@ -178,9 +184,7 @@ def test_killed_sweep_finishes_on_rerun_with_the_same_dataset(workdir, tmp_path,
 
     wd = tmp_path / "killed"
     wd.mkdir()
-    for item in ("Snakefile", "workflow", "config"):
-        src = ROOT / item
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, wd / item)
+    copy_workflow(wd)
     shutil.copy(workdir / "tiny.yaml", wd / "tiny.yaml")
     proc = subprocess.Popen(
         [SNAKEMAKE, "--cores", "2", "--configfile", "tiny.yaml"],
@@ -206,4 +210,34 @@ def test_killed_sweep_finishes_on_rerun_with_the_same_dataset(workdir, tmp_path,
         xr.open_dataset(wd / "results" / "forcechains.nc") as b,
     ):
         for v in ("N_F", "n_chains", "steps", "converged", "g_r", "y_indenter"):
+            assert np.array_equal(a[v].values, b[v].values, equal_nan=True), v
+
+
+@pytest.mark.slurm
+def test_slurm_profile_reproduces_the_local_dataset(workdir, tmp_path):
+    """The tiny sweep submitted through workflow/profiles/slurm to a real SLURM cluster
+    (.ci/slurm-up.sh; CI brings it up) gives the local --cores 2 dataset, bitwise."""
+    import os
+
+    if shutil.which("sinfo") is None or subprocess.run(["sinfo"], capture_output=True).returncode != 0:
+        if os.environ.get("CI"):
+            pytest.fail("CI must run the SLURM test: start the cluster with .ci/slurm-up.sh")
+        pytest.skip("no SLURM cluster here (run .ci/slurm-up.sh as root)")
+    wd = tmp_path / "slurm"
+    wd.mkdir()
+    copy_workflow(wd)
+    shutil.copy(workdir / "tiny.yaml", wd / "tiny.yaml")
+    proc = subprocess.run(
+        [SNAKEMAKE, "--profile", "workflow/profiles/slurm", "--configfile", "tiny.yaml"],
+        cwd=wd,
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert "slurm" in (proc.stdout + proc.stderr).lower()
+    with (
+        xr.open_dataset(workdir / "results" / "forcechains.nc") as a,
+        xr.open_dataset(wd / "results" / "forcechains.nc") as b,
+    ):
+        for v in ("N_F", "n_chains", "steps", "converged", "g_r"):
             assert np.array_equal(a[v].values, b[v].values, equal_nan=True), v

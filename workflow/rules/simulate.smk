@@ -14,7 +14,10 @@ rule simulate:
         "../envs/lammps.yaml"
     threads: config["protocol"]["tasks"]
     resources:
-        tasks=config["protocol"]["tasks"],
+        # MPI ranks run inside one SLURM task on one node (MPICH's mpiexec in the script)
+        cpus_per_task=config["protocol"]["tasks"],
+        runtime=720,
+        mem_mb=2000,
     params:
         code=code_fingerprint("simulate"),
         sim=simulate_params,

@@ -1,0 +1,21 @@
+# Run every job through SLURM with the executor plugin (pip install
+# snakemake-executor-plugin-slurm). Usage:
+#   snakemake --profile workflow/profiles/slurm --configfile config/paper.yaml
+# Set your partition/account here or on the command line:
+#   --default-resources slurm_partition=<partition> slurm_account=<account>
+executor: slurm
+jobs: 100
+latency-wait: 30
+rerun-incomplete: true
+# squeue works on clusters without job accounting; use sacct where slurmdbd runs.
+slurm-status-command: squeue
+slurm-init-seconds-before-status-checks: 5
+default-resources:
+  slurm_partition: local
+  runtime: 30
+  mem_mb: 1000
+# The light per-case rules run as one SLURM job per case (extract -> chains + rdf).
+groups:
+  extract: per_case
+  chains: per_case
+  rdf: per_case
