@@ -157,8 +157,10 @@ def test_rerun_is_bit_identical(tmp_path):
 
 def test_two_mpi_ranks_agree_with_one_within_bound(tmp_path):
     """2 MPI ranks change the order of force summation, so the trajectory is not
-    bitwise the same; the equilibrium must agree: N_F within 0.02 (the seed spread at
-    this size is ~0.03), wall reaction balanced, load-bearing grains within 1e-3 d."""
+    bitwise the same and a disordered packing ends in another microstate (20 x 20,
+    D_size 1: median displacement 0.05 d). For this near-lattice case the equilibrium
+    must agree: N_F within 0.02 (seed spread at this size ~0.03), load-bearing grains
+    within 1e-3 d (median)."""
     case = Case(0.1, 0.0, 1)
     one = tmp_path / "one"
     two = tmp_path / "two"
