@@ -34,12 +34,22 @@ def job_counts(output: str) -> dict:
     return counts
 
 
-def copy_workflow(wd):
-    """A fresh copy of the workflow (Snakefile, workflow/, config/, the profiles link)."""
+def copy_workflow(wd, config=ROOT / "tests" / "configs" / "tiny.yaml"):
+    """A fresh copy of the workflow in ``wd`` (Snakefile, workflow/, config/, the profiles
+    link) with ``config`` beside it as tiny.yaml."""
+    wd.mkdir(parents=True, exist_ok=True)
     for item in ("Snakefile", "workflow", "config"):
         src = ROOT / item
         (shutil.copytree if src.is_dir() else shutil.copy)(src, wd / item)
     (wd / "profiles").symlink_to("workflow/profiles")
+    shutil.copy(config, wd / "tiny.yaml")
+    return wd
+
+
+def assert_same_dataset(a_path, b_path, variables):
+    with xr.open_dataset(a_path) as a, xr.open_dataset(b_path) as b:
+        for v in variables:
+            assert np.array_equal(a[v].values, b[v].values, equal_nan=True), v
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +57,6 @@ def workdir(tmp_path_factory):
     """A fresh copy of the workflow, run once on the tiny config."""
     wd = tmp_path_factory.mktemp("wf")
     copy_workflow(wd)
-    shutil.copy(ROOT / "tests" / "configs" / "tiny.yaml", wd / "tiny.yaml")
     smk(wd, "--configfile", "tiny.yaml")
     return wd
 
@@ -182,10 +191,7 @@ def test_killed_sweep_finishes_on_rerun_with_the_same_dataset(workdir, tmp_path,
     import signal
     import time
 
-    wd = tmp_path / "killed"
-    wd.mkdir()
-    copy_workflow(wd)
-    shutil.copy(workdir / "tiny.yaml", wd / "tiny.yaml")
+    wd = copy_workflow(tmp_path / "killed")
     proc = subprocess.Popen(
         [SNAKEMAKE, "--cores", "2", "--configfile", "tiny.yaml"],
         cwd=wd,
@@ -205,12 +211,12 @@ def test_killed_sweep_finishes_on_rerun_with_the_same_dataset(workdir, tmp_path,
         assert not (case / "state.nc").exists() and not (case / "atoms.dump").exists()
     smk(wd, "--unlock", "--configfile", "tiny.yaml")
     smk(wd, "--configfile", "tiny.yaml")
-    with (
-        xr.open_dataset(workdir / "results" / "forcechains.nc") as a,
-        xr.open_dataset(wd / "results" / "forcechains.nc") as b,
-    ):
-        for v in ("N_F", "n_chains", "steps", "converged", "g_r", "y_indenter"):
-            assert np.array_equal(a[v].values, b[v].values, equal_nan=True), v
+    local = workdir / "results" / "forcechains.nc"
+    assert_same_dataset(
+        local,
+        wd / "results" / "forcechains.nc",
+        ("N_F", "n_chains", "steps", "converged", "g_r", "y_indenter"),
+    )
 
 
 @pytest.mark.slurm
@@ -223,10 +229,7 @@ def test_slurm_profile_reproduces_the_local_dataset(workdir, tmp_path):
         if os.environ.get("CI"):
             pytest.fail("CI must run the SLURM test: start the cluster with .ci/slurm-up.sh")
         pytest.skip("no SLURM cluster here (run .ci/slurm-up.sh as root)")
-    wd = tmp_path / "slurm"
-    wd.mkdir()
-    copy_workflow(wd)
-    shutil.copy(workdir / "tiny.yaml", wd / "tiny.yaml")
+    wd = copy_workflow(tmp_path / "slurm")
     proc = subprocess.run(
         [SNAKEMAKE, "--profile", "workflow/profiles/slurm", "--configfile", "tiny.yaml"],
         cwd=wd,
@@ -235,9 +238,7 @@ def test_slurm_profile_reproduces_the_local_dataset(workdir, tmp_path):
     )
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     assert "slurm" in (proc.stdout + proc.stderr).lower()
-    with (
-        xr.open_dataset(workdir / "results" / "forcechains.nc") as a,
-        xr.open_dataset(wd / "results" / "forcechains.nc") as b,
-    ):
-        for v in ("N_F", "n_chains", "steps", "converged", "g_r"):
-            assert np.array_equal(a[v].values, b[v].values, equal_nan=True), v
+    local = workdir / "results" / "forcechains.nc"
+    assert_same_dataset(
+        local, wd / "results" / "forcechains.nc", ("N_F", "n_chains", "steps", "converged", "g_r")
+    )
