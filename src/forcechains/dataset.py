@@ -38,6 +38,12 @@ SCALARS = {
 }
 
 
+#: SCALARS read from chains.json, and those load_case derives; the rest are state attributes.
+CHAIN_SCALARS = ("N_F", "n_chains", "largest_chain", "fraction_tension")
+DERIVED_SCALARS = ("mean_sigma_yy", "psi6", "grains_outside", "failed")
+STATE_SCALARS = tuple(k for k in SCALARS if k not in CHAIN_SCALARS + DERIVED_SCALARS)
+
+
 class AggregationError(ValueError):
     """Cases that cannot be combined into one dataset."""
 
@@ -128,23 +134,11 @@ def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | P
             "psi6": float(rd.attrs["psi6"]),
             "attrs": a,
         }
-    for k in (
-        "steps",
-        "wall_seconds",
-        "ke_per_particle",
-        "wall_residual",
-        "indenter_residual",
-        "y_indenter",
-        "stress_balance_residual",
-        "stress_recompute_residual",
-        "indenter_x_drift",
-        "indenter_tilt",
-        "max_overlap",
-    ):
+    for k in STATE_SCALARS:
         rec[k] = float(a[k])
     rec["grains_outside"] = float(a["grains_above_indenter"] + a["grains_below_wall"])
     rec["failed"] = float(a.get("failed", 0))
-    for k in ("N_F", "n_chains", "largest_chain", "fraction_tension"):
+    for k in CHAIN_SCALARS:
         rec[k] = float(chains[k])
     return rec
 

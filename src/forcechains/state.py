@@ -36,20 +36,23 @@ def atomic_write_netcdf(ds: xr.Dataset, path: str | Path) -> None:
         raise
 
 
-#: What every state.nc holds (the data contract).
-STATE_VARIABLES = (
-    "id",
-    "type",
-    "radius",
-    "x",
-    "y",
-    "sigma_xx",
-    "sigma_yy",
-    "sigma_xy",
-    "pair_i",
-    "pair_j",
-    "force",
-)
+#: Variables of state.nc: name -> (dimension, dtype, description, units).
+VARIABLES = {
+    "id": ("particle", np.int64, "LAMMPS atom id", "1"),
+    "type": ("particle", np.int32, "grain class: 1 = A (large), 2 = B (small)", "1"),
+    "radius": ("particle", float, "disc radius", "d"),
+    "x": ("particle", float, "x position (periodic in x)", "d"),
+    "y": ("particle", float, "y position above the bottom wall", "d"),
+    "sigma_xx": ("particle", float, "per-particle stress xx = virial / (pi R^2); tension positive", "K_rep"),
+    "sigma_yy": ("particle", float, "per-particle stress yy = virial / (pi R^2); tension positive", "K_rep"),
+    "sigma_xy": ("particle", float, "per-particle stress xy = virial / (pi R^2); tension positive", "K_rep"),
+    "pair_i": ("pair", np.int64, "id of the first grain of an interacting pair", "1"),
+    "pair_j": ("pair", np.int64, "id of the second grain of an interacting pair", "1"),
+    "distance": ("pair", float, "centre distance of the pair", "d"),
+    "force": ("pair", float, "signed normal pair force; repulsion positive", "K_rep d"),
+}
+#: What every state.nc holds (the data contract; ``distance`` is extra).
+STATE_VARIABLES = tuple(k for k in VARIABLES if k != "distance")
 STATE_ATTRS = (
     "D_size",
     "D_cohesion",
@@ -62,6 +65,13 @@ STATE_ATTRS = (
     "y_indenter",
     "lattice_spacing",
 )
+
+
+def _described(ds: xr.Dataset) -> xr.Dataset:
+    """Give every variable of ``ds`` its description and units from VARIABLES."""
+    for name, (_, _, desc, units) in VARIABLES.items():
+        ds[name].attrs.update(description=desc, units=units)
+    return ds
 
 
 def open_state(path: str | Path) -> xr.Dataset:
@@ -82,24 +92,8 @@ def open_state(path: str | Path) -> xr.Dataset:
 def failed_state(run: dict, attrs: dict) -> xr.Dataset:
     """The state of a case whose simulation failed: no particles, no pairs, every
     measurement NaN, ``converged = 0``, ``failed = 1`` and LAMMPS' reason."""
-    ds = xr.Dataset(
-        {
-            name: (dim, np.array([], dtype=dtype))
-            for name, dim, dtype in (
-                ("id", "particle", np.int64),
-                ("type", "particle", np.int32),
-                ("radius", "particle", float),
-                ("x", "particle", float),
-                ("y", "particle", float),
-                ("sigma_xx", "particle", float),
-                ("sigma_yy", "particle", float),
-                ("sigma_xy", "particle", float),
-                ("pair_i", "pair", np.int64),
-                ("pair_j", "pair", np.int64),
-                ("distance", "pair", float),
-                ("force", "pair", float),
-            )
-        }
+    ds = _described(
+        xr.Dataset({k: (dim, np.array([], dtype=dt)) for k, (dim, dt, _, _) in VARIABLES.items()})
     )
     ds.attrs.update(attrs)
     nan = float("nan")
@@ -271,22 +265,7 @@ def build_state(
             "force": ("pair", gg["c_pl[2]"].to_numpy()),
         }
     )
-    meta = {
-        "id": ("LAMMPS atom id", "1"),
-        "type": ("grain class: 1 = A (large), 2 = B (small)", "1"),
-        "radius": ("disc radius", "d"),
-        "x": ("x position (periodic in x)", "d"),
-        "y": ("y position above the bottom wall", "d"),
-        "sigma_xx": ("per-particle stress xx = virial / (pi R^2); tension positive", "K_rep"),
-        "sigma_yy": ("per-particle stress yy = virial / (pi R^2); tension positive", "K_rep"),
-        "sigma_xy": ("per-particle stress xy = virial / (pi R^2); tension positive", "K_rep"),
-        "pair_i": ("id of the first grain of an interacting pair", "1"),
-        "pair_j": ("id of the second grain of an interacting pair", "1"),
-        "distance": ("centre distance of the pair", "d"),
-        "force": ("signed normal pair force; repulsion positive", "K_rep d"),
-    }
-    for name, (desc, units) in meta.items():
-        ds[name].attrs.update(description=desc, units=units)
+    ds = _described(ds)
     ds.attrs.update(attrs)
     ds.attrs.update(
         stress_sign="tension positive (LAMMPS); compression gives sigma_yy < 0",
