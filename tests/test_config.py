@@ -34,6 +34,11 @@ def test_default_configs_are_valid(default_config):
         (("system", "rows"), 10.5, ["system.rows", "10.5", "integer"]),
         (("protocol", "thermostat"), "nose-hoover", ["protocol.thermostat", "langevin", "viscous"]),
         (("seeds",), [1, 1], ["seeds", "duplicate"]),
+        (("protocol", "method"), "verlet", ["protocol.method", "'verlet'", "damped", "fire", "hybrid"]),
+        (("protocol", "stop"), "energy", ["protocol.stop", "ke", "force", "velocity"]),
+        (("protocol", "force_tol"), 0.5, ["protocol.force_tol", "0.5", "<= 0.1"]),
+        (("protocol", "omp_threads"), 0, ["protocol.omp_threads", ">= 1"]),
+        (("protocol",), "papr", ["config key protocol = 'papr'", "named protocols", "paper"]),
         (("physics", "K_rep"), float("nan"), ["physics.K_rep", "nan", "finite"]),
     ],
 )
@@ -92,6 +97,41 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
     after = {s: pl.code_fingerprint(s) for s in pl.STEP_CODE}
     assert after["simulate"] != before["simulate"]
     assert all(after[s] == before[s] for s in pl.STEP_CODE if s != "simulate")
+
+
+def test_protocol_preset_is_one_value(default_config):
+    """`protocol: paper` is the paper's protocol as SPEC reads it (the benchmark's
+    reference), expanded before validation so every default is filled as for a mapping."""
+    from forcechains.params import PRESETS, Protocol
+
+    cfg = copy.deepcopy(default_config)
+    cfg["protocol"] = "paper"
+    validate(cfg, SCHEMA)
+    p = cfg["protocol"]
+    assert (p["timestep"], p["damping"], p["ke_threshold"]) == (1e-4, 0.1, 1e-9)
+    assert (p["thermostat"], p["method"], p["stop"]) == ("langevin", "damped", "ke")
+    assert p["tasks"] == 1 and p["skin"] == 0.3  # schema defaults filled
+    for name, values in PRESETS.items():
+        cfg = copy.deepcopy(default_config)
+        cfg["protocol"] = name
+        validate(cfg, SCHEMA)
+        assert {k: cfg["protocol"][k] for k in values} == values
+        Protocol(**{k: v for k, v in cfg["protocol"].items() if k != "tasks"})
+
+
+def test_benchmark_reference_must_be_a_variant(default_config):
+    from forcechains.config import variant_configs
+
+    cfg = copy.deepcopy(default_config)
+    cfg["study"] = {"name": "b", "x": "variant"}
+    cfg["variants"] = {"ref": {"protocol": "paper"}, "fast": {}}
+    cfg["benchmark"] = {"reference": "paper"}
+    validate(cfg, SCHEMA)
+    with pytest.raises(ConfigError, match=r"benchmark.reference = 'paper'.*\['fast', 'ref'\]"):
+        variant_configs(cfg, SCHEMA)
+    cfg["benchmark"] = {"reference": "ref"}
+    v = variant_configs(cfg, SCHEMA)
+    assert v["variants/ref/"]["protocol"]["timestep"] == 1e-4  # a variant may name a preset
 
 
 def test_variants_merge_validate_and_name_the_variant(default_config):

@@ -16,7 +16,7 @@ from typing import Any
 import jsonschema
 import yaml
 
-from .params import Case, radii
+from .params import PRESETS, Case, radii
 
 
 class ConfigError(ValueError):
@@ -114,6 +114,18 @@ def _coerce_exponent_floats(value: Any) -> Any:
     return value
 
 
+def expand_preset(config: dict) -> None:
+    """Replace ``protocol: <name>`` by the named protocol of ``params.PRESETS`` (in place)."""
+    name = config.get("protocol")
+    if isinstance(name, str):
+        if name not in PRESETS:
+            raise ConfigError(
+                f"config key protocol = {name!r}: allowed is a mapping of protocol settings "
+                f"or one of the named protocols {sorted(PRESETS)}"
+            )
+        config["protocol"] = dict(PRESETS[name])
+
+
 def validate(config: dict, schema_path: str | Path) -> dict:
     """Validate ``config`` against the schema and fill defaults (in place; returned).
 
@@ -121,6 +133,7 @@ def validate(config: dict, schema_path: str | Path) -> dict:
     is allowed, for the first violation found.
     """
     schema = yaml.safe_load(Path(schema_path).read_text())
+    expand_preset(config)
     config.update(_coerce_exponent_floats(dict(config)))
     _reject_nonfinite(config, [])
     validator = jsonschema.Draft202012Validator(schema)
@@ -221,12 +234,19 @@ def variant_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
     overrides merged into the config and validated like a config of its own.
     """
     variants = config.get("variants")
+    if "benchmark" in config:
+        reference = config["benchmark"]["reference"]
+        if reference not in (variants or {}):
+            raise ConfigError(
+                f"config key benchmark.reference = {reference!r}: allowed is the name of a variant "
+                f"({sorted(variants or {})})"
+            )
     if not variants:
         return {"": config}
     if "study" not in config:
         raise ConfigError("config key study is missing: it is required when variants are given")
     out = {}
-    base = {k: v for k, v in config.items() if k not in ("variants", "study")}
+    base = {k: v for k, v in config.items() if k not in ("variants", "study", "benchmark")}
     for name, overrides in variants.items():
         try:
             out[f"variants/{name}/"] = validate(deep_merge(base, overrides or {}), schema_path)

@@ -53,10 +53,13 @@ def lammps_version() -> str:
     return m.group(1).strip() if m else "unknown"
 
 
-def command(input_file: str, log_file: str, tasks: int = 1) -> list[str]:
-    """The command line for ``tasks`` MPI ranks (1 = no mpiexec)."""
+def command(input_file: str, log_file: str, tasks: int = 1, threads: int = 1) -> list[str]:
+    """The command line for ``tasks`` MPI ranks (1 = no mpiexec) of ``threads`` OpenMP
+    threads each (> 1 = the OPENMP package's styles, ``-sf omp``)."""
     lmp = lmp_executable()
     cmd = [lmp, "-in", input_file, "-log", log_file, "-screen", "none", "-nocite"]
+    if threads > 1:
+        cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
     if tasks > 1:
         mpiexec = Path(lmp).with_name("mpiexec")
         cmd = [str(mpiexec) if mpiexec.exists() else "mpiexec", "-n", str(tasks), *cmd]
@@ -64,12 +67,22 @@ def command(input_file: str, log_file: str, tasks: int = 1) -> list[str]:
 
 
 def run(
-    input_file: str | Path, log_file: str | Path, *, cwd: str | Path, tasks: int = 1, label: str = ""
+    input_file: str | Path,
+    log_file: str | Path,
+    *,
+    cwd: str | Path,
+    tasks: int = 1,
+    threads: int = 1,
+    label: str = "",
 ) -> None:
     """Run LAMMPS; raise :class:`SimulationError` with the LAMMPS error text on failure."""
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     proc = subprocess.run(
-        command(str(input_file), str(log_file), tasks), cwd=cwd, env=env, capture_output=True, text=True
+        command(str(input_file), str(log_file), tasks, threads),
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
     )
     log_text = Path(cwd, log_file).read_text() if Path(cwd, log_file).exists() else ""
     errors = [ln for ln in (log_text + proc.stdout + proc.stderr).splitlines() if "ERROR" in ln]

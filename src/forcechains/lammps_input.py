@@ -83,7 +83,6 @@ def render(
     atoms_dump: str,
     pairs_dump: str,
     summary_file: str,
-    skin: float = 0.3,
     restart_file: str | None = None,
     checkpoint_pattern: str | None = None,
 ) -> str:
@@ -94,7 +93,7 @@ def render(
         _environment()
         .get_template("compress.lmp.j2")
         .render(
-            **interaction_context(packing.R_A, packing.R_B, physics, case.D_cohesion, skin),
+            **interaction_context(packing.R_A, packing.R_B, physics, case.D_cohesion, protocol.skin),
             case=case,
             data_file=data_file,
             atoms_dump=atoms_dump,
@@ -107,6 +106,13 @@ def render(
             damping=protocol.damping,
             timestep=protocol.timestep,
             ke_threshold=protocol.ke_threshold,
+            method=protocol.method,
+            stop=protocol.stop,
+            force_tol=protocol.force_tol,
+            velocity_tol=protocol.velocity_tol,
+            hybrid_switch=protocol.hybrid_switch,
+            fire_tmax=protocol.fire_tmax,
+            column_load=physics.pressure * packing.a,
             balance_tol=protocol.balance_tol,
             check_every=protocol.check_every,
             thermo_every=protocol.thermo_every,

@@ -85,11 +85,20 @@ class System:
 
 @dataclass(frozen=True)
 class Protocol:
-    """Damped-dynamics compression protocol (SPEC.md, "Loading").
+    """How a packing is brought to equilibrium under the load (SPEC.md, "Loading").
 
     timestep and damping (Langevin damping time) in the paper's time units;
     ke_threshold is kinetic energy per particle (LAMMPS ``thermo ke``, LJ norm);
     balance_tol is the relative tolerance on indenter and wall force balance.
+
+    method: ``damped`` (damped dynamics, the paper), ``fire`` (LAMMPS ``min_style fire``
+    from the start, ``timestep`` its initial step) or ``hybrid`` (damped dynamics until the
+    kinetic energy per particle is below ``hybrid_switch``, then FIRE).
+    stop: what, besides both force balances, ends damped dynamics: ``ke`` (kinetic energy
+    per particle < ke_threshold), ``force`` (largest net force on a particle
+    < force_tol x P a, the load per lattice column) or ``velocity`` (indenter speed
+    < velocity_tol, d per time unit). FIRE always stops on the force criterion.
+    skin: neighbour-list skin (d). omp_threads: OpenMP threads per rank (``-sf omp``).
     """
 
     timestep: float = 1.0e-4
@@ -101,3 +110,40 @@ class Protocol:
     thermostat: str = "langevin"
     thermo_every: int = 1000
     checkpoint_every: int = 100_000
+    method: str = "damped"
+    stop: str = "ke"
+    force_tol: float = 1.0e-4
+    velocity_tol: float = 1.0e-6
+    hybrid_switch: float = 1.0e-6
+    fire_tmax: float = 10.0
+    skin: float = 0.3
+    omp_threads: int = 1
+
+    def __post_init__(self) -> None:
+        allowed = {"method": ("damped", "fire", "hybrid"), "stop": ("ke", "force", "velocity")}
+        for key, values in allowed.items():
+            if getattr(self, key) not in values:
+                raise ValueError(f"protocol.{key} = {getattr(self, key)!r}: allowed are {list(values)}")
+        if self.thermostat not in ("langevin", "viscous"):
+            raise ValueError(
+                f"protocol.thermostat = {self.thermostat!r}: allowed are ['langevin', 'viscous']"
+            )
+
+
+#: Named protocols, selectable in a config by one value (``protocol: paper``).
+#: ``paper`` is the reference: the paper's protocol as SPEC.md reads it (dt 1e-4, Langevin
+#: at T = 0 with damping time 0.1, kinetic energy per particle < 1e-9) plus SPEC's force
+#: balance. ``fast`` is the default of config/config.yaml, chosen from the speed-against-
+#: error benchmark (README "Speed against error").
+PRESETS: dict[str, dict] = {
+    "paper": dict(
+        timestep=1.0e-4,
+        damping=0.1,
+        ke_threshold=1.0e-9,
+        max_steps=5_000_000,
+        balance_tol=1.0e-4,
+        thermostat="langevin",
+        method="damped",
+        stop="ke",
+    ),
+}

@@ -12,14 +12,14 @@ rule simulate:
         log=f"logs/simulate/{CASE_LOG}.log",
     conda:
         "../envs/lammps.yaml"
-    threads: config["protocol"]["tasks"]
+    threads: config["protocol"]["tasks"] * config["protocol"]["omp_threads"]
     resources:
         # MPI ranks run inside one SLURM task on one node (MPICH's mpiexec in the script)
-        cpus_per_task=config["protocol"]["tasks"],
+        cpus_per_task=config["protocol"]["tasks"] * config["protocol"]["omp_threads"],
         runtime=720,
         mem_mb=2000,
     params:
-        code=code_fingerprint("simulate"),
+        code=simulate_code,
         sim=simulate_params,
         checkpoints=checkpoint_dir,
     script:

@@ -24,6 +24,7 @@ properties:
       delta_cohesion: {type: number, minimum: 0.001, maximum: 0.5,
                        description: cohesive range as a fraction of r_rep (assumption 0.01)}
   protocol:
+    description: "a mapping of these settings, or the name of a preset (forcechains.params.PRESETS: paper, fast)"
     type: object
     additionalProperties: false
     required: [timestep, damping, ke_threshold, max_steps]
@@ -42,6 +43,21 @@ properties:
       tasks: {type: integer, minimum: 1, default: 1, description: MPI ranks per LAMMPS run}
       checkpoint_every: {type: integer, minimum: 0, default: 100000,
                          description: "steps between LAMMPS restart files (0 = none); a rerun resumes from the last"}
+      method: {enum: [damped, fire, hybrid], default: damped,
+               description: "damped dynamics (paper), FIRE minimisation, or damped dynamics then FIRE"}
+      stop: {enum: [ke, force, velocity], default: ke,
+             description: "what ends damped dynamics besides force balance: kinetic energy, largest net force, indenter speed"}
+      force_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-3,
+                  description: "largest net force on a particle / (P a) at equilibrium (stop force, FIRE)"}
+      velocity_tol: {type: number, exclusiveMinimum: 0, default: 1.0e-6,
+                     description: "indenter speed at equilibrium (stop velocity), d per time unit"}
+      hybrid_switch: {type: number, exclusiveMinimum: 0, default: 1.0e-6,
+                      description: "kinetic energy per particle at which hybrid hands over to FIRE"}
+      fire_tmax: {type: number, minimum: 1, maximum: 50, default: 10.0,
+                  description: "FIRE's largest step as a multiple of timestep (LAMMPS min_modify tmax)"}
+      skin: {type: number, exclusiveMinimum: 0, maximum: 2, default: 0.3, description: neighbour-list skin (d)}
+      omp_threads: {type: integer, minimum: 1, default: 1,
+                    description: "OpenMP threads per MPI rank (LAMMPS -sf omp); 1 = plain styles"}
   analysis:
     type: object
     additionalProperties: false
@@ -92,8 +108,15 @@ properties:
       properties:
         system: {type: object}
         physics: {type: object}
-        protocol: {type: object}
+        protocol: {type: [object, string], description: "overrides, or the name of a preset (paper)"}
         analysis: {type: object}
+  benchmark:
+    description: "Optional, with variants: compare every variant with this one (speed against error)"
+    type: object
+    additionalProperties: false
+    required: [reference]
+    properties:
+      reference: {type: string, description: name of the variant that is the reference}
   study:
     type: object
     additionalProperties: false
