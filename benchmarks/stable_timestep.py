@@ -1,8 +1,12 @@
-"""Largest stable timestep of the compression, by bisection, for the hard cases.
+"""Largest stable timestep of each protocol on the hard cases, by bisection, and what
+failure looks like past it.
 
-A timestep is stable when a compression of ``steps`` steps (20 x 20 grains, damping
-time 1) ends without LAMMPS failing (lost atoms, or kinetic energy beyond the energy
-bound of ``lammps_input.ke_blowup_bound``). Writes results/benchmarks/stable_timestep.csv.
+A timestep is stable when ``steps`` steps of the compression (20 x 20 grains) end without
+LAMMPS failing: no lost atoms, kinetic energy within the energy bound of
+``lammps_input.ke_blowup_bound`` (damped dynamics; FIRE has no such check and fails by
+losing atoms). For FIRE and hybrid the bisected value is the initial step ``timestep``;
+FIRE may grow it to ``fire_tmax`` x timestep, and that largest step is what is reported.
+Writes results/benchmarks/stable_timestep.csv.
 
     .venv/bin/python benchmarks/stable_timestep.py
 """
@@ -23,31 +27,50 @@ CASES = [
     ("repulsive K_rep, D_size 1", 1.0, 0.0, 0.01),
     ("cohesive well D_coh 1, delta 0.01", 1.0, 1.0, 0.01),
     ("cohesive well D_coh 1, delta 0.001 (schema minimum)", 1.0, 1.0, 0.001),
-    ("perfect lattice", 0.0, 0.0, 0.01),
+    ("cohesive near-lattice D_size 0.05, D_coh 1", 0.05, 1.0, 0.01),
+    ("cohesive near-lattice D_size 0.1, D_coh 1", 0.1, 1.0, 0.01),
+    ("perfect lattice (full dynamics)", 0.0, 0.0, 0.01),
 ]
 
+PROTOCOLS = {
+    # name: protocol settings besides timestep; "largest step" factor
+    "damped, viscous, damping 1": (dict(thermostat="viscous", damping=1.0), 1.0),
+    "damped, Langevin T=0, damping 0.1 (paper)": (dict(thermostat="langevin", damping=0.1), 1.0),
+    "fire, tmax 2": (dict(method="fire", fire_tmax=2.0, force_tol=1e-3), 2.0),
+    "hybrid, damping 1, tmax 2": (
+        dict(method="hybrid", thermostat="viscous", damping=1.0, fire_tmax=2.0, force_tol=1e-3),
+        2.0,
+    ),
+}
 
-def stable(D_size: float, D_cohesion: float, delta: float, dt: float, steps: int) -> bool:
-    protocol = Protocol(timestep=dt, damping=1.0, max_steps=steps, thermostat="viscous")
+
+def attempt(D_size: float, D_cohesion: float, delta: float, dt: float, steps: int, settings: dict) -> str:
+    """'' when stable, else the failure message."""
+    protocol = Protocol(timestep=dt, max_steps=steps, **settings)
     with tempfile.TemporaryDirectory() as tmp:
         try:
             simulate_in(
                 tmp, System(20, 20), Physics(delta_cohesion=delta), protocol, Case(D_size, D_cohesion, 1)
             )
-        except SimulationError:
-            return False
-    return True
+        except SimulationError as err:
+            return str(err)
+    return ""
 
 
-def largest_stable(D_size, D_cohesion, delta, lo=5e-4, hi=2e-2, steps=20_000, rel=0.02):
-    assert stable(D_size, D_cohesion, delta, lo, steps), "lower bracket unstable"
+def largest_stable(case, settings, lo=2.5e-4, hi=2e-2, steps=20_000, rel=0.02):
+    _, ds, dc, delta = case
+    assert attempt(ds, dc, delta, lo, steps, settings) == "", "lower bracket unstable"
+    failure = attempt(ds, dc, delta, hi, steps, settings)
+    if not failure:
+        return hi, float("nan"), "stable at the bracket's top"
     while hi / lo > 1 + rel:
         mid = math.sqrt(lo * hi)
-        if stable(D_size, D_cohesion, delta, mid, steps):
-            lo = mid
+        message = attempt(ds, dc, delta, mid, steps, settings)
+        if message:
+            hi, failure = mid, message
         else:
-            hi = mid
-    return lo, hi
+            lo = mid
+    return lo, hi, failure
 
 
 def main() -> None:
@@ -55,20 +78,24 @@ def main() -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     single_contact = 2 / math.sqrt(2 * 1e5)  # Verlet limit of one contact, reduced mass 1/2
     rows = []
-    for label, ds, dc, delta in CASES:
-        lo, hi = largest_stable(ds, dc, delta)
-        rows.append(
-            {
-                "case": label,
-                "D_size": ds,
-                "D_cohesion": dc,
-                "delta_cohesion": delta,
-                "largest_stable_dt": f"{lo:.3e}",
-                "first_unstable_dt": f"{hi:.3e}",
-                "single_contact_limit": f"{single_contact:.3e}",
-            }
-        )
-        print(rows[-1])
+    for name, (settings, factor) in PROTOCOLS.items():
+        for case in CASES:
+            lo, hi, failure = largest_stable(case, settings)
+            rows.append(
+                {
+                    "protocol": name,
+                    "case": case[0],
+                    "D_size": case[1],
+                    "D_cohesion": case[2],
+                    "delta_cohesion": case[3],
+                    "largest_stable_timestep": f"{lo:.3e}",
+                    "largest_stable_step": f"{lo * factor:.3e}",
+                    "first_unstable_timestep": f"{hi:.3e}",
+                    "single_contact_limit": f"{single_contact:.3e}",
+                    "failure": failure.split(" (exit")[0].replace("LAMMPS failed for case ", ""),
+                }
+            )
+            print({k: rows[-1][k] for k in ("protocol", "case", "largest_stable_step", "failure")}, flush=True)
     with out.open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()

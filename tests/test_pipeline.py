@@ -182,6 +182,38 @@ def test_a_study_config_runs_its_variants(workdir):
     assert (workdir / "results" / "forcechains.nc").exists()
 
 
+def test_speed_vs_error_benchmark_runs_from_its_config(tmp_path):
+    """The benchmark target on a tiny config (reference = the paper's protocol, selected by
+    `protocol: paper`): one row per protocol and case group, the reference's error against
+    itself 0 and its speed-up 1; viscous drag, exactly Langevin at T = 0, reaches the same
+    states in the same steps; the cheaper protocol is cheaper; the CSVs and the Pareto figure
+    are written."""
+    import pandas as pd
+
+    wd = copy_workflow(tmp_path / "wf", ROOT / "tests" / "configs" / "tiny_benchmark.yaml")
+    smk(wd, "--configfile", "tiny.yaml")
+    table = pd.read_csv(wd / "results" / "benchmarks" / "speed_vs_error.csv")
+    summary = pd.read_csv(wd / "results" / "benchmarks" / "speed_vs_error_summary.csv").set_index("protocol")
+    assert sorted(table["protocol"].unique()) == ["fast", "reference", "viscous"]
+    assert len(table) == 3 * 2 and (table["converged"] == 2).all()
+    ref = table[table.protocol == "reference"]
+    assert (ref[[c for c in table if c.startswith("error_")]] == 0).all().all()
+    assert (ref["speedup"] == 1).all()
+    visc = table[table.protocol == "viscous"]
+    assert (visc["steps_mean"].to_numpy() == ref["steps_mean"].to_numpy()).all()
+    assert (visc["error_N_F"] < 1e-9).all() and (visc["error_y_indenter"] < 1e-9).all()
+    assert (visc["floor_N_F"] > 0).all()  # two seeds differ: the floor is a real spread
+    assert summary.loc["fast", "speedup"] > 1.0
+    png = wd / "results" / "figures" / "speed_vs_error.png"
+    assert png.stat().st_size > 10_000
+    # the protocol preset expanded to the paper's values in every reference case
+    with xr.open_dataset(
+        wd / "results" / "variants" / "reference" / "cases" / "Dsize1.0_Dcoh0.0_seed1" / "state.nc"
+    ) as st:
+        assert st.attrs["protocol_timestep"] == 1e-4 and st.attrs["protocol_damping"] == 0.1
+        assert st.attrs["protocol_thermostat"] == "langevin"
+
+
 @pytest.mark.parametrize("sig", ["SIGTERM", "SIGKILL"])
 def test_killed_sweep_finishes_on_rerun_with_the_same_dataset(workdir, tmp_path, sig):
     """Kill Snakemake and its LAMMPS children while a simulation runs: no case output

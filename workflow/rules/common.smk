@@ -64,6 +64,15 @@ def simulate_params(wildcards):
     )
 
 
+def simulate_code(wildcards):
+    """Fingerprint of the code a compression depends on: the perfect lattice (D_size 0)
+    also depends on its short-circuit (forcechains.shortcut)."""
+    code = code_fingerprint("simulate")
+    if case_of(wildcards).D_size == 0.0:
+        code += "+" + code_fingerprint("lattice_shortcut")
+    return code
+
+
 def checkpoint_dir(wildcards):
     """Where a case's LAMMPS restart files live (not an output: they survive a failed or
     killed job, and are removed once the case converged)."""
@@ -160,5 +169,11 @@ if len(VARIANTS) > 1 or "" not in VARIANTS:
         f"results/study/{STUDY_NAME}.nc",
         f"results/figures/study_{STUDY_NAME}.png",
     ]
+    if "benchmark" in config:
+        ALL_TARGETS += [
+            "results/benchmarks/speed_vs_error.csv",
+            "results/benchmarks/speed_vs_error_summary.csv",
+            "results/figures/speed_vs_error.png",
+        ]
 else:
     ALL_TARGETS = ["results/forcechains.nc", "results/claims.md", *FIGURES]

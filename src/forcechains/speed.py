@@ -1,0 +1,244 @@
+"""Speed against error: protocols compared with a reference protocol on the same cases.
+
+A *protocol* is one variant of a benchmark config (config/benchmark.yaml); every variant
+runs the same cases (same lattices, same seeds). For each group of cases (one D_size and
+D_cohesion, all seeds) and each observable the *error* of a protocol is the difference of
+what the paper reports, computed from the protocol's and from the reference's cases:
+
+- ``N_F`` and the indenter's final height ``y_indenter`` (d): |seed mean - reference seed mean|;
+- the distribution of normalized sigma_yy (s = sigma_yy / mean, all seeds pooled):
+  Kolmogorov-Smirnov distance to the reference's pooled distribution;
+- g(r) (seed mean): L2 distance sqrt(integral (g - g_ref)^2 dr) to the reference's.
+
+The *noise floor* of each observable is the reference's own seed-to-seed spread: the
+standard deviation over seeds (N_F, y_indenter), the mean KS / L2 distance between two
+reference seeds (distributions). A protocol is "as accurate" on a group when every error
+is at most its floor (ratio error / floor <= 1). Cost = LAMMPS steps x particles (grains
+plus indenter points) and wall seconds, summed over the group's cases.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from .params import case_name
+
+#: Observables compared, with their error and noise-floor definitions (module docstring).
+METRICS = ("N_F", "stress_ks", "g_r_l2", "y_indenter")
+
+
+@dataclass(frozen=True)
+class CaseResult:
+    """What the comparison needs of one case."""
+
+    N_F: float
+    y_indenter: float
+    s: np.ndarray  # normalized sigma_yy of every grain (1 = the mean)
+    r: np.ndarray
+    g_r: np.ndarray
+    steps: int
+    particles: int  # grains + indenter points integrated by LAMMPS
+    wall_seconds: float
+    converged: bool
+
+
+def ks_distance(a: np.ndarray, b: np.ndarray) -> float:
+    """Two-sample Kolmogorov-Smirnov statistic sup_x |F_a(x) - F_b(x)| of the empirical CDFs."""
+    a, b = np.sort(np.asarray(a, float)), np.sort(np.asarray(b, float))
+    if a.size == 0 or b.size == 0:
+        raise ValueError("ks_distance: both samples must be non-empty")
+    x = np.concatenate([a, b])
+    fa = np.searchsorted(a, x, side="right") / a.size
+    fb = np.searchsorted(b, x, side="right") / b.size
+    return float(np.max(np.abs(fa - fb)))
+
+
+def l2_distance(r: np.ndarray, g1: np.ndarray, g2: np.ndarray) -> float:
+    """sqrt(integral (g1 - g2)^2 dr) on equally spaced bin centres r (units: sqrt(d))."""
+    r = np.asarray(r, float)
+    if r.size < 2 or np.asarray(g1).shape != r.shape or np.asarray(g2).shape != r.shape:
+        raise ValueError("l2_distance: g1, g2 and r must have the same length >= 2")
+    dr = float(r[1] - r[0])
+    return float(np.sqrt(np.sum((np.asarray(g1) - np.asarray(g2)) ** 2) * dr))
+
+
+def load_case(case_dir: str | Path) -> CaseResult:
+    """Read one case of a finished sweep (state.nc, chains.json, rdf.nc, packing.json)."""
+    d = Path(case_dir)
+    with xr.open_dataset(d / "state.nc") as st:
+        st = st.load()
+    with xr.open_dataset(d / "rdf.nc") as rd:
+        rd = rd.load()
+    meta = json.loads((d / "packing.json").read_text())
+    chains = json.loads((d / "chains.json").read_text())
+    converged = int(st.attrs.get("converged", 0)) == 1
+    sigma = st["sigma_yy"].values if "sigma_yy" in st else np.array([])
+    return CaseResult(
+        N_F=float(chains["N_F"]),
+        y_indenter=float(st.attrs["y_indenter"]),
+        s=sigma / sigma.mean() if sigma.size else sigma,
+        r=rd["r"].values,
+        g_r=rd["g_r"].values,
+        steps=int(st.attrs["steps"]),
+        particles=int(meta["n_grains"]) + int(meta["n_indenter"]),
+        wall_seconds=float(st.attrs["wall_seconds"]),
+        converged=converged,
+    )
+
+
+def load_variant(cases_dir: str | Path, cases: list[tuple[float, float, int]]) -> dict:
+    """``{(D_size, D_cohesion, seed): CaseResult}`` of the given cases under ``cases_dir``."""
+    return {c: load_case(Path(cases_dir) / case_name(*c)) for c in cases}
+
+
+def _pairs_mean(values: list, distance) -> float:
+    pairs = list(itertools.combinations(values, 2))
+    return float(np.mean([distance(a, b) for a, b in pairs])) if pairs else float("nan")
+
+
+def errors(reference: list[CaseResult], candidate: list[CaseResult]) -> dict:
+    """Errors and noise floors of one group of cases (lists ordered by seed).
+
+    Only converged cases enter; a group whose reference has fewer than two converged
+    seeds has no floor (NaN).
+    """
+    ref = [c for c in reference if c.converged]
+    cand = [c for c in candidate if c.converged]
+    out: dict = {}
+    if not ref or not cand:
+        return {f"{k}_{m}": float("nan") for m in METRICS for k in ("error", "floor")}
+    for key in ("N_F", "y_indenter"):
+        rv = np.array([getattr(c, key) for c in ref])
+        cv = np.array([getattr(c, key) for c in cand])
+        out[f"error_{key}"] = float(abs(cv.mean() - rv.mean()))
+        out[f"floor_{key}"] = float(rv.std(ddof=1)) if rv.size > 1 else float("nan")
+    out["error_stress_ks"] = ks_distance(
+        np.concatenate([c.s for c in cand]), np.concatenate([c.s for c in ref])
+    )
+    out["floor_stress_ks"] = _pairs_mean([c.s for c in ref], ks_distance)
+    r = ref[0].r
+    g_ref = np.mean([c.g_r for c in ref], axis=0)
+    g_cand = np.mean([c.g_r for c in cand], axis=0)
+    out["error_g_r_l2"] = l2_distance(r, g_cand, g_ref)
+    out["floor_g_r_l2"] = _pairs_mean([c.g_r for c in ref], lambda a, b: l2_distance(r, a, b))
+    return out
+
+
+def ratio(error: float, floor: float) -> float:
+    """error / floor; 0 when both are 0, inf when only the floor is."""
+    if error == 0.0:
+        return 0.0
+    return error / floor if floor > 0 else float("inf")
+
+
+def compare(variants: dict[str, dict], reference: str) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Per-group table and per-protocol summary of every variant against ``reference``.
+
+    ``variants`` maps a protocol name to ``{(D_size, D_cohesion, seed): CaseResult}``;
+    all must hold the same cases.
+    """
+    if reference not in variants:
+        raise ValueError(f"reference protocol {reference!r}: not among {sorted(variants)}")
+    keys = sorted(variants[reference])
+    for name, cases in variants.items():
+        if sorted(cases) != keys:
+            raise ValueError(f"protocol {name!r}: its cases differ from the reference's")
+    groups = sorted({(k[0], k[1]) for k in keys})
+    rows = []
+    for name, cases in variants.items():
+        for ds, dc in groups:
+            gk = [k for k in keys if (k[0], k[1]) == (ds, dc)]
+            ref = [variants[reference][k] for k in gk]
+            cand = [cases[k] for k in gk]
+            row = {"protocol": name, "D_size": ds, "D_cohesion": dc, "n_seeds": len(gk)}
+            row["converged"] = sum(c.converged for c in cand)
+            row["steps_mean"] = float(np.mean([c.steps for c in cand]))
+            row["particles"] = cand[0].particles
+            row["cost"] = float(sum(c.steps * c.particles for c in cand))
+            row["wall_seconds"] = float(sum(c.wall_seconds for c in cand))
+            row["speedup"] = sum(c.steps * c.particles for c in ref) / row["cost"]
+            row["speedup_seconds"] = sum(c.wall_seconds for c in ref) / row["wall_seconds"]
+            row.update(errors(ref, cand))
+            for m in METRICS:
+                row[f"ratio_{m}"] = ratio(row[f"error_{m}"], row[f"floor_{m}"])
+            row["worst_ratio"] = max(row[f"ratio_{m}"] for m in METRICS)
+            row["within_floor"] = bool(row["converged"] == len(gk) and row["worst_ratio"] <= 1.0)
+            rows.append(row)
+    table = pd.DataFrame(rows)
+    summary = (
+        table.groupby("protocol", sort=False)
+        .agg(
+            cost=("cost", "sum"),
+            wall_seconds=("wall_seconds", "sum"),
+            converged=("converged", "sum"),
+            cases=("n_seeds", "sum"),
+            worst_ratio=("worst_ratio", "max"),
+            groups_within_floor=("within_floor", "sum"),
+            groups=("within_floor", "size"),
+            **{f"worst_ratio_{m}": (f"ratio_{m}", "max") for m in METRICS},
+        )
+        .reset_index()
+    )
+    ref_row = summary.set_index("protocol").loc[reference]
+    summary.insert(1, "speedup", ref_row["cost"] / summary["cost"])
+    summary.insert(2, "speedup_seconds", ref_row["wall_seconds"] / summary["wall_seconds"])
+    summary["as_accurate"] = summary["groups_within_floor"] == summary["groups"]
+    return table, summary
+
+
+def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0):
+    """Cost against error, one point per protocol: speed-up over the reference in steps x
+    particles (left) and in wall seconds (right) against the worst error / noise floor
+    over all groups and observables; the floor (ratio 1) and the speed-up target drawn."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import seaborn as sns
+
+    sns.set_theme(style="whitegrid", context="paper")
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5.2), sharey=True)
+    y = summary["worst_ratio"].replace(np.inf, np.nan)
+    top = float(np.nanmax(y)) if np.isfinite(np.nanmax(y)) else 10.0
+    y = summary["worst_ratio"].clip(upper=top * 3).where(np.isfinite(summary["worst_ratio"]), top * 3)
+    y = y.clip(lower=1e-3)
+    colours = np.where(summary["as_accurate"], "tab:green", "tab:red")
+    for ax, xkey, label in (
+        (axes[0], "speedup", "speed-up over the reference, LAMMPS steps x particles"),
+        (axes[1], "speedup_seconds", "speed-up over the reference, wall seconds (same run)"),
+    ):
+        ax.scatter(summary[xkey], y, c=colours, s=36, zorder=3)
+        for (_, row), yy in zip(summary.iterrows(), y, strict=True):
+            ax.annotate(
+                row["protocol"], (row[xkey], yy), fontsize=7, xytext=(4, 3), textcoords="offset points"
+            )
+        ax.axhline(1.0, color="k", lw=1, ls="--", label="noise floor (reference seed spread)")
+        ax.axvline(target, color="tab:blue", lw=1, ls=":", label=f"target {target:g}x")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel(label)
+        ax.legend(loc="upper left", fontsize=8)
+    axes[0].set_ylabel("worst error / noise floor (all cases, N_F, KS of s, g(r) L2, indenter height)")
+    fig.suptitle(
+        f"Speed against error vs '{reference}' (green: within the floor on every case group)", fontsize=10
+    )
+    fig.tight_layout()
+    return fig
+
+
+def write_csv(table: pd.DataFrame, path: str | Path) -> None:
+    """Write ``table`` to ``path`` through a temporary name (never a half-written CSV)."""
+    import os
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    table.to_csv(tmp, index=False, float_format="%.6g")
+    os.replace(tmp, path)

@@ -1,0 +1,14 @@
+# Tiny speed-against-error benchmark for the integration test: 2 x 2 cases of 8 x 8 discs.
+system: {sites_per_row: 8, rows: 8, fraction_A: 0.5}
+physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
+protocol: paper
+analysis: {rdf_r_max: 2.0}
+sweeps:
+  main: {D_size: [1.0], D_cohesion: [0.0, 1.0]}
+seeds: [1, 2]
+study: {name: benchmark, x: variant}
+benchmark: {reference: reference}
+variants:
+  reference: {}
+  viscous: {protocol: {thermostat: viscous}}
+  fast: {protocol: {thermostat: viscous, timestep: 1.0e-3, damping: 1.0}}

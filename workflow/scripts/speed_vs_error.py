@@ -1,0 +1,14 @@
+"""Snakemake adapter: compare every protocol of a benchmark config with its reference."""
+
+from forcechains import figures, speed
+from forcechains.pipeline import log_to
+
+log = log_to(snakemake.log[0])
+p = snakemake.params
+cases = [tuple(c) for c in p.cases]
+variants = {name: speed.load_variant(d, cases) for name, d in p.variants.items()}
+table, summary = speed.compare(variants, p.reference)
+speed.write_csv(table, snakemake.output.table)
+speed.write_csv(summary, snakemake.output.summary)
+figures.save(speed.pareto_figure(summary, p.reference), snakemake.output.png.removesuffix(".png"))
+log.info("speed against error, %d protocols vs %s:\n%s", len(variants), p.reference, summary.to_string())
