@@ -10,6 +10,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -22,6 +23,7 @@ from .lattice import Packing, build_packing, write_data_file
 from .order import mean_hexatic
 from .params import Case, Physics, Protocol, System
 from .rdf import bin_centres, rdf
+from .shortcut import lattice_equilibrium
 from .state import atomic_write_netcdf, build_state, failed_state, open_state
 
 
@@ -121,6 +123,7 @@ def simulate(
     packing: Packing | None = None,
     checkpoint_dir: str | Path | None = None,
     on_failure: str = "raise",
+    lattice_shortcut: bool = False,
 ) -> dict:
     """Run the LAMMPS compression of one case, then move its outputs into place (the
     run record last, so that it marks a complete run).
@@ -133,13 +136,24 @@ def simulate(
     record with ``failed = 1`` and its reason (the sweep goes on); ``"raise"`` raises
     :class:`engine.SimulationError`. ``packing`` overrides the lattice of ``system`` (tests
     of hand-built geometries); it must be the packing ``data_file`` holds.
+    ``lattice_shortcut`` starts a monodisperse lattice at its equilibrium by symmetry and
+    runs no dynamics (``forcechains.shortcut``; the run record says ``shortcut = 1``).
     """
     packing = packing or build_packing(system, case.D_size, case.seed)
+    # The perfect lattice: start at its equilibrium by symmetry (forcechains.shortcut) and
+    # let LAMMPS only evaluate forces and stresses there (run 0).
+    equilibrium = lattice_equilibrium(packing, physics) if lattice_shortcut else None
+    if equilibrium is not None:
+        packing = equilibrium
+        protocol = replace(protocol, max_steps=0, method="damped", checkpoint_every=0)
     out_dir = Path(run_file).parent
     out_dir.mkdir(parents=True, exist_ok=True)
     for stale in out_dir.glob(".simulate-*"):  # scratch of a killed run: never a result
         shutil.rmtree(stale, ignore_errors=True)
-    ckpt = Path(checkpoint_dir).resolve() if checkpoint_dir and protocol.checkpoint_every else None
+    # Restart files resume damped dynamics; a FIRE stage restarts its own step-size state,
+    # so fire and hybrid runs are not checkpointed.
+    resumable = protocol.method == "damped" and protocol.checkpoint_every
+    ckpt = Path(checkpoint_dir).resolve() if checkpoint_dir and resumable else None
     key = _checkpoint_key(system, physics, protocol, case, tasks)
     candidates = _checkpoints(ckpt, key) if ckpt else []
     if ckpt:
@@ -149,7 +163,10 @@ def simulate(
         (ckpt / "key").write_text(key)
     with tempfile.TemporaryDirectory(prefix=".simulate-", dir=out_dir) as tmp:
         work = Path(tmp)
-        shutil.copy(data_file, work / "in.data")
+        if equilibrium is not None:
+            write_data_file(equilibrium, work / "in.data")
+        else:
+            shutil.copy(data_file, work / "in.data")
         t0 = time.perf_counter()
         error: engine.SimulationError | None = None
         for restart in [*candidates, None]:
@@ -167,7 +184,14 @@ def simulate(
             )
             (work / "in.lmp").write_text(text)
             try:
-                engine.run("in.lmp", "log.lammps", cwd=work, tasks=tasks, label=case.name)
+                engine.run(
+                    "in.lmp",
+                    "log.lammps",
+                    cwd=work,
+                    tasks=tasks,
+                    threads=protocol.omp_threads,
+                    label=case.name,
+                )
                 error = None
                 break
             except engine.SimulationError as err:
@@ -188,6 +212,7 @@ def simulate(
             lammps_version=engine.lammps_version(),
             project_version=project_version(),
             resumed_from_step=int(restart.suffix[1:]) if restart else 0,
+            shortcut=int(equilibrium is not None),
         )
         if error is not None:
             if ckpt:
@@ -350,6 +375,7 @@ STEP_CODE = {
         "templates/compress.lmp.j2",
         "templates/interactions.lmp.j2",
     ),
+    "lattice_shortcut": ("shortcut.py",),
     "extract": ("state.py", "readers.py", "stress.py", "contact.py"),
     "chains": ("chains.py",),
     "rdf": ("rdf.py", "order.py"),

@@ -1,0 +1,84 @@
+"""The perfect-lattice short-circuit (forcechains.shortcut) equals the full damped run."""
+
+import math
+
+import numpy as np
+import pytest
+
+from forcechains.lattice import build_packing
+from forcechains.params import Case, Physics, Protocol, System
+from forcechains.pipeline import chains, extract, simulate_in
+from forcechains.shortcut import lattice_equilibrium, row_spacing
+
+K, P = 1.0e5, 4.0
+
+
+def test_row_spacing_balances_one_grain_on_its_two_lower_neighbours():
+    """2 f h / d = P a with f = K (a - d): the vertical balance of a lattice grain; f is
+    the lattice contact force P a / (2 cos 30 deg) up to the O(P/K) change of angle."""
+    a = 1.0
+    h = row_spacing(a, K, P * a)
+    d = math.hypot(a / 2, h)
+    f = K * (a - d)
+    assert 2 * f * h / d == pytest.approx(P * a, rel=1e-12)
+    assert f == pytest.approx(P * a / (2 * math.cos(math.pi / 6)), rel=10 * P / K)
+
+
+def test_shortcut_applies_only_where_the_symmetry_holds():
+    """Bidisperse radii, or indenter points that sit differently above different top
+    grains (spacing 0.07), break the symmetry: no short-circuit, the case runs in full."""
+    phys = Physics()
+    assert lattice_equilibrium(build_packing(System(12, 12), 0.0, 1), phys) is not None
+    assert lattice_equilibrium(build_packing(System(12, 12, indenter_spacing=0.05), 0.0, 1), phys) is not None
+    assert lattice_equilibrium(build_packing(System(12, 12), 0.1, 1), phys) is None
+    assert lattice_equilibrium(build_packing(System(12, 12, indenter_spacing=0.07), 0.0, 1), phys) is None
+
+
+def run(tmp_path, D_coh, shortcut):
+    d = tmp_path / f"coh{D_coh}_{shortcut}"
+    proto = Protocol(timestep=5e-4, damping=1.0, thermostat="viscous", max_steps=400_000)
+    case = Case(0.0, D_coh, 1)
+    record = simulate_in(d, System(12, 12), Physics(), proto, case, lattice_shortcut=shortcut)
+    attrs = {"D_size": 0.0, "D_cohesion": D_coh, "seed": 1, "K_rep": K, "pressure": P}
+    ds = extract(
+        d / "atoms.dump", d / "pairs.dump", d / "run.json", d / "packing.json", d / "state.nc", attrs
+    )
+    summary = chains(d / "state.nc", d / "chains.json", d / "graph.graphml", min_size=4, tie_tol=1e-3)
+    return record, ds, summary
+
+
+@pytest.mark.lammps
+@pytest.mark.parametrize("D_coh", [0.0, 1.0])
+def test_lattice_shortcut_equals_the_full_run(tmp_path, D_coh):
+    """Same positions (to 1e-6 d), contact forces (to 1e-4 of the mean) and stresses (to
+    5 x balance_tol, the full run's own stopping tolerance), same force chains; the
+    short-circuit takes no step and balances exactly. (N_F is 0 without cohesion; with it,
+    the zero-force horizontal pairs inside the cohesive range lower SPEC's signed edge mean
+    below the inclined contacts' force, and both runs find the same chains.)"""
+    full_run, full, full_chains = run(tmp_path, D_coh, False)
+    short_run, short, short_chains = run(tmp_path, D_coh, True)
+    assert full.attrs["converged"] == 1 and short.attrs["converged"] == 1
+    assert full_run["steps"] > 10_000 and full_run["shortcut"] == 0
+    assert short_run["steps"] == 0 and short_run["shortcut"] == 1
+    assert short_run["wall_residual"] < 1e-9 and short_run["indenter_residual"] < 1e-9
+    assert np.abs(short["x"].values - full["x"].values).max() < 1e-6
+    assert np.abs(short["y"].values - full["y"].values).max() < 1e-6
+    assert short.attrs["y_indenter"] == pytest.approx(full.attrs["y_indenter"], abs=1e-6)
+
+    def forces(ds):
+        return {
+            (int(i), int(j)): f
+            for i, j, f in zip(ds["pair_i"], ds["pair_j"], ds["force"].values, strict=True)
+        }
+
+    ff, fs = forces(full), forces(short)
+    contacts = {k for k, f in ff.items() if abs(f) > 1e-3}
+    assert contacts == {k for k, f in fs.items() if abs(f) > 1e-3}
+    scale = np.mean([abs(ff[k]) for k in contacts])
+    assert max(abs(ff[k] - fs[k]) for k in contacts) < 1e-4 * scale
+    s = full["sigma_yy"].values
+    assert np.abs(short["sigma_yy"].values - s).max() < 5e-4 * np.abs(s).mean()
+    assert short_chains["N_F"] == full_chains["N_F"]
+    assert short_chains["chain_sizes"] == full_chains["chain_sizes"]
+    if D_coh == 0.0:
+        assert full_chains["N_F"] == 0.0
