@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper test lint dry-run clean
+.PHONY: setup run paper benchmark test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -22,6 +22,10 @@ run: $(STAMP)
 paper: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/paper.yaml
 
+# speed against error: every protocol of config/benchmark.yaml against the paper's
+benchmark: $(STAMP)
+	$(BIN)/snakemake --cores 2 --configfile config/benchmark.yaml
+
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
@@ -32,6 +36,7 @@ lint: $(STAMP)
 	$(BIN)/snakemake --lint
 	$(BIN)/snakemake -n --cores 2 -q
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/paper.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmark.yaml
 
 clean:
 	rm -rf results logs .snakemake

@@ -116,3 +116,29 @@ def test_compare_refuses_mismatched_cases_and_unknown_reference():
         compare({"ref": ref, "other": {(0.2, 0.0, 1): ref[(0.1, 0.0, 1)]}}, "ref")
     with pytest.raises(ValueError, match="not among"):
         compare({"ref": ref}, "paper")
+
+
+def test_markdown_summary_has_one_row_per_protocol_with_the_verdict():
+    ref = reference_cases()
+    shifted = {k: case(c.N_F + 0.04, y=c.y_indenter, seed=k[2]) for k, c in ref.items()}
+    _, summary = compare({"ref": ref, "fast": shifted}, "ref")
+    lines = speed.markdown(summary).splitlines()
+    assert len(lines) == 4
+    assert lines[2].startswith("| ref | 1.0 |") and lines[2].endswith("| yes |")
+    assert lines[3].startswith("| fast |") and lines[3].endswith("| no |") and "| 2.00 |" in lines[3]
+
+
+def test_twin_error_raises_the_floor_only_where_it_exceeds_the_seed_spread():
+    """floor = max(seed spread, the round-off twin's error); ratio_seed keeps the seed spread."""
+    ref = reference_cases()
+    twin = {k: case(c.N_F + 0.05, y=c.y_indenter, seed=k[2]) for k, c in ref.items()}  # N_F off by 0.05
+    cand = {k: case(c.N_F + 0.04, y=c.y_indenter, seed=k[2]) for k, c in ref.items()}
+    table, summary = compare({"ref": ref, "twin": twin, "cand": cand}, "ref", twin="twin")
+    row = table[table.protocol == "cand"].iloc[0]
+    assert row["floor_seed_N_F"] == pytest.approx(0.02) and row["twin_error_N_F"] == pytest.approx(0.05)
+    assert row["floor_N_F"] == pytest.approx(0.05) and row["ratio_N_F"] == pytest.approx(0.8)
+    assert row["ratio_seed_N_F"] == pytest.approx(2.0)
+    assert row["floor_y_indenter"] == row["floor_seed_y_indenter"]  # twin error 0 there
+    assert bool(summary.set_index("protocol").loc["cand", "as_accurate"])
+    with pytest.raises(ValueError, match="twin protocol 'nope'"):
+        compare({"ref": ref}, "ref", twin="nope")

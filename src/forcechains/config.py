@@ -234,11 +234,11 @@ def variant_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
     overrides merged into the config and validated like a config of its own.
     """
     variants = config.get("variants")
-    if "benchmark" in config:
-        reference = config["benchmark"]["reference"]
-        if reference not in (variants or {}):
+    for key in ("reference", "twin"):
+        name = config.get("benchmark", {}).get(key)
+        if name is not None and name not in (variants or {}):
             raise ConfigError(
-                f"config key benchmark.reference = {reference!r}: allowed is the name of a variant "
+                f"config key benchmark.{key} = {name!r}: allowed is the name of a variant "
                 f"({sorted(variants or {})})"
             )
     if not variants:

@@ -93,7 +93,8 @@ class Protocol:
 
     method: ``damped`` (damped dynamics, the paper), ``fire`` (LAMMPS ``min_style fire``
     from the start, ``timestep`` its initial step) or ``hybrid`` (damped dynamics until the
-    kinetic energy per particle is below ``hybrid_switch``, then FIRE).
+    kinetic energy per particle is below ``hybrid_switch``, then FIRE) or ``fire_damped``
+    (FIRE down to force_tol, then damped dynamics from rest to the stop criterion).
     stop: what, besides both force balances, ends damped dynamics: ``ke`` (kinetic energy
     per particle < ke_threshold), ``force`` (largest net force on a particle
     < force_tol x P a, the load per lattice column) or ``velocity`` (indenter speed
@@ -120,7 +121,10 @@ class Protocol:
     omp_threads: int = 1
 
     def __post_init__(self) -> None:
-        allowed = {"method": ("damped", "fire", "hybrid"), "stop": ("ke", "force", "velocity")}
+        allowed = {
+            "method": ("damped", "fire", "hybrid", "fire_damped"),
+            "stop": ("ke", "force", "velocity"),
+        }
         for key, values in allowed.items():
             if getattr(self, key) not in values:
                 raise ValueError(f"protocol.{key} = {getattr(self, key)!r}: allowed are {list(values)}")

@@ -151,7 +151,7 @@ def simulate(
     for stale in out_dir.glob(".simulate-*"):  # scratch of a killed run: never a result
         shutil.rmtree(stale, ignore_errors=True)
     # Restart files resume damped dynamics; a FIRE stage restarts its own step-size state,
-    # so fire and hybrid runs are not checkpointed.
+    # so runs with a FIRE stage are not checkpointed.
     resumable = protocol.method == "damped" and protocol.checkpoint_every
     ckpt = Path(checkpoint_dir).resolve() if checkpoint_dir and resumable else None
     key = _checkpoint_key(system, physics, protocol, case, tasks)

@@ -13,8 +13,12 @@ what the paper reports, computed from the protocol's and from the reference's ca
 The *noise floor* of each observable is the reference's own seed-to-seed spread: the
 standard deviation over seeds (N_F, y_indenter), the mean KS / L2 distance between two
 reference seeds (distributions). A protocol is "as accurate" on a group when every error
-is at most its floor (ratio error / floor <= 1). Cost = LAMMPS steps x particles (grains
-plus indenter points) and wall seconds, summed over the group's cases.
+is at most its floor (ratio error / floor <= 1). With a *twin* of the reference (the same
+protocol, only the force summation order changed by another neighbour-list skin) the floor
+of each observable is the larger of the seed spread and the twin's own error: a chaotic
+quench ends in another microstate under round-off alone, and no protocol can be told from
+the reference more finely than the reference from itself. Cost = LAMMPS steps x particles
+(grains plus indenter points) and wall seconds, summed over the group's cases.
 """
 
 from __future__ import annotations
@@ -43,7 +47,7 @@ class CaseResult:
     s: np.ndarray  # normalized sigma_yy of every grain (1 = the mean)
     r: np.ndarray
     g_r: np.ndarray
-    steps: int
+    steps: float  # NaN for a run LAMMPS aborted (unstable); its cost then counts as unknown
     particles: int  # grains + indenter points integrated by LAMMPS
     wall_seconds: float
     converged: bool
@@ -86,7 +90,7 @@ def load_case(case_dir: str | Path) -> CaseResult:
         s=sigma / sigma.mean() if sigma.size else sigma,
         r=rd["r"].values,
         g_r=rd["g_r"].values,
-        steps=int(st.attrs["steps"]),
+        steps=float(st.attrs["steps"]),
         particles=int(meta["n_grains"]) + int(meta["n_indenter"]),
         wall_seconds=float(st.attrs["wall_seconds"]),
         converged=converged,
@@ -138,14 +142,22 @@ def ratio(error: float, floor: float) -> float:
     return error / floor if floor > 0 else float("inf")
 
 
-def compare(variants: dict[str, dict], reference: str) -> tuple[pd.DataFrame, pd.DataFrame]:
+def compare(
+    variants: dict[str, dict], reference: str, twin: str | None = None
+) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Per-group table and per-protocol summary of every variant against ``reference``.
 
     ``variants`` maps a protocol name to ``{(D_size, D_cohesion, seed): CaseResult}``;
-    all must hold the same cases.
+    all must hold the same cases. ``twin`` names the reference's round-off twin (the same
+    protocol with only the force summation order changed): where its error exceeds the
+    seed spread, that error is the floor (``floor_*``), because no protocol can be told
+    from the reference more finely than the reference from itself. ``floor_seed_*`` and
+    ``ratio_seed_*`` keep the seed spread alone.
     """
     if reference not in variants:
         raise ValueError(f"reference protocol {reference!r}: not among {sorted(variants)}")
+    if twin is not None and twin not in variants:
+        raise ValueError(f"twin protocol {twin!r}: not among {sorted(variants)}")
     keys = sorted(variants[reference])
     for name, cases in variants.items():
         if sorted(cases) != keys:
@@ -159,16 +171,25 @@ def compare(variants: dict[str, dict], reference: str) -> tuple[pd.DataFrame, pd
             cand = [cases[k] for k in gk]
             row = {"protocol": name, "D_size": ds, "D_cohesion": dc, "n_seeds": len(gk)}
             row["converged"] = sum(c.converged for c in cand)
-            row["steps_mean"] = float(np.mean([c.steps for c in cand]))
+            row["failed"] = sum(not np.isfinite(c.steps) for c in cand)
+            row["steps_mean"] = float(np.nanmean([c.steps for c in cand])) if row["failed"] < len(gk) else 0.0
             row["particles"] = cand[0].particles
-            row["cost"] = float(sum(c.steps * c.particles for c in cand))
+            # an aborted run's steps are unknown: its group's cost counts the runs that ended
+            row["cost"] = float(np.nansum([c.steps * c.particles for c in cand]))
             row["wall_seconds"] = float(sum(c.wall_seconds for c in cand))
-            row["speedup"] = sum(c.steps * c.particles for c in ref) / row["cost"]
+            row["speedup"] = sum(c.steps * c.particles for c in ref) / row["cost"] if row["cost"] else np.inf
             row["speedup_seconds"] = sum(c.wall_seconds for c in ref) / row["wall_seconds"]
             row.update(errors(ref, cand))
+            twin_errors = errors(ref, [variants[twin][k] for k in gk]) if twin else {}
             for m in METRICS:
+                row[f"floor_seed_{m}"] = row[f"floor_{m}"]
+                row[f"twin_error_{m}"] = twin_errors.get(f"error_{m}", float("nan"))
+                if twin and np.isfinite(row[f"twin_error_{m}"]):
+                    row[f"floor_{m}"] = max(row[f"floor_seed_{m}"], row[f"twin_error_{m}"])
                 row[f"ratio_{m}"] = ratio(row[f"error_{m}"], row[f"floor_{m}"])
+                row[f"ratio_seed_{m}"] = ratio(row[f"error_{m}"], row[f"floor_seed_{m}"])
             row["worst_ratio"] = max(row[f"ratio_{m}"] for m in METRICS)
+            row["worst_ratio_seed"] = max(row[f"ratio_seed_{m}"] for m in METRICS)
             row["within_floor"] = bool(row["converged"] == len(gk) and row["worst_ratio"] <= 1.0)
             rows.append(row)
     table = pd.DataFrame(rows)
@@ -180,6 +201,7 @@ def compare(variants: dict[str, dict], reference: str) -> tuple[pd.DataFrame, pd
             converged=("converged", "sum"),
             cases=("n_seeds", "sum"),
             worst_ratio=("worst_ratio", "max"),
+            worst_ratio_seed=("worst_ratio_seed", "max"),
             groups_within_floor=("within_floor", "sum"),
             groups=("within_floor", "size"),
             **{f"worst_ratio_{m}": (f"ratio_{m}", "max") for m in METRICS},
@@ -241,4 +263,47 @@ def write_csv(table: pd.DataFrame, path: str | Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")
     table.to_csv(tmp, index=False, float_format="%.6g")
+    os.replace(tmp, path)
+
+
+def markdown(summary: pd.DataFrame) -> str:
+    """The per-protocol summary as a Markdown table (README, logs)."""
+    cols = [
+        ("protocol", "protocol", "{}"),
+        ("speedup", "speed-up (steps x particles)", "{:.1f}"),
+        ("speedup_seconds", "speed-up (seconds)", "{:.1f}"),
+        ("converged", "converged", "{:d}"),
+        ("worst_ratio_N_F", "N_F", "{:.2f}"),
+        ("worst_ratio_stress_ks", "KS(s)", "{:.2f}"),
+        ("worst_ratio_g_r_l2", "g(r)", "{:.2f}"),
+        ("worst_ratio_y_indenter", "indenter", "{:.2f}"),
+        ("worst_ratio_seed", "worst vs seed spread alone", "{:.2f}"),
+        ("as_accurate", "within floor", "{}"),
+    ]
+    lines = [
+        "| " + " | ".join(h for _, h, _ in cols) + " |",
+        "|" + "---|" * len(cols),
+    ]
+    for _, row in summary.iterrows():
+        cells = []
+        for key, _, fmt in cols:
+            v = row[key]
+            if key == "converged":
+                cells.append(f"{int(v)}/{int(row['cases'])}")
+            elif key == "as_accurate":
+                cells.append("yes" if v else "no")
+            else:
+                cells.append(fmt.format(v))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def write_text(text: str, path: str | Path) -> None:
+    """Write ``text`` to ``path`` through a temporary name."""
+    import os
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text)
     os.replace(tmp, path)

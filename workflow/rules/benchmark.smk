@@ -2,16 +2,6 @@
 # variant (a protocol) with the reference on the same cases (config/benchmark.yaml).
 
 
-def benchmark_case_files(kind):
-    """One per-case file of every variant's every case."""
-    return [
-        f"results/{v}cases/{c.name}/{kind}"
-        for v in VARIANTS
-        if v
-        for c in fcc.cases(VARIANTS[v])
-    ]
-
-
 rule speed_vs_error:
     """Errors against the reference, noise floors, costs: CSV tables and Pareto figure."""
     input:
@@ -22,6 +12,7 @@ rule speed_vs_error:
     output:
         table="results/benchmarks/speed_vs_error.csv",
         summary="results/benchmarks/speed_vs_error_summary.csv",
+        markdown="results/benchmarks/speed_vs_error_summary.md",
         png=report(
             "results/figures/speed_vs_error.png",
             caption="../report/speed_vs_error.rst",
@@ -33,8 +24,9 @@ rule speed_vs_error:
     conda:
         "../envs/analysis.yaml"
     params:
-        variants={v.split("/")[1]: f"results/{v}cases" for v in VARIANTS if v},
+        variants=BENCHMARK_CASE_DIRS,
         cases=[[c.D_size, c.D_cohesion, c.seed] for c in CASES],
         reference=config.get("benchmark", {}).get("reference", ""),
+        twin=config.get("benchmark", {}).get("twin"),
     script:
         "../scripts/speed_vs_error.py"

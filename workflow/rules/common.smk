@@ -69,7 +69,7 @@ def simulate_code(wildcards):
     also depends on its short-circuit (forcechains.shortcut)."""
     code = code_fingerprint("simulate")
     if case_of(wildcards).D_size == 0.0:
-        code += "+" + code_fingerprint("lattice_shortcut")
+        code = f"{code}+{code_fingerprint('lattice_shortcut')}"
     return code
 
 
@@ -163,6 +163,25 @@ if CDF_SIZES:
 FIGURES = expand(
     "results/figures/{stem}.{ext}", stem=sorted(FIGURE_STEMS), ext=["png", "pdf"]
 )
+
+
+def benchmark_case_files(kind):
+    """One per-case file of every variant's every case."""
+    return [
+        f"results/{v}cases/{c.name}/{kind}"
+        for v in VARIANTS
+        if v
+        for c in fcc.cases(VARIANTS[v])
+    ]
+
+
+# Benchmark (config key `benchmark`): each variant's case directory, by variant name.
+def variant_name(vdir):
+    """'variants/<name>/' -> '<name>'."""
+    return vdir.split("/")[1]
+
+
+BENCHMARK_CASE_DIRS = {variant_name(v): f"results/{v}cases" for v in VARIANTS if v}
 
 if len(VARIANTS) > 1 or "" not in VARIANTS:
     ALL_TARGETS = [

@@ -43,8 +43,8 @@ properties:
       tasks: {type: integer, minimum: 1, default: 1, description: MPI ranks per LAMMPS run}
       checkpoint_every: {type: integer, minimum: 0, default: 100000,
                          description: "steps between LAMMPS restart files (0 = none); a rerun resumes from the last"}
-      method: {enum: [damped, fire, hybrid], default: damped,
-               description: "damped dynamics (paper), FIRE minimisation, or damped dynamics then FIRE"}
+      method: {enum: [damped, fire, hybrid, fire_damped], default: damped,
+               description: "damped dynamics (paper), FIRE minimisation, damped dynamics then FIRE, or FIRE then damped dynamics"}
       stop: {enum: [ke, force, velocity], default: ke,
              description: "what ends damped dynamics besides force balance: kinetic energy, largest net force, indenter speed"}
       force_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-3,
@@ -117,6 +117,7 @@ properties:
     required: [reference]
     properties:
       reference: {type: string, description: name of the variant that is the reference}
+      twin: {type: string, description: "optional: the reference's round-off twin (raises the noise floor to its error)"}
   study:
     type: object
     additionalProperties: false

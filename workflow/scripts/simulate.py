@@ -25,6 +25,7 @@ try:
         tasks=tasks,
         checkpoint_dir=snakemake.params.checkpoints,
         on_failure="record",
+        lattice_shortcut=True,  # the perfect lattice: equilibrium by symmetry, no dynamics
     )
 except SimulationError as err:
     log.error("%s", err)
@@ -32,7 +33,12 @@ except SimulationError as err:
 if run["failed"]:
     log.error("%s failed and is recorded as failed: %s", case.name, run["reason"])
 log.info(
-    "%s: %d steps, %.1f s, converged criterion=%s", case.name, run["steps"], run["wall_seconds"], run["done"]
+    "%s: %d steps, %.1f s, converged criterion=%s, lattice short-circuit=%s",
+    case.name,
+    run["steps"],
+    run["wall_seconds"],
+    run["done"],
+    run.get("shortcut", 0),
 )
 if not run["done"]:
     log.warning("%s did not reach equilibrium in %d steps: flagged not converged", case.name, run["steps"])

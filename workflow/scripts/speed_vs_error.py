@@ -7,8 +7,9 @@ log = log_to(snakemake.log[0])
 p = snakemake.params
 cases = [tuple(c) for c in p.cases]
 variants = {name: speed.load_variant(d, cases) for name, d in p.variants.items()}
-table, summary = speed.compare(variants, p.reference)
+table, summary = speed.compare(variants, p.reference, p.twin)
 speed.write_csv(table, snakemake.output.table)
 speed.write_csv(summary, snakemake.output.summary)
+speed.write_text(speed.markdown(summary), snakemake.output.markdown)
 figures.save(speed.pareto_figure(summary, p.reference), snakemake.output.png.removesuffix(".png"))
-log.info("speed against error, %d protocols vs %s:\n%s", len(variants), p.reference, summary.to_string())
+log.info("speed against error, %d protocols vs %s:\n%s", len(variants), p.reference, speed.markdown(summary))
