@@ -102,7 +102,8 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
 def test_protocol_preset_is_one_value(default_config):
     """`protocol: paper` is the paper's protocol as SPEC reads it (the benchmark's
     reference), expanded before validation so every default is filled as for a mapping."""
-    from forcechains.params import PRESETS, Protocol
+    from forcechains.params import Protocol
+    from forcechains.presets import PRESETS
 
     cfg = copy.deepcopy(default_config)
     cfg["protocol"] = "paper"

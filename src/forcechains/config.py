@@ -16,7 +16,8 @@ from typing import Any
 import jsonschema
 import yaml
 
-from .params import PRESETS, Case, radii
+from .params import Case, radii
+from .presets import PRESETS
 
 
 class ConfigError(ValueError):
@@ -115,7 +116,7 @@ def _coerce_exponent_floats(value: Any) -> Any:
 
 
 def expand_preset(config: dict) -> None:
-    """Replace ``protocol: <name>`` by the named protocol of ``params.PRESETS`` (in place)."""
+    """Replace ``protocol: <name>`` by the named protocol of ``presets.PRESETS`` (in place)."""
     name = config.get("protocol")
     if isinstance(name, str):
         if name not in PRESETS:

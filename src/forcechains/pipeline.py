@@ -372,6 +372,7 @@ STEP_CODE = {
         "contact.py",
         "lammps_input.py",
         "engine.py",
+        "protocol.py",
         "templates/compress.lmp.j2",
         "templates/interactions.lmp.j2",
     ),

@@ -24,7 +24,7 @@ properties:
       delta_cohesion: {type: number, minimum: 0.001, maximum: 0.5,
                        description: cohesive range as a fraction of r_rep (assumption 0.01)}
   protocol:
-    description: "a mapping of these settings, or the name of a preset (forcechains.params.PRESETS: paper, fast)"
+    description: "a mapping of these settings, or the name of a preset (forcechains.presets.PRESETS: paper, fast)"
     type: object
     additionalProperties: false
     required: [timestep, damping, ke_threshold, max_steps]
