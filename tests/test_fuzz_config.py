@@ -77,11 +77,21 @@ def oracle(c) -> bool:
     ):
         return False
     required = {"timestep", "damping", "ke_threshold", "max_steps"}
-    optional = {"balance_tol", "check_every", "thermo_every", "thermostat", "tasks"}
+    optional = {"balance_tol", "check_every", "thermo_every", "thermostat", "tasks", "checkpoint_every"}
+    optional |= {
+        "method",
+        "stop",
+        "force_tol",
+        "velocity_tol",
+        "hybrid_switch",
+        "fire_tmax",
+        "skin",
+        "omp_threads",
+    }
     if not required <= set(q) or set(q) - required - optional:
         return False
     if not (
-        in_range(q["timestep"], 0, 0.002, lo_open=True)
+        in_range(q["timestep"], 0, 0.0015, lo_open=True)
         and in_range(q["damping"], 0, lo_open=True)
         and in_range(q["ke_threshold"], 0, lo_open=True)
         and integer(q["max_steps"])
@@ -89,6 +99,22 @@ def oracle(c) -> bool:
     ):
         return False
     if "thermostat" in q and q["thermostat"] not in ("langevin", "viscous"):
+        return False
+    if "method" in q and q["method"] not in ("damped", "fire", "hybrid", "fire_damped"):
+        return False
+    if "stop" in q and q["stop"] not in ("ke", "force", "velocity"):
+        return False
+    bounds = {"force_tol": (0, 0.1), "velocity_tol": (0, None), "hybrid_switch": (0, None), "skin": (0, 2)}
+    for k, (lo, hi) in bounds.items():
+        if k in q and not in_range(q[k], lo, hi, lo_open=True):
+            return False
+    if "fire_tmax" in q and not in_range(q["fire_tmax"], 1, 50):
+        return False
+    if "omp_threads" in q and not (integer(q["omp_threads"]) and in_range(q["omp_threads"], 1)):
+        return False
+    if "checkpoint_every" in q and not (
+        integer(q["checkpoint_every"]) and in_range(q["checkpoint_every"], 0)
+    ):
         return False
     for k in ("check_every", "thermo_every", "tasks"):
         if k in q and not (integer(q[k]) and in_range(q[k], 1)):

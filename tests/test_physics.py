@@ -226,15 +226,22 @@ def test_single_column_carries_its_share_exactly(tmp_path):
 
 
 @pytest.mark.parametrize(
-    "D_coh, delta",
-    [(1.0, 0.01), (1.0, 0.001)],  # the stiffest cohesive well, and the smallest delta allowed
+    "D_size, D_coh, delta",
+    [
+        (1.0, 1.0, 0.01),  # the stiffest cohesive well
+        (1.0, 1.0, 0.001),  # the smallest delta allowed
+        (0.1, 1.0, 0.01),  # cohesive near-lattice: six bonds per grain, the lowest limit
+    ],
 )
-def test_schema_timestep_limit_is_stable_on_hard_cases(tmp_path, D_coh, delta):
-    """dt = 2e-3, the schema's maximum, is stable for D_size = 1 at full cohesion.
-    Measured limits (benchmarks/stable_timestep.py): 2.30e-3 (delta 0.01), 3.30e-3
-    (delta 0.001), 3.26e-3 (cohesionless), 2.55e-3 (perfect lattice)."""
-    proto = Protocol(timestep=2e-3, damping=1.0, max_steps=20_000, thermostat="viscous")
-    run = simulate_in(tmp_path, System(20, 20), Physics(delta_cohesion=delta), proto, Case(1.0, D_coh, 1))
+def test_schema_timestep_limit_is_stable_on_hard_cases(tmp_path, D_size, D_coh, delta):
+    """dt = 1.5e-3, the schema's maximum, is stable on the hard cases under weak damping
+    (damping time 1; strong damping raises the limits). Measured limits at damping 1
+    (benchmarks/stable_timestep.py, README "Speed against error"): cohesive near-lattice
+    D_size 0.1 the lowest, then D_size 0.05, D_size 1 at full cohesion, the perfect
+    lattice, cohesionless D_size 1."""
+    proto = Protocol(timestep=1.5e-3, damping=1.0, max_steps=20_000, thermostat="viscous")
+    physics = Physics(delta_cohesion=delta)
+    run = simulate_in(tmp_path, System(20, 20), physics, proto, Case(D_size, D_coh, 1))
     assert math.isfinite(run["ke_per_particle"]) and run["ke_per_particle"] < 1e-3
 
 

@@ -142,3 +142,20 @@ def test_twin_error_raises_the_floor_only_where_it_exceeds_the_seed_spread():
     assert bool(summary.set_index("protocol").loc["cand", "as_accurate"])
     with pytest.raises(ValueError, match="twin protocol 'nope'"):
         compare({"ref": ref}, "ref", twin="nope")
+
+
+def test_a_difference_below_two_standard_errors_of_the_means_is_not_detectable():
+    """With 3 seeds two seed means of the same statistics differ by sqrt(2/3) x the seed
+    spread (one standard deviation): N_F off by 1.5 spreads fails the strict floor but
+    is not detectable (< 2 sqrt(2/3) = 1.63); off by 2 spreads it is."""
+    from forcechains.speed import resolution
+
+    assert resolution("N_F", 3) == pytest.approx(2 * np.sqrt(2 / 3))
+    assert resolution("stress_ks", 3) == 1.0
+    ref = reference_cases()
+    near = {k: case(c.N_F + 0.03, y=c.y_indenter, seed=k[2]) for k, c in ref.items()}
+    far = {k: case(c.N_F + 0.04, y=c.y_indenter, seed=k[2]) for k, c in ref.items()}
+    table, summary = compare({"ref": ref, "near": near, "far": far}, "ref")
+    s = summary.set_index("protocol")
+    assert not s.loc["near", "as_accurate"] and s.loc["near", "indistinguishable"]
+    assert not s.loc["far", "indistinguishable"]

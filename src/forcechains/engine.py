@@ -20,7 +20,8 @@ class SimulationError(RuntimeError):
 
 #: What a LAMMPS error means for this model, by a fragment of its text.
 DIAGNOSES = {
-    "Lost atoms": "grains left the box: a numerical instability (timestep above the stable limit?)",
+    "Lost atoms": "particles left the box (thrown above twice the packing's height): a numerical "
+    "instability (timestep above the stable limit?)",
     "Fix halt condition": "kinetic energy exceeded what the load and cohesion can supply, or became NaN: "
     "a numerical instability (timestep above the stable limit?)",
     "Out of range atoms": "an atom moved too far in one step: a numerical instability",

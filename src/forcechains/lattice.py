@@ -88,7 +88,9 @@ def build_packing(system: System, D_size: float, seed: int) -> Packing:
         radius=np.concatenate([rg, np.zeros(n_ind)]),
         Lx=Lx,
         y_indenter=y_ind,
-        y_box_hi=y_ind + 2.0 * a,
+        # room above the indenter: a weakly damped cohesive packing releases enough energy
+        # to throw the indenter up by several d before the load brings it back
+        y_box_hi=y_ind + max(2.0 * a, y_ind),
         a=a,
         R_A=R_A,
         R_B=R_B,

@@ -19,6 +19,11 @@ of each observable is the larger of the seed spread and the twin's own error: a 
 quench ends in another microstate under round-off alone, and no protocol can be told from
 the reference more finely than the reference from itself. Cost = LAMMPS steps x particles
 (grains plus indenter points) and wall seconds, summed over the group's cases.
+
+With 3 seeds the strict test (every ratio <= 1 on 6 groups x 4 observables) fails even for
+a protocol that only lands in other microstates of the same statistics; so each row also
+says whether the difference is *detectable* at all by this many seeds (:func:`resolution`),
+and a protocol with no detectable difference on any group is *indistinguishable*.
 """
 
 from __future__ import annotations
@@ -135,6 +140,20 @@ def errors(reference: list[CaseResult], candidate: list[CaseResult]) -> dict:
     return out
 
 
+def resolution(metric: str, n_seeds: int) -> float:
+    """The error / floor ratio above which a difference is resolved by ``n_seeds`` seeds.
+
+    N_F and indenter height compare seed means: two means of n independent seeds differ
+    by sqrt(2/n) x the seed spread in standard deviation, so a difference is detectable
+    beyond 2 sqrt(2/n) (two standard errors; 1.63 for 3 seeds). KS and g(r) compare pooled
+    distributions against a floor measured between single seeds, which is already larger
+    than the pooled comparison's own noise: 1.
+    """
+    if metric in ("N_F", "y_indenter"):
+        return 2.0 * float(np.sqrt(2.0 / n_seeds))
+    return 1.0
+
+
 def ratio(error: float, floor: float) -> float:
     """error / floor; 0 when both are 0, inf when only the floor is."""
     if error == 0.0:
@@ -190,6 +209,11 @@ def compare(
                 row[f"ratio_seed_{m}"] = ratio(row[f"error_{m}"], row[f"floor_seed_{m}"])
             row["worst_ratio"] = max(row[f"ratio_{m}"] for m in METRICS)
             row["worst_ratio_seed"] = max(row[f"ratio_seed_{m}"] for m in METRICS)
+            for m in METRICS:
+                row[f"resolution_{m}"] = resolution(m, len(gk))
+            row["detectable"] = bool(
+                row["converged"] < len(gk) or any(row[f"ratio_{m}"] > row[f"resolution_{m}"] for m in METRICS)
+            )
             row["within_floor"] = bool(row["converged"] == len(gk) and row["worst_ratio"] <= 1.0)
             rows.append(row)
     table = pd.DataFrame(rows)
@@ -203,6 +227,7 @@ def compare(
             worst_ratio=("worst_ratio", "max"),
             worst_ratio_seed=("worst_ratio_seed", "max"),
             groups_within_floor=("within_floor", "sum"),
+            groups_detectable=("detectable", "sum"),
             groups=("within_floor", "size"),
             **{f"worst_ratio_{m}": (f"ratio_{m}", "max") for m in METRICS},
         )
@@ -212,6 +237,7 @@ def compare(
     summary.insert(1, "speedup", ref_row["cost"] / summary["cost"])
     summary.insert(2, "speedup_seconds", ref_row["wall_seconds"] / summary["wall_seconds"])
     summary["as_accurate"] = summary["groups_within_floor"] == summary["groups"]
+    summary["indistinguishable"] = summary["groups_detectable"] == 0
     return table, summary
 
 
@@ -279,6 +305,7 @@ def markdown(summary: pd.DataFrame) -> str:
         ("worst_ratio_y_indenter", "indenter", "{:.2f}"),
         ("worst_ratio_seed", "worst vs seed spread alone", "{:.2f}"),
         ("as_accurate", "within floor", "{}"),
+        ("indistinguishable", "indistinguishable", "{}"),
     ]
     lines = [
         "| " + " | ".join(h for _, h, _ in cols) + " |",
@@ -290,7 +317,7 @@ def markdown(summary: pd.DataFrame) -> str:
             v = row[key]
             if key == "converged":
                 cells.append(f"{int(v)}/{int(row['cases'])}")
-            elif key == "as_accurate":
+            elif key in ("as_accurate", "indistinguishable"):
                 cells.append("yes" if v else "no")
             else:
                 cells.append(fmt.format(v))

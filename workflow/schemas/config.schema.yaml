@@ -29,8 +29,8 @@ properties:
     additionalProperties: false
     required: [timestep, damping, ke_threshold, max_steps]
     properties:
-      timestep: {type: number, exclusiveMinimum: 0, maximum: 0.002,
-                 description: MD timestep; above 2e-3 the stiffest contact mode is unstable}
+      timestep: {type: number, exclusiveMinimum: 0, maximum: 0.0015,
+                 description: "MD timestep (FIRE's initial step); 1.5e-3 keeps a margin below the lowest measured limit (cohesive near-lattice packings, README)"}
       damping: {type: number, exclusiveMinimum: 0, description: Langevin damping time (assumption 0.1)}
       ke_threshold: {type: number, exclusiveMinimum: 0, description: kinetic energy per particle at equilibrium}
       max_steps: {type: integer, minimum: 1, description: steps after which a case is flagged not converged}
