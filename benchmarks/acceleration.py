@@ -22,8 +22,18 @@ from pathlib import Path
 from forcechains.lattice import build_packing
 from forcechains.params import Case, Physics, Protocol, System
 from forcechains.pipeline import simulate_in
+from forcechains.presets import PRESETS
 
-BASE = Protocol(timestep=1e-3, damping=1.0, thermostat="viscous", ke_threshold=1e-300, checkpoint_every=0)
+# the default protocol (presets.PRESETS["fast"]) with the stop criterion disabled
+BASE = Protocol(
+    **{
+        **PRESETS["fast"],
+        "ke_threshold": 1e-300,
+        "force_tol": 1e-300,
+        "velocity_tol": 1e-300,
+        "checkpoint_every": 0,
+    }
+)
 SETTINGS = {
     # name: (protocol changes, system changes, MPI ranks)
     "1 rank (default)": ({}, {}, 1),
@@ -59,7 +69,8 @@ def main() -> None:
                     times[name].append(loop_seconds(Path(tmp) / "log.lammps"))
                 p = build_packing(system, case.D_size, case.seed)
                 particles[name] = p.n_grains + p.n_indenter
-        base = particles["1 rank (default)"] * steps / statistics.median(times["1 rank (default)"])
+        t_default = statistics.median(times["1 rank (default)"])
+        base = particles["1 rank (default)"] * steps / t_default
         for name, t in times.items():
             rate = particles[name] * steps / statistics.median(t)
             rows.append(
@@ -71,7 +82,7 @@ def main() -> None:
                     "median_seconds": f"{statistics.median(t):.3f}",
                     "seconds": " ".join(f"{x:.3f}" for x in t),
                     "particle_steps_per_s": f"{rate:.4g}",
-                    "time_ratio_to_default": f"{statistics.median(t) / statistics.median(times['1 rank (default)']):.3f}",
+                    "time_ratio_to_default": f"{statistics.median(t) / t_default:.3f}",
                     "throughput_ratio_to_default": f"{rate / base:.3f}",
                 }
             )

@@ -25,6 +25,7 @@ from forcechains.lammps_input import render, render_probe
 from forcechains.lattice import Packing, build_packing, write_data_file
 from forcechains.params import Case, Physics, Protocol, System
 from forcechains.pipeline import simulate_in
+from forcechains.presets import PRESETS
 from forcechains.readers import read_atoms_dump
 
 STEPS = 20_000
@@ -41,7 +42,7 @@ def loaded_packing(case: Case, work: Path) -> Packing:
         work / "eq",
         SYSTEM,
         Physics(),
-        Protocol(timestep=5e-4, damping=1.0, thermostat="viscous", max_steps=1_000_000),
+        Protocol(**PRESETS["fast"]),
         case,
     )
     _, atoms = read_atoms_dump(work / "eq" / "atoms.dump")
@@ -68,8 +69,16 @@ def timed(work: Path, text: str) -> float:
 
 def main() -> None:
     physics = Physics()
+    # the default protocol (presets.PRESETS["fast"]), run for exactly STEPS steps
     protocol = Protocol(
-        timestep=5e-4, damping=1.0, thermostat="viscous", ke_threshold=1e-300, max_steps=STEPS
+        **{
+            **PRESETS["fast"],
+            "ke_threshold": 1e-300,
+            "force_tol": 1e-300,
+            "velocity_tol": 1e-300,
+            "max_steps": STEPS,
+            "checkpoint_every": 0,
+        }
     )
     for case in (Case(1.0, 0.0, 1), Case(1.0, 1.0, 1)):
         with tempfile.TemporaryDirectory() as tmp:
@@ -81,7 +90,10 @@ def main() -> None:
             dynamics = "\n".join(
                 "thermo          0" if ln.startswith("thermo    ") else ln
                 for ln in project.splitlines()
-                if not ln.startswith(("fix             stop", "fix             blowup"))
+                if not ln.startswith(
+                    ("fix             stop", "fix             blowup", "unfix           stop")
+                )
+                and not ln.startswith("unfix           blowup")
             )
             nve = render_probe(
                 packing.R_A,
@@ -90,7 +102,7 @@ def main() -> None:
                 case.D_cohesion,
                 data_file="in.data",
                 forces_dump="f.dump",
-                timestep=5e-4,
+                timestep=protocol.timestep,
                 nve_steps=STEPS,
                 thermo_every=STEPS,
             )

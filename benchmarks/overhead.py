@@ -14,13 +14,14 @@ from pathlib import Path
 
 from forcechains.params import Case, Physics, Protocol, System
 from forcechains.pipeline import chains, extract, make_packing, radial_distribution, simulate_in
+from forcechains.presets import PRESETS
 
 
 def main() -> None:
     D_size = float(sys.argv[1]) if len(sys.argv) > 1 else 1.0
     D_coh = float(sys.argv[2]) if len(sys.argv) > 2 else 0.0
     system, case = System(100, 100), Case(D_size, D_coh, 1)
-    protocol = Protocol(timestep=5e-4, damping=1.0, thermostat="viscous", max_steps=2_000_000)
+    protocol = Protocol(**PRESETS["fast"])  # the default protocol of config/config.yaml
     attrs = {
         "D_size": D_size,
         "D_cohesion": D_coh,

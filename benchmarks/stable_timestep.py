@@ -39,7 +39,7 @@ PROTOCOLS = {
     "fire, tmax 2": (dict(method="fire", fire_tmax=2.0, force_tol=1e-3), 2.0),
     "hybrid, damping 1, tmax 2": (
         dict(method="hybrid", thermostat="viscous", damping=1.0, fire_tmax=2.0, force_tol=1e-3),
-        2.0,
+        1.0,  # its damped stage at `timestep` is what fails first
     ),
 }
 
@@ -95,7 +95,9 @@ def main() -> None:
                     "failure": failure.split(" (exit")[0].replace("LAMMPS failed for case ", ""),
                 }
             )
-            print({k: rows[-1][k] for k in ("protocol", "case", "largest_stable_step", "failure")}, flush=True)
+            print(
+                {k: rows[-1][k] for k in ("protocol", "case", "largest_stable_step", "failure")}, flush=True
+            )
     with out.open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()

@@ -120,6 +120,18 @@ def test_protocol_preset_is_one_value(default_config):
         Protocol(**{k: v for k, v in cfg["protocol"].items() if k != "tasks"})
 
 
+def test_default_config_runs_the_fast_preset():
+    """config/config.yaml spells out the "fast" preset the benchmark chose (so the two
+    cannot drift apart)."""
+    import yaml
+
+    from forcechains.presets import PRESETS
+
+    cfg = yaml.safe_load((pathlib.Path(SCHEMA).parents[2] / "config" / "config.yaml").read_text())
+    validate(cfg, SCHEMA)
+    assert {k: cfg["protocol"][k] for k in PRESETS["fast"]} == PRESETS["fast"]
+
+
 def test_benchmark_reference_must_be_a_variant(default_config):
     from forcechains.config import variant_configs
 

@@ -22,4 +22,19 @@ PRESETS: dict[str, dict] = {
         method="damped",
         stop="ke",
     ),
+    # config/benchmark.yaml, variant dt1.5e-3_damp0.1_force1e-2: 26.6x cheaper than paper in
+    # steps x particles (35x in seconds), all 18 benchmark cases converged, no difference
+    # the benchmark's 3 seeds can detect (worst: N_F at D_size 1, D_cohesion 1, 1.42 x the
+    # reference's seed spread; README "Speed against error").
+    "fast": dict(
+        timestep=1.5e-3,
+        damping=0.1,
+        ke_threshold=1.0e-9,
+        max_steps=1_000_000,
+        balance_tol=1.0e-4,
+        thermostat="viscous",
+        method="damped",
+        stop="force",
+        force_tol=1.0e-2,
+    ),
 }

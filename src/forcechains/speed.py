@@ -241,10 +241,13 @@ def compare(
     return table, summary
 
 
-def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0):
-    """Cost against error, one point per protocol: speed-up over the reference in steps x
-    particles (left) and in wall seconds (right) against the worst error / noise floor
-    over all groups and observables; the floor (ratio 1) and the speed-up target drawn."""
+def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0, n_seeds: int = 3):
+    """Cost against error, one numbered point per protocol: speed-up over the reference in
+    steps x particles (left) and in wall seconds (right) against the worst error / noise
+    floor over all groups and observables. Drawn: the floor (ratio 1), the resolution of
+    ``n_seeds`` seeds for seed means (2 sqrt(2/n)), the speed-up target. Green: within the
+    floor everywhere; orange: no difference the seeds can detect; red: a detectable
+    difference; crosses at the top: not every case converged."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -252,30 +255,43 @@ def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0):
     import seaborn as sns
 
     sns.set_theme(style="whitegrid", context="paper")
-    fig, axes = plt.subplots(1, 2, figsize=(12, 5.2), sharey=True)
-    y = summary["worst_ratio"].replace(np.inf, np.nan)
-    top = float(np.nanmax(y)) if np.isfinite(np.nanmax(y)) else 10.0
-    y = summary["worst_ratio"].clip(upper=top * 3).where(np.isfinite(summary["worst_ratio"]), top * 3)
-    y = y.clip(lower=1e-3)
-    colours = np.where(summary["as_accurate"], "tab:green", "tab:red")
+    fig, axes = plt.subplots(1, 3, figsize=(15, 5.6), gridspec_kw={"width_ratios": [1, 1, 0.62]})
+    converged = summary["converged"] == summary["cases"]
+    finite = summary["worst_ratio"].where(converged & np.isfinite(summary["worst_ratio"]))
+    top = float(np.nanmax(finite)) * 2.5 if finite.notna().any() else 10.0
+    y = finite.fillna(top).clip(lower=1e-2)
+    colour = np.where(
+        summary["as_accurate"], "tab:green", np.where(summary["indistinguishable"], "tab:orange", "tab:red")
+    )
+    res = resolution("N_F", n_seeds)
     for ax, xkey, label in (
         (axes[0], "speedup", "speed-up over the reference, LAMMPS steps x particles"),
         (axes[1], "speedup_seconds", "speed-up over the reference, wall seconds (same run)"),
     ):
-        ax.scatter(summary[xkey], y, c=colours, s=36, zorder=3)
-        for (_, row), yy in zip(summary.iterrows(), y, strict=True):
-            ax.annotate(
-                row["protocol"], (row[xkey], yy), fontsize=7, xytext=(4, 3), textcoords="offset points"
-            )
-        ax.axhline(1.0, color="k", lw=1, ls="--", label="noise floor (reference seed spread)")
+        for k, (_, row) in enumerate(summary.iterrows()):
+            marker = "o" if converged.iloc[k] else "X"
+            ax.scatter(row[xkey], y.iloc[k], c=colour[k], marker=marker, s=46, zorder=3)
+            ax.annotate(str(k), (row[xkey], y.iloc[k]), fontsize=7, xytext=(4, 2), textcoords="offset points")
+        ax.axhline(1.0, color="k", lw=1, ls="--", label="noise floor: reference seed spread (or its twin)")
+        ax.axhline(
+            res, color="0.4", lw=1, ls="-.", label=f"resolution of {n_seeds} seeds: 2 sqrt(2/n) = {res:.2f}"
+        )
         ax.axvline(target, color="tab:blue", lw=1, ls=":", label=f"target {target:g}x")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        ax.set_ylim(5e-3, top * 2)
         ax.set_xlabel(label)
-        ax.legend(loc="upper left", fontsize=8)
-    axes[0].set_ylabel("worst error / noise floor (all cases, N_F, KS of s, g(r) L2, indenter height)")
+        ax.legend(loc="lower right", fontsize=7)
+    axes[0].set_ylabel(
+        "worst error / noise floor over all cases\n(N_F, KS of s, g(r) L2, indenter height; 0 drawn at 0.01)"
+    )
+    axes[2].axis("off")
+    lines = [f"{k:2d}  {name}" for k, name in enumerate(summary["protocol"])]
+    axes[2].text(0.0, 1.0, "\n".join(lines), va="top", ha="left", family="monospace", fontsize=7.5)
     fig.suptitle(
-        f"Speed against error vs '{reference}' (green: within the floor on every case group)", fontsize=10
+        f"Speed against error vs '{reference}' (green: within the floor everywhere; orange: "
+        "no detectable difference; red: detectable; x: not all converged)",
+        fontsize=10,
     )
     fig.tight_layout()
     return fig
