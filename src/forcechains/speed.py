@@ -299,13 +299,7 @@ def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0, n
 
 def write_csv(table: pd.DataFrame, path: str | Path) -> None:
     """Write ``table`` to ``path`` through a temporary name (never a half-written CSV)."""
-    import os
-
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    table.to_csv(tmp, index=False, float_format="%.6g")
-    os.replace(tmp, path)
+    write_text(table.to_csv(index=False, float_format="%.6g"), path)
 
 
 def markdown(summary: pd.DataFrame) -> str:
