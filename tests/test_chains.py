@@ -33,19 +33,54 @@ def test_fewer_than_four_nodes_removed():
     assert res.N_F == 0.0 and res.n_chains == 0
 
 
-def test_attractive_pairs_count_in_mean_and_never_form_edges():
-    """Signed mean (SPEC assumption): attractive pairs lower the mean and never pass it."""
+def test_signed_reading_attractive_pairs_lower_the_mean_and_never_form_edges():
+    """Signed mean (option): attractive pairs lower the mean and never pass it."""
     ids = np.arange(1, 6)
     sigma = -np.array([2.0, 2.0, 2.0, 2.0, 0.0])
     pi = np.array([1, 2, 3, 1])
     pj = np.array([2, 3, 4, 4])
     f = np.array([1.0, 1.0, 1.0, -9.0])  # mean = -1.5: every repulsive pair passes
-    res = force_chains(ids, sigma, pi, pj, f)
+    res = force_chains(ids, sigma, pi, pj, f, edge_mean="signed")
     assert res.chain_sizes == [4]
     assert not res.graph.has_edge(1, 4)
     # with the attractive pair omitted the mean is 1.0 and no edge passes (ties)
-    res2 = force_chains(ids, sigma, pi[:3], pj[:3], f[:3])
+    res2 = force_chains(ids, sigma, pi[:3], pj[:3], f[:3], edge_mean="signed")
     assert res2.N_F == 0.0
+
+
+def test_magnitude_reading_is_the_default_and_weighs_attraction_by_its_size():
+    """|F| against mean |F| (SPEC revised, the paper's "magnitude"): the strong attractive
+    pair 1-4 (|F| = 9 against mean |F| = 3) is the only edge; the weak repulsive ones are
+    not. Components: {1, 4} of 2 nodes, removed: N_F = 0, where the signed reading keeps the
+    path 1-2-3-4 (N_F = 0.8)."""
+    ids = np.arange(1, 6)
+    sigma = -np.array([2.0, 2.0, 2.0, 2.0, 0.0])
+    pi, pj = np.array([1, 2, 3, 1]), np.array([2, 3, 4, 4])
+    f = np.array([1.0, 1.0, 1.0, -9.0])
+    res = force_chains(ids, sigma, pi, pj, f)
+    assert res.graph_before.number_of_edges() == 1 and res.graph_before.has_edge(1, 4)
+    assert res.N_F == 0.0
+    assert force_chains(ids, sigma, pi, pj, f, edge_mean="signed").N_F == pytest.approx(0.8)
+
+
+def test_zero_force_pairs_are_not_in_the_population():
+    """The pair population is the pairs with nonzero force (SPEC): pairs inside the cutoff
+    with F = 0 (the kink at r_rep, round-off ~1e-13) change no threshold, under every
+    reading, so N_F has no jump from how many such pairs the cutoff happens to list."""
+    ids, sigma, pi, pj, f = chain_system()
+    extra_i, extra_j = np.array([8, 9, 1]), np.array([10, 1, 3])
+    zeros = np.array([0.0, 3e-13, -2e-13])
+    for reading in ("magnitude", "signed", "repulsive"):
+        base = force_chains(ids, sigma, pi, pj, f, edge_mean=reading)
+        more = force_chains(
+            ids,
+            sigma,
+            np.concatenate([pi, extra_i]),
+            np.concatenate([pj, extra_j]),
+            np.concatenate([f, zeros]),
+            edge_mean=reading,
+        )
+        assert more.N_F == base.N_F and more.chain_sizes == base.chain_sizes
 
 
 def test_uniform_lattice_has_no_chains():

@@ -40,13 +40,19 @@ def test_default_configs_are_valid(default_config):
         (("protocol", "omp_threads"), 0, ["protocol.omp_threads", ">= 1"]),
         (("protocol",), "papr", ["config key protocol = 'papr'", "named protocols", "paper"]),
         (("physics", "K_rep"), float("nan"), ["physics.K_rep", "nan", "finite"]),
+        (("system", "indenter"), "wall", ["config key system.indenter = 'wall'", "['plate', 'points']"]),
+        (
+            ("analysis", "edge_mean"),
+            "median",
+            ["analysis.edge_mean = 'median'", "['magnitude', 'signed', 'repulsive']"],
+        ),
     ],
 )
 def test_bad_values(default_config, path, value, fragments):
     cfg = copy.deepcopy(default_config)
     node = cfg
     for p in path[:-1]:
-        node = node[p]
+        node = node.setdefault(p, {})
     node[path[-1]] = value
     check(cfg, *fragments)
 
@@ -69,8 +75,8 @@ def test_exponent_floats_from_yaml11_are_numbers(default_config):
 
 def test_cases_are_the_union_of_sweeps(default_config):
     cs = cases(default_config)
-    # 8 disorder points + 3 x 5 cohesion points, 3 shared (D_cohesion = 0), x 3 seeds
-    assert len(cs) == (8 + 15 - 3) * 3
+    # 8 disorder points + 3 x 9 cohesion points, 3 shared (D_cohesion = 0), x 3 seeds
+    assert len(cs) == (8 + 27 - 3) * 3
     assert len({c.name for c in cs}) == len(cs)
 
 
@@ -100,8 +106,9 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
 
 
 def test_protocol_preset_is_one_value(default_config):
-    """`protocol: paper` is the paper's protocol as SPEC reads it (the benchmark's
-    reference), expanded before validation so every default is filled as for a mapping."""
+    """`protocol: paper` is the paper's protocol as the project reads it (dt 1e-4, the
+    authors' damping time 1, KE < 1e-9), expanded before validation so every default is
+    filled as for a mapping."""
     from forcechains.params import Protocol
     from forcechains.presets import PRESETS
 
@@ -109,7 +116,7 @@ def test_protocol_preset_is_one_value(default_config):
     cfg["protocol"] = "paper"
     validate(cfg, SCHEMA)
     p = cfg["protocol"]
-    assert (p["timestep"], p["damping"], p["ke_threshold"]) == (1e-4, 0.1, 1e-9)
+    assert (p["timestep"], p["damping"], p["ke_threshold"]) == (1e-4, 1.0, 1e-9)
     assert (p["thermostat"], p["method"], p["stop"]) == ("langevin", "damped", "ke")
     assert p["tasks"] == 1 and p["skin"] == 0.3  # schema defaults filled
     for name, values in PRESETS.items():
@@ -121,8 +128,8 @@ def test_protocol_preset_is_one_value(default_config):
 
 
 def test_default_config_runs_the_fast_preset():
-    """config/config.yaml spells out the "fast" preset the benchmark chose (so the two
-    cannot drift apart)."""
+    """config/config.yaml spells out the "fast" preset (so the two cannot drift apart), with
+    the reference's damping time, on the plate, edges by magnitude."""
     import yaml
 
     from forcechains.presets import PRESETS
@@ -130,6 +137,8 @@ def test_default_config_runs_the_fast_preset():
     cfg = yaml.safe_load((pathlib.Path(SCHEMA).parents[2] / "config" / "config.yaml").read_text())
     validate(cfg, SCHEMA)
     assert {k: cfg["protocol"][k] for k in PRESETS["fast"]} == PRESETS["fast"]
+    assert cfg["protocol"]["damping"] == PRESETS["paper"]["damping"] == 1.0
+    assert cfg["system"]["indenter"] == "plate" and cfg["analysis"]["edge_mean"] == "magnitude"
 
 
 def test_benchmark_reference_must_be_a_variant(default_config):

@@ -41,13 +41,17 @@ def run_case(tmp_path, case, system=SMALL, **protocol):
 
 
 def test_perfect_lattice_analytic_limit(tmp_path):
-    """D_size = 0, D_cohesion = 0: each column carries P a, so every diagonal contact
-    carries P a / (2 cos 30°); sigma_yy is uniform in the bulk; N_F = 0."""
-    run, ds = run_case(tmp_path, Case(0.0, 0.0, 1))
+    """D_size = 0, D_cohesion = 0: each column carries P a, so every inclined contact
+    carries P a / (2 cos 30°) and the horizontal ones (at r = r_rep in the fixed periodic
+    box) none; sigma_yy is uniform in the bulk; N_F = 0."""
+    run, ds = run_case(tmp_path, Case(0.0, 0.0, 1), stop="force", force_tol=1e-5, balance_tol=1e-7)
     assert run["done"] == 1 and ds.attrs["converged"] == 1
     f = ds["force"].values
     expected = 4.0 * 1.0 / (2 * math.cos(math.radians(30)))
-    assert f == pytest.approx(expected, rel=1e-4)
+    inclined = f > 1e-3 * expected
+    assert inclined.sum() == 2 * 8 * 7  # 8 sites per row, 7 pairs of rows
+    assert f[inclined] == pytest.approx(expected, rel=1e-4)
+    assert np.abs(f[~inclined]).max(initial=0.0) < 1e-6 * expected
     y = ds["y"].values
     bulk = (y > 1.0) & (y < ds.attrs["y_indenter"] - 1.0)
     s = ds["sigma_yy"].values[bulk]
@@ -75,7 +79,7 @@ def test_unstable_timestep_fails_clearly(tmp_path):
     """dt = 0.02 is far beyond the Verlet limit 2/sqrt(2 K/m) ~ 4.5e-3: LAMMPS must
     stop with an error naming the case, and no run record may be left behind."""
     case = Case(1.0, 1.0, 1)
-    with pytest.raises(SimulationError, match=r"Dsize1.0_Dcoh1.0_seed1.*(Lost atoms|halt|Fix halt)"):
+    with pytest.raises(SimulationError, match=r"Dsize1.0_Dcoh1.0_seed1.*numerical instability"):
         run_case(tmp_path, case, timestep=0.02, max_steps=20000)
     assert not (tmp_path / "run.json").exists()
 

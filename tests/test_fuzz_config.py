@@ -56,7 +56,7 @@ def oracle(c) -> bool:
     s, p, q = c["system"], c["physics"], c["protocol"]
     if not all(isinstance(d, dict) for d in (s, p, q)):
         return False
-    if set(s) - {"sites_per_row", "rows", "fraction_A", "indenter_spacing"} or not {
+    if set(s) - {"sites_per_row", "rows", "fraction_A", "indenter_spacing", "indenter"} or not {
         "sites_per_row",
         "rows",
         "fraction_A",
@@ -67,6 +67,20 @@ def oracle(c) -> bool:
     if not in_range(s["fraction_A"], 0, 1) or (
         "indenter_spacing" in s and not in_range(s["indenter_spacing"], 0, 0.1, lo_open=True)
     ):
+        return False
+    if "indenter" in s and s["indenter"] not in ("plate", "points"):  # the two indenter models
+        return False
+    a = c.get("analysis", {})
+    if not isinstance(a, dict) or set(a) - {
+        "min_chain_size",
+        "tie_tol",
+        "stress_tol",
+        "edge_mean",
+        "rdf_r_max",
+        "rdf_dr",
+    }:
+        return False
+    if "edge_mean" in a and a["edge_mean"] not in ("magnitude", "signed", "repulsive"):  # the three readings
         return False
     if set(p) != {"K_rep", "pressure", "delta_cohesion"}:
         return False
@@ -178,6 +192,11 @@ VALUES = st.one_of(
             "langevin",
             "viscous",
             "nose",
+            "plate",
+            "points",
+            "magnitude",
+            "signed",
+            "repulsive",
         ]
     ),
 )
@@ -199,6 +218,9 @@ def configs(draw):
     if draw(st.booleans()):
         key = draw(st.sampled_from(["balance_tol", "thermostat", "tasks", "check_every"]))
         cfg["protocol"][key] = copy.deepcopy(draw(VALUES))
+    if draw(st.booleans()):  # the model's readings: indenter and edge criterion
+        section, key = draw(st.sampled_from([("system", "indenter"), ("analysis", "edge_mean")]))
+        cfg.setdefault(section, {})[key] = copy.deepcopy(draw(VALUES))
     for _ in range(draw(st.integers(0, 2))):
         all_paths = [p for p in paths(cfg) if p]
         path = draw(st.sampled_from(all_paths))

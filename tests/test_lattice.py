@@ -32,16 +32,30 @@ def test_counts_spacing_and_no_overlap(D_size):
     assert p.Lx == pytest.approx(10 * p.a)
 
 
-def test_lowest_row_touches_wall_and_indenter_touches_top():
-    p = build_packing(System(10, 8), 1.0, seed=3)
+@pytest.mark.parametrize("indenter", ["plate", "points"])
+def test_lowest_row_touches_wall_and_indenter_touches_top(indenter):
+    """The lowest row touches the wall, the indenter the top row. The plate is one atom at
+    L_x / 2 of mass sites_per_row (about one per column); the point row has unit masses at
+    spacing <= 0.1, evenly spread."""
+    p = build_packing(System(10, 8, indenter=indenter), 1.0, seed=3)
     g = p.type != TYPE_INDENTER
     assert p.y[g].min() == pytest.approx(max(p.R_A, p.R_B))
     assert p.y_indenter == pytest.approx(p.y[g].max() + max(p.R_A, p.R_B))
     ind = ~g
     assert np.all(p.y[ind] == p.y_indenter)
+    assert p.indenter == indenter
+    if indenter == "plate":
+        assert p.n_indenter == 1 and p.x[ind][0] == p.Lx / 2 and p.indenter_mass == 10.0
+        return
+    assert p.indenter_mass == 1.0
     spacing = np.diff(np.sort(p.x[ind]))
     assert spacing.max() <= 0.1 + 1e-12
     assert np.allclose(spacing, spacing[0])
+
+
+def test_bad_indenter_kind_is_refused():
+    with pytest.raises(ValueError, match=r"system.indenter = 'wall': allowed are \['plate', 'points'\]"):
+        System(10, 8, indenter="wall")
 
 
 def test_fraction_and_seed_reproducibility():

@@ -257,7 +257,7 @@ def test_beyond_the_limit_fails_with_cause_and_leaves_no_result(tmp_path):
 def test_criterion_is_not_fooled_by_start_or_turning_points(tmp_path):
     """Nearly undamped compression of the perfect lattice (damping time 1000), thermo
     every step. (1) At the motionless start KE = 0, but the wall carries nothing: wall
-    residual 1. (2) At each turning point of the oscillation KE falls below 1 % of its
+    residual 1. (2) At each turning point of the oscillation KE falls below 3 % of its
     peak, but the wall and indenter are far from balance (residual > 0.1, against
     balance_tol = 1e-4), so KE AND balance stays false. A KE-only test with a threshold
     relative to the peak would have stopped there."""
@@ -265,7 +265,7 @@ def test_criterion_is_not_fooled_by_start_or_turning_points(tmp_path):
         tmp_path,
         Case(0.0, 0.0, 1),
         damping=1e3,
-        max_steps=2000,
+        max_steps=6000,
         thermo_every=1,
         check_every=1,
     )
@@ -274,6 +274,6 @@ def test_criterion_is_not_fooled_by_start_or_turning_points(tmp_path):
     ke, wall, ind = (th[c].to_numpy() for c in ("v_ke_pp", "v_wall_res", "v_ind_res"))
     assert ke[0] == 0.0 and wall[0] == 1.0
     turning = np.flatnonzero((ke[1:-1] < ke[:-2]) & (ke[1:-1] <= ke[2:])) + 1
-    deep = turning[ke[turning] < 0.01 * ke.max()]
+    deep = turning[ke[turning] < 0.03 * ke.max()]
     assert len(deep) >= 3
     assert np.all(np.maximum(wall[deep], ind[deep]) > 0.1)

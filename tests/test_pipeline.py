@@ -140,18 +140,38 @@ def test_editing_the_timestep_reruns_every_case(workdir):
     assert counts["simulate"] == 3 and counts.get("packing", 0) == 0
 
 
-def test_bad_config_stops_before_any_job(workdir, tmp_path):
+@pytest.mark.parametrize(
+    "section, key, value, fragments",
+    [
+        (
+            "sweeps",
+            "cohesion",
+            {"D_size": [0.1], "D_cohesion": [0.5, 1.5]},
+            ["sweeps.cohesion.D_cohesion[1] = 1.5", "<= 1"],
+        ),
+        ("system", "indenter", "wall", ["system.indenter = 'wall'", "['plate', 'points']"]),
+        (
+            "analysis",
+            "edge_mean",
+            "median",
+            ["analysis.edge_mean = 'median'", "['magnitude', 'signed', 'repulsive']"],
+        ),
+    ],
+)
+def test_bad_config_stops_before_any_job(workdir, tmp_path, section, key, value, fragments):
+    """A bad value (a range, the indenter kind, the edge reading) stops Snakemake before
+    any job, with the key, the value and what is allowed."""
     wd = tmp_path / "bad"
     shutil.copytree(workdir / "workflow", wd / "workflow")
     shutil.copytree(workdir / "config", wd / "config")
     shutil.copy(workdir / "Snakefile", wd / "Snakefile")
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
-    cfg["sweeps"]["cohesion"]["D_cohesion"] = [0.5, 1.5]
+    cfg.setdefault(section, {})[key] = value
     (wd / "bad.yaml").write_text(yaml.safe_dump(cfg))
     proc = smk(wd, "--configfile", "bad.yaml", check=False)
     assert proc.returncode != 0
     msg = proc.stdout + proc.stderr
-    assert "sweeps.cohesion.D_cohesion[1] = 1.5" in msg and "<= 1" in msg
+    assert all(f in msg for f in fragments), msg[-2000:]
     assert not (wd / "results").exists() and not (wd / "logs").exists()
 
 
@@ -210,7 +230,7 @@ def test_speed_vs_error_benchmark_runs_from_its_config(tmp_path):
     with xr.open_dataset(
         wd / "results" / "variants" / "reference" / "cases" / "Dsize1.0_Dcoh0.0_seed1" / "state.nc"
     ) as st:
-        assert st.attrs["protocol_timestep"] == 1e-4 and st.attrs["protocol_damping"] == 0.1
+        assert st.attrs["protocol_timestep"] == 1e-4 and st.attrs["protocol_damping"] == 1.0
         assert st.attrs["protocol_thermostat"] == "langevin"
 
 

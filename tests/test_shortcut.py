@@ -28,15 +28,30 @@ def test_shortcut_applies_only_where_the_symmetry_holds():
     """Bidisperse radii, or indenter points that sit differently above different top
     grains (spacing 0.07), break the symmetry: no short-circuit, the case runs in full."""
     phys = Physics()
-    assert lattice_equilibrium(build_packing(System(12, 12), 0.0, 1), phys) is not None
-    assert lattice_equilibrium(build_packing(System(12, 12, indenter_spacing=0.05), 0.0, 1), phys) is not None
+
+    def points(spacing):
+        return System(12, 12, indenter="points", indenter_spacing=spacing)
+
+    assert lattice_equilibrium(build_packing(System(12, 12), 0.0, 1), phys) is not None  # plate
     assert lattice_equilibrium(build_packing(System(12, 12), 0.1, 1), phys) is None
-    assert lattice_equilibrium(build_packing(System(12, 12, indenter_spacing=0.07), 0.0, 1), phys) is None
+    assert lattice_equilibrium(build_packing(points(0.1), 0.0, 1), phys) is not None
+    assert lattice_equilibrium(build_packing(points(0.05), 0.0, 1), phys) is not None
+    assert lattice_equilibrium(build_packing(points(0.07), 0.0, 1), phys) is None
 
 
 def run(tmp_path, D_coh, shortcut):
     d = tmp_path / f"coh{D_coh}_{shortcut}"
-    proto = Protocol(timestep=5e-4, damping=1.0, thermostat="viscous", max_steps=400_000)
+    # a strict stop (contact forces < 1e-5 P a, balances 1e-7), so that the full run's own
+    # tolerance does not dominate the comparison
+    proto = Protocol(
+        timestep=5e-4,
+        damping=1.0,
+        thermostat="viscous",
+        max_steps=400_000,
+        stop="force",
+        force_tol=1e-5,
+        balance_tol=1e-7,
+    )
     case = Case(0.0, D_coh, 1)
     record = simulate_in(d, System(12, 12), Physics(), proto, case, lattice_shortcut=shortcut)
     attrs = {"D_size": 0.0, "D_cohesion": D_coh, "seed": 1, "K_rep": K, "pressure": P}

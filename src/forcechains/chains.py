@@ -3,8 +3,14 @@
 1. Nodes: grains whose normalized stress s_i = sigma_yy,i / mean_j sigma_yy,j exceeds 1.
    Both stresses carry the same sign, so s is sign-free: compression everywhere gives
    s ≈ 1 on average, a grain in tension under cohesion gives s < 0.
-2. Edges: interacting pairs of two nodes whose signed force (repulsion positive)
-   exceeds the mean signed force over all interacting grain-grain pairs.
+2. Edges: pairs of two nodes whose force exceeds the mean force of the pair population,
+   every grain-grain pair with a nonzero normal force (the same population at every
+   D_cohesion). ``edge_mean`` says which force (SPEC, revised):
+
+   - ``magnitude`` (default): |F| against mean |F|, the paper's "magnitude of the
+     inter-particle forces" and the authors' script (|F| / mean |F| >= 1);
+   - ``signed``: F (repulsion positive) against the signed mean, attractive pairs negative;
+   - ``repulsive``: F against the mean over repulsive pairs only.
 3. Connected components with fewer than ``min_size`` (4) nodes are removed.
 
 N_F = nodes left / number of grains.
@@ -13,6 +19,10 @@ Ties. "Exceeds" means by more than a relative ``tie_tol`` (*assumption*, default
 1e-3): a value equal to its mean within the precision of the equilibrium is not above
 it. In the perfect lattice every force equals the column load to ~1e-5, and without
 this tolerance round-off alone would pick the edges.
+
+Nonzero. A pair whose |F| is at most ``ZERO_FORCE`` times the largest |F| counts as zero:
+the law is 0 exactly at r_rep (and r_cut), where LAMMPS' sum of ramps leaves round-off
+(~1e-13 of a cohesive coefficient), e.g. the horizontal pairs of the loaded perfect lattice.
 """
 
 from __future__ import annotations
@@ -45,6 +55,29 @@ def normalized_stress(sigma_yy: np.ndarray) -> np.ndarray:
     return sigma_yy / mean
 
 
+#: EDGE_MEANS: the readings of the edge criterion; the first is the default.
+EDGE_MEANS = ("magnitude", "signed", "repulsive")
+#: |F| at most this fraction of the largest |F| counts as a zero force (round-off).
+ZERO_FORCE = 1e-9
+
+
+def nonzero_pairs(force: np.ndarray) -> np.ndarray:
+    """Mask of the pairs with a nonzero force (beyond round-off, see ZERO_FORCE)."""
+    force = np.abs(np.asarray(force, dtype=float))
+    return force > ZERO_FORCE * (force.max() if force.size else 0.0)
+
+
+def edge_threshold(force: np.ndarray, edge_mean: str) -> tuple[np.ndarray, float]:
+    """(edge weights, mean) of the pair population ``force`` under a reading of EDGE_MEANS:
+    |F| and mean |F| (magnitude), F and mean F (signed), F and the mean of F > 0 (repulsive)."""
+    if edge_mean not in EDGE_MEANS:
+        raise ValueError(f"edge_mean = {edge_mean!r}: allowed are {list(EDGE_MEANS)}")
+    force = np.asarray(force, dtype=float)
+    weight = np.abs(force) if edge_mean == "magnitude" else force
+    reference = force[force > 0] if edge_mean == "repulsive" else weight
+    return weight, float(reference.mean()) if reference.size else np.inf
+
+
 def exceeds(values: np.ndarray, threshold: float, tie_tol: float) -> np.ndarray:
     """values > threshold by more than tie_tol * |threshold|."""
     return np.asarray(values) > threshold + tie_tol * abs(threshold)
@@ -59,7 +92,7 @@ def force_chains(
     *,
     min_size: int = 4,
     tie_tol: float = 1e-3,
-    edge_mean: str = "signed",
+    edge_mean: str = "magnitude",
 ) -> ChainResult:
     """Build the force-chain network of one packing.
 
@@ -68,26 +101,26 @@ def force_chains(
     ids, sigma_yy
         Grain ids and their sigma_yy (any consistent sign convention).
     pair_i, pair_j, force
-        Interacting grain-grain pairs and their signed normal force (repulsion positive).
+        Interacting grain-grain pairs and their signed normal force (repulsion positive);
+        pairs with a zero force are left out of the population (see ``nonzero_pairs``).
     edge_mean
-        "signed": the edge threshold is the mean over all pairs, attractive ones counting
-        negative (SPEC assumption); "repulsive": the mean over repulsive pairs only.
+        The reading of the edge criterion, one of EDGE_MEANS (module docstring).
     """
-    if edge_mean not in ("signed", "repulsive"):
-        raise ValueError(f"edge_mean = {edge_mean!r}: allowed are 'signed', 'repulsive'")
+    if edge_mean not in EDGE_MEANS:
+        raise ValueError(f"edge_mean = {edge_mean!r}: allowed are {list(EDGE_MEANS)}")
     ids = np.asarray(ids)
     s = normalized_stress(sigma_yy)
     node_mask = exceeds(s, 1.0, tie_tol)
     g0 = nx.Graph()
     for i, si in zip(ids[node_mask], s[node_mask], strict=True):
         g0.add_node(int(i), s=float(si))
-    force = np.asarray(force, dtype=float)
+    keep = nonzero_pairs(force)
+    force = np.asarray(force, dtype=float)[keep]
+    pair_i, pair_j = np.asarray(pair_i)[keep], np.asarray(pair_j)[keep]
     if force.size:
-        reference = force if edge_mean == "signed" else force[force > 0]
-        strong = exceeds(force, float(reference.mean()) if reference.size else np.inf, tie_tol)
-        for i, j, f in zip(
-            np.asarray(pair_i)[strong], np.asarray(pair_j)[strong], force[strong], strict=True
-        ):
+        weight, mean = edge_threshold(force, edge_mean)
+        strong = exceeds(weight, mean, tie_tol)
+        for i, j, f in zip(pair_i[strong], pair_j[strong], force[strong], strict=True):
             if int(i) in g0 and int(j) in g0:
                 g0.add_edge(int(i), int(j), force=float(f))
     g = g0.copy()

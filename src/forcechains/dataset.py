@@ -25,6 +25,8 @@ SCALARS = {
     "ke_per_particle": ("final kinetic energy per particle", "K_rep d^2"),
     "wall_residual": ("|wall reaction - P Lx| / (P Lx) at the end", "1"),
     "indenter_residual": ("|grain reaction on indenter - P Lx| / (P Lx) at the end", "1"),
+    "contact_force_residual": ("largest contact-force residual on a grain (before the drag) / (P a)", "1"),
+    "max_grain_speed": ("largest grain speed at the end", "d per time unit"),
     "y_indenter": ("final indenter height above the wall", "d"),
     "mean_sigma_yy": ("mean per-particle sigma_yy (tension positive)", "K_rep"),
     "stress_balance_residual": ("|sum S_yy / (Lx h) + P| / P over grains and indenter (virial theorem)", "1"),
@@ -41,6 +43,8 @@ SCALARS = {
 #: SCALARS read from chains.json, and those load_case derives; the rest are state attributes.
 CHAIN_SCALARS = ("N_F", "n_chains", "largest_chain", "fraction_tension")
 DERIVED_SCALARS = ("mean_sigma_yy", "psi6", "grains_outside", "failed")
+#: The analysis reading that produced N_F (chains.json), recorded in forcechains.nc.
+CHAIN_READING = ("edge_mean", "tie_tol", "min_chain_size")
 STATE_SCALARS = tuple(k for k in SCALARS if k not in CHAIN_SCALARS + DERIVED_SCALARS)
 
 
@@ -111,6 +115,16 @@ def assemble(
     first = cases[0]["attrs"]
     for key in physics_keys:
         out.attrs[key] = first[key]
+    # which reading produced N_F (every case must agree), and which indenter model
+    for key in CHAIN_READING:
+        values = {str(c["reading"].get(key)) for c in cases if "reading" in c}
+        if len(values) > 1:
+            raise AggregationError(f"cases disagree on the chain reading {key}: {sorted(values)}")
+        if values:
+            out.attrs[key] = next(c["reading"][key] for c in cases if "reading" in c)
+    if "edge_mean" in out.attrs:
+        out["N_F"].attrs["edge_mean"] = out.attrs["edge_mean"]
+    out.attrs["indenter"] = str(first.get("indenter", "points"))
     out.attrs.update(attrs or {})
     return out
 
@@ -140,6 +154,7 @@ def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | P
     rec["failed"] = float(a.get("failed", 0))
     for k in CHAIN_SCALARS:
         rec[k] = float(chains[k])
+    rec["reading"] = {k: chains[k] for k in CHAIN_READING if k in chains}
     return rec
 
 

@@ -25,6 +25,8 @@ DIAGNOSES = {
     "Fix halt condition": "kinetic energy exceeded what the load and cohesion can supply, or became NaN: "
     "a numerical instability (timestep above the stable limit?)",
     "Out of range atoms": "an atom moved too far in one step: a numerical instability",
+    "Particle on or inside fix wall surface": "a grain reached the centre plane of the bottom wall or "
+    "the plate (an overlap of a whole radius): a numerical instability (timestep above the stable limit?)",
 }
 
 

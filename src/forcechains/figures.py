@@ -103,6 +103,11 @@ def nf_vs_cohesion(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
     good["D_size"] = good["D_size"].map(lambda v: f"{v:g}")
     sns.lineplot(data=good, x="D_cohesion", y="N_F", hue="D_size", marker="o", errorbar=("ci", 95), ax=ax)
     _mark_unconverged(ax, df, "D_cohesion", "N_F")
+    positive = sorted(v for v in ds["D_cohesion"].values if v > 0)
+    if positive and positive[-1] / positive[0] > 30:
+        # the onset values (0.001 ... 0.03) and the paper's (0.1 ... 1) on one axis:
+        # logarithmic above the smallest nonzero value, linear from 0 to it
+        ax.set_xscale("symlog", linthresh=positive[0], linscale=0.5)
     ax.set_xlabel(r"$D_\mathrm{cohesion} = K_\mathrm{att}/K_\mathrm{rep}$")
     ax.set_ylabel(r"$N_F$")
     ax.set_title(_seeds_note(ds), fontsize=9)

@@ -52,10 +52,30 @@ def pair_coefficients(R_A: float, R_B: float, physics: Physics, D_cohesion: floa
     return n_terms, lines
 
 
-def interaction_context(R_A: float, R_B: float, physics: Physics, D_cohesion: float, skin: float) -> dict:
-    """Template variables of ``interactions.lmp.j2`` (pair law, neighbour list, walls)."""
+def interaction_context(
+    R_A: float,
+    R_B: float,
+    physics: Physics,
+    D_cohesion: float,
+    skin: float,
+    indenter: str = "points",
+    indenter_id: int = 0,
+) -> dict:
+    """Template variables of ``interactions.lmp.j2`` (pair law, neighbour list, walls).
+
+    ``indenter = "plate"`` adds the plate's walls at the height of atom ``indenter_id``;
+    the grain-indenter pair coefficients are then unused (those pairs are excluded)."""
     n_terms, lines = pair_coefficients(R_A, R_B, physics, D_cohesion)
-    return dict(n_terms=n_terms, pair_coeffs=lines, skin=skin, K_rep=physics.K_rep, R_A=R_A, R_B=R_B)
+    return dict(
+        n_terms=n_terms,
+        pair_coeffs=lines,
+        skin=skin,
+        K_rep=physics.K_rep,
+        R_A=R_A,
+        R_B=R_B,
+        indenter=indenter,
+        indenter_id=indenter_id,
+    )
 
 
 def ke_blowup_bound(packing: Packing, physics: Physics, D_cohesion: float) -> float:
@@ -93,7 +113,16 @@ def render(
         _environment()
         .get_template("compress.lmp.j2")
         .render(
-            **interaction_context(packing.R_A, packing.R_B, physics, case.D_cohesion, protocol.skin),
+            **interaction_context(
+                packing.R_A,
+                packing.R_B,
+                physics,
+                case.D_cohesion,
+                protocol.skin,
+                indenter=packing.indenter,
+                indenter_id=packing.n_grains + 1,
+            ),
+            indenter_mass=packing.indenter_mass,
             case=case,
             data_file=data_file,
             atoms_dump=atoms_dump,
@@ -101,7 +130,6 @@ def render(
             summary_file=summary_file,
             load=physics.pressure * packing.Lx,
             n_indenter=packing.n_indenter,
-            indenter_id=packing.n_grains + 1,
             thermostat=protocol.thermostat,
             damping=protocol.damping,
             timestep=protocol.timestep,
@@ -138,6 +166,8 @@ def render_probe(
     velocities: list[str] | None = None,
     thermo_every: int = 100,
     skin: float = 0.3,
+    indenter: str = "points",
+    indenter_id: int = 0,
 ) -> str:
     """Input that evaluates the production interactions on a given configuration:
     ``run 0`` (forces), or ``nve_steps`` of undamped NVE (energy conservation)."""
@@ -145,7 +175,7 @@ def render_probe(
         _environment()
         .get_template("probe.lmp.j2")
         .render(
-            **interaction_context(R_A, R_B, physics, D_cohesion, skin),
+            **interaction_context(R_A, R_B, physics, D_cohesion, skin, indenter, indenter_id),
             data_file=data_file,
             forces_dump=forces_dump,
             timestep=timestep,

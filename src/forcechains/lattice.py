@@ -3,8 +3,10 @@
 Geometry. The nearest-neighbour distance is the largest diameter, a = 2 max(R_A, R_B),
 so no two discs overlap at the start. Row j sits at y = R_max + j a sqrt(3)/2 and odd
 rows are shifted by a/2; the box is periodic in x with width L_x = sites_per_row * a.
-The bottom wall is the line y = 0 (the lowest row touches it); the indenter is a row
-of point particles (radius 0) at y = y_top + R_max, touching the top row.
+The bottom wall is the line y = 0 (the lowest row touches it). The indenter sits at
+y = y_top + R_max, touching the top row: either the flat plate, one atom (type 3) that
+carries its height (its contact with the grains is a LAMMPS wall at that height, so the
+atom's x is irrelevant; it sits at L_x / 2), or a row of point particles (radius 0).
 """
 
 from __future__ import annotations
@@ -35,6 +37,10 @@ class Packing:
     a: float
     R_A: float
     R_B: float
+    #: "plate" (one atom carries the plate's height) or "points" (a row of point particles)
+    indenter: str = "points"
+    #: mass of each indenter atom: the plate's is the number of sites per row (SPEC)
+    indenter_mass: float = 1.0
 
     @property
     def n_grains(self) -> int:
@@ -79,7 +85,11 @@ def build_packing(system: System, D_size: float, seed: int) -> Packing:
     rg = np.where(tg == TYPE_A, R_A, R_B)
     Lx = system.sites_per_row * a
     y_ind = float(yg.max()) + R_max
-    n_ind = math.ceil(Lx / system.indenter_spacing - 1e-9)
+    if system.indenter == "plate":
+        n_ind, mass = 1, float(system.sites_per_row)
+    else:
+        n_ind, mass = math.ceil(Lx / system.indenter_spacing - 1e-9), 1.0
+    # indenter atoms at (k + 1/2) L_x / n: the plate's single atom at L_x / 2
     xi = (np.arange(n_ind) + 0.5) * (Lx / n_ind)
     return Packing(
         x=np.concatenate([xg, xi]),
@@ -94,11 +104,14 @@ def build_packing(system: System, D_size: float, seed: int) -> Packing:
         a=a,
         R_A=R_A,
         R_B=R_B,
+        indenter=system.indenter,
+        indenter_mass=mass,
     )
 
 
 def write_data_file(packing: Packing, path: str | Path) -> None:
-    """Write a LAMMPS ``atom_style atomic`` data file (2D, unit masses).
+    """Write a LAMMPS ``atom_style atomic`` data file (2D, unit grain masses; the
+    indenter atoms' mass is ``packing.indenter_mass``).
 
     Positions are written with 17 significant digits so that the lattice is exact.
     """
@@ -117,7 +130,7 @@ def write_data_file(packing: Packing, path: str | Path) -> None:
         "",
         "1 1.0",
         "2 1.0",
-        "3 1.0",
+        f"3 {float(packing.indenter_mass)!r}",
         "",
         "Atoms # atomic",
         "",

@@ -69,14 +69,29 @@ class Physics:
     delta_cohesion: float = 0.01
 
 
+#: Indenter models: the flat frictionless plate (SPEC, default) and the row of point
+#: particles (kept for comparison).
+INDENTERS = ("plate", "points")
+
+
 @dataclass(frozen=True)
 class System:
-    """Lattice size and composition (SPEC: 100 x 100 in the paper)."""
+    """Lattice size and composition (SPEC: 100 x 100 in the paper), and the indenter.
+
+    indenter: ``plate`` (a flat, frictionless, rigid plate with one degree of freedom, its
+    height; mass = sites_per_row, about one per column) or ``points`` (a rigid row of point
+    particles at ``indenter_spacing``, unit mass each, pinned in x: a corrugated wall).
+    """
 
     sites_per_row: int = 100
     rows: int = 100
     fraction_A: float = 0.5
     indenter_spacing: float = 0.1
+    indenter: str = "plate"
+
+    def __post_init__(self) -> None:
+        if self.indenter not in INDENTERS:
+            raise ValueError(f"system.indenter = {self.indenter!r}: allowed are {list(INDENTERS)}")
 
     @property
     def n_grains(self) -> int:

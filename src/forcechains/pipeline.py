@@ -213,6 +213,7 @@ def simulate(
             project_version=project_version(),
             resumed_from_step=int(restart.suffix[1:]) if restart else 0,
             shortcut=int(equilibrium is not None),
+            indenter=packing.indenter,
         )
         if error is not None:
             if ckpt:
@@ -272,7 +273,7 @@ def chains(
     *,
     min_size: int,
     tie_tol: float,
-    edge_mean: str = "signed",
+    edge_mean: str = "magnitude",
 ) -> dict:
     """Force chains of one case → JSON summary and the graph (GraphML, before/after)."""
     import networkx as nx

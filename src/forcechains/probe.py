@@ -19,7 +19,7 @@ from .params import Physics
 from .readers import read_atoms_dump, read_thermo
 
 
-def _packing(x, y, types, Lx: float, y_hi: float, R_A: float, R_B: float) -> Packing:
+def _packing(x, y, types, Lx: float, y_hi: float, R_A: float, R_B: float, indenter: str) -> Packing:
     types = np.asarray(types, dtype=np.int32)
     radius = np.select([types == 1, types == 2], [R_A, R_B], 0.0)
     return Packing(
@@ -33,6 +33,7 @@ def _packing(x, y, types, Lx: float, y_hi: float, R_A: float, R_B: float) -> Pac
         a=2 * max(R_A, R_B),
         R_A=R_A,
         R_B=R_B,
+        indenter=indenter,
     )
 
 
@@ -51,17 +52,27 @@ def run_probe(
     velocities: list[str] | None = None,
     timestep: float = 1e-4,
     thermo_every: int = 100,
+    indenter: str = "points",
 ) -> tuple[pd.DataFrame, pd.DataFrame | None]:
     """Per-atom table (id, type, x, y, vx, vy, fx, fy) at the end, and the thermo
-    trace (step, ke, pe, etotal; totals, not per atom) when ``nve_steps`` > 0."""
+    trace (step, ke, pe, etotal; totals, not per atom) when ``nve_steps`` > 0.
+
+    ``indenter = "plate"``: the one type-3 atom carries the plate's height (its own
+    force is not set here: only the grains' side of the contact is probed)."""
+    types = np.asarray(types, dtype=np.int32)
+    if indenter == "plate" and np.count_nonzero(types == 3) != 1:
+        raise ValueError("run_probe: a plate indenter is exactly one atom of type 3")
+    plate_id = int(np.flatnonzero(types == 3)[0]) + 1 if indenter == "plate" else 0
     with tempfile.TemporaryDirectory(prefix="forcechains-probe-") as tmp:
         work = Path(tmp)
-        write_data_file(_packing(x, y, types, Lx, y_hi, R_A, R_B), work / "probe.data")
+        write_data_file(_packing(x, y, types, Lx, y_hi, R_A, R_B, indenter), work / "probe.data")
         text = render_probe(
             R_A,
             R_B,
             physics,
             D_cohesion,
+            indenter=indenter,
+            indenter_id=plate_id,
             data_file="probe.data",
             forces_dump="forces.dump",
             timestep=timestep,

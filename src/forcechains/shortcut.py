@@ -10,12 +10,13 @@ grain on its two lower neighbours,
     2 f h / d = F,   f = K_rep (a - d),   d = sqrt((a/2)^2 + h^2),
 
 the bottom row at y_0 = R - F / K_rep (wall force K_rep (R - y_0) = F), and the indenter at
-the height Delta above the top row where the point particles under one grain carry F:
+the height Delta above the top row where it pushes each top grain with F. For the flat plate
+Delta = R - F / K_rep, like the wall. For a point row it solves
 sum_k K_rep (R - d_k)_+ Delta / d_k = F, d_k = sqrt(o_k^2 + Delta^2), o_k the x offsets of
-the points. This holds when every top grain sees the same offsets (true for the SPEC
-spacing 0.1 and a = 1); otherwise :func:`lattice_equilibrium` returns None and the case
-runs in full. LAMMPS then evaluates forces and stresses at these positions (``run 0``);
-tests prove the result equal to the full damped run (tests/test_physics.py).
+the points; that holds when every top grain sees the same offsets (true for spacing 0.1 and
+a = 1); otherwise :func:`lattice_equilibrium` returns None and the case runs in full.
+LAMMPS then evaluates forces and stresses at these positions (``run 0``); tests prove the
+result equal to the full damped run (tests/test_shortcut.py, tests/test_plate.py).
 """
 
 from __future__ import annotations
@@ -67,7 +68,7 @@ def indenter_gap(offsets: np.ndarray, R: float, K_rep: float, F: float) -> float
 def lattice_equilibrium(packing: Packing, physics: Physics, tol: float = 1e-9) -> Packing | None:
     """The equilibrium positions of a monodisperse lattice packing, or None when the
     packing lacks the symmetry (bidisperse radii, or top grains seeing different
-    indenter points)."""
+    indenter points; a plate is the same for every grain)."""
     if packing.R_A != packing.R_B:
         return None
     a, R, K = packing.a, packing.R_A, physics.K_rep
@@ -81,6 +82,12 @@ def lattice_equilibrium(packing: Packing, physics: Physics, tol: float = 1e-9) -
     h = row_spacing(a, K, F)
     y0 = R - F / K
     top = row == row.max()
+    y_new = packing.y.copy()
+    y_new[grain] = y0 + row * h
+    y_top = y0 + row.max() * h
+    if packing.indenter == "plate":
+        y_new[~grain] = y_top + R - F / K
+        return replace(packing, y=y_new, y_indenter=float(y_top + R - F / K))
     xi = packing.x[~grain]
     patterns = []
     for x in xg[top]:
@@ -91,8 +98,5 @@ def lattice_equilibrium(packing: Packing, physics: Physics, tol: float = 1e-9) -
     near = xi - xg[top][0]
     near = (near + 0.5 * packing.Lx) % packing.Lx - 0.5 * packing.Lx
     delta = indenter_gap(near[np.abs(near) < R], R, K, F)
-    y_new = packing.y.copy()
-    y_new[grain] = y0 + row * h
-    y_top = y0 + row.max() * h
     y_new[~grain] = y_top + delta
     return replace(packing, y=y_new, y_indenter=float(y_top + delta))

@@ -108,6 +108,8 @@ def failed_state(run: dict, attrs: dict) -> xr.Dataset:
                 "wall_reaction",
                 "wall_residual",
                 "indenter_residual",
+                "contact_force_residual",
+                "max_grain_speed",
                 "y_indenter",
                 "indenter_tilt",
                 "indenter_x_drift",
@@ -209,7 +211,8 @@ def build_state(
     x0 = (np.arange(n_ind) + 0.5) * (Lx / max(n_ind, 1))
     indenter_x_drift = float(np.abs(indenter["x"].to_numpy() - x0).max()) if n_ind else 0.0
 
-    S = virial_stress(atoms, pairs, Lx, float(attrs.get("K_rep", np.nan)))
+    plate = run.get("indenter", "points") == "plate"
+    S = virial_stress(atoms, pairs, Lx, float(attrs.get("K_rep", np.nan)), plate_y=y_ind if plate else None)
     components = (("xx", "c_st[1]"), ("yy", "c_st[2]"), ("xy", "c_st[4]"))
     scale = max(float(np.abs(atoms[c]).max()) for _, c in components) or 1.0
     recompute = max(float(np.abs(S[k] - atoms[c]).max()) for k, c in components) / scale
@@ -277,6 +280,9 @@ def build_state(
         wall_reaction=float(run["wall_reaction"]),
         wall_residual=float(run["wall_residual"]),
         indenter_residual=float(run["indenter_residual"]),
+        contact_force_residual=float(run.get("fmax_rel", np.nan)),
+        max_grain_speed=float(run.get("max_grain_speed", np.nan)),
+        indenter=run.get("indenter", "points"),
         y_indenter=y_ind,
         Lx=Lx,
         indenter_tilt=indenter_tilt,

@@ -3,8 +3,10 @@
 Convention (LAMMPS ``compute stress/atom ... virial``): the per-atom virial of a pair
 is split equally, W_i = 1/2 sum_j r_ij (x) f_ij with r_ij = x_i - x_j (minimum image in
 x) and f_ij the force on i from j; a bottom-wall contact adds F_wall y_i to W_yy,i (the
-wall at y = 0 takes no share). The stress is S_i = -W_i, **tension positive**, and
-sigma_i = S_i / (pi R_i^2).
+wall at y = 0 takes no share), and a contact with the flat plate at height y_p adds
+F_plate (y_p - y_i) in full (the plate's atom takes no share either), so both boundary rows
+count their contacts in full. A point-row indenter is a pair like any other (half each).
+The stress is S_i = -W_i, **tension positive**, and sigma_i = S_i / (pi R_i^2).
 """
 
 from __future__ import annotations
@@ -13,12 +15,15 @@ import numpy as np
 import pandas as pd
 
 
-def virial_stress(atoms: pd.DataFrame, pairs: pd.DataFrame, Lx: float, K_rep: float) -> dict[str, np.ndarray]:
+def virial_stress(
+    atoms: pd.DataFrame, pairs: pd.DataFrame, Lx: float, K_rep: float, plate_y: float | None = None
+) -> dict[str, np.ndarray]:
     """S_xx, S_yy, S_xy (stress x area, tension positive) of every atom, in ``atoms`` order.
 
     ``atoms`` has id, type, v_radius, x, y; ``pairs`` has c_pa[1], c_pa[2] (ids) and
     c_pl[2] (signed normal force, repulsion positive) for every interacting pair,
-    indenter pairs included.
+    indenter pairs included. ``plate_y``: height of the flat plate, if the indenter is one
+    (its contacts K_rep (R - (y_p - y))_+ count in full).
     """
     index = pd.Series(np.arange(len(atoms)), index=atoms["id"].to_numpy())
     i = index.loc[pairs["c_pa[1]"].astype(int)].to_numpy()
@@ -39,6 +44,10 @@ def virial_stress(atoms: pd.DataFrame, pairs: pd.DataFrame, Lx: float, K_rep: fl
     grain = atoms["type"].to_numpy() != 3
     F_wall = np.where(grain, K_rep * np.clip(R - y, 0.0, None), 0.0)
     S["yy"] -= F_wall * y
+    if plate_y is not None:
+        gap = plate_y - y
+        F_plate = np.where(grain, K_rep * np.clip(R - gap, 0.0, None), 0.0)
+        S["yy"] -= F_plate * gap
     return S
 
 

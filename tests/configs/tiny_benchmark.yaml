@@ -11,4 +11,4 @@ benchmark: {reference: reference}
 variants:
   reference: {}
   viscous: {protocol: {thermostat: viscous}}
-  fast: {protocol: {thermostat: viscous, timestep: 1.0e-3, damping: 1.0}}
+  fast: {protocol: {thermostat: viscous, timestep: 1.0e-3, stop: force, force_tol: 1.0e-2}}

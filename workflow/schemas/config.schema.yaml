@@ -12,8 +12,10 @@ properties:
       sites_per_row: {type: integer, minimum: 4, maximum: 1000, description: lattice sites per row (box width / a)}
       rows: {type: integer, minimum: 4, maximum: 1000, description: lattice rows}
       fraction_A: {type: number, minimum: 0, maximum: 1, description: fraction of large (A) grains}
+      indenter: {enum: [plate, points], default: plate,
+                 description: "the indenter: a flat frictionless rigid plate (SPEC) or a row of point particles (comparison)"}
       indenter_spacing: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 0.1,
-                         description: spacing of the indenter's point particles (SPEC - at most 0.1)}
+                         description: "spacing of the point-row indenter's particles (indenter points; at most 0.1)"}
   physics:
     type: object
     additionalProperties: false
@@ -31,7 +33,7 @@ properties:
     properties:
       timestep: {type: number, exclusiveMinimum: 0, maximum: 0.0015,
                  description: "MD timestep (FIRE's initial step); 1.5e-3 keeps a margin below the lowest measured limit (cohesive near-lattice packings, README)"}
-      damping: {type: number, exclusiveMinimum: 0, description: Langevin damping time (assumption 0.1)}
+      damping: {type: number, exclusiveMinimum: 0, description: "Langevin damping time (assumption 1: the authors' deck)"}
       ke_threshold: {type: number, exclusiveMinimum: 0, description: kinetic energy per particle at equilibrium}
       max_steps: {type: integer, minimum: 1, description: steps after which a case is flagged not converged}
       balance_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-4,
@@ -48,7 +50,7 @@ properties:
       stop: {enum: [ke, force, velocity], default: ke,
              description: "what ends damped dynamics besides force balance: kinetic energy, largest net force, indenter speed"}
       force_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-3,
-                  description: "largest net force on a particle / (P a) at equilibrium (stop force, FIRE)"}
+                  description: "largest contact-force residual on a grain, before the drag, / (P a) at equilibrium (stop force, FIRE)"}
       velocity_tol: {type: number, exclusiveMinimum: 0, default: 1.0e-6,
                      description: "indenter speed at equilibrium (stop velocity), d per time unit"}
       hybrid_switch: {type: number, exclusiveMinimum: 0, default: 1.0e-6,
@@ -68,8 +70,8 @@ properties:
                 description: relative margin by which a value must exceed its mean (assumption)}
       stress_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-3,
                    description: "tolerance on the virial stress balance |sum S_yy/(Lx h) + P|/P"}
-      edge_mean: {enum: [signed, repulsive], default: signed,
-                  description: "mean force of the edge criterion over all pairs (signed, SPEC) or repulsive pairs only"}
+      edge_mean: {enum: [magnitude, signed, repulsive], default: magnitude,
+                  description: "edge criterion over the pairs with nonzero force: |F| > mean |F| (magnitude, SPEC), F > signed mean (signed), F > mean of repulsive pairs (repulsive)"}
       rdf_r_max: {type: number, exclusiveMinimum: 0, default: 5.0, description: largest r of g(r)}
       rdf_dr: {type: number, exclusiveMinimum: 0, default: 0.02, description: bin width of g(r)}
   sweeps:
