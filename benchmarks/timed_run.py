@@ -1,0 +1,68 @@
+"""Wall time of a whole sweep from nothing: `snakemake --cores 2` on a config whose results
+do not exist yet, timed, with what it ran. Refuses to start if any case of the config was
+already simulated (the time would not be that of the whole sweep, and nothing computed is
+deleted here: move or remove results/ yourself).
+
+    .venv/bin/python benchmarks/timed_run.py [--configfile config/paper.yaml] \
+        --out docs/results/default_run_time.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import subprocess
+import sys
+import time
+from datetime import date
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
+
+
+def planned_jobs(configfile: str | None) -> dict[str, int]:
+    """Jobs per rule that a dry run schedules."""
+    extra = ["--configfile", configfile] if configfile else []
+    out = subprocess.run(
+        [SNAKEMAKE, "-n", "--cores", "2", *extra], cwd=ROOT, capture_output=True, text=True, check=True
+    ).stdout
+    table = out[out.index("Job stats:") :] if "Job stats:" in out else ""
+    return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M) if m[1] != "total"}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--configfile", default=None)
+    ap.add_argument("--out", required=True)
+    args = ap.parse_args()
+    before = planned_jobs(args.configfile)
+    packings = before.get("packing", 0)
+    if not packings or before.get("simulate", 0) != packings:
+        sys.exit(f"timed_run: results of this config exist already ({before}); start from empty results")
+    extra = ["--configfile", args.configfile] if args.configfile else []
+    t0 = time.perf_counter()
+    proc = subprocess.run([SNAKEMAKE, "--cores", "2", *extra], cwd=ROOT)
+    seconds = time.perf_counter() - t0
+    if proc.returncode:
+        sys.exit(f"timed_run: snakemake failed (exit {proc.returncode}); no time recorded")
+    describe = subprocess.run(
+        ["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True, text=True
+    ).stdout.strip()
+    record = {
+        "command": f"snakemake --cores 2{' --configfile ' + args.configfile if args.configfile else ''}",
+        "configfile": args.configfile or "config/config.yaml",
+        "wall_seconds": round(seconds, 1),
+        "jobs": sum(before.values()),
+        "cases": packings,
+        "date": date.today().isoformat(),
+        "project_version": describe,
+    }
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps(record, indent=1) + "\n")
+    print(json.dumps(record, indent=1))
+
+
+if __name__ == "__main__":
+    main()
