@@ -18,5 +18,5 @@ analysis: {edge_mean: magnitude}   # |F| > mean |F| (the paper's "magnitude"); o
 sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
   # small values resolve the onset: at delta 0.01 the strongest bond pulls with 125 D_cohesion P a
-  cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.001, 0.003, 0.01, 0.03, 0.1, 0.2, 0.5, 1.0]}
+  cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.001, 0.003, 0.01, 0.03, 0.1, 1.0]}
 seeds: [1, 2, 3]

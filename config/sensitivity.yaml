@@ -1,5 +1,5 @@
 # Sensitivity of N_F to what the paper leaves open (SPEC.md assumptions): the cohesive range
-# delta_cohesion, the damping time, the edge-mean definition, and the indenter's make-up.
+# delta_cohesion, the damping time, the edge reading, and the indenter (plate or point row).
 # `snakemake --cores 2 --configfile config/sensitivity.yaml` writes results/study/sensitivity.nc
 # and results/figures/study_sensitivity.png (about 5 minutes).
 system: {sites_per_row: 30, rows: 30, fraction_A: 0.5}
@@ -13,7 +13,8 @@ variants:
   base: {}
   delta_0.005: {physics: {delta_cohesion: 0.005}}
   delta_0.02: {physics: {delta_cohesion: 0.02}}
-  damping_0.3: {protocol: {damping: 0.3}}
+  damping_0.1: {protocol: {damping: 0.1}}
   damping_3: {protocol: {damping: 3.0}}
+  edge_mean_signed: {analysis: {edge_mean: signed}}
   edge_mean_repulsive: {analysis: {edge_mean: repulsive}}
-  indenter_spacing_0.05: {system: {indenter_spacing: 0.05}}
+  indenter_points: {system: {indenter: points, indenter_spacing: 0.1}}

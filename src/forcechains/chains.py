@@ -93,6 +93,7 @@ def force_chains(
     min_size: int = 4,
     tie_tol: float = 1e-3,
     edge_mean: str = "magnitude",
+    exclude: np.ndarray | None = None,
 ) -> ChainResult:
     """Build the force-chain network of one packing.
 
@@ -105,12 +106,17 @@ def force_chains(
         pairs with a zero force are left out of the population (see ``nonzero_pairs``).
     edge_mean
         The reading of the edge criterion, one of EDGE_MEANS (module docstring).
+    exclude
+        Ids of grains that may not be nodes (e.g. the boundary rows, to show what they do
+        to N_F); they still count in the mean stress and in the number of grains.
     """
     if edge_mean not in EDGE_MEANS:
         raise ValueError(f"edge_mean = {edge_mean!r}: allowed are {list(EDGE_MEANS)}")
     ids = np.asarray(ids)
     s = normalized_stress(sigma_yy)
     node_mask = exceeds(s, 1.0, tie_tol)
+    if exclude is not None:
+        node_mask &= ~np.isin(ids, exclude)
     g0 = nx.Graph()
     for i, si in zip(ids[node_mask], s[node_mask], strict=True):
         g0.add_node(int(i), s=float(si))

@@ -1,0 +1,15 @@
+# The flat plate (the model) against the row of point particles at spacing 0.1 (the previous
+# indenter, a corrugated wall pinned in x), on the same lattices and seeds: N_F at D_size
+# 0.005 ... 1 without cohesion, 50 x 50 discs, the default protocol.
+# `snakemake --cores 2 --configfile config/indenter.yaml`, then `make docs` writes
+# docs/results/indenter.md (paired differences plate - points).
+system: {sites_per_row: 50, rows: 50, fraction_A: 0.5}
+physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
+protocol: fast
+sweeps:
+  disorder: {D_size: [0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
+seeds: [1, 2, 3]
+study: {name: indenter, x: variant}
+variants:
+  plate: {system: {indenter: plate}}
+  points: {system: {indenter: points, indenter_spacing: 0.1}}

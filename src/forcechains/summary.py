@@ -1,0 +1,243 @@
+"""Tables under docs/results from a sweep's outputs, so that every number the docs quote
+comes from a file a command regenerates (``python -m forcechains.summary``, ``make docs``)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from .chains import force_chains
+from .state import open_state
+
+#: Per-case columns of the case table (dataset variables).
+CASE_COLUMNS = (
+    "N_F",
+    "converged",
+    "steps",
+    "wall_seconds",
+    "contact_force_residual",
+    "max_grain_speed",
+    "wall_residual",
+    "indenter_residual",
+    "y_indenter",
+    "psi6",
+)
+
+
+def case_table(ds: xr.Dataset) -> pd.DataFrame:
+    """One row per case that was run (converged 1 or 0), with its measurements."""
+    df = ds[[c for c in CASE_COLUMNS if c in ds]].to_dataframe().reset_index()
+    df = df[df["converged"] >= 0].copy()
+    df["not_converged_reason"] = [
+        str(ds["not_converged_reason"].sel(D_size=r.D_size, D_cohesion=r.D_cohesion, seed=r.seed).item())
+        for r in df.itertuples()
+    ]
+    return df.reset_index(drop=True)
+
+
+def group_table(cases: pd.DataFrame) -> pd.DataFrame:
+    """Per (D_size, D_cohesion): cases run and converged, N_F mean and seed standard
+    deviation over converged cases, LAMMPS steps (median, max)."""
+    rows = []
+    for (ds_, dc), g in cases.groupby(["D_size", "D_cohesion"]):
+        ok = g[g["converged"] == 1]
+        rows.append(
+            {
+                "D_size": ds_,
+                "D_cohesion": dc,
+                "cases": len(g),
+                "converged": len(ok),
+                "N_F_mean": ok["N_F"].mean(),
+                "N_F_std": ok["N_F"].std(ddof=1) if len(ok) > 1 else np.nan,
+                "steps_median": g["steps"].median(),
+                "steps_max": g["steps"].max(),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def boundary_rows(state: xr.Dataset) -> np.ndarray:
+    """Ids of the grains touching the bottom wall or the indenter (y < R or y_I - y < R)."""
+    y, R = state["y"].values, state["radius"].values
+    touching = (y < R) | (float(state.attrs["y_indenter"]) - y < R)
+    return state["id"].values[touching]
+
+
+def boundary_effect(
+    state_files: list[Path], *, edge_mean: str, tie_tol: float, min_size: int
+) -> pd.DataFrame:
+    """N_F of every converged case with the boundary rows in the node set (the model) and
+    without them (they still count in the mean stress and the number of grains)."""
+    rows = []
+    for path in state_files:
+        st = open_state(path)
+        if st.attrs.get("converged") != 1:
+            continue
+        args = (st["id"].values, st["sigma_yy"].values, st["pair_i"].values, st["pair_j"].values)
+        kw = dict(edge_mean=edge_mean, tie_tol=tie_tol, min_size=min_size)
+        with_rows = force_chains(*args, st["force"].values, **kw).N_F
+        without = force_chains(*args, st["force"].values, exclude=boundary_rows(st), **kw).N_F
+        rows.append(
+            {
+                "D_size": float(st.attrs["D_size"]),
+                "D_cohesion": float(st.attrs["D_cohesion"]),
+                "seed": int(st.attrs["seed"]),
+                "N_F": with_rows,
+                "N_F_without_boundary_rows": without,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def paired_comparison(study: xr.Dataset, a: str, b: str, var: str = "N_F") -> pd.DataFrame:
+    """Variant a against variant b on the same cases (same lattices and seeds): per
+    (D_size, D_cohesion) the seed means and the mean and standard deviation of the paired
+    difference a - b over seeds where both converged."""
+    rows = []
+    for ds_ in study["D_size"].values:
+        for dc in study["D_cohesion"].values:
+            sel = study.sel(D_size=ds_, D_cohesion=dc)
+            ok = (sel["converged"].sel(variant=a) == 1) & (sel["converged"].sel(variant=b) == 1)
+            if not bool(ok.any()):
+                continue
+            va, vb = (sel[var].sel(variant=v).where(ok).values for v in (a, b))
+            diff = (va - vb)[np.isfinite(va - vb)]
+            rows.append(
+                {
+                    "D_size": float(ds_),
+                    "D_cohesion": float(dc),
+                    "seeds": int(diff.size),
+                    f"{var}_{a}": float(np.nanmean(va)),
+                    f"{var}_{b}": float(np.nanmean(vb)),
+                    "paired_diff_mean": float(diff.mean()),
+                    "paired_diff_std": float(diff.std(ddof=1)) if diff.size > 1 else np.nan,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def markdown(df: pd.DataFrame, digits: int = 4) -> str:
+    """A GitHub table of ``df`` (floats to ``digits`` significant digits)."""
+
+    def cell(v) -> str:
+        if isinstance(v, float | np.floating):
+            return "—" if not np.isfinite(v) else f"{v:.{digits}g}"
+        return str(v)
+
+    lines = ["| " + " | ".join(df.columns) + " |", "|" + "---|" * len(df.columns)]
+    lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in df.itertuples(index=False)]
+    return "\n".join(lines) + "\n"
+
+
+def _write(path: Path, text: str) -> None:
+    from .speed import write_text
+
+    write_text(text, path)
+
+
+def default_run(results: Path, out: Path, run_time: Path | None) -> None:
+    """docs/results/default_run.md and _cases.csv, the claims and the figures of a sweep."""
+    with xr.open_dataset(results / "forcechains.nc") as ds:
+        ds = ds.load()
+    cases = case_table(ds)
+    groups = group_table(cases)
+    states = sorted((results / "cases").glob("*/state.nc"))
+    first = open_state(states[0]).attrs
+    reading = {k: ds.attrs.get(k) for k in ("edge_mean", "tie_tol", "min_chain_size")}
+    effect = boundary_effect(
+        states,
+        edge_mean=str(reading["edge_mean"]),
+        tie_tol=float(reading["tie_tol"]),
+        min_size=int(reading["min_chain_size"]),
+    )
+    effect_groups = (
+        effect.groupby(["D_size", "D_cohesion"])[["N_F", "N_F_without_boundary_rows"]].mean().reset_index()
+    )
+    timing = json.loads(run_time.read_text()) if run_time and run_time.exists() else None
+    protocol = {k.removeprefix("protocol_"): v for k, v in first.items() if k.startswith("protocol_")}
+    lines = [
+        "# Default run: what it measured",
+        "",
+        "Generated by `make docs` (`python -m forcechains.summary default`) from",
+        f"`results/forcechains.nc` (config hash {ds.attrs.get('config_hash')}, project "
+        f"{ds.attrs.get('project_version')}, LAMMPS {ds.attrs.get('lammps_version')}). Do not edit.",
+        "",
+        f"- Model: indenter `{ds.attrs.get('indenter')}`, edges `{reading['edge_mean']}`, "
+        f"tie_tol {reading['tie_tol']}, chains of at least {reading['min_chain_size']} nodes.",
+        "- Protocol: " + ", ".join(f"{k} {v}" for k, v in sorted(protocol.items())) + ".",
+        f"- Cases: {len(cases)} run, {int((cases['converged'] == 1).sum())} converged; LAMMPS steps "
+        f"median {cases['steps'].median():.0f}, max {cases['steps'].max():.0f}; LAMMPS seconds in all "
+        f"{cases['wall_seconds'].sum():.0f}; largest contact-force residual "
+        f"{cases['contact_force_residual'].max():.3g} P a.",
+    ]
+    if timing:
+        lines.append(
+            f"- Wall time from empty results (`{timing['command']}`, {timing['jobs']} jobs, "
+            f"{timing['date']}, `benchmarks/timed_run.py`): **{timing['wall_seconds'] / 60:.1f} min**."
+        )
+    lines += [
+        "",
+        "## N_F per group (mean and seed standard deviation over converged cases)",
+        "",
+        markdown(groups),
+        "## What the boundary rows do to N_F",
+        "",
+        "N_F with the grains touching the wall or the plate in the node set (the model) and",
+        "without them (they still count in the mean stress and in the number of grains); seed means.",
+        "",
+        markdown(effect_groups),
+        "Per-case numbers: `default_run_cases.csv`; claims: `claims.md`; figures: `figures/`.",
+        "",
+    ]
+    _write(out / "default_run.md", "\n".join(lines))
+    _write(out / "default_run_cases.csv", cases.to_csv(index=False))
+    shutil.copy(results / "claims.md", out / "claims.md")
+    (out / "figures").mkdir(parents=True, exist_ok=True)
+    for png in sorted((results / "figures").glob("fig*.png")):
+        shutil.copy(png, out / "figures" / png.name)
+
+
+def indenter_study(study_file: Path, out: Path) -> None:
+    """docs/results/indenter.md and .csv: plate against point row on the same cases."""
+    with xr.open_dataset(study_file) as st:
+        st = st.load()
+    table = paired_comparison(st, "plate", "points")
+    text = "\n".join(
+        [
+            "# The plate against the point row (same lattices, same seeds)",
+            "",
+            "Generated by `make docs` (`python -m forcechains.summary indenter`) from",
+            f"`{study_file}` (`config/indenter.yaml`). Do not edit. Paired difference = plate − points.",
+            "",
+            markdown(table),
+        ]
+    )
+    _write(out / "indenter.md", text)
+    _write(out / "indenter.csv", table.to_csv(index=False))
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(prog="python -m forcechains.summary", description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="what", required=True)
+    d = sub.add_parser("default", help="the default run: tables, claims, figures")
+    d.add_argument("--results", type=Path, default=Path("results"))
+    d.add_argument("--time", type=Path, default=Path("docs/results/default_run_time.json"))
+    d.add_argument("--out", type=Path, default=Path("docs/results"))
+    i = sub.add_parser("indenter", help="the plate against the point row")
+    i.add_argument("--study", type=Path, default=Path("results/study/indenter.nc"))
+    i.add_argument("--out", type=Path, default=Path("docs/results"))
+    args = ap.parse_args(argv)
+    if args.what == "default":
+        default_run(args.results, args.out, args.time)
+    else:
+        indenter_study(args.study, args.out)
+
+
+if __name__ == "__main__":
+    main()
