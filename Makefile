@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper benchmark test lint dry-run clean
+.PHONY: setup run paper benchmark indenter docs test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -26,6 +26,15 @@ paper: $(STAMP)
 benchmark: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/benchmark.yaml
 
+# the plate against the point row on the same cases (config/indenter.yaml)
+indenter: $(STAMP)
+	$(BIN)/snakemake --cores 2 --configfile config/indenter.yaml
+
+# docs/results from what the runs wrote: `make run` (and `make indenter`) first
+docs: $(STAMP)
+	$(BIN)/python -m forcechains.summary default
+	$(BIN)/python -m forcechains.summary indenter
+
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
@@ -37,6 +46,8 @@ lint: $(STAMP)
 	$(BIN)/snakemake -n --cores 2 -q
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/paper.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmark.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/indenter.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/sensitivity.yaml
 
 clean:
 	rm -rf results logs .snakemake

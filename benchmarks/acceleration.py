@@ -20,9 +20,10 @@ from dataclasses import replace
 from pathlib import Path
 
 from forcechains.lattice import build_packing
-from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import simulate_in
+from forcechains.params import Case, Physics, System
 from forcechains.presets import PRESETS
+from forcechains.protocol import Protocol
+from forcechains.runner import simulate_in
 
 # the default protocol (presets.PRESETS["fast"]) with the stop criterion disabled
 BASE = Protocol(

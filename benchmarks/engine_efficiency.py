@@ -23,10 +23,11 @@ from pathlib import Path
 from forcechains import engine
 from forcechains.lammps_input import render, render_probe
 from forcechains.lattice import Packing, build_packing, write_data_file
-from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import simulate_in
+from forcechains.params import Case, Physics, System
 from forcechains.presets import PRESETS
+from forcechains.protocol import Protocol
 from forcechains.readers import read_atoms_dump
+from forcechains.runner import simulate_in
 
 STEPS = 20_000
 SYSTEM = System(50, 50)

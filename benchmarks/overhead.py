@@ -12,9 +12,12 @@ import tempfile
 import time
 from pathlib import Path
 
-from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import chains, extract, make_packing, radial_distribution, simulate_in
+from forcechains.lattice import make_packing
+from forcechains.params import Case, Physics, System
 from forcechains.presets import PRESETS
+from forcechains.protocol import Protocol
+from forcechains.runner import simulate_in
+from forcechains.steps import chains, extract, radial_distribution
 
 
 def main() -> None:

@@ -19,8 +19,9 @@ import tempfile
 from pathlib import Path
 
 from forcechains.engine import SimulationError
-from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import simulate_in
+from forcechains.params import Case, Physics, System
+from forcechains.protocol import Protocol
+from forcechains.runner import simulate_in
 
 CASES = [
     # label, D_size, D_cohesion, delta_cohesion

@@ -3,9 +3,9 @@
 system: {sites_per_row: 50, rows: 50, fraction_A: 0.5, indenter: plate}
 physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
 # The "fast" preset (forcechains.presets): the reference's damping time 1 (the authors'),
-# a step 15x the paper's, and the stop on contact forces (docs/model.md).
+# a step 10x the paper's, and the stop on contact forces (docs/model.md).
 protocol:
-  timestep: 1.5e-3        # paper: 1e-4; 69 % of the lowest stable limit at this damping
+  timestep: 1.0e-3        # paper: 1e-4; 1.5e-3 locks some cohesive packings in a numerical limit cycle
   damping: 1.0            # the authors' deck (fix langevin 0 0 1): damping is physics
   stop: force             # largest contact-force residual < force_tol x P a, and both balances
   force_tol: 1.0e-2
@@ -17,6 +17,7 @@ protocol:
 analysis: {edge_mean: magnitude}   # |F| > mean |F| (the paper's "magnitude"); or signed, repulsive
 sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
-  # small values resolve the onset: at delta 0.01 the strongest bond pulls with 125 D_cohesion P a
-  cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.001, 0.003, 0.01, 0.03, 0.1, 1.0]}
+  # one value per decade resolves the onset: at delta 0.01 the strongest bond pulls with
+  # 125 D_cohesion P a, so 0.001 ... 0.01 is where cohesion starts to matter
+  cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.001, 0.01, 0.1, 1.0]}
 seeds: [1, 2, 3]

@@ -1,4 +1,4 @@
-# Sensitivity of N_F to what the paper leaves open (SPEC.md assumptions): the cohesive range
+# Sensitivity of N_F to what the paper leaves open (docs/model.md assumptions): the cohesive range
 # delta_cohesion, the damping time, the edge reading, and the indenter (plate or point row).
 # `snakemake --cores 2 --configfile config/sensitivity.yaml` writes results/study/sensitivity.nc
 # and results/figures/study_sensitivity.png (about 5 minutes).

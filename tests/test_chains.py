@@ -1,4 +1,4 @@
-"""Force-chain criteria (SPEC.md "Force chains") on hand-built systems."""
+"""Force-chain criteria (docs/model.md "Force chains") on hand-built systems."""
 
 import numpy as np
 import pytest
@@ -49,7 +49,7 @@ def test_signed_reading_attractive_pairs_lower_the_mean_and_never_form_edges():
 
 
 def test_magnitude_reading_is_the_default_and_weighs_attraction_by_its_size():
-    """|F| against mean |F| (SPEC revised, the paper's "magnitude"): the strong attractive
+    """|F| against mean |F| (docs/model.md, the paper's "magnitude"): the strong attractive
     pair 1-4 (|F| = 9 against mean |F| = 3) is the only edge; the weak repulsive ones are
     not. Components: {1, 4} of 2 nodes, removed: N_F = 0, where the signed reading keeps the
     path 1-2-3-4 (N_F = 0.8)."""
@@ -64,7 +64,7 @@ def test_magnitude_reading_is_the_default_and_weighs_attraction_by_its_size():
 
 
 def test_zero_force_pairs_are_not_in_the_population():
-    """The pair population is the pairs with nonzero force (SPEC): pairs inside the cutoff
+    """The pair population is the pairs with nonzero force (docs/model.md): pairs inside the cutoff
     with F = 0 (the kink at r_rep, round-off ~1e-13) change no threshold, under every
     reading, so N_F has no jump from how many such pairs the cutoff happens to list."""
     ids, sigma, pi, pj, f = chain_system()

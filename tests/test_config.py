@@ -75,8 +75,8 @@ def test_exponent_floats_from_yaml11_are_numbers(default_config):
 
 def test_cases_are_the_union_of_sweeps(default_config):
     cs = cases(default_config)
-    # 8 disorder points + 3 x 7 cohesion points, 3 shared (D_cohesion = 0), x 3 seeds
-    assert len(cs) == (8 + 21 - 3) * 3
+    # 8 disorder points + 3 x 5 cohesion points, 3 shared (D_cohesion = 0), x 3 seeds
+    assert len(cs) == (8 + 15 - 3) * 3
     assert len({c.name for c in cs}) == len(cs)
 
 
@@ -86,31 +86,45 @@ def test_delta_cohesion_only_for_cohesive_cases(default_config):
 
 
 def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
-    """Editing a file a step depends on changes that step's fingerprint only."""
-    import forcechains.pipeline as pl
+    """A step's fingerprint covers every package module its entry imports (transitively)
+    and the LAMMPS templates where it renders them: editing a file changes exactly the
+    fingerprints of the steps that depend on it."""
+    import shutil
 
-    before = {s: pl.code_fingerprint(s) for s in pl.STEP_CODE}
+    import forcechains.provenance as pv
+
+    assert {"runner", "lammps_input", "engine", "shortcut", "lattice", "contact", "protocol", "readers"} <= (
+        pv.imports("runner")
+    )
+    fake = tmp_path / "forcechains"
+    shutil.copytree(pv.PACKAGE, fake, ignore=shutil.ignore_patterns("__pycache__"))
+    monkeypatch.setattr(pv, "PACKAGE", fake)
+    before = {s: pv.code_fingerprint(s) for s in pv.STEP_ENTRIES}
     assert len(set(before.values())) == len(before)
-    fake = tmp_path / "pkg"
-    fake.mkdir()
-    for names in pl.STEP_CODE.values():
-        for n in names:
-            (fake / n).parent.mkdir(parents=True, exist_ok=True)
-            (fake / n).write_bytes((pathlib.Path(pl.__file__).parent / n).read_bytes())
-    monkeypatch.setattr(pl, "__file__", str(fake / "pipeline.py"))
-    assert {s: pl.code_fingerprint(s) for s in pl.STEP_CODE} == before
-    (fake / "templates" / "interactions.lmp.j2").write_text("# edited\n")
-    after = {s: pl.code_fingerprint(s) for s in pl.STEP_CODE}
-    assert after["simulate"] != before["simulate"]
-    assert all(after[s] == before[s] for s in pl.STEP_CODE if s != "simulate")
+
+    def changed_by(name: str) -> set[str]:
+        path = fake / name
+        old = path.read_bytes()
+        path.write_bytes(old + b"\n# edited\n")
+        out = {s for s in pv.STEP_ENTRIES if pv.code_fingerprint(s) != before[s]}
+        path.write_bytes(old)
+        return out
+
+    assert changed_by("templates/compress.lmp.j2") == {"simulate"}
+    assert changed_by("chains.py") == {"chains"}
+    assert changed_by("order.py") == {"rdf"}
+    assert changed_by("stress.py") == {"extract"}
+    assert changed_by("steps.py") == {"extract", "chains", "rdf"}
+    assert changed_by("lattice.py") == {"packing", "simulate", "extract"}
+    assert changed_by("figures.py") == set()
 
 
 def test_protocol_preset_is_one_value(default_config):
     """`protocol: paper` is the paper's protocol as the project reads it (dt 1e-4, the
     authors' damping time 1, KE < 1e-9), expanded before validation so every default is
     filled as for a mapping."""
-    from forcechains.params import Protocol
     from forcechains.presets import PRESETS
+    from forcechains.protocol import Protocol
 
     cfg = copy.deepcopy(default_config)
     cfg["protocol"] = "paper"

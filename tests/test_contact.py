@@ -1,4 +1,4 @@
-"""Contact law, paper eq. (2.1) as SPEC.md reads it."""
+"""Contact law, paper eq. (2.1) as docs/model.md reads it."""
 
 import numpy as np
 import pytest

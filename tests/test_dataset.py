@@ -58,8 +58,8 @@ def test_refuses_mixed_protocol_and_cohesive_range():
 def test_state_missing_a_variable_is_named(fixtures, tmp_path):
     import xarray as xr
 
-    from forcechains.pipeline import chains, extract
     from forcechains.readers import ReadError
+    from forcechains.steps import chains, extract
 
     attrs = {
         "D_size": 1.0,

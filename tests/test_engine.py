@@ -7,8 +7,10 @@ import pytest
 
 from forcechains.chains import force_chains
 from forcechains.engine import SimulationError
-from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import extract, simulate_in
+from forcechains.params import Case, Physics, System
+from forcechains.protocol import Protocol
+from forcechains.runner import simulate_in
+from forcechains.steps import extract
 
 pytestmark = pytest.mark.lammps
 

@@ -14,8 +14,10 @@ import pytest
 import xarray as xr
 
 from forcechains.dataset import assemble, load_case
-from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import chains, extract, radial_distribution, simulate_in
+from forcechains.params import Case, Physics, System
+from forcechains.protocol import Protocol
+from forcechains.runner import simulate_in
+from forcechains.steps import chains, extract, radial_distribution
 
 pytestmark = pytest.mark.lammps
 SYSTEM = System(12, 12)

@@ -1,4 +1,4 @@
-"""Initial packing (SPEC.md "Particles and packing")."""
+"""Initial packing (docs/model.md "Particles and packing")."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""The engine does what SPEC.md says: forces, energy, walls (real LAMMPS, small systems)."""
+"""The engine does what docs/model.md says: forces, energy, walls (real LAMMPS, small systems)."""
 
 import numpy as np
 import pytest
@@ -154,9 +154,11 @@ import math  # noqa: E402
 
 from forcechains.engine import SimulationError  # noqa: E402
 from forcechains.lattice import TYPE_INDENTER, Packing  # noqa: E402
-from forcechains.params import Case, Protocol, System  # noqa: E402
-from forcechains.pipeline import extract, simulate_in  # noqa: E402
+from forcechains.params import Case, System  # noqa: E402
+from forcechains.protocol import Protocol  # noqa: E402
 from forcechains.readers import read_thermo  # noqa: E402
+from forcechains.runner import simulate_in  # noqa: E402
+from forcechains.steps import extract  # noqa: E402
 from tests.test_engine import run_case  # noqa: E402
 
 

@@ -1,5 +1,5 @@
 """The flat, frictionless, rigid plate indenter, whole boundary contacts in the stress, the
-stop on contact forces, and the edge readings (real LAMMPS; SPEC revised)."""
+stop on contact forces, and the edge readings (real LAMMPS; docs/model.md)."""
 
 import json
 import math
@@ -9,11 +9,13 @@ import pytest
 
 from forcechains.chains import force_chains
 from forcechains.lattice import TYPE_INDENTER, Packing
-from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import extract, simulate_in
+from forcechains.params import Case, Physics, System
 from forcechains.presets import PRESETS
 from forcechains.probe import run_probe
+from forcechains.protocol import Protocol
 from forcechains.readers import read_thermo
+from forcechains.runner import simulate_in
+from forcechains.steps import extract
 
 pytestmark = pytest.mark.lammps
 K, P = 1.0e5, 4.0
@@ -94,7 +96,7 @@ def contact_residuals(ds) -> np.ndarray:
 def test_plate_pushes_straight_down_and_only_repels(D_coh):
     """Grains at any x under the plate (at y_p = 6) feel exactly K_rep (R - d)_+ straight
     down at distance d below it, no lateral force at all, and no attraction at full
-    cohesion (frictionless, flat, repulsive: SPEC "Indenter")."""
+    cohesion (frictionless, flat, repulsive: docs/model.md)."""
     R = {1: 0.55, 2: 0.45}
     gaps = np.array([0.98, 0.999, 0.99999, 1.0 + 1e-7, 1.005, 1.02])
     x, y, t, expected = [], [], [], []

@@ -6,9 +6,11 @@ import numpy as np
 import pytest
 
 from forcechains.lattice import build_packing
-from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import chains, extract, simulate_in
+from forcechains.params import Case, Physics, System
+from forcechains.protocol import Protocol
+from forcechains.runner import simulate_in
 from forcechains.shortcut import lattice_equilibrium, row_spacing
+from forcechains.steps import chains, extract
 
 K, P = 1.0e5, 4.0
 
@@ -68,7 +70,7 @@ def test_lattice_shortcut_equals_the_full_run(tmp_path, D_coh):
     """Same positions (to 1e-6 d), contact forces (to 1e-4 of the mean) and stresses (to
     5 x balance_tol, the full run's own stopping tolerance), same force chains; the
     short-circuit takes no step and balances exactly. (N_F is 0 without cohesion; with it,
-    the zero-force horizontal pairs inside the cohesive range lower SPEC's signed edge mean
+    the zero-force horizontal pairs inside the cohesive range lower the signed edge mean
     below the inclined contacts' force, and both runs find the same chains.)"""
     full_run, full, full_chains = run(tmp_path, D_coh, False)
     short_run, short, short_chains = run(tmp_path, D_coh, True)

@@ -8,8 +8,8 @@ import pytest
 import xarray as xr
 
 from forcechains.contact import force
-from forcechains.pipeline import extract
 from forcechains.state import build_state
+from forcechains.steps import extract
 
 K = 1.0e5
 
@@ -54,7 +54,7 @@ def test_contract(state):
 
 
 def test_engine_force_is_the_law(state):
-    """Every grain-grain pair force LAMMPS applied equals SPEC's law at its distance."""
+    """Every grain-grain pair force LAMMPS applied equals the law of docs/model.md at its distance."""
     r = dict(zip(state["id"].values, state["radius"].values, strict=True))
     Ri = np.array([r[i] for i in state["pair_i"].values])
     Rj = np.array([r[j] for j in state["pair_j"].values])

@@ -1,11 +1,11 @@
-"""Force-chain networks (paper section 2.4, SPEC.md "Force chains").
+"""Force-chain networks (paper section 2.4, docs/model.md "Force chains").
 
 1. Nodes: grains whose normalized stress s_i = sigma_yy,i / mean_j sigma_yy,j exceeds 1.
    Both stresses carry the same sign, so s is sign-free: compression everywhere gives
    s ≈ 1 on average, a grain in tension under cohesion gives s < 0.
 2. Edges: pairs of two nodes whose force exceeds the mean force of the pair population,
    every grain-grain pair with a nonzero normal force (the same population at every
-   D_cohesion). ``edge_mean`` says which force (SPEC, revised):
+   D_cohesion). ``edge_mean`` says which force (docs/model.md):
 
    - ``magnitude`` (default): |F| against mean |F|, the paper's "magnitude of the
      inter-particle forces" and the authors' script (|F| / mean |F| >= 1);

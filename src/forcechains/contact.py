@@ -1,4 +1,4 @@
-"""The piecewise-linear contact law of the paper, eq. (2.1), as SPEC.md reads it.
+"""The piecewise-linear contact law of the paper, eq. (2.1), as docs/model.md reads it.
 
 F(r) is the normal force between two discs at centre distance r, **positive =
 repulsive**. r_rep = R_i + R_j, r_cut = r_rep (1 + delta), r_mid = (r_rep + r_cut)/2,
@@ -11,7 +11,7 @@ K_att = D_cohesion K_rep:
 
 Walls and indenter: R_i = 0 (so r_rep = R_j) and K_att = 0.
 
-The same law is an exact sum of three ramps c (r0 - r)_+ (FACTS.md), which is how the
+The same law is an exact sum of three ramps c (r0 - r)_+ (docs/model.md), which is how the
 LAMMPS input builds it from ``harmonic/cut`` terms (E = k (rc - r)^2, so k = c/2).
 """
 
@@ -39,7 +39,7 @@ def distances(R_i: float, R_j: float, delta: float) -> tuple[float, float, float
 
 
 def force(r: ArrayLike, R_i: float, R_j: float, K_rep: float, K_att: float, delta: float) -> np.ndarray:
-    """Normal force F(r), repulsion positive (paper eq. 2.1, SPEC.md reading)."""
+    """Normal force F(r), repulsion positive (paper eq. 2.1, docs/model.md reading)."""
     r = np.asarray(r, dtype=float)
     r_rep, r_mid, r_cut = distances(R_i, R_j, delta)
     return np.select(

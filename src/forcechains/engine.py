@@ -15,7 +15,12 @@ from pathlib import Path
 
 
 class SimulationError(RuntimeError):
-    """LAMMPS failed or produced a state that must not be used."""
+    """LAMMPS failed or produced a state that must not be used. ``killed``: LAMMPS was
+    ended by a signal (an interrupted job, not a property of the case)."""
+
+    def __init__(self, message: str, killed: bool = False) -> None:
+        super().__init__(message)
+        self.killed = killed
 
 
 #: What a LAMMPS error means for this model, by a fragment of its text.
@@ -92,5 +97,6 @@ def run(
     if proc.returncode != 0 or errors:
         cause = errors[0].strip() if errors else (proc.stderr.strip().splitlines() or ["no message"])[-1]
         raise SimulationError(
-            f"LAMMPS failed for case {label or input_file}: {diagnose(cause)} (exit {proc.returncode})"
+            f"LAMMPS failed for case {label or input_file}: {diagnose(cause)} (exit {proc.returncode})",
+            killed=proc.returncode < 0,
         )

@@ -27,7 +27,7 @@ HEX_PEAKS = (1.0, math.sqrt(3.0), 2.0, math.sqrt(7.0), 3.0)
 def save(fig: plt.Figure, stem: str | Path, provenance: dict | None = None) -> list[Path]:
     """Save as ``stem.png`` (200 dpi) and ``stem.pdf``, each written to a temporary
     name and renamed into place; ``provenance`` goes into the files' metadata."""
-    import os
+    from .atomic import replacing
 
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
@@ -38,9 +38,8 @@ def save(fig: plt.Figure, stem: str | Path, provenance: dict | None = None) -> l
         ("pdf", {"Creator": "forcechains", "Subject": text}),
     ):
         final = stem.with_suffix(f".{ext}")
-        tmp = final.with_name(f".{final.name}.tmp")
-        fig.savefig(tmp, format=ext, dpi=200, bbox_inches="tight", metadata=meta)
-        os.replace(tmp, final)
+        with replacing(final) as tmp:
+            fig.savefig(tmp, format=ext, dpi=200, bbox_inches="tight", metadata=meta)
         paths.append(final)
     plt.close(fig)
     return paths

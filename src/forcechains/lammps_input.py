@@ -8,7 +8,8 @@ import jinja2
 
 from .contact import ramps
 from .lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing
-from .params import Case, Physics, Protocol
+from .params import Case, Physics
+from .protocol import Protocol
 
 TEMPLATES = Path(__file__).with_name("templates")
 

@@ -1,4 +1,4 @@
-"""Initial packing: bi-disperse discs on a triangular (hex) lattice (SPEC.md).
+"""Initial packing: bi-disperse discs on a triangular (hex) lattice (docs/model.md).
 
 Geometry. The nearest-neighbour distance is the largest diameter, a = 2 max(R_A, R_B),
 so no two discs overlap at the start. Row j sits at y = R_max + j a sqrt(3)/2 and odd
@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .atomic import write_text_atomic
 from .params import System, radii
 
 #: LAMMPS atom types: grains A and B, and the indenter's point particles.
@@ -39,7 +40,7 @@ class Packing:
     R_B: float
     #: "plate" (one atom carries the plate's height) or "points" (a row of point particles)
     indenter: str = "points"
-    #: mass of each indenter atom: the plate's is the number of sites per row (SPEC)
+    #: mass of each indenter atom: the plate's is the number of sites per row (docs/model.md)
     indenter_mass: float = 1.0
 
     @property
@@ -72,7 +73,7 @@ def hex_lattice(sites_per_row: int, rows: int, a: float, y0: float) -> tuple[np.
 
 
 def build_packing(system: System, D_size: float, seed: int) -> Packing:
-    """The SPEC.md initial packing for one case (zero velocities implied)."""
+    """The docs/model.md initial packing for one case (zero velocities implied)."""
     if system.sites_per_row < 2 or system.rows < 1:
         raise ValueError(
             f"system = {system.sites_per_row} x {system.rows}: allowed are >= 2 sites per row and >= 1 row"
@@ -136,4 +137,23 @@ def write_data_file(packing: Packing, path: str | Path) -> None:
         "",
     ]
     lines += [f"{k + 1} {packing.type[k]} {packing.x[k]:.17g} {packing.y[k]:.17g} 0.0" for k in range(n)]
-    Path(path).write_text("\n".join(lines) + "\n")
+    write_text_atomic("\n".join(lines) + "\n", path)
+
+
+def make_packing(system: System, case, data_file: str | Path, meta_file: str | Path) -> None:
+    """Write the initial LAMMPS data file and a JSON of its geometry for ``case``
+    (its D_size and seed; a :class:`params.Case`)."""
+    import json
+
+    packing = build_packing(system, case.D_size, case.seed)
+    write_data_file(packing, data_file)
+    meta = {
+        "Lx": packing.Lx,
+        "a": packing.a,
+        "R_A": packing.R_A,
+        "R_B": packing.R_B,
+        "y_indenter": packing.y_indenter,
+        "n_grains": packing.n_grains,
+        "n_indenter": packing.n_indenter,
+    }
+    write_text_atomic(json.dumps(meta, indent=1), meta_file)

@@ -1,4 +1,4 @@
-"""Parameters of one case, and the derived geometry (SPEC.md, "Particles and packing").
+"""Parameters of one case, and the derived geometry (docs/model.md, "Particles and packing").
 
 Units are the paper's reduced units: length d̂ = 1, mass m = 1 per particle, force
 in units of the stiffness K_rep times length. Pressure is force per unit length (2D).
@@ -57,11 +57,11 @@ def radii(D_size: float) -> tuple[float, float]:
 
 @dataclass(frozen=True)
 class Physics:
-    """Material and loading constants (SPEC.md, "Units and constants").
+    """Material and loading constants (docs/model.md, "Units and constants").
 
     K_rep: repulsive stiffness (force per length). pressure: indenter load per unit
     width (force per length), applied downwards. delta_cohesion: cohesive range as a
-    fraction of r_rep (*assumption*, SPEC: 0.01).
+    fraction of r_rep (*assumption* 0.01, docs/model.md).
     """
 
     K_rep: float = 1.0e5
@@ -69,14 +69,14 @@ class Physics:
     delta_cohesion: float = 0.01
 
 
-#: Indenter models: the flat frictionless plate (SPEC, default) and the row of point
+#: Indenter models: the flat frictionless plate (default, docs/model.md) and the row of point
 #: particles (kept for comparison).
 INDENTERS = ("plate", "points")
 
 
 @dataclass(frozen=True)
 class System:
-    """Lattice size and composition (SPEC: 100 x 100 in the paper), and the indenter.
+    """Lattice size and composition (100 x 100 in the paper), and the indenter.
 
     indenter: ``plate`` (a flat, frictionless, rigid plate with one degree of freedom, its
     height; mass = sites_per_row, about one per column) or ``points`` (a rigid row of point
@@ -96,7 +96,3 @@ class System:
     @property
     def n_grains(self) -> int:
         return self.sites_per_row * self.rows
-
-
-# Protocol lives in its own module (fingerprinted with the simulations only); re-exported.
-from .protocol import Protocol  # noqa: E402, F401

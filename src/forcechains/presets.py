@@ -23,11 +23,14 @@ PRESETS: dict[str, dict] = {
         method="damped",
         stop="ke",
     ),
-    # dt 1.5e-3 is 69 % of the lowest stable step measured at damping time 1 (cohesive
-    # near-lattice packings, docs/benchmarks/stable_timestep.csv); the stop is the largest
-    # contact-force residual on a grain < 1e-2 P a with both balances within 1e-4.
+    # dt 1e-3: at damping time 1, dt 1.5e-3 locks a cohesive near-lattice packing (D_size
+    # 0.05, D_cohesion 0.003, seed 2) into a period-10-step oscillation across a kink of the
+    # contact law that the drag never removes (KE 3e-11 per particle, both balances within
+    # 3e-6, but a contact residual of 0.03 P a for 10^6 steps); dt 1e-3 converges it in
+    # 18,400 steps. The stop: the largest contact-force residual on a grain < 1e-2 P a with
+    # both balances within 1e-4.
     "fast": dict(
-        timestep=1.5e-3,
+        timestep=1.0e-3,
         damping=1.0,
         ke_threshold=1.0e-9,
         max_steps=1_000_000,

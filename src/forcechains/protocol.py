@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Protocol:
-    """How a packing is brought to equilibrium under the load (SPEC.md, "Loading").
+    """How a packing is brought to equilibrium under the load (docs/model.md, "Loading").
 
     timestep and damping (Langevin damping time) in the paper's time units;
     ke_threshold is kinetic energy per particle (LAMMPS ``thermo ke``, LJ norm);

@@ -37,6 +37,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from .atomic import write_text_atomic
 from .params import case_name
 
 #: Observables compared, with their error and noise-floor definitions (module docstring).
@@ -336,11 +337,5 @@ def markdown(summary: pd.DataFrame) -> str:
 
 
 def write_text(text: str, path: str | Path) -> None:
-    """Write ``text`` to ``path`` through a temporary name."""
-    import os
-
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    """Write ``text`` to ``path`` atomically (``atomic.write_text_atomic``)."""
+    write_text_atomic(text, path)

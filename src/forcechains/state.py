@@ -8,13 +8,12 @@ signed normal pair force, **repulsion positive**.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
+from .atomic import replacing
 from .contact import force as contact_force
 from .lattice import TYPE_INDENTER
 from .readers import ReadError, read_atoms_dump, read_local_dump
@@ -22,18 +21,9 @@ from .stress import stress_balance_residual, virial_stress
 
 
 def atomic_write_netcdf(ds: xr.Dataset, path: str | Path) -> None:
-    """Write ``ds`` to a temporary file beside ``path``, then rename it into place,
-    so that a crash never leaves a half-written netCDF under the final name."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
+    """Write ``ds`` as netCDF4 to ``path`` atomically (``atomic.replacing``)."""
+    with replacing(path) as tmp:
         ds.to_netcdf(tmp, engine="netcdf4")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 #: Variables of state.nc: name -> (dimension, dtype, description, units).

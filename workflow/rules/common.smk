@@ -1,7 +1,7 @@
 # Helpers shared by all rules: config validation, the case list, per-case params.
 import forcechains.config as fcc
 from forcechains.params import case_name
-from forcechains.pipeline import code_fingerprint
+from forcechains.provenance import code_fingerprint
 
 # Validate before any job is scheduled: a bad config stops here with one message.
 SCHEMA = workflow.source_path("../schemas/config.schema.yaml")
@@ -62,15 +62,6 @@ def simulate_params(wildcards):
             "protocol": conf["protocol"],
         }
     )
-
-
-def simulate_code(wildcards):
-    """Fingerprint of the code a compression depends on: the perfect lattice (D_size 0)
-    also depends on its short-circuit (forcechains.shortcut)."""
-    code = code_fingerprint("simulate")
-    if case_of(wildcards).D_size == 0.0:
-        code = f"{code}+{code_fingerprint('lattice_shortcut')}"
-    return code
 
 
 def checkpoint_dir(wildcards):

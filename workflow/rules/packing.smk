@@ -1,5 +1,5 @@
 rule packing:
-    """Hex lattice of SPEC.md with A/B assignment from the seed → LAMMPS data file."""
+    """Hex lattice of docs/model.md with A/B assignment from the seed → LAMMPS data file."""
     output:
         data=f"{CASE_DIR}/initial.data",
         meta=f"{CASE_DIR}/packing.json",

@@ -1,5 +1,5 @@
 rule simulate:
-    """Constant-pressure compression in LAMMPS until the checked equilibrium (SPEC.md)."""
+    """Constant-pressure compression in LAMMPS until the checked equilibrium (docs/model.md)."""
     input:
         data=f"{CASE_DIR}/initial.data",
     output:
@@ -19,7 +19,7 @@ rule simulate:
         runtime=720,
         mem_mb=2000,
     params:
-        code=simulate_code,
+        code=code_fingerprint("simulate"),
         sim=simulate_params,
         checkpoints=checkpoint_dir,
     script:

@@ -13,7 +13,7 @@ properties:
       rows: {type: integer, minimum: 4, maximum: 1000, description: lattice rows}
       fraction_A: {type: number, minimum: 0, maximum: 1, description: fraction of large (A) grains}
       indenter: {enum: [plate, points], default: plate,
-                 description: "the indenter: a flat frictionless rigid plate (SPEC) or a row of point particles (comparison)"}
+                 description: "the indenter: a flat frictionless rigid plate (the model) or a row of point particles (comparison)"}
       indenter_spacing: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 0.1,
                          description: "spacing of the point-row indenter's particles (indenter points; at most 0.1)"}
   physics:
@@ -32,7 +32,7 @@ properties:
     required: [timestep, damping, ke_threshold, max_steps]
     properties:
       timestep: {type: number, exclusiveMinimum: 0, maximum: 0.0015,
-                 description: "MD timestep (FIRE's initial step); 1.5e-3 keeps a margin below the lowest measured limit (cohesive near-lattice packings, README)"}
+                 description: "MD timestep (FIRE's initial step); at most 1.5e-3, below the lowest blow-up limit measured (docs/benchmarks/previous-model); the default 1e-3 also avoids a numerical limit cycle of cohesive packings (docs/model.md)"}
       damping: {type: number, exclusiveMinimum: 0, description: "Langevin damping time (assumption 1: the authors' deck)"}
       ke_threshold: {type: number, exclusiveMinimum: 0, description: kinetic energy per particle at equilibrium}
       max_steps: {type: integer, minimum: 1, description: steps after which a case is flagged not converged}
@@ -71,7 +71,7 @@ properties:
       stress_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-3,
                    description: "tolerance on the virial stress balance |sum S_yy/(Lx h) + P|/P"}
       edge_mean: {enum: [magnitude, signed, repulsive], default: magnitude,
-                  description: "edge criterion over the pairs with nonzero force: |F| > mean |F| (magnitude, SPEC), F > signed mean (signed), F > mean of repulsive pairs (repulsive)"}
+                  description: "edge criterion over the pairs with nonzero force: |F| > mean |F| (magnitude, the model), F > signed mean (signed), F > mean of repulsive pairs (repulsive)"}
       rdf_r_max: {type: number, exclusiveMinimum: 0, default: 5.0, description: largest r of g(r)}
       rdf_dr: {type: number, exclusiveMinimum: 0, default: 0.02, description: bin width of g(r)}
   sweeps:

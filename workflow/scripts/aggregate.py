@@ -2,7 +2,8 @@
 
 from forcechains.dataset import assemble, load_case
 from forcechains.engine import lammps_version
-from forcechains.pipeline import log_to, project_version
+from forcechains.logs import log_to
+from forcechains.provenance import project_version
 from forcechains.state import atomic_write_netcdf
 
 log = log_to(snakemake.log[0])

@@ -1,6 +1,7 @@
 """Snakemake adapter: force chains of one case."""
 
-from forcechains.pipeline import chains, log_to
+from forcechains.logs import log_to
+from forcechains.steps import chains
 
 log = log_to(snakemake.log[0])
 summary = chains(

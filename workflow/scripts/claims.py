@@ -1,6 +1,7 @@
 """Snakemake adapter: check the paper's claims against the dataset."""
 
-from forcechains.pipeline import log_to, write_claims
+from forcechains.logs import log_to
+from forcechains.steps import write_claims
 
 log = log_to(snakemake.log[0])
 for c in write_claims(snakemake.input.dataset, snakemake.output.claims):

@@ -1,6 +1,7 @@
 """Snakemake adapter: dumps → state.nc."""
 
-from forcechains.pipeline import extract, log_to
+from forcechains.logs import log_to
+from forcechains.steps import extract
 
 log = log_to(snakemake.log[0])
 i = snakemake.input

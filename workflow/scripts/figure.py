@@ -1,6 +1,7 @@
 """Snakemake adapter: one figure (the rule's name) from its inputs."""
 
-from forcechains.pipeline import log_to, make_figure
+from forcechains.logs import log_to
+from forcechains.steps import make_figure
 
 log = log_to(snakemake.log[0])
 inputs = {k: list(v) if isinstance(v, list) else [v] for k, v in snakemake.input.items()}

@@ -1,7 +1,8 @@
 """Snakemake adapter: initial packing of one case."""
 
+from forcechains.lattice import make_packing
+from forcechains.logs import log_to
 from forcechains.params import Case, System
-from forcechains.pipeline import log_to, make_packing
 
 log = log_to(snakemake.log[0])
 p = snakemake.params.packing

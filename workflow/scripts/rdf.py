@@ -1,6 +1,7 @@
 """Snakemake adapter: g(r) of one case."""
 
-from forcechains.pipeline import log_to, radial_distribution
+from forcechains.logs import log_to
+from forcechains.steps import radial_distribution
 
 log = log_to(snakemake.log[0])
 radial_distribution(

@@ -1,8 +1,10 @@
 """Snakemake adapter: LAMMPS compression of one case."""
 
 from forcechains.engine import SimulationError
-from forcechains.params import Case, Physics, Protocol, System
-from forcechains.pipeline import log_to, simulate
+from forcechains.logs import log_to
+from forcechains.params import Case, Physics, System
+from forcechains.protocol import Protocol
+from forcechains.runner import simulate
 
 log = log_to(snakemake.log.log)
 s = snakemake.params.sim

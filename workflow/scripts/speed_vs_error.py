@@ -1,7 +1,7 @@
 """Snakemake adapter: compare every protocol of a benchmark config with its reference."""
 
 from forcechains import figures, speed
-from forcechains.pipeline import log_to
+from forcechains.logs import log_to
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

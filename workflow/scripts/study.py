@@ -2,7 +2,7 @@
 
 from forcechains import figures
 from forcechains.dataset import combine_variants
-from forcechains.pipeline import log_to
+from forcechains.logs import log_to
 from forcechains.state import atomic_write_netcdf
 
 log = log_to(snakemake.log[0])
