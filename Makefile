@@ -30,10 +30,12 @@ benchmark: $(STAMP)
 indenter: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/indenter.yaml
 
-# docs/results from what the runs wrote: `make run` (and `make indenter`) first
+# docs/results from what the runs wrote: `make run`, `make indenter` and
+# `snakemake --cores 2 --configfile config/size_default.yaml` first
 docs: $(STAMP)
 	$(BIN)/python -m forcechains.summary default
 	$(BIN)/python -m forcechains.summary indenter
+	$(BIN)/python -m forcechains.summary size
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
@@ -48,6 +50,7 @@ lint: $(STAMP)
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmark.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/indenter.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/sensitivity.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/size_default.yaml
 
 clean:
 	rm -rf results logs .snakemake

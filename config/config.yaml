@@ -1,6 +1,6 @@
-# Default sweep: both of the paper's sweeps at 50 x 50 discs, 3 seeds (README "Default
+# Default sweep: both of the paper's sweeps at 40 x 40 discs, 3 seeds (README "Default
 # run"). Edit to make a new sweep; `protocol: paper` selects the paper's own protocol.
-system: {sites_per_row: 50, rows: 50, fraction_A: 0.5, indenter: plate}
+system: {sites_per_row: 40, rows: 40, fraction_A: 0.5, indenter: plate}
 physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
 # The "fast" preset (forcechains.presets): the reference's damping time 1 (the authors'),
 # a step 10x the paper's, and the stop on contact forces (docs/model.md).

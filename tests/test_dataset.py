@@ -86,3 +86,17 @@ def test_state_missing_a_variable_is_named(fixtures, tmp_path):
     (tmp_path / "garbage.nc").write_text("not netcdf")
     with pytest.raises(ReadError, match="garbage.nc: not a readable netCDF"):
         chains(tmp_path / "garbage.nc", tmp_path / "c.json", tmp_path / "g.graphml", min_size=4, tie_tol=1e-3)
+
+
+def test_the_reading_that_produced_N_F_is_recorded_and_never_mixed():
+    """forcechains.nc says which edge reading (and tie margin, chain size) produced N_F,
+    on the dataset and on N_F itself; cases of different readings are refused."""
+    reading = {"edge_mean": "magnitude", "tie_tol": 1e-3, "min_chain_size": 4}
+    a, b = record(0.0, 0.0, 1, 0.0), record(1.0, 0.0, 1, 0.4)
+    a["reading"], b["reading"] = dict(reading), dict(reading)
+    out = assemble([a, b])
+    assert out.attrs["edge_mean"] == "magnitude" and out["N_F"].attrs["edge_mean"] == "magnitude"
+    assert out.attrs["tie_tol"] == 1e-3 and out.attrs["min_chain_size"] == 4
+    b["reading"]["edge_mean"] = "signed"
+    with pytest.raises(AggregationError, match=r"edge_mean: \['magnitude', 'signed'\]"):
+        assemble([a, b])

@@ -289,3 +289,20 @@ def test_magnitude_and_signed_edge_readings_count_by_hand(tmp_path):
     assert magnitude.chain_sizes == [6] and magnitude.N_F == pytest.approx(6 / 14)
     assert force_chains(*args, edge_mean="signed").N_F == 0.0
     assert force_chains(*args, edge_mean="repulsive").N_F == 0.0
+
+
+def test_default_timestep_quenches_a_case_that_locks_at_a_larger_one(tmp_path):
+    """A hard case of numerical stability: D_size 0.05, D_cohesion 0.003, seed 2, 50 x 50
+    discs, damping time 1. At dt 1.5e-3 (the schema's largest) one cohesive pair locks into
+    an oscillation of period 10 steps across a kink of the law that the drag never removes:
+    KE < 1e-9 per particle and both balances within 1e-4 (the paper's test and the balances
+    would accept it), but the contact residual stays > 1e-2 P a, so the stop refuses it. At
+    the default dt 1e-3 the same case converges (measured 18,400 steps)."""
+    case, system = Case(0.05, 0.003, 2), System(50, 50)
+    locked = Protocol(**{**PRESETS["fast"], "timestep": 1.5e-3, "max_steps": 30_000})
+    run = simulate_in(tmp_path / "locked", system, Physics(), locked, case)
+    assert run["done"] == 0
+    assert run["ke_per_particle"] < 1e-9 and max(run["wall_residual"], run["indenter_residual"]) < 1e-4
+    assert run["fmax_rel"] > locked.force_tol
+    ok = simulate_in(tmp_path / "default", system, Physics(), DEFAULT, case)
+    assert DEFAULT.timestep == 1e-3 and ok["done"] == 1 and ok["fmax_rel"] < DEFAULT.force_tol
