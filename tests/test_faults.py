@@ -185,3 +185,22 @@ def test_two_mpi_ranks_agree_with_one_within_bound(tmp_path):
         d = np.hypot(s1["x"].values - s2["x"].values, s1["y"].values - s2["y"].values)
         loaded = np.isin(s1["id"].values, s1["pair_i"].values) | np.isin(s1["id"].values, s1["pair_j"].values)
         assert np.median(d[loaded]) < 1e-3
+
+
+def test_atomic_writer_leaves_no_partial_file_and_the_usual_mode(tmp_path):
+    """An output is complete under its final name or absent: a failing writer leaves
+    neither the final file nor a temporary one; a finished one has the process's usual
+    file mode (0666 less the umask), not mkstemp's private 0600."""
+    import os
+
+    from forcechains.atomic import replacing, write_text_atomic
+
+    target = tmp_path / "out.txt"
+    with pytest.raises(RuntimeError), replacing(target) as tmp:
+        tmp.write_text("half")
+        raise RuntimeError("killed mid-write")
+    assert list(tmp_path.iterdir()) == []
+    write_text_atomic("whole", target)
+    mask = os.umask(0)
+    os.umask(mask)
+    assert target.read_text() == "whole" and (target.stat().st_mode & 0o777) == (0o666 & ~mask)
