@@ -17,7 +17,7 @@ protocol:
 analysis: {edge_mean: magnitude}   # |F| > mean |F| (the paper's "magnitude"); or signed, repulsive
 sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
-  # one value per decade resolves the onset: at delta 0.01 the strongest bond pulls with
-  # 125 D_cohesion P a, so 0.001 ... 0.01 is where cohesion starts to matter
-  cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.001, 0.01, 0.1, 1.0]}
+  # 0.01 resolves the onset: at delta 0.01 the strongest bond pulls with
+  # 125 D_cohesion P a, i.e. 1.25 P a at 0.01: where cohesion starts to matter
+  cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.01, 0.1, 1.0]}
 seeds: [1, 2, 3]

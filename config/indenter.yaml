@@ -1,9 +1,9 @@
 # The flat plate (the model) against the row of point particles at spacing 0.1 (the previous
 # indenter, a corrugated wall pinned in x), on the same lattices and seeds: N_F at D_size
-# 0.005 ... 1 without cohesion, 50 x 50 discs, the default protocol.
+# 0.005 ... 1 without cohesion, 40 x 40 discs (the default size), the default protocol.
 # `snakemake --cores 2 --configfile config/indenter.yaml`, then `make docs` writes
 # docs/results/indenter.md (paired differences plate - points).
-system: {sites_per_row: 50, rows: 50, fraction_A: 0.5}
+system: {sites_per_row: 40, rows: 40, fraction_A: 0.5}
 physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
 protocol: fast
 sweeps:

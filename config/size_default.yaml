@@ -8,7 +8,7 @@ protocol: fast
 analysis: {edge_mean: magnitude}
 sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
-  cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.001, 0.01, 0.1, 1.0]}
+  cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.01, 0.1, 1.0]}
 seeds: [1, 2, 3]
 study: {name: size_default, x: n_grains}
 variants:

@@ -75,8 +75,8 @@ def test_exponent_floats_from_yaml11_are_numbers(default_config):
 
 def test_cases_are_the_union_of_sweeps(default_config):
     cs = cases(default_config)
-    # 8 disorder points + 3 x 5 cohesion points, 3 shared (D_cohesion = 0), x 3 seeds
-    assert len(cs) == (8 + 15 - 3) * 3
+    # 8 disorder points + 3 x 4 cohesion points, 3 shared (D_cohesion = 0), x 3 seeds
+    assert len(cs) == (8 + 12 - 3) * 3
     assert len({c.name for c in cs}) == len(cs)
 
 

@@ -107,6 +107,7 @@ def nf_vs_cohesion(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
         # the onset values (0.001 ... 0.03) and the paper's (0.1 ... 1) on one axis:
         # logarithmic above the smallest nonzero value, linear from 0 to it
         ax.set_xscale("symlog", linthresh=positive[0], linscale=0.5)
+        ax.set_xlim(left=0.0, right=positive[-1] * 1.3)
     ax.set_xlabel(r"$D_\mathrm{cohesion} = K_\mathrm{att}/K_\mathrm{rep}$")
     ax.set_ylabel(r"$N_F$")
     ax.set_title(_seeds_note(ds), fontsize=9)
