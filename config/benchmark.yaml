@@ -1,4 +1,5 @@
-# Speed against error (README "Speed against error"): every variant is a protocol run on the
+# Speed against error (docs/benchmarks/previous-model/ has its last results, made on the
+# previous model): every variant is a protocol run on the
 # same cases (same lattices, same seeds) and compared with the reference, the paper's protocol
 # (`protocol: paper`: since the model revision its damping time is 1, the authors'; the
 # variants named damp0.1 set the earlier reference's 0.1 explicitly). `make benchmark`, i.e.

@@ -181,7 +181,8 @@ def test_variants_merge_validate_and_name_the_variant(default_config):
     v = variant_configs(cfg, SCHEMA)
     assert set(v) == {"variants/small/", "variants/wide/"}
     assert (
-        v["variants/small/"]["system"]["rows"] == 10 and v["variants/small/"]["system"]["sites_per_row"] == 50
+        v["variants/small/"]["system"]["rows"] == 10
+        and v["variants/small/"]["system"]["sites_per_row"] == cfg["system"]["sites_per_row"]
     )
     assert v["variants/wide/"]["physics"]["delta_cohesion"] == 0.02
     assert "variants" not in v["variants/wide/"]

@@ -69,29 +69,31 @@ def boundary_rows(state: xr.Dataset) -> np.ndarray:
     return state["id"].values[touching]
 
 
-def boundary_effect(
-    state_files: list[Path], *, edge_mean: str, tie_tol: float, min_size: int
-) -> pd.DataFrame:
-    """N_F of every converged case with the boundary rows in the node set (the model) and
-    without them (they still count in the mean stress and the number of grains)."""
+def reading_effect(state_files: list[Path], *, edge_mean: str, tie_tol: float, min_size: int) -> pd.DataFrame:
+    """N_F of every converged case under the run's reading, with the boundary rows left out
+    of the node set (they still count in the mean stress and the number of grains), and
+    under each edge reading of ``chains.EDGE_MEANS`` (analysis only, from the states)."""
+    from .chains import EDGE_MEANS
+
     rows = []
     for path in state_files:
         st = open_state(path)
         if st.attrs.get("converged") != 1:
             continue
         args = (st["id"].values, st["sigma_yy"].values, st["pair_i"].values, st["pair_j"].values)
-        kw = dict(edge_mean=edge_mean, tie_tol=tie_tol, min_size=min_size)
-        with_rows = force_chains(*args, st["force"].values, **kw).N_F
-        without = force_chains(*args, st["force"].values, exclude=boundary_rows(st), **kw).N_F
-        rows.append(
-            {
-                "D_size": float(st.attrs["D_size"]),
-                "D_cohesion": float(st.attrs["D_cohesion"]),
-                "seed": int(st.attrs["seed"]),
-                "N_F": with_rows,
-                "N_F_without_boundary_rows": without,
-            }
-        )
+        kw = dict(tie_tol=tie_tol, min_size=min_size)
+        row = {
+            "D_size": float(st.attrs["D_size"]),
+            "D_cohesion": float(st.attrs["D_cohesion"]),
+            "seed": int(st.attrs["seed"]),
+            "N_F": force_chains(*args, st["force"].values, edge_mean=edge_mean, **kw).N_F,
+            "N_F_without_boundary_rows": force_chains(
+                *args, st["force"].values, edge_mean=edge_mean, exclude=boundary_rows(st), **kw
+            ).N_F,
+        }
+        for reading in EDGE_MEANS:
+            row[f"N_F_{reading}"] = force_chains(*args, st["force"].values, edge_mean=reading, **kw).N_F
+        rows.append(row)
     return pd.DataFrame(rows)
 
 
@@ -182,15 +184,13 @@ def default_run(results: Path, out: Path, run_time: Path | None) -> None:
     states = sorted((results / "cases").glob("*/state.nc"))
     first = open_state(states[0]).attrs
     reading = {k: ds.attrs.get(k) for k in ("edge_mean", "tie_tol", "min_chain_size")}
-    effect = boundary_effect(
+    effect = reading_effect(
         states,
         edge_mean=str(reading["edge_mean"]),
         tie_tol=float(reading["tie_tol"]),
         min_size=int(reading["min_chain_size"]),
     )
-    effect_groups = (
-        effect.groupby(["D_size", "D_cohesion"])[["N_F", "N_F_without_boundary_rows"]].mean().reset_index()
-    )
+    effect_groups = effect.groupby(["D_size", "D_cohesion"]).mean().drop(columns="seed").reset_index()
     timing = json.loads(run_time.read_text()) if run_time and run_time.exists() else None
     protocol = {k.removeprefix("protocol_"): v for k, v in first.items() if k.startswith("protocol_")}
     lines = [
@@ -218,10 +218,11 @@ def default_run(results: Path, out: Path, run_time: Path | None) -> None:
         "## N_F per group (mean and seed standard deviation over converged cases)",
         "",
         markdown(groups),
-        "## What the boundary rows do to N_F",
+        "## What the boundary rows and the edge reading do to N_F",
         "",
-        "N_F with the grains touching the wall or the plate in the node set (the model) and",
-        "without them (they still count in the mean stress and in the number of grains); seed means.",
+        "Seed means. N_F: the run's reading; without boundary rows: the grains touching the wall",
+        "or the plate left out of the node set (they still count in the mean stress and in the",
+        "number of grains); N_F_<reading>: the same states under each edge reading (analysis only).",
         "",
         markdown(effect_groups),
         "Per-case numbers: `default_run_cases.csv`; claims: `claims.md`; figures: `figures/`.",

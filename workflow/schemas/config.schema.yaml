@@ -1,5 +1,5 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: Configuration of a forcechains sweep (see README "Configuration").
+description: Configuration of a forcechains sweep (see docs/operations.md, "Configuration").
 type: object
 additionalProperties: false
 required: [system, physics, protocol, sweeps, seeds]
