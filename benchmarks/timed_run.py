@@ -1,7 +1,8 @@
 """Wall time of a whole sweep from nothing: `snakemake --cores 2` on a config whose results
-do not exist yet, timed, with what it ran. Refuses to start if any case of the config was
-already simulated (the time would not be that of the whole sweep, and nothing computed is
-deleted here: move or remove results/ yourself).
+do not exist yet, timed, with what it ran and the share of CPU time the host stole from this
+virtual machine meanwhile (a shared machine's timings are only comparable with it).
+Refuses to start if any case of the config was already simulated (the time would not be that
+of the whole sweep, and nothing computed is deleted here: move or remove results/ yourself).
 
     .venv/bin/python benchmarks/timed_run.py [--configfile config/paper.yaml] \
         --out docs/results/default_run_time.json
@@ -32,6 +33,17 @@ def planned_jobs(configfile: str | None) -> dict[str, int]:
     return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M) if m[1] != "total"}
 
 
+def cpu_jiffies() -> dict[str, int]:
+    """The machine's CPU time so far by kind (``/proc/stat``, all CPUs): user, nice, system,
+    idle, iowait, irq, softirq, steal; empty where /proc/stat is not there."""
+    try:
+        fields = Path("/proc/stat").read_text().splitlines()[0].split()[1:9]
+    except OSError:
+        return {}
+    names = ("user", "nice", "system", "idle", "iowait", "irq", "softirq", "steal")
+    return dict(zip(names, map(int, fields), strict=True))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--configfile", default=None)
@@ -42,9 +54,11 @@ def main() -> None:
     if not packings or before.get("simulate", 0) != packings:
         sys.exit(f"timed_run: results of this config exist already ({before}); start from empty results")
     extra = ["--configfile", args.configfile] if args.configfile else []
+    j0 = cpu_jiffies()
     t0 = time.perf_counter()
     proc = subprocess.run([SNAKEMAKE, "--cores", "2", *extra], cwd=ROOT)
     seconds = time.perf_counter() - t0
+    j1 = cpu_jiffies()
     if proc.returncode:
         sys.exit(f"timed_run: snakemake failed (exit {proc.returncode}); no time recorded")
     describe = subprocess.run(
@@ -59,6 +73,10 @@ def main() -> None:
         "date": date.today().isoformat(),
         "project_version": describe,
     }
+    if j0 and j1:
+        # a shared virtual machine: the share of its CPU time the host took for others
+        delta = {k: j1[k] - j0[k] for k in j0}
+        record["cpu_steal_fraction"] = round(delta["steal"] / max(sum(delta.values()), 1), 3)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(record, indent=1) + "\n")
     print(json.dumps(record, indent=1))
