@@ -211,7 +211,13 @@ def default_run(results: Path, out: Path, run_time: Path | None) -> None:
     if timing:
         lines.append(
             f"- Wall time from empty results (`{timing['command']}`, {timing['jobs']} jobs, "
-            f"{timing['date']}, `benchmarks/timed_run.py`): **{timing['wall_seconds'] / 60:.1f} min**."
+            f"{timing['date']}, `benchmarks/timed_run.py`): **{timing['wall_seconds'] / 60:.1f} min**"
+            + (
+                f", while the host took {timing['cpu_steal_fraction']:.0%} of this virtual machine's "
+                "CPU time for others (steal)."
+                if "cpu_steal_fraction" in timing
+                else "."
+            )
         )
     lines += [
         "",
