@@ -63,6 +63,7 @@ def test_failure_is_recorded_with_its_reason_and_flows_to_the_dataset(tmp_path):
     run(tmp_path / "good", good)
     rec_good = downstream(tmp_path / "good", good)
     ds = assemble([rec_bad, rec_good])
+    assert ds.attrs["indenter"] == "plate"  # recorded even when the first case failed
     b = ds.sel(D_size=1.0, D_cohesion=1.0, seed=1)
     assert int(b["converged"]) == 0 and float(b["failed"]) == 1.0 and np.isnan(float(b["N_F"]))
     assert "simulation failed" in str(b["not_converged_reason"].values)

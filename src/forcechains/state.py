@@ -117,6 +117,7 @@ def failed_state(run: dict, attrs: dict) -> xr.Dataset:
         failed=1,
         not_converged_reason=f"simulation failed: {run.get('reason', '')}",
         pair_forces_from_law=0,
+        indenter=run.get("indenter", "points"),
     )
     return ds
 
