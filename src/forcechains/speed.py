@@ -300,7 +300,7 @@ def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0, n
 
 def write_csv(table: pd.DataFrame, path: str | Path) -> None:
     """Write ``table`` to ``path`` through a temporary name (never a half-written CSV)."""
-    write_text(table.to_csv(index=False, float_format="%.6g"), path)
+    write_text_atomic(table.to_csv(index=False, float_format="%.6g"), path)
 
 
 def markdown(summary: pd.DataFrame) -> str:
@@ -334,8 +334,3 @@ def markdown(summary: pd.DataFrame) -> str:
                 cells.append(fmt.format(v))
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
-
-
-def write_text(text: str, path: str | Path) -> None:
-    """Write ``text`` to ``path`` atomically (``atomic.write_text_atomic``)."""
-    write_text_atomic(text, path)

@@ -12,6 +12,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from .atomic import write_text_atomic
 from .chains import force_chains
 from .state import open_state
 
@@ -170,9 +171,7 @@ def markdown(df: pd.DataFrame, digits: int = 4) -> str:
 
 
 def _write(path: Path, text: str) -> None:
-    from .speed import write_text
-
-    write_text(text, path)
+    write_text_atomic(text, path)
 
 
 def default_run(results: Path, out: Path, run_time: Path | None) -> None:

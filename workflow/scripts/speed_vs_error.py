@@ -1,6 +1,7 @@
 """Snakemake adapter: compare every protocol of a benchmark config with its reference."""
 
 from forcechains import figures, speed
+from forcechains.atomic import write_text_atomic
 from forcechains.logs import log_to
 
 log = log_to(snakemake.log[0])
@@ -10,6 +11,6 @@ variants = {name: speed.load_variant(d, cases) for name, d in p.variants.items()
 table, summary = speed.compare(variants, p.reference, p.twin)
 speed.write_csv(table, snakemake.output.table)
 speed.write_csv(summary, snakemake.output.summary)
-speed.write_text(speed.markdown(summary), snakemake.output.markdown)
+write_text_atomic(speed.markdown(summary), snakemake.output.markdown)
 figures.save(speed.pareto_figure(summary, p.reference), snakemake.output.png.removesuffix(".png"))
 log.info("speed against error, %d protocols vs %s:\n%s", len(variants), p.reference, speed.markdown(summary))
