@@ -2,7 +2,8 @@
 against bare LAMMPS runs, side by side on this machine:
 
 - "bare dynamics": the same input without what the project adds (stop and blow-up checks,
-  thermo output): same pair interactions, walls, damping and indenter, so the same work;
+  thermo output; ``render(checks=False)``): same pair interactions, walls, damping and
+  indenter, so the same work;
 - "bare NVE": only the pair interactions and walls under fix nve. Not the same work: with
   nothing holding the indenter a cohesionless packing springs apart and loses contacts.
 
@@ -15,105 +16,72 @@ alternate, median of 3.
 
 from __future__ import annotations
 
-import re
-import statistics
 import tempfile
+from dataclasses import replace
+from functools import partial
 from pathlib import Path
 
-from forcechains import engine
+from _bench import FILES, alternating, median, run_input
+
+from forcechains.build import physics_of, protocol_of, system_of
 from forcechains.lammps_input import render, render_probe
 from forcechains.lattice import Packing, build_packing, write_data_file
-from forcechains.params import Case, Physics, System
-from forcechains.presets import PRESETS
-from forcechains.protocol import Protocol
-from forcechains.readers import read_atoms_dump
+from forcechains.params import Case
+from forcechains.readers import read_atoms
 from forcechains.runner import simulate_in
 
 STEPS = 20_000
-SYSTEM = System(50, 50)
-
-
-def loop_seconds(log: Path) -> float:
-    times = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", log.read_text())
-    return max(float(t) for t, n in times if int(n) > 0)
+SYSTEM = system_of(50, 50)
 
 
 def loaded_packing(case: Case, work: Path) -> Packing:
-    simulate_in(
-        work / "eq",
-        SYSTEM,
-        Physics(),
-        Protocol(**PRESETS["fast"]),
-        case,
-    )
-    _, atoms = read_atoms_dump(work / "eq" / "atoms.dump")
+    """The case's packing at its equilibrium under the default protocol."""
+    simulate_in(work / "eq", SYSTEM, physics_of(), protocol_of("fast"), case)
+    _, atoms = read_atoms(work / "eq" / "atoms.dump")
     p = build_packing(SYSTEM, case.D_size, case.seed)
-    return Packing(
+    return replace(
+        p,
         x=atoms["x"].to_numpy(),
         y=atoms["y"].to_numpy(),
         type=atoms["type"].to_numpy(),
-        radius=atoms["v_radius"].to_numpy(),
-        Lx=p.Lx,
+        radius=atoms["radius"].to_numpy(),
         y_indenter=float(atoms["y"].max()),
-        y_box_hi=p.y_box_hi,
-        a=p.a,
-        R_A=p.R_A,
-        R_B=p.R_B,
     )
 
 
-def timed(work: Path, text: str) -> float:
-    (work / "in.lmp").write_text(text)
-    engine.run("in.lmp", "log.lammps", cwd=work, label="benchmark")
-    return loop_seconds(work / "log.lammps")
-
-
 def main() -> None:
-    physics = Physics()
-    # the default protocol (presets.PRESETS["fast"]), run for exactly STEPS steps
-    protocol = Protocol(
-        **{
-            **PRESETS["fast"],
-            "ke_threshold": 1e-300,
-            "force_tol": 1e-300,
-            "velocity_tol": 1e-300,
-            "max_steps": STEPS,
-            "checkpoint_every": 0,
-        }
+    physics = physics_of()
+    # the default protocol, run for exactly STEPS steps (its stop criterion out of reach)
+    protocol = replace(
+        protocol_of("fast"), force_tol=1e-300, ke_threshold=1e-300, max_steps=STEPS, checkpoint_every=0
     )
     for case in (Case(1.0, 0.0, 1), Case(1.0, 1.0, 1)):
         with tempfile.TemporaryDirectory() as tmp:
             work = Path(tmp)
             packing = loaded_packing(case, work)
             write_data_file(packing, work / "in.data")
-            files = dict(data_file="in.data", atoms_dump="a.dump", pairs_dump="p.dump", summary_file="s.json")
-            project = render(case, packing, physics, protocol, **files)
-            dynamics = "\n".join(
-                "thermo          0" if ln.startswith("thermo    ") else ln
-                for ln in project.splitlines()
-                if not ln.startswith(
-                    ("fix             stop", "fix             blowup", "unfix           stop")
-                )
-                and not ln.startswith("unfix           blowup")
+            inputs = {
+                "project": render(case, packing, physics, protocol, **FILES),
+                "bare dynamics": render(case, packing, physics, protocol, checks=False, **FILES),
+                "bare NVE": render_probe(
+                    packing.R_A,
+                    packing.R_B,
+                    physics,
+                    case.D_cohesion,
+                    data_file="in.data",
+                    forces_dump="f.dump",
+                    timestep=protocol.timestep,
+                    nve_steps=STEPS,
+                    thermo_every=STEPS,
+                    indenter=packing.indenter,
+                    indenter_id=packing.n_grains + 1,
+                ),
+            }
+            times = alternating(
+                list(inputs), 3, partial(lambda w, t, name: run_input(w, t[name]), work, inputs)
             )
-            nve = render_probe(
-                packing.R_A,
-                packing.R_B,
-                physics,
-                case.D_cohesion,
-                data_file="in.data",
-                forces_dump="f.dump",
-                timestep=protocol.timestep,
-                nve_steps=STEPS,
-                thermo_every=STEPS,
-            )
-            inputs = {"project": project, "bare dynamics": dynamics, "bare NVE": nve}
-            times = {k: [] for k in inputs}
-            for _ in range(3):
-                for name, text in inputs.items():
-                    times[name].append(timed(work, text))
             n = packing.x.size
-            rate = {k: n * STEPS / statistics.median(v) / 1e6 for k, v in times.items()}
+            rate = {k: n * STEPS / median(v) / 1e6 for k, v in times.items()}
             print(
                 f"{case.name}: {n} atoms x {STEPS} steps, M particle-steps/s: "
                 + ", ".join(f"{k} {v:.2f}" for k, v in rate.items())

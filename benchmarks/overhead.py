@@ -12,10 +12,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from forcechains.build import physics_of, protocol_of, system_of
 from forcechains.lattice import make_packing
-from forcechains.params import Case, Physics, System
-from forcechains.presets import PRESETS
-from forcechains.protocol import Protocol
+from forcechains.params import Case
 from forcechains.runner import simulate_in
 from forcechains.steps import chains, extract, radial_distribution
 
@@ -23,8 +22,8 @@ from forcechains.steps import chains, extract, radial_distribution
 def main() -> None:
     D_size = float(sys.argv[1]) if len(sys.argv) > 1 else 1.0
     D_coh = float(sys.argv[2]) if len(sys.argv) > 2 else 0.0
-    system, case = System(100, 100), Case(D_size, D_coh, 1)
-    protocol = Protocol(**PRESETS["fast"])  # the default protocol of config/config.yaml
+    system, case = system_of(100, 100), Case(D_size, D_coh, 1)
+    protocol = protocol_of("fast")  # the default protocol of config/config.yaml
     attrs = {
         "D_size": D_size,
         "D_cohesion": D_coh,
@@ -39,8 +38,8 @@ def main() -> None:
         t0 = time.perf_counter()
         make_packing(system, case, d / "in.data", d / "packing.json")
         t["packing"] = time.perf_counter() - t0
-        run = simulate_in(d, system, Physics(), protocol, case)
-        t["LAMMPS"] = run["wall_seconds"]
+        run = simulate_in(d, system, physics_of(), protocol, case)
+        t["LAMMPS"] = run.wall_seconds
         t0 = time.perf_counter()
         extract(d / "atoms.dump", d / "pairs.dump", d / "run.json", d / "packing.json", d / "state.nc", attrs)
         t["extract"] = time.perf_counter() - t0
@@ -51,7 +50,7 @@ def main() -> None:
         radial_distribution(d / "state.nc", d / "rdf.nc", r_max=5.0, dr=0.02)
         t["rdf + order"] = time.perf_counter() - t0
     total = sum(t.values())
-    print(f"{case.name}, 10,000 discs, {run['steps']} steps, converged criterion {run['done']}:")
+    print(f"{case.name}, 10,000 discs, {run.steps} steps, converged criterion {run.done}:")
     for k, v in t.items():
         print(f"  {k:12s} {v:8.2f} s  {100 * v / total:5.1f} %")
     print(f"  outside LAMMPS: {100 * (total - t['LAMMPS']) / total:.1f} %")

@@ -13,14 +13,15 @@ Writes results/benchmarks/stable_timestep.csv.
 
 from __future__ import annotations
 
-import csv
 import math
 import tempfile
-from pathlib import Path
+from dataclasses import replace
 
+from _bench import write_csv
+
+from forcechains.build import physics_of, protocol_of, system_of
 from forcechains.engine import SimulationError
-from forcechains.params import Case, Physics, System
-from forcechains.protocol import Protocol
+from forcechains.params import Case
 from forcechains.runner import simulate_in
 
 CASES = [
@@ -47,11 +48,16 @@ PROTOCOLS = {
 
 def attempt(D_size: float, D_cohesion: float, delta: float, dt: float, steps: int, settings: dict) -> str:
     """'' when stable, else the failure message."""
-    protocol = Protocol(timestep=dt, max_steps=steps, **settings)
+    # the paper's protocol with the settings on top, not validated: dt goes beyond the schema
+    protocol = replace(protocol_of("paper"), timestep=dt, max_steps=steps, **settings)
     with tempfile.TemporaryDirectory() as tmp:
         try:
             simulate_in(
-                tmp, System(20, 20), Physics(delta_cohesion=delta), protocol, Case(D_size, D_cohesion, 1)
+                tmp,
+                system_of(20, 20),
+                physics_of(delta_cohesion=delta),
+                protocol,
+                Case(D_size, D_cohesion, 1),
             )
         except SimulationError as err:
             return str(err)
@@ -75,8 +81,6 @@ def largest_stable(case, settings, lo=2.5e-4, hi=2e-2, steps=20_000, rel=0.02):
 
 
 def main() -> None:
-    out = Path("results/benchmarks/stable_timestep.csv")
-    out.parent.mkdir(parents=True, exist_ok=True)
     single_contact = 2 / math.sqrt(2 * 1e5)  # Verlet limit of one contact, reduced mass 1/2
     rows = []
     for name, (settings, factor) in PROTOCOLS.items():
@@ -99,10 +103,7 @@ def main() -> None:
             print(
                 {k: rows[-1][k] for k in ("protocol", "case", "largest_stable_step", "failure")}, flush=True
             )
-    with out.open("w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(rows, "results/benchmarks/stable_timestep.csv")
 
 
 if __name__ == "__main__":

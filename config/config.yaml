@@ -3,17 +3,11 @@
 system: {sites_per_row: 40, rows: 40, fraction_A: 0.5, indenter: plate}
 physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
 # The "fast" preset (forcechains.presets): the reference's damping time 1 (the authors'),
-# a step 10x the paper's, and the stop on contact forces (docs/model.md).
-protocol:
-  timestep: 1.0e-3        # paper: 1e-4; 1.5e-3 locks some cohesive packings in a numerical limit cycle
-  damping: 1.0            # the authors' deck (fix langevin 0 0 1): damping is physics
-  stop: force             # largest contact-force residual < force_tol x P a, and both balances
-  force_tol: 1.0e-2
-  ke_threshold: 1.0e-9    # per particle, LAMMPS thermo ke (used by stop: ke)
-  max_steps: 1000000
-  balance_tol: 1.0e-4
-  thermostat: viscous     # exactly Langevin at T = 0 (zero random force), cheaper
-  method: damped
+# a step 10x the paper's, viscous drag (Langevin at T = 0 without random numbers) and the
+# stop on contact forces, < 1e-2 P a with both balances within 1e-4 (docs/model.md).
+# `protocol: paper` selects the paper's own; `protocol: {preset: fast, timestep: 5.0e-4}`
+# overrides one setting of a preset.
+protocol: fast
 analysis: {edge_mean: magnitude}   # |F| > mean |F| (the paper's "magnitude"); or signed, repulsive
 sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}

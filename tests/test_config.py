@@ -5,7 +5,8 @@ import pathlib
 
 import pytest
 
-from forcechains.config import ConfigError, case_physics, cases, validate
+from forcechains.build import case_physics
+from forcechains.config import ConfigError, cases, validate
 from tests.conftest import SCHEMA
 
 
@@ -37,7 +38,8 @@ def test_default_configs_are_valid(default_config):
         (("protocol", "method"), "verlet", ["protocol.method", "'verlet'", "damped", "fire", "hybrid"]),
         (("protocol", "stop"), "energy", ["protocol.stop", "ke", "force", "velocity"]),
         (("protocol", "force_tol"), 0.5, ["protocol.force_tol", "0.5", "<= 0.1"]),
-        (("protocol", "omp_threads"), 0, ["protocol.omp_threads", ">= 1"]),
+        (("execution", "omp_threads"), 0, ["execution.omp_threads", ">= 1"]),
+        (("protocol", "tasks"), 2, ["protocol.tasks is unknown", "skin"]),
         (("protocol",), "papr", ["config key protocol = 'papr'", "named protocols", "paper"]),
         (("physics", "K_rep"), float("nan"), ["physics.K_rep", "nan", "finite"]),
         (("system", "indenter"), "wall", ["config key system.indenter = 'wall'", "['plate', 'points']"]),
@@ -81,7 +83,7 @@ def test_cases_are_the_union_of_sweeps(default_config):
 
 
 def test_delta_cohesion_only_for_cohesive_cases(default_config):
-    assert "delta_cohesion" not in case_physics(default_config, 0.0)
+    assert case_physics(default_config, 0.0)["delta_cohesion"] is None
     assert case_physics(default_config, 0.5)["delta_cohesion"] == 0.01
 
 
@@ -122,9 +124,9 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
 def test_protocol_preset_is_one_value(default_config):
     """`protocol: paper` is the paper's protocol as the project reads it (dt 1e-4, the
     authors' damping time 1, KE < 1e-9), expanded before validation so every default is
-    filled as for a mapping."""
+    filled as for a mapping; `{preset: fast, ...}` overrides single settings of a preset."""
+    from forcechains.build import protocol
     from forcechains.presets import PRESETS
-    from forcechains.protocol import Protocol
 
     cfg = copy.deepcopy(default_config)
     cfg["protocol"] = "paper"
@@ -132,23 +134,56 @@ def test_protocol_preset_is_one_value(default_config):
     p = cfg["protocol"]
     assert (p["timestep"], p["damping"], p["ke_threshold"]) == (1e-4, 1.0, 1e-9)
     assert (p["thermostat"], p["method"], p["stop"]) == ("langevin", "damped", "ke")
-    assert p["tasks"] == 1 and p["skin"] == 0.3  # schema defaults filled
+    assert p["skin"] == 0.3 and cfg["execution"] == {"tasks": 1, "omp_threads": 1}  # schema defaults
     for name, values in PRESETS.items():
         cfg = copy.deepcopy(default_config)
         cfg["protocol"] = name
         validate(cfg, SCHEMA)
         assert {k: cfg["protocol"][k] for k in values} == values
-        Protocol(**{k: v for k, v in cfg["protocol"].items() if k != "tasks"})
+        protocol(cfg)  # every field of Protocol is filled: none has a default of its own
+    cfg = copy.deepcopy(default_config)
+    cfg["protocol"] = {"preset": "fast", "timestep": 5e-4}
+    validate(cfg, SCHEMA)
+    assert cfg["protocol"] == validate({**copy.deepcopy(default_config), "protocol": "fast"}, SCHEMA)[
+        "protocol"
+    ] | {"timestep": 5e-4}
+    cfg = copy.deepcopy(default_config)
+    cfg["protocol"] = {"preset": "quick"}
+    with pytest.raises(ConfigError, match=r"protocol.preset = 'quick'.*\['fast', 'paper'\]"):
+        validate(cfg, SCHEMA)
+
+
+def test_defaults_live_in_the_schema_only():
+    """Protocol, Physics, System and Execution have no defaults of their own (so they cannot
+    disagree with the schema), and the presets name no value equal to the schema's default."""
+    import dataclasses
+
+    import yaml
+
+    from forcechains.params import Physics, System
+    from forcechains.presets import PRESETS
+    from forcechains.protocol import Execution, Protocol
+
+    for cls in (Protocol, Physics, System, Execution):
+        own = [f.name for f in dataclasses.fields(cls) if f.default is not dataclasses.MISSING]
+        assert own == [], (cls.__name__, own)
+    schema = yaml.safe_load(pathlib.Path(SCHEMA).read_text())
+    defaults = {
+        k: v["default"] for k, v in schema["properties"]["protocol"]["properties"].items() if "default" in v
+    }
+    for name, values in PRESETS.items():
+        assert not {k for k, v in values.items() if defaults.get(k) == v}, name
 
 
 def test_default_config_runs_the_fast_preset():
-    """config/config.yaml spells out the "fast" preset (so the two cannot drift apart), with
-    the reference's damping time, on the plate, edges by magnitude."""
+    """config/config.yaml names the "fast" preset (so the two cannot drift apart): the
+    reference's damping time, on the plate, edges by magnitude."""
     import yaml
 
     from forcechains.presets import PRESETS
 
     cfg = yaml.safe_load((pathlib.Path(SCHEMA).parents[2] / "config" / "config.yaml").read_text())
+    assert cfg["protocol"] == "fast"
     validate(cfg, SCHEMA)
     assert {k: cfg["protocol"][k] for k in PRESETS["fast"]} == PRESETS["fast"]
     assert cfg["protocol"]["damping"] == PRESETS["paper"]["damping"] == 1.0
@@ -217,3 +252,18 @@ def test_pressure_outside_the_small_overlap_model_is_refused(default_config):
     check(cfg, "physics.pressure = 4000.0", "overlap", "allowed is pressure <=")
     cfg["physics"]["pressure"] = 400.0  # 0.25 % of R_B: accepted
     validate(cfg, SCHEMA)
+
+
+def test_config_reference_is_generated_from_the_schema():
+    """config/README.md is what `python -m forcechains.schema_doc` makes of the schema now
+    (regenerate it after editing the schema), and names every key the schema allows."""
+    import yaml
+
+    from forcechains.schema_doc import render
+
+    text = (pathlib.Path(SCHEMA).parents[2] / "config" / "README.md").read_text()
+    assert text == render(SCHEMA)
+    schema = yaml.safe_load(pathlib.Path(SCHEMA).read_text())
+    for section, spec in schema["properties"].items():
+        for key in spec.get("properties", {}):
+            assert f"| `{key}` |" in text, (section, key)

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
+from forcechains.build import physics_of
 from forcechains.contact import distances, energy, force, force_from_ramps, ramps
 from forcechains.lammps_input import pair_coefficients
-from forcechains.params import Physics
 
 K = 1.0e5
 
@@ -58,7 +58,7 @@ def test_energy_is_potential_of_force():
 def test_walls_and_indenter_never_attract():
     """Grain-indenter coefficients: one repulsive ramp, cutoff = grain radius, at any cohesion."""
     for D_coh in (0.0, 0.5, 1.0):
-        n_terms, lines = pair_coefficients(0.55, 0.45, Physics(), D_coh)
+        n_terms, lines = pair_coefficients(0.55, 0.45, physics_of(), D_coh)
         ind = [ln.split() for ln in lines if ln.split()[1] == "3" and ln.split()[0] != "3"]
         assert len(ind) == 2
         for parts in ind:

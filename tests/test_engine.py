@@ -5,24 +5,25 @@ import math
 import numpy as np
 import pytest
 
+from forcechains.build import physics_of, system_of
 from forcechains.chains import force_chains
 from forcechains.engine import SimulationError
-from forcechains.params import Case, Physics, System
-from forcechains.protocol import Protocol
+from forcechains.params import Case
 from forcechains.runner import simulate_in
 from forcechains.steps import extract
+from tests.conftest import protocol
 
 pytestmark = pytest.mark.lammps
 
 FAST = dict(timestep=5e-4, damping=1.0, thermostat="viscous")
 
 
-SMALL = System(8, 8)
+SMALL = system_of(8, 8)
 
 
-def run_case(tmp_path, case, system=SMALL, **protocol):
+def run_case(tmp_path, case, system=SMALL, **settings):
     run = simulate_in(
-        tmp_path, system, Physics(), Protocol(**{**FAST, "max_steps": 300_000, **protocol}), case
+        tmp_path, system, physics_of(), protocol(**{**FAST, "max_steps": 300_000, **settings}), case
     )
     attrs = {
         "D_size": case.D_size,
@@ -47,7 +48,7 @@ def test_perfect_lattice_analytic_limit(tmp_path):
     carries P a / (2 cos 30°) and the horizontal ones (at r = r_rep in the fixed periodic
     box) none; sigma_yy is uniform in the bulk; N_F = 0."""
     run, ds = run_case(tmp_path, Case(0.0, 0.0, 1), stop="force", force_tol=1e-5, balance_tol=1e-7)
-    assert run["done"] == 1 and ds.attrs["converged"] == 1
+    assert run.done == 1 and ds.attrs["converged"] == 1
     f = ds["force"].values
     expected = 4.0 * 1.0 / (2 * math.cos(math.radians(30)))
     inclined = f > 1e-3 * expected
@@ -65,7 +66,7 @@ def test_perfect_lattice_analytic_limit(tmp_path):
 def test_not_converged_is_flagged(tmp_path):
     """A run stopped by max_steps is kept but flagged, with the reason."""
     run, ds = run_case(tmp_path, Case(1.0, 0.0, 1), max_steps=2000)
-    assert run["done"] == 0 and run["steps"] == 2000
+    assert run.done == 0 and run.steps == 2000
     assert ds.attrs["converged"] == 0
     assert "not met in 2000 steps" in ds.attrs["not_converged_reason"]
 
@@ -74,7 +75,7 @@ def test_start_cannot_pass_for_equilibrium(tmp_path):
     """The motionless start has KE = 0 < threshold, but the wall carries nothing yet:
     the force-balance part of the criterion keeps the run going."""
     run, _ = run_case(tmp_path, Case(0.1, 0.0, 1), check_every=1, max_steps=50)
-    assert run["done"] == 0
+    assert run.done == 0
 
 
 def test_unstable_timestep_fails_clearly(tmp_path):
@@ -97,7 +98,7 @@ def test_viscous_equals_langevin_at_zero_temperature(tmp_path):
         run, ds = run_case(d, case, thermostat=thermostat, max_steps=5000)
         out[thermostat] = (run, ds)
     (r1, d1), (r2, d2) = out["langevin"], out["viscous"]
-    assert r1["steps"] == r2["steps"] == 5000
+    assert r1.steps == r2.steps == 5000
     assert np.abs(d1["y"].values - d2["y"].values).max() < 1e-12
     assert np.abs(d1["sigma_yy"].values - d2["sigma_yy"].values).max() < 1e-9 * np.abs(d1["sigma_yy"]).max()
 

@@ -13,22 +13,24 @@ import numpy as np
 import pytest
 import xarray as xr
 
+from forcechains.build import physics_of, system_of
 from forcechains.dataset import assemble, load_case
-from forcechains.params import Case, Physics, System
-from forcechains.protocol import Protocol
+from forcechains.params import Case
+from forcechains.protocol import Execution
 from forcechains.runner import simulate_in
 from forcechains.steps import chains, extract, radial_distribution
+from tests.conftest import protocol
 
 pytestmark = pytest.mark.lammps
-SYSTEM = System(12, 12)
+SYSTEM = system_of(12, 12)
 ATTRS = {"K_rep": 1e5, "pressure": 4.0, "delta_cohesion": 0.01}
 
 
-def run(tmp, case, *, on_failure="raise", checkpoint=True, system=SYSTEM, **protocol):
-    proto = Protocol(
-        **{"timestep": 5e-4, "damping": 1.0, "thermostat": "viscous", "max_steps": 400_000, **protocol}
+def run(tmp, case, *, on_failure="raise", checkpoint=True, system=SYSTEM, **settings):
+    proto = protocol(
+        **{"timestep": 5e-4, "damping": 1.0, "thermostat": "viscous", "max_steps": 400_000, **settings}
     )
-    return simulate_in(tmp, system, Physics(), proto, case, checkpoints=checkpoint, on_failure=on_failure)
+    return simulate_in(tmp, system, physics_of(), proto, case, checkpoints=checkpoint, on_failure=on_failure)
 
 
 def downstream(tmp, case):
@@ -52,11 +54,7 @@ def test_failure_is_recorded_with_its_reason_and_flows_to_the_dataset(tmp_path):
     N_F and g(r) are NaN, and the dataset shows the case as failed beside a good one."""
     bad, good = Case(1.0, 1.0, 1), Case(1.0, 0.0, 1)
     r = run(tmp_path / "bad", bad, on_failure="record", timestep=0.02, max_steps=20_000)
-    assert (
-        r["failed"] == 1
-        and "numerical instability" in r["reason"]
-        and "Dsize1.0_Dcoh1.0_seed1" in r["reason"]
-    )
+    assert r.failed == 1 and "numerical instability" in r.reason and "Dsize1.0_Dcoh1.0_seed1" in r.reason
     assert (tmp_path / "bad" / "atoms.dump").read_text().startswith("# FAILED")
     assert not (tmp_path / "bad" / "ckpt").exists()
     rec_bad = downstream(tmp_path / "bad", bad)
@@ -86,9 +84,9 @@ def test_raising_max_steps_resumes_from_the_checkpoint(tmp_path):
     run(tmp_path / "ref", case, checkpoint=False)
     ref_rec = downstream(tmp_path / "ref", case)
     first = run(tmp_path / "res", case, max_steps=20_000, checkpoint_every=5_000)
-    assert first["done"] == 0 and sorted(p.name for p in (tmp_path / "res" / "ckpt").glob("ckpt.*"))[-1]
+    assert first.done == 0 and sorted(p.name for p in (tmp_path / "res" / "ckpt").glob("ckpt.*"))[-1]
     second = run(tmp_path / "res", case, checkpoint_every=5_000)
-    assert second["resumed_from_step"] == 20_000 and second["done"] == 1
+    assert second.resumed_from_step == 20_000 and second.done == 1
     assert "read_restart" in (tmp_path / "res" / "in.lmp").read_text()
     assert not (tmp_path / "res" / "ckpt").exists()  # removed once converged
     rec = downstream(tmp_path / "res", case)
@@ -116,15 +114,16 @@ def test_checkpoint_of_other_parameters_is_not_resumed(tmp_path):
     case = Case(0.1, 0.0, 1)
     run(tmp_path, case, max_steps=10_000, checkpoint_every=5_000)
     again = run(tmp_path, case, checkpoint_every=5_000, timestep=4e-4)  # different physics of time
-    assert again["resumed_from_step"] == 0 and again["done"] == 1
+    assert again.resumed_from_step == 0 and again.done == 1
 
 
 KILL_SCRIPT = """
 import sys
 from pathlib import Path
 from tests.test_faults import run
-from forcechains.params import Case, System
-run(Path(sys.argv[1]), Case(1.0, 0.0, 2), checkpoint_every=2_000, system=System(20, 20))
+from forcechains.params import Case
+from forcechains.build import system_of
+run(Path(sys.argv[1]), Case(1.0, 0.0, 2), checkpoint_every=2_000, system=system_of(20, 20))
 """
 
 
@@ -145,8 +144,8 @@ def test_killed_run_leaves_no_result_and_resumes(tmp_path, sig):
     proc.wait(timeout=30)
     assert not (work / "run.json").exists() and not (work / "atoms.dump").exists()
     assert list((work / "ckpt").glob("ckpt.*"))
-    resumed = run(work, Case(1.0, 0.0, 2), checkpoint_every=2_000, system=System(20, 20))
-    assert resumed["resumed_from_step"] > 0 and resumed["done"] == 1
+    resumed = run(work, Case(1.0, 0.0, 2), checkpoint_every=2_000, system=system_of(20, 20))
+    assert resumed.resumed_from_step > 0 and resumed.done == 1
     assert json.loads((work / "run.json").read_text())["failed"] == 0
     assert not list(work.glob(".simulate-*"))  # the killed run's scratch directory is gone
 
@@ -177,9 +176,9 @@ def test_two_mpi_ranks_agree_with_one_within_bound(tmp_path):
     one = tmp_path / "one"
     two = tmp_path / "two"
     run(one, case, checkpoint=False)
-    proto = Protocol(timestep=5e-4, damping=1.0, thermostat="viscous", max_steps=400_000)
-    r2 = simulate_in(two, SYSTEM, Physics(), proto, case, tasks=2)
-    assert r2["done"] == 1 and r2["tasks"] == 2
+    proto = protocol(timestep=5e-4, damping=1.0, thermostat="viscous", max_steps=400_000)
+    r2 = simulate_in(two, SYSTEM, physics_of(), proto, case, execution=Execution(tasks=2, omp_threads=1))
+    assert r2.done == 1 and r2.tasks == 2
     a, b = downstream(one, case), downstream(two, case)
     assert abs(a["N_F"] - b["N_F"]) <= 0.02
     with xr.open_dataset(one / "state.nc") as s1, xr.open_dataset(two / "state.nc") as s2:

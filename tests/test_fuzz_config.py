@@ -49,7 +49,8 @@ def in_range(v, lo=None, hi=None, lo_open=False, hi_open=False):
 
 def oracle(c) -> bool:
     """Whether ``c`` is a valid config, by the rules the README states."""
-    if not isinstance(c, dict) or set(c) - {"system", "physics", "protocol", "analysis", "sweeps", "seeds"}:
+    top = {"system", "physics", "protocol", "execution", "analysis", "sweeps", "seeds"}
+    if not isinstance(c, dict) or set(c) - top:
         return False
     if not {"system", "physics", "protocol", "sweeps", "seeds"} <= set(c):
         return False
@@ -82,6 +83,14 @@ def oracle(c) -> bool:
         return False
     if "edge_mean" in a and a["edge_mean"] not in ("magnitude", "signed", "repulsive"):  # the three readings
         return False
+    if "min_chain_size" in a and not (integer(a["min_chain_size"]) and in_range(a["min_chain_size"], 1)):
+        return False
+    if any(k in a and not in_range(a[k], 0, 0.1) for k in ("tie_tol",)):  # a margin, at most 10 %
+        return False
+    if "stress_tol" in a and not in_range(a["stress_tol"], 0, 0.1, lo_open=True):
+        return False
+    if any(k in a and not in_range(a[k], 0, lo_open=True) for k in ("rdf_r_max", "rdf_dr")):
+        return False
     if set(p) != {"K_rep", "pressure", "delta_cohesion"}:
         return False
     if not (
@@ -91,7 +100,7 @@ def oracle(c) -> bool:
     ):
         return False
     required = {"timestep", "damping", "ke_threshold", "max_steps"}
-    optional = {"balance_tol", "check_every", "thermo_every", "thermostat", "tasks", "checkpoint_every"}
+    optional = {"balance_tol", "check_every", "thermo_every", "thermostat", "checkpoint_every"}
     optional |= {
         "method",
         "stop",
@@ -100,7 +109,6 @@ def oracle(c) -> bool:
         "hybrid_switch",
         "fire_tmax",
         "skin",
-        "omp_threads",
     }
     if not required <= set(q) or set(q) - required - optional:
         return False
@@ -124,13 +132,16 @@ def oracle(c) -> bool:
             return False
     if "fire_tmax" in q and not in_range(q["fire_tmax"], 1, 50):
         return False
-    if "omp_threads" in q and not (integer(q["omp_threads"]) and in_range(q["omp_threads"], 1)):
+    e = c.get("execution", {})  # MPI ranks and OpenMP threads: positive integers
+    if not isinstance(e, dict) or set(e) - {"tasks", "omp_threads"}:
+        return False
+    if not all(integer(v) and in_range(v, 1) for v in e.values()):
         return False
     if "checkpoint_every" in q and not (
         integer(q["checkpoint_every"]) and in_range(q["checkpoint_every"], 0)
     ):
         return False
-    for k in ("check_every", "thermo_every", "tasks"):
+    for k in ("check_every", "thermo_every"):
         if k in q and not (integer(q[k]) and in_range(q[k], 1)):
             return False
     if "balance_tol" in q and not in_range(q["balance_tol"], 0, 0.1, lo_open=True):
@@ -197,9 +208,50 @@ VALUES = st.one_of(
             "magnitude",
             "signed",
             "repulsive",
+            "damped",
+            "fire",
+            "hybrid",
+            "fire_damped",
+            "ke",
+            "force",
+            "velocity",
+            0.05,
+            0.2,
+            1e-5,
+            10.0,
+            60,
         ]
     ),
 )
+
+
+#: Optional keys the generator sets (the base config has none of them).
+OPTIONAL = [
+    ("protocol", k)
+    for k in (
+        "balance_tol",
+        "check_every",
+        "thermo_every",
+        "thermostat",
+        "checkpoint_every",
+        "method",
+        "stop",
+        "force_tol",
+        "velocity_tol",
+        "hybrid_switch",
+        "fire_tmax",
+        "skin",
+    )
+] + [
+    ("execution", "tasks"),
+    ("execution", "omp_threads"),
+    ("system", "indenter"),
+    ("system", "indenter_spacing"),
+    *[
+        ("analysis", k)
+        for k in ("min_chain_size", "tie_tol", "stress_tol", "edge_mean", "rdf_r_max", "rdf_dr")
+    ],
+]
 
 
 def paths(node, prefix=()):
@@ -215,11 +267,8 @@ def paths(node, prefix=()):
 @st.composite
 def configs(draw):
     cfg = copy.deepcopy(BASE)
-    if draw(st.booleans()):
-        key = draw(st.sampled_from(["balance_tol", "thermostat", "tasks", "check_every"]))
-        cfg["protocol"][key] = copy.deepcopy(draw(VALUES))
-    if draw(st.booleans()):  # the model's readings: indenter and edge criterion
-        section, key = draw(st.sampled_from([("system", "indenter"), ("analysis", "edge_mean")]))
+    for _ in range(draw(st.integers(0, 3))):  # optional keys of every section, any value
+        section, key = draw(st.sampled_from(OPTIONAL))
         cfg.setdefault(section, {})[key] = copy.deepcopy(draw(VALUES))
     for _ in range(draw(st.integers(0, 2))):
         all_paths = [p for p in paths(cfg) if p]

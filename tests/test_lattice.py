@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from forcechains.build import system_of
 from forcechains.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, assign_types, build_packing, hex_lattice
 from forcechains.params import System, radii
 
@@ -19,7 +20,7 @@ def min_periodic_distance(x, y, Lx):
 
 @pytest.mark.parametrize("D_size", [0.0, 0.05, 1.0])
 def test_counts_spacing_and_no_overlap(D_size):
-    p = build_packing(System(10, 8), D_size, seed=3)
+    p = build_packing(system_of(10, 8), D_size, seed=3)
     R_A, R_B = radii(D_size)
     assert p.n_grains == 80
     assert p.a == pytest.approx(2 * max(R_A, R_B))  # spacing = largest diameter
@@ -37,7 +38,7 @@ def test_lowest_row_touches_wall_and_indenter_touches_top(indenter):
     """The lowest row touches the wall, the indenter the top row. The plate is one atom at
     L_x / 2 of mass sites_per_row (about one per column); the point row has unit masses at
     spacing <= 0.1, evenly spread."""
-    p = build_packing(System(10, 8, indenter=indenter), 1.0, seed=3)
+    p = build_packing(system_of(10, 8, indenter=indenter), 1.0, seed=3)
     g = p.type != TYPE_INDENTER
     assert p.y[g].min() == pytest.approx(max(p.R_A, p.R_B))
     assert p.y_indenter == pytest.approx(p.y[g].max() + max(p.R_A, p.R_B))
@@ -55,7 +56,7 @@ def test_lowest_row_touches_wall_and_indenter_touches_top(indenter):
 
 def test_bad_indenter_kind_is_refused():
     with pytest.raises(ValueError, match=r"system.indenter = 'wall': allowed are \['plate', 'points'\]"):
-        System(10, 8, indenter="wall")
+        System(10, 8, 0.5, 0.1, indenter="wall")
 
 
 def test_fraction_and_seed_reproducibility():
@@ -78,6 +79,6 @@ def test_hex_lattice_has_six_neighbours_in_bulk():
 
 def test_bad_system_is_refused():
     with pytest.raises(ValueError, match="D_size"):
-        build_packing(System(10, 8), 1.5, seed=1)
+        build_packing(system_of(10, 8), 1.5, seed=1)
     with pytest.raises(ValueError, match="fraction_A"):
         assign_types(10, 1.2, seed=1)

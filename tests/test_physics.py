@@ -152,13 +152,14 @@ def test_energy_conserved_in_cohesive_contacts():
 
 import math  # noqa: E402
 
+from forcechains.build import physics_of, system_of  # noqa: E402
 from forcechains.engine import SimulationError  # noqa: E402
 from forcechains.lattice import TYPE_INDENTER, Packing  # noqa: E402
 from forcechains.params import Case, System  # noqa: E402
-from forcechains.protocol import Protocol  # noqa: E402
 from forcechains.readers import read_thermo  # noqa: E402
 from forcechains.runner import simulate_in  # noqa: E402
 from forcechains.steps import extract  # noqa: E402
+from tests.conftest import protocol  # noqa: E402
 from tests.test_engine import run_case  # noqa: E402
 
 
@@ -210,8 +211,10 @@ def test_single_column_carries_its_share_exactly(tmp_path):
     (tmp_path / "packing.json").write_text(
         f'{{"Lx": {packing.Lx}, "a": 1.0, "R_A": 0.5, "R_B": 0.5, "y_indenter": {packing.y_indenter}}}'
     )
-    proto = Protocol(timestep=5e-4, damping=1.0, max_steps=300_000, thermostat="viscous")
-    simulate_in(tmp_path, System(1, 6), Physics(), proto, Case(0.0, 0.0, 1), packing=packing)
+    proto = protocol(timestep=5e-4, damping=1.0, max_steps=300_000, thermostat="viscous")
+    simulate_in(
+        tmp_path, System(1, 6, 0.5, 0.1, "points"), physics_of(), proto, Case(0.0, 0.0, 1), packing=packing
+    )
     attrs = {"D_size": 0.0, "D_cohesion": 0.0, "seed": 1, "K_rep": K, "pressure": 4.0}
     t_ = tmp_path
     ds = extract(
@@ -241,17 +244,17 @@ def test_schema_timestep_limit_is_stable_on_hard_cases(tmp_path, D_size, D_coh, 
     (benchmarks/stable_timestep.py, README "Speed against error"): cohesive near-lattice
     D_size 0.1 the lowest, then D_size 0.05, D_size 1 at full cohesion, the perfect
     lattice, cohesionless D_size 1."""
-    proto = Protocol(timestep=1.5e-3, damping=1.0, max_steps=20_000, thermostat="viscous")
-    physics = Physics(delta_cohesion=delta)
-    run = simulate_in(tmp_path, System(20, 20), physics, proto, Case(D_size, D_coh, 1))
-    assert math.isfinite(run["ke_per_particle"]) and run["ke_per_particle"] < 1e-3
+    proto = protocol(timestep=1.5e-3, damping=1.0, max_steps=20_000, thermostat="viscous")
+    physics = physics_of(delta_cohesion=delta)
+    run = simulate_in(tmp_path, system_of(20, 20), physics, proto, Case(D_size, D_coh, 1))
+    assert math.isfinite(run.ke_per_particle) and run.ke_per_particle < 1e-3
 
 
 def test_beyond_the_limit_fails_with_cause_and_leaves_no_result(tmp_path):
     """dt = 3e-3 > 2.34e-3 (first unstable dt of the stiffest well): LAMMPS fails; the
     message names the case and the cause; no run record is written."""
     with pytest.raises(SimulationError, match=r"Dsize1.0_Dcoh1.0_seed1: .*numerical instability"):
-        run_case(tmp_path, Case(1.0, 1.0, 1), system=System(20, 20), timestep=3e-3, max_steps=20_000)
+        run_case(tmp_path, Case(1.0, 1.0, 1), system=system_of(20, 20), timestep=3e-3, max_steps=20_000)
     assert not (tmp_path / "run.json").exists()
     assert not (tmp_path / "atoms.dump").exists()
 
@@ -271,7 +274,7 @@ def test_criterion_is_not_fooled_by_start_or_turning_points(tmp_path):
         thermo_every=1,
         check_every=1,
     )
-    assert run["done"] == 0
+    assert run.done == 0
     th = read_thermo(tmp_path / "log.lammps")
     ke, wall, ind = (th[c].to_numpy() for c in ("v_ke_pp", "v_wall_res", "v_ind_res"))
     assert ke[0] == 0.0 and wall[0] == 1.0

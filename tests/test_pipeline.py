@@ -132,6 +132,39 @@ def test_editing_delta_cohesion_reruns_only_cohesive_cases(workdir):
     assert counts.get("packing", 0) == 0
 
 
+@pytest.mark.parametrize(
+    "key, value, steps",
+    [
+        ("edge_mean", "signed", {"chains"}),
+        ("min_chain_size", 3, {"chains"}),
+        ("tie_tol", 2.0e-3, {"chains"}),
+        ("rdf_dr", 0.05, {"rdf"}),
+        ("rdf_r_max", 2.5, {"rdf"}),
+        ("stress_tol", 2.0e-3, {"extract", "chains", "rdf"}),  # chains and rdf read its output
+    ],
+)
+def test_an_analysis_edit_reruns_only_the_steps_that_read_it(workdir, key, value, steps):
+    """Each rule receives only the config keys it uses: an analysis-only edit schedules no
+    packing or LAMMPS job, and of the per-case steps exactly those that read the key (or
+    the file of one that does), for every case."""
+    cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
+    cfg.setdefault("analysis", {})[key] = value
+    (workdir / f"analysis_{key}.yaml").write_text(yaml.safe_dump(cfg))
+    counts = job_counts(smk(workdir, "-n", "--configfile", f"analysis_{key}.yaml").stdout)
+    assert counts.get("packing", 0) == 0 and counts.get("simulate", 0) == 0, counts
+    for step in ("extract", "chains", "rdf"):
+        assert counts.get(step, 0) == (3 if step in steps else 0), (key, step, counts)
+    assert counts["aggregate"] == 1
+
+
+def test_an_execution_edit_reruns_nothing(workdir):
+    """MPI ranks and threads are resources, not parameters of a result."""
+    cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
+    cfg["execution"] = {"tasks": 2, "omp_threads": 1}
+    (workdir / "ranks.yaml").write_text(yaml.safe_dump(cfg))
+    assert "Nothing to be done" in smk(workdir, "-n", "--configfile", "ranks.yaml").stdout
+
+
 def test_editing_the_timestep_reruns_every_case(workdir):
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
     cfg["protocol"]["timestep"] = 4.0e-4

@@ -7,19 +7,19 @@ import math
 import numpy as np
 import pytest
 
+from forcechains.build import physics_of, system_of
 from forcechains.chains import force_chains
 from forcechains.lattice import TYPE_INDENTER, Packing
 from forcechains.params import Case, Physics, System
-from forcechains.presets import PRESETS
 from forcechains.probe import run_probe
-from forcechains.protocol import Protocol
 from forcechains.readers import read_thermo
 from forcechains.runner import simulate_in
 from forcechains.steps import extract
+from tests.conftest import fast, protocol
 
 pytestmark = pytest.mark.lammps
 K, P = 1.0e5, 4.0
-DEFAULT = Protocol(**PRESETS["fast"])  # the default protocol (config/config.yaml)
+DEFAULT = fast()  # the default protocol (config/config.yaml)
 
 
 def extract_in(d, case, **extra):
@@ -136,9 +136,11 @@ def test_single_column_under_the_plate(tmp_path):
     yg = R + 2 * R * np.arange(n)
     packing = hand_packing(np.full(n, 0.7), yg, Lx, yg[-1] + R)
     write_meta(tmp_path, packing)
-    run = simulate_in(tmp_path, System(2, n), Physics(), DEFAULT, Case(0.0, 0.0, 1), packing=packing)
+    run = simulate_in(
+        tmp_path, System(2, n, 0.5, 0.1, "plate"), physics_of(), DEFAULT, Case(0.0, 0.0, 1), packing=packing
+    )
     ds = extract_in(tmp_path, Case(0.0, 0.0, 1))
-    assert run["done"] == 1 and ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
+    assert run.done == 1 and ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
     F = P * Lx
     y, y_p = ds["y"].values, ds.attrs["y_indenter"]
     assert K * (R - y[0]) == pytest.approx(F, rel=1e-4)  # wall
@@ -177,13 +179,13 @@ def test_perfect_lattice_boundary_rows_at_the_hand_derived_stress(tmp_path, shor
     = 1.077), every grain within 1e-4, in the symmetry short-circuit and in the full damped run
     (stopped at a strict 1e-5 P a). No chain: the boundary rows are nodes, but no edge joins
     them (their horizontal pairs carry no force), so N_F = 0."""
-    proto = Protocol(**{**PRESETS["fast"], "force_tol": 1e-5, "balance_tol": 1e-7})
+    proto = fast(**{"force_tol": 1e-5, "balance_tol": 1e-7})
     run = simulate_in(
-        tmp_path, System(12, 12), Physics(), proto, Case(0.0, 0.0, 1), lattice_shortcut=shortcut
+        tmp_path, system_of(12, 12), physics_of(), proto, Case(0.0, 0.0, 1), lattice_shortcut=shortcut
     )
     ds = extract_in(tmp_path, Case(0.0, 0.0, 1))
     assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
-    assert run["shortcut"] == int(shortcut)
+    assert run.shortcut == int(shortcut)
     s = ds["sigma_yy"].values / ds["sigma_yy"].values.mean()
     y = ds["y"].values
     boundary = (y < 0.6) | (y > y.max() - 0.1)
@@ -203,10 +205,10 @@ def test_disordered_cohesive_equilibrium_under_the_plate(tmp_path):
     positions equal P L_x within balance_tol; every grain's net contact force recomputed from
     positions and the law is below force_tol P a and equals the recorded residual."""
     case = Case(1.0, 1.0, 2)
-    run = simulate_in(tmp_path, System(12, 12), Physics(), DEFAULT, case)
+    run = simulate_in(tmp_path, system_of(12, 12), physics_of(), DEFAULT, case)
     ds = extract_in(tmp_path, case)
     a = ds.attrs
-    assert run["done"] == 1 and a["converged"] == 1, a["not_converged_reason"]
+    assert run.done == 1 and a["converged"] == 1, a["not_converged_reason"]
     assert a["indenter"] == "plate" and a["indenter_x_drift"] == 0.0
     y, R, y_p, load = ds["y"].values, ds["radius"].values, a["y_indenter"], P * a["Lx"]
     assert K * np.clip(R - y, 0, None).sum() == pytest.approx(load, rel=DEFAULT.balance_tol)
@@ -233,7 +235,7 @@ def test_contact_force_stop_refuses_a_creeping_state(tmp_path):
     packing = hand_packing(xs, ys, Lx, yg[-1] + gap)
     write_meta(tmp_path, packing)
     tol = 1e-2
-    proto = Protocol(
+    proto = protocol(
         timestep=5e-5,
         damping=1e-4,
         thermostat="viscous",
@@ -244,14 +246,14 @@ def test_contact_force_stop_refuses_a_creeping_state(tmp_path):
         thermo_every=100,
         balance_tol=1e-4,
     )
-    run = simulate_in(tmp_path, System(4, 5), Physics(), proto, Case(0.0, 0.0, 1), packing=packing)
+    run = simulate_in(tmp_path, system_of(4, 5), physics_of(), proto, Case(0.0, 0.0, 1), packing=packing)
     th = read_thermo(tmp_path / "log.lammps")
     balanced = (th["v_wall_res"] < 1e-4) & (th["v_ind_res"] < 1e-4)
     blind = th[balanced & (th["v_fnet_rel"] < tol) & (th["Step"] > 0)]
     assert len(blind) > 0  # the drag-blind test would have stopped at blind["Step"].min()
     assert (blind["v_fmax_rel"] > 10 * tol).any()  # ... with contacts unbalanced 10x over
-    assert run["done"] == 1 and run["steps"] > blind["Step"].min() + 1000
-    assert run["fmax_rel"] < tol
+    assert run.done == 1 and run.steps > blind["Step"].min() + 1000
+    assert run.fmax_rel < tol
     ds = extract_in(tmp_path, Case(0.0, 0.0, 1))
     pair = (ds["pair_i"].values == 6) & (ds["pair_j"].values == 7)
     assert pair.sum() == 0 or abs(ds["force"].values[pair][0]) < tol * P * 1.0
@@ -278,8 +280,8 @@ def test_magnitude_and_signed_edge_readings_count_by_hand(tmp_path):
         y += [3.0, 3.0 + 0.99999]
     packing = hand_packing(x, y, 20.0, 12.0, types=np.ones(len(x)), y_box_hi=14.0)
     write_meta(tmp_path, packing)
-    proto = Protocol(**{**PRESETS["fast"], "max_steps": 0})  # run 0: LAMMPS only evaluates
-    simulate_in(tmp_path, System(20, 12), Physics(), proto, Case(0.0, 1.0, 1), packing=packing)
+    proto = fast(**{"max_steps": 0})  # run 0: LAMMPS only evaluates
+    simulate_in(tmp_path, system_of(20, 12), physics_of(), proto, Case(0.0, 1.0, 1), packing=packing)
     ds = extract_in(tmp_path, Case(0.0, 1.0, 1))
     F = ds["force"].values
     assert sorted(np.round(F, 6)) == pytest.approx([-500.0] * 3 + [1.0] * 4 + [300.0] * 4, abs=1e-3)
@@ -298,11 +300,11 @@ def test_default_timestep_quenches_a_case_that_locks_at_a_larger_one(tmp_path):
     KE < 1e-9 per particle and both balances within 1e-4 (the paper's test and the balances
     would accept it), but the contact residual stays > 1e-2 P a, so the stop refuses it. At
     the default dt 1e-3 the same case converges (measured 18,400 steps)."""
-    case, system = Case(0.05, 0.003, 2), System(50, 50)
-    locked = Protocol(**{**PRESETS["fast"], "timestep": 1.5e-3, "max_steps": 30_000})
-    run = simulate_in(tmp_path / "locked", system, Physics(), locked, case)
-    assert run["done"] == 0
-    assert run["ke_per_particle"] < 1e-9 and max(run["wall_residual"], run["indenter_residual"]) < 1e-4
-    assert run["fmax_rel"] > locked.force_tol
-    ok = simulate_in(tmp_path / "default", system, Physics(), DEFAULT, case)
-    assert DEFAULT.timestep == 1e-3 and ok["done"] == 1 and ok["fmax_rel"] < DEFAULT.force_tol
+    case, system = Case(0.05, 0.003, 2), system_of(50, 50)
+    locked = fast(**{"timestep": 1.5e-3, "max_steps": 30_000})
+    run = simulate_in(tmp_path / "locked", system, physics_of(), locked, case)
+    assert run.done == 0
+    assert run.ke_per_particle < 1e-9 and max(run.wall_residual, run.indenter_residual) < 1e-4
+    assert run.fmax_rel > locked.force_tol
+    ok = simulate_in(tmp_path / "default", system, physics_of(), DEFAULT, case)
+    assert DEFAULT.timestep == 1e-3 and ok.done == 1 and ok.fmax_rel < DEFAULT.force_tol

@@ -5,13 +5,24 @@ import json
 import numpy as np
 import pytest
 
-from forcechains.readers import ReadError, read_atoms_dump, read_local_dump, read_summary, read_thermo
+from forcechains.readers import (
+    ATOM_COLUMNS,
+    PAIR_COLUMNS,
+    ReadError,
+    read_atoms,
+    read_atoms_dump,
+    read_local_dump,
+    read_pairs,
+    read_summary,
+    read_thermo,
+)
+from forcechains.record import RunRecord
 
 
 def test_atoms_dump(fixtures):
     step, atoms = read_atoms_dump(fixtures / "small_atoms.dump")
-    run = json.loads((fixtures / "small_run.json").read_text())
-    assert step == run["steps"]
+    run = RunRecord.read(fixtures / "small_run.json")
+    assert step == run.steps
     assert list(atoms["id"]) == sorted(atoms["id"])
     assert set(atoms["type"]) == {1, 2, 3}
     assert (atoms["type"] < 3).sum() == 36
@@ -62,3 +73,51 @@ def test_thermo_from_log(fixtures):
     thermo = read_thermo(fixtures / "small_log.lammps")
     assert thermo["Step"].iloc[0] == 0 and thermo["v_ke_pp"].iloc[0] == 0.0
     assert thermo["Step"].is_monotonic_increasing
+
+
+def test_named_columns_are_the_dump_columns_renamed(fixtures):
+    """The typed boundary: read_atoms / read_pairs hold the same numbers as the raw dump,
+    under the names of ATOM_COLUMNS / PAIR_COLUMNS; integer ids and types."""
+    _, raw = read_atoms_dump(fixtures / "small_atoms.dump")
+    _, atoms = read_atoms(fixtures / "small_atoms.dump")
+    for lammps, name in ATOM_COLUMNS.items():
+        assert np.array_equal(atoms[name].to_numpy(), raw[lammps].to_numpy())
+    _, raw_p = read_local_dump(fixtures / "small_pairs.dump", nan_ok=("c_pl[2]",))
+    _, pairs = read_pairs(fixtures / "small_pairs.dump")
+    for lammps, name in PAIR_COLUMNS.items():
+        assert np.array_equal(pairs[name].to_numpy(), raw_p[lammps].to_numpy(), equal_nan=True)
+    assert pairs["i"].dtype == np.int64 and list(pairs.columns) == list(PAIR_COLUMNS.values())
+
+
+def test_a_dump_without_a_named_column_is_refused(fixtures, tmp_path):
+    bad = tmp_path / "atoms.dump"
+    bad.write_text((fixtures / "small_atoms.dump").read_text().replace(" c_st[2] ", " c_sx[2] "))
+    with pytest.raises(ReadError, match=r"missing columns \['c_st\[2\]'\]"):
+        read_atoms(bad)
+
+
+def test_run_record_round_trip_and_incomplete_record(fixtures, tmp_path):
+    run = RunRecord.read(fixtures / "small_run.json")
+    (tmp_path / "run.json").write_text(run.to_json())
+    again = RunRecord.read(tmp_path / "run.json")
+    assert again.to_json() == run.to_json()  # NaN-safe equality of every field
+    (tmp_path / "bad.json").write_text(json.dumps({"steps": 3}))
+    with pytest.raises(ReadError, match="incomplete run record"):
+        RunRecord.read(tmp_path / "bad.json")
+
+
+def test_packing_read_back_equals_the_packing_written(tmp_path):
+    """read_packing inverts make_packing (positions to the last bit, types, radii, mass)."""
+    from forcechains.build import system_of
+    from forcechains.lattice import build_packing, make_packing, read_packing
+    from forcechains.params import Case
+
+    for indenter in ("plate", "points"):
+        system = system_of(6, 5, indenter=indenter)
+        make_packing(system, Case(0.5, 0.0, 4), tmp_path / "p.data", tmp_path / "p.json")
+        back = read_packing(tmp_path / "p.data", tmp_path / "p.json")
+        ref = build_packing(system, 0.5, 4)
+        for f in ("x", "y", "type", "radius"):
+            assert np.array_equal(getattr(back, f), getattr(ref, f)), f
+        for f in ("Lx", "y_indenter", "y_box_hi", "a", "R_A", "R_B", "indenter", "indenter_mass"):
+            assert getattr(back, f) == getattr(ref, f), f

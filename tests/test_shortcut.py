@@ -5,12 +5,13 @@ import math
 import numpy as np
 import pytest
 
+from forcechains.build import physics_of, system_of
 from forcechains.lattice import build_packing
-from forcechains.params import Case, Physics, System
-from forcechains.protocol import Protocol
+from forcechains.params import Case
 from forcechains.runner import simulate_in
 from forcechains.shortcut import lattice_equilibrium, row_spacing
 from forcechains.steps import chains, extract
+from tests.conftest import protocol
 
 K, P = 1.0e5, 4.0
 
@@ -29,13 +30,13 @@ def test_row_spacing_balances_one_grain_on_its_two_lower_neighbours():
 def test_shortcut_applies_only_where_the_symmetry_holds():
     """Bidisperse radii, or indenter points that sit differently above different top
     grains (spacing 0.07), break the symmetry: no short-circuit, the case runs in full."""
-    phys = Physics()
+    phys = physics_of()
 
     def points(spacing):
-        return System(12, 12, indenter="points", indenter_spacing=spacing)
+        return system_of(12, 12, indenter="points", indenter_spacing=spacing)
 
-    assert lattice_equilibrium(build_packing(System(12, 12), 0.0, 1), phys) is not None  # plate
-    assert lattice_equilibrium(build_packing(System(12, 12), 0.1, 1), phys) is None
+    assert lattice_equilibrium(build_packing(system_of(12, 12), 0.0, 1), phys) is not None  # plate
+    assert lattice_equilibrium(build_packing(system_of(12, 12), 0.1, 1), phys) is None
     assert lattice_equilibrium(build_packing(points(0.1), 0.0, 1), phys) is not None
     assert lattice_equilibrium(build_packing(points(0.05), 0.0, 1), phys) is not None
     assert lattice_equilibrium(build_packing(points(0.07), 0.0, 1), phys) is None
@@ -45,7 +46,7 @@ def run(tmp_path, D_coh, shortcut):
     d = tmp_path / f"coh{D_coh}_{shortcut}"
     # a strict stop (contact forces < 1e-5 P a, balances 1e-7), so that the full run's own
     # tolerance does not dominate the comparison
-    proto = Protocol(
+    proto = protocol(
         timestep=5e-4,
         damping=1.0,
         thermostat="viscous",
@@ -55,7 +56,7 @@ def run(tmp_path, D_coh, shortcut):
         balance_tol=1e-7,
     )
     case = Case(0.0, D_coh, 1)
-    record = simulate_in(d, System(12, 12), Physics(), proto, case, lattice_shortcut=shortcut)
+    record = simulate_in(d, system_of(12, 12), physics_of(), proto, case, lattice_shortcut=shortcut)
     attrs = {"D_size": 0.0, "D_cohesion": D_coh, "seed": 1, "K_rep": K, "pressure": P}
     ds = extract(
         d / "atoms.dump", d / "pairs.dump", d / "run.json", d / "packing.json", d / "state.nc", attrs
@@ -75,9 +76,9 @@ def test_lattice_shortcut_equals_the_full_run(tmp_path, D_coh):
     full_run, full, full_chains = run(tmp_path, D_coh, False)
     short_run, short, short_chains = run(tmp_path, D_coh, True)
     assert full.attrs["converged"] == 1 and short.attrs["converged"] == 1
-    assert full_run["steps"] > 10_000 and full_run["shortcut"] == 0
-    assert short_run["steps"] == 0 and short_run["shortcut"] == 1
-    assert short_run["wall_residual"] < 1e-9 and short_run["indenter_residual"] < 1e-9
+    assert full_run.steps > 10_000 and full_run.shortcut == 0
+    assert short_run.steps == 0 and short_run.shortcut == 1
+    assert short_run.wall_residual < 1e-9 and short_run.indenter_residual < 1e-9
     assert np.abs(short["x"].values - full["x"].values).max() < 1e-6
     assert np.abs(short["y"].values - full["y"].values).max() < 1e-6
     assert short.attrs["y_indenter"] == pytest.approx(full.attrs["y_indenter"], abs=1e-6)

@@ -1,13 +1,12 @@
 """state.nc from real LAMMPS dumps, checked against physical law (fixture: 6 x 6,
 D_size = 1, D_cohesion = 0.5, at equilibrium)."""
 
-import json
-
 import numpy as np
 import pytest
 import xarray as xr
 
 from forcechains.contact import force
+from forcechains.record import RunRecord
 from forcechains.state import build_state
 from forcechains.steps import extract
 
@@ -69,8 +68,8 @@ def test_engine_force_is_the_law(state):
 def test_grains_in_static_balance(state, fixtures):
     """Net force on every grain (pairs + wall + indenter) is small against its contact
     forces: Newton's first law at equilibrium."""
-    run = json.loads((fixtures / "small_run.json").read_text())
-    assert run["wall_residual"] < 1e-4 and run["indenter_residual"] < 1e-4
+    run = RunRecord.read(fixtures / "small_run.json")
+    assert run.wall_residual < 1e-4 and run.indenter_residual < 1e-4
     assert (
         abs(state.attrs["wall_reaction"] - state.attrs["indenter_load"]) < 1e-4 * state.attrs["indenter_load"]
     )
@@ -93,7 +92,7 @@ def test_corrupted_pair_dump_is_refused(fixtures, tmp_path):
 
     bad = tmp_path / "pairs.dump"
     bad.write_text((fixtures / "small_pairs.dump").read_text().replace("ENTRIES c_pa[1]", "ENTRIES c_px[1]"))
-    run = json.loads((fixtures / "small_run.json").read_text())
+    run = RunRecord.read(fixtures / "small_run.json")
     with pytest.raises(ReadError, match="missing columns"):
         build_state(fixtures / "small_atoms.dump", bad, run, {})
 
@@ -109,7 +108,7 @@ def test_nan_pair_force_is_recomputed_from_the_law(fixtures, tmp_path):
     lines[row] = " ".join(parts[:5] + ["-nan"])
     bad = tmp_path / "pairs.dump"
     bad.write_text("\n".join(lines) + "\n")
-    run = json.loads((fixtures / "small_run.json").read_text())
+    run = RunRecord.read(fixtures / "small_run.json")
     attrs = {"K_rep": K, "D_cohesion": 0.5, "delta_cohesion": 0.01}
     ds = build_state(fixtures / "small_atoms.dump", bad, run, attrs)
     assert ds.attrs["pair_forces_from_law"] == 1

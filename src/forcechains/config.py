@@ -116,15 +116,23 @@ def _coerce_exponent_floats(value: Any) -> Any:
 
 
 def expand_preset(config: dict) -> None:
-    """Replace ``protocol: <name>`` by the named protocol of ``presets.PRESETS`` (in place)."""
-    name = config.get("protocol")
-    if isinstance(name, str):
-        if name not in PRESETS:
-            raise ConfigError(
-                f"config key protocol = {name!r}: allowed is a mapping of protocol settings "
-                f"or one of the named protocols {sorted(PRESETS)}"
-            )
-        config["protocol"] = dict(PRESETS[name])
+    """Resolve a named protocol (in place): ``protocol: <name>`` becomes the preset's
+    settings, ``protocol: {preset: <name>, ...}`` the preset's settings with the given ones
+    on top. Names are those of ``presets.PRESETS``."""
+    proto = config.get("protocol")
+    if isinstance(proto, dict) and "preset" in proto:
+        name, key = proto["preset"], "protocol.preset"
+        overrides = {k: v for k, v in proto.items() if k != "preset"}
+    elif isinstance(proto, str):
+        name, key, overrides = proto, "protocol", {}
+    else:
+        return
+    if name not in PRESETS:
+        raise ConfigError(
+            f"config key {key} = {name!r}: allowed is a mapping of protocol settings "
+            f"or one of the named protocols {sorted(PRESETS)}"
+        )
+    config["protocol"] = {**PRESETS[name], **overrides}
 
 
 def validate(config: dict, schema_path: str | Path) -> dict:
@@ -195,15 +203,6 @@ def cases(config: dict) -> list[Case]:
     return [Case(*p) for p in sorted(points)]
 
 
-def case_physics(config: dict, D_cohesion: float) -> dict:
-    """The physics values a case depends on: delta_cohesion only where D_cohesion > 0,
-    so editing it re-runs only cohesive cases."""
-    phys = dict(config["physics"])
-    if D_cohesion == 0.0:
-        phys.pop("delta_cohesion")
-    return phys
-
-
 def config_hash(config: dict) -> str:
     """SHA-256 (first 16 hex digits) of the canonical JSON of the config."""
     return hashlib.sha256(json.dumps(config, sort_keys=True).encode()).hexdigest()[:16]
@@ -249,8 +248,16 @@ def variant_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
     out = {}
     base = {k: v for k, v in config.items() if k not in ("variants", "study", "benchmark")}
     for name, overrides in variants.items():
+        overrides = dict(overrides or {})
+        proto = overrides.get("protocol")
+        whole = isinstance(proto, str) or (isinstance(proto, dict) and "preset" in proto)
+        if whole:  # a named protocol replaces the base's, it is not merged into it
+            overrides.pop("protocol")
+        merged = deep_merge(base, overrides)
+        if whole:
+            merged["protocol"] = proto
         try:
-            out[f"variants/{name}/"] = validate(deep_merge(base, overrides or {}), schema_path)
+            out[f"variants/{name}/"] = validate(merged, schema_path)
         except ConfigError as err:
             raise ConfigError(f"in variants.{name}: {err}") from err
     return out

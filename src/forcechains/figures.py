@@ -120,7 +120,9 @@ def rdf_panels(ds: xr.Dataset, D_sizes: list[float], D_cohesion: float = 0.0) ->
     n = len(D_sizes)
     cols = 2 if n > 1 else 1
     rows = math.ceil(n / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 2.8 * rows), squeeze=False, sharex=True)
+    fig, axes = plt.subplots(
+        rows, cols, figsize=(5 * cols, 2.8 * rows), squeeze=False, sharex=True, layout="constrained"
+    )
     for ax, dsz in zip(axes.flat, D_sizes, strict=False):
         sub = ds.sel(D_size=dsz, D_cohesion=D_cohesion)
         ok = sub["converged"] == 1
@@ -136,11 +138,12 @@ def rdf_panels(ds: xr.Dataset, D_sizes: list[float], D_cohesion: float = 0.0) ->
         note = f", {n_bad} not converged (excluded)" if n_bad else ""
         ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$ ({int(ok.sum())} seeds{note})", fontsize=9)
         ax.set_ylabel("g(r)")
-    for ax in axes[-1]:
-        ax.set_xlabel(r"$r/a$ ($a$ = largest diameter; dotted: hex peaks 1, $\sqrt{3}$, 2, $\sqrt{7}$, 3)")
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
-    fig.tight_layout()
+    for col in range(cols):  # the lowest shown panel of each column carries the x axis
+        ax = [axes[row, col] for row in range(rows) if row * cols + col < n][-1]
+        ax.xaxis.set_tick_params(labelbottom=True)
+        ax.set_xlabel(r"$r/a$ ($a$ = largest diameter; dotted: hex peaks 1, $\sqrt{3}$, 2, $\sqrt{7}$, 3)")
     return fig
 
 
@@ -166,80 +169,6 @@ def contact_law(delta: float) -> plt.Figure:
     ax.set_title(
         rf"$R_i = R_j = 0.5$, $K_\mathrm{{rep}} = K_\mathrm{{att}} = 1$, $\delta = {delta:g}$", fontsize=9
     )
-    return fig
-
-
-def case_title(attrs: dict) -> str:
-    """'D_size = ..., D_cohesion = ...' in mathtext."""
-    return rf"$D_\mathrm{{size}} = {attrs['D_size']:g}$, $D_\mathrm{{cohesion}} = {attrs['D_cohesion']:g}$"
-
-
-def _grid(n: int, width: float, height: float):
-    fig, axes = plt.subplots(1, n, figsize=(width * n, height), squeeze=False)
-    return fig, list(axes.flat)
-
-
-def initial_packings(packings: list[tuple[float, object]]) -> plt.Figure:
-    """Paper fig. 2.2: initial packings (A red, B blue, indenter yellow)."""
-    from .maps import packing_picture
-
-    fig, axes = _grid(len(packings), 5.0, 5.0)
-    for ax, (dsz, p) in zip(axes, packings, strict=True):
-        packing_picture(ax, p, rf"$D_\mathrm{{size}} = {dsz:g}$: {p.n_grains} discs (A red, B blue)")
-    fig.tight_layout()
-    return fig
-
-
-def stress_maps(states: list, pressure: float) -> plt.Figure:
-    """Paper fig. 2.3: sigma_yy / P at equilibrium, tension positive."""
-    from .maps import stress_map
-
-    fig, axes = _grid(len(states), 5.0, 5.2)
-    lim = max(float(np.percentile(np.abs(s["sigma_yy"].values / pressure), 99)) for s in states)
-    coll = None
-    for ax, s in zip(axes, states, strict=True):
-        coll = stress_map(ax, s, pressure, vlim=lim)
-        ax.set_title(case_title(s.attrs), fontsize=9)
-    cb = fig.colorbar(coll, ax=axes, shrink=0.8)
-    cb.set_label(r"$\sigma_{yy}/P$ (tension positive: compression < 0)")
-    return fig
-
-
-def network(state, graph) -> plt.Figure:
-    """Paper fig. 2.4: force-chain network before and after removing small subgraphs."""
-    from .maps import network_picture
-
-    fig, axes = _grid(2, 5.0, 5.2)
-    smax = float(np.percentile([d["s"] for _, d in graph.nodes(data=True)] or [1.0], 99))
-    sc = None
-    for ax, kept, title in (
-        (axes[0], False, "nodes and strong edges"),
-        (axes[1], True, "after removing subgraphs < 4"),
-    ):
-        sc = network_picture(ax, state, graph, kept_only=kept, smax=smax)
-        ax.set_title(title, fontsize=9)
-    cb = fig.colorbar(sc, ax=axes, shrink=0.8)
-    cb.set_label(r"normalized stress $s = \sigma_{yy}/\langle\sigma_{yy}\rangle$ (black = highest)")
-    fig.suptitle(f"{case_title(state.attrs)}; edge width ∝ force", fontsize=9)
-    return fig
-
-
-def stress_cdfs(groups: dict[float, dict[float, np.ndarray]], n_seeds: int) -> plt.Figure:
-    """Paper fig. 4.4: cumulative distribution of s per cohesion, one panel per D_size.
-    ``groups[D_size][D_cohesion]`` holds s of all converged seeds pooled."""
-    from .maps import cumulative
-
-    fig, axes = _grid(len(groups), 4.6, 3.6)
-    for ax, (dsz, by_coh) in zip(axes, sorted(groups.items()), strict=True):
-        for dc, s in sorted(by_coh.items()):
-            cumulative(ax, s, rf"$D_\mathrm{{cohesion}} = {dc:g}$")
-        ax.axvline(1.0, color="0.5", lw=0.6, ls="--")
-        ax.axvline(0.0, color="0.5", lw=0.6, ls=":")
-        ax.set_xlabel(r"normalized stress $s$ ($s < 0$: tension; $s > 1$: chain candidates)")
-        ax.set_ylabel("cumulative fraction of grains")
-        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$ ({n_seeds} seeds pooled)", fontsize=9)
-        ax.legend(fontsize=7)
-    fig.tight_layout()
     return fig
 
 
@@ -305,3 +234,68 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
     a1.legend(fontsize=7)
     fig.tight_layout()
     return fig
+
+
+# ---------------------------------------------------------------------------------
+# The registry: figure name -> builder(inputs, params). ``inputs`` maps the names of the
+# figure rule's inputs (workflow/rules/common.smk, FIGURE_TABLE) to lists of paths.
+
+
+def _load(path) -> xr.Dataset:
+    with xr.open_dataset(path) as ds:
+        return ds.load()
+
+
+def _stress_cdf(inputs: dict, params: dict) -> plt.Figure:
+    from .maps import stress_cdfs
+
+    groups: dict = {}
+    for st in map(_load, inputs["states"]):
+        if st.attrs["converged"] != 1:
+            continue
+        s = st["sigma_yy"].values / st["sigma_yy"].values.mean()
+        by = groups.setdefault(float(st.attrs["D_size"]), {})
+        by[float(st.attrs["D_cohesion"])] = np.concatenate([by.get(float(st.attrs["D_cohesion"]), []), s])
+    return stress_cdfs(groups, params["n_seeds"])
+
+
+def _network(inputs: dict, params: dict) -> plt.Figure:
+    import networkx as nx
+
+    from .maps import network
+
+    return network(_load(inputs["states"][0]), nx.read_graphml(inputs["graph"][0], node_type=int))
+
+
+def _initial_packings(inputs: dict, params: dict) -> plt.Figure:
+    from .lattice import read_packing
+    from .maps import initial_packings
+
+    packings = [read_packing(d, m) for d, m in zip(inputs["data"], inputs["meta"], strict=True)]
+    return initial_packings(list(zip(params["D_sizes"], packings, strict=True)))
+
+
+def _stress_maps(inputs: dict, params: dict) -> plt.Figure:
+    from .maps import stress_maps
+
+    return stress_maps([_load(p) for p in inputs["states"]], params["pressure"])
+
+
+FIGURES = {
+    "fig2_1_contact_law": lambda i, p: contact_law(p["delta_cohesion"]),
+    "fig2_2_initial_packings": _initial_packings,
+    "fig2_3_stress_maps": _stress_maps,
+    "fig2_4_network": _network,
+    "fig4_1_nf_vs_disorder": lambda i, p: nf_vs_disorder(_load(i["dataset"][0])),
+    "fig4_2_rdf": lambda i, p: rdf_panels(_load(i["dataset"][0]), p["D_sizes"]),
+    "fig4_3_nf_vs_cohesion": lambda i, p: nf_vs_cohesion(_load(i["dataset"][0]), p["D_sizes"]),
+    "fig4_4_stress_cdf": _stress_cdf,
+    "fig_nf_vs_order": lambda i, p: nf_vs_order(_load(i["dataset"][0])),
+}
+
+
+def draw(name: str, inputs: dict, params: dict) -> plt.Figure:
+    """Figure ``name`` (a key of ``FIGURES``) from its input files and settings."""
+    if name not in FIGURES:
+        raise ValueError(f"figure {name!r}: unknown; allowed are {sorted(FIGURES)}")
+    return FIGURES[name](inputs, params)

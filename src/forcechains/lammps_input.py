@@ -33,7 +33,7 @@ def pair_coefficients(R_A: float, R_B: float, physics: Physics, D_cohesion: floa
     K_att = D_cohesion * physics.K_rep
     radius = {TYPE_A: R_A, TYPE_B: R_B}
     grain_terms = {
-        (i, j): ramps(radius[i], radius[j], physics.K_rep, K_att, physics.delta_cohesion)
+        (i, j): ramps(radius[i], radius[j], physics.K_rep, K_att, physics.cohesive_range(D_cohesion))
         for i, j in ((TYPE_A, TYPE_A), (TYPE_A, TYPE_B), (TYPE_B, TYPE_B))
     }
     n_terms = max(len(t) for t in grain_terms.values())
@@ -90,7 +90,8 @@ def ke_blowup_bound(packing: Packing, physics: Physics, D_cohesion: float) -> fl
     load = physics.pressure * packing.Lx
     work = load * packing.y_indenter
     r_rep = 2.0 * max(packing.R_A, packing.R_B)
-    cohesive = 3 * packing.n_grains * D_cohesion * physics.K_rep * (physics.delta_cohesion * r_rep) ** 2 / 4
+    delta = physics.cohesive_range(D_cohesion)
+    cohesive = 3 * packing.n_grains * D_cohesion * physics.K_rep * (delta * r_rep) ** 2 / 4
     return 10.0 * (work + cohesive) / packing.x.size
 
 
@@ -106,10 +107,15 @@ def render(
     summary_file: str,
     restart_file: str | None = None,
     checkpoint_pattern: str | None = None,
+    checks: bool = True,
 ) -> str:
     """The complete LAMMPS input text for one case; ``restart_file`` resumes from a
     checkpoint, ``checkpoint_pattern`` (``dir/ckpt.*``) writes them every
-    ``protocol.checkpoint_every`` steps."""
+    ``protocol.checkpoint_every`` steps. ``checks = False`` renders a bare run for
+    benchmarks: ``protocol.max_steps`` steps of the same dynamics without the stop and
+    blow-up checks, without thermo output and without the final state (damped only)."""
+    if not checks and protocol.method != "damped":
+        raise ValueError(f"a bare run (checks = False) is of method damped, not {protocol.method!r}")
     return (
         _environment()
         .get_template("compress.lmp.j2")
@@ -131,25 +137,12 @@ def render(
             summary_file=summary_file,
             load=physics.pressure * packing.Lx,
             n_indenter=packing.n_indenter,
-            thermostat=protocol.thermostat,
-            damping=protocol.damping,
-            timestep=protocol.timestep,
-            ke_threshold=protocol.ke_threshold,
-            method=protocol.method,
-            stop=protocol.stop,
-            force_tol=protocol.force_tol,
-            velocity_tol=protocol.velocity_tol,
-            hybrid_switch=protocol.hybrid_switch,
-            fire_tmax=protocol.fire_tmax,
+            protocol=protocol,
             column_load=physics.pressure * packing.a,
-            balance_tol=protocol.balance_tol,
-            check_every=protocol.check_every,
-            thermo_every=protocol.thermo_every,
-            max_steps=protocol.max_steps,
             ke_blowup=ke_blowup_bound(packing, physics, case.D_cohesion),
             restart_file=restart_file,
             checkpoint_pattern=checkpoint_pattern,
-            checkpoint_every=protocol.checkpoint_every,
+            checks=checks,
         )
     )
 

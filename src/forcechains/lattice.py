@@ -140,6 +140,34 @@ def write_data_file(packing: Packing, path: str | Path) -> None:
     write_text_atomic("\n".join(lines) + "\n", path)
 
 
+def read_packing(data_file: str | Path, meta_file: str | Path) -> Packing:
+    """The packing ``make_packing`` wrote (its data file and geometry JSON)."""
+    import json
+
+    meta = json.loads(Path(meta_file).read_text())
+    lines = Path(data_file).read_text().splitlines()
+    masses = lines[lines.index("Masses") + 2 : lines.index("Masses") + 5]
+    body = lines[lines.index("Atoms # atomic") + 2 :]
+    rows = np.array([ln.split() for ln in body if ln.strip()], dtype=float)
+    kind = rows[:, 1].astype(int)
+    y_box_hi = float(next(ln for ln in lines if ln.endswith("ylo yhi")).split()[1])
+    radius = np.select([kind == TYPE_A, kind == TYPE_B], [meta["R_A"], meta["R_B"]], 0.0)
+    return Packing(
+        x=rows[:, 2],
+        y=rows[:, 3],
+        type=kind,
+        radius=radius,
+        Lx=meta["Lx"],
+        y_indenter=meta["y_indenter"],
+        y_box_hi=y_box_hi,
+        a=meta["a"],
+        R_A=meta["R_A"],
+        R_B=meta["R_B"],
+        indenter=meta["indenter"],
+        indenter_mass=float(masses[2].split()[1]),
+    )
+
+
 def make_packing(system: System, case, data_file: str | Path, meta_file: str | Path) -> None:
     """Write the initial LAMMPS data file and a JSON of its geometry for ``case``
     (its D_size and seed; a :class:`params.Case`)."""
@@ -155,5 +183,6 @@ def make_packing(system: System, case, data_file: str | Path, meta_file: str | P
         "y_indenter": packing.y_indenter,
         "n_grains": packing.n_grains,
         "n_indenter": packing.n_indenter,
+        "indenter": packing.indenter,
     }
     write_text_atomic(json.dumps(meta, indent=1), meta_file)

@@ -1,5 +1,6 @@
 """Per-case pictures: packings, stress maps and force-chain networks, discs drawn at
-their true radii (matplotlib collections in data units, so they stay exact at any size)."""
+their true radii (matplotlib collections in data units, so they stay exact at any size),
+and the paper's per-case figures made of them (2.2, 2.3, 2.4, 4.4)."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E4
 from matplotlib.colors import Normalize, TwoSlopeNorm  # noqa: E402
 
 from .lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing  # noqa: E402
+from .periodic import minimum_image  # noqa: E402
 
 COLOURS = {TYPE_A: "tab:red", TYPE_B: "tab:blue"}
 
@@ -95,8 +97,7 @@ def network_picture(ax: plt.Axes, state, graph: nx.Graph, kept_only: bool, smax:
     segs, widths = [], []
     for i, j, d in sub.edges(data=True):
         (x1, y1), (x2, y2) = pos[int(i)], pos[int(j)]
-        if abs(x2 - x1) > Lx / 2:  # periodic image: draw to the nearer copy
-            x2 -= np.sign(x2 - x1) * Lx
+        x2 = x1 + minimum_image(x2 - x1, Lx)  # periodic image: draw to the nearer copy
         segs.append([(x1, y1), (x2, y2)])
         widths.append(d["force"])
     if widths:
@@ -123,3 +124,84 @@ def cumulative(ax: plt.Axes, values: np.ndarray, label: str) -> None:
     """Empirical cumulative distribution of ``values``."""
     v = np.sort(np.asarray(values))
     ax.step(v, np.arange(1, v.size + 1) / v.size, where="post", label=label, lw=1.2)
+
+
+# ---------------------------------------------------------------------------------
+# The paper's per-case figures
+
+
+def case_title(attrs: dict) -> str:
+    """'D_size = ..., D_cohesion = ...' in mathtext."""
+    return rf"$D_\mathrm{{size}} = {attrs['D_size']:g}$, $D_\mathrm{{cohesion}} = {attrs['D_cohesion']:g}$"
+
+
+def _grid(n: int, width: float, height: float, sharey: bool = False):
+    """One row of ``n`` panels, laid out so that no label overlaps a neighbour."""
+    fig, axes = plt.subplots(
+        1, n, figsize=(width * n, height), squeeze=False, sharey=sharey, layout="constrained"
+    )
+    return fig, list(axes.flat)
+
+
+def _first_y_label_only(axes: list) -> None:
+    """Panels side by side with one y axis: its label on the first panel only."""
+    for ax in axes[1:]:
+        ax.set_ylabel("")
+
+
+def initial_packings(packings: list[tuple[float, object]]) -> plt.Figure:
+    """Paper fig. 2.2: initial packings (A red, B blue, indenter yellow)."""
+    fig, axes = _grid(len(packings), 5.0, 5.0, sharey=True)
+    for ax, (dsz, p) in zip(axes, packings, strict=True):
+        packing_picture(ax, p, rf"$D_\mathrm{{size}} = {dsz:g}$: {p.n_grains} discs (A red, B blue)")
+    _first_y_label_only(axes)
+    return fig
+
+
+def stress_maps(states: list, pressure: float) -> plt.Figure:
+    """Paper fig. 2.3: sigma_yy / P at equilibrium, tension positive."""
+    fig, axes = _grid(len(states), 5.0, 5.2, sharey=True)
+    lim = max(float(np.percentile(np.abs(s["sigma_yy"].values / pressure), 99)) for s in states)
+    coll = None
+    for ax, s in zip(axes, states, strict=True):
+        coll = stress_map(ax, s, pressure, vlim=lim)
+        ax.set_title(case_title(s.attrs), fontsize=9)
+    _first_y_label_only(axes)
+    cb = fig.colorbar(coll, ax=axes, shrink=0.8)
+    cb.set_label(r"$\sigma_{yy}/P$ (tension positive: compression < 0)")
+    return fig
+
+
+def network(state, graph) -> plt.Figure:
+    """Paper fig. 2.4: force-chain network before and after removing small subgraphs."""
+    fig, axes = _grid(2, 5.0, 5.2, sharey=True)
+    smax = float(np.percentile([d["s"] for _, d in graph.nodes(data=True)] or [1.0], 99))
+    sc = None
+    for ax, kept, title in (
+        (axes[0], False, "nodes and strong edges"),
+        (axes[1], True, "after removing subgraphs < 4"),
+    ):
+        sc = network_picture(ax, state, graph, kept_only=kept, smax=smax)
+        ax.set_title(title, fontsize=9)
+    _first_y_label_only(axes)
+    cb = fig.colorbar(sc, ax=axes, shrink=0.8)
+    cb.set_label(r"normalized stress $s = \sigma_{yy}/\langle\sigma_{yy}\rangle$ (black = highest)")
+    fig.suptitle(f"{case_title(state.attrs)}; edge width ∝ force", fontsize=9)
+    return fig
+
+
+def stress_cdfs(groups: dict[float, dict[float, np.ndarray]], n_seeds: int) -> plt.Figure:
+    """Paper fig. 4.4: cumulative distribution of s per cohesion, one panel per D_size.
+    ``groups[D_size][D_cohesion]`` holds s of all converged seeds pooled."""
+    fig, axes = _grid(len(groups), 4.6, 3.6, sharey=True)
+    for ax, (dsz, by_coh) in zip(axes, sorted(groups.items()), strict=True):
+        for dc, s in sorted(by_coh.items()):
+            cumulative(ax, s, rf"$D_\mathrm{{cohesion}} = {dc:g}$")
+        ax.axvline(1.0, color="0.5", lw=0.6, ls="--")
+        ax.axvline(0.0, color="0.5", lw=0.6, ls=":")
+        ax.set_xlabel(r"normalized stress $s$ ($s < 0$: tension; $s > 1$: chain candidates)")
+        ax.set_ylabel("cumulative fraction of grains")
+        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$ ({n_seeds} seeds pooled)", fontsize=9)
+        ax.legend(fontsize=7)
+    _first_y_label_only(axes)
+    return fig

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .periodic import minimum_image
+
 
 def hexatic(x: np.ndarray, y: np.ndarray, Lx: float, H: float, margin: float = 1.5) -> np.ndarray:
     """|psi_6| of every grain at least ``margin`` from the wall and the indenter."""
@@ -21,8 +23,7 @@ def hexatic(x: np.ndarray, y: np.ndarray, Lx: float, H: float, margin: float = 1
     out = np.empty(inner.size)
     for start in range(0, inner.size, 512):
         rows = inner[start : start + 512]
-        dx = x[None, :] - x[rows, None]
-        dx -= Lx * np.round(dx / Lx)
+        dx = minimum_image(x[None, :] - x[rows, None], Lx)
         dy = y[None, :] - y[rows, None]
         d2 = dx * dx + dy * dy
         d2[np.arange(rows.size), rows] = np.inf

@@ -57,16 +57,26 @@ def radii(D_size: float) -> tuple[float, float]:
 
 @dataclass(frozen=True)
 class Physics:
-    """Material and loading constants (docs/model.md, "Units and constants").
+    """Material and loading constants (docs/model.md, "Units and constants"). No defaults
+    here: the schema holds them (workflow/schemas/config.schema.yaml), ``build.physics``
+    makes this from a validated config.
 
     K_rep: repulsive stiffness (force per length). pressure: indenter load per unit
     width (force per length), applied downwards. delta_cohesion: cohesive range as a
-    fraction of r_rep (*assumption* 0.01, docs/model.md).
+    fraction of r_rep; ``None`` for a cohesionless case, whose law it does not enter.
     """
 
-    K_rep: float = 1.0e5
-    pressure: float = 4.0
-    delta_cohesion: float = 0.01
+    K_rep: float
+    pressure: float
+    delta_cohesion: float | None
+
+    def cohesive_range(self, D_cohesion: float) -> float:
+        """delta_cohesion where the case has cohesion, else 0 (then it enters nothing)."""
+        if D_cohesion == 0.0:
+            return 0.0
+        if self.delta_cohesion is None:
+            raise ValueError(f"physics.delta_cohesion is None but D_cohesion = {D_cohesion!r} > 0")
+        return self.delta_cohesion
 
 
 #: Indenter models: the flat frictionless plate (default, docs/model.md) and the row of point
@@ -76,18 +86,19 @@ INDENTERS = ("plate", "points")
 
 @dataclass(frozen=True)
 class System:
-    """Lattice size and composition (100 x 100 in the paper), and the indenter.
+    """Lattice size and composition (100 x 100 in the paper), and the indenter (defaults in
+    the schema; ``build.system`` makes this from a validated config).
 
     indenter: ``plate`` (a flat, frictionless, rigid plate with one degree of freedom, its
     height; mass = sites_per_row, about one per column) or ``points`` (a rigid row of point
     particles at ``indenter_spacing``, unit mass each, pinned in x: a corrugated wall).
     """
 
-    sites_per_row: int = 100
-    rows: int = 100
-    fraction_A: float = 0.5
-    indenter_spacing: float = 0.1
-    indenter: str = "plate"
+    sites_per_row: int
+    rows: int
+    fraction_A: float
+    indenter_spacing: float
+    indenter: str
 
     def __post_init__(self) -> None:
         if self.indenter not in INDENTERS:

@@ -6,22 +6,20 @@ values are the rule params, so editing a preset re-runs exactly the sweeps that 
 
 from __future__ import annotations
 
-#: Named protocols, selectable in a config by one value (``protocol: paper``).
+#: Named protocols, selectable in a config by one value (``protocol: paper``). Each names
+#: only what differs from the schema's defaults (workflow/schemas/config.schema.yaml).
 #: ``paper`` is the reference: the paper's protocol as the project reads it (dt 1e-4,
 #: Langevin at T = 0 with the authors' damping time 1, kinetic energy per particle < 1e-9)
 #: plus the force balances. ``fast`` is the default of config/config.yaml: the same damping
 #: time (damping is physics: it changes which packing a quench reaches), a larger step and
 #: the stop on contact forces (docs/model.md).
 PRESETS: dict[str, dict] = {
+    # the schema's defaults for the rest: langevin, damped, stop ke, balance_tol 1e-4
     "paper": dict(
         timestep=1.0e-4,
         damping=1.0,
         ke_threshold=1.0e-9,
         max_steps=5_000_000,
-        balance_tol=1.0e-4,
-        thermostat="langevin",
-        method="damped",
-        stop="ke",
     ),
     # dt 1e-3: at damping time 1, dt 1.5e-3 locks a cohesive near-lattice packing (D_size
     # 0.05, D_cohesion 0.003, seed 2) into a period-10-step oscillation across a kink of the
@@ -34,9 +32,7 @@ PRESETS: dict[str, dict] = {
         damping=1.0,
         ke_threshold=1.0e-9,
         max_steps=1_000_000,
-        balance_tol=1.0e-4,
         thermostat="viscous",
-        method="damped",
         stop="force",
         force_tol=1.0e-2,
     ),

@@ -21,26 +21,26 @@ class Protocol:
     per particle < ke_threshold), ``force`` (largest net force on a particle
     < force_tol x P a, the load per lattice column) or ``velocity`` (indenter speed
     < velocity_tol, d per time unit). FIRE always stops on the force criterion.
-    skin: neighbour-list skin (d). omp_threads: OpenMP threads per rank (``-sf omp``).
+    skin: neighbour-list skin (d). No defaults here: the schema holds them, ``build.protocol``
+    makes this from a validated config.
     """
 
-    timestep: float = 1.0e-4
-    damping: float = 0.1
-    ke_threshold: float = 1.0e-9
-    max_steps: int = 2_000_000
-    check_every: int = 100
-    balance_tol: float = 1.0e-4
-    thermostat: str = "langevin"
-    thermo_every: int = 1000
-    checkpoint_every: int = 100_000
-    method: str = "damped"
-    stop: str = "ke"
-    force_tol: float = 1.0e-4
-    velocity_tol: float = 1.0e-6
-    hybrid_switch: float = 1.0e-6
-    fire_tmax: float = 10.0
-    skin: float = 0.3
-    omp_threads: int = 1
+    timestep: float
+    damping: float
+    ke_threshold: float
+    max_steps: int
+    check_every: int
+    balance_tol: float
+    thermostat: str
+    thermo_every: int
+    checkpoint_every: int
+    method: str
+    stop: str
+    force_tol: float
+    velocity_tol: float
+    hybrid_switch: float
+    fire_tmax: float
+    skin: float
 
     def __post_init__(self) -> None:
         allowed = {
@@ -54,3 +54,20 @@ class Protocol:
             raise ValueError(
                 f"protocol.thermostat = {self.thermostat!r}: allowed are ['langevin', 'viscous']"
             )
+
+
+@dataclass(frozen=True)
+class Execution:
+    """How one LAMMPS run uses the cores: ``tasks`` MPI ranks of ``omp_threads`` OpenMP
+    threads each (``-sf omp`` when > 1). Not a parameter of the result (beyond round-off)."""
+
+    tasks: int
+    omp_threads: int
+
+    @property
+    def cores(self) -> int:
+        return self.tasks * self.omp_threads
+
+
+#: One rank, one thread: what a call without execution settings runs on.
+SERIAL = Execution(tasks=1, omp_threads=1)

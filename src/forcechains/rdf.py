@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .periodic import minimum_image
+
 
 def bin_edges(r_max: float, dr: float) -> np.ndarray:
     """Edges of the g(r) histogram: 0, dr, 2 dr, ... up to r_max."""
@@ -44,9 +46,7 @@ def rdf(
     edges = bin_edges(r_max, dr)
     counts = np.zeros(edges.size - 1)
     for k in np.flatnonzero(ref):
-        dx = x - x[k]
-        dx -= Lx * np.round(dx / Lx)
-        d = np.hypot(dx, y - y[k])
+        d = np.hypot(minimum_image(x - x[k], Lx), y - y[k])
         d = d[(d > 0) & (d < edges[-1])]
         counts += np.histogram(d, bins=edges)[0]
     band_area = Lx * (H - 2 * r_max)

@@ -77,6 +77,51 @@ def read_local_dump(path: str | Path, nan_ok: tuple[str, ...] = ()) -> tuple[int
     return _read_dump(path, "NUMBER OF ENTRIES", "ENTRIES", nan_ok)
 
 
+#: The compression input's dump columns (templates/compress.lmp.j2) as LAMMPS names them,
+#: and the names they go by from the reader on. S_* are per-atom virial stress x area
+#: (LAMMPS ``stress/atom``, tension positive); pair ``force`` is signed, repulsion positive.
+ATOM_COLUMNS = {
+    "id": "id",
+    "type": "type",
+    "v_radius": "radius",
+    "x": "x",
+    "y": "y",
+    "c_st[1]": "S_xx",
+    "c_st[2]": "S_yy",
+    "c_st[4]": "S_xy",
+}
+PAIR_COLUMNS = {
+    "c_pa[1]": "i",
+    "c_pa[2]": "j",
+    "c_pa[3]": "type_i",
+    "c_pa[4]": "type_j",
+    "c_pl[1]": "distance",
+    "c_pl[2]": "force",
+}
+
+
+def _named(path: str | Path, table: pd.DataFrame, columns: dict[str, str]) -> pd.DataFrame:
+    if missing := sorted(set(columns) - set(table.columns)):
+        raise ReadError(f"{path}: missing columns {missing}")
+    return table[list(columns)].rename(columns=columns)
+
+
+def read_atoms(path: str | Path) -> tuple[int, pd.DataFrame]:
+    """The compression's per-atom dump → (timestep, table with ``ATOM_COLUMNS``' names)."""
+    step, table = read_atoms_dump(path)
+    return step, _named(path, table, ATOM_COLUMNS)
+
+
+def read_pairs(path: str | Path) -> tuple[int, pd.DataFrame]:
+    """The compression's pair dump → (timestep, table with ``PAIR_COLUMNS``' names). The
+    force may be NaN (``state.repair_pair_forces``); ids and types are integers."""
+    step, table = read_local_dump(path, nan_ok=("c_pl[2]",))
+    table = _named(path, table, PAIR_COLUMNS)
+    for c in ("i", "j", "type_i", "type_j"):
+        table[c] = table[c].astype(np.int64)
+    return step, table
+
+
 SUMMARY_KEYS = (
     "steps",
     "ke_per_particle",

@@ -15,15 +15,18 @@ from . import engine
 from .lammps_input import render
 from .lattice import Packing, build_packing, make_packing, write_data_file
 from .params import Case, Physics, System
-from .protocol import Protocol
+from .protocol import SERIAL, Execution, Protocol
 from .provenance import code_fingerprint, project_version
 from .readers import read_summary
+from .record import RunRecord
 from .shortcut import lattice_equilibrium
 
 FAILED_DUMP = "# FAILED: this case did not produce a state; see run.json\n"
 
 
-def _checkpoint_key(system: System, physics: Physics, protocol: Protocol, case: Case, tasks: int) -> str:
+def _checkpoint_key(
+    system: System, physics: Physics, protocol: Protocol, case: Case, execution: Execution
+) -> str:
     """What a checkpoint must share with a run to be resumed by it: everything but the
     step budget and output cadence (raising max_steps continues a run)."""
     import hashlib
@@ -40,7 +43,7 @@ def _checkpoint_key(system: System, physics: Physics, protocol: Protocol, case: 
             "physics": asdict(physics),
             "protocol": proto,
             "case": asdict(case),
-            "tasks": tasks,
+            "execution": asdict(execution),
             "code": code_fingerprint("simulate"),
         },
         sort_keys=True,
@@ -68,12 +71,12 @@ def simulate(
     run_file: str | Path,
     input_file: str | Path,
     log_file: str | Path,
-    tasks: int = 1,
+    execution: Execution = SERIAL,
     packing: Packing | None = None,
     checkpoint_dir: str | Path | None = None,
     on_failure: str = "raise",
     lattice_shortcut: bool = False,
-) -> dict:
+) -> RunRecord:
     """Run the LAMMPS compression of one case, then move its outputs into place (the
     run record last, so that it marks a complete run).
 
@@ -104,7 +107,7 @@ def simulate(
     # so runs with a FIRE stage are not checkpointed.
     resumable = protocol.method == "damped" and protocol.checkpoint_every
     ckpt = Path(checkpoint_dir).resolve() if checkpoint_dir and resumable else None
-    key = _checkpoint_key(system, physics, protocol, case, tasks)
+    key = _checkpoint_key(system, physics, protocol, case, execution)
     candidates = _checkpoints(ckpt, key) if ckpt else []
     if ckpt:
         if not candidates and ckpt.exists():
@@ -138,8 +141,8 @@ def simulate(
                     "in.lmp",
                     "log.lammps",
                     cwd=work,
-                    tasks=tasks,
-                    threads=protocol.omp_threads,
+                    tasks=execution.tasks,
+                    threads=execution.omp_threads,
                     label=case.name,
                 )
                 error = None
@@ -158,7 +161,8 @@ def simulate(
         meta = dict(
             wall_seconds=seconds,
             max_steps=protocol.max_steps,
-            tasks=tasks,
+            tasks=execution.tasks,
+            omp_threads=execution.omp_threads,
             lammps_version=engine.lammps_version(),
             project_version=project_version(),
             resumed_from_step=int(restart.suffix[1:]) if restart else 0,
@@ -170,16 +174,16 @@ def simulate(
                 shutil.rmtree(ckpt, ignore_errors=True)
             if on_failure != "record" or error.killed:  # a killed run is no result of the case
                 raise error
-            run = {"failed": 1, "reason": str(error), "done": 0, "steps": -1, **meta}
+            run = RunRecord(failed=1, reason=str(error), done=0, steps=-1, **meta)
             for name in ("atoms.dump", "pairs.dump"):
                 (work / name).write_text(FAILED_DUMP)
         else:
-            run = {"failed": 0, "reason": "", **read_summary(work / "summary.json"), **meta}
-            if ckpt and run["done"]:
+            run = RunRecord(failed=0, reason="", **read_summary(work / "summary.json"), **meta)
+            if ckpt and run.done:
                 shutil.rmtree(ckpt, ignore_errors=True)
         for src, dst in (("in.lmp", input_file), ("atoms.dump", atoms_dump), ("pairs.dump", pairs_dump)):
             os.replace(work / src, dst)
-        (work / "run.json").write_text(json.dumps(run, indent=1))
+        (work / "run.json").write_text(run.to_json())
         os.replace(work / "run.json", run_file)
     return run
 
@@ -194,7 +198,7 @@ def simulate_in(
     packing: Packing | None = None,
     checkpoints: bool = False,
     **kwargs,
-) -> dict:
+) -> RunRecord:
     """Packing (unless already there) and compression of one case in ``directory``,
     with the pipeline's file names (in.data, atoms.dump, pairs.dump, run.json, in.lmp,
     log.lammps; checkpoints in ckpt/). For tests, benchmarks and scripts."""

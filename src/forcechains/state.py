@@ -16,7 +16,8 @@ import xarray as xr
 from .atomic import replacing
 from .contact import force as contact_force
 from .lattice import TYPE_INDENTER
-from .readers import ReadError, read_atoms_dump, read_local_dump
+from .readers import ReadError, read_atoms, read_pairs
+from .record import RunRecord
 from .stress import stress_balance_residual, virial_stress
 
 
@@ -79,7 +80,7 @@ def open_state(path: str | Path) -> xr.Dataset:
     return ds
 
 
-def failed_state(run: dict, attrs: dict) -> xr.Dataset:
+def failed_state(run: RunRecord, attrs: dict) -> xr.Dataset:
     """The state of a case whose simulation failed: no particles, no pairs, every
     measurement NaN, ``converged = 0``, ``failed = 1`` and LAMMPS' reason."""
     ds = _described(
@@ -112,12 +113,12 @@ def failed_state(run: dict, attrs: dict) -> xr.Dataset:
         }
     )
     ds.attrs.update(
-        wall_seconds=float(run.get("wall_seconds", nan)),
+        wall_seconds=float(run.wall_seconds),
         converged=0,
         failed=1,
-        not_converged_reason=f"simulation failed: {run.get('reason', '')}",
+        not_converged_reason=f"simulation failed: {run.reason}",
         pair_forces_from_law=0,
-        indenter=run.get("indenter", "points"),
+        indenter=run.indenter,
     )
     return ds
 
@@ -130,25 +131,20 @@ def repair_pair_forces(pairs, atoms, attrs: dict, source) -> int:
     last bit (delta = 0 while rsq < cutsq by rounding); its ``compute()``, which drives
     the dynamics, is unaffected. The law itself is tested equal to LAMMPS' forces.
     """
-    nan = pairs["c_pl[2]"].isna().to_numpy()
+    nan = pairs["force"].isna().to_numpy()
     if not nan.any():
         return 0
-    need = ("K_rep", "D_cohesion", "delta_cohesion")
+    cohesive = float(attrs.get("D_cohesion", np.nan)) != 0.0
+    need = ("K_rep", "D_cohesion", "delta_cohesion") if cohesive else ("K_rep", "D_cohesion")
     if missing := [k for k in need if k not in attrs]:
         raise ReadError(f"{source}: {nan.sum()} NaN pair forces and no {missing} to recompute them")
-    radius = atoms.set_index("id")["v_radius"]
+    radius = atoms.set_index("id")["radius"]
     K = float(attrs["K_rep"])
+    delta = float(attrs["delta_cohesion"]) if cohesive else 0.0  # without cohesion r_cut = r_rep
     for row in np.flatnonzero(nan):
-        i, j, r = pairs.iloc[row][["c_pa[1]", "c_pa[2]", "c_pl[1]"]]
-        pairs.iloc[row, pairs.columns.get_loc("c_pl[2]")] = float(
-            contact_force(
-                r,
-                radius[int(i)],
-                radius[int(j)],
-                K,
-                float(attrs["D_cohesion"]) * K,
-                float(attrs["delta_cohesion"]),
-            )
+        i, j, r = pairs.iloc[row][["i", "j", "distance"]]
+        pairs.iloc[row, pairs.columns.get_loc("force")] = float(
+            contact_force(r, radius[int(i)], radius[int(j)], K, float(attrs["D_cohesion"]) * K, delta)
         )
     return int(nan.sum())
 
@@ -161,7 +157,7 @@ MAX_OVERLAP = 0.05
 
 
 def build_state(
-    atoms_dump: str | Path, pairs_dump: str | Path, run: dict, attrs: dict, stress_tol: float = 1e-3
+    atoms_dump: str | Path, pairs_dump: str | Path, run: RunRecord, attrs: dict, stress_tol: float = 1e-3
 ) -> xr.Dataset:
     """Assemble the per-case dataset.
 
@@ -170,28 +166,22 @@ def build_state(
     atoms_dump, pairs_dump
         The equilibrium dumps written by the compression input.
     run
-        The run record (LAMMPS summary plus ``wall_seconds``, ``max_steps``).
+        The run record (``record.RunRecord``).
     attrs
         Case parameters, physics and protocol values to store as attributes.
     """
-    step_a, atoms = read_atoms_dump(atoms_dump)
-    step_p, pairs = read_local_dump(pairs_dump, nan_ok=("c_pl[2]",))
+    step_a, atoms = read_atoms(atoms_dump)
+    step_p, pairs = read_pairs(pairs_dump)
     if step_a != step_p:
         raise ReadError(f"{pairs_dump}: timestep {step_p} differs from {atoms_dump} ({step_a})")
-    need = {"id", "type", "v_radius", "x", "y", "c_st[1]", "c_st[2]", "c_st[4]"}
-    if missing := need - set(atoms.columns):
-        raise ReadError(f"{atoms_dump}: missing columns {sorted(missing)}")
-    need_p = {"c_pa[1]", "c_pa[2]", "c_pa[3]", "c_pa[4]", "c_pl[1]", "c_pl[2]"}
-    if missing := need_p - set(pairs.columns):
-        raise ReadError(f"{pairs_dump}: missing columns {sorted(missing)}")
 
     grains = atoms[atoms["type"] != TYPE_INDENTER]
     indenter = atoms[atoms["type"] == TYPE_INDENTER]
-    area = np.pi * grains["v_radius"].to_numpy() ** 2
+    area = np.pi * grains["radius"].to_numpy() ** 2
     n_repaired = repair_pair_forces(pairs, atoms, attrs, pairs_dump)
-    gg = pairs[(pairs["c_pa[3]"] != TYPE_INDENTER) & (pairs["c_pa[4]"] != TYPE_INDENTER)]
+    gg = pairs[(pairs["type_i"] != TYPE_INDENTER) & (pairs["type_j"] != TYPE_INDENTER)]
 
-    y_ind = float(indenter["y"].mean()) if len(indenter) else float(run["y_indenter"])
+    y_ind = float(indenter["y"].mean()) if len(indenter) else float(run.y_indenter)
     y_grain = grains["y"].to_numpy()
     n_above = int(np.count_nonzero(y_grain > y_ind))
     n_below = int(np.count_nonzero(y_grain < 0.0))
@@ -202,24 +192,24 @@ def build_state(
     x0 = (np.arange(n_ind) + 0.5) * (Lx / max(n_ind, 1))
     indenter_x_drift = float(np.abs(indenter["x"].to_numpy() - x0).max()) if n_ind else 0.0
 
-    plate = run.get("indenter", "points") == "plate"
+    plate = run.indenter == "plate"
     S = virial_stress(atoms, pairs, Lx, float(attrs.get("K_rep", np.nan)), plate_y=y_ind if plate else None)
-    components = (("xx", "c_st[1]"), ("yy", "c_st[2]"), ("xy", "c_st[4]"))
+    components = (("xx", "S_xx"), ("yy", "S_yy"), ("xy", "S_xy"))
     scale = max(float(np.abs(atoms[c]).max()) for _, c in components) or 1.0
     recompute = max(float(np.abs(S[k] - atoms[c]).max()) for k, c in components) / scale
     balance = stress_balance_residual(
-        float(atoms["c_st[2]"].sum()), float(attrs.get("pressure", np.nan)), Lx, y_ind
+        float(atoms["S_yy"].sum()), float(attrs.get("pressure", np.nan)), Lx, y_ind
     )
 
-    radius = dict(zip(grains["id"].to_numpy(), grains["v_radius"].to_numpy(), strict=True))
-    Ri = np.array([radius[int(i)] for i in gg["c_pa[1]"]])
-    Rj = np.array([radius[int(j)] for j in gg["c_pa[2]"]])
-    overlap = (Ri + Rj - gg["c_pl[1]"].to_numpy()) / np.minimum(Ri, Rj) if len(gg) else np.zeros(1)
+    radius = dict(zip(grains["id"].to_numpy(), grains["radius"].to_numpy(), strict=True))
+    Ri = np.array([radius[int(i)] for i in gg["i"]])
+    Rj = np.array([radius[int(j)] for j in gg["j"]])
+    overlap = (Ri + Rj - gg["distance"].to_numpy()) / np.minimum(Ri, Rj) if len(gg) else np.zeros(1)
     max_overlap = float(max(overlap.max(), 0.0))
 
     converged = (
         max_overlap < MAX_OVERLAP
-        and bool(run["done"])
+        and bool(run.done)
         and n_above == 0
         and n_below == 0
         and indenter_tilt == 0.0
@@ -228,8 +218,8 @@ def build_state(
         and recompute < RECOMPUTE_TOL
     )
     reasons = []
-    if not run["done"]:
-        reasons.append(f"stop criterion not met in {run['steps']} steps")
+    if not run.done:
+        reasons.append(f"stop criterion not met in {run.steps} steps")
     if n_above or n_below:
         reasons.append(f"{n_above} grains above the indenter, {n_below} below the wall")
     if indenter_tilt:
@@ -247,16 +237,16 @@ def build_state(
         {
             "id": ("particle", grains["id"].to_numpy(np.int64)),
             "type": ("particle", grains["type"].to_numpy(np.int32)),
-            "radius": ("particle", grains["v_radius"].to_numpy()),
+            "radius": ("particle", grains["radius"].to_numpy()),
             "x": ("particle", grains["x"].to_numpy()),
             "y": ("particle", y_grain),
-            "sigma_xx": ("particle", grains["c_st[1]"].to_numpy() / area),
-            "sigma_yy": ("particle", grains["c_st[2]"].to_numpy() / area),
-            "sigma_xy": ("particle", grains["c_st[4]"].to_numpy() / area),
-            "pair_i": ("pair", gg["c_pa[1]"].to_numpy(np.int64)),
-            "pair_j": ("pair", gg["c_pa[2]"].to_numpy(np.int64)),
-            "distance": ("pair", gg["c_pl[1]"].to_numpy()),
-            "force": ("pair", gg["c_pl[2]"].to_numpy()),
+            "sigma_xx": ("particle", grains["S_xx"].to_numpy() / area),
+            "sigma_yy": ("particle", grains["S_yy"].to_numpy() / area),
+            "sigma_xy": ("particle", grains["S_xy"].to_numpy() / area),
+            "pair_i": ("pair", gg["i"].to_numpy(np.int64)),
+            "pair_j": ("pair", gg["j"].to_numpy(np.int64)),
+            "distance": ("pair", gg["distance"].to_numpy()),
+            "force": ("pair", gg["force"].to_numpy()),
         }
     )
     ds = _described(ds)
@@ -264,16 +254,16 @@ def build_state(
     ds.attrs.update(
         stress_sign="tension positive (LAMMPS); compression gives sigma_yy < 0",
         force_sign="repulsion positive",
-        steps=int(run["steps"]),
-        ke_per_particle=float(run["ke_per_particle"]),
-        indenter_load=float(run["indenter_load"]),
-        indenter_reaction=float(run["indenter_reaction"]),
-        wall_reaction=float(run["wall_reaction"]),
-        wall_residual=float(run["wall_residual"]),
-        indenter_residual=float(run["indenter_residual"]),
-        contact_force_residual=float(run.get("fmax_rel", np.nan)),
-        max_grain_speed=float(run.get("max_grain_speed", np.nan)),
-        indenter=run.get("indenter", "points"),
+        steps=int(run.steps),
+        ke_per_particle=float(run.ke_per_particle),
+        indenter_load=float(run.indenter_load),
+        indenter_reaction=float(run.indenter_reaction),
+        wall_reaction=float(run.wall_reaction),
+        wall_residual=float(run.wall_residual),
+        indenter_residual=float(run.indenter_residual),
+        contact_force_residual=float(run.fmax_rel),
+        max_grain_speed=float(run.max_grain_speed),
+        indenter=run.indenter,
         y_indenter=y_ind,
         Lx=Lx,
         indenter_tilt=indenter_tilt,
@@ -284,7 +274,7 @@ def build_state(
         max_overlap=max_overlap,
         grains_above_indenter=n_above,
         grains_below_wall=n_below,
-        wall_seconds=float(run.get("wall_seconds", np.nan)),
+        wall_seconds=float(run.wall_seconds),
         pair_forces_from_law=n_repaired,
         converged=int(converged),
         failed=0,

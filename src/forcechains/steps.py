@@ -11,11 +11,10 @@ import xarray as xr
 
 from .atomic import replacing, write_text_atomic
 from .chains import force_chains
-from .lattice import build_packing
 from .order import mean_hexatic
-from .params import System
 from .provenance import params_hash, project_version, provenance
 from .rdf import bin_centres, rdf
+from .record import RunRecord
 from .state import atomic_write_netcdf, build_state, failed_state, open_state
 
 
@@ -29,7 +28,7 @@ def extract(
     stress_tol: float = 1e-3,
 ) -> xr.Dataset:
     """Dumps + run record → ``state.nc``."""
-    run = json.loads(Path(run_file).read_text())
+    run = RunRecord.read(run_file)
     meta = json.loads(Path(meta_file).read_text())
     attrs = {
         **attrs,
@@ -37,11 +36,11 @@ def extract(
         "lattice_spacing": meta["a"],
         "R_A": meta["R_A"],
         "R_B": meta["R_B"],
-        "lammps_version": run.get("lammps_version", ""),
-        "project_version": run.get("project_version", ""),
+        "lammps_version": run.lammps_version,
+        "project_version": run.project_version,
         "params_hash": params_hash(attrs),
     }
-    if run.get("failed"):
+    if run.failed:
         ds = failed_state(run, attrs)
     else:
         ds = build_state(atoms_dump, pairs_dump, run, attrs, stress_tol=stress_tol)
@@ -125,69 +124,12 @@ def radial_distribution(state_file: str | Path, out_file: str | Path, *, r_max: 
     atomic_write_netcdf(out, out_file)
 
 
-def _states(paths: list) -> list[xr.Dataset]:
-    out = []
-    for p in paths:
-        with xr.open_dataset(p) as ds:
-            out.append(ds.load())
-    return out
-
-
-def _dataset(inputs: dict) -> xr.Dataset:
-    with xr.open_dataset(inputs["dataset"][0]) as ds:
-        return ds.load()
-
-
-def _stress_cdf(inputs: dict, params: dict):
-    from . import figures as fg
-
-    groups: dict = {}
-    for st in _states(inputs["states"]):
-        if st.attrs["converged"] != 1:
-            continue
-        s = st["sigma_yy"].values / st["sigma_yy"].values.mean()
-        by = groups.setdefault(float(st.attrs["D_size"]), {})
-        by[float(st.attrs["D_cohesion"])] = np.concatenate([by.get(float(st.attrs["D_cohesion"]), []), s])
-    return fg.stress_cdfs(groups, params["n_seeds"])
-
-
-def _network(inputs: dict, params: dict):
-    import networkx as nx
-
-    from . import figures as fg
-
-    (state,) = _states(inputs["states"])
-    return fg.network(state, nx.read_graphml(inputs["graph"][0], node_type=int))
-
-
-def _figures() -> dict:
-    """The registry: figure name -> builder(inputs, params) -> matplotlib figure."""
-    from . import figures as fg
-
-    return {
-        "fig2_1_contact_law": lambda i, p: fg.contact_law(p["delta_cohesion"]),
-        "fig2_2_initial_packings": lambda i, p: fg.initial_packings(
-            [(d, build_packing(System(**p["system"]), d, p["seed"])) for d in p["D_sizes"]]
-        ),
-        "fig2_3_stress_maps": lambda i, p: fg.stress_maps(_states(i["states"]), p["pressure"]),
-        "fig2_4_network": _network,
-        "fig4_4_stress_cdf": _stress_cdf,
-        "fig4_1_nf_vs_disorder": lambda i, p: fg.nf_vs_disorder(_dataset(i)),
-        "fig4_2_rdf": lambda i, p: fg.rdf_panels(_dataset(i), p["D_sizes"]),
-        "fig4_3_nf_vs_cohesion": lambda i, p: fg.nf_vs_cohesion(_dataset(i), p["D_sizes"]),
-        "fig_nf_vs_order": lambda i, p: fg.nf_vs_order(_dataset(i)),
-    }
-
-
 def make_figure(name: str, inputs: dict, output_png: str | Path, params: dict) -> list[Path]:
-    """Draw figure ``name`` (a key of the registry ``_figures``) from its input files;
-    write PNG and PDF (same stem) with provenance in their metadata."""
+    """Draw figure ``name`` (``figures.FIGURES``) from its input files; write PNG and PDF
+    (same stem) with provenance in their metadata."""
     from . import figures as fg
 
-    registry = _figures()
-    if name not in registry:
-        raise ValueError(f"figure {name!r}: unknown; allowed are {sorted(registry)}")
-    fig = registry[name](inputs, params)
+    fig = fg.draw(name, inputs, params)
     prov = {"project_version": project_version(), "figure": name}
     if "dataset" in inputs:
         with xr.open_dataset(inputs["dataset"][0]) as ds:

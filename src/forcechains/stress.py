@@ -14,33 +14,34 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from .periodic import minimum_image
+
 
 def virial_stress(
     atoms: pd.DataFrame, pairs: pd.DataFrame, Lx: float, K_rep: float, plate_y: float | None = None
 ) -> dict[str, np.ndarray]:
     """S_xx, S_yy, S_xy (stress x area, tension positive) of every atom, in ``atoms`` order.
 
-    ``atoms`` has id, type, v_radius, x, y; ``pairs`` has c_pa[1], c_pa[2] (ids) and
-    c_pl[2] (signed normal force, repulsion positive) for every interacting pair,
+    ``atoms`` has id, type, radius, x, y; ``pairs`` has i, j (ids) and force (signed
+    normal force, repulsion positive) for every interacting pair (``readers.read_pairs``),
     indenter pairs included. ``plate_y``: height of the flat plate, if the indenter is one
     (its contacts K_rep (R - (y_p - y))_+ count in full).
     """
     index = pd.Series(np.arange(len(atoms)), index=atoms["id"].to_numpy())
-    i = index.loc[pairs["c_pa[1]"].astype(int)].to_numpy()
-    j = index.loc[pairs["c_pa[2]"].astype(int)].to_numpy()
+    i = index.loc[pairs["i"].astype(int)].to_numpy()
+    j = index.loc[pairs["j"].astype(int)].to_numpy()
     x = atoms["x"].to_numpy()
     y = atoms["y"].to_numpy()
-    dx = x[i] - x[j]
-    dx -= Lx * np.round(dx / Lx)
+    dx = minimum_image(x[i] - x[j], Lx)
     dy = y[i] - y[j]
     r = np.hypot(dx, dy)
-    F = pairs["c_pl[2]"].to_numpy()
+    F = pairs["force"].to_numpy()
     fx, fy = F * dx / r, F * dy / r  # force on i from j (repulsion pushes i away from j)
     S = {k: np.zeros(len(atoms)) for k in ("xx", "yy", "xy")}
     for k, w in (("xx", 0.5 * dx * fx), ("yy", 0.5 * dy * fy), ("xy", 0.5 * dx * fy)):
         np.add.at(S[k], i, -w)
         np.add.at(S[k], j, -w)
-    R = atoms["v_radius"].to_numpy()
+    R = atoms["radius"].to_numpy()
     grain = atoms["type"].to_numpy() != 3
     F_wall = np.where(grain, K_rep * np.clip(R - y, 0.0, None), 0.0)
     S["yy"] -= F_wall * y

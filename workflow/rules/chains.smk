@@ -11,6 +11,6 @@ rule chains:
         "../envs/analysis.yaml"
     params:
         code=code_fingerprint("chains"),
-        analysis=analysis,
+        analysis=chains_analysis,
     script:
         "../scripts/chains.py"

@@ -1,4 +1,5 @@
 # Helpers shared by all rules: config validation, the case list, per-case params.
+import forcechains.build as build
 import forcechains.config as fcc
 from forcechains.params import case_name
 from forcechains.provenance import code_fingerprint
@@ -40,28 +41,28 @@ def cfg(wildcards):
 
 def packing_params(wildcards):
     """Everything the initial packing depends on (system, D_size, seed)."""
-    return fcc.canonical(
-        {
-            "system": cfg(wildcards)["system"],
-            "D_size": float(wildcards.D_size),
-            "seed": int(wildcards.seed),
-        }
-    )
+    return build.packing_params(cfg(wildcards), case_of(wildcards))
 
 
 def simulate_params(wildcards):
     """Everything a compression run depends on, and nothing else: delta_cohesion only
     for cohesive cases, so editing it re-runs exactly those."""
-    c = case_of(wildcards)
-    conf = cfg(wildcards)
-    return fcc.canonical(
-        {
-            "case": {"D_size": c.D_size, "D_cohesion": c.D_cohesion, "seed": c.seed},
-            "system": conf["system"],
-            "physics": fcc.case_physics(conf, c.D_cohesion),
-            "protocol": conf["protocol"],
-        }
-    )
+    return build.simulate_params(cfg(wildcards), case_of(wildcards))
+
+
+def simulate_cores(wildcards):
+    """Cores of one LAMMPS run of the job's variant (MPI ranks x OpenMP threads)."""
+    return build.execution(cfg(wildcards)).cores
+
+
+def simulate_tasks(wildcards):
+    """MPI ranks of one LAMMPS run of the job's variant."""
+    return build.execution(cfg(wildcards)).tasks
+
+
+def simulate_omp_threads(wildcards):
+    """OpenMP threads per rank of the job's variant."""
+    return build.execution(cfg(wildcards)).omp_threads
 
 
 def checkpoint_dir(wildcards):
@@ -72,18 +73,22 @@ def checkpoint_dir(wildcards):
 
 def case_attrs(wildcards):
     """Attributes stored in state.nc: case, physics and protocol values."""
-    c = case_of(wildcards)
-    conf = cfg(wildcards)
-    attrs = {"D_size": c.D_size, "D_cohesion": c.D_cohesion, "seed": c.seed}
-    attrs.update(conf["physics"])
-    attrs.update({f"protocol_{k}": v for k, v in conf["protocol"].items()})
-    attrs.update({f"system_{k}": v for k, v in conf["system"].items()})
-    return fcc.canonical(attrs)
+    return build.case_attrs(cfg(wildcards), case_of(wildcards))
 
 
-def analysis(wildcards):
-    """The analysis settings of the job's variant."""
-    return fcc.canonical(cfg(wildcards)["analysis"])
+def extract_analysis(wildcards):
+    """The analysis settings extract reads (stress_tol)."""
+    return build.analysis_params(cfg(wildcards), "extract")
+
+
+def chains_analysis(wildcards):
+    """The analysis settings the force-chain step reads."""
+    return build.analysis_params(cfg(wildcards), "chains")
+
+
+def rdf_analysis(wildcards):
+    """The analysis settings g(r) reads."""
+    return build.analysis_params(cfg(wildcards), "rdf")
 
 
 def variant_case_files(wildcards):
@@ -100,7 +105,7 @@ def variant_case_files(wildcards):
 
 
 def variant_hash(wildcards):
-    return fcc.config_hash(cfg(wildcards))
+    return build.results_hash(cfg(wildcards))
 
 
 def sweep_sizes(name):
@@ -136,24 +141,105 @@ RDF_SIZES = [
     d for d in sweep_sizes("disorder") if d in (0.0, 0.005, 0.01, 0.05, 0.1, 1.0)
 ] or sweep_sizes("disorder")
 
-FIGURE_STEMS = [
-    "fig2_1_contact_law",
-    "fig4_1_nf_vs_disorder",
-    "fig4_2_rdf",
-    "fig4_3_nf_vs_cohesion",
-]
+
+def case_file(D_size, D_cohesion, seed, file):
+    return f"results/cases/{case_name(D_size, D_cohesion, seed)}/{file}"
+
+
+# The paper's figures, one row each: what the figure rule reads (named inputs), the
+# settings it passes (params), its report category and its labels in the report.
+# A figure whose cases the sweep lacks is left out.
+FIGURE_TABLE = {
+    "fig2_1_contact_law": dict(
+        label="Fig. 2.1b",
+        shows="the contact law",
+        inputs={},
+        params={"delta_cohesion": config["physics"]["delta_cohesion"]},
+    ),
+    "fig4_1_nf_vs_disorder": dict(
+        label="Fig. 4.1",
+        shows="N_F against D_size",
+        inputs={"dataset": "results/forcechains.nc"},
+        params={},
+    ),
+    "fig4_2_rdf": dict(
+        label="Fig. 4.2",
+        shows="g(r) per D_size",
+        inputs={"dataset": "results/forcechains.nc"},
+        params={"D_sizes": RDF_SIZES},
+    ),
+    "fig4_3_nf_vs_cohesion": dict(
+        label="Fig. 4.3",
+        shows="N_F against D_cohesion",
+        inputs={"dataset": "results/forcechains.nc"},
+        params={"D_sizes": COHESION_SIZES},
+    ),
+}
 if PICTURE_SIZES:
-    FIGURE_STEMS += [
-        "fig2_2_initial_packings",
-        "fig2_3_stress_maps",
-        "fig2_4_network",
-        "fig_nf_vs_order",
-    ]
+    FIGURE_TABLE["fig2_2_initial_packings"] = dict(
+        label="Fig. 2.2",
+        shows="initial packings",
+        inputs={
+            "data": [
+                case_file(d, 0.0, SEEDS[0], "initial.data") for d in PICTURE_SIZES
+            ],
+            "meta": [
+                case_file(d, 0.0, SEEDS[0], "packing.json") for d in PICTURE_SIZES
+            ],
+        },
+        params={"D_sizes": PICTURE_SIZES},
+    )
+    FIGURE_TABLE["fig2_3_stress_maps"] = dict(
+        label="Fig. 2.3",
+        shows="stress maps",
+        inputs={"states": [state_file(d, 0.0, SEEDS[0]) for d in PICTURE_SIZES]},
+        params={"pressure": config["physics"]["pressure"]},
+    )
+    FIGURE_TABLE["fig2_4_network"] = dict(
+        label="Fig. 2.4",
+        shows="force-chain network",
+        inputs={
+            "states": [state_file(NETWORK_SIZE, 0.0, SEEDS[0])],
+            "graph": [case_file(NETWORK_SIZE, 0.0, SEEDS[0], "chains.graphml")],
+        },
+        params={},
+    )
+    FIGURE_TABLE["fig_nf_vs_order"] = dict(
+        label="beyond the paper",
+        shows="N_F against packing order",
+        category="Packing order",
+        inputs={"dataset": "results/forcechains.nc"},
+        params={},
+    )
 if CDF_SIZES:
-    FIGURE_STEMS += ["fig4_4_stress_cdf"]
+    FIGURE_TABLE["fig4_4_stress_cdf"] = dict(
+        label="Fig. 4.4",
+        shows="stress distributions",
+        inputs={
+            "states": [state_file(c.D_size, c.D_cohesion, c.seed) for c in CDF_CASES]
+        },
+        params={"n_seeds": len(SEEDS)},
+    )
 FIGURES = expand(
-    "results/figures/{stem}.{ext}", stem=sorted(FIGURE_STEMS), ext=["png", "pdf"]
+    "results/figures/{stem}.{ext}", stem=sorted(FIGURE_TABLE), ext=["png", "pdf"]
 )
+
+
+def figure_inputs(wildcards):
+    return FIGURE_TABLE[wildcards.figure]["inputs"]
+
+
+def figure_params(wildcards):
+    return FIGURE_TABLE[wildcards.figure]["params"]
+
+
+def figure_category(wildcards):
+    return FIGURE_TABLE[wildcards.figure].get("category", "Paper figures")
+
+
+def figure_labels(wildcards):
+    row = FIGURE_TABLE[wildcards.figure]
+    return {"figure": row["label"], "shows": row["shows"]}
 
 
 def benchmark_case_files(kind):

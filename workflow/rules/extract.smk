@@ -14,6 +14,6 @@ rule extract:
     params:
         code=code_fingerprint("extract"),
         attrs=case_attrs,
-        analysis=analysis,
+        analysis=extract_analysis,
     script:
         "../scripts/extract.py"

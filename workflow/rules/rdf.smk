@@ -10,6 +10,6 @@ rule rdf:
         "../envs/analysis.yaml"
     params:
         code=code_fingerprint("rdf"),
-        analysis=analysis,
+        analysis=rdf_analysis,
     script:
         "../scripts/rdf.py"

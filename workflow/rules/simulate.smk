@@ -12,10 +12,13 @@ rule simulate:
         log=f"logs/simulate/{CASE_LOG}.log",
     conda:
         "../envs/lammps.yaml"
-    threads: config["protocol"]["tasks"] * config["protocol"]["omp_threads"]
+    threads: simulate_cores
     resources:
-        # MPI ranks run inside one SLURM task on one node (MPICH's mpiexec in the script)
-        cpus_per_task=config["protocol"]["tasks"] * config["protocol"]["omp_threads"],
+        # MPI ranks run inside one SLURM task on one node (MPICH's mpiexec in the script);
+        # execution settings are resources, not params: changing them re-runs nothing
+        cpus_per_task=simulate_cores,
+        tasks=simulate_tasks,
+        omp_threads=simulate_omp_threads,
         runtime=720,
         mem_mb=2000,
     params:

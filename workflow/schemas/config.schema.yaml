@@ -5,6 +5,7 @@ additionalProperties: false
 required: [system, physics, protocol, sweeps, seeds]
 properties:
   system:
+    description: "the lattice (sites_per_row x rows discs, box width sites_per_row x a) and the indenter"
     type: object
     additionalProperties: false
     required: [sites_per_row, rows, fraction_A]
@@ -17,6 +18,7 @@ properties:
       indenter_spacing: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 0.1,
                          description: "spacing of the point-row indenter's particles (indenter points; at most 0.1)"}
   physics:
+    description: "material and load, reduced units: K_rep in force per length, pressure in force per unit width"
     type: object
     additionalProperties: false
     required: [K_rep, pressure, delta_cohesion]
@@ -26,7 +28,9 @@ properties:
       delta_cohesion: {type: number, minimum: 0.001, maximum: 0.5,
                        description: cohesive range as a fraction of r_rep (assumption 0.01)}
   protocol:
-    description: "a mapping of these settings, or the name of a preset (forcechains.presets.PRESETS: paper, fast)"
+    description: >-
+      a mapping of these settings; or the name of a preset (forcechains.presets.PRESETS: paper,
+      fast); or a mapping with `preset: <name>` and settings that override the preset's
     type: object
     additionalProperties: false
     required: [timestep, damping, ke_threshold, max_steps]
@@ -42,7 +46,6 @@ properties:
       thermo_every: {type: integer, minimum: 1, default: 1000, description: steps between thermo lines}
       thermostat: {enum: [langevin, viscous], default: langevin,
                    description: "langevin at T = 0, or viscous: the same drag m/damping without random numbers"}
-      tasks: {type: integer, minimum: 1, default: 1, description: MPI ranks per LAMMPS run}
       checkpoint_every: {type: integer, minimum: 0, default: 100000,
                          description: "steps between LAMMPS restart files (0 = none); a rerun resumes from the last"}
       method: {enum: [damped, fire, hybrid, fire_damped], default: damped,
@@ -58,9 +61,17 @@ properties:
       fire_tmax: {type: number, minimum: 1, maximum: 50, default: 10.0,
                   description: "FIRE's largest step as a multiple of timestep (LAMMPS min_modify tmax)"}
       skin: {type: number, exclusiveMinimum: 0, maximum: 2, default: 0.3, description: neighbour-list skin (d)}
+  execution:
+    description: "how a LAMMPS run uses the cores (read per variant); changing it re-runs nothing"
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      tasks: {type: integer, minimum: 1, default: 1, description: MPI ranks per LAMMPS run}
       omp_threads: {type: integer, minimum: 1, default: 1,
                     description: "OpenMP threads per MPI rank (LAMMPS -sf omp); 1 = plain styles"}
   analysis:
+    description: "how the force chains, g(r) and the checks of a state are computed; editing these re-runs only the analysis steps that read them"
     type: object
     additionalProperties: false
     default: {}
@@ -75,6 +86,7 @@ properties:
       rdf_r_max: {type: number, exclusiveMinimum: 0, default: 5.0, description: largest r of g(r)}
       rdf_dr: {type: number, exclusiveMinimum: 0, default: 0.02, description: bin width of g(r)}
   sweeps:
+    description: "named grids of (D_size, D_cohesion); D_size in [0, 1] (paper eq. 2.2), D_cohesion = K_att / K_rep in [0, 1]"
     type: object
     minProperties: 1
     additionalProperties:
@@ -93,6 +105,7 @@ properties:
           uniqueItems: true
           items: {type: number, minimum: 0, maximum: 1}
   seeds:
+    description: "random seeds of the A/B assignment; every grid point runs once per seed"
     type: array
     minItems: 1
     uniqueItems: true
@@ -111,6 +124,7 @@ properties:
         system: {type: object}
         physics: {type: object}
         protocol: {type: [object, string], description: "overrides, or the name of a preset (paper)"}
+        execution: {type: object}
         analysis: {type: object}
   benchmark:
     description: "Optional, with variants: compare every variant with this one (speed against error)"
@@ -121,6 +135,7 @@ properties:
       reference: {type: string, description: name of the variant that is the reference}
       twin: {type: string, description: "optional: the reference's round-off twin (raises the noise floor to its error)"}
   study:
+    description: "with variants: the name of the combined dataset and figure, and the figure's x axis"
     type: object
     additionalProperties: false
     required: [name, x]

@@ -1,22 +1,19 @@
 """Snakemake adapter: LAMMPS compression of one case."""
 
+from forcechains.build import from_simulate_params
 from forcechains.engine import SimulationError
 from forcechains.logs import log_to
-from forcechains.params import Case, Physics, System
-from forcechains.protocol import Protocol
+from forcechains.protocol import Execution
 from forcechains.runner import simulate
 
 log = log_to(snakemake.log.log)
-s = snakemake.params.sim
-protocol = dict(s["protocol"])
-tasks = protocol.pop("tasks", 1)
-physics = {"delta_cohesion": Physics().delta_cohesion, **s["physics"]}
-case = Case(**s["case"])
+system, physics, protocol, case = from_simulate_params(snakemake.params.sim)
+execution = Execution(tasks=snakemake.resources.tasks, omp_threads=snakemake.resources.omp_threads)
 try:
     run = simulate(
-        System(**s["system"]),
-        Physics(**physics),
-        Protocol(**protocol),
+        system,
+        physics,
+        protocol,
         case,
         snakemake.input.data,
         atoms_dump=snakemake.output.atoms,
@@ -24,7 +21,7 @@ try:
         run_file=snakemake.output.run,
         input_file=snakemake.output.lmp,
         log_file=snakemake.log.lammps,
-        tasks=tasks,
+        execution=execution,
         checkpoint_dir=snakemake.params.checkpoints,
         on_failure="record",
         lattice_shortcut=True,  # the perfect lattice: equilibrium by symmetry, no dynamics
@@ -32,15 +29,15 @@ try:
 except SimulationError as err:
     log.error("%s", err)
     raise
-if run["failed"]:
-    log.error("%s failed and is recorded as failed: %s", case.name, run["reason"])
+if run.failed:
+    log.error("%s failed and is recorded as failed: %s", case.name, run.reason)
 log.info(
     "%s: %d steps, %.1f s, converged criterion=%s, lattice short-circuit=%s",
     case.name,
-    run["steps"],
-    run["wall_seconds"],
-    run["done"],
-    run.get("shortcut", 0),
+    run.steps,
+    run.wall_seconds,
+    run.done,
+    run.shortcut,
 )
-if not run["done"]:
-    log.warning("%s did not reach equilibrium in %d steps: flagged not converged", case.name, run["steps"])
+if not run.done:
+    log.warning("%s did not reach equilibrium in %d steps: flagged not converged", case.name, run.steps)

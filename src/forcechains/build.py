@@ -1,0 +1,148 @@
+"""The parameter objects of a case, each built from a validated config by one function.
+
+Defaults live in the schema only (``workflow/schemas/config.schema.yaml``): a config is
+validated (which fills them in) before anything here reads it. The Snakemake rules
+(``workflow/rules/common.smk``), the benchmarks and the tests all build their
+``System``/``Physics``/``Protocol``/``Execution`` and the rule params through these
+functions. Each rule param holds only what its step reads, so an edit re-runs exactly
+the steps it affects.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from . import config as fcc
+from .params import Case, Physics, System
+from .protocol import Execution, Protocol
+
+#: The repository the package is installed from (editable install: ``pip install -e .``).
+ROOT = Path(__file__).resolve().parents[2]
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+DEFAULT_CONFIG = ROOT / "config" / "config.yaml"
+
+#: The analysis keys each per-case analysis step reads; its rule receives only these.
+ANALYSIS_KEYS: dict[str, tuple[str, ...]] = {
+    "extract": ("stress_tol",),
+    "chains": ("min_chain_size", "tie_tol", "edge_mean"),
+    "rdf": ("rdf_r_max", "rdf_dr"),
+}
+
+
+def validated(config: dict) -> dict:
+    """A validated copy of ``config`` with the schema's defaults filled in."""
+    return fcc.validate(fcc.deep_merge({}, config), SCHEMA)
+
+
+def load(path: str | Path) -> dict:
+    """The validated config of a YAML file."""
+    return validated(yaml.safe_load(Path(path).read_text()))
+
+
+def default_config(**sections: dict | str) -> dict:
+    """The default sweep's config (``config/config.yaml``) with overrides, validated.
+    ``system``, ``physics``, ``analysis``, ``execution`` are merged key by key; ``protocol``
+    replaces the protocol whole (settings, a preset's name, or ``{preset: name, ...}``),
+    the schema filling what it leaves out. For tests, benchmarks and scripts."""
+    base = yaml.safe_load(DEFAULT_CONFIG.read_text())
+    if "protocol" in sections:
+        base["protocol"] = sections.pop("protocol")
+    fcc.expand_preset(base)
+    return validated(fcc.deep_merge(base, sections))
+
+
+def system_of(sites_per_row: int, rows: int, **settings) -> System:
+    """``System`` of the given size, the rest from the default config and the schema."""
+    return system(default_config(system={"sites_per_row": sites_per_row, "rows": rows, **settings}))
+
+
+def physics_of(**settings) -> Physics:
+    """``Physics`` of the default config with ``settings`` on top (delta_cohesion kept)."""
+    return physics(default_config(physics=settings))
+
+
+def protocol_of(settings: dict | str) -> Protocol:
+    """``Protocol`` of ``settings`` (or a preset's name), the rest from the schema."""
+    return protocol(default_config(protocol=settings))
+
+
+def system(config: dict) -> System:
+    """The lattice and indenter of a validated config."""
+    return System(**config["system"])
+
+
+def case_physics(config: dict, D_cohesion: float) -> dict:
+    """The physics values a case depends on: ``delta_cohesion`` only where D_cohesion > 0
+    (``None`` otherwise), so editing it re-runs only cohesive cases."""
+    phys = dict(config["physics"])
+    if D_cohesion == 0.0:
+        phys["delta_cohesion"] = None
+    return phys
+
+
+def physics(config: dict, D_cohesion: float | None = None) -> Physics:
+    """The physics of one case of a validated config (see ``case_physics``); without a
+    D_cohesion, the config's physics whole (for any case)."""
+    if D_cohesion is None:
+        return Physics(**config["physics"])
+    return Physics(**case_physics(config, D_cohesion))
+
+
+def protocol(config: dict) -> Protocol:
+    """The equilibration protocol of a validated config."""
+    return Protocol(**config["protocol"])
+
+
+def execution(config: dict) -> Execution:
+    """MPI ranks and OpenMP threads of a validated config's LAMMPS runs."""
+    return Execution(**config["execution"])
+
+
+def packing_params(config: dict, case: Case) -> dict:
+    """Everything the initial packing depends on (system, D_size, seed)."""
+    return fcc.canonical({"system": config["system"], "D_size": case.D_size, "seed": case.seed})
+
+
+def simulate_params(config: dict, case: Case) -> dict:
+    """Everything a compression run depends on, and nothing else."""
+    return fcc.canonical(
+        {
+            "case": {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed},
+            "system": config["system"],
+            "physics": case_physics(config, case.D_cohesion),
+            "protocol": config["protocol"],
+        }
+    )
+
+
+def from_simulate_params(params: dict) -> tuple[System, Physics, Protocol, Case]:
+    """The objects ``simulate_params`` describes (what the simulate job runs)."""
+    return (
+        System(**params["system"]),
+        Physics(**params["physics"]),
+        Protocol(**params["protocol"]),
+        Case(**params["case"]),
+    )
+
+
+def case_attrs(config: dict, case: Case) -> dict:
+    """Attributes a case's ``state.nc`` records: the case, its physics, protocol and system
+    (the simulate params, flattened; ``delta_cohesion`` absent where it does not apply)."""
+    attrs: dict = {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed}
+    attrs.update({k: v for k, v in case_physics(config, case.D_cohesion).items() if v is not None})
+    attrs.update({f"protocol_{k}": v for k, v in config["protocol"].items()})
+    attrs.update({f"system_{k}": v for k, v in config["system"].items()})
+    return fcc.canonical(attrs)
+
+
+def analysis_params(config: dict, step: str) -> dict:
+    """The analysis settings ``step`` (extract, chains, rdf) reads, and no others."""
+    return fcc.canonical({k: config["analysis"][k] for k in ANALYSIS_KEYS[step]})
+
+
+def results_hash(config: dict) -> str:
+    """Hash of what a sweep's results depend on: the validated config without its
+    ``execution`` block (ranks and threads change round-off, not the model)."""
+    return fcc.config_hash({k: v for k, v in config.items() if k != "execution"})
