@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper benchmark indenter docs test lint dry-run clean
+.PHONY: setup run paper benchmark indenter docs reference mutations test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -36,6 +36,16 @@ docs: $(STAMP)
 	$(BIN)/python -m forcechains.summary default
 	$(BIN)/python -m forcechains.summary indenter
 	$(BIN)/python -m forcechains.summary size
+
+# the references generated from the code: config keys from the schema, the test table from
+# the tests' docstrings (tests check both are current)
+reference: $(STAMP)
+	$(BIN)/python -m forcechains.schema_doc > config/README.md
+	$(BIN)/python tests/suite_table.py > docs/tests.md
+
+# deliberate bugs, one at a time: which tests catch which (docs/mutations.md; ~15 min)
+mutations: $(STAMP)
+	$(BIN)/python tests/mutation_check.py
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

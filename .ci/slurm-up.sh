@@ -47,3 +47,6 @@ for _ in $(seq 1 60); do
 done
 sinfo -h -o %T | grep -qE "idle|mixed|alloc" || { echo "SLURM did not come up" >&2; tail -20 /var/log/slurm/*.log >&2; exit 1; }
 echo "SLURM $(slurmctld -V | cut -d' ' -f2) up: partition local on ${host}"
+# The mark that a cluster was started here: from now on the SLURM test fails, rather than
+# skips, when the cluster is not reachable (removed by slurm-down.sh).
+touch /run/forcechains-slurm-up

@@ -30,14 +30,7 @@ def loop_seconds(log: Path) -> float:
 def run_input(work: Path, text: str, execution: Execution = SERIAL) -> float:
     """Run the LAMMPS input ``text`` in ``work`` (which holds its data file); its loop time."""
     (work / "in.lmp").write_text(text)
-    engine.run(
-        "in.lmp",
-        "log.lammps",
-        cwd=work,
-        tasks=execution.tasks,
-        threads=execution.omp_threads,
-        label="benchmark",
-    )
+    engine.run("in.lmp", "log.lammps", cwd=work, execution=execution, label="benchmark")
     return loop_seconds(work / "log.lammps")
 
 

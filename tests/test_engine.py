@@ -1,14 +1,17 @@
 """Real LAMMPS runs on small systems: equilibrium checks, flags and failures."""
 
 import math
+import shutil
 
 import numpy as np
 import pytest
 
+from forcechains import engine
 from forcechains.build import physics_of, system_of
 from forcechains.chains import force_chains
 from forcechains.engine import SimulationError
 from forcechains.params import Case
+from forcechains.readers import read_summary
 from forcechains.runner import simulate_in
 from forcechains.steps import extract
 from tests.conftest import protocol
@@ -71,11 +74,27 @@ def test_not_converged_is_flagged(tmp_path):
     assert "not met in 2000 steps" in ds.attrs["not_converged_reason"]
 
 
-def test_start_cannot_pass_for_equilibrium(tmp_path):
-    """The motionless start has KE = 0 < threshold, but the wall carries nothing yet:
-    the force-balance part of the criterion keeps the run going."""
-    run, _ = run_case(tmp_path, Case(0.1, 0.0, 1), check_every=1, max_steps=50)
-    assert run.done == 0
+@pytest.mark.parametrize("stop, threshold", [("ke", "ke_threshold"), ("force", "force_tol")])
+def test_the_balance_clause_keeps_an_unbalanced_state_running(tmp_path, stop, threshold):
+    """The stop is "criterion AND both balances". With the criterion's own threshold out of
+    the way (1e3: true at every check, KE and contact residual alike), the run must still
+    go on until the wall and the indenter balance the load; the same LAMMPS input with the
+    balance clause deleted stops at the first check (step 50), the wall far from balance.
+    Either arm alone would prove nothing."""
+    settings = {"stop": stop, threshold: 1e3, "check_every": 50}
+    run, _ = run_case(tmp_path / "with", Case(0.1, 0.0, 1), **settings)
+    assert run.done == 1 and run.steps > 50
+    assert max(run.wall_residual, run.indenter_residual) < 1e-4
+    text = (tmp_path / "with" / "in.lmp").read_text()
+    assert text.count("&&v_balanced") == 1
+    bare = tmp_path / "without"
+    bare.mkdir()
+    shutil.copy(tmp_path / "with" / "in.data", bare / "in.data")
+    (bare / "in.lmp").write_text(text.replace("&&v_balanced", ""))
+    engine.run("in.lmp", "log.lammps", cwd=bare, label="no balance clause")
+    summary = read_summary(bare / "summary.json")
+    assert summary["steps"] == 50 and summary["done"] == 1
+    assert summary["wall_residual"] > 0.1
 
 
 def test_unstable_timestep_fails_clearly(tmp_path):
@@ -105,8 +124,6 @@ def test_viscous_equals_langevin_at_zero_temperature(tmp_path):
 
 def test_lammps_error_in_the_log_names_the_case_and_the_line(tmp_path):
     """An input LAMMPS rejects: SimulationError carries LAMMPS' ERROR line."""
-    from forcechains import engine
-
     (tmp_path / "bad.lmp").write_text("units lj\nfix oops all nonsense_style 1\n")
     with pytest.raises(SimulationError, match=r"case demo: ERROR.*(nonsense_style|Unrecognized)"):
         engine.run("bad.lmp", "log.lammps", cwd=tmp_path, label="demo")

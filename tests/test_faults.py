@@ -111,6 +111,8 @@ def test_raising_max_steps_resumes_from_the_checkpoint(tmp_path):
 
 
 def test_checkpoint_of_other_parameters_is_not_resumed(tmp_path):
+    """A checkpoint resumes only the run it belongs to: after a timestep change (other
+    dynamics) the rerun starts from step 0 and converges on its own."""
     case = Case(0.1, 0.0, 1)
     run(tmp_path, case, max_steps=10_000, checkpoint_every=5_000)
     again = run(tmp_path, case, checkpoint_every=5_000, timestep=4e-4)  # different physics of time

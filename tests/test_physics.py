@@ -18,7 +18,7 @@ def branch_separations(Ri, Rj, delta):
     r_rep, r_mid, r_cut = distances(Ri, Rj, delta)
     inner = [r_rep * f for f in (0.98, 0.995, 0.9999)]
     well = list(np.linspace(r_rep, r_cut, 9)[1:-1])
-    near = [r_rep + 1e-7, r_mid - 1e-7, r_mid + 1e-7, r_cut - 1e-7]
+    near = [r_rep - 1e-7, r_rep + 1e-7, r_mid - 1e-7, r_mid + 1e-7, r_cut - 1e-7]
     outside = [r_cut + 1e-7, r_cut * 1.02]
     return inner + well + near + outside
 
@@ -263,22 +263,21 @@ def test_criterion_is_not_fooled_by_start_or_turning_points(tmp_path):
     """Nearly undamped compression of the perfect lattice (damping time 1000), thermo
     every step. (1) At the motionless start KE = 0, but the wall carries nothing: wall
     residual 1. (2) At each turning point of the oscillation KE falls below 3 % of its
-    peak, but the wall and indenter are far from balance (residual > 0.1, against
-    balance_tol = 1e-4), so KE AND balance stays false. A KE-only test with a threshold
-    relative to the peak would have stopped there."""
-    run, _ = run_case(
-        tmp_path,
-        Case(0.0, 0.0, 1),
-        damping=1e3,
-        max_steps=6000,
-        thermo_every=1,
-        check_every=1,
-    )
+    peak, while the wall and indenter are far from balance (residual > 0.1). (3) Then the
+    same run with the KE threshold set to 3 % of that peak, so that KE alone would stop at
+    the first deep turning point: it runs past it, because the balances are off there."""
+    settings = dict(damping=1e3, max_steps=6000, thermo_every=1, check_every=1)
+    run, _ = run_case(tmp_path / "probe", Case(0.0, 0.0, 1), **settings)
     assert run.done == 0
-    th = read_thermo(tmp_path / "log.lammps")
+    th = read_thermo(tmp_path / "probe" / "log.lammps")
     ke, wall, ind = (th[c].to_numpy() for c in ("v_ke_pp", "v_wall_res", "v_ind_res"))
     assert ke[0] == 0.0 and wall[0] == 1.0
     turning = np.flatnonzero((ke[1:-1] < ke[:-2]) & (ke[1:-1] <= ke[2:])) + 1
     deep = turning[ke[turning] < 0.03 * ke.max()]
     assert len(deep) >= 3
     assert np.all(np.maximum(wall[deep], ind[deep]) > 0.1)
+    first_deep = int(th["Step"].to_numpy()[deep[0]])
+    run2, _ = run_case(tmp_path / "threshold", Case(0.0, 0.0, 1), ke_threshold=0.03 * ke.max(), **settings)
+    assert run2.steps > first_deep
+    if run2.done:  # it may stop later, where KE is low AND both balances hold
+        assert max(run2.wall_residual, run2.indenter_residual) < 1e-4

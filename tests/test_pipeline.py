@@ -62,6 +62,10 @@ def workdir(tmp_path_factory):
 
 
 def test_dataset(workdir):
+    """The tiny sweep end to end: the dataset has the grid with NaN and converged = -1 where
+    no case ran, N_F = 0 for the perfect lattice and in (0, 1) otherwise, every variable
+    described, LAMMPS' version; every figure as PNG and PDF with provenance; per-case
+    provenance attributes; the claims table; the LAMMPS log kept."""
     with xr.open_dataset(workdir / "results" / "forcechains.nc") as ds:
         assert set(ds["D_size"].values) == {0.0, 1.0}
         assert set(ds["D_cohesion"].values) == {0.0, 0.5}
@@ -109,11 +113,13 @@ def test_dataset(workdir):
 
 
 def test_nothing_to_do_after_a_run(workdir):
+    """A finished sweep run again schedules no job."""
     out = smk(workdir, "-n", "--configfile", "tiny.yaml").stdout
     assert "Nothing to be done" in out
 
 
 def test_adding_a_value_runs_only_new_cases(workdir):
+    """A D_size added to a sweep schedules exactly its own packing and compression."""
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
     cfg["sweeps"]["disorder"]["D_size"].append(0.1)
     (workdir / "more.yaml").write_text(yaml.safe_dump(cfg))
@@ -122,6 +128,8 @@ def test_adding_a_value_runs_only_new_cases(workdir):
 
 
 def test_editing_delta_cohesion_reruns_only_cohesive_cases(workdir):
+    """delta_cohesion is a parameter of cohesive cases only: editing it re-runs exactly
+    the one cohesive case, no packing."""
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
     cfg["physics"]["delta_cohesion"] = 0.02
     (workdir / "delta.yaml").write_text(yaml.safe_dump(cfg))
@@ -166,6 +174,7 @@ def test_an_execution_edit_reruns_nothing(workdir):
 
 
 def test_editing_the_timestep_reruns_every_case(workdir):
+    """A protocol edit re-runs every compression, never a packing."""
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
     cfg["protocol"]["timestep"] = 4.0e-4
     (workdir / "dt.yaml").write_text(yaml.safe_dump(cfg))
@@ -209,6 +218,7 @@ def test_bad_config_stops_before_any_job(workdir, tmp_path, section, key, value,
 
 
 def test_report_bundles_figures_and_claims(workdir):
+    """`snakemake --report` bundles the figures (with their captions) and the claims."""
     smk(workdir, "--configfile", "tiny.yaml", "--report", "report.html")
     html = (workdir / "report.html").read_text(errors="replace")
     assert "fig4_1_nf_vs_disorder.png" in html and "claims.md" in html
@@ -285,17 +295,28 @@ def test_killed_sweep_finishes_on_rerun_with_the_same_dataset(workdir, tmp_path,
         stderr=subprocess.DEVNULL,
     )
     deadline = time.time() + 120
-    while time.time() < deadline and not list(wd.glob("results/cases/*/.simulate-*")):
+    running = "results/cases/Dsize1.0_*/.simulate-*"  # a case with dynamics (D_size 0 has none)
+    while time.time() < deadline and not list(wd.glob(running)):
         time.sleep(0.05)
+    assert list(wd.glob(running)), "no compression started within 120 s"
     time.sleep(0.5)
     os.killpg(proc.pid, getattr(signal, sig))
     proc.wait(timeout=60)
+    # something was interrupted: a compression's scratch directory is left behind, and its
+    # case has no run record; no case output looks complete without one
+    left = list(wd.glob(running))
+    assert left, "the kill came after the compressions had finished: nothing was interrupted"
+    assert not (left[0].parent / "run.json").exists()
+    assert not (wd / "results" / "forcechains.nc").exists()
     for case in (wd / "results" / "cases").iterdir():
         if (case / "run.json").exists():
             continue  # finished before the kill
         assert not (case / "state.nc").exists() and not (case / "atoms.dump").exists()
     smk(wd, "--unlock", "--configfile", "tiny.yaml")
-    smk(wd, "--configfile", "tiny.yaml")
+    rerun = smk(wd, "--configfile", "tiny.yaml")
+    counts = job_counts(rerun.stdout + rerun.stderr)
+    assert counts["simulate"] >= 1  # the interrupted case ran again
+    assert not list(wd.glob("results/cases/*/.simulate-*"))  # its stale scratch is gone
     local = workdir / "results" / "forcechains.nc"
     assert_same_dataset(
         local,
@@ -304,15 +325,27 @@ def test_killed_sweep_finishes_on_rerun_with_the_same_dataset(workdir, tmp_path,
     )
 
 
+#: Written by .ci/slurm-up.sh (which CI runs), removed by .ci/slurm-down.sh.
+SLURM_MARK = Path("/run/forcechains-slurm-up")
+
+
+def slurm_reachable() -> bool:
+    """Whether ``sinfo`` reaches a SLURM controller with a usable node."""
+    if shutil.which("sinfo") is None:
+        return False
+    proc = subprocess.run(["sinfo", "-h", "-o", "%T"], capture_output=True, text=True)
+    return proc.returncode == 0 and any(s in proc.stdout for s in ("idle", "mixed", "alloc"))
+
+
 @pytest.mark.slurm
 def test_slurm_profile_reproduces_the_local_dataset(workdir, tmp_path):
     """The tiny sweep submitted through workflow/profiles/slurm to a real SLURM cluster
     (.ci/slurm-up.sh; CI brings it up) gives the local --cores 2 dataset, bitwise."""
     import os
 
-    if shutil.which("sinfo") is None or subprocess.run(["sinfo"], capture_output=True).returncode != 0:
-        if os.environ.get("CI"):
-            pytest.fail("CI must run the SLURM test: start the cluster with .ci/slurm-up.sh")
+    if not slurm_reachable():
+        if SLURM_MARK.exists() or os.environ.get("CI"):
+            pytest.fail(f"a SLURM cluster was started here ({SLURM_MARK}) but sinfo cannot reach it")
         pytest.skip("no SLURM cluster here (run .ci/slurm-up.sh as root)")
     wd = copy_workflow(tmp_path / "slurm")
     proc = subprocess.run(

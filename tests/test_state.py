@@ -65,14 +65,37 @@ def test_engine_force_is_the_law(state):
     assert (f < 0).any(), "cohesive fixture should have attractive pairs"
 
 
-def test_grains_in_static_balance(state, fixtures):
-    """Net force on every grain (pairs + wall + indenter) is small against its contact
-    forces: Newton's first law at equilibrium."""
-    run = RunRecord.read(fixtures / "small_run.json")
-    assert run.wall_residual < 1e-4 and run.indenter_residual < 1e-4
-    assert (
-        abs(state.attrs["wall_reaction"] - state.attrs["indenter_load"]) < 1e-4 * state.attrs["indenter_load"]
-    )
+def test_every_grain_in_static_balance(fixtures):
+    """Newton's first law, grain by grain: the net force on every grain, summed from the
+    pair list LAMMPS wrote (grain and point-indenter pairs, F along the minimum-image
+    centre line, repulsion positive) and the bottom wall's contact K_rep (R - y)+ recomputed
+    from the position, is below 1e-4 P a (the KE stop leaves about 2e-5 P a here); and the
+    recomputed wall reaction, summed over grains, is the load P L_x."""
+    import json
+
+    from forcechains.periodic import minimum_image
+    from forcechains.readers import read_atoms, read_pairs
+
+    _, atoms = read_atoms(fixtures / "small_atoms.dump")
+    _, pairs = read_pairs(fixtures / "small_pairs.dump")
+    meta = json.loads((fixtures / "small_packing.json").read_text())
+    index = {int(i): k for k, i in enumerate(atoms["id"])}
+    i, j = pairs["i"].map(index).to_numpy(), pairs["j"].map(index).to_numpy()
+    x, y, R = (atoms[c].to_numpy() for c in ("x", "y", "radius"))
+    dx, dy = minimum_image(x[i] - x[j], meta["Lx"]), y[i] - y[j]
+    r = np.hypot(dx, dy)
+    F = pairs["force"].to_numpy()
+    fx, fy = np.zeros(len(atoms)), np.zeros(len(atoms))
+    for k, sign in ((i, 1.0), (j, -1.0)):
+        np.add.at(fx, k, sign * F * dx / r)
+        np.add.at(fy, k, sign * F * dy / r)
+    grain = atoms["type"].to_numpy() != 3
+    wall = np.where(grain, K * np.clip(R - y, 0.0, None), 0.0)
+    fy += wall
+    load_per_column = 4.0 * meta["a"]
+    assert np.hypot(fx, fy)[grain].max() < 1e-4 * load_per_column
+    assert wall.sum() == pytest.approx(4.0 * meta["Lx"], rel=1e-4)
+    assert ((pairs["type_i"] == 3) | (pairs["type_j"] == 3)).any(), "the indenter's contacts are in the sum"
 
 
 def test_mean_stress_matches_load(state):

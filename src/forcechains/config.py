@@ -24,22 +24,21 @@ class ConfigError(ValueError):
     """The configuration is invalid; the message names key, value and what is allowed."""
 
 
+#: The schema's bounds keywords and how a message writes them.
+BOUNDS = (("minimum", ">="), ("exclusiveMinimum", ">"), ("maximum", "<="), ("exclusiveMaximum", "<"))
+
+
+def bounds(spec: dict, fmt: str = "") -> list[str]:
+    """The bounds a schema entry sets, e.g. ``[">= 0", "<= 1"]`` (values in format ``fmt``)."""
+    return [f"{word} {spec[key]:{fmt}}" for key, word in BOUNDS if key in spec]
+
+
 def _allowed(error: jsonschema.ValidationError) -> str:
     s = error.schema if isinstance(error.schema, dict) else {}
     v = error.validator
     if v in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum", "type"):
-        parts = []
-        if "type" in s:
-            parts.append(f"a value of type {s['type']}")
-        for key, word in (
-            ("minimum", ">="),
-            ("exclusiveMinimum", ">"),
-            ("maximum", "<="),
-            ("exclusiveMaximum", "<"),
-        ):
-            if key in s:
-                parts.append(f"{word} {s[key]}")
-        return " ".join(parts) or error.message
+        parts = [f"a value of type {s['type']}"] if "type" in s else []
+        return " ".join(parts + bounds(s)) or error.message
     if v == "enum":
         return f"one of {s.get('enum')}"
     if v == "required":

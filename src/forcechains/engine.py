@@ -13,6 +13,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from .protocol import SERIAL, Execution
+
 
 class SimulationError(RuntimeError):
     """LAMMPS failed or produced a state that must not be used. ``killed``: LAMMPS was
@@ -61,16 +63,16 @@ def lammps_version() -> str:
     return m.group(1).strip() if m else "unknown"
 
 
-def command(input_file: str, log_file: str, tasks: int = 1, threads: int = 1) -> list[str]:
-    """The command line for ``tasks`` MPI ranks (1 = no mpiexec) of ``threads`` OpenMP
-    threads each (> 1 = the OPENMP package's styles, ``-sf omp``)."""
+def command(input_file: str, log_file: str, execution: Execution = SERIAL) -> list[str]:
+    """The command line for ``execution.tasks`` MPI ranks (1 = no mpiexec) of
+    ``execution.omp_threads`` OpenMP threads each (> 1 = the OPENMP package's styles, ``-sf omp``)."""
     lmp = lmp_executable()
     cmd = [lmp, "-in", input_file, "-log", log_file, "-screen", "none", "-nocite"]
-    if threads > 1:
-        cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
-    if tasks > 1:
+    if execution.omp_threads > 1:
+        cmd += ["-sf", "omp", "-pk", "omp", str(execution.omp_threads)]
+    if execution.tasks > 1:
         mpiexec = Path(lmp).with_name("mpiexec")
-        cmd = [str(mpiexec) if mpiexec.exists() else "mpiexec", "-n", str(tasks), *cmd]
+        cmd = [str(mpiexec) if mpiexec.exists() else "mpiexec", "-n", str(execution.tasks), *cmd]
     return cmd
 
 
@@ -79,14 +81,13 @@ def run(
     log_file: str | Path,
     *,
     cwd: str | Path,
-    tasks: int = 1,
-    threads: int = 1,
+    execution: Execution = SERIAL,
     label: str = "",
 ) -> None:
     """Run LAMMPS; raise :class:`SimulationError` with the LAMMPS error text on failure."""
-    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    env = dict(os.environ, OMP_NUM_THREADS=str(execution.omp_threads))
     proc = subprocess.run(
-        command(str(input_file), str(log_file), tasks, threads),
+        command(str(input_file), str(log_file), execution),
         cwd=cwd,
         env=env,
         capture_output=True,

@@ -138,9 +138,15 @@ def case_title(attrs: dict) -> str:
 def _grid(n: int, width: float, height: float, sharey: bool = False):
     """One row of ``n`` panels, laid out so that no label overlaps a neighbour."""
     fig, axes = plt.subplots(
-        1, n, figsize=(width * n, height), squeeze=False, sharey=sharey, layout="constrained"
+        1, n, figsize=(width * n, height), squeeze=False, sharey=sharey, layout="compressed"
     )
     return fig, list(axes.flat)
+
+
+def _height(width: float, aspect: float, extra: float = 1.0) -> float:
+    """Figure height for panels of ``width`` inches holding a box of height/width ``aspect``
+    at equal scale, plus ``extra`` inches of titles and labels: no empty margin."""
+    return width * aspect + extra
 
 
 def _first_y_label_only(axes: list) -> None:
@@ -151,7 +157,8 @@ def _first_y_label_only(axes: list) -> None:
 
 def initial_packings(packings: list[tuple[float, object]]) -> plt.Figure:
     """Paper fig. 2.2: initial packings (A red, B blue, indenter yellow)."""
-    fig, axes = _grid(len(packings), 5.0, 5.0, sharey=True)
+    aspect = max((p.y_indenter + 0.6) / p.Lx for _, p in packings)
+    fig, axes = _grid(len(packings), 5.0, _height(5.0, aspect), sharey=True)
     for ax, (dsz, p) in zip(axes, packings, strict=True):
         packing_picture(ax, p, rf"$D_\mathrm{{size}} = {dsz:g}$: {p.n_grains} discs (A red, B blue)")
     _first_y_label_only(axes)
@@ -160,7 +167,8 @@ def initial_packings(packings: list[tuple[float, object]]) -> plt.Figure:
 
 def stress_maps(states: list, pressure: float) -> plt.Figure:
     """Paper fig. 2.3: sigma_yy / P at equilibrium, tension positive."""
-    fig, axes = _grid(len(states), 5.0, 5.2, sharey=True)
+    aspect = max((s.attrs["y_indenter"] + 0.6) / s.attrs["Lx"] for s in states)
+    fig, axes = _grid(len(states), 5.0, _height(5.0, aspect), sharey=True)
     lim = max(float(np.percentile(np.abs(s["sigma_yy"].values / pressure), 99)) for s in states)
     coll = None
     for ax, s in zip(axes, states, strict=True):
@@ -174,7 +182,8 @@ def stress_maps(states: list, pressure: float) -> plt.Figure:
 
 def network(state, graph) -> plt.Figure:
     """Paper fig. 2.4: force-chain network before and after removing small subgraphs."""
-    fig, axes = _grid(2, 5.0, 5.2, sharey=True)
+    aspect = (state.attrs["y_indenter"] + 0.6) / state.attrs["Lx"]
+    fig, axes = _grid(2, 5.0, _height(5.0, aspect, extra=1.3), sharey=True)
     smax = float(np.percentile([d["s"] for _, d in graph.nodes(data=True)] or [1.0], 99))
     sc = None
     for ax, kept, title in (

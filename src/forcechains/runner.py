@@ -137,14 +137,7 @@ def simulate(
             )
             (work / "in.lmp").write_text(text)
             try:
-                engine.run(
-                    "in.lmp",
-                    "log.lammps",
-                    cwd=work,
-                    tasks=execution.tasks,
-                    threads=execution.omp_threads,
-                    label=case.name,
-                )
+                engine.run("in.lmp", "log.lammps", cwd=work, execution=execution, label=case.name)
                 error = None
                 break
             except engine.SimulationError as err:

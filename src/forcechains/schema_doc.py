@@ -11,6 +11,7 @@ from pathlib import Path
 import yaml
 
 from .build import SCHEMA
+from .config import bounds
 from .presets import PRESETS
 
 HEADER = """# Configuration reference
@@ -31,15 +32,7 @@ protocol), and study configs with `variants` (`indenter.yaml`, `size_default.yam
 def _allowed(spec: dict) -> str:
     if "enum" in spec:
         return ", ".join(f"`{v}`" for v in spec["enum"])
-    parts = []
-    for key, word in (
-        ("minimum", "≥"),
-        ("exclusiveMinimum", ">"),
-        ("maximum", "≤"),
-        ("exclusiveMaximum", "<"),
-    ):
-        if key in spec:
-            parts.append(f"{word} {spec[key]:g}")
+    parts = bounds(spec, "g")
     kind = spec.get("type", "")
     if isinstance(kind, list):
         kind = " or ".join(kind)
