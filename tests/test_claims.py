@@ -1,18 +1,20 @@
 """Claims checker: verdicts follow the numbers, both ways, with the seed spread."""
 
 import numpy as np
+import pytest
 import xarray as xr
 
-from forcechains.claims import FAILS, HOLDS, UNCHECKED, check, to_markdown
+from forcechains.claims import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, check, to_markdown
 
 
-def dataset(nf_dis, nf_coh, tension, psi6, noise=0.005):
+def dataset(nf_dis, nf_coh, tension, psi6, noise=0.005, seeds=(1, 2, 3)):
     """Synthetic sweep, 3 seeds: N_F per D_size at D_cohesion 0 (``nf_dis``), and at
     D_size 0.1 and 1 for D_cohesion 0.5 and 1 (``nf_coh[s][1:]``; index 0 is unused, the
     cohesionless value comes from ``nf_dis``), tension per D_cohesion."""
     sizes = [0.0, 0.005, 0.05, 0.1, 1.0]
     coh = [0.0, 0.5, 1.0]
-    seeds = [1, 2, 3]
+    seeds = list(seeds)
+    n = len(seeds)
     rng = np.random.default_rng(0)
     shape = (len(sizes), len(coh), len(seeds))
     NF = np.full(shape, np.nan)
@@ -20,14 +22,14 @@ def dataset(nf_dis, nf_coh, tension, psi6, noise=0.005):
     P = np.full(shape, np.nan)
     conv = np.full(shape, -1)
     for i, s in enumerate(sizes):
-        NF[i, 0] = nf_dis[s] + noise * rng.standard_normal(3) * (s > 0)
+        NF[i, 0] = nf_dis[s] + noise * rng.standard_normal(n) * (s > 0)
         T[i, 0] = 0.0
         P[i, 0] = psi6[s]
         conv[i, 0] = 1
     for i, s in enumerate(sizes):
         if s in (0.1, 1.0):
             for k in (1, 2):
-                NF[i, k] = nf_coh[s][k] + noise * rng.standard_normal(3)
+                NF[i, k] = nf_coh[s][k] + noise * rng.standard_normal(n)
                 T[i, k] = tension[k]
                 P[i, k] = psi6[s]
                 conv[i, k] = 1
@@ -51,20 +53,35 @@ def verdicts(ds):
 
 
 def test_paper_like_data_satisfies_every_claim():
+    """Data shaped as the paper describes it, 3 seeds, small noise: every claim holds."""
     v = verdicts(dataset(**PAPER))
     assert v.pop("transition") == "measured"
     assert set(v.values()) == {HOLDS}
 
 
 def test_transition_is_interpolated_where_psi6_crosses():
-    """psi6 0.98 at D_size 0.1 and 0.6 at 1: crossing 0.95 at 0.1 + 0.03/0.38 x 0.9."""
-    from forcechains.claims import check
+    """psi6 0.98 at D_size 0.1 and 0.6 at 1: the crossing of the ordered threshold (90 % of
+    the way from the random reference to the lattice) by linear interpolation."""
+    from forcechains.claims import order_thresholds
 
+    hi, _ = order_thresholds()
     (c,) = [c for c in check(dataset(**PAPER)) if c.name == "transition"]
-    assert f"D_size ≈ {0.1 + 0.03 / 0.38 * 0.9:.2f}" in c.numbers
+    assert f"D_size ≈ {0.1 + (0.98 - hi) / 0.38 * 0.9:.2f}" in c.numbers
+
+
+def test_order_thresholds_come_from_the_references():
+    """The random reference is the mean |psi_6| of a Poisson point set (about 0.37, not a
+    number of this run); the thresholds sit 90 % and 50 % of the way to the lattice's 1."""
+    from forcechains.claims import order_thresholds, psi6_random
+
+    r = psi6_random()
+    assert 0.3 < r < 0.45
+    assert order_thresholds() == pytest.approx((r + 0.9 * (1 - r), r + 0.5 * (1 - r)))
 
 
 def test_each_claim_can_fail():
+    """Data against every claim: each comparative claim does not hold (the opposite is
+    significant, or equal within the margin), the order claim fails on |psi6|."""
     bad = dict(PAPER)
     bad["nf_dis"] = {0.0: 0.0, 0.005: 0.1, 0.05: 0.3, 0.1: 0.4, 1.0: 0.5}  # no sharp rise, rising
     bad["nf_coh"] = {0.1: [0.4, 0.45, 0.5], 1.0: [0.5, 0.6, 0.7]}
@@ -77,13 +94,37 @@ def test_each_claim_can_fail():
     assert v["zero"] == HOLDS
 
 
-def test_noise_larger_than_the_difference_is_not_a_decrease():
+def test_noise_larger_than_the_difference_is_not_resolved():
+    """A decrease of 0.01 under seed noise 0.05: neither a decrease nor equivalence within
+    the margin can be shown with 3 seeds: not resolved (absence of evidence is no verdict)."""
     noisy = dict(PAPER)
     noisy["nf_dis"] = {**PAPER["nf_dis"], 1.0: 0.39}
-    assert verdicts(dataset(**noisy, noise=0.05))["decrease"] == FAILS
+    (c,) = [c for c in check(dataset(**noisy, noise=0.05)) if c.name == "decrease"]
+    assert c.verdict == UNRESOLVED
+    assert c.seeds_needed is None or c.seeds_needed > 3
+
+
+def test_one_seed_gives_no_comparative_verdict():
+    """With one seed every comparative claim is "not testable (1 seed)"; the exact N_F = 0
+    of the lattice is still checked."""
+    v = verdicts(dataset(**PAPER, seeds=(1,)))
+    assert v.pop("zero") == HOLDS
+    v.pop("transition")
+    v.pop("order")  # thresholds from references: a property of each packing, not a comparison
+    assert set(v.values()) == {ONE_SEED}, v
+
+
+def test_constant_needs_equivalence_not_just_no_difference():
+    """A plateau whose points differ by 0.03 > margin 0.02 with small noise does not hold;
+    with a margin of 0.05 declared it holds."""
+    shifted = dict(PAPER)
+    shifted["nf_dis"] = {**PAPER["nf_dis"], 0.05: 0.43}
+    assert verdicts(dataset(**shifted))["plateau"] == FAILS
+    assert {c.name: c.verdict for c in check(dataset(**shifted), margin=0.05)}["plateau"] == HOLDS
 
 
 def test_missing_cases_are_unchecked_and_markdown_lists_all():
+    """Claims whose cases are absent are "not checked"; the table has one row per claim."""
     ds = dataset(**PAPER).sel(D_size=[0.1, 1.0])
     v = verdicts(ds)
     assert v["zero"] == UNCHECKED and v["rise"] == UNCHECKED

@@ -28,6 +28,7 @@ ANALYSIS_KEYS: dict[str, tuple[str, ...]] = {
     "extract": ("stress_tol",),
     "chains": ("min_chain_size", "tie_tol", "edge_mean"),
     "rdf": ("rdf_r_max", "rdf_dr"),
+    "claims": ("claim_alpha", "claim_margin"),
 }
 
 
@@ -138,7 +139,7 @@ def case_attrs(config: dict, case: Case) -> dict:
 
 
 def analysis_params(config: dict, step: str) -> dict:
-    """The analysis settings ``step`` (extract, chains, rdf) reads, and no others."""
+    """The analysis settings ``step`` (extract, chains, rdf, claims) reads, and no others."""
     return fcc.canonical({k: config["analysis"][k] for k in ANALYSIS_KEYS[step]})
 
 

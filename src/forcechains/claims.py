@@ -1,21 +1,45 @@
-"""Check the paper's qualitative claims against a sweep's dataset.
+"""The paper's qualitative claims as statistical tests on a sweep's dataset.
 
-Every claim becomes a numeric test on converged cases, with the seed spread: a
-difference "holds" only when it exceeds its combined standard error twice (about a
-95 % test for the mean of the seeds). A claim whose cases are missing is "not checked".
+Rules (also written in the table's header):
+- Comparisons are paired by seed: the same seed gives the same A/B assignment at every
+  D_size and the same packing at every D_cohesion. Only converged cases enter.
+- "rises" / "decreases": a one-sided paired t-test at level ``alpha`` on the seed
+  differences. It **holds** when significant; **does not hold** when the opposite direction
+  is significant or the two are equivalent within ``margin``; otherwise **not resolved**.
+- "constant": an equivalence test (two one-sided tests, TOST) against ``margin``, declared
+  in the config before the run (``analysis.claim_margin``). It holds when every pair is
+  equivalent, does not hold when a pair differs significantly, else not resolved.
+- A claim "at every D_size" or "for every pair" holds only if each of its tests does
+  (an intersection-union test: level alpha without correction); "does not hold" from any one
+  of m tests uses alpha / m (Bonferroni). Each row says how many tests it makes.
+- With one seed no comparative verdict is given: **not testable (1 seed)**.
+- Order thresholds come from references the code computes, not from the run: |psi_6| = 1 of
+  the perfect lattice and |psi_6| of uniform random points (a Poisson gas, ~0.37).
+  "Near-hexagonal" is above 90 % of the way from random to lattice, "disordered" below half.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 import xarray as xr
 
-HOLDS, FAILS, UNCHECKED, MEASURED = "holds", "does not hold", "not checked", "measured"
+from .stats import Paired, paired
 
-#: |psi_6| below which a packing counts as positionally disordered (the transition marker).
-PSI6_TRANSITION = 0.95
+HOLDS, FAILS, UNRESOLVED, UNCHECKED, MEASURED = (
+    "holds",
+    "does not hold",
+    "not resolved",
+    "not checked",
+    "measured",
+)
+ONE_SEED = "not testable (1 seed)"
+
+#: Fractions of the way from the random reference to the lattice (|psi_6| = 1).
+ORDERED_FRACTION, DISORDERED_FRACTION = 0.9, 0.5
 
 
 @dataclass
@@ -24,92 +48,159 @@ class Claim:
     statement: str
     verdict: str
     numbers: str
+    tests: int = 0
+    #: smallest seed count that would resolve the claim's weakest test (None: not estimable)
+    seeds_needed: int | None = None
 
 
-def _stats(da: xr.DataArray, conv: xr.DataArray) -> tuple[float, float, int]:
-    v = da.where(conv == 1).values.ravel()
-    v = v[np.isfinite(v)]
-    if v.size == 0:
-        return np.nan, np.nan, 0
-    se = float(v.std(ddof=1) / np.sqrt(v.size)) if v.size > 1 else 0.0
-    return float(v.mean()), se, int(v.size)
+@cache
+def psi6_random(n: int = 3600, seed: int = 0) -> float:
+    """Mean |psi_6| of ``n`` uniform random points in a square periodic-in-x slab."""
+    from .order import mean_hexatic
+
+    L = math.sqrt(n)
+    rng = np.random.default_rng(seed)
+    return mean_hexatic(rng.uniform(0, L, n), rng.uniform(0, L, n), L, L)
 
 
-def _fmt(m: float, se: float, n: int) -> str:
-    return f"{m:.3f} ± {se:.3f} (n={n})"
-
-
-def _greater(a: tuple, b: tuple) -> bool:
-    """a > b by more than twice the combined standard error."""
-    return a[0] - b[0] > 2 * np.hypot(a[1], b[1])
+def order_thresholds() -> tuple[float, float]:
+    """(ordered above, disordered below) in |psi_6|, from the references."""
+    r = psi6_random()
+    return r + ORDERED_FRACTION * (1 - r), r + DISORDERED_FRACTION * (1 - r)
 
 
 def _has(ds: xr.Dataset, dim: str, value: float) -> bool:
     return dim in ds.coords and bool(np.isclose(ds[dim].values, value).any())
 
 
-def check(ds: xr.Dataset) -> list[Claim]:
-    """All claims, in the paper's order."""
+class _Sweep:
+    """Seed vectors of a dataset's converged cases."""
+
+    def __init__(self, ds: xr.Dataset, alpha: float, margin: float) -> None:
+        self.ds, self.alpha, self.margin = ds, alpha, margin
+        self.n_seeds = int(ds.sizes.get("seed", 0))
+
+    def seeds(self, var: str, **sel) -> np.ndarray:
+        v = self.ds[var].sel(**sel).where(self.ds["converged"].sel(**sel) == 1)
+        return v.values.astype(float).ravel()
+
+    def mean(self, var: str, **sel) -> float:
+        v = self.seeds(var, **sel)
+        return float(np.nanmean(v)) if np.isfinite(v).any() else math.nan
+
+    def direction(self, d: Paired, sign: int, m: int = 1) -> str:
+        """Verdict of "a - b has sign ``sign``" from the paired differences ``d``."""
+        if d.n < 2:
+            return ONE_SEED if self.n_seeds == 1 else UNRESOLVED
+        p_claim = d.p_greater() if sign > 0 else d.p_less()
+        p_opposite = d.p_less() if sign > 0 else d.p_greater()
+        if p_claim < self.alpha:
+            return HOLDS
+        if p_opposite < self.alpha / m or d.p_equivalent(self.margin) < self.alpha / m:
+            return FAILS
+        return UNRESOLVED
+
+    def equivalence(self, d: Paired, m: int = 1) -> str:
+        if d.n < 2:
+            return ONE_SEED if self.n_seeds == 1 else UNRESOLVED
+        if d.p_equivalent(self.margin) < self.alpha:
+            return HOLDS
+        if min(d.p_greater(), d.p_less()) < self.alpha / (2 * m):
+            return FAILS
+        return UNRESOLVED
+
+
+def _combine(verdicts: list[str]) -> str:
+    """All of several tests (intersection-union): holds if each holds."""
+    if not verdicts:
+        return UNCHECKED
+    if ONE_SEED in verdicts:
+        return ONE_SEED
+    if all(v == HOLDS for v in verdicts):
+        return HOLDS
+    if FAILS in verdicts:
+        return FAILS
+    return UNRESOLVED
+
+
+def _fmt(d: Paired) -> str:
+    return f"{d.mean:+.3f} ± {d.se:.3f} (n={d.n})" if d.n > 1 else f"{d.mean:+.3f} (n={d.n})"
+
+
+def _needed(ds: list[Paired], alpha: float) -> int | None:
+    counts = [d.seeds_to_resolve(alpha) for d in ds]
+    return None if not counts or None in counts else max(counts)
+
+
+def check(ds: xr.Dataset, alpha: float = 0.05, margin: float = 0.02) -> list[Claim]:
+    """All claims, in the paper's order, under the rules of the module docstring."""
+    sw = _Sweep(ds, alpha, margin)
     out: list[Claim] = []
-    conv = ds["converged"]
-    nf = ds["N_F"]
+    dis = _has(ds, "D_cohesion", 0.0)
+    sizes = [float(v) for v in ds["D_size"].values] if dis else []
+    sizes = [s for s in sizes if np.isfinite(sw.mean("N_F", D_size=s, D_cohesion=0.0))]
 
-    def at(var, **sel):
-        return _stats(ds[var].sel(**sel), conv.sel(**sel))
+    def nf(s: float) -> np.ndarray:
+        return sw.seeds("N_F", D_size=s, D_cohesion=0.0)
 
-    dis = ds.sel(D_cohesion=0.0) if _has(ds, "D_cohesion", 0.0) else None
-    sizes = [float(v) for v in (dis["D_size"].values if dis is not None else [])]
-    converged_sizes = [s for s in sizes if np.isfinite(at("N_F", D_size=s, D_cohesion=0.0)[0])]
-
-    # 1. N_F = 0 for the perfect lattice
-    if 0.0 in converged_sizes:
-        m = at("N_F", D_size=0.0, D_cohesion=0.0)
-        v = nf.sel(D_size=0.0, D_cohesion=0.0).where(conv.sel(D_size=0.0, D_cohesion=0.0) == 1).values
-        ok = bool(np.all(v[np.isfinite(v)] == 0.0))
-        out.append(Claim("zero", "N_F = 0 at D_size = 0 (perfect lattice)", HOLDS if ok else FAILS, _fmt(*m)))
+    # 1. N_F = 0 for the perfect lattice: exact, in every converged seed
+    if 0.0 in sizes:
+        v = nf(0.0)
+        v = v[np.isfinite(v)]
+        ok = bool(np.all(v == 0.0))
+        out.append(
+            Claim(
+                "zero",
+                "N_F = 0 at D_size = 0 (perfect lattice)",
+                HOLDS if ok else FAILS,
+                f"max {v.max():.3f}",
+            )
+        )
     else:
         out.append(Claim("zero", "N_F = 0 at D_size = 0 (perfect lattice)", UNCHECKED, "no converged case"))
 
-    small = [s for s in converged_sizes if 0 < s <= 0.01]
-    plateau = [s for s in converged_sizes if 0 < s <= 0.1]
-    beyond = [s for s in converged_sizes if s > 0.1]
+    small = [s for s in sizes if 0 < s <= 0.01]
+    plateau = [s for s in sizes if 0 < s <= 0.1]
+    beyond = [s for s in sizes if s > 0.1]
 
-    # 2. sharp rise at small D_size
-    if 0.0 in converged_sizes and small:
+    # 2. sharp rise at small D_size: N_F(s0) > N_F(0), and at least half the largest mean
+    if 0.0 in sizes and small:
         s0 = min(small)
-        a, b = at("N_F", D_size=s0, D_cohesion=0.0), at("N_F", D_size=0.0, D_cohesion=0.0)
-        peak = max(at("N_F", D_size=s, D_cohesion=0.0)[0] for s in converged_sizes)
-        ok = _greater(a, b) and a[0] >= 0.5 * peak
+        d = paired(nf(s0), nf(0.0))
+        peak = max(sw.mean("N_F", D_size=s, D_cohesion=0.0) for s in sizes)
+        v = sw.direction(d, +1)
+        if v == HOLDS and sw.mean("N_F", D_size=s0, D_cohesion=0.0) < 0.5 * peak:
+            v = FAILS
         out.append(
             Claim(
                 "rise",
-                f"sharp rise of N_F at small D_size (0 -> {s0:g})",
-                HOLDS if ok else FAILS,
-                f"N_F({s0:g}) = {_fmt(*a)}; largest mean N_F = {peak:.3f}",
+                f"sharp rise of N_F at small D_size (0 -> {s0:g}, to at least half the peak)",
+                v,
+                f"N_F({s0:g}) - N_F(0) = {_fmt(d)}; largest mean N_F = {peak:.3f}",
+                1,
+                _needed([d], alpha),
             )
         )
     else:
         out.append(
-            Claim(
-                "rise",
-                "sharp rise of N_F at small D_size",
-                UNCHECKED,
-                "needs D_size = 0 and 0 < D_size <= 0.01",
-            )
+            Claim("rise", "sharp rise of N_F at small D_size", UNCHECKED, "needs D_size 0 and (0, 0.01]")
         )
 
-    # 3. plateau up to D_size ~ 0.1: no pair of plateau points differs significantly
+    # 3. plateau up to D_size ~ 0.1: every pair of plateau points equivalent within the margin
     if len(plateau) >= 2:
-        st = {s: at("N_F", D_size=s, D_cohesion=0.0) for s in plateau}
-        diffs = [(a, b) for a in plateau for b in plateau if a != b and _greater(st[a], st[b])]
-        spread = max(v[0] for v in st.values()) - min(v[0] for v in st.values())
+        pairs = [(a, b) for k, a in enumerate(plateau) for b in plateau[k + 1 :]]
+        diffs = {(a, b): paired(nf(b), nf(a)) for a, b in pairs}
+        verdicts = [sw.equivalence(d, len(pairs)) for d in diffs.values()]
+        worst = max(diffs.items(), key=lambda kv: abs(kv[1].mean))
+        means = ", ".join(f"{x:g}: {sw.mean('N_F', D_size=x, D_cohesion=0.0):.3f}" for x in plateau)
         out.append(
             Claim(
                 "plateau",
-                "N_F constant for 0 < D_size <= 0.1",
-                FAILS if diffs else HOLDS,
-                f"means {', '.join(f'{s:g}: {st[s][0]:.3f}' for s in plateau)}; range {spread:.3f}"
-                + (f"; significant: {', '.join(f'{a:g} > {b:g}' for a, b in diffs)}" if diffs else ""),
+                f"N_F constant for 0 < D_size <= 0.1 (within ±{margin:g})",
+                _combine(verdicts),
+                f"means {means}; largest pair difference "
+                f"{worst[0][1]:g} - {worst[0][0]:g} = {_fmt(worst[1])}",
+                len(pairs),
             )
         )
     else:
@@ -118,15 +209,17 @@ def check(ds: xr.Dataset) -> list[Claim]:
         )
 
     # 4. decrease beyond 0.1
-    if beyond and 0.1 in converged_sizes:
+    if beyond and 0.1 in sizes:
         top = max(beyond)
-        a, b = at("N_F", D_size=0.1, D_cohesion=0.0), at("N_F", D_size=top, D_cohesion=0.0)
+        d = paired(nf(top), nf(0.1))
         out.append(
             Claim(
                 "decrease",
                 f"N_F decreases beyond D_size = 0.1 (0.1 -> {top:g})",
-                HOLDS if _greater(a, b) else FAILS,
-                f"N_F(0.1) = {_fmt(*a)}; N_F({top:g}) = {_fmt(*b)}",
+                sw.direction(d, -1),
+                f"N_F({top:g}) - N_F(0.1) = {_fmt(d)}",
+                1,
+                _needed([d], alpha),
             )
         )
     else:
@@ -134,91 +227,109 @@ def check(ds: xr.Dataset) -> list[Claim]:
             Claim("decrease", "N_F decreases beyond D_size = 0.1", UNCHECKED, "needs D_size 0.1 and > 0.1")
         )
 
-    # 5 and 6. cohesion: N_F decreases, tension grows, for every D_size of the cohesion sweep
-    coh = [float(c) for c in ds["D_cohesion"].values]
+    # 5 and 6. cohesion: N_F decreases, tension grows (0 -> largest D_cohesion), every D_size
+    coh = sorted(float(c) for c in ds["D_cohesion"].values)
     for var, name, statement, sign in (
         ("N_F", "cohesion", "N_F decreases with D_cohesion", -1),
         ("fraction_tension", "tension", "more grains in tension (s < 0) as D_cohesion grows", +1),
     ):
-        rows, verdicts = [], []
+        rows, verdicts, tests = [], [], []
         for dsz in [float(v) for v in ds["D_size"].values]:
-            pts = [(c, at(var, D_size=dsz, D_cohesion=c)) for c in coh]
-            pts = [(c, s) for c, s in pts if np.isfinite(s[0])]
+            pts = [c for c in coh if np.isfinite(sw.mean(var, D_size=dsz, D_cohesion=c))]
             if len(pts) < 2:
                 continue
-            lo, hi = pts[0], pts[-1]
-            ok = _greater(hi[1], lo[1]) if sign > 0 else _greater(lo[1], hi[1])
-            verdicts.append(ok)
-            rows.append(
-                f"D_size {dsz:g}: {lo[0]:g} -> {hi[0]:g}: {lo[1][0]:.3f} -> {hi[1][0]:.3f}"
-                f" ({'yes' if ok else 'no'})"
+            d = paired(
+                sw.seeds(var, D_size=dsz, D_cohesion=pts[-1]), sw.seeds(var, D_size=dsz, D_cohesion=pts[0])
             )
+            tests.append(d)
+            verdicts.append(sw.direction(d, sign))
+            rows.append(f"D_size {dsz:g} ({pts[0]:g} -> {pts[-1]:g}): {_fmt(d)} {verdicts[-1]}")
         if verdicts:
             out.append(
-                Claim(name, statement + " (every D_size)", HOLDS if all(verdicts) else FAILS, "; ".join(rows))
+                Claim(
+                    name,
+                    statement + " (every D_size)",
+                    _combine(verdicts),
+                    "; ".join(rows),
+                    len(verdicts),
+                    _needed(tests, alpha),
+                )
             )
         else:
             out.append(Claim(name, statement, UNCHECKED, "needs two D_cohesion values"))
 
-    # 7. packing order from g(r), quantified by |psi_6|
-    if "psi6" in ds and plateau and 1.0 in converged_sizes:
-        ordered = {s: at("psi6", D_size=s, D_cohesion=0.0) for s in [s for s in converged_sizes if s <= 0.1]}
-        dis1 = at("psi6", D_size=1.0, D_cohesion=0.0)
-        ok = all(v[0] > 0.9 for v in ordered.values()) and dis1[0] < 0.7
+    out += _order_claims(ds, sw, sizes)
+    return out
+
+
+def _order_claims(ds: xr.Dataset, sw: _Sweep, sizes: list[float]) -> list[Claim]:
+    hi, lo = order_thresholds()
+    ref = f"thresholds from the references: random {psi6_random():.3f}, lattice 1"
+    if "psi6" not in ds or not sizes:
+        return [Claim("order", "near-hexagonal up to D_size 0.1, disordered at 1", UNCHECKED, "no psi6")]
+    psi = {s: sw.mean("psi6", D_size=s, D_cohesion=0.0) for s in sizes}
+    out = []
+    ordered = [s for s in sizes if s <= 0.1]
+    if ordered and 1.0 in sizes:
+        ok = all(psi[s] > hi for s in ordered) and psi[1.0] < lo
         out.append(
             Claim(
                 "order",
-                "near-hexagonal packing up to D_size 0.1 (|psi6| > 0.9), disordered at 1 (< 0.7)",
+                f"near-hexagonal up to D_size 0.1 (|psi6| > {hi:.3f}), disordered at 1 (< {lo:.3f})",
                 HOLDS if ok else FAILS,
-                "; ".join(f"{s:g}: {v[0]:.3f}" for s, v in ordered.items()) + f"; 1: {_fmt(*dis1)}",
+                "; ".join(f"{s:g}: {psi[s]:.3f}" for s in ordered) + f"; 1: {psi[1.0]:.3f} ({ref})",
+                len(ordered) + 1,
             )
         )
     else:
         out.append(
-            Claim(
-                "order", "near-hexagonal g(r) up to D_size 0.1, disordered at 1", UNCHECKED, "cases missing"
-            )
+            Claim("order", "near-hexagonal up to D_size 0.1, disordered at 1", UNCHECKED, "cases missing")
         )
-    out.append(
-        transition(converged_sizes, lambda s: at("psi6", D_size=s, D_cohesion=0.0)[0])
-        if "psi6" in ds
-        else Claim("transition", TRANSITION, UNCHECKED, "no psi6")
-    )
+    statement = f"size -> positional disorder: D_size where mean |psi6| falls below {hi:.3f}"
+    pts = [(s, psi[s]) for s in sizes]
+    for (a, pa), (b, pb) in zip(pts, pts[1:], strict=False):
+        if pa >= hi > pb:
+            d = a + (pa - hi) / (pa - pb) * (b - a)
+            numbers = f"D_size ≈ {d:.2f} (linear between {a:g}: {pa:.3f} and {b:g}: {pb:.3f})"
+            break
+    else:
+        numbers = f"no crossing in D_size {pts[0][0]:g}–{pts[-1][0]:g}"
+    out.append(Claim("transition", statement, MEASURED, numbers))
     return out
 
 
-TRANSITION = f"size -> positional disorder: D_size where mean |psi6| = {PSI6_TRANSITION}"
-
-
-def transition(sizes: list[float], psi6) -> Claim:
-    """Where size disorder turns positional: mean |psi6| falls through PSI6_TRANSITION
-    (linear interpolation between the neighbouring D_size of the sweep)."""
-    pts = [(s, psi6(s)) for s in sizes]
-    for (a, pa), (b, pb) in zip(pts, pts[1:], strict=False):
-        if pa >= PSI6_TRANSITION > pb:
-            d = a + (pa - PSI6_TRANSITION) / (pa - pb) * (b - a)
-            return Claim(
-                "transition",
-                TRANSITION,
-                MEASURED,
-                f"D_size ≈ {d:.2f} (linear between {a:g}: {pa:.3f} and {b:g}: {pb:.3f})",
-            )
-    span = f"{pts[0][0]:g}–{pts[-1][0]:g}" if pts else "no cases"
-    return Claim("transition", TRANSITION, MEASURED, f"no crossing in D_size {span}")
-
-
-def to_markdown(claims: list[Claim], ds: xr.Dataset) -> str:
+def header(ds: xr.Dataset, alpha: float, margin: float) -> list[str]:
     n_seeds = ds.sizes.get("seed", 0)
     n_bad = int((ds["converged"] == 0).sum())
-    lines = [
+    return [
         "# The paper's claims, checked by this run",
         "",
-        f"{n_seeds} seed(s) per point; mean ± standard error over converged seeds. A difference counts "
-        "when it exceeds twice its combined standard error. "
-        + (f"{n_bad} case(s) did not converge and are left out." if n_bad else "All cases converged."),
+        f"{n_seeds} seed(s) per point. "
+        + (f"{n_bad} case(s) did not converge and are left out. " if n_bad else "All cases converged. ")
+        + f"Rules: differences are paired by seed; 'decreases'/'rises' is a one-sided paired t-test at "
+        f"alpha = {alpha:g} (holds if significant; does not hold if the opposite is significant or the two "
+        f"are equivalent within the margin; else not resolved); 'constant' is an equivalence test (TOST) "
+        f"against the declared margin ±{margin:g} in N_F; a claim over several D_size or pairs holds only if "
+        "every test does (intersection-union, no correction needed), its 'does not hold' from any of m tests "
+        "uses alpha/m; one seed gives no comparative verdict. Order thresholds come from |psi_6| of a "
+        "random point set and of the lattice, not from the run. Differences: mean ± standard error "
+        "over seeds. 'seeds to resolve': the smallest seed count at which the measured mean difference "
+        "(in its own direction), with the measured spread, would pass the one-sided test.",
         "",
-        "| claim | verdict | numbers |",
-        "|---|---|---|",
+        "| claim | verdict | tests | numbers | seeds to resolve |",
+        "|---|---|---|---|---|",
     ]
-    lines += [f"| {c.statement} | **{c.verdict}** | {c.numbers} |" for c in claims]
+
+
+def to_markdown(claims: list[Claim], ds: xr.Dataset, alpha: float = 0.05, margin: float = 0.02) -> str:
+    lines = header(ds, alpha, margin)
+
+    def cell(text: str) -> str:
+        return text.replace("|", "\\|")
+
+    lines += [
+        f"| {cell(c.statement)} | **{c.verdict}** | {c.tests or '—'} | {cell(c.numbers)} "
+        f"| {c.seeds_needed or '—'} |"
+        for c in claims
+    ]
     return "\n".join(lines) + "\n"

@@ -1,7 +1,8 @@
 """Figures of the paper from the aggregated dataset (seaborn on matplotlib, Agg).
 
-With several seeds a curve is the mean over converged seeds with seaborn's 95 %
-bootstrap band; every non-converged case is drawn as a red cross at its value and
+With several seeds a curve is the mean over converged seeds with a 95 % t-interval
+over the seeds (``stats.t_interval``; a bootstrap band is unreliable with 3-5 seeds);
+every non-converged case is drawn as a red cross at its value and
 left out of the mean, and the legend says so.
 """
 
@@ -20,6 +21,7 @@ import seaborn as sns  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from .params import radii  # noqa: E402
+from .stats import t_interval  # noqa: E402
 
 HEX_PEAKS = (1.0, math.sqrt(3.0), 2.0, math.sqrt(7.0), 3.0)
 
@@ -75,7 +77,7 @@ def _mark_unconverged(ax: plt.Axes, df: pd.DataFrame, x: str, var: str) -> None:
 
 def _seeds_note(ds: xr.Dataset) -> str:
     n = ds.sizes["seed"]
-    return f"{n} seed{'s' if n > 1 else ''}" + (": mean and 95 % CI" if n > 1 else "")
+    return f"{n} seed{'s' if n > 1 else ''}" + (": mean and 95 % t-interval" if n > 1 else "")
 
 
 def nf_vs_disorder(ds: xr.Dataset, D_cohesion: float = 0.0) -> plt.Figure:
@@ -83,7 +85,7 @@ def nf_vs_disorder(ds: xr.Dataset, D_cohesion: float = 0.0) -> plt.Figure:
     fig, ax = plt.subplots(figsize=(5, 3.6))
     df = _table(ds.sel(D_cohesion=D_cohesion), "N_F")
     good = df[df["converged"] == 1]
-    sns.lineplot(data=good, x="D_size", y="N_F", marker="o", errorbar=("ci", 95), ax=ax, label="converged")
+    sns.lineplot(data=good, x="D_size", y="N_F", marker="o", errorbar=t_interval, ax=ax, label="converged")
     _mark_unconverged(ax, df, "D_size", "N_F")
     ax.set_xscale("symlog", linthresh=0.01)
     ax.set_xlim(left=-0.001)
@@ -100,7 +102,7 @@ def nf_vs_cohesion(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
     df = _table(ds.sel(D_size=D_sizes), "N_F")
     good = df[df["converged"] == 1].copy()
     good["D_size"] = good["D_size"].map(lambda v: f"{v:g}")
-    sns.lineplot(data=good, x="D_cohesion", y="N_F", hue="D_size", marker="o", errorbar=("ci", 95), ax=ax)
+    sns.lineplot(data=good, x="D_cohesion", y="N_F", hue="D_size", marker="o", errorbar=t_interval, ax=ax)
     _mark_unconverged(ax, df, "D_cohesion", "N_F")
     positive = sorted(v for v in ds["D_cohesion"].values if v > 0)
     if positive and positive[-1] / positive[0] > 30:
@@ -191,7 +193,7 @@ def nf_vs_order(ds: xr.Dataset) -> plt.Figure:
 
 def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
     """How N_F responds to a study's variants, per (D_size, D_cohesion); mean and 95 %
-    CI over converged seeds. With ``x = n_grains`` a second panel shows the seed spread
+    t-interval over converged seeds. With ``x = n_grains`` a second panel shows the seed spread
     (standard deviation of N_F) against system size."""
     df = ds[["N_F", "converged", "n_grains"]].to_dataframe().reset_index()
     df = df[df["converged"] == 1].copy()
@@ -200,10 +202,10 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
     note = f"; {n_bad} not converged (excluded)" if n_bad else ""
     if x == "n_grains":
         fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.8))
-        sns.lineplot(data=df, x="n_grains", y="N_F", hue="case", marker="o", errorbar=("ci", 95), ax=a1)
+        sns.lineplot(data=df, x="n_grains", y="N_F", hue="case", marker="o", errorbar=t_interval, ax=a1)
         a1.set_xscale("log")
         a1.set_xlabel("grains per case")
-        a1.set_title(f"{title}: mean and 95 % CI over seeds{note}", fontsize=9)
+        a1.set_title(f"{title}: mean and 95 % t-interval over seeds{note}", fontsize=9)
         spread = df.groupby(["case", "n_grains"])["N_F"].std(ddof=1).reset_index()
         sns.lineplot(data=spread, x="n_grains", y="N_F", hue="case", marker="o", ax=a2, legend=False)
         a2.set_xscale("log")
@@ -222,14 +224,14 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
             x="variant",
             y="N_F",
             hue="case",
-            errorbar=("ci", 95),
+            errorbar=t_interval,
             dodge=0.4,
             ax=a1,
             linestyle="none",
             markersize=4,
         )
         a1.tick_params(axis="x", rotation=30)
-        a1.set_title(f"{title}: mean and 95 % CI over seeds{note}", fontsize=9)
+        a1.set_title(f"{title}: mean and 95 % t-interval over seeds{note}", fontsize=9)
     a1.set_ylabel(r"$N_F$")
     a1.legend(fontsize=7)
     fig.tight_layout()

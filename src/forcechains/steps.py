@@ -137,12 +137,12 @@ def make_figure(name: str, inputs: dict, output_png: str | Path, params: dict) -
     return fg.save(fig, str(output_png).removesuffix(".png"), prov)
 
 
-def write_claims(dataset_file: str | Path, out_file: str | Path) -> list:
-    """results/claims.md from the dataset."""
+def write_claims(dataset_file: str | Path, out_file: str | Path, alpha: float, margin: float) -> list:
+    """results/claims.md from the dataset (tests at level ``alpha``, equivalence ``margin``)."""
     from .claims import check, to_markdown
 
     with xr.open_dataset(dataset_file) as ds:
         ds = ds.load()
-    claims = check(ds)
-    write_text_atomic(to_markdown(claims, ds), out_file)
+    claims = check(ds, alpha, margin)
+    write_text_atomic(to_markdown(claims, ds, alpha, margin), out_file)
     return claims

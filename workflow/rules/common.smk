@@ -91,6 +91,11 @@ def rdf_analysis(wildcards):
     return build.analysis_params(cfg(wildcards), "rdf")
 
 
+def claims_analysis(wildcards):
+    """The levels of the claims' tests (claim_alpha, claim_margin)."""
+    return build.analysis_params(config, "claims")
+
+
 def variant_case_files(wildcards):
     """Per-case outputs the aggregate of a variant needs."""
     names = [c.name for c in fcc.cases(cfg(wildcards))]
@@ -272,4 +277,9 @@ if len(VARIANTS) > 1 or "" not in VARIANTS:
             "results/figures/speed_vs_error.png",
         ]
 else:
-    ALL_TARGETS = ["results/forcechains.nc", "results/claims.md", *FIGURES]
+    ALL_TARGETS = [
+        "results/forcechains.nc",
+        "results/claims.md",
+        "results/claims_matrix.md",
+        *FIGURES,
+    ]

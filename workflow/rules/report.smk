@@ -10,5 +10,30 @@ rule claims:
         "logs/claims.log",
     conda:
         "../envs/analysis.yaml"
+    params:
+        analysis=claims_analysis,
     script:
         "../scripts/claims.py"
+
+
+rule claims_matrix:
+    """Each claim under every analysis-only reading (edge criterion, boundary rows, node
+    stress), recomputed from the equilibrium states."""
+    input:
+        dataset="results/forcechains.nc",
+        states=[f"results/cases/{c.name}/state.nc" for c in CASES],
+    output:
+        md=report(
+            "results/claims_matrix.md",
+            caption="../report/claims_matrix.rst",
+            category="Claims",
+        ),
+        csv="results/claims_matrix.csv",
+    log:
+        "logs/claims_matrix.log",
+    conda:
+        "../envs/analysis.yaml"
+    params:
+        analysis=claims_analysis,
+    script:
+        "../scripts/claims_matrix.py"

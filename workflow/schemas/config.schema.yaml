@@ -85,6 +85,10 @@ properties:
                   description: "edge criterion over the pairs with nonzero force: |F| > mean |F| (magnitude, the model), F > signed mean (signed), F > mean of repulsive pairs (repulsive)"}
       rdf_r_max: {type: number, exclusiveMinimum: 0, default: 5.0, description: largest r of g(r)}
       rdf_dr: {type: number, exclusiveMinimum: 0, default: 0.02, description: bin width of g(r)}
+      claim_alpha: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.05,
+                    description: "level of the claims' one-sided and equivalence tests (results/claims.md)"}
+      claim_margin: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.02,
+                     description: "equivalence margin in N_F: 'N_F constant' means every pair within it (declared before the run)"}
   sweeps:
     description: "named grids of (D_size, D_cohesion); D_size in [0, 1] (paper eq. 2.2), D_cohesion = K_att / K_rep in [0, 1]"
     type: object
