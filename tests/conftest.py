@@ -45,3 +45,35 @@ def fast(**settings):
     from forcechains.build import protocol_of
 
     return replace(protocol_of("fast"), **settings)
+
+
+#: The case of the committed fixtures (tests/fixtures/make_fixtures.py).
+FIXTURE_ATTRS = {
+    "D_size": 1.0,
+    "D_cohesion": 0.5,
+    "seed": 7,
+    "K_rep": 1e5,
+    "pressure": 4.0,
+    "delta_cohesion": 0.01,
+}
+
+
+@pytest.fixture
+def fixture_state_file(fixtures, tmp_path) -> Path:
+    """state.nc extracted from the fixture dumps real LAMMPS wrote (6 x 6, D_size 1,
+    D_cohesion 0.5, point-row indenter, at equilibrium)."""
+    from forcechains.steps import extract
+
+    out = tmp_path / "state.nc"
+    names = ("small_atoms.dump", "small_pairs.dump", "small_run.json", "small_packing.json")
+    extract(*(fixtures / n for n in names), out, dict(FIXTURE_ATTRS))
+    return out
+
+
+@pytest.fixture
+def fixture_state(fixture_state_file):
+    """The fixture's state, loaded."""
+    import xarray as xr
+
+    with xr.open_dataset(fixture_state_file) as ds:
+        return ds.load()

@@ -55,30 +55,15 @@ def test_refuses_mixed_protocol_and_cohesive_range():
     assemble([e, c])
 
 
-def test_state_missing_a_variable_is_named(fixtures, tmp_path):
+def test_state_missing_a_variable_is_named(fixture_state_file, tmp_path):
+    """A state.nc without sigma_yy is refused by the chains step, which names the file and
+    the variable and writes nothing."""
     import xarray as xr
 
     from forcechains.readers import ReadError
-    from forcechains.steps import chains, extract
+    from forcechains.steps import chains
 
-    attrs = {
-        "D_size": 1.0,
-        "D_cohesion": 0.5,
-        "seed": 7,
-        "K_rep": 1e5,
-        "pressure": 4.0,
-        "delta_cohesion": 0.01,
-    }
-    f = fixtures
-    extract(
-        f / "small_atoms.dump",
-        f / "small_pairs.dump",
-        f / "small_run.json",
-        f / "small_packing.json",
-        tmp_path / "state.nc",
-        attrs,
-    )
-    with xr.open_dataset(tmp_path / "state.nc") as ds:
+    with xr.open_dataset(fixture_state_file) as ds:
         ds.load().drop_vars("sigma_yy").to_netcdf(tmp_path / "broken.nc")
     with pytest.raises(ReadError, match=r"broken.nc: state lacks variables \['sigma_yy'\]"):
         chains(tmp_path / "broken.nc", tmp_path / "c.json", tmp_path / "g.graphml", min_size=4, tie_tol=1e-3)

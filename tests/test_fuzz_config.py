@@ -47,6 +47,35 @@ def in_range(v, lo=None, hi=None, lo_open=False, hi_open=False):
     return not (hi is not None and (n >= hi if hi_open else n > hi))
 
 
+#: Optional keys the generator sets (the base config has none of them).
+OPTIONAL = [
+    ("protocol", k)
+    for k in (
+        "balance_tol",
+        "check_every",
+        "thermo_every",
+        "thermostat",
+        "checkpoint_every",
+        "method",
+        "stop",
+        "force_tol",
+        "velocity_tol",
+        "hybrid_switch",
+        "fire_tmax",
+        "skin",
+    )
+] + [
+    ("execution", "tasks"),
+    ("execution", "omp_threads"),
+    ("system", "indenter"),
+    ("system", "indenter_spacing"),
+    *[
+        ("analysis", k)
+        for k in ("min_chain_size", "tie_tol", "stress_tol", "edge_mean", "rdf_r_max", "rdf_dr")
+    ],
+]
+
+
 def oracle(c) -> bool:
     """Whether ``c`` is a valid config, by the rules the README states."""
     top = {"system", "physics", "protocol", "execution", "analysis", "sweeps", "seeds"}
@@ -100,16 +129,7 @@ def oracle(c) -> bool:
     ):
         return False
     required = {"timestep", "damping", "ke_threshold", "max_steps"}
-    optional = {"balance_tol", "check_every", "thermo_every", "thermostat", "checkpoint_every"}
-    optional |= {
-        "method",
-        "stop",
-        "force_tol",
-        "velocity_tol",
-        "hybrid_switch",
-        "fire_tmax",
-        "skin",
-    }
+    optional = {k for section, k in OPTIONAL if section == "protocol"}  # each has its rule below
     if not required <= set(q) or set(q) - required - optional:
         return False
     if not (
@@ -223,35 +243,6 @@ VALUES = st.one_of(
         ]
     ),
 )
-
-
-#: Optional keys the generator sets (the base config has none of them).
-OPTIONAL = [
-    ("protocol", k)
-    for k in (
-        "balance_tol",
-        "check_every",
-        "thermo_every",
-        "thermostat",
-        "checkpoint_every",
-        "method",
-        "stop",
-        "force_tol",
-        "velocity_tol",
-        "hybrid_switch",
-        "fire_tmax",
-        "skin",
-    )
-] + [
-    ("execution", "tasks"),
-    ("execution", "omp_threads"),
-    ("system", "indenter"),
-    ("system", "indenter_spacing"),
-    *[
-        ("analysis", k)
-        for k in ("min_chain_size", "tie_tol", "stress_tol", "edge_mean", "rdf_r_max", "rdf_dr")
-    ],
-]
 
 
 def paths(node, prefix=()):

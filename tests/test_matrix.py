@@ -2,29 +2,9 @@
 D_cohesion 0.5, point-row indenter, at equilibrium)."""
 
 import numpy as np
-import pytest
-import xarray as xr
 
 from forcechains.chains import force_chains
 from forcechains.matrix import boundary_rows, label, nf_under, readings, to_markdown
-from forcechains.steps import extract
-
-ATTRS = {"D_size": 1.0, "D_cohesion": 0.5, "seed": 7, "K_rep": 1e5, "pressure": 4.0, "delta_cohesion": 0.01}
-
-
-@pytest.fixture
-def state(fixtures, tmp_path):
-    f = fixtures
-    extract(
-        f / "small_atoms.dump",
-        f / "small_pairs.dump",
-        f / "small_run.json",
-        f / "small_packing.json",
-        tmp_path / "state.nc",
-        ATTRS,
-    )
-    with xr.open_dataset(tmp_path / "state.nc") as ds:
-        return ds.load()
 
 
 def test_readings_are_every_combination_the_model_first():
@@ -35,7 +15,8 @@ def test_readings_are_every_combination_the_model_first():
     assert rs[0] == {"edge_mean": "magnitude", "boundary_rows": "included", "stress": "sigma"}
 
 
-def test_each_reading_is_the_kernel_with_that_choice(state):
+def test_each_reading_is_the_kernel_with_that_choice(fixture_state):
+    state = fixture_state
     """The model's reading is chains.force_chains as the pipeline calls it; excluding the
     boundary rows equals force_chains with those ids excluded (never more nodes); the virial
     reading judges nodes by sigma_yy pi R^2."""

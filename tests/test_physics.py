@@ -23,6 +23,22 @@ def branch_separations(Ri, Rj, delta):
     return inner + well + near + outside
 
 
+def probe_columns(x, y, t, columns: int, D_coh: float):
+    """Forces LAMMPS applies to hand-placed atoms in ``columns`` columns 3 d apart."""
+    atoms, _ = run_probe(
+        x,
+        y,
+        t,
+        Lx=3.0 * columns + 2,
+        y_hi=10.0,
+        R_A=R_A,
+        R_B=R_B,
+        physics=Physics(K, 4.0, DELTA),
+        D_cohesion=D_coh,
+    )
+    return atoms
+
+
 @pytest.mark.parametrize("D_coh", [0.0, 0.5, 1.0])
 def test_pair_forces_equal_the_law(D_coh):
     """A-A, A-B, B-B pairs at separations across all branches: the force LAMMPS applies
@@ -38,17 +54,7 @@ def test_pair_forces_equal_the_law(D_coh):
             t += [ti, tj]
             expected.append(force(r, R[ti], R[tj], K, D_coh * K, DELTA)[()])
             col += 1
-    atoms, _ = run_probe(
-        x,
-        y,
-        t,
-        Lx=3.0 * col + 2,
-        y_hi=10.0,
-        R_A=R_A,
-        R_B=R_B,
-        physics=Physics(K, 4.0, DELTA),
-        D_cohesion=D_coh,
-    )
+    atoms = probe_columns(x, y, t, col, D_coh)
     fx = atoms["fx"].to_numpy()
     # force on the left atom of a pair is -F (repulsion pushes it to -x); right: +F
     left, right = -fx[0::2], fx[1::2]
@@ -84,17 +90,7 @@ def test_wall_and_indenter_repel_only(D_coh):
             kind += ["ind", "point"]
             expected.append(K * max(R - d, 0.0))
             col += 1
-    atoms, _ = run_probe(
-        x,
-        y,
-        t,
-        Lx=3.0 * col + 2,
-        y_hi=10.0,
-        R_A=R_A,
-        R_B=R_B,
-        physics=Physics(K, 4.0, DELTA),
-        D_cohesion=D_coh,
-    )
+    atoms = probe_columns(x, y, t, col, D_coh)
     fy = atoms["fy"].to_numpy()
     grains = np.array([k in ("wall", "ind") for k in kind])
     # wall pushes up (+y); the indenter point above pushes the grain down (-y)

@@ -3,30 +3,17 @@ D_size = 1, D_cohesion = 0.5, at equilibrium)."""
 
 import numpy as np
 import pytest
-import xarray as xr
 
 from forcechains.contact import force
 from forcechains.record import RunRecord
 from forcechains.state import build_state
-from forcechains.steps import extract
 
 K = 1.0e5
 
 
 @pytest.fixture
-def state(fixtures, tmp_path):
-    attrs = {"D_size": 1.0, "D_cohesion": 0.5, "seed": 7, "K_rep": K, "pressure": 4.0, "delta_cohesion": 0.01}
-    out = tmp_path / "state.nc"
-    extract(
-        fixtures / "small_atoms.dump",
-        fixtures / "small_pairs.dump",
-        fixtures / "small_run.json",
-        fixtures / "small_packing.json",
-        out,
-        attrs,
-    )
-    with xr.open_dataset(out) as ds:
-        yield ds.load()
+def state(fixture_state):
+    return fixture_state
 
 
 def test_contract(state):

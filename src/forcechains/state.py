@@ -80,6 +80,30 @@ def open_state(path: str | Path) -> xr.Dataset:
     return ds
 
 
+#: What a state copies from the run record as it is (floats).
+RUN_ATTRS = (
+    "ke_per_particle",
+    "indenter_load",
+    "indenter_reaction",
+    "wall_reaction",
+    "wall_residual",
+    "indenter_residual",
+)
+#: The checks of an equilibrium a state records (NaN where the simulation failed).
+CHECK_ATTRS = (
+    "contact_force_residual",
+    "max_grain_speed",
+    "y_indenter",
+    "indenter_tilt",
+    "indenter_x_drift",
+    "stress_balance_residual",
+    "stress_recompute_residual",
+    "grains_above_indenter",
+    "grains_below_wall",
+    "max_overlap",
+)
+
+
 def failed_state(run: RunRecord, attrs: dict) -> xr.Dataset:
     """The state of a case whose simulation failed: no particles, no pairs, every
     measurement NaN, ``converged = 0``, ``failed = 1`` and LAMMPS' reason."""
@@ -88,30 +112,7 @@ def failed_state(run: RunRecord, attrs: dict) -> xr.Dataset:
     )
     ds.attrs.update(attrs)
     nan = float("nan")
-    ds.attrs.update(
-        {
-            k: nan
-            for k in (
-                "steps",
-                "ke_per_particle",
-                "indenter_load",
-                "indenter_reaction",
-                "wall_reaction",
-                "wall_residual",
-                "indenter_residual",
-                "contact_force_residual",
-                "max_grain_speed",
-                "y_indenter",
-                "indenter_tilt",
-                "indenter_x_drift",
-                "stress_balance_residual",
-                "stress_recompute_residual",
-                "grains_above_indenter",
-                "grains_below_wall",
-                "max_overlap",
-            )
-        }
-    )
+    ds.attrs.update({k: nan for k in ("steps", *RUN_ATTRS, *CHECK_ATTRS)})
     ds.attrs.update(
         wall_seconds=float(run.wall_seconds),
         converged=0,
@@ -251,29 +252,28 @@ def build_state(
     )
     ds = _described(ds)
     ds.attrs.update(attrs)
+    checks = dict(
+        contact_force_residual=float(run.fmax_rel),
+        max_grain_speed=float(run.max_grain_speed),
+        y_indenter=y_ind,
+        indenter_tilt=indenter_tilt,
+        indenter_x_drift=indenter_x_drift,
+        stress_balance_residual=balance,
+        stress_recompute_residual=recompute,
+        grains_above_indenter=n_above,
+        grains_below_wall=n_below,
+        max_overlap=max_overlap,
+    )
+    assert tuple(checks) == CHECK_ATTRS
     ds.attrs.update(
         stress_sign="tension positive (LAMMPS); compression gives sigma_yy < 0",
         force_sign="repulsion positive",
         steps=int(run.steps),
-        ke_per_particle=float(run.ke_per_particle),
-        indenter_load=float(run.indenter_load),
-        indenter_reaction=float(run.indenter_reaction),
-        wall_reaction=float(run.wall_reaction),
-        wall_residual=float(run.wall_residual),
-        indenter_residual=float(run.indenter_residual),
-        contact_force_residual=float(run.fmax_rel),
-        max_grain_speed=float(run.max_grain_speed),
+        **{k: float(getattr(run, k)) for k in RUN_ATTRS},
+        **checks,
         indenter=run.indenter,
-        y_indenter=y_ind,
         Lx=Lx,
-        indenter_tilt=indenter_tilt,
-        indenter_x_drift=indenter_x_drift,
-        stress_balance_residual=balance,
         stress_tol=stress_tol,
-        stress_recompute_residual=recompute,
-        max_overlap=max_overlap,
-        grains_above_indenter=n_above,
-        grains_below_wall=n_below,
         wall_seconds=float(run.wall_seconds),
         pair_forces_from_law=n_repaired,
         converged=int(converged),

@@ -285,29 +285,41 @@ def size_study(small: Path, large: Path, out: Path) -> None:
     _write(out / "size_default.csv", table.to_csv(index=False))
 
 
+#: Subcommands: help and their path options with defaults.
+COMMANDS = {
+    "default": (
+        "the default run: tables, claims, figures",
+        {"results": "results", "time": "docs/results/default_run_time.json", "out": "docs/results"},
+    ),
+    "paper": (
+        "the paper's study (config/paper.yaml): tables, claims, figures",
+        {"results": "results", "time": "docs/results/paper/paper_run_time.json", "out": "docs/results/paper"},
+    ),
+    "indenter": (
+        "the plate against the point row",
+        {"study": "results/study/indenter.nc", "out": "docs/results"},
+    ),
+    "size": (
+        "the default sweep at 40 x 40 against 50 x 50",
+        {
+            "small": "results/variants/n1600/forcechains.nc",
+            "large": "results/variants/n2500/forcechains.nc",
+            "out": "docs/results",
+        },
+    ),
+}
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(prog="python -m forcechains.summary", description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="what", required=True)
-    d = sub.add_parser("default", help="the default run: tables, claims, figures")
-    d.add_argument("--results", type=Path, default=Path("results"))
-    d.add_argument("--time", type=Path, default=Path("docs/results/default_run_time.json"))
-    d.add_argument("--out", type=Path, default=Path("docs/results"))
-    pp = sub.add_parser("paper", help="the paper's study (config/paper.yaml): tables, claims, figures")
-    pp.add_argument("--results", type=Path, default=Path("results"))
-    pp.add_argument("--time", type=Path, default=Path("docs/results/paper/paper_run_time.json"))
-    pp.add_argument("--out", type=Path, default=Path("docs/results/paper"))
-    i = sub.add_parser("indenter", help="the plate against the point row")
-    i.add_argument("--study", type=Path, default=Path("results/study/indenter.nc"))
-    i.add_argument("--out", type=Path, default=Path("docs/results"))
-    z = sub.add_parser("size", help="the default sweep at 40 x 40 against 50 x 50")
-    z.add_argument("--small", type=Path, default=Path("results/variants/n1600/forcechains.nc"))
-    z.add_argument("--large", type=Path, default=Path("results/variants/n2500/forcechains.nc"))
-    z.add_argument("--out", type=Path, default=Path("docs/results"))
+    for name, (text, options) in COMMANDS.items():
+        p = sub.add_parser(name, help=text)
+        for option, default in options.items():
+            p.add_argument(f"--{option}", type=Path, default=Path(default))
     args = ap.parse_args(argv)
-    if args.what == "default":
-        default_run(args.results, args.out, args.time)
-    elif args.what == "paper":
-        default_run(args.results, args.out, args.time, stem="paper_run")
+    if args.what in ("default", "paper"):
+        default_run(args.results, args.out, args.time, stem=f"{args.what}_run")
     elif args.what == "indenter":
         indenter_study(args.study, args.out)
     else:
