@@ -61,6 +61,7 @@ lint: $(STAMP)
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/indenter.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/sensitivity.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/size_default.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/robustness.yaml
 
 clean:
 	rm -rf results logs .snakemake

@@ -127,3 +127,48 @@ def test_lammps_error_in_the_log_names_the_case_and_the_line(tmp_path):
     (tmp_path / "bad.lmp").write_text("units lj\nfix oops all nonsense_style 1\n")
     with pytest.raises(SimulationError, match=r"case demo: ERROR.*(nonsense_style|Unrecognized)"):
         engine.run("bad.lmp", "log.lammps", cwd=tmp_path, label="demo")
+
+
+def test_the_default_protocol_converges_a_small_cohesive_case(tmp_path):
+    """The default protocol (`fast`: dt 1e-3, damping time 1, viscous, contact-force stop
+    1e-2 P a) through LAMMPS: the run stops with every grain's contact residual below
+    force_tol x P a and both balances within balance_tol, and the state is converged."""
+    from forcechains.build import protocol_of
+
+    proto = protocol_of("fast")
+    run = simulate_in(tmp_path, SMALL, physics_of(), proto, Case(1.0, 0.5, 1))
+    assert run.done == 1 and 0 < run.steps < proto.max_steps
+    assert run.fmax_rel < proto.force_tol
+    assert max(run.wall_residual, run.indenter_residual) < proto.balance_tol
+
+
+@pytest.mark.parametrize(
+    "settings, criterion",
+    [
+        ({"method": "damped", "stop": "ke"}, "ke"),
+        ({"method": "damped", "stop": "force", "force_tol": 1e-3}, "force"),
+        ({"method": "damped", "stop": "velocity", "velocity_tol": 1e-5}, "velocity"),
+        ({"method": "fire", "force_tol": 1e-5, "fire_tmax": 2.0}, "force"),
+        ({"method": "hybrid", "force_tol": 1e-5, "fire_tmax": 2.0, "hybrid_switch": 1e-6}, "force"),
+        ({"method": "fire_damped", "force_tol": 1e-2, "fire_tmax": 2.0}, "force"),
+    ],
+)
+def test_every_method_and_stop_branch_ends_on_its_own_criterion(tmp_path, settings, criterion):
+    """Each branch of the LAMMPS input (damped with each stop, FIRE, damped then FIRE, FIRE
+    then damped) runs and ends where its criterion says: KE per particle, the largest
+    contact residual / (P a) or the indenter speed below its tolerance, with both balances
+    within balance_tol. FIRE stops on the largest force on any atom, the plate's included:
+    a plate residual below force_tol x P a is a balance residual below force_tol / sites per
+    row, so FIRE's force_tol is set tight enough (1e-5) for the 1e-4 balances; at 1e-3 the
+    run ends with the balance off and is flagged not converged, as it should be."""
+    run, ds = run_case(tmp_path, Case(1.0, 0.5, 1), **settings)
+    proto = protocol(**{**FAST, "max_steps": 300_000, **settings})
+    assert run.done == 1, run
+    value, tol = {
+        "ke": (run.ke_per_particle, proto.ke_threshold),
+        "force": (run.fmax_rel, proto.force_tol),
+        "velocity": (run.indenter_speed, proto.velocity_tol),
+    }[criterion]
+    assert value < tol
+    assert max(run.wall_residual, run.indenter_residual) < proto.balance_tol
+    assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]

@@ -47,3 +47,20 @@ def test_markdown_marks_a_claim_that_changes_with_the_reading():
     md = to_markdown(pd.DataFrame(rows), 0.05, 0.02, "f.nc")
     assert md.splitlines()[-1] == "| *same verdict under every reading* | **no** | yes |"
     assert "\\|y\\|" in md
+
+
+def test_a_study_gives_the_claims_of_each_variant():
+    """The claims of each variant of a study, from its own data: a variant in which N_F
+    rises with cohesion makes that claim fail there and only there."""
+    import xarray as xr
+
+    from forcechains.matrix import variant_matrix
+    from tests.test_claims import PAPER, dataset
+
+    rising = {**PAPER, "nf_coh": {0.1: [0.4, 0.45, 0.5], 1.0: [0.25, 0.3, 0.35]}}
+    study = xr.concat([dataset(**PAPER), dataset(**rising)], dim="variant").assign_coords(
+        variant=["model", "rising"]
+    )
+    table = variant_matrix(study, alpha=0.05, margin=0.02).set_index(["reading", "claim"])["verdict"]
+    assert table["model", "cohesion"] == "holds" and table["rising", "cohesion"] == "does not hold"
+    assert table["model", "decrease"] == table["rising", "decrease"] == "holds"

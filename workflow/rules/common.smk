@@ -268,6 +268,7 @@ BENCHMARK_CASE_DIRS = {variant_name(v): f"results/{v}cases" for v in VARIANTS if
 if len(VARIANTS) > 1 or "" not in VARIANTS:
     ALL_TARGETS = [
         f"results/study/{STUDY_NAME}.nc",
+        f"results/study/{STUDY_NAME}_claims.md",
         f"results/figures/study_{STUDY_NAME}.png",
     ]
     if "benchmark" in config:

@@ -29,3 +29,20 @@ rule study:
         title=STUDY_NAME,
     script:
         "../scripts/study.py"
+
+
+rule study_claims:
+    """The paper's claims checked in every variant of the study (results/study/<name>_claims.md)."""
+    input:
+        dataset=f"results/study/{STUDY_NAME}.nc",
+    output:
+        md=f"results/study/{STUDY_NAME}_claims.md",
+        csv=f"results/study/{STUDY_NAME}_claims.csv",
+    log:
+        f"logs/study_{STUDY_NAME}_claims.log",
+    conda:
+        "../envs/analysis.yaml"
+    params:
+        analysis=claims_analysis,
+    script:
+        "../scripts/study_claims.py"

@@ -1,0 +1,16 @@
+"""Snakemake adapter: the claims in every variant of a study."""
+
+from pathlib import Path
+
+from forcechains.logs import log_to
+from forcechains.matrix import write_study
+
+log = log_to(snakemake.log[0])
+a = snakemake.params.analysis
+table = write_study(
+    Path(snakemake.input.dataset),
+    Path(snakemake.output.md).with_suffix(""),
+    alpha=a["claim_alpha"],
+    margin=a["claim_margin"],
+)
+log.info("%d claim x variant verdicts written to %s", len(table), snakemake.output.md)
