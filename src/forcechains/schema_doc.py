@@ -23,9 +23,10 @@ message naming the key, the value and what is allowed. Keys without a default ar
 Units are the paper's reduced units (docs/model.md): length d = 1, mass 1 per grain, force in
 K_rep d.
 
-The configs here: `config.yaml` (the default sweep), `paper.yaml` (the paper's size and
-protocol), and study configs with `variants` (`indenter.yaml`, `size_default.yaml`,
-`sensitivity.yaml`, `benchmark.yaml`, `size.yaml`), each a whole sweep per variant.
+The configs here: `config.yaml` (the default sweep), `paper.yaml` (the paper's study at
+its size, with the default protocol), and study configs with `variants` (`indenter.yaml`,
+`size_default.yaml`, `sensitivity.yaml`, `robustness.yaml`, `benchmark.yaml`, `size.yaml`),
+each a whole sweep per variant.
 """
 
 
