@@ -47,3 +47,16 @@ def test_stress_colour_scale_has_zero_at_white():
     fig, ax = plt.subplots()
     coll = stress_map(ax, state([-4.0, 8.0, -2.0]), pressure=4.0)
     assert coll.get_cmap().name == "RdBu_r" and coll.norm.vcenter == 0.0  # tension shown in red
+
+
+def test_chain_size_distribution_is_the_fraction_of_chains_at_least_n():
+    """P(size >= n) over the pooled chains: sizes 4, 4, 10, 100 give 1, 1/2, 1/4 at n = 4, 10,
+    100 (constant on (4, 10] and (10, 100]), one panel per D_size, one curve per D_cohesion."""
+    from forcechains.figures import chain_sizes
+
+    fig = chain_sizes({1.0: {0.0: [100, 4, 10, 4], 0.5: [5, 6]}, 0.1: {0.0: [7]}}, "t")
+    assert len(fig.axes) == 2
+    line = fig.axes[1].lines[0]  # D_size 1, D_cohesion 0
+    assert list(line.get_xdata()) == [4, 10, 100]
+    assert list(line.get_ydata()) == [1.0, 0.5, 0.25]
+    assert line.get_drawstyle() == "steps-pre"

@@ -90,6 +90,7 @@ def test_dataset(workdir):
         "fig4_3_nf_vs_cohesion",
         "fig4_4_stress_cdf",
         "fig_nf_vs_order",
+        "fig_chain_sizes",
     ]
     for stem in stems:
         for ext in ("png", "pdf"):
@@ -107,6 +108,7 @@ def test_dataset(workdir):
             "protocol_timestep",
         ):
             assert key in st.attrs, key
+    assert "| magnitude, boundary included, sigma |" in (workdir / "results" / "claims_matrix.md").read_text()
     claims = (workdir / "results" / "claims.md").read_text()
     assert "N_F = 0 at D_size = 0 (perfect lattice) | **holds**" in claims
     assert (workdir / "logs" / "simulate" / "Dsize1.0_Dcoh0.5_seed1.lammps.log").exists()

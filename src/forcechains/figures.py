@@ -283,6 +283,49 @@ def _stress_maps(inputs: dict, params: dict) -> plt.Figure:
     return stress_maps([_load(p) for p in inputs["states"]], params["pressure"])
 
 
+def ccdf(values) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct values n and the fraction of values >= n (a step function that is
+    constant on each (n_{k-1}, n_k]: draw with ``where="pre"``)."""
+    v = np.sort(np.asarray(values))
+    n, first = np.unique(v, return_index=True)
+    return n, 1.0 - first / v.size
+
+
+def chain_sizes(groups: dict[float, dict[float, list[int]]], title: str) -> plt.Figure:
+    """Beyond the paper: the distribution of force-chain sizes, P(size >= n) over the chains
+    of all seeds, one panel per D_size, one curve per D_cohesion, log-log.
+    ``groups[D_size][D_cohesion]`` holds the chain sizes."""
+    fig, axes = plt.subplots(
+        1, len(groups), figsize=(4.6 * len(groups), 3.6), squeeze=False, sharey=True, layout="constrained"
+    )
+    for ax, (dsz, by_coh) in zip(axes.flat, sorted(groups.items()), strict=True):
+        for dc, sizes in sorted(by_coh.items()):
+            if sizes:
+                n, at_least = ccdf(sizes)
+                ax.step(n, at_least, where="pre", label=f"{dc:g} ({len(sizes)} chains)")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("chain size n (grains)")
+        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$; {title}", fontsize=9)
+        ax.legend(title=r"$D_\mathrm{cohesion}$", fontsize=7)
+    axes.flat[0].set_ylabel(r"fraction of chains with size $\geq n$")
+    return fig
+
+
+def _chain_sizes(inputs: dict, params: dict) -> plt.Figure:
+    import json
+    from pathlib import Path
+
+    groups: dict[float, dict[float, list[int]]] = {}
+    for path in inputs["chains"]:
+        c = json.loads(Path(path).read_text())
+        if not c.get("failed"):
+            groups.setdefault(float(c["D_size"]), {}).setdefault(float(c["D_cohesion"]), []).extend(
+                c["chain_sizes"]
+            )
+    return chain_sizes(groups, params["title"])
+
+
 FIGURES = {
     "fig2_1_contact_law": lambda i, p: contact_law(p["delta_cohesion"]),
     "fig2_2_initial_packings": _initial_packings,
@@ -293,6 +336,7 @@ FIGURES = {
     "fig4_3_nf_vs_cohesion": lambda i, p: nf_vs_cohesion(_load(i["dataset"][0]), p["D_sizes"]),
     "fig4_4_stress_cdf": _stress_cdf,
     "fig_nf_vs_order": lambda i, p: nf_vs_order(_load(i["dataset"][0])),
+    "fig_chain_sizes": _chain_sizes,
 }
 
 

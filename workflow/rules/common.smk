@@ -217,6 +217,18 @@ if PICTURE_SIZES:
         params={},
     )
 if CDF_SIZES:
+    FIGURE_TABLE["fig_chain_sizes"] = dict(
+        label="beyond the paper",
+        shows="chain-size distributions",
+        category="Force chains",
+        inputs={
+            "chains": [
+                case_file(c.D_size, c.D_cohesion, c.seed, "chains.json")
+                for c in CDF_CASES
+            ]
+        },
+        params={"title": f"all chains of {len(SEEDS)} seed(s) pooled per group"},
+    )
     FIGURE_TABLE["fig4_4_stress_cdf"] = dict(
         label="Fig. 4.4",
         shows="stress distributions",
