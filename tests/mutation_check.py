@@ -34,6 +34,8 @@ class Mutation:
     new: str
     #: why no test can catch it, if it changes nothing the code computes
     equivalent: str = ""
+    #: how many times ``old`` occurs (each one is mutated)
+    count: int = 1
 
 
 MUTATIONS = [
@@ -48,6 +50,7 @@ MUTATIONS = [
         "src/forcechains/templates/interactions.lmp.j2",
         "wall/harmonic ylo 0.0 {{ K_rep / 2 }}",
         "wall/harmonic ylo 0.0 {{ K_rep / 4 }}",
+        count=2,  # the walls of both grain classes
     ),
     Mutation(
         "chains of 3 grains kept (minimum size 3 instead of 4)",
@@ -66,6 +69,7 @@ MUTATIONS = [
         "src/forcechains/templates/compress.lmp.j2",
         "&&v_balanced",
         "",
+        count=3,  # the ke, force and velocity stops
     ),
     Mutation(
         "the point-row indenter free in x (its setforce dropped)",
@@ -85,10 +89,10 @@ MUTATIONS = [
     ),
 ]
 
-COPY = ("src", "tests", "workflow", "config", "Snakefile", "pyproject.toml")
+COPY = ("src", "tests", "workflow", "config", "docs", "Snakefile", "pyproject.toml")
 #: The suite stops after this many failures: enough to say which tests catch a bug, and a
 #: caught mutation costs less than a whole suite.
-MAXFAIL = 5
+MAXFAIL = 3
 
 
 def run_suite(mutation: Mutation, keep: bool = False) -> tuple[list[str], float]:
@@ -100,8 +104,11 @@ def run_suite(mutation: Mutation, keep: bool = False) -> tuple[list[str], float]
             (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp / item)
         target = tmp / mutation.file
         text = target.read_text()
-        if text.count(mutation.old) != 1:
-            raise SystemExit(f"{mutation.file}: the text to mutate occurs {text.count(mutation.old)} times")
+        if text.count(mutation.old) != mutation.count:
+            raise SystemExit(
+                f"{mutation.file}: the text to mutate occurs {text.count(mutation.old)} times, "
+                f"not {mutation.count}"
+            )
         target.write_text(text.replace(mutation.old, mutation.new))
         t0 = time.perf_counter()
         proc = subprocess.run(
@@ -113,6 +120,7 @@ def run_suite(mutation: Mutation, keep: bool = False) -> tuple[list[str], float]
                 "-rf",
                 "-p",
                 "no:cacheprovider",
+                f"--maxfail={MAXFAIL}",
                 "-m",
                 "not pipeline and not slurm",
             ],

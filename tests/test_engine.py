@@ -172,3 +172,13 @@ def test_every_method_and_stop_branch_ends_on_its_own_criterion(tmp_path, settin
     assert value < tol
     assert max(run.wall_residual, run.indenter_residual) < proto.balance_tol
     assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
+
+
+def test_the_point_row_stays_pinned_in_x(tmp_path):
+    """The point-row indenter is a rigid row that only translates in y: on a disordered
+    cohesive packing, whose grains push it sideways, every point keeps its x to the last bit
+    (indenter_x_drift = 0 in the state) and the case converges."""
+    run, ds = run_case(tmp_path, Case(1.0, 0.5, 1), system=system_of(8, 8, indenter="points"))
+    assert run.done == 1 and run.indenter == "points"
+    assert ds.attrs["indenter_x_drift"] == 0.0
+    assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
