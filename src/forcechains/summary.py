@@ -205,7 +205,8 @@ def default_run(results: Path, out: Path, run_time: Path | None, stem: str = "de
     if timing:
         lines.append(
             f"- Wall time from empty results (`{timing['command']}`, {timing['jobs']} jobs, "
-            f"{timing['date']}, `benchmarks/timed_run.py`): **{timing['wall_seconds'] / 60:.1f} min**"
+            f"{timing['date']}, project {timing.get('project_version', '?')}, `benchmarks/timed_run.py`): "
+            f"**{timing['wall_seconds'] / 60:.1f} min**"
             + (
                 f", while the host took {timing['cpu_steal_fraction']:.0%} of this virtual machine's "
                 "CPU time for others (steal)."
