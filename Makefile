@@ -19,8 +19,10 @@ setup: $(STAMP)
 run: $(STAMP)
 	$(BIN)/snakemake --cores 2
 
+# the paper's study at its size, in its own directory (runs/paper/results, runs/paper/logs)
+# so that it and the default sweep never overwrite each other's cases
 paper: $(STAMP)
-	$(BIN)/snakemake --cores 2 --configfile config/paper.yaml
+	$(BIN)/snakemake --cores 2 --configfile config/paper.yaml --directory runs/paper
 
 # speed against error: every protocol of config/benchmark.yaml against the paper's
 benchmark: $(STAMP)
@@ -34,6 +36,7 @@ indenter: $(STAMP)
 # `snakemake --cores 2 --configfile config/size_default.yaml` first
 docs: $(STAMP)
 	$(BIN)/python -m forcechains.summary default
+	if [ -f runs/paper/results/forcechains.nc ]; then $(BIN)/python -m forcechains.summary paper; fi
 	$(BIN)/python -m forcechains.summary indenter
 	$(BIN)/python -m forcechains.summary size
 

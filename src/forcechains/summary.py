@@ -294,7 +294,11 @@ COMMANDS = {
     ),
     "paper": (
         "the paper's study (config/paper.yaml): tables, claims, figures",
-        {"results": "results", "time": "docs/results/paper/paper_run_time.json", "out": "docs/results/paper"},
+        {
+            "results": "runs/paper/results",
+            "time": "docs/results/paper/paper_run_time.json",
+            "out": "docs/results/paper",
+        },
     ),
     "indenter": (
         "the plate against the point row",
