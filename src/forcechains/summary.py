@@ -13,8 +13,7 @@ import pandas as pd
 import xarray as xr
 
 from .atomic import write_text_atomic
-from .chains import force_chains
-from .matrix import boundary_rows
+from .matrix import nf_under
 from .state import open_state
 
 #: Per-case columns of the case table (dataset variables).
@@ -70,24 +69,22 @@ def reading_effect(state_files: list[Path], *, edge_mean: str, tie_tol: float, m
     under each edge reading of ``chains.EDGE_MEANS`` (analysis only, from the states)."""
     from .chains import EDGE_MEANS
 
+    model = {"edge_mean": edge_mean, "boundary_rows": "included", "stress": "sigma"}
+    kw = dict(tie_tol=tie_tol, min_size=min_size)
     rows = []
     for path in state_files:
         st = open_state(path)
         if st.attrs.get("converged") != 1:
             continue
-        args = (st["id"].values, st["sigma_yy"].values, st["pair_i"].values, st["pair_j"].values)
-        kw = dict(tie_tol=tie_tol, min_size=min_size)
         row = {
             "D_size": float(st.attrs["D_size"]),
             "D_cohesion": float(st.attrs["D_cohesion"]),
             "seed": int(st.attrs["seed"]),
-            "N_F": force_chains(*args, st["force"].values, edge_mean=edge_mean, **kw).N_F,
-            "N_F_without_boundary_rows": force_chains(
-                *args, st["force"].values, edge_mean=edge_mean, exclude=boundary_rows(st), **kw
-            ).N_F,
+            "N_F": nf_under(st, model, **kw),
+            "N_F_without_boundary_rows": nf_under(st, {**model, "boundary_rows": "excluded"}, **kw),
         }
         for reading in EDGE_MEANS:
-            row[f"N_F_{reading}"] = force_chains(*args, st["force"].values, edge_mean=reading, **kw).N_F
+            row[f"N_F_{reading}"] = nf_under(st, {**model, "edge_mean": reading}, **kw)
         rows.append(row)
     return pd.DataFrame(rows)
 
