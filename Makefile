@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper benchmark indenter docs reference mutations test lint dry-run clean
+.PHONY: setup run paper benchmark makespan indenter docs reference mutations test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -27,6 +27,13 @@ paper: $(STAMP)
 # speed against error: every protocol of config/benchmark.yaml against the paper's
 benchmark: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/benchmark.yaml
+
+# the start order of a sweep's cases against its makespan, from the committed case times
+makespan: $(STAMP)
+	( echo "# Makespan against start order (\`make makespan\`: benchmarks/makespan.py)"; echo; \
+	  $(BIN)/python benchmarks/makespan.py docs/results/default_run_cases.csv config/config.yaml; echo; \
+	  $(BIN)/python benchmarks/makespan.py docs/results/paper/paper_run_cases.csv config/paper.yaml \
+	) > docs/benchmarks/makespan.md
 
 # the plate against the point row on the same cases (config/indenter.yaml)
 indenter: $(STAMP)

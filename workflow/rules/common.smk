@@ -1,6 +1,7 @@
 # Helpers shared by all rules: config validation, the case list, per-case params.
 import forcechains.build as build
 import forcechains.config as fcc
+import forcechains.cost as fccost
 from forcechains.params import case_name
 from forcechains.provenance import code_fingerprint
 
@@ -63,6 +64,18 @@ def simulate_tasks(wildcards):
 def simulate_omp_threads(wildcards):
     """OpenMP threads per rank of the job's variant."""
     return build.execution(cfg(wildcards)).omp_threads
+
+
+def expected_cost(wildcards):
+    """Priority of a case's packing and simulate jobs: its expected LAMMPS particle-steps
+    in millions (forcechains.cost), so that the longest runs start first."""
+    c, case = cfg(wildcards), case_of(wildcards)
+    return (
+        fccost.expected_cost(
+            build.system(c), build.protocol(c), case.D_size, case.D_cohesion
+        )
+        / 1e6
+    )
 
 
 def checkpoint_dir(wildcards):

@@ -5,6 +5,7 @@ rule packing:
         meta=f"{CASE_DIR}/packing.json",
     log:
         f"logs/packing/{CASE_LOG}.log",
+    priority: expected_cost
     conda:
         "../envs/lammps.yaml"
     params:
