@@ -254,6 +254,23 @@ def test_pressure_outside_the_small_overlap_model_is_refused(default_config):
     validate(cfg, SCHEMA)
 
 
+def test_fire_step_beyond_the_stable_step_is_refused(default_config):
+    """FIRE's largest step fire_tmax x timestep must stay below the hex lattice's stable
+    step 2.6e-3 sqrt(1e5 / K_rep): tmax 10 at dt 1e-3 is refused with both keys and the
+    largest allowed tmax (2.6); tmax 2.5 passes; at K_rep 4e5 the limit halves (1.3e-3);
+    damped dynamics never reads fire_tmax and is not checked."""
+    cfg = copy.deepcopy(default_config)
+    cfg["protocol"] = {"preset": "fast", "method": "fire", "fire_tmax": 10.0}
+    check(copy.deepcopy(cfg), "protocol.fire_tmax = 10.0", "protocol.timestep = 0.001", "fire_tmax <= 2.6")
+    cfg["protocol"]["fire_tmax"] = 2.5
+    validate(copy.deepcopy(cfg), SCHEMA)
+    stiff = copy.deepcopy(cfg)
+    stiff["physics"]["K_rep"], stiff["physics"]["pressure"] = 4.0e5, 4.0
+    check(stiff, "protocol.fire_tmax = 2.5", "stable step 0.0013", "fire_tmax <= 1.3")
+    cfg["protocol"] = {"preset": "fast", "fire_tmax": 10.0}
+    validate(cfg, SCHEMA)
+
+
 def test_config_reference_is_generated_from_the_schema():
     """config/README.md is what `python -m forcechains.schema_doc` makes of the schema now
     (regenerate it after editing the schema), and names every key the schema allows."""

@@ -174,6 +174,24 @@ def test_every_method_and_stop_branch_ends_on_its_own_criterion(tmp_path, settin
     assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
 
 
+def test_fire_2_0_settings_reach_lammps_and_abc_fire_converges(tmp_path):
+    """FIRE 2.0 as the protocol sets it: LAMMPS' own report of its FIRE parameters shows the
+    integrator, tmax, half step back and ABC-FIRE of the protocol; ABC-FIRE with the global
+    two-norm force test (stricter than the per-atom one) ends with every grain's contact
+    residual below force_tol x P a and both balances within balance_tol."""
+    settings = dict(method="fire", force_tol=1e-5, fire_tmax=2.0, fire_abc=True, fire_norm="two")
+    run, ds = run_case(tmp_path, Case(1.0, 0.5, 1), **settings)
+    log = (tmp_path / "log.lammps").read_text().splitlines()
+    header = next(i for i, line in enumerate(log) if "Parameters for fire" in line)
+    names, values = log[header + 1].split(), log[header + 2].split()
+    reported = dict(zip(names, values, strict=True))
+    assert reported["integrator"] == "eulerimplicit" and float(reported["tmax"]) == 2.0
+    assert reported["halfstepback"] == "yes" and reported["abcfire"] == "yes"
+    assert run.done == 1 and run.fmax_rel < 1e-5
+    assert max(run.wall_residual, run.indenter_residual) < 1e-4
+    assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
+
+
 def test_the_point_row_stays_pinned_in_x(tmp_path):
     """The point-row indenter is a rigid row that only translates in y: on a disordered
     cohesive packing, whose grains push it sideways, every point keeps its x to the last bit

@@ -161,6 +161,7 @@ def validate(config: dict, schema_path: str | Path) -> dict:
     _fill_defaults(config, schema)
     _integers_as_int(config, schema)
     check_physics(config)
+    check_fire_step(config)
     return config
 
 
@@ -225,6 +226,52 @@ def deep_merge(base: dict, overrides: dict) -> dict:
     return out
 
 
+def benchmark_seed_sets(config: dict) -> dict[str, list[int]]:
+    """The seed sets of a benchmark config: ``{"choose": [...], "confirm": [...]}``.
+
+    ``choose`` is ``benchmark.choose_seeds`` (absent: all of ``seeds``); ``confirm`` is
+    ``benchmark.confirm_seeds``, left out when absent or empty.
+    """
+    bench = config.get("benchmark", {})
+    out = {"choose": list(bench.get("choose_seeds", config["seeds"]))}
+    if bench.get("confirm_seeds"):
+        out["confirm"] = list(bench["confirm_seeds"])
+    return out
+
+
+def check_benchmark(config: dict) -> None:
+    """Refuse a benchmark whose protocols are not variants (the twin must differ from the
+    reference) or whose seed sets are not disjoint subsets of ``seeds``."""
+    bench, variants = config.get("benchmark"), sorted(config.get("variants") or {})
+    if bench is None:
+        return
+    for key in ("reference", "twin", "viscous_reference"):
+        name = bench.get(key)
+        if name is not None and name not in variants:
+            raise ConfigError(
+                f"config key benchmark.{key} = {name!r}: allowed is the name of a variant ({variants})"
+            )
+    if bench.get("twin") == bench.get("reference"):
+        raise ConfigError(
+            f"config key benchmark.twin = {bench['twin']!r}: allowed is a variant other than "
+            f"benchmark.reference (the reference with only the neighbour skin changed)"
+        )
+    for key in ("choose_seeds", "confirm_seeds"):
+        outside = [s for s in bench.get(key, []) if s not in config["seeds"]]
+        if outside:
+            raise ConfigError(
+                f"config key benchmark.{key} = {bench[key]!r}: allowed is a subset of seeds "
+                f"{config['seeds']!r} ({outside} not among them)"
+            )
+    sets = benchmark_seed_sets(config)
+    shared = sorted(set(sets["choose"]) & set(sets.get("confirm", [])))
+    if shared:
+        raise ConfigError(
+            f"config key benchmark.confirm_seeds = {sets['confirm']!r}: allowed are seeds disjoint from "
+            f"benchmark.choose_seeds {sets['choose']!r} ({shared} in both)"
+        )
+
+
 def variant_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
     """Configs of the sweep's variants, keyed by their results sub-directory.
 
@@ -233,13 +280,7 @@ def variant_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
     overrides merged into the config and validated like a config of its own.
     """
     variants = config.get("variants")
-    for key in ("reference", "twin"):
-        name = config.get("benchmark", {}).get(key)
-        if name is not None and name not in (variants or {}):
-            raise ConfigError(
-                f"config key benchmark.{key} = {name!r}: allowed is the name of a variant "
-                f"({sorted(variants or {})})"
-            )
+    check_benchmark(config)
     if not variants:
         return {"": config}
     if "study" not in config:
@@ -260,3 +301,23 @@ def variant_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
         except ConfigError as err:
             raise ConfigError(f"in variants.{name}: {err}") from err
     return out
+
+
+#: The stable Verlet step of the hex lattice's highest mode at K_rep = 1e5 and unit mass
+#: (FACTS.md: 2.6e-3); it scales as sqrt(m / K_rep).
+STABLE_STEP_AT_1E5 = 2.6e-3
+
+
+def check_fire_step(config: dict) -> None:
+    """Refuse a FIRE stage whose largest step fire_tmax x timestep exceeds the stable step
+    2.6e-3 sqrt(1e5 / K_rep): FIRE would spend its steps on blow-ups and step-backs."""
+    q, K = config["protocol"], config["physics"]["K_rep"]
+    if q.get("method") not in ("fire", "hybrid", "fire_damped"):
+        return
+    limit = STABLE_STEP_AT_1E5 * math.sqrt(1.0e5 / K)
+    if q["fire_tmax"] * q["timestep"] > limit:
+        raise ConfigError(
+            f"config key protocol.fire_tmax = {q['fire_tmax']!r} with protocol.timestep = {q['timestep']!r}: "
+            f"FIRE's largest step fire_tmax x timestep = {q['fire_tmax'] * q['timestep']:.3g} exceeds the "
+            f"stable step {limit:.3g} at K_rep = {K!r}; allowed is fire_tmax <= {limit / q['timestep']:.4g}"
+        )

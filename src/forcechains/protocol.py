@@ -21,6 +21,8 @@ class Protocol:
     per particle < ke_threshold), ``force`` (largest net force on a particle
     < force_tol x P a, the load per lattice column) or ``velocity`` (indenter speed
     < velocity_tol, d per time unit). FIRE always stops on the force criterion.
+    fire_*: LAMMPS' FIRE 2.0 settings (``min_modify``): largest step fire_tmax x timestep,
+    integrator, force norm of the stop test, half step back, ABC-FIRE, uphill-step limit.
     skin: neighbour-list skin (d). No defaults here: the schema holds them, ``build.protocol``
     makes this from a validated config.
     """
@@ -40,12 +42,19 @@ class Protocol:
     velocity_tol: float
     hybrid_switch: float
     fire_tmax: float
+    fire_integrator: str
+    fire_norm: str
+    fire_halfstepback: bool
+    fire_abc: bool
+    fire_vdfmax: int
     skin: float
 
     def __post_init__(self) -> None:
         allowed = {
             "method": ("damped", "fire", "hybrid", "fire_damped"),
             "stop": ("ke", "force", "velocity"),
+            "fire_integrator": ("eulerimplicit", "verlet", "leapfrog", "eulerexplicit"),
+            "fire_norm": ("max", "two", "inf"),
         }
         for key, values in allowed.items():
             if getattr(self, key) not in values:
@@ -54,6 +63,16 @@ class Protocol:
             raise ValueError(
                 f"protocol.thermostat = {self.thermostat!r}: allowed are ['langevin', 'viscous']"
             )
+
+
+    @property
+    def uses_fire(self) -> bool:
+        """Whether the run minimises with FIRE at some stage."""
+        return self.method in FIRE_METHODS
+
+
+#: Methods with a FIRE stage.
+FIRE_METHODS = ("fire", "hybrid", "fire_damped")
 
 
 @dataclass(frozen=True)

@@ -58,8 +58,18 @@ properties:
                      description: "indenter speed at equilibrium (stop velocity), d per time unit"}
       hybrid_switch: {type: number, exclusiveMinimum: 0, default: 1.0e-6,
                       description: "kinetic energy per particle at which hybrid hands over to FIRE"}
-      fire_tmax: {type: number, minimum: 1, maximum: 50, default: 10.0,
-                  description: "FIRE's largest step as a multiple of timestep (LAMMPS min_modify tmax)"}
+      fire_tmax: {type: number, minimum: 1, maximum: 50, default: 2.5,
+                  description: "FIRE's largest step as a multiple of timestep (LAMMPS min_modify tmax); fire_tmax x timestep must stay below the stable step 2.6e-3 sqrt(1e5 / K_rep) of the hex lattice's highest mode (checked)"}
+      fire_integrator: {enum: [eulerimplicit, verlet, leapfrog, eulerexplicit], default: eulerimplicit,
+                        description: "FIRE's integrator (min_modify integrator; FIRE 2.0: eulerimplicit, LAMMPS' default)"}
+      fire_norm: {enum: [max, two, inf], default: max,
+                  description: "FIRE's force test (min_modify norm): the largest per-atom force (max), the length of the global force vector (two: stricter by up to sqrt(atoms)), or the largest component (inf)"}
+      fire_halfstepback: {type: boolean, default: true,
+                          description: "FIRE 2.0: move back half a step after an uphill step (min_modify halfstepback)"}
+      fire_abc: {type: boolean, default: false,
+                 description: "ABC-FIRE: bias-corrected velocity mixing (min_modify abcfire)"}
+      fire_vdfmax: {type: integer, minimum: 1, default: 2000,
+                    description: "FIRE stops after this many consecutive uphill steps (min_modify vdfmax)"}
       skin: {type: number, exclusiveMinimum: 0, maximum: 2, default: 0.3, description: neighbour-list skin (d)}
   execution:
     description: "how a LAMMPS run uses the cores (read per variant); changing it re-runs nothing"
