@@ -1,6 +1,7 @@
 """The docs/results tables: paired and unpaired comparisons computed as stated."""
 
 import numpy as np
+import pandas as pd
 import pytest
 import xarray as xr
 
@@ -41,3 +42,31 @@ def test_unconverged_cases_are_left_out_and_the_table_renders():
     assert table["seeds"].item() == 2 and table["paired_diff_mean"].item() == pytest.approx(0.015)
     text = markdown(table)
     assert text.splitlines()[0].startswith("| D_size |") and "0.015" in text
+
+
+def test_robustness_summary_pairs_every_variant_with_the_model(tmp_path):
+    """docs/results/robustness from a study: each variant's N_F minus the model's (its first
+    variant) case by case, every case listed with its convergence, an unconverged case
+    counted and left out of the pairs, and the study's claims and figure copied."""
+    from forcechains.summary import robustness_study
+
+    st = study([0.40, 0.50, 0.30], [0.41, 0.52, 0.33]).assign_coords(variant=["model", "damping_3"])
+    shape = st["N_F"].shape
+    st["steps"] = (st["N_F"].dims, np.full(shape, 1000.0))
+    st["wall_seconds"] = (st["N_F"].dims, np.ones(shape))
+    st["not_converged_reason"] = (st["N_F"].dims, np.full(shape, "", dtype=object))
+    st["converged"][1, 0, 0, 2] = 0
+    (tmp_path / "study").mkdir()
+    (tmp_path / "figures").mkdir()
+    st.to_netcdf(tmp_path / "study" / "robustness.nc")
+    for f in ("study/robustness_claims.md", "study/robustness_claims.csv", "figures/study_robustness.png"):
+        (tmp_path / f).write_text("x")
+    out = tmp_path / "out"
+    robustness_study(tmp_path, None, out)
+    cases = pd.read_csv(out / "cases.csv")
+    assert len(cases) == 6 and int(cases["converged"].sum()) == 5
+    paired = pd.read_csv(out / "paired.csv")
+    assert paired["variant"].tolist() == ["damping_3"] and paired["seeds"].item() == 2
+    assert paired["paired_diff_mean"].item() == pytest.approx(0.015)
+    assert (out / "claims.md").read_text() == "x" and (out / "figures" / "study_robustness.png").exists()
+    assert "| damping_3 | 3 | 2 |" in (out / "robustness.md").read_text()
