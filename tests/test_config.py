@@ -190,19 +190,109 @@ def test_default_config_runs_the_fast_preset():
     assert cfg["system"]["indenter"] == "plate" and cfg["analysis"]["edge_mean"] == "magnitude"
 
 
+def benchmark_config(default_config, **bench):
+    """config/config.yaml as a benchmark over seeds 1-6 with variants ref (paper), ref_skin
+    (its twin) and fast; ``bench`` sets benchmark keys."""
+    cfg = copy.deepcopy(default_config)
+    cfg["seeds"] = [1, 2, 3, 4, 5, 6]
+    cfg["study"] = {"name": "b", "x": "variant"}
+    cfg["variants"] = {
+        "ref": {"protocol": "paper"},
+        "ref_skin": {"protocol": {"preset": "paper", "skin": 0.6}},
+    }
+    cfg["variants"]["fast"] = {}
+    cfg["benchmark"] = {"reference": "ref", "twin": "ref_skin", **bench}
+    return cfg
+
+
 def test_benchmark_reference_must_be_a_variant(default_config):
+    """benchmark.reference, .twin and .viscous_reference name variants (the message lists
+    them); the twin is not the reference itself; a variant may name a preset."""
     from forcechains.config import variant_configs
 
-    cfg = copy.deepcopy(default_config)
-    cfg["study"] = {"name": "b", "x": "variant"}
-    cfg["variants"] = {"ref": {"protocol": "paper"}, "fast": {}}
-    cfg["benchmark"] = {"reference": "paper"}
-    validate(cfg, SCHEMA)
-    with pytest.raises(ConfigError, match=r"benchmark.reference = 'paper'.*\['fast', 'ref'\]"):
-        variant_configs(cfg, SCHEMA)
-    cfg["benchmark"] = {"reference": "ref"}
-    v = variant_configs(cfg, SCHEMA)
+    for key in ("reference", "twin", "viscous_reference"):
+        cfg = benchmark_config(default_config, **{key: "paper"})
+        validate(cfg, SCHEMA)
+        with pytest.raises(ConfigError, match=rf"benchmark.{key} = 'paper'.*\['fast', 'ref', 'ref_skin'\]"):
+            variant_configs(cfg, SCHEMA)
+    cfg = benchmark_config(default_config, twin="ref")
+    with pytest.raises(ConfigError, match="benchmark.twin = 'ref': allowed is a variant other than"):
+        variant_configs(validate(cfg, SCHEMA), SCHEMA)
+    v = variant_configs(validate(benchmark_config(default_config), SCHEMA), SCHEMA)
     assert v["variants/ref/"]["protocol"]["timestep"] == 1e-4  # a variant may name a preset
+    assert v["variants/ref_skin/"]["protocol"] == {**v["variants/ref/"]["protocol"], "skin": 0.6}
+
+
+def test_benchmark_needs_a_twin(default_config):
+    """A benchmark without benchmark.twin is refused by the schema, naming the key."""
+    cfg = benchmark_config(default_config)
+    del cfg["benchmark"]["twin"]
+    check(cfg, "config key benchmark.twin is missing", "required")
+
+
+@pytest.mark.parametrize(
+    "bench, fragments",
+    [
+        (
+            {"choose_seeds": [1, 2, 7]},
+            ["config key benchmark.choose_seeds = [1, 2, 7]", "subset of seeds [1, 2, 3, 4, 5, 6]", "[7]"],
+        ),
+        (
+            {"confirm_seeds": [4, 9]},
+            ["config key benchmark.confirm_seeds = [4, 9]", "subset of seeds", "[9]"],
+        ),
+        (
+            {"choose_seeds": [1, 2, 3], "confirm_seeds": [3, 4]},
+            [
+                "config key benchmark.confirm_seeds = [3, 4]",
+                "disjoint from benchmark.choose_seeds [1, 2, 3]",
+                "[3]",
+            ],
+        ),
+        ({"confirm_seeds": [4]}, ["benchmark.confirm_seeds = [4]", "disjoint", "[4] in both"]),  # choose: all
+    ],
+)
+def test_benchmark_seed_sets_are_disjoint_subsets_of_the_seeds(default_config, bench, fragments):
+    """choose_seeds and confirm_seeds must be subsets of seeds and disjoint (absent
+    choose_seeds: all of seeds); the message names the key, the value and what is allowed."""
+    from forcechains.config import variant_configs
+
+    cfg = validate(benchmark_config(default_config, **bench), SCHEMA)
+    with pytest.raises(ConfigError) as err:
+        variant_configs(cfg, SCHEMA)
+    for f in fragments:
+        assert f in str(err.value), str(err.value)
+
+
+def test_benchmark_seed_sets_default_to_all_seeds_without_confirmation(default_config):
+    """Without choose_seeds every seed is a choose seed; an empty or absent confirm_seeds
+    means no confirmation set."""
+    from forcechains.config import benchmark_seed_sets
+
+    assert benchmark_seed_sets(benchmark_config(default_config)) == {"choose": [1, 2, 3, 4, 5, 6]}
+    cfg = benchmark_config(default_config, choose_seeds=[1, 2], confirm_seeds=[])
+    assert benchmark_seed_sets(cfg) == {"choose": [1, 2]}
+    cfg = benchmark_config(default_config, choose_seeds=[1, 2], confirm_seeds=[5, 6])
+    assert benchmark_seed_sets(cfg) == {"choose": [1, 2], "confirm": [5, 6]}
+
+
+def test_benchmark_config_pairs_its_twin_and_viscous_reference_with_the_reference():
+    """config/benchmark.yaml is valid; its twin differs from the reference in the skin only
+    (same Langevin thermostat), its viscous reference in the thermostat only; the choose and
+    confirm seeds split the seeds."""
+    import yaml
+
+    from forcechains.config import benchmark_seed_sets, variant_configs
+
+    cfg = yaml.safe_load((pathlib.Path(SCHEMA).parents[2] / "config" / "benchmark.yaml").read_text())
+    v = variant_configs(validate(cfg, SCHEMA), SCHEMA)
+    b = cfg["benchmark"]
+    ref = v[f"variants/{b['reference']}/"]["protocol"]
+    twin, visc = v[f"variants/{b['twin']}/"]["protocol"], v[f"variants/{b['viscous_reference']}/"]["protocol"]
+    assert {k for k in ref if twin[k] != ref[k]} == {"skin"} and twin["thermostat"] == "langevin"
+    assert {k for k in ref if visc[k] != ref[k]} == {"thermostat"}
+    sets = benchmark_seed_sets(cfg)
+    assert sorted(sets["choose"] + sets["confirm"]) == cfg["seeds"]
 
 
 def test_variants_merge_validate_and_name_the_variant(default_config):

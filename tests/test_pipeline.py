@@ -249,26 +249,38 @@ def test_a_study_config_runs_its_variants(workdir):
 
 def test_speed_vs_error_benchmark_runs_from_its_config(tmp_path):
     """The benchmark target on a tiny config (reference = the paper's protocol, selected by
-    `protocol: paper`): one row per protocol and case group, the reference's error against
-    itself 0 and its speed-up 1; viscous drag, exactly Langevin at T = 0, reaches the same
-    states in the same steps; the cheaper protocol is cheaper; the CSVs and the Pareto figure
-    are written."""
+    `protocol: paper`; its skin-0.6 twin; chosen on seed 1, confirmed on seed 2): one row per
+    protocol, case group and seed set, the reference's paired errors against itself 0 and its
+    speed-up 1; the twin's errors are its own floor (ratio 1, or 0 where both are 0); viscous
+    drag, exactly Langevin at T = 0, reaches the same states in the same steps; the cheaper
+    protocol is cheaper; at most one protocol is chosen; the CSVs, the Markdown summary and
+    the Pareto figure are written."""
     import pandas as pd
+
+    from forcechains.speed import METRICS
 
     wd = copy_workflow(tmp_path / "wf", ROOT / "tests" / "configs" / "tiny_benchmark.yaml")
     smk(wd, "--configfile", "tiny.yaml")
     table = pd.read_csv(wd / "results" / "benchmarks" / "speed_vs_error.csv")
-    summary = pd.read_csv(wd / "results" / "benchmarks" / "speed_vs_error_summary.csv").set_index("protocol")
-    assert sorted(table["protocol"].unique()) == ["fast", "reference", "viscous"]
-    assert len(table) == 3 * 2 and (table["converged"] == 2).all()
+    summary = pd.read_csv(wd / "results" / "benchmarks" / "speed_vs_error_summary.csv")
+    assert sorted(table["protocol"].unique()) == ["fast", "reference", "reference_skin0.6", "viscous"]
+    assert len(table) == 4 * 2 * 2 and (table["converged"] == 1).all()
+    assert sorted(summary["seed_set"].unique()) == ["choose", "confirm"] and len(summary) == 4 * 2
     ref = table[table.protocol == "reference"]
-    assert (ref[[c for c in table if c.startswith("error_")]] == 0).all().all()
-    assert (ref["speedup"] == 1).all()
+    assert (ref[[f"e_{m}" for m in METRICS]] == 0).all().all()
+    assert (summary.loc[summary.protocol == "reference", "speedup"] == 1).all()
+    twin = table[table.protocol == "reference_skin0.6"]
+    for m in METRICS:
+        assert ((twin[f"ratio_{m}"] == 1) | ((twin[f"e_{m}"] == 0) & (twin[f"floor_{m}"] == 0))).all()
     visc = table[table.protocol == "viscous"]
-    assert (visc["steps_mean"].to_numpy() == ref["steps_mean"].to_numpy()).all()
-    assert (visc["error_N_F"] < 1e-9).all() and (visc["error_y_indenter"] < 1e-9).all()
-    assert (visc["floor_N_F"] > 0).all()  # two seeds differ: the floor is a real spread
-    assert summary.loc["fast", "speedup"] > 1.0
+    assert (visc["cost"].to_numpy() == ref["cost"].to_numpy()).all()
+    assert (visc["e_N_F"] < 1e-9).all() and (visc["e_y_indenter"] < 1e-9).all()
+    assert (summary.loc[summary.protocol == "fast", "speedup"] > 1.0).all()
+    assert summary.loc[summary["chosen"], "protocol"].nunique() <= 1
+    assert (
+        "Acceptance rule: a protocol is accepted"
+        in (wd / "results" / "benchmarks" / "speed_vs_error_summary.md").read_text()
+    )
     png = wd / "results" / "figures" / "speed_vs_error.png"
     assert png.stat().st_size > 10_000
     # the protocol preset expanded to the paper's values in every reference case

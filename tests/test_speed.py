@@ -1,10 +1,16 @@
-"""Kernels of the speed-against-error benchmark: distances, errors, noise floors, costs."""
+"""Kernels of the speed-against-error benchmark: distances, paired errors against the
+reference, the round-off floor of its twin, the acceptance rule, the choice on held-out
+seeds, costs."""
+
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from forcechains import speed
-from forcechains.speed import CaseResult, compare, errors, ks_distance, l2_distance
+from forcechains.speed import CaseResult, compare, ks_distance, l2_distance
+from forcechains.stats import t_interval, t_ppf
+from tests.conftest import ROOT
 
 
 def brute_ks(a, b):
@@ -15,6 +21,8 @@ def brute_ks(a, b):
 
 
 def test_ks_distance_is_the_sup_of_the_ecdf_difference():
+    """The two-sample KS statistic equals sup |F_a - F_b| counted at every sample point,
+    and is symmetric."""
     rng = np.random.default_rng(0)
     for n, m, shift in ((50, 70, 0.0), (30, 30, 0.3), (200, 10, 1.0)):
         a, b = rng.normal(size=n), rng.normal(size=m) + shift
@@ -23,6 +31,7 @@ def test_ks_distance_is_the_sup_of_the_ecdf_difference():
 
 
 def test_ks_distance_limits():
+    """KS is 0 for equal samples, 1 for disjoint supports; an empty sample is refused."""
     a = np.array([0.0, 1.0, 2.0, 3.0])
     assert ks_distance(a, a) == 0.0
     assert ks_distance(a, a + 10.0) == 1.0  # disjoint supports
@@ -32,6 +41,7 @@ def test_ks_distance_limits():
 
 
 def test_l2_distance_of_a_constant_offset_is_c_sqrt_length():
+    """The L2 distance of g and g + c on bins covering [0, L) is c sqrt(L)."""
     dr = 0.02
     r = (np.arange(250) + 0.5) * dr  # bins covering [0, 5)
     g = np.sin(r)
@@ -41,121 +51,252 @@ def test_l2_distance_of_a_constant_offset_is_c_sqrt_length():
         l2_distance(r, g, g[:-1])
 
 
-def case(N_F, y=10.0, shift=0.0, steps=1000, seconds=1.0, converged=True, seed=0):
-    rng = np.random.default_rng(seed)
-    r = (np.arange(100) + 0.5) * 0.05
+GROUPS = ((0.1, 0.0), (1.0, 1.0))
+SETS = {"choose": [1, 2, 3], "confirm": [4, 5, 6]}
+R = (np.arange(100) + 0.5) * 0.05
+
+
+def reference_case(group: int, seed: int) -> CaseResult:
+    rng = np.random.default_rng(100 * group + seed)
     return CaseResult(
-        N_F=N_F,
-        y_indenter=y,
-        s=rng.exponential(size=400) + shift,
-        r=r,
-        g_r=1.0 + np.sin(3 * r + seed) * np.exp(-r) + shift,
-        steps=steps,
+        N_F=0.40 + 0.01 * seed + 0.05 * group,
+        y_indenter=10.0 + 0.01 * seed,
+        s=rng.exponential(size=400),
+        r=R,
+        g_r=1.0 + np.sin(3 * R + seed) * np.exp(-R),
+        steps=100_000,
         particles=600,
-        wall_seconds=seconds,
-        converged=converged,
+        wall_seconds=10.0,
+        converged=True,
     )
 
 
-def reference_cases():
-    nf = {1: 0.40, 2: 0.42, 3: 0.44}
-    return {(0.1, 0.0, s): case(nf[s], y=10.0 + 0.01 * s, seed=s, steps=100_000, seconds=10.0) for s in nf}
+def reference_cases() -> dict:
+    """Two groups x seeds 1-6 of a synthetic reference."""
+    return {(*g, s): reference_case(i, s) for i, g in enumerate(GROUPS) for s in range(1, 7)}
 
 
-def test_reference_against_itself_has_zero_error_and_unit_speedup():
+def twin_of(ref: dict, steps: float = 100_000) -> dict:
+    """The reference's round-off twin: N_F off by exactly 0.01 with alternating sign (floor
+    0.01 in every group), the height by 1e-3 (1 + 0.1 seed) alternating, another sample of
+    s, g(r) offset by 0.01 (1 + 0.1 seed)."""
+    out = {}
+    for k, c in ref.items():
+        sign, seed = (-1) ** k[2], k[2]
+        out[k] = replace(
+            c,
+            N_F=c.N_F + 0.01 * sign,
+            y_indenter=c.y_indenter + 1e-3 * (1 + 0.1 * seed) * sign,
+            s=np.random.default_rng(1000 + seed + int(10 * k[0])).exponential(size=400),
+            g_r=c.g_r + 0.01 * (1 + 0.1 * seed),
+            steps=steps,
+        )
+    return out
+
+
+def shifted(ref: dict, dN_F: float, seeds=range(1, 7), steps: float = 100_000) -> dict:
+    """The reference with N_F shifted by ``dN_F`` on ``seeds`` and ``steps`` everywhere."""
+    return {k: replace(c, N_F=c.N_F + dN_F * (k[2] in seeds), steps=steps) for k, c in ref.items()}
+
+
+def run(extra: dict, **kw):
     ref = reference_cases()
-    table, summary = compare({"ref": ref, "same": dict(ref)}, "ref")
-    row = table[table.protocol == "same"].iloc[0]
+    variants = {"ref": ref, "twin": twin_of(ref), **extra}
+    table, summary = compare(variants, "ref", "twin", kw.pop("seed_sets", SETS), **kw)
+    return table, summary.set_index(["protocol", "seed_set"])
+
+
+def test_a_candidate_identical_to_the_reference_has_zero_error_and_is_accepted():
+    """Paired with the reference case by case, an identical protocol has e = 0 for every
+    observable and case (ratio 0) and is accepted on both seed sets; so is the reference."""
+    ref = reference_cases()
+    table, summary = run({"same": dict(ref)})
+    rows = table[table.protocol == "same"]
     for m in speed.METRICS:
-        assert row[f"error_{m}"] == 0.0
-    assert row["floor_N_F"] == pytest.approx(np.std([0.40, 0.42, 0.44], ddof=1))
-    assert row["floor_y_indenter"] == pytest.approx(np.std([10.01, 10.02, 10.03], ddof=1))
-    assert row["speedup"] == 1.0 and row["within_floor"]
-    assert bool(summary.set_index("protocol").loc["same", "as_accurate"])
+        assert (
+            (rows[f"e_{m}"] == 0).all() and (rows[f"ratio_{m}"] == 0).all() and (rows[f"floor_{m}"] > 0).all()
+        )
+    assert rows["floor_N_F"].to_numpy() == pytest.approx(0.01)
+    for seed_set in SETS:
+        assert summary.loc[("same", seed_set), "accepted"] and summary.loc[("ref", seed_set), "accepted"]
+        assert summary.loc[("same", seed_set), "speedup"] == 1.0
 
 
-def test_errors_are_differences_of_seed_means_and_pooled_distributions():
+def test_a_candidate_equal_to_the_twin_is_accepted_with_its_errors_at_the_floor():
+    """A protocol that lands where the twin lands has e_k = f_k in every case: ratio 1 on
+    every group and observable, the upper bound of mean (e - f) is 0 <= 0.5 mean f, and no
+    group is shifted (|mean d| <= mean |d| = floor): accepted."""
     ref = reference_cases()
-    shifted = {
-        k: case(c.N_F + 0.04, y=c.y_indenter, seed=k[2], steps=5_000, seconds=0.5) for k, c in ref.items()
-    }
-    table, summary = compare({"ref": ref, "fast": shifted}, "ref")
-    row = table[table.protocol == "fast"].iloc[0]
-    assert row["error_N_F"] == pytest.approx(0.04)
-    assert row["ratio_N_F"] == pytest.approx(0.04 / 0.02)  # floor = std of 0.40, 0.42, 0.44
-    assert row["speedup"] == pytest.approx(20.0) and row["speedup_seconds"] == pytest.approx(20.0)
-    assert not row["within_floor"]
-    s = summary.set_index("protocol").loc["fast"]
-    assert s["worst_ratio"] == pytest.approx(2.0) and not s["as_accurate"]
+    table, summary = run({"like_twin": twin_of(ref)})
+    rows = table[table.protocol == "like_twin"]
+    for m in speed.METRICS:
+        assert (rows[f"ratio_{m}"] == 1.0).all()
+    assert not rows[["shifted_N_F", "shifted_y_indenter"]].any().any()
+    for seed_set in SETS:
+        s = summary.loc[("like_twin", seed_set)]
+        assert s["accepted"] and s["ucb_N_F"] == 0.0 and s["limit_N_F"] == pytest.approx(0.005)
 
 
-def test_distribution_floor_is_the_mean_distance_between_reference_seeds():
-    ref = list(reference_cases().values())
-    out = errors(ref, ref)
-    pairs = [(0, 1), (0, 2), (1, 2)]
-    assert out["floor_stress_ks"] == pytest.approx(
-        np.mean([ks_distance(ref[i].s, ref[j].s) for i, j in pairs])
-    )
-    assert out["floor_g_r_l2"] == pytest.approx(
-        np.mean([l2_distance(ref[0].r, ref[i].g_r, ref[j].g_r) for i, j in pairs])
-    )
+def test_a_systematic_shift_of_five_floors_is_rejected_by_rules_b_and_c():
+    """N_F off by +0.05 = 5 x the floor in every case: every group's t-interval of mean d
+    lies above +floor (rule c) and the pooled upper bound of mean (e - f) = 0.04 exceeds
+    0.5 x floor = 0.005 (rule b); the other observables, equal to the reference's, pass."""
+    ref = reference_cases()
+    table, summary = run({"biased": shifted(ref, 0.05)})
+    rows = table[table.protocol == "biased"]
+    assert rows["d_N_F"].to_numpy() == pytest.approx(0.05) and rows["shifted_N_F"].all()
+    assert (rows["d_N_F_lo"] > rows["floor_N_F"]).all() and rows["ratio_N_F"].to_numpy() == pytest.approx(5.0)
+    for seed_set in SETS:
+        s = summary.loc[("biased", seed_set)]
+        assert s["ucb_N_F"] == pytest.approx(0.04) and s["ucb_N_F"] > s["limit_N_F"]
+        assert all(s[f"ucb_{m}"] <= s[f"limit_{m}"] for m in ("y_indenter", "stress_ks", "g_r_l2"))
+        assert s["shifted_groups"] == len(GROUPS) and not s["accepted"]
 
 
-def test_a_protocol_with_an_unconverged_case_is_not_as_accurate():
+def test_an_unconverged_case_rejects_its_seed_set_only():
+    """Rule (a): one unconverged case rejects the protocol on the seed set that holds it
+    (and leaves that case out of the distances); the other seed set is judged on its own."""
     ref = reference_cases()
     bad = dict(ref)
-    bad[(0.1, 0.0, 2)] = case(0.42, converged=False, seed=2)
-    table, summary = compare({"ref": ref, "bad": bad}, "ref")
-    row = table[table.protocol == "bad"].iloc[0]
-    assert row["converged"] == 2 and not row["within_floor"]
+    bad[(0.1, 0.0, 2)] = replace(ref[(0.1, 0.0, 2)], converged=False)
+    table, summary = run({"bad": bad})
+    assert summary.loc[("bad", "choose"), "converged"] == 5 and not summary.loc[("bad", "choose"), "accepted"]
+    assert summary.loc[("bad", "confirm"), "accepted"]
+    frame = speed.paired_cases({"ref": ref, "twin": twin_of(ref), "bad": bad}, "ref", "twin")
+    row = frame[(frame.protocol == "bad") & (frame.seed == 2) & (frame.D_size == 0.1)].iloc[0]
+    assert np.isnan(row["e_N_F"]) and np.isnan(row["f_N_F"])
 
 
-def test_compare_refuses_mismatched_cases_and_unknown_reference():
+def test_errors_and_floors_are_paired_case_by_case():
+    """e_k of the stress distribution and of g(r) compare one case with the reference's
+    same case (not pooled seeds); the floor is the mean of the twin's per-case distances;
+    the shift's interval is the t-interval of the d_k over the group's seeds."""
+    ref, rng = reference_cases(), np.random.default_rng(7)
+    cand = {k: replace(c, s=rng.exponential(size=300), N_F=c.N_F + 0.003 * k[2]) for k, c in ref.items()}
+    twin = twin_of(ref)
+    table, _ = run({"cand": cand})
+    row = table[(table.protocol == "cand") & (table.seed_set == "choose") & (table.D_size == 0.1)].iloc[0]
+    keys = [(0.1, 0.0, s) for s in SETS["choose"]]
+    assert row["e_stress_ks"] == pytest.approx(np.mean([ks_distance(cand[k].s, ref[k].s) for k in keys]))
+    assert row["floor_stress_ks"] == pytest.approx(np.mean([ks_distance(twin[k].s, ref[k].s) for k in keys]))
+    assert row["floor_g_r_l2"] == pytest.approx(
+        np.mean([l2_distance(R, twin[k].g_r, ref[k].g_r) for k in keys])
+    )
+    lo, hi = t_interval([0.003 * s for s in SETS["choose"]], 0.95)
+    assert (row["d_N_F_lo"], row["d_N_F_hi"]) == pytest.approx((lo, hi))
+    assert row["d_N_F"] == pytest.approx(0.006) and row["e_N_F"] == pytest.approx(0.006)
+
+
+def test_the_chosen_protocol_is_the_cheapest_accepted_and_confirmed_on_the_other_seeds():
+    """Chosen: the cheapest protocol accepted on the choose seeds, the reference and the
+    (cheapest) twin excepted; a rejected cheaper one is passed over; confirmation is the
+    verdict on the confirm seeds alone: a protocol exact on seeds 1-3 but shifted by 5
+    floors on seeds 4-6 is 'chosen, not confirmed'; without it the next one is confirmed."""
+    ref = reference_cases()
+    candidates = {
+        "cheap_bad": shifted(ref, 0.05, steps=1_000),
+        "mid": shifted(ref, 0.05, seeds=SETS["confirm"], steps=5_000),
+        "dear": shifted(ref, 0.0, steps=20_000),
+    }
+    variants = {"ref": ref, "twin": twin_of(ref, steps=500), **candidates}
+    _, summary = compare(variants, "ref", "twin", SETS)
+    s = summary.set_index(["protocol", "seed_set"])
+    assert s.loc[("mid", "choose"), "accepted"] and not s.loc[("mid", "confirm"), "accepted"]
+    assert set(summary.loc[summary["chosen"], "protocol"]) == {"mid"}
+    assert (summary.loc[summary["chosen"], "confirmed"] == "not confirmed").all()
+    assert (summary.loc[~summary["chosen"], "confirmed"] == "").all()
+    assert "on the held-out seeds 4 5 6: not confirmed" in speed.choice_line(summary)
+    del variants["mid"]
+    _, summary = compare(variants, "ref", "twin", SETS)
+    assert set(summary.loc[summary["chosen"], "protocol"]) == {"dear"}
+    assert (summary.loc[summary["chosen"], "confirmed"] == "confirmed").all()
+    _, summary = compare(variants, "ref", "twin", {"choose": SETS["choose"]})
+    assert list(summary["seed_set"].unique()) == ["choose"] and "held-out" not in speed.choice_line(summary)
+
+
+def test_speedups_over_the_reference_and_its_viscous_counterpart_per_seed_set():
+    """Cost = steps x particles and wall seconds summed over a seed set's cases; speed-ups
+    are the reference's (or the viscous reference's) cost over the protocol's, in both;
+    without a viscous reference its speed-ups are NaN."""
+    ref = reference_cases()
+    cand = {k: replace(c, steps=5_000, wall_seconds=0.5) for k, c in ref.items()}
+    visc = {k: replace(c, steps=50_000, wall_seconds=4.0) for k, c in ref.items()}
+    _, summary = run({"cand": cand, "visc": visc}, viscous_reference="visc")
+    for seed_set in SETS:
+        s = summary.loc[("cand", seed_set)]
+        assert s["cost"] == 6 * 5_000 * 600 and s["wall_seconds"] == pytest.approx(3.0)
+        assert s["speedup"] == pytest.approx(20.0) and s["speedup_seconds"] == pytest.approx(20.0)
+        assert s["speedup_viscous"] == pytest.approx(10.0) and s["speedup_viscous_seconds"] == pytest.approx(
+            8.0
+        )
+    _, summary = run({"cand": cand})
+    assert summary["speedup_viscous"].isna().all()
+
+
+def test_upper_bound_and_ratio_limits():
+    """The one-sided upper bound is mean + t_0.95(n - 1) sd / sqrt(n), inf for fewer than
+    two values; the ratio is 0 when error and floor are 0, inf when only the floor is."""
+    v = np.array([0.1, 0.3, 0.2, 0.6])
+    expected = v.mean() + t_ppf(0.95, 3) * v.std(ddof=1) / 2.0
+    assert speed.upper_bound(v) == pytest.approx(expected, rel=1e-9)
+    assert speed.upper_bound(np.array([0.1, np.nan])) == np.inf
+    assert speed.ratio(0.0, 0.0) == 0.0 and speed.ratio(0.1, 0.0) == np.inf and speed.ratio(0.1, 0.2) == 0.5
+
+
+def test_compare_refuses_mismatched_cases_unknown_protocols_and_seeds():
+    """Every protocol must hold the reference's cases; the reference, twin and viscous
+    reference must be protocols; a seed set must be a non-empty subset of the cases' seeds."""
     ref = reference_cases()
     with pytest.raises(ValueError, match="differ"):
-        compare({"ref": ref, "other": {(0.2, 0.0, 1): ref[(0.1, 0.0, 1)]}}, "ref")
-    with pytest.raises(ValueError, match="not among"):
-        compare({"ref": ref}, "paper")
-
-
-def test_markdown_summary_has_one_row_per_protocol_with_the_verdict():
-    ref = reference_cases()
-    shifted = {k: case(c.N_F + 0.04, y=c.y_indenter, seed=k[2]) for k, c in ref.items()}
-    _, summary = compare({"ref": ref, "fast": shifted}, "ref")
-    lines = speed.markdown(summary).splitlines()
-    assert len(lines) == 4
-    assert lines[2].startswith("| ref | 1.0 |") and lines[2].endswith("| yes |")
-    assert lines[3].startswith("| fast |") and lines[3].endswith("| no |") and "| 2.00 |" in lines[3]
-
-
-def test_twin_error_raises_the_floor_only_where_it_exceeds_the_seed_spread():
-    """floor = max(seed spread, the round-off twin's error); ratio_seed keeps the seed spread."""
-    ref = reference_cases()
-    twin = {k: case(c.N_F + 0.05, y=c.y_indenter, seed=k[2]) for k, c in ref.items()}  # N_F off by 0.05
-    cand = {k: case(c.N_F + 0.04, y=c.y_indenter, seed=k[2]) for k, c in ref.items()}
-    table, summary = compare({"ref": ref, "twin": twin, "cand": cand}, "ref", twin="twin")
-    row = table[table.protocol == "cand"].iloc[0]
-    assert row["floor_seed_N_F"] == pytest.approx(0.02) and row["twin_error_N_F"] == pytest.approx(0.05)
-    assert row["floor_N_F"] == pytest.approx(0.05) and row["ratio_N_F"] == pytest.approx(0.8)
-    assert row["ratio_seed_N_F"] == pytest.approx(2.0)
-    assert row["floor_y_indenter"] == row["floor_seed_y_indenter"]  # twin error 0 there
-    assert bool(summary.set_index("protocol").loc["cand", "as_accurate"])
+        compare({"ref": ref, "twin": ref, "other": {(0.2, 0.0, 1): ref[(0.1, 0.0, 1)]}}, "ref", "twin")
+    with pytest.raises(ValueError, match="reference protocol 'paper'"):
+        compare({"ref": ref}, "paper", "ref")
     with pytest.raises(ValueError, match="twin protocol 'nope'"):
-        compare({"ref": ref}, "ref", twin="nope")
+        compare({"ref": ref}, "ref", "nope")
+    with pytest.raises(ValueError, match="viscous reference protocol 'v'"):
+        compare({"ref": ref, "twin": ref}, "ref", "twin", viscous_reference="v")
+    with pytest.raises(ValueError, match=r"seed set 'confirm' = \[7\]"):
+        compare({"ref": ref, "twin": ref}, "ref", "twin", {"choose": [1], "confirm": [7]})
 
 
-def test_a_difference_below_two_standard_errors_of_the_means_is_not_detectable():
-    """With 3 seeds two seed means of the same statistics differ by sqrt(2/3) x the seed
-    spread (one standard deviation): N_F off by 1.5 spreads fails the strict floor but
-    is not detectable (< 2 sqrt(2/3) = 1.63); off by 2 spreads it is."""
-    from forcechains.speed import resolution
-
-    assert resolution("N_F", 3) == pytest.approx(2 * np.sqrt(2 / 3))
-    assert resolution("stress_ks", 3) == 1.0
+def test_markdown_states_the_rule_and_has_one_row_per_protocol_and_seed_set():
+    """The Markdown summary opens with the acceptance rule, has one row per protocol and
+    seed set with the verdict, and ends with the choice."""
     ref = reference_cases()
-    near = {k: case(c.N_F + 0.03, y=c.y_indenter, seed=k[2]) for k, c in ref.items()}
-    far = {k: case(c.N_F + 0.04, y=c.y_indenter, seed=k[2]) for k, c in ref.items()}
-    table, summary = compare({"ref": ref, "near": near, "far": far}, "ref")
-    s = summary.set_index("protocol")
-    assert not s.loc["near", "as_accurate"] and s.loc["near", "indistinguishable"]
-    assert not s.loc["far", "indistinguishable"]
+    _, summary = compare(
+        {"ref": ref, "twin": twin_of(ref), "biased": shifted(ref, 0.05)}, "ref", "twin", SETS
+    )
+    lines = speed.markdown(summary).splitlines()
+    assert lines[0] == f"Acceptance rule: {speed.ACCEPTANCE_RULE}"
+    rows = [line for line in lines if line.startswith("| ") and "---" not in line][1:]
+    assert len(rows) == 3 * 2
+    assert rows[0].startswith("| ref | choose 1 2 3 | 1.0 | 1.0 |") and "| yes |" in rows[0]
+    biased = [r for r in rows if r.startswith("| biased |")]
+    assert len(biased) == 2 and all("| 2 | no |" in r for r in biased)
+    assert lines[-1] == "No protocol other than the reference and its twin is accepted on seeds 1 2 3."
+
+
+def test_the_acceptance_rule_is_stated_verbatim_in_the_module_and_the_benchmark_config():
+    """The rule the code applies is the one the module docstring and config/benchmark.yaml
+    state, word for word; its numbers are the module's constants."""
+
+    def words(text):
+        return " ".join(text.replace("#", " ").split())
+
+    rule = words(speed.ACCEPTANCE_RULE)
+    assert rule in words(speed.__doc__)
+    assert rule in words((ROOT / "config" / "benchmark.yaml").read_text())
+    assert speed.ERROR_FACTOR == 1.5 and speed.CONFIDENCE == 0.95
+    assert f"one-sided {speed.CONFIDENCE * 100:g} % upper" in rule
+    assert f"{speed.ERROR_FACTOR - 1:g} x mean_k f_k" in rule and f"{speed.ERROR_FACTOR:g} x the" in rule
+
+
+def test_the_figure_draws_every_protocol_and_seed_set():
+    """The Pareto figure has one point per protocol and seed set in each cost panel, plus a
+    ring around each point of the chosen protocol."""
+    ref = reference_cases()
+    variants = {"ref": ref, "twin": twin_of(ref), "fast": shifted(ref, 0.0, steps=5_000)}
+    _, summary = compare(variants, "ref", "twin", SETS)
+    fig = speed.pareto_figure(summary, "ref")
+    points = sum(len(c.get_offsets()) for c in fig.axes[0].collections)
+    assert points == len(summary) + int(summary["chosen"].sum()) == 6 + 2

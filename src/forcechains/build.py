@@ -133,7 +133,10 @@ def case_attrs(config: dict, case: Case) -> dict:
     (the simulate params, flattened; ``delta_cohesion`` absent where it does not apply)."""
     attrs: dict = {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed}
     attrs.update({k: v for k, v in case_physics(config, case.D_cohesion).items() if v is not None})
-    attrs.update({f"protocol_{k}": v for k, v in config["protocol"].items()})
+    # netCDF attributes have no boolean type: a switch is stored as 0 / 1
+    attrs.update(
+        {f"protocol_{k}": int(v) if isinstance(v, bool) else v for k, v in config["protocol"].items()}
+    )
     attrs.update({f"system_{k}": v for k, v in config["system"].items()})
     return fcc.canonical(attrs)
 

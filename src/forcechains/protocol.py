@@ -64,7 +64,6 @@ class Protocol:
                 f"protocol.thermostat = {self.thermostat!r}: allowed are ['langevin', 'viscous']"
             )
 
-
     @property
     def uses_fire(self) -> bool:
         """Whether the run minimises with FIRE at some stage."""

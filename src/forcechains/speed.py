@@ -1,35 +1,48 @@
-"""Speed against error: protocols compared with a reference protocol on the same cases.
+"""Speed against error: protocols compared with a reference protocol, case by case.
 
 A *protocol* is one variant of a benchmark config (config/benchmark.yaml); every variant
-runs the same cases (same lattices, same seeds). For each group of cases (one D_size and
-D_cohesion, all seeds) and each observable the *error* of a protocol is the difference of
-what the paper reports, computed from the protocol's and from the reference's cases:
+runs the same cases (same lattice, same seed), so a protocol is compared with the
+reference case by case. For each case k = (D_size, D_cohesion, seed) and observable m the
+*paired distance* e_k of the protocol's case to the reference's same case is
 
-- ``N_F`` and the indenter's final height ``y_indenter`` (d): |seed mean - reference seed mean|;
-- the distribution of normalized sigma_yy (s = sigma_yy / mean, all seeds pooled):
-  Kolmogorov-Smirnov distance to the reference's pooled distribution;
-- g(r) (seed mean): L2 distance sqrt(integral (g - g_ref)^2 dr) to the reference's.
+- N_F and the indenter's final height y_indenter (d): |cand - ref|; for these two also the
+  signed paired difference d_k = cand - ref;
+- the normalized sigma_yy of the grains (s = sigma_yy / mean), ``stress_ks``: the
+  Kolmogorov-Smirnov distance between the two cases' samples;
+- g(r), ``g_r_l2``: the L2 distance sqrt(integral (g_cand - g_ref)^2 dr).
 
-The *noise floor* of each observable is the reference's own seed-to-seed spread: the
-standard deviation over seeds (N_F, y_indenter), the mean KS / L2 distance between two
-reference seeds (distributions). A protocol is "as accurate" on a group when every error
-is at most its floor (ratio error / floor <= 1). With a *twin* of the reference (the same
-protocol, only the force summation order changed by another neighbour-list skin) the floor
-of each observable is the larger of the seed spread and the twin's own error: a chaotic
-quench ends in another microstate under round-off alone, and no protocol can be told from
-the reference more finely than the reference from itself. Cost = LAMMPS steps x particles
-(grains plus indenter points) and wall seconds, summed over the group's cases.
+The *round-off floor* comes from the reference's twin (``benchmark.twin``: the reference
+with only the neighbour skin changed, i.e. another force summation order): its paired
+distances f_k to the reference, computed the same way. A chaotic quench ends in another
+microstate under round-off alone, so no protocol can be told from the reference more
+finely than the reference from itself. Per group (D_size, D_cohesion) and observable the
+floor is mean_k f_k and the ratio mean_k e_k / mean_k f_k (0 if both are 0, inf if only
+the floor is). A case enters the distances only where the protocol, the reference and the
+twin all converged on it.
 
-With 3 seeds the strict test (every ratio <= 1 on 6 groups x 4 observables) fails even for
-a protocol that only lands in other microstates of the same statistics; so each row also
-says whether the difference is *detectable* at all by this many seeds (:func:`resolution`),
-and a protocol with no detectable difference on any group is *indistinguishable*.
+Acceptance rule (``ERROR_FACTOR``, ``CONFIDENCE``): a protocol is accepted on a set of
+seeds when (a) every one of its cases on those seeds converged, and (b) for every
+observable m, over all cases of all groups on those seeds, the one-sided 95 % upper
+confidence bound (Student t) of mean_k (e_k - f_k) is at most 0.5 x mean_k f_k -- its
+errors are at most 1.5 x the round-off floor at 95 % confidence -- and (c) for N_F and
+y_indenter, no group shows a systematic shift beyond its floor: no group whose 95 %
+t-interval of mean d_k lies entirely outside [-floor, +floor].
+
+Held-out seeds: the comparison is made separately on ``benchmark.choose_seeds`` and on
+``benchmark.confirm_seeds``. The *chosen* protocol is the cheapest (LAMMPS steps x
+particles, summed over its cases on the choose seeds) of those accepted on the choose
+seeds, the reference and the twin excepted; it is *confirmed* if it is accepted on the
+confirm seeds too (the choice stands either way). Costs: LAMMPS steps x particles (grains
+plus indenter points) and wall seconds, summed over a seed set's cases; speed-ups over the
+reference and, if the config names one (``benchmark.viscous_reference``), over the
+reference with viscous drag instead of Langevin, so that no gain is counted that is only a
+cheaper thermostat.
 """
 
 from __future__ import annotations
 
-import itertools
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -39,9 +52,24 @@ import xarray as xr
 
 from .atomic import write_text_atomic
 from .params import case_name
+from .stats import t_interval
 
-#: Observables compared, with their error and noise-floor definitions (module docstring).
-METRICS = ("N_F", "stress_ks", "g_r_l2", "y_indenter")
+#: Observables compared (module docstring); ``SIGNED`` ones also have signed differences d_k.
+METRICS = ("N_F", "y_indenter", "stress_ks", "g_r_l2")
+SIGNED = ("N_F", "y_indenter")
+#: Rule (b): a protocol's mean error may be at most this multiple of the mean floor.
+ERROR_FACTOR = 1.5
+#: Rule (b): one-sided confidence of the upper bound; rule (c): of the two-sided interval.
+CONFIDENCE = 0.95
+#: The acceptance rule, word for word as the module docstring and the Markdown state it.
+ACCEPTANCE_RULE = (
+    "a protocol is accepted on a set of seeds when (a) every one of its cases on those seeds "
+    "converged, and (b) for every observable m, over all cases of all groups on those seeds, the "
+    "one-sided 95 % upper confidence bound (Student t) of mean_k (e_k - f_k) is at most "
+    "0.5 x mean_k f_k -- its errors are at most 1.5 x the round-off floor at 95 % confidence -- "
+    "and (c) for N_F and y_indenter, no group shows a systematic shift beyond its floor: no group "
+    "whose 95 % t-interval of mean d_k lies entirely outside [-floor, +floor]."
+)
 
 
 @dataclass(frozen=True)
@@ -108,147 +136,207 @@ def load_variant(cases_dir: str | Path, cases: list[tuple[float, float, int]]) -
     return {c: load_case(Path(cases_dir) / case_name(*c)) for c in cases}
 
 
-def _pairs_mean(values: list, distance) -> float:
-    pairs = list(itertools.combinations(values, 2))
-    return float(np.mean([distance(a, b) for a, b in pairs])) if pairs else float("nan")
-
-
-def errors(reference: list[CaseResult], candidate: list[CaseResult]) -> dict:
-    """Errors and noise floors of one group of cases (lists ordered by seed).
-
-    Only converged cases enter; a group whose reference has fewer than two converged
-    seeds has no floor (NaN).
-    """
-    ref = [c for c in reference if c.converged]
-    cand = [c for c in candidate if c.converged]
-    out: dict = {}
-    if not ref or not cand:
-        return {f"{k}_{m}": float("nan") for m in METRICS for k in ("error", "floor")}
-    for key in ("N_F", "y_indenter"):
-        rv = np.array([getattr(c, key) for c in ref])
-        cv = np.array([getattr(c, key) for c in cand])
-        out[f"error_{key}"] = float(abs(cv.mean() - rv.mean()))
-        out[f"floor_{key}"] = float(rv.std(ddof=1)) if rv.size > 1 else float("nan")
-    out["error_stress_ks"] = ks_distance(
-        np.concatenate([c.s for c in cand]), np.concatenate([c.s for c in ref])
-    )
-    out["floor_stress_ks"] = _pairs_mean([c.s for c in ref], ks_distance)
-    r = ref[0].r
-    g_ref = np.mean([c.g_r for c in ref], axis=0)
-    g_cand = np.mean([c.g_r for c in cand], axis=0)
-    out["error_g_r_l2"] = l2_distance(r, g_cand, g_ref)
-    out["floor_g_r_l2"] = _pairs_mean([c.g_r for c in ref], lambda a, b: l2_distance(r, a, b))
-    return out
-
-
-def resolution(metric: str, n_seeds: int) -> float:
-    """The error / floor ratio above which a difference is resolved by ``n_seeds`` seeds.
-
-    N_F and indenter height compare seed means: two means of n independent seeds differ
-    by sqrt(2/n) x the seed spread in standard deviation, so a difference is detectable
-    beyond 2 sqrt(2/n) (two standard errors; 1.63 for 3 seeds). KS and g(r) compare pooled
-    distributions against a floor measured between single seeds, which is already larger
-    than the pooled comparison's own noise: 1.
-    """
-    if metric in ("N_F", "y_indenter"):
-        return 2.0 * float(np.sqrt(2.0 / n_seeds))
-    return 1.0
+def distances(case: CaseResult, ref: CaseResult) -> dict[str, float]:
+    """Paired distances of ``case`` to the reference's same case, one per ``METRICS``, and
+    the signed differences ``d_N_F``, ``d_y_indenter`` (case - reference)."""
+    out = {
+        "N_F": abs(case.N_F - ref.N_F),
+        "y_indenter": abs(case.y_indenter - ref.y_indenter),
+        "stress_ks": ks_distance(case.s, ref.s),
+        "g_r_l2": l2_distance(ref.r, case.g_r, ref.g_r),
+    }
+    return out | {f"d_{m}": getattr(case, m) - getattr(ref, m) for m in SIGNED}
 
 
 def ratio(error: float, floor: float) -> float:
-    """error / floor; 0 when both are 0, inf when only the floor is."""
+    """error / floor; 0 when both are 0, inf when only the floor is, NaN when either is."""
+    if math.isnan(error) or math.isnan(floor):
+        return math.nan
     if error == 0.0:
         return 0.0
-    return error / floor if floor > 0 else float("inf")
+    return error / floor if floor > 0 else math.inf
+
+
+def upper_bound(values: np.ndarray, confidence: float = CONFIDENCE) -> float:
+    """One-sided ``confidence`` upper bound (Student t) of the mean of the finite values;
+    inf with fewer than two (no spread to bound the mean by)."""
+    v = np.asarray(values, float)
+    if np.isfinite(v).sum() < 2:
+        return math.inf
+    return t_interval(v, 2.0 * confidence - 1.0)[1]
+
+
+def _mean(values: np.ndarray) -> float:
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    return float(v.mean()) if v.size else math.nan
+
+
+def paired_cases(variants: dict[str, dict], reference: str, twin: str) -> pd.DataFrame:
+    """One row per protocol and case: convergence, cost, wall seconds, the paired distances
+    ``e_<m>`` and differences ``d_<m>`` to the reference and the twin's ``f_<m>``; NaN on a
+    case where the protocol, the reference or the twin did not converge."""
+    ref, tw = variants[reference], variants[twin]
+    missing = dict.fromkeys(
+        [f"e_{m}" for m in METRICS] + [f"d_{m}" for m in SIGNED] + [f"f_{m}" for m in METRICS], math.nan
+    )
+    floor = {k: distances(tw[k], ref[k]) for k in ref if ref[k].converged and tw[k].converged}
+    rows = []
+    for name, cases in variants.items():
+        for k in sorted(cases):
+            c = cases[k]
+            row = {"protocol": name, "D_size": k[0], "D_cohesion": k[1], "seed": k[2]}
+            row |= {"converged": c.converged, "cost": c.steps * c.particles, "wall_seconds": c.wall_seconds}
+            row |= missing
+            if c.converged and k in floor:
+                e = distances(c, ref[k])
+                row |= {f"e_{m}": e[m] for m in METRICS} | {f"d_{m}": e[f"d_{m}"] for m in SIGNED}
+                row |= {f"f_{m}": floor[k][m] for m in METRICS}
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _group_row(cases: pd.DataFrame) -> dict:
+    """Paired means, floors, ratios and the shift intervals of one group's cases."""
+    row = {"cases": len(cases), "converged": int(cases["converged"].sum())}
+    # an aborted run's steps are unknown: the cost counts the runs that ended
+    row |= {"cost": float(np.nansum(cases["cost"])), "wall_seconds": float(cases["wall_seconds"].sum())}
+    for m in METRICS:
+        row[f"e_{m}"], row[f"floor_{m}"] = _mean(cases[f"e_{m}"]), _mean(cases[f"f_{m}"])
+        row[f"ratio_{m}"] = ratio(row[f"e_{m}"], row[f"floor_{m}"])
+    for m in SIGNED:
+        d = cases[f"d_{m}"].to_numpy(float)
+        lo, hi = t_interval(d, CONFIDENCE) if np.isfinite(d).sum() >= 2 else (math.nan, math.nan)
+        row |= {f"d_{m}": _mean(d), f"d_{m}_lo": lo, f"d_{m}_hi": hi}
+        row[f"shifted_{m}"] = bool(lo > row[f"floor_{m}"] or hi < -row[f"floor_{m}"])
+    row["worst_ratio"] = float(np.max([row[f"ratio_{m}"] for m in METRICS]))
+    return row
+
+
+def _pooled_row(cases: pd.DataFrame, groups: pd.DataFrame) -> dict:
+    """Costs, worst ratios, rule (b)'s bounds and the verdict of one protocol on one seed set."""
+    row = {"cases": len(cases), "converged": int(cases["converged"].sum())}
+    row |= {"cost": float(groups["cost"].sum()), "wall_seconds": float(groups["wall_seconds"].sum())}
+    row |= {f"worst_ratio_{m}": float(groups[f"ratio_{m}"].max(skipna=False)) for m in METRICS}
+    row["worst_ratio"] = float(groups["worst_ratio"].max(skipna=False))
+    for m in METRICS:
+        row[f"ucb_{m}"] = upper_bound(cases[f"e_{m}"] - cases[f"f_{m}"])
+        row[f"limit_{m}"] = (ERROR_FACTOR - 1.0) * _mean(cases[f"f_{m}"])
+    row["shifted_groups"] = int(groups[[f"shifted_{m}" for m in SIGNED]].any(axis=1).sum())
+    row["accepted"] = bool(
+        row["converged"] == row["cases"]
+        and all(row[f"ucb_{m}"] <= row[f"limit_{m}"] for m in METRICS)
+        and row["shifted_groups"] == 0
+    )
+    return row
 
 
 def compare(
-    variants: dict[str, dict], reference: str, twin: str | None = None
+    variants: dict[str, dict],
+    reference: str,
+    twin: str,
+    seed_sets: dict[str, list[int]] | None = None,
+    viscous_reference: str | None = None,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Per-group table and per-protocol summary of every variant against ``reference``.
 
-    ``variants`` maps a protocol name to ``{(D_size, D_cohesion, seed): CaseResult}``;
-    all must hold the same cases. ``twin`` names the reference's round-off twin (the same
-    protocol with only the force summation order changed): where its error exceeds the
-    seed spread, that error is the floor (``floor_*``), because no protocol can be told
-    from the reference more finely than the reference from itself. ``floor_seed_*`` and
-    ``ratio_seed_*`` keep the seed spread alone.
+    Parameters
+    ----------
+    variants
+        Protocol name -> ``{(D_size, D_cohesion, seed): CaseResult}``; all hold the same cases.
+    reference, twin
+        The reference protocol and its round-off twin (module docstring).
+    seed_sets
+        ``{"choose": seeds, "confirm": seeds}`` (``config.benchmark_seed_sets``); ``confirm``
+        optional; default: every seed is a choose seed.
+    viscous_reference
+        Optional: the reference with viscous drag, a second base of the speed-ups.
+
+    Returns
+    -------
+    table
+        One row per seed set, protocol and group: paired means ``e_<m>``, floors, ratios,
+        mean shifts ``d_<m>`` with their t-interval (NaN with fewer than 2 seeds), costs.
+    summary
+        One row per seed set and protocol: costs and speed-ups, worst ratios, rule (b)'s
+        upper bounds ``ucb_<m>`` and limits ``limit_<m>`` (an upper bound is inf with fewer
+        than 2 cases), the groups shifted by rule (c), ``accepted``, ``chosen``, ``confirmed``.
     """
-    if reference not in variants:
-        raise ValueError(f"reference protocol {reference!r}: not among {sorted(variants)}")
-    if twin is not None and twin not in variants:
-        raise ValueError(f"twin protocol {twin!r}: not among {sorted(variants)}")
+    for key, name in (("reference", reference), ("twin", twin), ("viscous reference", viscous_reference)):
+        if name is not None and name not in variants:
+            raise ValueError(f"{key} protocol {name!r}: not among {sorted(variants)}")
     keys = sorted(variants[reference])
     for name, cases in variants.items():
         if sorted(cases) != keys:
             raise ValueError(f"protocol {name!r}: its cases differ from the reference's")
-    groups = sorted({(k[0], k[1]) for k in keys})
-    rows = []
-    for name, cases in variants.items():
-        for ds, dc in groups:
-            gk = [k for k in keys if (k[0], k[1]) == (ds, dc)]
-            ref = [variants[reference][k] for k in gk]
-            cand = [cases[k] for k in gk]
-            row = {"protocol": name, "D_size": ds, "D_cohesion": dc, "n_seeds": len(gk)}
-            row["converged"] = sum(c.converged for c in cand)
-            row["failed"] = sum(not np.isfinite(c.steps) for c in cand)
-            row["steps_mean"] = float(np.nanmean([c.steps for c in cand])) if row["failed"] < len(gk) else 0.0
-            row["particles"] = cand[0].particles
-            # an aborted run's steps are unknown: its group's cost counts the runs that ended
-            row["cost"] = float(np.nansum([c.steps * c.particles for c in cand]))
-            row["wall_seconds"] = float(sum(c.wall_seconds for c in cand))
-            row["speedup"] = sum(c.steps * c.particles for c in ref) / row["cost"] if row["cost"] else np.inf
-            row["speedup_seconds"] = sum(c.wall_seconds for c in ref) / row["wall_seconds"]
-            row.update(errors(ref, cand))
-            twin_errors = errors(ref, [variants[twin][k] for k in gk]) if twin else {}
-            for m in METRICS:
-                row[f"floor_seed_{m}"] = row[f"floor_{m}"]
-                row[f"twin_error_{m}"] = twin_errors.get(f"error_{m}", float("nan"))
-                if twin and np.isfinite(row[f"twin_error_{m}"]):
-                    row[f"floor_{m}"] = max(row[f"floor_seed_{m}"], row[f"twin_error_{m}"])
-                row[f"ratio_{m}"] = ratio(row[f"error_{m}"], row[f"floor_{m}"])
-                row[f"ratio_seed_{m}"] = ratio(row[f"error_{m}"], row[f"floor_seed_{m}"])
-            row["worst_ratio"] = max(row[f"ratio_{m}"] for m in METRICS)
-            row["worst_ratio_seed"] = max(row[f"ratio_seed_{m}"] for m in METRICS)
-            for m in METRICS:
-                row[f"resolution_{m}"] = resolution(m, len(gk))
-            row["detectable"] = bool(
-                row["converged"] < len(gk) or any(row[f"ratio_{m}"] > row[f"resolution_{m}"] for m in METRICS)
+    seeds = sorted({k[2] for k in keys})
+    seed_sets = seed_sets or {"choose": seeds}
+    for set_name, set_seeds in seed_sets.items():
+        if not set_seeds or set(set_seeds) - set(seeds):
+            raise ValueError(f"seed set {set_name!r} = {set_seeds}: allowed is a non-empty subset of {seeds}")
+    frame = paired_cases(variants, reference, twin)
+    rows, pooled = [], []
+    for set_name, set_seeds in seed_sets.items():
+        on_set = frame[frame["seed"].isin(set_seeds)]
+        for name in variants:
+            mine = on_set[on_set["protocol"] == name]
+            groups = pd.DataFrame(
+                [
+                    {"protocol": name, "seed_set": set_name, "D_size": ds, "D_cohesion": dc} | _group_row(g)
+                    for (ds, dc), g in mine.groupby(["D_size", "D_cohesion"], sort=True)
+                ]
             )
-            row["within_floor"] = bool(row["converged"] == len(gk) and row["worst_ratio"] <= 1.0)
-            rows.append(row)
-    table = pd.DataFrame(rows)
-    summary = (
-        table.groupby("protocol", sort=False)
-        .agg(
-            cost=("cost", "sum"),
-            wall_seconds=("wall_seconds", "sum"),
-            converged=("converged", "sum"),
-            cases=("n_seeds", "sum"),
-            worst_ratio=("worst_ratio", "max"),
-            worst_ratio_seed=("worst_ratio_seed", "max"),
-            groups_within_floor=("within_floor", "sum"),
-            groups_detectable=("detectable", "sum"),
-            groups=("within_floor", "size"),
-            **{f"worst_ratio_{m}": (f"ratio_{m}", "max") for m in METRICS},
+            rows.append(groups)
+            seed_text = " ".join(map(str, sorted(set_seeds)))
+            pooled.append(
+                {"protocol": name, "seed_set": set_name, "seeds": seed_text} | _pooled_row(mine, groups)
+            )
+    table, summary = pd.concat(rows, ignore_index=True), pd.DataFrame(pooled)
+    for prefix, base in (("speedup", reference), ("speedup_viscous", viscous_reference)):
+        for what, suffix in (("cost", ""), ("wall_seconds", "_seconds")):
+            if base is None:
+                summary[prefix + suffix] = math.nan
+                continue
+            of_base = summary[summary["protocol"] == base].set_index("seed_set")[what]
+            # a zero cost (every run aborted) is an infinite speed-up
+            summary[prefix + suffix] = summary["seed_set"].map(of_base) / summary[what]
+    speedups = summary.columns[summary.columns.str.startswith("speedup")].tolist()
+    first = ["protocol", "seed_set", "seeds", "cases", "converged", "cost", "wall_seconds", *speedups]
+    summary = summary[first + [c for c in summary.columns if c not in first]]
+    choice = summary[
+        (summary["seed_set"] == "choose") & summary["accepted"] & ~summary["protocol"].isin([reference, twin])
+    ].sort_values(["cost", "protocol"])
+    chosen = choice["protocol"].iloc[0] if len(choice) else None
+    summary["chosen"] = summary["protocol"] == chosen
+    summary["confirmed"] = ""
+    confirm = summary[(summary["seed_set"] == "confirm") & summary["chosen"]]
+    if len(confirm):
+        summary.loc[summary["chosen"], "confirmed"] = (
+            "confirmed" if confirm["accepted"].iloc[0] else "not confirmed"
         )
-        .reset_index()
-    )
-    ref_row = summary.set_index("protocol").loc[reference]
-    summary.insert(1, "speedup", ref_row["cost"] / summary["cost"])
-    summary.insert(2, "speedup_seconds", ref_row["wall_seconds"] / summary["wall_seconds"])
-    summary["as_accurate"] = summary["groups_within_floor"] == summary["groups"]
-    summary["indistinguishable"] = summary["groups_detectable"] == 0
     return table, summary
 
 
-def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0, n_seeds: int = 3):
-    """Cost against error, one numbered point per protocol: speed-up over the reference in
-    steps x particles (left) and in wall seconds (right) against the worst error / noise
-    floor over all groups and observables. Drawn: the floor (ratio 1), the resolution of
-    ``n_seeds`` seeds for seed means (2 sqrt(2/n)), the speed-up target. Green: within the
-    floor everywhere; orange: no difference the seeds can detect; red: a detectable
-    difference; crosses at the top: not every case converged."""
+#: Marker of each seed set in the figure (filled for the choose seeds, hollow otherwise).
+SET_MARKERS = {"choose": "o", "confirm": "s"}
+
+
+def _point(ax, x: float, y: float, colour: str, seed_set: str, **kw) -> None:
+    marker = SET_MARKERS.get(seed_set, "^")
+    if seed_set == "choose":
+        ax.scatter(x, y, c=colour, marker=marker, s=46, zorder=3, **kw)
+    else:  # hollow and larger: a held-out point on top of its choose point shows both
+        ax.scatter(
+            x, y, facecolors="none", edgecolors=colour, linewidths=1.5, marker=marker, s=90, zorder=3, **kw
+        )
+
+
+def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0):
+    """Cost against error: speed-up over the reference in steps x particles (left) and in
+    wall seconds (right) against the worst ratio error / round-off floor over all groups and
+    observables, one numbered point per protocol and seed set (marker: seed set; hollow:
+    held out). Green: accepted; red: rejected; grey at the top: not every case converged;
+    ringed: the chosen protocol. Drawn: the ratio ``ERROR_FACTOR`` and the speed-up target."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -261,37 +349,43 @@ def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0, n
     finite = summary["worst_ratio"].where(converged & np.isfinite(summary["worst_ratio"]))
     top = float(np.nanmax(finite)) * 2.5 if finite.notna().any() else 10.0
     y = finite.fillna(top).clip(lower=1e-2)
-    colour = np.where(
-        summary["as_accurate"], "tab:green", np.where(summary["indistinguishable"], "tab:orange", "tab:red")
-    )
-    res = resolution("N_F", n_seeds)
+    colour = np.where(~converged, "0.5", np.where(summary["accepted"], "tab:green", "tab:red"))
+    number = {name: k for k, name in enumerate(dict.fromkeys(summary["protocol"]))}
     for ax, xkey, label in (
         (axes[0], "speedup", "speed-up over the reference, LAMMPS steps x particles"),
         (axes[1], "speedup_seconds", "speed-up over the reference, wall seconds (same run)"),
     ):
         for k, (_, row) in enumerate(summary.iterrows()):
-            marker = "o" if converged.iloc[k] else "X"
-            ax.scatter(row[xkey], y.iloc[k], c=colour[k], marker=marker, s=46, zorder=3)
-            ax.annotate(str(k), (row[xkey], y.iloc[k]), fontsize=7, xytext=(4, 2), textcoords="offset points")
-        ax.axhline(1.0, color="k", lw=1, ls="--", label="noise floor: reference seed spread (or its twin)")
-        ax.axhline(
-            res, color="0.4", lw=1, ls="-.", label=f"resolution of {n_seeds} seeds: 2 sqrt(2/n) = {res:.2f}"
-        )
+            _point(ax, row[xkey], y.iloc[k], colour[k], row["seed_set"])
+            if row["chosen"]:
+                ax.scatter(row[xkey], y.iloc[k], facecolors="none", edgecolors="k", s=180, zorder=4)
+            ax.annotate(
+                str(number[row["protocol"]]),
+                (row[xkey], y.iloc[k]),
+                fontsize=7,
+                xytext=(4, 2),
+                textcoords="offset points",
+            )
+        for set_name in dict.fromkeys(summary["seed_set"]):
+            seeds = summary.loc[summary["seed_set"] == set_name, "seeds"].iloc[0]
+            _point(ax, [], [], "0.3", set_name, label=f"{set_name} seeds {seeds}")
+        ax.axhline(ERROR_FACTOR, color="k", lw=1, ls="--", label=f"{ERROR_FACTOR:g} x the round-off floor")
         ax.axvline(target, color="tab:blue", lw=1, ls=":", label=f"target {target:g}x")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_ylim(5e-3, top * 2)
         ax.set_xlabel(label)
-        ax.legend(loc="lower right", fontsize=7)
+        ax.legend(loc="best", fontsize=7)
     axes[0].set_ylabel(
-        "worst error / noise floor over all cases\n(N_F, KS of s, g(r) L2, indenter height; 0 drawn at 0.01)"
+        "worst mean error / round-off floor over the groups\n"
+        "(N_F, indenter height, KS of s, g(r) L2; 0 drawn at 0.01)"
     )
     axes[2].axis("off")
-    lines = [f"{k:2d}  {name}" for k, name in enumerate(summary["protocol"])]
+    lines = [f"{k:2d}  {name}" for name, k in number.items()]
     axes[2].text(0.0, 1.0, "\n".join(lines), va="top", ha="left", family="monospace", fontsize=7.5)
     fig.suptitle(
-        f"Speed against error vs '{reference}' (green: within the floor everywhere; orange: "
-        "no detectable difference; red: detectable; x: not all converged)",
+        f"Speed against error vs '{reference}', paired by case (green: accepted; red: rejected; "
+        "grey: not all converged; ringed: chosen)",
         fontsize=10,
     )
     fig.tight_layout()
@@ -303,34 +397,52 @@ def write_csv(table: pd.DataFrame, path: str | Path) -> None:
     write_text_atomic(table.to_csv(index=False, float_format="%.6g"), path)
 
 
+def _cell(value: float, fmt: str) -> str:
+    return "-" if isinstance(value, float) and math.isnan(value) else fmt.format(value)
+
+
 def markdown(summary: pd.DataFrame) -> str:
-    """The per-protocol summary as a Markdown table (README, logs)."""
+    """The per-protocol summary as a Markdown table under the acceptance rule, and the choice."""
     cols = [
-        ("protocol", "protocol", "{}"),
         ("speedup", "speed-up (steps x particles)", "{:.1f}"),
         ("speedup_seconds", "speed-up (seconds)", "{:.1f}"),
-        ("converged", "converged", "{:d}"),
-        ("worst_ratio_N_F", "N_F", "{:.2f}"),
-        ("worst_ratio_stress_ks", "KS(s)", "{:.2f}"),
-        ("worst_ratio_g_r_l2", "g(r)", "{:.2f}"),
-        ("worst_ratio_y_indenter", "indenter", "{:.2f}"),
-        ("worst_ratio_seed", "worst vs seed spread alone", "{:.2f}"),
-        ("as_accurate", "within floor", "{}"),
-        ("indistinguishable", "indistinguishable", "{}"),
+        ("speedup_viscous", "vs viscous (steps x particles)", "{:.1f}"),
+        ("speedup_viscous_seconds", "vs viscous (seconds)", "{:.1f}"),
+        *[(f"worst_ratio_{m}", f"worst ratio {m}", "{:.2f}") for m in METRICS],
     ]
+    head = ["protocol", "seeds", *[h for _, h, _ in cols[:4]], "converged", *[h for _, h, _ in cols[4:]]]
+    head += [f"UCB / limit {m}" for m in METRICS] + ["shifted groups", "accepted", "chosen", "confirmed"]
     lines = [
-        "| " + " | ".join(h for _, h, _ in cols) + " |",
-        "|" + "---|" * len(cols),
+        f"Acceptance rule: {ACCEPTANCE_RULE}",
+        "",
+        "| " + " | ".join(head) + " |",
+        "|" + "---|" * len(head),
     ]
     for _, row in summary.iterrows():
-        cells = []
-        for key, _, fmt in cols:
-            v = row[key]
-            if key == "converged":
-                cells.append(f"{int(v)}/{int(row['cases'])}")
-            elif key in ("as_accurate", "indistinguishable"):
-                cells.append("yes" if v else "no")
-            else:
-                cells.append(fmt.format(v))
+        cells = [row["protocol"], f"{row['seed_set']} {row['seeds']}"]
+        cells += [_cell(row[k], f) for k, _, f in cols[:4]] + [f"{int(row['converged'])}/{int(row['cases'])}"]
+        cells += [_cell(row[k], f) for k, _, f in cols[4:]]
+        cells += [f"{row[f'ucb_{m}']:.3g} / {row[f'limit_{m}']:.3g}" for m in METRICS]
+        cells += [str(int(row["shifted_groups"])), "yes" if row["accepted"] else "no"]
+        cells += ["yes" if row["chosen"] else "", row["confirmed"]]
         lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", choice_line(summary)]
     return "\n".join(lines) + "\n"
+
+
+def choice_line(summary: pd.DataFrame) -> str:
+    """One sentence: the chosen protocol, its speed-up, and whether the held-out seeds confirm it."""
+    choose = summary[summary["seed_set"] == "choose"]
+    seeds = choose["seeds"].iloc[0] if len(choose) else ""
+    chosen = choose[choose["chosen"]]
+    if not len(chosen):
+        return f"No protocol other than the reference and its twin is accepted on seeds {seeds}."
+    row = chosen.iloc[0]
+    text = (
+        f"Chosen on seeds {seeds}: {row['protocol']} (the cheapest accepted; speed-up "
+        f"{row['speedup']:.1f} in steps x particles, {row['speedup_seconds']:.1f} in seconds)"
+    )
+    confirm = summary[(summary["seed_set"] == "confirm") & summary["chosen"]]
+    if len(confirm):
+        text += f"; on the held-out seeds {confirm['seeds'].iloc[0]}: {row['confirmed']}"
+    return text + "."

@@ -1,9 +1,12 @@
-# Speed against error: a config with `benchmark: {reference: <variant>}` compares every
-# variant (a protocol) with the reference on the same cases (config/benchmark.yaml).
+# Speed against error: a config with `benchmark: {reference: <variant>, twin: <variant>}`
+# compares every variant (a protocol) with the reference case by case, against the twin's
+# round-off floor, on the choose and the confirm seeds (config/benchmark.yaml).
 
 
 rule speed_vs_error:
-    """Errors against the reference, noise floors, costs: CSV tables and Pareto figure."""
+    """Paired errors against the reference, round-off floors, acceptance, the chosen
+    protocol and its confirmation, costs: CSV tables, Markdown summary, Pareto figure.
+    """
     input:
         states=benchmark_case_files("state.nc"),
         chains=benchmark_case_files("chains.json"),
@@ -27,6 +30,8 @@ rule speed_vs_error:
         variants=BENCHMARK_CASE_DIRS,
         cases=[[c.D_size, c.D_cohesion, c.seed] for c in CASES],
         reference=config.get("benchmark", {}).get("reference", ""),
-        twin=config.get("benchmark", {}).get("twin"),
+        twin=config.get("benchmark", {}).get("twin", ""),
+        viscous_reference=config.get("benchmark", {}).get("viscous_reference"),
+        seed_sets=fcc.benchmark_seed_sets(config) if "benchmark" in config else {},
     script:
         "../scripts/speed_vs_error.py"

@@ -141,13 +141,31 @@ properties:
         execution: {type: object}
         analysis: {type: object}
   benchmark:
-    description: "Optional, with variants: compare every variant with this one (speed against error)"
+    description: >-
+      Optional, with variants: compare every variant (a protocol) with the reference case by
+      case, against the round-off floor of its twin, on the chosen and then the held-out seeds
+      (forcechains.speed, speed against error)
     type: object
     additionalProperties: false
-    required: [reference]
+    required: [reference, twin]
     properties:
       reference: {type: string, description: name of the variant that is the reference}
-      twin: {type: string, description: "optional: the reference's round-off twin (raises the noise floor to its error)"}
+      twin: {type: string,
+             description: "name of the reference's round-off twin: the reference with only the neighbour skin changed (another force summation order); its distances to the reference are the floor"}
+      viscous_reference:
+        type: string
+        description: "optional: name of the reference with viscous drag instead of Langevin; speed-ups over it count no gain that is only a cheaper thermostat"
+      choose_seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+        description: "seeds on which the protocol is chosen (a subset of seeds; absent: all of seeds)"
+      confirm_seeds:
+        type: array
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+        description: "held-out seeds on which the choice is confirmed (a subset of seeds, disjoint from choose_seeds; absent or empty: no confirmation)"
   study:
     description: "with variants: the name of the combined dataset and figure, and the figure's x axis"
     type: object

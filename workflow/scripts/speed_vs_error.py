@@ -8,7 +8,7 @@ log = log_to(snakemake.log[0])
 p = snakemake.params
 cases = [tuple(c) for c in p.cases]
 variants = {name: speed.load_variant(d, cases) for name, d in p.variants.items()}
-table, summary = speed.compare(variants, p.reference, p.twin)
+table, summary = speed.compare(variants, p.reference, p.twin, p.seed_sets, p.viscous_reference)
 speed.write_csv(table, snakemake.output.table)
 speed.write_csv(summary, snakemake.output.summary)
 write_text_atomic(speed.markdown(summary), snakemake.output.markdown)
