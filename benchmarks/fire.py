@@ -9,7 +9,7 @@ and seed; FIRE's step starts at the protocol's timestep and grows to tmax x time
 atom, the plate's included, so its force_tol must be tight enough for the balances
 (plate residual / load = force_tol / sites per row): force_tol 2e-3 at 50 sites per row.
 
-    .venv/bin/python benchmarks/fire.py [--size 50] [--seeds 1 2] --out docs/benchmarks/fire.csv
+    .venv/bin/python benchmarks/fire.py --size 30 --seeds 1 2 --cohesion 0.0   (docs/benchmarks/fire.csv, .md)
 
 Prints one line per run and a Markdown summary per protocol (means over the cases; dN_F
 and dy_indenter paired against the default protocol on the same case); nothing else runs meanwhile
@@ -19,6 +19,7 @@ for the seconds to mean anything (steps and iterations do not depend on the mach
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import re
 import tempfile
@@ -87,7 +88,12 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--cohesion", type=float, nargs="+", default=[0.0, 0.01])
     ap.add_argument("--out", default="docs/benchmarks/fire.csv")
+    ap.add_argument("--summary-only", action="store_true", help="remake the .md from the CSV")
     args = ap.parse_args()
+    if args.summary_only:
+        with open(args.out, newline="") as fh:
+            write_summary(list(csv.DictReader(fh)), args)
+        return
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for D_coh in args.cohesion:
@@ -110,17 +116,41 @@ def main() -> None:
         r["dN_F"] = r["N_F"] - base["N_F"]
         r["dy_indenter"] = r["y_indenter"] - base["y_indenter"]
     write_csv(rows, args.out)
-    print("\n| protocol | converged | steps or iterations | seconds | dN_F | dy_indenter | minimiser stop |")
-    print("|---|---|---|---|---|---|---|")
+    write_summary(rows, args)
+
+
+def write_summary(rows: list[dict], args: argparse.Namespace) -> None:
+    """The Markdown summary (means per protocol over the cases) beside the CSV."""
+    size = int(round(float(rows[0]["discs"]) ** 0.5))
+    seeds = sorted({int(r["seed"]) for r in rows})
+    cohesion = sorted({float(r["D_cohesion"]) for r in rows})
+    command = f"benchmarks/fire.py --size {size} --seeds {' '.join(map(str, seeds))} --cohesion " + " ".join(
+        f"{c:g}" for c in cohesion
+    )
+    lines = [
+        "# FIRE 2.0 against damped dynamics on the creeping cases",
+        "",
+        f"Made by `.venv/bin/python {command}` (`--summary-only` remakes this file from `fire.csv`):",
+        f"D_size 1, D_cohesion {cohesion}, {size} x {size} discs, seeds {seeds}; means over the cases;",
+        "dN_F and dy_indenter paired against the default protocol on the same case; seconds on one",
+        "core of a shared machine.",
+        "",
+        "| protocol | converged | steps or iterations | seconds | dN_F | dy_indenter | minimiser stop |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for name in PROTOCOLS:
         sel = [r for r in rows if r["protocol"] == name]
-        print(
-            f"| {name} | {sum(r['converged'] for r in sel)}/{len(sel)} "
-            f"| {np.mean([r['steps_or_iterations'] for r in sel]):.0f} "
-            f"| {np.mean([r['wall_seconds'] for r in sel]):.1f} "
-            f"| {np.mean([r['dN_F'] for r in sel]):+.4f} | {np.mean([r['dy_indenter'] for r in sel]):+.2e} "
+        lines.append(
+            f"| {name} | {sum(int(r['converged']) for r in sel)}/{len(sel)} "
+            f"| {np.mean([float(r['steps_or_iterations']) for r in sel]):.0f} "
+            f"| {np.mean([float(r['wall_seconds']) for r in sel]):.1f} "
+            f"| {np.mean([float(r['dN_F']) for r in sel]):+.4f} "
+            f"| {np.mean([float(r['dy_indenter']) for r in sel]):+.2e} "
             f"| {'; '.join(sorted({r['fire_stop'] for r in sel if r['fire_stop']}))} |"
         )
+    text = "\n".join(lines) + "\n"
+    Path(args.out).with_suffix(".md").write_text(text)
+    print(text)
 
 
 if __name__ == "__main__":
