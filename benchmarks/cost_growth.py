@@ -4,8 +4,8 @@ the number of discs, with the fitted power-law exponents and a log-log figure.
 
 Each (protocol, D_size, size) runs one case from the same lattice and seed (D_cohesion 0:
 the cohesionless cases are the slowest at D_size 1). The reference runs only up to
-``--reference-max`` discs: at dt 1e-4 it needs about ten times the default's steps, so
-10,000 discs are out of reach on 2 cores (FACTS.md).
+``--reference-max`` discs (2,500 by default): at dt 1e-4 it takes ten steps for each of
+the default's per unit of simulated time, so its larger sizes are left out.
 
     .venv/bin/python benchmarks/cost_growth.py --out docs/benchmarks/cost_growth.csv \
         --figure docs/benchmarks/cost_growth.png
@@ -26,7 +26,13 @@ from forcechains.build import physics_of, protocol_of, system_of
 from forcechains.params import Case
 from forcechains.runner import simulate_in
 
-PROTOCOLS = {"default (fast)": "fast", "reference (paper)": "paper"}
+#: name -> protocol; the reference also with viscous drag (the same dynamics without random
+#: numbers), so that the default's speed-up in seconds is not only a cheaper thermostat
+PROTOCOLS: dict[str, str | dict] = {
+    "default (fast)": "fast",
+    "reference (paper)": "paper",
+    "reference, viscous drag": {"preset": "paper", "thermostat": "viscous"},
+}
 
 
 def exponent(n: list[float], y: list[float]) -> float:
@@ -66,25 +72,20 @@ def main() -> None:
         "--sizes", type=int, nargs="+", default=[20, 30, 50, 70, 100], help="sites per row = rows"
     )
     ap.add_argument("--d-size", type=float, nargs="+", default=[0.1, 1.0])
-    ap.add_argument("--reference-max", type=int, default=900, help="largest disc count the reference runs")
+    ap.add_argument("--reference-max", type=int, default=2500, help="largest disc count the reference runs")
     ap.add_argument("--out", default="docs/benchmarks/cost_growth.csv")
     ap.add_argument("--figure", default="docs/benchmarks/cost_growth.png")
     args = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for name, preset in PROTOCOLS.items():
-            for D_size in args.d_size:
-                for size in args.sizes:
-                    if preset == "paper" and size * size > args.reference_max:
+        for D_size in args.d_size:
+            for size in args.sizes:
+                for name, preset in PROTOCOLS.items():  # one size's protocols side by side
+                    if preset != "fast" and size * size > args.reference_max:
                         continue
                     case, system = Case(D_size, 0.0, 1), system_of(size, size)
-                    run = simulate_in(
-                        Path(tmp) / f"{preset}_{size}_{D_size}",
-                        system,
-                        physics_of(),
-                        protocol_of(preset),
-                        case,
-                    )
+                    work = Path(tmp) / f"{len(rows)}"
+                    run = simulate_in(work, system, physics_of(), protocol_of(preset), case)
                     particles = system.n_grains + 1
                     row = {"protocol": name, "D_size": D_size, "discs": system.n_grains, "steps": run.steps}
                     row |= {"cost": run.steps * particles, "wall_seconds": round(run.wall_seconds, 2)}
@@ -93,18 +94,54 @@ def main() -> None:
                     print(row, flush=True)
     write_csv(rows, args.out)
     figure(rows, args.figure)
-    print("\n| protocol | D_size | discs | exponent of steps | of steps x particles | of seconds |")
-    print("|---|---|---|---|---|---|")
+    Path(args.out).with_suffix(".md").write_text(summary(rows))
+
+
+def summary(rows: list[dict]) -> str:
+    """Markdown: the fitted exponents per protocol and D_size, and the default's speed-ups
+    over the reference (Langevin) and over its viscous counterpart at each size both ran."""
+    lines = [
+        "# Cost growth with the number of discs",
+        "",
+        "Made by `.venv/bin/python benchmarks/cost_growth.py` (`cost_growth.csv`, `cost_growth.png`):",
+        "one compression per protocol, D_size and size (seed 1, D_cohesion 0); seconds on one core.",
+        "",
+        "| protocol | D_size | discs | converged | exponent of steps | of steps x particles | of seconds |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for name in PROTOCOLS:
-        for D_size in args.d_size:
+        for D_size in sorted({r["D_size"] for r in rows}):
             sel = [r for r in rows if r["protocol"] == name and r["D_size"] == D_size]
             if len(sel) < 2:
                 continue
             n = [r["discs"] for r in sel]
             fits = [exponent(n, [r[k] for r in sel]) for k in ("steps", "cost", "wall_seconds")]
-            print(
-                f"| {name} | {D_size:g} | {min(n)}-{max(n)} | " + " | ".join(f"{f:.2f}" for f in fits) + " |"
+            ok = sum(r["converged"] for r in sel)
+            lines.append(
+                f"| {name} | {D_size:g} | {min(n)}-{max(n)} | {ok}/{len(sel)} | "
+                + " | ".join(f"{f:.2f}" for f in fits)
+                + " |"
             )
+    lines += [
+        "",
+        "Speed-up of the default over the reference and over the reference with viscous drag",
+        "(same case, run side by side):",
+        "",
+        "| D_size | discs | steps x particles vs reference | seconds vs reference | seconds vs viscous |",
+        "|---|---|---|---|---|",
+    ]
+    by = {(r["protocol"], r["D_size"], r["discs"]): r for r in rows}
+    names = list(PROTOCOLS)
+    for (proto, D_size, discs), fast in by.items():
+        ref, visc = by.get((names[1], D_size, discs)), by.get((names[2], D_size, discs))
+        if proto != names[0] or ref is None or visc is None:
+            continue
+        t = fast["wall_seconds"]
+        lines.append(
+            f"| {D_size:g} | {discs} | {ref['cost'] / fast['cost']:.1f} | "
+            f"{ref['wall_seconds'] / t:.1f} | {visc['wall_seconds'] / t:.1f} |"
+        )
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":
