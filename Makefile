@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper benchmark makespan indenter docs reference mutations test lint dry-run clean
+.PHONY: setup run paper benchmark robustness makespan indenter docs reference mutations test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -28,6 +28,11 @@ paper: $(STAMP)
 benchmark: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/benchmark.yaml
 
+# the claims under the choices that need their own simulations (config/robustness.yaml:
+# damping time, delta_cohesion, the point row; wall time in docs/results/robustness/robustness.md)
+robustness: $(STAMP)
+	$(BIN)/snakemake --cores 2 --configfile config/robustness.yaml
+
 # the start order of a sweep's cases against its makespan, from the committed case times
 makespan: $(STAMP)
 	( echo "# Makespan against start order (\`make makespan\`: benchmarks/makespan.py)"; echo; \
@@ -39,12 +44,13 @@ makespan: $(STAMP)
 indenter: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/indenter.yaml
 
-# docs/results from what the runs wrote: `make run`, `make indenter` and
+# docs/results from what the runs wrote: `make run`, `make indenter`, `make robustness` and
 # `snakemake --cores 2 --configfile config/size_default.yaml` first
 docs: $(STAMP)
 	$(BIN)/python -m forcechains.summary default
 	if [ -f runs/paper/results/forcechains.nc ]; then $(BIN)/python -m forcechains.summary paper; fi
 	$(BIN)/python -m forcechains.summary indenter
+	if [ -f results/study/robustness.nc ]; then $(BIN)/python -m forcechains.summary robustness; fi
 	$(BIN)/python -m forcechains.summary size
 
 # the references generated from the code: config keys from the schema, the test table from
