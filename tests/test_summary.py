@@ -50,7 +50,9 @@ def test_robustness_summary_pairs_every_variant_with_the_model(tmp_path):
     counted and left out of the pairs, and the study's claims and figure copied."""
     from forcechains.summary import robustness_study
 
-    st = study([0.40, 0.50, 0.30], [0.41, 0.52, 0.33]).assign_coords(variant=["model", "damping_3"])
+    two = study([0.40, 0.50, 0.30], [0.41, 0.52, 0.33]).assign_coords(variant=["model", "damping_3"])
+    third = study([0.40, 0.50, 0.30], [0.40, 0.49, 0.30]).assign_coords(variant=["model", "delta_0.02"])
+    st = xr.concat([two, third.sel(variant=["delta_0.02"])], dim="variant")
     shape = st["N_F"].shape
     st["steps"] = (st["N_F"].dims, np.full(shape, 1000.0))
     st["wall_seconds"] = (st["N_F"].dims, np.ones(shape))
@@ -64,9 +66,11 @@ def test_robustness_summary_pairs_every_variant_with_the_model(tmp_path):
     out = tmp_path / "out"
     robustness_study(tmp_path, None, out)
     cases = pd.read_csv(out / "cases.csv")
-    assert len(cases) == 6 and int(cases["converged"].sum()) == 5
-    paired = pd.read_csv(out / "paired.csv")
-    assert paired["variant"].tolist() == ["damping_3"] and paired["seeds"].item() == 2
-    assert paired["paired_diff_mean"].item() == pytest.approx(0.015)
+    assert len(cases) == 9 and int(cases["converged"].sum()) == 8
+    paired = pd.read_csv(out / "paired.csv").set_index("variant")
+    assert list(paired.index) == ["damping_3", "delta_0.02"] and list(paired["seeds"]) == [2, 3]
+    assert list(paired.columns) == list(dict.fromkeys(paired.columns))  # one column per quantity
+    assert paired.loc["damping_3", "paired_diff_mean"] == pytest.approx(0.015)
+    assert paired.loc["delta_0.02", "N_F_variant"] == pytest.approx(0.39667, abs=1e-5)
     assert (out / "claims.md").read_text() == "x" and (out / "figures" / "study_robustness.png").exists()
     assert "| damping_3 | 3 | 2 |" in (out / "robustness.md").read_text()

@@ -218,7 +218,7 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
             ax.minorticks_off()
         a2.set_title("seed spread", fontsize=9)
     else:
-        fig, a1 = plt.subplots(figsize=(max(5, 0.9 * ds.sizes["variant"] + 2), 3.8))
+        fig, a1 = plt.subplots(figsize=(max(5, 0.9 * ds.sizes["variant"] + 2) + 2.2, 3.8))
         sns.pointplot(
             data=df,
             x="variant",
@@ -233,7 +233,8 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
         a1.tick_params(axis="x", rotation=30)
         a1.set_title(f"{title}: mean and 95 % t-interval over seeds{note}", fontsize=9)
     a1.set_ylabel(r"$N_F$")
-    a1.legend(fontsize=7)
+    # outside the axes, right: with many groups a legend inside covers the last variants
+    a1.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     fig.tight_layout()
     return fig
 

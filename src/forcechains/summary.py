@@ -309,9 +309,12 @@ def robustness_study(results: Path, run_time: Path | None, out: Path, name: str 
         .reset_index()
     )
     paired = pd.concat(
-        [paired_comparison(st, v, base).assign(variant=v) for v in variants[1:]], ignore_index=True
+        [
+            paired_comparison(st, v, base).rename(columns={f"N_F_{v}": "N_F_variant"}).assign(variant=v)
+            for v in variants[1:]
+        ],
+        ignore_index=True,
     )
-    paired = paired.rename(columns={f"N_F_{v}": "N_F_variant" for v in variants[1:]})
     paired = paired[["variant", *[c for c in paired.columns if c != "variant"]]]
     timing = json.loads(run_time.read_text()) if run_time and run_time.exists() else None
     lines = [
@@ -324,7 +327,7 @@ def robustness_study(results: Path, run_time: Path | None, out: Path, name: str 
     ]
     if timing:
         lines += [
-            f"Wall time from empty results (`{timing['command']} --configfile {timing['configfile']}`, "
+            f"Wall time from empty results (`{timing['command']}`, "
             f"{timing['jobs']} jobs, {timing['date']}, project {timing.get('project_version', '?')}, "
             f"`benchmarks/timed_run.py`): **{timing['wall_seconds'] / 60:.1f} min**"
             + (
