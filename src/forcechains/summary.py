@@ -334,7 +334,8 @@ def robustness_study(results: Path, run_time: Path | None, out: Path, name: str 
                 f" (host steal {timing['cpu_steal_fraction']:.0%})."
                 if "cpu_steal_fraction" in timing
                 else "."
-            ),
+            )
+            + (f" {timing['note']}." if "note" in timing else ""),
             "",
         ]
     lines += [
