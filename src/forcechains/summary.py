@@ -356,8 +356,41 @@ def robustness_study(results: Path, run_time: Path | None, out: Path, name: str 
     _write(out / "paired.csv", paired.to_csv(index=False))
     for suffix in ("md", "csv"):
         shutil.copy(results / "study" / f"{name}_claims.{suffix}", out / f"claims.{suffix}")
+    whole_matrix(results / "variants" / base, st, base, out / "claims_matrix")
     (out / "figures").mkdir(parents=True, exist_ok=True)
     shutil.copy(results / "figures" / f"study_{name}.png", out / "figures" / f"study_{name}.png")
+
+
+def whole_matrix(model: Path, study: xr.Dataset, base: str, out_stem: Path) -> pd.DataFrame:
+    """<out_stem>.md and .csv: every claim under every reading in one table, the analysis-only
+    readings (edge criterion x boundary rows x node stress) on the model variant's states
+    and then each simulated variant, at the default config's levels of the claims' tests."""
+    from . import matrix as mx
+    from .build import default_config
+
+    levels = default_config()["analysis"]  # the schema's (and the default config's) levels
+    alpha, margin = levels["claim_alpha"], levels["claim_margin"]
+    with xr.open_dataset(model / "forcechains.nc") as ds:
+        ds = ds.load()
+    states = sorted((model / "cases").glob("*/state.nc"))
+    analysis = mx.matrix(
+        ds,
+        states,
+        alpha=alpha,
+        margin=margin,
+        min_size=int(ds.attrs.get("min_chain_size", 4)),
+        tie_tol=float(ds.attrs.get("tie_tol", 1e-3)),
+    )
+    variants = mx.variant_matrix(study, alpha=alpha, margin=margin)
+    table = pd.concat([analysis, variants[variants["reading"] != base]], ignore_index=True)
+    intro = (
+        f"{mx.INTRO}. Below them, each variant simulated on the same lattices and seeds (its own "
+        f"states, read the model's way); `{base}` is the model"
+    )
+    text = mx.to_markdown(table, alpha, margin, str(model), "The claims under every reading tried", intro)
+    _write(out_stem.with_suffix(".md"), text)
+    _write(out_stem.with_suffix(".csv"), table.to_csv(index=False))
+    return table
 
 
 #: Subcommands: help and their path options with defaults.
