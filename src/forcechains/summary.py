@@ -283,10 +283,14 @@ def size_study(small: Path, large: Path, out: Path) -> None:
     _write(out / "size_default.csv", table.to_csv(index=False))
 
 
-def robustness_study(results: Path, run_time: Path | None, out: Path, name: str = "robustness") -> None:
+def robustness_study(
+    results: Path, run_time: Path | None, out: Path, name: str = "robustness", readings: bool = True
+) -> None:
     """docs/results/robustness/: the claims in every variant of config/robustness.yaml (the
     choices that need their own simulations), each variant's N_F against the model's on the
-    same cases, every case with its convergence, the run's wall time and the study figure."""
+    same cases, every case with its convergence, the run's wall time and the study figure;
+    with ``readings``, also every claim under every reading (:func:`whole_matrix`, which
+    reads the model variant's states)."""
     study_file = results / "study" / f"{name}.nc"
     with xr.open_dataset(study_file) as st:
         st = st.load()
@@ -356,7 +360,8 @@ def robustness_study(results: Path, run_time: Path | None, out: Path, name: str 
     _write(out / "paired.csv", paired.to_csv(index=False))
     for suffix in ("md", "csv"):
         shutil.copy(results / "study" / f"{name}_claims.{suffix}", out / f"claims.{suffix}")
-    whole_matrix(results / "variants" / base, st, base, out / "claims_matrix")
+    if readings:
+        whole_matrix(results / "variants" / base, st, base, out / "claims_matrix")
     (out / "figures").mkdir(parents=True, exist_ok=True)
     shutil.copy(results / "figures" / f"study_{name}.png", out / "figures" / f"study_{name}.png")
 
