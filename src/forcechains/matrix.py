@@ -181,13 +181,11 @@ def main(argv: list[str] | None = None) -> None:
     )
 
 
-def write(
-    dataset_file: Path, state_files: list[Path], out_stem: Path, *, alpha: float, margin: float
-) -> pd.DataFrame:
-    """claims_matrix.md and .csv beside ``out_stem`` from a sweep's dataset and states."""
+def sweep_matrix(dataset_file: Path, state_files: list[Path], *, alpha: float, margin: float) -> pd.DataFrame:
+    """:func:`matrix` of a sweep's dataset file and states, its chain settings from the dataset."""
     with xr.open_dataset(dataset_file) as ds:
         ds = ds.load()
-    table = matrix(
+    return matrix(
         ds,
         state_files,
         alpha=alpha,
@@ -195,6 +193,13 @@ def write(
         min_size=int(ds.attrs.get("min_chain_size", 4)),
         tie_tol=float(ds.attrs.get("tie_tol", 1e-3)),
     )
+
+
+def write(
+    dataset_file: Path, state_files: list[Path], out_stem: Path, *, alpha: float, margin: float
+) -> pd.DataFrame:
+    """claims_matrix.md and .csv beside ``out_stem`` from a sweep's dataset and states."""
+    table = sweep_matrix(dataset_file, state_files, alpha=alpha, margin=margin)
     out_stem = Path(out_stem)
     write_text_atomic(to_markdown(table, alpha, margin, str(dataset_file)), out_stem.with_suffix(".md"))
     write_text_atomic(table.to_csv(index=False), out_stem.with_suffix(".csv"))

@@ -375,17 +375,8 @@ def whole_matrix(model: Path, study: xr.Dataset, base: str, out_stem: Path) -> p
 
     levels = default_config()["analysis"]  # the schema's (and the default config's) levels
     alpha, margin = levels["claim_alpha"], levels["claim_margin"]
-    with xr.open_dataset(model / "forcechains.nc") as ds:
-        ds = ds.load()
     states = sorted((model / "cases").glob("*/state.nc"))
-    analysis = mx.matrix(
-        ds,
-        states,
-        alpha=alpha,
-        margin=margin,
-        min_size=int(ds.attrs.get("min_chain_size", 4)),
-        tie_tol=float(ds.attrs.get("tie_tol", 1e-3)),
-    )
+    analysis = mx.sweep_matrix(model / "forcechains.nc", states, alpha=alpha, margin=margin)
     variants = mx.variant_matrix(study, alpha=alpha, margin=margin)
     table = pd.concat([analysis, variants[variants["reading"] != base]], ignore_index=True)
     intro = (
