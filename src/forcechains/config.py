@@ -18,6 +18,7 @@ import yaml
 
 from .params import Case, radii
 from .presets import PRESETS
+from .protocol import FIRE_METHODS
 
 
 class ConfigError(ValueError):
@@ -312,7 +313,7 @@ def check_fire_step(config: dict) -> None:
     """Refuse a FIRE stage whose largest step fire_tmax x timestep exceeds the stable step
     2.6e-3 sqrt(1e5 / K_rep): FIRE would spend its steps on blow-ups and step-backs."""
     q, K = config["protocol"], config["physics"]["K_rep"]
-    if q.get("method") not in ("fire", "hybrid", "fire_damped"):
+    if q.get("method") not in FIRE_METHODS:
         return
     limit = STABLE_STEP_AT_1E5 * math.sqrt(1.0e5 / K)
     if q["fire_tmax"] * q["timestep"] > limit:

@@ -64,11 +64,6 @@ class Protocol:
                 f"protocol.thermostat = {self.thermostat!r}: allowed are ['langevin', 'viscous']"
             )
 
-    @property
-    def uses_fire(self) -> bool:
-        """Whether the run minimises with FIRE at some stage."""
-        return self.method in FIRE_METHODS
-
 
 #: Methods with a FIRE stage.
 FIRE_METHODS = ("fire", "hybrid", "fire_damped")
