@@ -165,6 +165,22 @@ def _write(path: Path, text: str) -> None:
     write_text_atomic(text, path)
 
 
+def wall_time(timing: dict) -> str:
+    """The sentence for a sweep's wall time as ``benchmarks/timed_run.py`` recorded it."""
+    steal = (
+        f", while the host took {timing['cpu_steal_fraction']:.0%} of this virtual machine's CPU time "
+        "for others (steal)."
+        if "cpu_steal_fraction" in timing
+        else "."
+    )
+    return (
+        f"Wall time from empty results (`{timing['command']}`, {timing['jobs']} jobs, {timing['date']}, "
+        f"project {timing.get('project_version', '?')}, `benchmarks/timed_run.py`): "
+        f"**{timing['wall_seconds'] / 60:.1f} min**{steal}"
+        + (f" {timing['note']}." if "note" in timing else "")
+    )
+
+
 def default_run(results: Path, out: Path, run_time: Path | None, stem: str = "default_run") -> None:
     """docs/results/<stem>.md and _cases.csv, the claims (with their robustness matrix) and
     the figures of a sweep."""
@@ -200,17 +216,7 @@ def default_run(results: Path, out: Path, run_time: Path | None, stem: str = "de
         f"{cases['contact_force_residual'].max():.3g} P a.",
     ]
     if timing:
-        lines.append(
-            f"- Wall time from empty results (`{timing['command']}`, {timing['jobs']} jobs, "
-            f"{timing['date']}, project {timing.get('project_version', '?')}, `benchmarks/timed_run.py`): "
-            f"**{timing['wall_seconds'] / 60:.1f} min**"
-            + (
-                f", while the host took {timing['cpu_steal_fraction']:.0%} of this virtual machine's "
-                "CPU time for others (steal)."
-                if "cpu_steal_fraction" in timing
-                else "."
-            )
-        )
+        lines.append(f"- {wall_time(timing)}")
     lines += [
         "",
         "## N_F per group (mean and seed standard deviation over converged cases)",
@@ -330,18 +336,7 @@ def robustness_study(
         "",
     ]
     if timing:
-        lines += [
-            f"Wall time from empty results (`{timing['command']}`, "
-            f"{timing['jobs']} jobs, {timing['date']}, project {timing.get('project_version', '?')}, "
-            f"`benchmarks/timed_run.py`): **{timing['wall_seconds'] / 60:.1f} min**"
-            + (
-                f" (host steal {timing['cpu_steal_fraction']:.0%})."
-                if "cpu_steal_fraction" in timing
-                else "."
-            )
-            + (f" {timing['note']}." if "note" in timing else ""),
-            "",
-        ]
+        lines += [wall_time(timing), ""]
     lines += [
         "## Cases per variant",
         "",
