@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import json
 import re
 import tempfile
 from pathlib import Path
@@ -51,7 +50,7 @@ def run_one(work: Path, size: int, settings: dict | str, case: Case) -> dict:
     run = simulate_in(work, system, physics, protocol, case)
     attrs = {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed}
     attrs |= {"K_rep": physics.K_rep, "pressure": physics.pressure}
-    extract(
+    state = extract(
         work / "atoms.dump",
         work / "pairs.dump",
         work / "run.json",
@@ -60,14 +59,10 @@ def run_one(work: Path, size: int, settings: dict | str, case: Case) -> dict:
         attrs,
     )
     result = chains(work / "state.nc", work / "chains.json", work / "graph.graphml", min_size=4, tie_tol=1e-3)
-    converged = (
-        json.loads((work / "run.json").read_text())["done"] == 1
-        and max(run.wall_residual, run.indenter_residual) < protocol.balance_tol
-    )
     return {
         "steps_or_iterations": run.steps,
         "wall_seconds": round(run.wall_seconds, 2),
-        "converged": int(converged),
+        "converged": int(state.attrs["converged"]),  # the pipeline's own verdict
         "fmax_rel": run.fmax_rel,
         "balance_residual": max(run.wall_residual, run.indenter_residual),
         "N_F": result["N_F"],
