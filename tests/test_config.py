@@ -276,10 +276,11 @@ def test_benchmark_seed_sets_default_to_all_seeds_without_confirmation(default_c
     assert benchmark_seed_sets(cfg) == {"choose": [1, 2], "confirm": [5, 6]}
 
 
-def test_benchmark_config_pairs_its_twin_and_viscous_reference_with_the_reference():
-    """config/benchmark.yaml is valid; its twin differs from the reference in the skin only
-    (same Langevin thermostat), its viscous reference in the thermostat only; the choose and
-    confirm seeds split the seeds."""
+def test_benchmark_config_pairs_its_twin_with_the_paper_reference():
+    """config/benchmark.yaml is valid; its reference is the paper's protocol with the
+    Langevin drag at T = 0 written as viscous drag (the same trajectories: the pipeline's
+    benchmark test checks it), its twin differs from the reference in the skin only; the
+    choose and confirm seeds split the seeds."""
     import yaml
 
     from forcechains.config import benchmark_seed_sets, variant_configs
@@ -287,10 +288,12 @@ def test_benchmark_config_pairs_its_twin_and_viscous_reference_with_the_referenc
     cfg = yaml.safe_load((pathlib.Path(SCHEMA).parents[2] / "config" / "benchmark.yaml").read_text())
     v = variant_configs(validate(cfg, SCHEMA), SCHEMA)
     b = cfg["benchmark"]
-    ref = v[f"variants/{b['reference']}/"]["protocol"]
-    twin, visc = v[f"variants/{b['twin']}/"]["protocol"], v[f"variants/{b['viscous_reference']}/"]["protocol"]
-    assert {k for k in ref if twin[k] != ref[k]} == {"skin"} and twin["thermostat"] == "langevin"
-    assert {k for k in ref if visc[k] != ref[k]} == {"thermostat"}
+    base = {k: val for k, val in copy.deepcopy(cfg).items() if k not in ("variants", "benchmark", "study")}
+    paper = validate(base, SCHEMA)["protocol"]
+    ref, twin = v[f"variants/{b['reference']}/"]["protocol"], v[f"variants/{b['twin']}/"]["protocol"]
+    assert paper["thermostat"] == "langevin" and paper["timestep"] == 1e-4
+    assert {k for k in paper if ref[k] != paper[k]} == {"thermostat"} and ref["thermostat"] == "viscous"
+    assert {k for k in ref if twin[k] != ref[k]} == {"skin"}
     sets = benchmark_seed_sets(cfg)
     assert sorted(sets["choose"] + sets["confirm"]) == cfg["seeds"]
 

@@ -275,6 +275,12 @@ def test_speed_vs_error_benchmark_runs_from_its_config(tmp_path):
     visc = table[table.protocol == "viscous"]
     assert (visc["cost"].to_numpy() == ref["cost"].to_numpy()).all()
     assert (visc["e_N_F"] < 1e-9).all() and (visc["e_y_indenter"] < 1e-9).all()
+    # Langevin at T = 0 is the drag m/damping without random numbers: viscous drag gives
+    # the same trajectory bit for bit (config/benchmark.yaml's reference relies on it)
+    for case in ("Dsize1.0_Dcoh0.0_seed1", "Dsize1.0_Dcoh1.0_seed2"):
+        for dump in ("atoms.dump", "pairs.dump"):
+            a, b = (wd / "results" / "variants" / v / "cases" / case / dump for v in ("reference", "viscous"))
+            assert a.read_bytes() == b.read_bytes(), (case, dump)
     assert (summary.loc[summary.protocol == "fast", "speedup"] > 1.0).all()
     assert summary.loc[summary["chosen"], "protocol"].nunique() <= 1
     assert (
