@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper benchmark robustness makespan indenter docs reference mutations test lint dry-run clean
+.PHONY: setup run paper paper-check benchmark robustness makespan indenter docs reference mutations test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -27,6 +27,11 @@ paper: $(STAMP)
 # speed against error: every protocol of config/benchmark.yaml against the paper's
 benchmark: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/benchmark.yaml
+
+# the chosen default against the reference at the paper's size (100 x 100, 2 groups x 2 seeds),
+# in its own directory so that its benchmark tables never overwrite the 50 x 50 ones
+paper-check: $(STAMP)
+	$(BIN)/snakemake --cores 2 --configfile config/paper_check.yaml --directory runs/paper_check
 
 # the claims under the choices that need their own simulations (config/robustness.yaml:
 # damping time, delta_cohesion, the point row; wall time in docs/results/robustness/robustness.md)
@@ -74,6 +79,7 @@ lint: $(STAMP)
 	$(BIN)/snakemake -n --cores 2 -q
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/paper.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmark.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/paper_check.yaml --directory runs/paper_check
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/indenter.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/sensitivity.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/size_default.yaml

@@ -1,0 +1,98 @@
+"""Langevin at T = 0 against viscous drag: the same trajectory, case by case.
+
+LAMMPS' ``fix langevin 0.0 0.0 damp`` adds the drag -m v / damp and a random force whose
+amplitude is proportional to sqrt(T), i.e. zero; ``fix viscous 1/damp`` adds -v / damp.
+With unit masses the two are the same force, so the runs must agree bit for bit. This
+script compares the final dumps (atoms.dump, pairs.dump) of every case that a sweep ran
+both ways, and their steps and wall seconds (run side by side in the same sweep), and writes
+a Markdown table. Exit status 1 if any pair of dumps differs.
+
+    .venv/bin/python benchmarks/thermostat_identity.py \
+        --langevin RESULTS/variants/reference_langevin --viscous RESULTS/variants/reference \
+        --out docs/benchmarks/thermostat_identity.md
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import sys
+from pathlib import Path
+
+DUMPS = ("atoms.dump", "pairs.dump")
+
+
+def digest(path: Path) -> str:
+    """md5 of a file's bytes."""
+    return hashlib.md5(path.read_bytes()).hexdigest()
+
+
+def compare(langevin: Path, viscous: Path) -> list[dict]:
+    """One row per case present and finished (run.json with done = 1) under both."""
+    rows = []
+    for case in sorted(p.name for p in (langevin / "cases").iterdir()):
+        a, b = langevin / "cases" / case, viscous / "cases" / case
+        runs = [d / "run.json" for d in (a, b)]
+        if not all(r.exists() for r in runs):
+            continue
+        ja, jb = (json.loads(r.read_text()) for r in runs)
+        if not (ja.get("done") == 1 and jb.get("done") == 1):
+            continue
+        same = all(digest(a / f) == digest(b / f) for f in DUMPS)
+        rows.append(
+            {
+                "case": case,
+                "identical": same,
+                "steps_langevin": ja["steps"],
+                "steps_viscous": jb["steps"],
+                "seconds_ratio": ja["wall_seconds"] / jb["wall_seconds"],
+            }
+        )
+    return rows
+
+
+def markdown(rows: list[dict], langevin: Path, viscous: Path) -> str:
+    """The table and one summary line."""
+    lines = [
+        "# Langevin at T = 0 against viscous drag (`benchmarks/thermostat_identity.py`)",
+        "",
+        f"Cases run both ways: `{langevin.name}` (Langevin) and `{viscous.name}` (viscous), "
+        "same lattice, seed and every other setting; final atoms.dump and pairs.dump compared "
+        "byte for byte (md5). Seconds: both runs in the same sweep on a shared 2-core machine.",
+        "",
+        "| case | dumps identical | steps (Langevin) | steps (viscous) | seconds Langevin / viscous |",
+        "|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['case']} | {'yes' if r['identical'] else 'NO'} | {r['steps_langevin']} | "
+            f"{r['steps_viscous']} | {r['seconds_ratio']:.2f} |"
+        )
+    same = sum(r["identical"] for r in rows)
+    ratios = [r["seconds_ratio"] for r in rows]
+    lines += [
+        "",
+        f"{same} of {len(rows)} cases identical; Langevin took {min(ratios):.2f}-{max(ratios):.2f}x "
+        "the seconds of viscous drag."
+        if rows
+        else "No case was run both ways.",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--langevin", type=Path, required=True, help="a variant directory run with Langevin")
+    ap.add_argument("--viscous", type=Path, required=True, help="the same variant with viscous drag")
+    ap.add_argument("--out", type=Path, default=Path("docs/benchmarks/thermostat_identity.md"))
+    args = ap.parse_args()
+    rows = compare(args.langevin, args.viscous)
+    text = markdown(rows, args.langevin, args.viscous)
+    args.out.write_text(text)
+    print(text, end="")
+    return 0 if rows and all(r["identical"] for r in rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,28 @@
+# The chosen default against the reference at the paper's size (100 x 100 discs): the
+# paired comparison of config/benchmark.yaml (forcechains.speed, the same acceptance rule,
+# the reference's round-off twin as the floor) on 2 groups x 2 seeds, D_size 0.1 (near the
+# lattice) and 1 (the creeping packings, where the two protocols' stops differ most), both
+# cohesionless. A check, not a choice: the protocol was chosen at 50 x 50 (config/benchmark.yaml);
+# the summary's "chosen" column only says which candidate is accepted here.
+# `make paper-check`, i.e.
+#   .venv/bin/snakemake --cores 2 --configfile config/paper_check.yaml --directory runs/paper_check
+# writes runs/paper_check/results/benchmarks/speed_vs_error*.{csv,md}; the reference at
+# D_size 1 takes millions of steps at this size, most of the run's LAMMPS time.
+system: {sites_per_row: 100, rows: 100, fraction_A: 0.5}
+physics: {K_rep: 1.0e+5, pressure: 4.0, delta_cohesion: 0.01}
+protocol: paper
+sweeps:
+  check: {D_size: [0.1, 1.0], D_cohesion: [0.0]}
+seeds: [1, 2]
+study: {name: paper_check, x: variant}
+benchmark:
+  reference: reference
+  twin: reference_skin0.6
+  choose_seeds: [1, 2]
+variants:
+  # the paper's protocol, its Langevin drag at T = 0 written as viscous drag (bit-identical:
+  # docs/benchmarks/thermostat_identity.md)
+  reference: {protocol: {preset: paper, thermostat: viscous}}
+  reference_skin0.6: {protocol: {preset: paper, thermostat: viscous, skin: 0.6}}
+  # the default protocol (config/config.yaml)
+  fast: {protocol: fast}
