@@ -276,6 +276,24 @@ def test_markdown_states_the_rule_and_has_one_row_per_protocol_and_seed_set():
     assert lines[-1] == "No protocol other than the reference and its twin is accepted on seeds 1 2 3."
 
 
+def test_per_group_table_shows_where_a_rejected_protocol_errs():
+    """With the per-case table the Markdown adds one row per protocol, seed set and group
+    (the reference and twin left out): a protocol shifted by 0.05 in N_F in one group only
+    shows e / floor above 1 and d N_F = +0.0500 there, and an exact ratio of 0 elsewhere."""
+    ref = reference_cases()
+    one = {k: (replace(c, N_F=c.N_F + 0.05) if k[:2] == (0.1, 0.0) else c) for k, c in ref.items()}
+    table, summary = compare({"ref": ref, "twin": twin_of(ref), "one": one}, "ref", "twin", SETS)
+    text = speed.markdown(summary, table, ("ref", "twin"))
+    lines = text.split("## Per group")[1].splitlines()
+    rows = [r for r in lines if r.startswith("| one |")]
+    groups = table[table.protocol == "one"][["D_size", "D_cohesion"]].drop_duplicates()
+    assert len(rows) == len(groups) * len(SETS)
+    assert not any(r.startswith(("| ref |", "| twin |")) for r in lines)
+    hit = [r for r in rows if "| 0.1 | 0 |" in r]
+    assert len(hit) == len(SETS) and all("+0.0500 [" in r for r in hit)
+    assert all(r.split(" | ")[5].startswith("0.00 (") for r in rows if r not in hit)
+
+
 def test_the_acceptance_rule_is_stated_verbatim_in_the_module_and_the_benchmark_config():
     """The rule the code applies is the one the module docstring and config/benchmark.yaml
     state, word for word; its numbers are the module's constants."""

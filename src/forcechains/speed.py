@@ -401,8 +401,10 @@ def _cell(value: float, fmt: str) -> str:
     return "-" if isinstance(value, float) and math.isnan(value) else fmt.format(value)
 
 
-def markdown(summary: pd.DataFrame) -> str:
-    """The per-protocol summary as a Markdown table under the acceptance rule, and the choice."""
+def markdown(summary: pd.DataFrame, table: pd.DataFrame | None = None, exclude: tuple[str, ...] = ()) -> str:
+    """The per-protocol summary as a Markdown table under the acceptance rule, and the choice;
+    with ``table`` (``compare``'s first result) also the per-group table (``group_markdown``)
+    of the protocols not in ``exclude``."""
     cols = [
         ("speedup", "speed-up (steps x particles)", "{:.1f}"),
         ("speedup_seconds", "speed-up (seconds)", "{:.1f}"),
@@ -427,6 +429,29 @@ def markdown(summary: pd.DataFrame) -> str:
         cells += ["yes" if row["chosen"] else "", row["confirmed"]]
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", choice_line(summary)]
+    if table is not None:
+        lines += ["", "## Per group", "", group_markdown(table, exclude)]
+    return "\n".join(lines).rstrip("\n") + "\n"
+
+
+def group_markdown(table: pd.DataFrame, exclude: tuple[str, ...] = ()) -> str:
+    """Per protocol, seed set and group (D_size, D_cohesion): the paired mean error over the
+    floor of each observable (``e / f``, the floor in brackets) and the signed N_F shift
+    with its 95 % interval -- where a rejected protocol's error comes from."""
+    head = ["protocol", "seeds", "D_size", "D_cohesion", "converged"]
+    head += [f"{m}: e / floor (floor)" for m in METRICS] + ["d N_F [95 % interval]"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for _, row in table[~table["protocol"].isin(exclude)].iterrows():
+        cells = [row["protocol"], row["seed_set"], f"{row['D_size']:g}", f"{row['D_cohesion']:g}"]
+        cells.append(f"{int(row['converged'])}/{int(row['cases'])}")
+        cells += [
+            f"{_cell(row[f'ratio_{m}'], '{:.2f}')} ({_cell(row[f'floor_{m}'], '{:.2g}')})" for m in METRICS
+        ]
+        cells.append(
+            f"{_cell(row['d_N_F'], '{:+.4f}')} [{_cell(row['d_N_F_lo'], '{:+.4f}')}, "
+            f"{_cell(row['d_N_F_hi'], '{:+.4f}')}]"
+        )
+        lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
