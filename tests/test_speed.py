@@ -309,6 +309,22 @@ def test_the_acceptance_rule_is_stated_verbatim_in_the_module_and_the_benchmark_
     assert f"{speed.ERROR_FACTOR - 1:g} x mean_k f_k" in rule and f"{speed.ERROR_FACTOR:g} x the" in rule
 
 
+def test_pooled_ratio_is_mean_error_over_mean_floor_and_is_the_figures_height():
+    """The pooled ratio of an observable is mean_k e_k / mean_k f_k over the seed set's cases
+    (a protocol off by 0.05 in N_F against the twin's exact 0.01: 5); the protocol's
+    ``pooled_ratio`` is the worst observable's, and each point of the figure sits at it."""
+    ref = reference_cases()
+    variants = {"ref": ref, "twin": twin_of(ref), "biased": shifted(ref, 0.05)}
+    table, summary = compare(variants, "ref", "twin", SETS)
+    biased = summary[summary.protocol == "biased"]
+    assert biased["pooled_ratio_N_F"].to_numpy() == pytest.approx([5.0, 5.0])
+    assert (biased["pooled_ratio"] >= biased["pooled_ratio_N_F"]).all()
+    fig = speed.pareto_figure(summary, "ref")
+    heights = np.concatenate([c.get_offsets()[:, 1] for c in fig.axes[0].collections if len(c.get_offsets())])
+    expected = summary["pooled_ratio"].clip(lower=1e-2).to_numpy()
+    assert sorted(np.round(heights, 9)) == sorted(np.round(expected, 9))
+
+
 def test_the_figure_draws_every_protocol_and_seed_set():
     """The Pareto figure has one point per protocol and seed set in each cost panel, plus a
     ring around each point of the chosen protocol."""

@@ -220,8 +220,12 @@ def _pooled_row(cases: pd.DataFrame, groups: pd.DataFrame) -> dict:
     row |= {f"worst_ratio_{m}": float(groups[f"ratio_{m}"].max(skipna=False)) for m in METRICS}
     row["worst_ratio"] = float(groups["worst_ratio"].max(skipna=False))
     for m in METRICS:
+        # the pooled ratio: mean error over mean floor across all the set's cases (rule b's
+        # quantity without its confidence margin), not dominated by a group whose floor is ~0
+        row[f"pooled_ratio_{m}"] = ratio(_mean(cases[f"e_{m}"]), _mean(cases[f"f_{m}"]))
         row[f"ucb_{m}"] = upper_bound(cases[f"e_{m}"] - cases[f"f_{m}"])
         row[f"limit_{m}"] = (ERROR_FACTOR - 1.0) * _mean(cases[f"f_{m}"])
+    row["pooled_ratio"] = float(np.max([row[f"pooled_ratio_{m}"] for m in METRICS]))
     row["shifted_groups"] = int(groups[[f"shifted_{m}" for m in SIGNED]].any(axis=1).sum())
     row["accepted"] = bool(
         row["converged"] == row["cases"]
@@ -333,8 +337,8 @@ def _point(ax, x: float, y: float, colour: str, seed_set: str, **kw) -> None:
 
 def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0):
     """Cost against error: speed-up over the reference in steps x particles (left) and in
-    wall seconds (right) against the worst ratio error / round-off floor over all groups and
-    observables, one numbered point per protocol and seed set (marker: seed set; hollow:
+    wall seconds (right) against the pooled ratio mean error / mean round-off floor over the
+    set's cases, worst observable (``pooled_ratio``), one numbered point per protocol and seed set (marker: seed set; hollow:
     held out). Green: accepted; red: rejected; grey at the top: not every case converged;
     ringed: the chosen protocol. Drawn: the ratio ``ERROR_FACTOR`` and the speed-up target."""
     import matplotlib
@@ -346,7 +350,7 @@ def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0):
     sns.set_theme(style="whitegrid", context="paper")
     fig, axes = plt.subplots(1, 3, figsize=(15, 5.6), gridspec_kw={"width_ratios": [1, 1, 0.62]})
     converged = summary["converged"] == summary["cases"]
-    finite = summary["worst_ratio"].where(converged & np.isfinite(summary["worst_ratio"]))
+    finite = summary["pooled_ratio"].where(converged & np.isfinite(summary["pooled_ratio"]))
     top = float(np.nanmax(finite)) * 2.5 if finite.notna().any() else 10.0
     y = finite.fillna(top).clip(lower=1e-2)
     colour = np.where(~converged, "0.5", np.where(summary["accepted"], "tab:green", "tab:red"))
@@ -377,8 +381,8 @@ def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0):
         ax.set_xlabel(label)
         ax.legend(loc="best", fontsize=7)
     axes[0].set_ylabel(
-        "worst mean error / round-off floor over the groups\n"
-        "(N_F, indenter height, KS of s, g(r) L2; 0 drawn at 0.01)"
+        "mean error / mean round-off floor over all cases, worst of\n"
+        "N_F, indenter height, KS of s, g(r) L2 (0 drawn at 0.01)"
     )
     axes[2].axis("off")
     lines = [f"{k:2d}  {name}" for name, k in number.items()]
@@ -410,7 +414,8 @@ def markdown(summary: pd.DataFrame, table: pd.DataFrame | None = None, exclude: 
         ("speedup_seconds", "speed-up (seconds)", "{:.1f}"),
         ("speedup_viscous", "vs viscous (steps x particles)", "{:.1f}"),
         ("speedup_viscous_seconds", "vs viscous (seconds)", "{:.1f}"),
-        *[(f"worst_ratio_{m}", f"worst ratio {m}", "{:.2f}") for m in METRICS],
+        *[(f"pooled_ratio_{m}", f"pooled ratio {m}", "{:.2f}") for m in METRICS],
+        *[(f"worst_ratio_{m}", f"worst group ratio {m}", "{:.2f}") for m in METRICS],
     ]
     head = ["protocol", "seeds", *[h for _, h, _ in cols[:4]], "converged", *[h for _, h, _ in cols[4:]]]
     head += [f"UCB / limit {m}" for m in METRICS] + ["shifted groups", "accepted", "chosen", "confirmed"]
