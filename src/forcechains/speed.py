@@ -338,9 +338,10 @@ def _point(ax, x: float, y: float, colour: str, seed_set: str, **kw) -> None:
 def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0):
     """Cost against error: speed-up over the reference in steps x particles (left) and in
     wall seconds (right) against the pooled ratio mean error / mean round-off floor over the
-    set's cases, worst observable (``pooled_ratio``), one numbered point per protocol and seed set (marker: seed set; hollow:
-    held out). Green: accepted; red: rejected; grey at the top: not every case converged;
-    ringed: the chosen protocol. Drawn: the ratio ``ERROR_FACTOR`` and the speed-up target."""
+    set's cases, worst observable (``pooled_ratio``), one numbered point per protocol and
+    seed set (marker: seed set; hollow: held out). Green: accepted; red: rejected; grey at
+    the top: not every case converged; ringed: the chosen protocol. Drawn: the ratio
+    ``ERROR_FACTOR`` and the speed-up target."""
     import matplotlib
 
     matplotlib.use("Agg")
