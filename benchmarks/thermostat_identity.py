@@ -15,17 +15,11 @@ a Markdown table. Exit status 1 if any pair of dumps differs.
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import sys
 from pathlib import Path
 
 DUMPS = ("atoms.dump", "pairs.dump")
-
-
-def digest(path: Path) -> str:
-    """md5 of a file's bytes."""
-    return hashlib.md5(path.read_bytes()).hexdigest()
 
 
 def compare(langevin: Path, viscous: Path) -> list[dict]:
@@ -39,7 +33,7 @@ def compare(langevin: Path, viscous: Path) -> list[dict]:
         ja, jb = (json.loads(r.read_text()) for r in runs)
         if not (ja.get("done") == 1 and jb.get("done") == 1):
             continue
-        same = all(digest(a / f) == digest(b / f) for f in DUMPS)
+        same = all((a / f).read_bytes() == (b / f).read_bytes() for f in DUMPS)
         rows.append(
             {
                 "case": case,
@@ -59,7 +53,7 @@ def markdown(rows: list[dict], langevin: Path, viscous: Path) -> str:
         "",
         f"Cases run both ways: `{langevin.name}` (Langevin) and `{viscous.name}` (viscous), "
         "same lattice, seed and every other setting; final atoms.dump and pairs.dump compared "
-        "byte for byte (md5). Seconds: both runs in the same sweep on a shared 2-core machine.",
+        "byte for byte. Seconds: both runs in the same sweep on a shared 2-core machine.",
         "",
         "| case | dumps identical | steps (Langevin) | steps (viscous) | seconds Langevin / viscous |",
         "|---|---|---|---|---|",
