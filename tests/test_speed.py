@@ -2,6 +2,7 @@
 reference, the round-off floor of its twin, the acceptance rule, the choice on held-out
 seeds, costs."""
 
+import math
 from dataclasses import replace
 
 import numpy as np
@@ -231,6 +232,22 @@ def test_speedups_over_the_reference_and_its_viscous_counterpart_per_seed_set():
         )
     _, summary = run({"cand": cand})
     assert summary["speedup_viscous"].isna().all()
+
+
+def test_a_resumed_runs_unknown_seconds_void_the_seconds_speedup_not_the_cost():
+    """A run resumed from a checkpoint times only its last segment (wall_seconds NaN): the
+    seconds of its seed set, and every seconds speed-up against it, are unknown (NaN, not a
+    sum that skips it), while the steps x particles speed-up stays defined."""
+    ref = reference_cases()
+    ref[(*GROUPS[0], 1)] = replace(ref[(*GROUPS[0], 1)], wall_seconds=math.nan)
+    cand = {k: replace(c, steps=5_000, wall_seconds=0.5) for k, c in ref.items()}
+    variants = {"ref": ref, "twin": twin_of(ref), "cand": cand}
+    _, summary = compare(variants, "ref", "twin", SETS)
+    summary = summary.set_index(["protocol", "seed_set"])
+    assert math.isnan(summary.loc[("ref", "choose"), "wall_seconds"])
+    assert math.isnan(summary.loc[("cand", "choose"), "speedup_seconds"])
+    assert summary.loc[("cand", "choose"), "speedup"] == pytest.approx(20.0)
+    assert summary.loc[("cand", "confirm"), "speedup_seconds"] == pytest.approx(20.0)
 
 
 def test_upper_bound_and_ratio_limits():

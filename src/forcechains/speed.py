@@ -83,7 +83,7 @@ class CaseResult:
     g_r: np.ndarray
     steps: float  # NaN for a run LAMMPS aborted (unstable); its cost then counts as unknown
     particles: int  # grains + indenter points integrated by LAMMPS
-    wall_seconds: float
+    wall_seconds: float  # NaN for a run resumed from a checkpoint (its seconds are a segment's)
     converged: bool
 
 
@@ -116,6 +116,9 @@ def load_case(case_dir: str | Path) -> CaseResult:
         rd = rd.load()
     meta = json.loads((d / "packing.json").read_text())
     chains = json.loads((d / "chains.json").read_text())
+    run = json.loads((d / "run.json").read_text()) if (d / "run.json").exists() else {}
+    # a resumed run's wall_seconds time only its last segment: its seconds are unknown
+    resumed = int(run.get("resumed_from_step", 0)) > 0
     converged = int(st.attrs.get("converged", 0)) == 1
     sigma = st["sigma_yy"].values if "sigma_yy" in st else np.array([])
     return CaseResult(
@@ -126,7 +129,7 @@ def load_case(case_dir: str | Path) -> CaseResult:
         g_r=rd["g_r"].values,
         steps=float(st.attrs["steps"]),
         particles=int(meta["n_grains"]) + int(meta["n_indenter"]),
-        wall_seconds=float(st.attrs["wall_seconds"]),
+        wall_seconds=math.nan if resumed else float(st.attrs["wall_seconds"]),
         converged=converged,
     )
 
@@ -199,8 +202,10 @@ def paired_cases(variants: dict[str, dict], reference: str, twin: str) -> pd.Dat
 def _group_row(cases: pd.DataFrame) -> dict:
     """Paired means, floors, ratios and the shift intervals of one group's cases."""
     row = {"cases": len(cases), "converged": int(cases["converged"].sum())}
-    # an aborted run's steps are unknown: the cost counts the runs that ended
-    row |= {"cost": float(np.nansum(cases["cost"])), "wall_seconds": float(cases["wall_seconds"].sum())}
+    # an aborted run's steps are unknown: the cost counts the runs that ended; the seconds
+    # are unknown if any run's are (resumed from a checkpoint)
+    seconds = float(cases["wall_seconds"].sum(skipna=False))
+    row |= {"cost": float(np.nansum(cases["cost"])), "wall_seconds": seconds}
     for m in METRICS:
         row[f"e_{m}"], row[f"floor_{m}"] = _mean(cases[f"e_{m}"]), _mean(cases[f"f_{m}"])
         row[f"ratio_{m}"] = ratio(row[f"e_{m}"], row[f"floor_{m}"])
@@ -216,7 +221,8 @@ def _group_row(cases: pd.DataFrame) -> dict:
 def _pooled_row(cases: pd.DataFrame, groups: pd.DataFrame) -> dict:
     """Costs, worst ratios, rule (b)'s bounds and the verdict of one protocol on one seed set."""
     row = {"cases": len(cases), "converged": int(cases["converged"].sum())}
-    row |= {"cost": float(groups["cost"].sum()), "wall_seconds": float(groups["wall_seconds"].sum())}
+    seconds = float(groups["wall_seconds"].sum(skipna=False))
+    row |= {"cost": float(groups["cost"].sum()), "wall_seconds": seconds}
     row |= {f"worst_ratio_{m}": float(groups[f"ratio_{m}"].max(skipna=False)) for m in METRICS}
     row["worst_ratio"] = float(groups["worst_ratio"].max(skipna=False))
     for m in METRICS:
