@@ -27,11 +27,16 @@ paper: $(STAMP)
 # speed against error: every protocol of config/benchmark.yaml against the paper's
 benchmark: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/benchmark.yaml
+	mkdir -p docs/benchmarks/speed_vs_error
+	cp results/benchmarks/speed_vs_error* results/figures/speed_vs_error.png docs/benchmarks/speed_vs_error/
 
 # the chosen default against the reference at the paper's size (100 x 100, 2 groups x 2 seeds),
 # in its own directory so that its benchmark tables never overwrite the 50 x 50 ones
 paper-check: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/paper_check.yaml --directory runs/paper_check
+	mkdir -p docs/benchmarks/paper_check
+	cp runs/paper_check/results/benchmarks/speed_vs_error* runs/paper_check/results/figures/speed_vs_error.png \
+		docs/benchmarks/paper_check/
 
 # the claims under the choices that need their own simulations (config/robustness.yaml:
 # damping time, delta_cohesion, the point row; wall time in docs/results/robustness/robustness.md)

@@ -5,25 +5,44 @@ the number of discs, with the fitted power-law exponents and a log-log figure.
 Each (protocol, D_size, size) runs one case from the same lattice and seed (D_cohesion 0:
 the cohesionless cases are the slowest at D_size 1). The reference runs only up to
 ``--reference-max`` discs (2,500 by default): at dt 1e-4 it takes ten steps for each of
-the default's per unit of simulated time, so its larger sizes are left out.
+the default's per unit of simulated time, so its larger sizes are left out here.
 
     .venv/bin/python benchmarks/cost_growth.py --out docs/benchmarks/cost_growth.csv \
         --figure docs/benchmarks/cost_growth.png
 
-Run it with nothing else on the machine for the seconds (steps do not depend on the machine).
+Points too costly to run here come in from a pipeline run of the same case (``--from-runs
+NAME=DIR``, DIR a variant's results directory; its protocol, physics and lattice are checked
+against NAME's), and ``--merge`` keeps the rows of ``--out`` that this call does not make, so
+the reference at 4,900 discs and the 100 x 100 check's reference (`make paper-check`) join
+the committed table without rerunning it::
+
+    .venv/bin/python benchmarks/cost_growth.py --merge --sizes 70 --reference-max 4900 \
+        --protocols viscous fast
+    .venv/bin/python benchmarks/cost_growth.py --merge --sizes --protocols \
+        --from-runs "reference, viscous drag=runs/paper_check/results/variants/reference"
+
+Every row names its ``source``; seconds are compared (speed-ups, exponents) only between rows
+this script ran one at a time, and a resumed pipeline run's seconds are unknown (NaN: they
+time its last segment). Run it with nothing else on the machine for the seconds (steps do not
+depend on the machine).
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
+import dataclasses
+import json
+import math
 import tempfile
 from pathlib import Path
 
 import numpy as np
+import xarray as xr
 from _bench import write_csv
 
 from forcechains.build import physics_of, protocol_of, system_of
-from forcechains.params import Case
+from forcechains.params import Case, case_name
 from forcechains.runner import simulate_in
 
 #: name -> protocol; the reference also with viscous drag (the same dynamics without random
@@ -33,6 +52,14 @@ PROTOCOLS: dict[str, str | dict] = {
     "reference (paper)": "paper",
     "reference, viscous drag": {"preset": "paper", "thermostat": "viscous"},
 }
+#: short names for ``--protocols``
+SHORT = dict(zip(("fast", "paper", "viscous"), PROTOCOLS, strict=True))
+#: the source of the rows this script runs (one case at a time, nothing else of its own running);
+#: with ``--cores-shared`` their source says so and their seconds stay out of the fits
+HERE = "cost_growth.py"
+SHARED = "cost_growth.py, cores shared"
+#: protocol settings that do not change a run's trajectory or steps (restart files only)
+NOT_COMPARED = ("checkpoint_every",)
 
 
 def exponent(n: list[float], y: list[float]) -> float:
@@ -40,9 +67,14 @@ def exponent(n: list[float], y: list[float]) -> float:
     return float(np.polyfit(np.log(n), np.log(y), 1)[0])
 
 
+def finite(rows: list[dict], key: str) -> list[dict]:
+    """The rows whose ``key`` is a finite number (a resumed run's seconds are NaN)."""
+    return [r for r in rows if math.isfinite(float(r[key]))]
+
+
 def figure(rows: list[dict], path: str) -> None:
     """Steps, steps x particles and seconds against discs, log-log, one line per protocol
-    and D_size, the fitted exponent in the legend."""
+    and D_size, the fitted exponent in the legend; seconds of this script's rows only."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -54,6 +86,8 @@ def figure(rows: list[dict], path: str) -> None:
         for proto in PROTOCOLS:
             for D_size, ls in ((0.1, "--"), (1.0, "-")):
                 sel = [r for r in rows if r["protocol"] == proto and r["D_size"] == D_size]
+                if key == "wall_seconds":
+                    sel = [r for r in finite(sel, key) if r["source"] == HERE]
                 if len(sel) < 2:
                     continue
                 n, y = [r["discs"] for r in sel], [r[key] for r in sel]
@@ -66,32 +100,121 @@ def figure(rows: list[dict], path: str) -> None:
     fig.savefig(path, dpi=120)
 
 
+def run_row(name: str, D_size: float, size: int, work: Path, source: str = HERE) -> dict:
+    """One compression of seed 1, D_cohesion 0 at ``size`` x ``size`` sites under ``name``."""
+    case, system = Case(D_size, 0.0, 1), system_of(size, size)
+    run = simulate_in(work, system, physics_of(), protocol_of(PROTOCOLS[name]), case)
+    particles = system.n_grains + 1
+    return _row(name, D_size, system.n_grains, particles, run.steps, run.wall_seconds, run.done, source)
+
+
+def _row(name: str, D_size: float, discs: int, particles: int, steps, seconds, done, source: str) -> dict:
+    row = {"protocol": name, "D_size": float(D_size), "discs": int(discs), "steps": int(steps)}
+    row |= {"cost": int(steps) * int(particles), "wall_seconds": round(float(seconds), 2)}
+    return row | {"converged": int(done == 1), "source": source}
+
+
+def _same(stored, value) -> bool:
+    """Whether a netCDF attribute holds ``value`` (booleans and numbers are stored as numbers)."""
+    if isinstance(value, bool | int | float) and stored is not None and not isinstance(stored, str):
+        return float(stored) == float(value)
+    return str(stored) == str(value)
+
+
+def imported_row(name: str, variant_dir: Path, D_size: float) -> dict:
+    """The seed-1, D_cohesion-0 case at ``D_size`` of a pipeline variant directory as a row
+    of ``name``: refused unless its protocol (but for restart files), physics and lattice
+    are those this script would run; seconds NaN if the run resumed from a checkpoint."""
+    d = variant_dir / "cases" / case_name(D_size, 0.0, 1)
+    with xr.open_dataset(d / "state.nc") as st:
+        attrs = dict(st.attrs)
+    run = json.loads((d / "run.json").read_text())
+    meta = json.loads((d / "packing.json").read_text())
+    system = system_of(int(attrs["system_sites_per_row"]), int(attrs["system_rows"]))
+    expected = {f"protocol_{k}": v for k, v in dataclasses.asdict(protocol_of(PROTOCOLS[name])).items()}
+    expected |= {f"system_{k}": v for k, v in dataclasses.asdict(system).items()}
+    expected |= {k: v for k, v in dataclasses.asdict(physics_of()).items() if k != "delta_cohesion"}
+    differ = {
+        k: (attrs.get(k), v)
+        for k, v in expected.items()
+        if k.removeprefix("protocol_") not in NOT_COMPARED and not _same(attrs.get(k), v)
+    }
+    if differ:
+        raise SystemExit(f"cost_growth: {d} is not a run of {name!r}: (theirs, expected) {differ}")
+    seconds = math.nan if int(run.get("resumed_from_step", 0)) > 0 else run["wall_seconds"]
+    particles = int(meta["n_grains"]) + int(meta["n_indenter"])
+    return _row(
+        name, D_size, meta["n_grains"], particles, run["steps"], seconds, run["done"], f"pipeline {d}"
+    )
+
+
+def read_rows(path: Path) -> list[dict]:
+    """Rows of an earlier ``--out`` (rows without a source were run by this script)."""
+    with path.open(newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    out = []
+    for r in rows:
+        out.append(
+            {
+                "protocol": r["protocol"],
+                "D_size": float(r["D_size"]),
+                "discs": int(r["discs"]),
+                "steps": int(r["steps"]),
+                "cost": int(r["cost"]),
+                "wall_seconds": float(r["wall_seconds"]),
+                "converged": int(r["converged"]),
+                "source": r.get("source") or HERE,
+            }
+        )
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument(
-        "--sizes", type=int, nargs="+", default=[20, 30, 50, 70, 100], help="sites per row = rows"
+        "--sizes", type=int, nargs="*", default=[20, 30, 50, 70, 100], help="sites per row = rows"
     )
     ap.add_argument("--d-size", type=float, nargs="+", default=[0.1, 1.0])
+    ap.add_argument("--protocols", nargs="*", choices=list(SHORT), default=list(SHORT))
     ap.add_argument("--reference-max", type=int, default=2500, help="largest disc count the reference runs")
+    ap.add_argument(
+        "--from-runs",
+        action="append",
+        default=[],
+        metavar="NAME=DIR",
+        help=f"a pipeline variant's seed-1 D_cohesion-0 cases as protocol NAME, one of {list(PROTOCOLS)}",
+    )
+    ap.add_argument("--merge", action="store_true", help="keep the rows of --out this call does not make")
+    ap.add_argument(
+        "--cores-shared", action="store_true", help="other work shares the cores: keep these seconds out"
+    )
     ap.add_argument("--out", default="docs/benchmarks/cost_growth.csv")
     ap.add_argument("--figure", default="docs/benchmarks/cost_growth.png")
     args = ap.parse_args()
-    rows = []
+    imports = []
+    for spec in args.from_runs:
+        name, _, directory = spec.partition("=")
+        if name not in PROTOCOLS or not Path(directory).is_dir():
+            raise SystemExit(
+                f"cost_growth: --from-runs {spec!r}: NAME must be one of {list(PROTOCOLS)}, DIR a directory"
+            )
+        imports.append((name, Path(directory)))
+    rows = [imported_row(name, d, D_size) for name, d in imports for D_size in args.d_size]
+    names = [SHORT[p] for p in args.protocols]
     with tempfile.TemporaryDirectory() as tmp:
         for D_size in args.d_size:
             for size in args.sizes:
-                for name, preset in PROTOCOLS.items():  # one size's protocols side by side
-                    if preset != "fast" and size * size > args.reference_max:
+                for name in names:  # one size's protocols side by side
+                    if name != SHORT["fast"] and size * size > args.reference_max:
                         continue
-                    case, system = Case(D_size, 0.0, 1), system_of(size, size)
-                    work = Path(tmp) / f"{len(rows)}"
-                    run = simulate_in(work, system, physics_of(), protocol_of(preset), case)
-                    particles = system.n_grains + 1
-                    row = {"protocol": name, "D_size": D_size, "discs": system.n_grains, "steps": run.steps}
-                    row |= {"cost": run.steps * particles, "wall_seconds": round(run.wall_seconds, 2)}
-                    row |= {"converged": int(run.done == 1)}
-                    rows.append(row)
-                    print(row, flush=True)
+                    source = SHARED if args.cores_shared else HERE
+                    rows.append(run_row(name, D_size, size, Path(tmp) / f"{len(rows)}", source))
+                    print(rows[-1], flush=True)
+    if args.merge and Path(args.out).exists():
+        made = {(r["protocol"], r["D_size"], r["discs"]) for r in rows}
+        kept = [r for r in read_rows(Path(args.out)) if (r["protocol"], r["D_size"], r["discs"]) not in made]
+        rows = kept + rows
+    rows.sort(key=lambda r: (r["D_size"], r["discs"], list(PROTOCOLS).index(r["protocol"])))
     write_csv(rows, args.out)
     figure(rows, args.figure)
     Path(args.out).with_suffix(".md").write_text(summary(rows))
@@ -100,11 +223,28 @@ def main() -> None:
 def summary(rows: list[dict]) -> str:
     """Markdown: the fitted exponents per protocol and D_size, and the default's speed-ups
     over the reference (Langevin) and over its viscous counterpart at each size both ran."""
+    imported = sorted({r["source"] for r in rows if r["source"].startswith("pipeline ")})
+    shared = sorted({(r["protocol"], r["D_size"], r["discs"]) for r in rows if r["source"] == SHARED})
     lines = [
         "# Cost growth with the number of discs",
         "",
         "Made by `.venv/bin/python benchmarks/cost_growth.py` (`cost_growth.csv`, `cost_growth.png`):",
         "one compression per protocol, D_size and size (seed 1, D_cohesion 0); seconds on one core.",
+    ]
+    if imported:
+        lines += [
+            "Rows from pipeline runs (the CSV's `source`; the same case, protocol, physics and lattice,",
+            "checked; seconds left out of the fits and speed-ups, and unknown where the run resumed",
+            "from a checkpoint): " + ", ".join(f"`{s.removeprefix('pipeline ')}`" for s in imported) + ".",
+        ]
+    if shared:
+        lines += [
+            "Rows run while other work shared the cores (source `" + SHARED + "`; their seconds are",
+            "left out of the fits and speed-ups): "
+            + ", ".join(f"{p} at D_size {d:g}, {n} discs" for p, d, n in shared)
+            + ".",
+        ]
+    lines += [
         "",
         "| protocol | D_size | discs | converged | exponent of steps | of steps x particles | of seconds |",
         "|---|---|---|---|---|---|---|",
@@ -115,31 +255,50 @@ def summary(rows: list[dict]) -> str:
             if len(sel) < 2:
                 continue
             n = [r["discs"] for r in sel]
-            fits = [exponent(n, [r[k] for r in sel]) for k in ("steps", "cost", "wall_seconds")]
+            fits = [exponent(n, [r[k] for r in sel]) for k in ("steps", "cost")]
+            timed = [r for r in finite(sel, "wall_seconds") if r["source"] == HERE]
+            t_fit = (
+                exponent([r["discs"] for r in timed], [r["wall_seconds"] for r in timed])
+                if len(timed) > 1
+                else math.nan
+            )
             ok = sum(r["converged"] for r in sel)
+            t_range = (
+                f" ({min(r['discs'] for r in timed)}-{max(r['discs'] for r in timed)})"
+                if len(timed) > 1
+                else ""
+            )
             lines.append(
                 f"| {name} | {D_size:g} | {min(n)}-{max(n)} | {ok}/{len(sel)} | "
                 + " | ".join(f"{f:.2f}" for f in fits)
-                + " |"
+                + (f" | {t_fit:.2f}{t_range} |" if math.isfinite(t_fit) else " | - |")
             )
     lines += [
         "",
         "Speed-up of the default over the reference and over the reference with viscous drag",
-        "(same case, run side by side):",
+        "(same case; seconds only where this script ran both side by side). In steps x particles",
+        "the viscous reference stands for the Langevin one where only it ran: the two take the same",
+        "steps (byte-identical runs, `thermostat_identity.md`), marked *.",
         "",
         "| D_size | discs | steps x particles vs reference | seconds vs reference | seconds vs viscous |",
         "|---|---|---|---|---|",
     ]
     by = {(r["protocol"], r["D_size"], r["discs"]): r for r in rows}
     names = list(PROTOCOLS)
+
+    def seconds_ratio(base: dict | None, fast: dict) -> str:
+        if base is None or base["source"] != HERE or fast["source"] != HERE:
+            return "-"
+        t = base["wall_seconds"] / fast["wall_seconds"]
+        return f"{t:.1f}" if math.isfinite(t) else "-"
+
     for (proto, D_size, discs), fast in by.items():
         ref, visc = by.get((names[1], D_size, discs)), by.get((names[2], D_size, discs))
-        if proto != names[0] or ref is None or visc is None:
+        if proto != names[0] or (ref is None and visc is None):
             continue
-        t = fast["wall_seconds"]
+        cost = f"{ref['cost'] / fast['cost']:.1f}" if ref else f"{visc['cost'] / fast['cost']:.1f}*"
         lines.append(
-            f"| {D_size:g} | {discs} | {ref['cost'] / fast['cost']:.1f} | "
-            f"{ref['wall_seconds'] / t:.1f} | {visc['wall_seconds'] / t:.1f} |"
+            f"| {D_size:g} | {discs} | {cost} | {seconds_ratio(ref, fast)} | {seconds_ratio(visc, fast)} |"
         )
     return "\n".join(lines) + "\n"
 
