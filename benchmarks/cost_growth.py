@@ -241,7 +241,7 @@ def summary(rows: list[dict]) -> str:
         lines += [
             "Rows run while other work shared the cores (source `" + SHARED + "`; their seconds are",
             "left out of the fits and speed-ups): "
-            + ", ".join(f"{p} at D_size {d:g}, {n} discs" for p, d, n in shared)
+            + "; ".join(f"{p} at D_size {d:g} and {n} discs" for p, d, n in shared)
             + ".",
         ]
     lines += [
