@@ -7,24 +7,26 @@ the cohesionless cases are the slowest at D_size 1). The reference runs only up 
 ``--reference-max`` discs (2,500 by default): at dt 1e-4 it takes ten steps for each of
 the default's per unit of simulated time, so its larger sizes are left out here.
 
-    .venv/bin/python benchmarks/cost_growth.py --out docs/benchmarks/cost_growth.csv \
-        --figure docs/benchmarks/cost_growth.png
+    .venv/bin/python benchmarks/cost_growth.py --fresh     # every row again (hours)
 
-Points too costly to run here come in from a pipeline run of the same case (``--from-runs
-NAME=DIR``, DIR a variant's results directory; its protocol, physics and lattice are checked
-against NAME's), and ``--merge`` keeps the rows of ``--out`` that this call does not make, so
-the reference at 4,900 discs and the 100 x 100 check's reference (`make paper-check`) join
-the committed table without rerunning it::
+The committed table (docs/benchmarks/cost_growth.csv) was made in three calls: the sizes
+400-10,000 (``--fresh``, the reference up to 2,500 discs, while other runs shared the two
+cores), the reference at 4,900 discs run beside the 100 x 100 check, and the check's
+seed-1 reference runs imported::
 
-    .venv/bin/python benchmarks/cost_growth.py --merge --sizes 70 --reference-max 4900 \
-        --protocols viscous fast
-    .venv/bin/python benchmarks/cost_growth.py --merge --sizes --protocols \
+    .venv/bin/python benchmarks/cost_growth.py --sizes 70 --reference-max 4900 \
+        --protocols viscous --cores-shared
+    .venv/bin/python benchmarks/cost_growth.py --sizes --protocols \
         --from-runs "reference, viscous drag=runs/paper_check/results/variants/reference"
 
-Every row names its ``source``; seconds are compared (speed-ups, exponents) only between rows
-this script ran one at a time, and a resumed pipeline run's seconds are unknown (NaN: they
-time its last segment). Run it with nothing else on the machine for the seconds (steps do not
-depend on the machine).
+A call keeps the rows of ``--out`` it does not make again (``--fresh`` drops them). Points too
+costly to run here come from a pipeline run of the same case (``--from-runs NAME=DIR``, DIR a
+variant's results directory, e.g. after `make paper-check`; the case's stored protocol,
+lattice, physics and case values are checked against NAME's). Every row names its
+``source``: seconds enter the exponents and speed-ups only from rows this script ran as part
+of the table's main call (source ``cost_growth.py``); ``--cores-shared`` rows and imported
+rows keep steps only (an imported run that resumed from a checkpoint has no seconds at all:
+they would time its last segment). Steps do not depend on the machine.
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ import csv
 import dataclasses
 import json
 import math
+import os
 import tempfile
 from pathlib import Path
 
@@ -44,6 +47,7 @@ from _bench import write_csv
 from forcechains.build import physics_of, protocol_of, system_of
 from forcechains.params import Case, case_name
 from forcechains.runner import simulate_in
+from forcechains.speed import resumed_run
 
 #: name -> protocol; the reference also with viscous drag (the same dynamics without random
 #: numbers), so that the default's speed-up in seconds is not only a cheaper thermostat
@@ -54,12 +58,13 @@ PROTOCOLS: dict[str, str | dict] = {
 }
 #: short names for ``--protocols``
 SHORT = dict(zip(("fast", "paper", "viscous"), PROTOCOLS, strict=True))
-#: the source of the rows this script runs (one case at a time, nothing else of its own running);
-#: with ``--cores-shared`` their source says so and their seconds stay out of the fits
+#: the source of the rows the table's main call ran, one case at a time (their seconds are
+#: compared); ``--cores-shared`` rows say so and keep steps only
 HERE = "cost_growth.py"
 SHARED = "cost_growth.py, cores shared"
-#: protocol settings that do not change a run's trajectory or steps (restart files only)
-NOT_COMPARED = ("checkpoint_every",)
+#: protocol settings that leave a run's dynamics alone: the step budget and output cadence
+#: (those runner._checkpoint_key leaves out, so that a longer budget continues a run)
+NOT_COMPARED = ("max_steps", "thermo_every", "checkpoint_every")
 
 
 def exponent(n: list[float], y: list[float]) -> float:
@@ -67,9 +72,9 @@ def exponent(n: list[float], y: list[float]) -> float:
     return float(np.polyfit(np.log(n), np.log(y), 1)[0])
 
 
-def finite(rows: list[dict], key: str) -> list[dict]:
-    """The rows whose ``key`` is a finite number (a resumed run's seconds are NaN)."""
-    return [r for r in rows if math.isfinite(float(r[key]))]
+def timed(rows: list[dict]) -> list[dict]:
+    """The rows whose seconds are compared: run by the table's main call, seconds known."""
+    return [r for r in rows if r["source"] == HERE and math.isfinite(float(r["wall_seconds"]))]
 
 
 def figure(rows: list[dict], path: str) -> None:
@@ -87,7 +92,7 @@ def figure(rows: list[dict], path: str) -> None:
             for D_size, ls in ((0.1, "--"), (1.0, "-")):
                 sel = [r for r in rows if r["protocol"] == proto and r["D_size"] == D_size]
                 if key == "wall_seconds":
-                    sel = [r for r in finite(sel, key) if r["source"] == HERE]
+                    sel = timed(sel)
                 if len(sel) < 2:
                     continue
                 n, y = [r["discs"] for r in sel], [r[key] for r in sel]
@@ -123,29 +128,36 @@ def _same(stored, value) -> bool:
 
 def imported_row(name: str, variant_dir: Path, D_size: float) -> dict:
     """The seed-1, D_cohesion-0 case at ``D_size`` of a pipeline variant directory as a row
-    of ``name``: refused unless its protocol (but for restart files), physics and lattice
-    are those this script would run; seconds NaN if the run resumed from a checkpoint."""
+    of ``name``: refused unless it finished and its protocol (but for the step budget and
+    output cadence), lattice, physics and case are those this script would run; seconds NaN
+    if the run resumed from a checkpoint."""
     d = variant_dir / "cases" / case_name(D_size, 0.0, 1)
+    if not (d / "state.nc").exists():
+        raise SystemExit(f"cost_growth: --from-runs {name}={variant_dir}: no finished case {d}")
     with xr.open_dataset(d / "state.nc") as st:
         attrs = dict(st.attrs)
     run = json.loads((d / "run.json").read_text())
     meta = json.loads((d / "packing.json").read_text())
+    if int(run["steps"]) < 0:
+        raise SystemExit(f"cost_growth: {d}: the simulation failed ({run.get('reason')}): no steps to import")
     system = system_of(int(attrs["system_sites_per_row"]), int(attrs["system_rows"]))
-    expected = {f"protocol_{k}": v for k, v in dataclasses.asdict(protocol_of(PROTOCOLS[name])).items()}
+    protocol = dataclasses.asdict(protocol_of(PROTOCOLS[name]))
+    expected = {f"protocol_{k}": v for k, v in protocol.items() if k not in NOT_COMPARED}
     expected |= {f"system_{k}": v for k, v in dataclasses.asdict(system).items()}
+    # delta_cohesion is not a case value where D_cohesion = 0 (state.nc leaves it out)
     expected |= {k: v for k, v in dataclasses.asdict(physics_of()).items() if k != "delta_cohesion"}
-    differ = {
-        k: (attrs.get(k), v)
-        for k, v in expected.items()
-        if k.removeprefix("protocol_") not in NOT_COMPARED and not _same(attrs.get(k), v)
+    expected |= {"D_size": D_size, "D_cohesion": 0.0, "seed": 1}
+    differ = {k: (attrs.get(k), v) for k, v in expected.items() if not _same(attrs.get(k), v)}
+    stored = {
+        k for k in attrs if k.startswith("protocol_") and k.removeprefix("protocol_") not in NOT_COMPARED
     }
+    differ |= {k: (attrs[k], "no such setting") for k in stored - set(expected)}
     if differ:
         raise SystemExit(f"cost_growth: {d} is not a run of {name!r}: (theirs, expected) {differ}")
-    seconds = math.nan if int(run.get("resumed_from_step", 0)) > 0 else run["wall_seconds"]
+    seconds = math.nan if resumed_run(d / "run.json") else run["wall_seconds"]
     particles = int(meta["n_grains"]) + int(meta["n_indenter"])
-    return _row(
-        name, D_size, meta["n_grains"], particles, run["steps"], seconds, run["done"], f"pipeline {d}"
-    )
+    source = f"pipeline {os.path.relpath(d)}"  # relative to the working directory
+    return _row(name, D_size, meta["n_grains"], particles, run["steps"], seconds, run["done"], source)
 
 
 def read_rows(path: Path) -> list[dict]:
@@ -184,7 +196,7 @@ def main() -> None:
         metavar="NAME=DIR",
         help=f"a pipeline variant's seed-1 D_cohesion-0 cases as protocol NAME, one of {list(PROTOCOLS)}",
     )
-    ap.add_argument("--merge", action="store_true", help="keep the rows of --out this call does not make")
+    ap.add_argument("--fresh", action="store_true", help="drop the rows of --out this call does not make")
     ap.add_argument(
         "--cores-shared", action="store_true", help="other work shares the cores: keep these seconds out"
     )
@@ -201,20 +213,21 @@ def main() -> None:
         imports.append((name, Path(directory)))
     rows = [imported_row(name, d, D_size) for name, d in imports for D_size in args.d_size]
     names = [SHORT[p] for p in args.protocols]
+    source = SHARED if args.cores_shared else HERE
     with tempfile.TemporaryDirectory() as tmp:
         for D_size in args.d_size:
             for size in args.sizes:
                 for name in names:  # one size's protocols side by side
                     if name != SHORT["fast"] and size * size > args.reference_max:
                         continue
-                    source = SHARED if args.cores_shared else HERE
                     rows.append(run_row(name, D_size, size, Path(tmp) / f"{len(rows)}", source))
                     print(rows[-1], flush=True)
-    if args.merge and Path(args.out).exists():
-        made = {(r["protocol"], r["D_size"], r["discs"]) for r in rows}
-        kept = [r for r in read_rows(Path(args.out)) if (r["protocol"], r["D_size"], r["discs"]) not in made]
-        rows = kept + rows
-    rows.sort(key=lambda r: (r["D_size"], r["discs"], list(PROTOCOLS).index(r["protocol"])))
+    kept = read_rows(Path(args.out)) if not args.fresh and Path(args.out).exists() else []
+    # one row per (protocol, D_size, discs): a later row (this call's runs) replaces an earlier
+    by_key = {(r["protocol"], r["D_size"], r["discs"]): r for r in kept + rows}
+    rows = sorted(
+        by_key.values(), key=lambda r: (r["D_size"], r["discs"], list(PROTOCOLS).index(r["protocol"]))
+    )
     write_csv(rows, args.out)
     figure(rows, args.figure)
     Path(args.out).with_suffix(".md").write_text(summary(rows))
@@ -228,14 +241,15 @@ def summary(rows: list[dict]) -> str:
     lines = [
         "# Cost growth with the number of discs",
         "",
-        "Made by `.venv/bin/python benchmarks/cost_growth.py` (`cost_growth.csv`, `cost_growth.png`):",
-        "one compression per protocol, D_size and size (seed 1, D_cohesion 0); seconds on one core.",
+        "Made by `.venv/bin/python benchmarks/cost_growth.py` (`cost_growth.csv`, `cost_growth.png`; the",
+        "calls that made the committed table are in its docstring): one compression per protocol,",
+        "D_size and size (seed 1, D_cohesion 0); seconds on one core.",
     ]
     if imported:
         lines += [
             "Rows from pipeline runs (the CSV's `source`; the same case, protocol, physics and lattice,",
             "checked; seconds left out of the fits and speed-ups, and unknown where the run resumed",
-            "from a checkpoint): " + ", ".join(f"`{s.removeprefix('pipeline ')}`" for s in imported) + ".",
+            "from a checkpoint): " + "; ".join(f"`{s.removeprefix('pipeline ')}`" for s in imported) + ".",
         ]
     if shared:
         lines += [
@@ -256,22 +270,15 @@ def summary(rows: list[dict]) -> str:
                 continue
             n = [r["discs"] for r in sel]
             fits = [exponent(n, [r[k] for r in sel]) for k in ("steps", "cost")]
-            timed = [r for r in finite(sel, "wall_seconds") if r["source"] == HERE]
-            t_fit = (
-                exponent([r["discs"] for r in timed], [r["wall_seconds"] for r in timed])
-                if len(timed) > 1
-                else math.nan
-            )
             ok = sum(r["converged"] for r in sel)
-            t_range = (
-                f" ({min(r['discs'] for r in timed)}-{max(r['discs'] for r in timed)})"
-                if len(timed) > 1
-                else ""
-            )
+            fit = " - "
+            if len(t := timed(sel)) > 1:
+                n_t = [r["discs"] for r in t]
+                fit = f" {exponent(n_t, [r['wall_seconds'] for r in t]):.2f} ({min(n_t)}-{max(n_t)}) "
             lines.append(
                 f"| {name} | {D_size:g} | {min(n)}-{max(n)} | {ok}/{len(sel)} | "
                 + " | ".join(f"{f:.2f}" for f in fits)
-                + (f" | {t_fit:.2f}{t_range} |" if math.isfinite(t_fit) else " | - |")
+                + f" |{fit}|"
             )
     lines += [
         "",
@@ -287,16 +294,17 @@ def summary(rows: list[dict]) -> str:
     names = list(PROTOCOLS)
 
     def seconds_ratio(base: dict | None, fast: dict) -> str:
-        if base is None or base["source"] != HERE or fast["source"] != HERE:
+        if base is None or len(timed([base, fast])) < 2:
             return "-"
-        t = base["wall_seconds"] / fast["wall_seconds"]
-        return f"{t:.1f}" if math.isfinite(t) else "-"
+        return f"{base['wall_seconds'] / fast['wall_seconds']:.1f}"
 
     for (proto, D_size, discs), fast in by.items():
         ref, visc = by.get((names[1], D_size, discs)), by.get((names[2], D_size, discs))
         if proto != names[0] or (ref is None and visc is None):
             continue
-        cost = f"{ref['cost'] / fast['cost']:.1f}" if ref else f"{visc['cost'] / fast['cost']:.1f}*"
+        cost = (
+            f"{ref['cost'] / fast['cost']:.1f}" if ref is not None else f"{visc['cost'] / fast['cost']:.1f}*"
+        )
         lines.append(
             f"| {D_size:g} | {discs} | {cost} | {seconds_ratio(ref, fast)} | {seconds_ratio(visc, fast)} |"
         )

@@ -2,11 +2,13 @@
 reference, the round-off floor of its twin, the acceptance rule, the choice on held-out
 seeds, costs."""
 
+import json
 import math
 from dataclasses import replace
 
 import numpy as np
 import pytest
+import xarray as xr
 
 from forcechains import speed
 from forcechains.speed import CaseResult, compare, ks_distance, l2_distance
@@ -248,6 +250,37 @@ def test_a_resumed_runs_unknown_seconds_void_the_seconds_speedup_not_the_cost():
     assert math.isnan(summary.loc[("cand", "choose"), "speedup_seconds"])
     assert summary.loc[("cand", "choose"), "speedup"] == pytest.approx(20.0)
     assert summary.loc[("cand", "confirm"), "speedup_seconds"] == pytest.approx(20.0)
+
+
+def _case_files(d, resumed_from_step: int) -> None:
+    """The five files of a finished case that ``load_case`` reads, minimal: three grains."""
+    d.mkdir()
+    attrs = {"y_indenter": 5.0, "steps": 1000, "wall_seconds": 12.5, "converged": 1}
+    xr.Dataset({"sigma_yy": ("grain", [-1.0, -2.0, -3.0])}, attrs=attrs).to_netcdf(d / "state.nc")
+    xr.Dataset({"g_r": ("r", [0.0, 1.5])}, coords={"r": [0.5, 1.5]}).to_netcdf(d / "rdf.nc")
+    (d / "chains.json").write_text(json.dumps({"N_F": 0.4}))
+    (d / "packing.json").write_text(json.dumps({"n_grains": 3, "n_indenter": 1}))
+    (d / "run.json").write_text(
+        json.dumps({"done": 1, "steps": 1000, "resumed_from_step": resumed_from_step})
+    )
+
+
+def test_load_case_reads_a_case_and_leaves_a_resumed_runs_seconds_unknown(tmp_path):
+    """load_case: N_F, height, s = sigma_yy / its mean, particles = grains + indenter, and
+    wall_seconds as recorded, except for a run resumed from a checkpoint (NaN: it timed only
+    its last segment); the choice line then says the seconds are unknown."""
+    _case_files(tmp_path / "whole", 0)
+    _case_files(tmp_path / "resumed", 100_000)
+    whole, resumed = speed.load_case(tmp_path / "whole"), speed.load_case(tmp_path / "resumed")
+    assert whole.N_F == 0.4 and whole.y_indenter == 5.0 and whole.particles == 4 and whole.converged
+    assert whole.s == pytest.approx([0.5, 1.0, 1.5]) and whole.wall_seconds == 12.5
+    assert not speed.resumed_run(tmp_path / "whole" / "run.json")
+    assert speed.resumed_run(tmp_path / "resumed" / "run.json") and math.isnan(resumed.wall_seconds)
+    ref = reference_cases()
+    ref[(*GROUPS[0], 1)] = replace(ref[(*GROUPS[0], 1)], wall_seconds=resumed.wall_seconds)
+    cand = {k: replace(c, steps=5_000) for k, c in ref.items()}
+    _, summary = compare({"ref": ref, "twin": twin_of(ref), "cand": cand}, "ref", "twin", SETS)
+    assert "speed-up 20.0 in steps x particles, seconds unknown" in speed.choice_line(summary)
 
 
 def test_upper_bound_and_ratio_limits():

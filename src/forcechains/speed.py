@@ -107,8 +107,14 @@ def l2_distance(r: np.ndarray, g1: np.ndarray, g2: np.ndarray) -> float:
     return float(np.sqrt(np.sum((np.asarray(g1) - np.asarray(g2)) ** 2) * dr))
 
 
+def resumed_run(run_json: str | Path) -> bool:
+    """Whether the simulation a ``run.json`` records resumed from a checkpoint (then its
+    ``wall_seconds`` time only the last segment)."""
+    return int(json.loads(Path(run_json).read_text()).get("resumed_from_step", 0)) > 0
+
+
 def load_case(case_dir: str | Path) -> CaseResult:
-    """Read one case of a finished sweep (state.nc, chains.json, rdf.nc, packing.json)."""
+    """Read one case of a finished sweep (state.nc, chains.json, rdf.nc, packing.json, run.json)."""
     d = Path(case_dir)
     with xr.open_dataset(d / "state.nc") as st:
         st = st.load()
@@ -116,9 +122,7 @@ def load_case(case_dir: str | Path) -> CaseResult:
         rd = rd.load()
     meta = json.loads((d / "packing.json").read_text())
     chains = json.loads((d / "chains.json").read_text())
-    run = json.loads((d / "run.json").read_text()) if (d / "run.json").exists() else {}
-    # a resumed run's wall_seconds time only its last segment: its seconds are unknown
-    resumed = int(run.get("resumed_from_step", 0)) > 0
+    resumed = resumed_run(d / "run.json")
     converged = int(st.attrs.get("converged", 0)) == 1
     sigma = st["sigma_yy"].values if "sigma_yy" in st else np.array([])
     return CaseResult(
@@ -129,6 +133,7 @@ def load_case(case_dir: str | Path) -> CaseResult:
         g_r=rd["g_r"].values,
         steps=float(st.attrs["steps"]),
         particles=int(meta["n_grains"]) + int(meta["n_indenter"]),
+        # a resumed run's wall_seconds time only its last segment: its seconds are unknown
         wall_seconds=math.nan if resumed else float(st.attrs["wall_seconds"]),
         converged=converged,
     )
@@ -475,9 +480,11 @@ def choice_line(summary: pd.DataFrame) -> str:
     if not len(chosen):
         return f"No protocol other than the reference and its twin is accepted on seeds {seeds}."
     row = chosen.iloc[0]
+    t = row["speedup_seconds"]
+    seconds = f"{t:.1f} in seconds" if math.isfinite(t) else "seconds unknown (a run resumed)"
     text = (
         f"Chosen on seeds {seeds}: {row['protocol']} (the cheapest accepted; speed-up "
-        f"{row['speedup']:.1f} in steps x particles, {row['speedup_seconds']:.1f} in seconds)"
+        f"{row['speedup']:.1f} in steps x particles, {seconds})"
     )
     confirm = summary[(summary["seed_set"] == "confirm") & summary["chosen"]]
     if len(confirm):

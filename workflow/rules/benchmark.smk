@@ -12,6 +12,7 @@ rule speed_vs_error:
         chains=benchmark_case_files("chains.json"),
         rdfs=benchmark_case_files("rdf.nc"),
         packings=benchmark_case_files("packing.json"),
+        runs=benchmark_case_files("run.json"),
     output:
         table="results/benchmarks/speed_vs_error.csv",
         summary="results/benchmarks/speed_vs_error_summary.csv",
