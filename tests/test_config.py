@@ -134,7 +134,11 @@ def test_protocol_preset_is_one_value(default_config):
     p = cfg["protocol"]
     assert (p["timestep"], p["damping"], p["ke_threshold"]) == (1e-4, 1.0, 1e-9)
     assert (p["thermostat"], p["method"], p["stop"]) == ("langevin", "damped", "ke")
-    assert p["skin"] == 0.3 and cfg["execution"] == {"tasks": 1, "omp_threads": 1}  # schema defaults
+    assert p["skin"] == 0.3 and cfg["execution"] == {
+        "tasks": 1,
+        "omp_threads": 1,
+        "longest_first": True,
+    }  # schema defaults
     for name, values in PRESETS.items():
         cfg = copy.deepcopy(default_config)
         cfg["protocol"] = name

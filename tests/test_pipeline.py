@@ -168,11 +168,35 @@ def test_an_analysis_edit_reruns_only_the_steps_that_read_it(workdir, key, value
 
 
 def test_an_execution_edit_reruns_nothing(workdir):
-    """MPI ranks and threads are resources, not parameters of a result."""
+    """MPI ranks, threads and the start order are resources, not parameters of a result."""
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
-    cfg["execution"] = {"tasks": 2, "omp_threads": 1}
+    cfg["execution"] = {"tasks": 2, "omp_threads": 1, "longest_first": False}
     (workdir / "ranks.yaml").write_text(yaml.safe_dump(cfg))
     assert "Nothing to be done" in smk(workdir, "-n", "--configfile", "ranks.yaml").stdout
+
+
+def simulate_priorities(output: str) -> dict:
+    """``{(D_size, D_cohesion): priority}`` of the simulate jobs of a dry run (0 where the
+    job prints none)."""
+    out = {}
+    for block in output.split("\nrule simulate:")[1:]:
+        block = block.split("\nrule ")[0]
+        ds = float(block.split("D_size=")[1].split(",")[0])
+        dc = float(block.split("D_cohesion=")[1].split(",")[0])
+        out[(ds, dc)] = float(block.split("priority: ")[1].split()[0]) if "priority: " in block else 0.0
+    return out
+
+
+def test_the_costliest_cases_start_first_unless_switched_off(tmp_path):
+    """Start order (longest-processing-time first): a dry run gives each simulate job its
+    expected cost as priority, highest for the creeping D_size 1 without cohesion, lowest
+    for the lattice; execution.longest_first false gives every job priority 0."""
+    wd = copy_workflow(tmp_path / "wf")
+    on = simulate_priorities(smk(wd, "-n", "--configfile", "tiny.yaml").stdout)
+    assert on[(1.0, 0.0)] > on[(1.0, 0.5)] > on[(0.0, 0.0)] > 0, on
+    (wd / "order.yaml").write_text("execution: {longest_first: false}\n")
+    off = simulate_priorities(smk(wd, "-n", "--configfile", "tiny.yaml", "order.yaml").stdout)
+    assert off == dict.fromkeys(on, 0.0), off
 
 
 def test_editing_the_timestep_reruns_every_case(workdir):

@@ -97,8 +97,10 @@ def protocol(config: dict) -> Protocol:
 
 
 def execution(config: dict) -> Execution:
-    """MPI ranks and OpenMP threads of a validated config's LAMMPS runs."""
-    return Execution(**config["execution"])
+    """MPI ranks and OpenMP threads of a validated config's LAMMPS runs (the start order,
+    ``execution.longest_first``, is the workflow's: ``common.smk``'s ``expected_cost``)."""
+    e = config["execution"]
+    return Execution(tasks=e["tasks"], omp_threads=e["omp_threads"])
 
 
 def packing_params(config: dict, case: Case) -> dict:

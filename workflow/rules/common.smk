@@ -68,8 +68,11 @@ def simulate_omp_threads(wildcards):
 
 def expected_cost(wildcards):
     """Priority of a case's packing and simulate jobs: its expected LAMMPS particle-steps
-    in millions (forcechains.cost), so that the longest runs start first."""
+    in millions (forcechains.cost), so that the longest runs start first; 0 for every
+    job with execution.longest_first false (Snakemake's own order)."""
     c, case = cfg(wildcards), case_of(wildcards)
+    if not c["execution"]["longest_first"]:
+        return 0
     return (
         fccost.expected_cost(
             build.system(c), build.protocol(c), case.D_size, case.D_cohesion

@@ -80,6 +80,8 @@ properties:
       tasks: {type: integer, minimum: 1, default: 1, description: MPI ranks per LAMMPS run}
       omp_threads: {type: integer, minimum: 1, default: 1,
                     description: "OpenMP threads per MPI rank (LAMMPS -sf omp); 1 = plain styles"}
+      longest_first: {type: boolean, default: true,
+                      description: "start the cases of largest expected cost first (the packing and simulate jobs' priority, forcechains.cost); false: every job priority 0, Snakemake's own order"}
   analysis:
     description: "how the force chains, g(r) and the checks of a state are computed; editing these re-runs only the analysis steps that read them"
     type: object
