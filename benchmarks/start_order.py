@@ -7,7 +7,7 @@ Reports the seconds of each run, the host's CPU steal meanwhile, and per round t
 without / with (> 1: longest-first is faster). The simulated counterpart from the committed
 case times is ``makespan.md`` (`make makespan`).
 
-    .venv/bin/python benchmarks/start_order.py --rounds 1 --out docs/benchmarks/start_order.md
+    .venv/bin/python benchmarks/start_order.py --rounds 2 --out docs/benchmarks/start_order.md
 
 Refuses to reuse a run directory (nothing computed is deleted: remove runs/start_order/
 yourself). Run it with nothing else on the machine.
@@ -21,7 +21,7 @@ import time
 from datetime import date
 from pathlib import Path
 
-from timed_run import ROOT, SNAKEMAKE, cpu_jiffies
+from timed_run import ROOT, SNAKEMAKE, cpu_jiffies, steal_fraction
 
 ORDERS = {"longest first": "true", "Snakemake's own (priority 0)": "false"}
 
@@ -40,9 +40,7 @@ def timed_sweep(configfile: Path, longest_first: str, workdir: Path) -> dict:
     seconds, j1 = time.perf_counter() - t0, cpu_jiffies()
     if proc.returncode:
         raise SystemExit(f"start_order: snakemake failed in {workdir}:\n{proc.stderr[-2000:]}")
-    delta = {k: j1[k] - j0[k] for k in j0} if j0 and j1 else {}
-    steal = delta["steal"] / max(sum(delta.values()), 1) if delta else float("nan")
-    return {"seconds": seconds, "steal": steal}
+    return {"seconds": seconds, "steal": steal_fraction(j0, j1) if j0 and j1 else float("nan")}
 
 
 def main() -> None:

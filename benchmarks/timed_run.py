@@ -44,6 +44,13 @@ def cpu_jiffies() -> dict[str, int]:
     return dict(zip(names, map(int, fields), strict=True))
 
 
+def steal_fraction(before: dict[str, int], after: dict[str, int]) -> float:
+    """A shared virtual machine: the share of its CPU time the host took for others between
+    two ``cpu_jiffies`` readings."""
+    delta = {k: after[k] - before[k] for k in before}
+    return delta["steal"] / max(sum(delta.values()), 1)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--configfile", default=None)
@@ -74,9 +81,7 @@ def main() -> None:
         "project_version": describe,
     }
     if j0 and j1:
-        # a shared virtual machine: the share of its CPU time the host took for others
-        delta = {k: j1[k] - j0[k] for k in j0}
-        record["cpu_steal_fraction"] = round(delta["steal"] / max(sum(delta.values()), 1), 3)
+        record["cpu_steal_fraction"] = round(steal_fraction(j0, j1), 3)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(record, indent=1) + "\n")
     print(json.dumps(record, indent=1))
