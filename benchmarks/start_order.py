@@ -3,11 +3,20 @@ the sweep from nothing under ``snakemake --cores 2``, once with the rules' prior
 (``execution.longest_first: true``, the default) and once with every job at priority 0
 (``false``), in alternation (A B, then B A in the next round, so that a slow spell of the
 shared machine hits both alike), each in its own directory under ``runs/start_order/``.
-Reports the seconds of each run, the host's CPU steal meanwhile, and per round the ratio
-without / with (> 1: longest-first is faster). The simulated counterpart from the committed
-case times is ``makespan.md`` (`make makespan`).
+Reports the seconds of each run, the host's CPU steal meanwhile, the share of the machine's
+CPU time that processes other than the sweep used meanwhile ("other load": anything else
+running on the machine), and per round the ratio without / with (> 1: longest-first is
+faster). The simulated counterpart from the committed case times is ``makespan.md``
+(`make makespan`).
 
-    .venv/bin/python benchmarks/start_order.py --rounds 2 --out docs/benchmarks/start_order.md
+Rows are kept in a CSV beside the table (``--out`` with ``.csv``): a call appends its runs
+to the rows already there, so that a study too long for one sitting (the paper study takes
+about 1.5 h per run) can be measured one order at a time (``--orders``). A round's ratio is
+given only once both of its orders are measured. ``--fresh`` drops the committed rows.
+
+    .venv/bin/python benchmarks/start_order.py --rounds 2 --fresh --out docs/benchmarks/start_order.md
+    .venv/bin/python benchmarks/start_order.py --configfile config/paper.yaml --orders true \
+        --out docs/benchmarks/start_order_paper.md
 
 Refuses to reuse a run directory (nothing computed is deleted: remove runs/start_order/
 yourself). Run it with nothing else on the machine.
@@ -16,6 +25,9 @@ yourself). Run it with nothing else on the machine.
 from __future__ import annotations
 
 import argparse
+import csv
+import math
+import os
 import subprocess
 import time
 from datetime import date
@@ -23,11 +35,21 @@ from pathlib import Path
 
 from timed_run import ROOT, SNAKEMAKE, cpu_jiffies, steal_fraction
 
-ORDERS = {"longest first": "true", "Snakemake's own (priority 0)": "false"}
+ORDERS = {"true": "longest first", "false": "Snakemake's own (priority 0)"}
+FIELDS = ("round", "longest_first", "seconds", "steal", "other_load", "date")
+
+
+def other_load(j0: dict[str, int], j1: dict[str, int], own_cpu_s: float, seconds: float) -> float:
+    """Share of the machine's CPU time (all CPUs, ``seconds`` of wall time) that was busy
+    but not spent by the sweep's own processes (``own_cpu_s``, their user + system time)."""
+    hz = os.sysconf("SC_CLK_TCK")
+    busy = sum(j1[k] - j0[k] for k in ("user", "nice", "system", "irq", "softirq")) / hz
+    return max(busy - own_cpu_s, 0.0) / (seconds * (os.cpu_count() or 1))
 
 
 def timed_sweep(configfile: Path, longest_first: str, workdir: Path) -> dict:
-    """Run the sweep of ``configfile`` from nothing in ``workdir``; its seconds and steal."""
+    """Run the sweep of ``configfile`` from nothing in ``workdir``; its seconds, the steal
+    and the other load meanwhile."""
     if workdir.exists():
         raise SystemExit(f"start_order: {workdir} exists; remove it to measure from nothing")
     workdir.mkdir(parents=True)
@@ -35,45 +57,103 @@ def timed_sweep(configfile: Path, longest_first: str, workdir: Path) -> dict:
     override.write_text(f"execution: {{longest_first: {longest_first}}}\n")
     cmd = [SNAKEMAKE, "--cores", "2", "--configfile", str(configfile), str(override)]
     cmd += ["--directory", str(workdir)]
-    j0, t0 = cpu_jiffies(), time.perf_counter()
+    c0, j0, t0 = os.times(), cpu_jiffies(), time.perf_counter()
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-    seconds, j1 = time.perf_counter() - t0, cpu_jiffies()
+    seconds, j1, c1 = time.perf_counter() - t0, cpu_jiffies(), os.times()
     if proc.returncode:
         raise SystemExit(f"start_order: snakemake failed in {workdir}:\n{proc.stderr[-2000:]}")
-    return {"seconds": seconds, "steal": steal_fraction(j0, j1) if j0 and j1 else float("nan")}
+    own = (c1.children_user - c0.children_user) + (c1.children_system - c0.children_system)
+    measured = bool(j0 and j1)
+    return {
+        "seconds": seconds,
+        "steal": steal_fraction(j0, j1) if measured else math.nan,
+        "other_load": other_load(j0, j1, own, seconds) if measured else math.nan,
+        "date": date.today().isoformat(),
+    }
+
+
+def read_rows(path: Path) -> list[dict]:
+    """Rows of an earlier call (none if the CSV does not exist)."""
+    if not path.exists():
+        return []
+    with path.open() as f:
+        return [
+            {"round": int(r["round"]), "longest_first": r["longest_first"], "date": r["date"]}
+            | {k: float(r[k]) for k in ("seconds", "steal", "other_load")}
+            for r in csv.DictReader(f)
+        ]
+
+
+def pct(share: float) -> str:
+    """A share as a percentage; "not recorded" for NaN (rows from before the column)."""
+    return "not recorded" if math.isnan(share) else f"{share:.1%}"
+
+
+def table(rows: list[dict], command: str) -> list[str]:
+    """The markdown table of all rows, with per round the ratio without / with."""
+    lines = [
+        "# A sweep's wall time against its start order, measured",
+        "",
+        f"`{command}`: the whole sweep from nothing on 2 cores, each order in its own directory,",
+        "in alternation; steal = the host's share of this machine's CPU time meanwhile; other load =",
+        "the share of the machine's CPU time that processes other than the sweep used meanwhile.",
+        "",
+        "| round | order | wall seconds | CPU steal | other load | date |",
+        "|---|---|---|---|---|---|",
+    ]
+    lines += [
+        f"| {x['round']} | {ORDERS[x['longest_first']]} | {x['seconds']:.0f} | {x['steal']:.1%}"
+        f" | {pct(x['other_load'])} | {x['date']} |"
+        for x in rows
+    ]
+    lines += ["", "| round | wall time without / with longest first |", "|---|---|"]
+    for r in sorted({x["round"] for x in rows}):
+        t = {x["longest_first"]: x["seconds"] for x in rows if x["round"] == r}
+        ratio = f"{t['false'] / t['true']:.3f}" if len(t) == 2 else "(one order measured)"
+        lines.append(f"| {r} | {ratio} |")
+    return lines
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--configfile", default="config/config.yaml")
     ap.add_argument("--rounds", type=int, default=1)
+    ap.add_argument(
+        "--first-round",
+        type=int,
+        default=None,
+        help="number of the first round (default: after the kept rows)",
+    )
+    ap.add_argument(
+        "--orders",
+        nargs="+",
+        choices=list(ORDERS),
+        default=list(ORDERS),
+        help="longest_first values to run (default both)",
+    )
     ap.add_argument("--out", default="docs/benchmarks/start_order.md")
+    ap.add_argument("--fresh", action="store_true", help="drop the rows already in the CSV")
     args = ap.parse_args()
     configfile = (ROOT / args.configfile).resolve()
-    rows = []
-    for r in range(args.rounds):
-        names = list(ORDERS) if r % 2 == 0 else list(ORDERS)[::-1]
-        for name in names:
-            wd = ROOT / "runs" / "start_order" / f"{ORDERS[name]}_{r + 1}"
-            rows.append({"round": r + 1, "order": name} | timed_sweep(configfile, ORDERS[name], wd))
+    out = ROOT / args.out
+    store = out.with_suffix(".csv")
+    rows = [] if args.fresh else read_rows(store)
+    first = args.first_round or max((x["round"] for x in rows), default=0) + 1
+    stem = configfile.stem
+    for r in range(first, first + args.rounds):
+        names = args.orders if r % 2 == 1 else args.orders[::-1]
+        for lf in names:
+            wd = ROOT / "runs" / "start_order" / f"{stem}_{lf}_{r}"
+            rows.append({"round": r, "longest_first": lf} | timed_sweep(configfile, lf, wd))
             print(rows[-1], flush=True)
-    lines = [
-        "# A sweep's wall time against its start order, measured",
-        "",
-        f"`.venv/bin/python benchmarks/start_order.py --configfile {args.configfile} --rounds {args.rounds}`"
-        f" ({date.today().isoformat()}): the whole sweep from nothing on 2 cores, each order in its own",
-        "directory, in alternation; steal = the host's share of this machine's CPU time meanwhile.",
-        "",
-        "| round | order | wall seconds | CPU steal |",
-        "|---|---|---|---|",
-    ]
-    lines += [f"| {x['round']} | {x['order']} | {x['seconds']:.0f} | {x['steal']:.1%} |" for x in rows]
-    lines += ["", "| round | wall time without / with longest first |", "|---|---|"]
-    for r in range(1, args.rounds + 1):
-        t = {x["order"]: x["seconds"] for x in rows if x["round"] == r}
-        with_, without = (t[n] for n in ORDERS)
-        lines.append(f"| {r} | {without / with_:.3f} |")
-    Path(ROOT / args.out).write_text("\n".join(lines) + "\n")
+            rows.sort(key=lambda x: (x["round"], x["date"]))
+            with store.open("w", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=FIELDS)
+                w.writeheader()
+                w.writerows(rows)
+    command = f".venv/bin/python benchmarks/start_order.py --configfile {args.configfile} --out {args.out}"
+    lines = table(rows, command + " (calls: see the CSV's dates)")
+    out.write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
 
