@@ -138,6 +138,7 @@ def test_protocol_preset_is_one_value(default_config):
         "tasks": 1,
         "omp_threads": 1,
         "longest_first": True,
+        "wide_tail": False,
     }  # schema defaults
     for name, values in PRESETS.items():
         cfg = copy.deepcopy(default_config)

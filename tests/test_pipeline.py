@@ -1,5 +1,6 @@
 """The real pipeline through Snakemake on a tiny config (3 cases of 144 discs)."""
 
+import re
 import shutil
 import subprocess
 import sys
@@ -168,9 +169,10 @@ def test_an_analysis_edit_reruns_only_the_steps_that_read_it(workdir, key, value
 
 
 def test_an_execution_edit_reruns_nothing(workdir):
-    """MPI ranks, threads and the start order are resources, not parameters of a result."""
+    """MPI ranks, threads, the start order and the wide tail are resources, not parameters
+    of a result."""
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
-    cfg["execution"] = {"tasks": 2, "omp_threads": 1, "longest_first": False}
+    cfg["execution"] = {"tasks": 2, "omp_threads": 1, "longest_first": False, "wide_tail": False}
     (workdir / "ranks.yaml").write_text(yaml.safe_dump(cfg))
     assert "Nothing to be done" in smk(workdir, "-n", "--configfile", "ranks.yaml").stdout
 
@@ -197,6 +199,55 @@ def test_the_costliest_cases_start_first_unless_switched_off(tmp_path):
     (wd / "order.yaml").write_text("execution: {longest_first: false}\n")
     off = simulate_priorities(smk(wd, "-n", "--configfile", "tiny.yaml", "order.yaml").stdout)
     assert off == dict.fromkeys(on, 0.0), off
+
+
+def simulate_ranks(output: str) -> dict:
+    """``{(D_size, D_cohesion): (threads, MPI ranks)}`` of the simulate jobs of a dry run."""
+    out = {}
+    for block in output.split("\nrule simulate:")[1:]:
+        block = block.split("\nrule ")[0]
+        ds = float(block.split("D_size=")[1].split(",")[0])
+        dc = float(block.split("D_cohesion=")[1].split(",")[0])
+        threads = int(block.split("threads: ")[1].split()[0]) if "threads: " in block else 1
+        out[(ds, dc)] = (threads, int(block.split(" tasks=")[1].split(",")[0]))
+    return out
+
+
+def test_a_long_tail_runs_last_on_both_cores_unless_switched_off(tmp_path):
+    """Wall time on 2 cores (forcechains.cost.wide_tail): with execution.wide_tail,
+    config/tail.yaml (one creeping 100 x 100 case beside a short one) runs both on 2 MPI
+    ranks (threads 2) at a priority below every other compression's (they start last);
+    without it (the default), or with --cores 1, each keeps one rank at its expected-cost
+    priority; the tiny sweep (3 cases of 144 discs) widens nothing."""
+    wd = copy_workflow(tmp_path / "wf", config=ROOT / "config" / "tail.yaml")
+    (wd / "wide.yaml").write_text("execution: {wide_tail: true}\n")
+    out = smk(wd, "-n", "--configfile", "tiny.yaml", "wide.yaml").stdout
+    assert simulate_ranks(out) == {(0.1, 0.0): (2, 2), (1.0, 0.0): (2, 2)}, out
+    off = smk(wd, "-n", "--configfile", "tiny.yaml").stdout
+    assert simulate_ranks(off) == {(0.1, 0.0): (1, 1), (1.0, 0.0): (1, 1)}
+    assert max(simulate_priorities(out).values()) < min(simulate_priorities(off).values())
+    one = subprocess.run(
+        [SNAKEMAKE, "--cores", "1", "-n", "--configfile", "tiny.yaml", "wide.yaml"],
+        cwd=wd,
+        capture_output=True,
+        text=True,
+    )
+    assert set(simulate_ranks(one.stdout).values()) == {(1, 1)}, one.stdout
+    tiny = copy_workflow(tmp_path / "tiny")
+    (tiny / "wide.yaml").write_text("execution: {wide_tail: true}\n")
+    tiny_out = smk(tiny, "-n", "--configfile", "tiny.yaml", "wide.yaml").stdout
+    assert set(simulate_ranks(tiny_out).values()) == {(1, 1)}
+
+
+def test_a_sweep_of_its_own_plans_only_the_figures_its_cases_can_draw(tmp_path):
+    """A sweep named neither disorder nor cohesion (config/tail.yaml: one sweep, two cases)
+    plans no g(r) panels (fig. 4.2, drawn for the disorder sweep's values) and no N_F
+    against cohesion (fig. 4.3, for the cohesion sweep's), instead of a figure job that
+    fails on an empty panel list; N_F against D_size is drawn from its cases."""
+    wd = copy_workflow(tmp_path / "wf", config=ROOT / "config" / "tail.yaml")
+    figures = set(re.findall(r"figure=(\w+)", smk(wd, "-n", "--configfile", "tiny.yaml").stdout))
+    assert "fig4_1_nf_vs_disorder" in figures, figures
+    assert not figures & {"fig4_2_rdf", "fig4_3_nf_vs_cohesion"}, figures
 
 
 def test_editing_the_timestep_reruns_every_case(workdir):

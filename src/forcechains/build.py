@@ -15,6 +15,7 @@ from pathlib import Path
 import yaml
 
 from . import config as fcc
+from . import cost
 from .params import Case, Physics, System
 from .protocol import Execution, Protocol
 
@@ -101,6 +102,32 @@ def execution(config: dict) -> Execution:
     ``execution.longest_first``, is the workflow's: ``common.smk``'s ``expected_cost``)."""
     e = config["execution"]
     return Execution(tasks=e["tasks"], omp_threads=e["omp_threads"])
+
+
+def wide_cases(variants: dict[str, dict], cores: int) -> frozenset[tuple[str, str]]:
+    """The cases that run last on all ``cores`` (MPI ranks) instead of one, as
+    ``(results sub-directory, case name)`` pairs (:func:`forcechains.cost.wide_tail`).
+
+    Every case of every variant counts, since they share the cores; a variant's cases are
+    candidates only with ``execution.wide_tail`` true. The model assumes one serial rank per
+    case and the longest-first order, so if any variant sets its own ranks (``tasks`` or
+    ``omp_threads`` above 1) or ``longest_first: false``, nothing is widened. The decision
+    is static: it reads the config's whole case list, not what is still to run.
+    """
+    if any(
+        (e := c["execution"])["tasks"] != 1 or e["omp_threads"] != 1 or not e["longest_first"]
+        for c in variants.values()
+    ):
+        return frozenset()
+    keys, costs, speedups, candidates = [], [], [], []
+    for vdir, c in variants.items():
+        sys_, proto = system(c), protocol(c)
+        for case in fcc.cases(c):
+            keys.append((vdir, case.name))
+            costs.append(cost.expected_cost(sys_, proto, case.D_size, case.D_cohesion))
+            speedups.append(cost.rank_speedup(sys_.n_grains, cores))
+            candidates.append(c["execution"]["wide_tail"])
+    return frozenset(keys[i] for i in cost.wide_tail(costs, cores, speedups, candidates))
 
 
 def packing_params(config: dict, case: Case) -> dict:

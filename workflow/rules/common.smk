@@ -1,4 +1,6 @@
 # Helpers shared by all rules: config validation, the case list, per-case params.
+import functools
+
 import forcechains.build as build
 import forcechains.config as fcc
 import forcechains.cost as fccost
@@ -51,14 +53,40 @@ def simulate_params(wildcards):
     return build.simulate_params(cfg(wildcards), case_of(wildcards))
 
 
-def simulate_cores(wildcards):
-    """Cores of one LAMMPS run of the job's variant (MPI ranks x OpenMP threads)."""
-    return build.execution(cfg(wildcards)).cores
+def local_cores():
+    """--cores of a local run, read when the jobs are built (1 where not given, or where a
+    cluster runs the jobs: each job there gets cores of its own)."""
+    if not workflow.local_exec or workflow.remote_exec:
+        return 1
+    try:
+        cores = int(workflow.cores)
+    except (WorkflowError, TypeError, ValueError):
+        return 1
+    # --max-threads caps a job's threads: the wide tail's ranks follow
+    return min(cores, workflow.resource_settings.max_threads or cores)
+
+
+@functools.cache
+def wide():
+    """The long cases that run last on all cores (execution.wide_tail, forcechains.cost);
+    computed on first use, when the jobs are built and the executor is known."""
+    return build.wide_cases(VARIANTS, local_cores())
+
+
+def is_wide(wildcards):
+    return local_cores() > 1 and (wildcards.vdir, case_of(wildcards).name) in wide()
 
 
 def simulate_tasks(wildcards):
-    """MPI ranks of one LAMMPS run of the job's variant."""
-    return build.execution(cfg(wildcards)).tasks
+    """MPI ranks of one LAMMPS run: the variant's, or all cores for a case of the wide tail."""
+    return (
+        local_cores() if is_wide(wildcards) else build.execution(cfg(wildcards)).tasks
+    )
+
+
+def simulate_cores(wildcards):
+    """Cores of one LAMMPS run (MPI ranks x OpenMP threads)."""
+    return simulate_tasks(wildcards) * simulate_omp_threads(wildcards)
 
 
 def simulate_omp_threads(wildcards):
@@ -66,19 +94,37 @@ def simulate_omp_threads(wildcards):
     return build.execution(cfg(wildcards)).omp_threads
 
 
-def expected_cost(wildcards):
-    """Priority of a case's packing and simulate jobs: its expected LAMMPS particle-steps
-    in millions (forcechains.cost), so that the longest runs start first; 0 for every
-    job with execution.longest_first false (Snakemake's own order)."""
-    c, case = cfg(wildcards), case_of(wildcards)
-    if not c["execution"]["longest_first"]:
-        return 0
+def case_cost(c, case):
+    """A case's expected LAMMPS particle-steps in millions (forcechains.cost)."""
     return (
         fccost.expected_cost(
             build.system(c), build.protocol(c), case.D_size, case.D_cohesion
         )
         / 1e6
     )
+
+
+def expected_cost(wildcards):
+    """Priority of a case's packing job: its expected LAMMPS particle-steps in millions
+    (forcechains.cost), so that the longest runs start first; 0 for every job with
+    execution.longest_first false (Snakemake's own order)."""
+    c = cfg(wildcards)
+    return case_cost(c, case_of(wildcards)) if c["execution"]["longest_first"] else 0
+
+
+@functools.cache
+def tail_priority():
+    """Below every other compression's priority and above the analysis jobs' 0: a case of
+    the wide tail starts once the others have started and all cores are free."""
+    return 0.5 * min(
+        case_cost(c, case) for c in VARIANTS.values() for case in fcc.cases(c)
+    )
+
+
+def simulate_priority(wildcards):
+    """Priority of a compression: its expected cost (as the packing's), or tail_priority
+    for a case of the wide tail."""
+    return tail_priority() if is_wide(wildcards) else expected_cost(wildcards)
 
 
 def checkpoint_dir(wildcards):
@@ -183,19 +229,21 @@ FIGURE_TABLE = {
         inputs={"dataset": "results/forcechains.nc"},
         params={},
     ),
-    "fig4_2_rdf": dict(
+}
+if RDF_SIZES:
+    FIGURE_TABLE["fig4_2_rdf"] = dict(
         label="Fig. 4.2",
         shows="g(r) per D_size",
         inputs={"dataset": "results/forcechains.nc"},
         params={"D_sizes": RDF_SIZES},
-    ),
-    "fig4_3_nf_vs_cohesion": dict(
+    )
+if COHESION_SIZES:
+    FIGURE_TABLE["fig4_3_nf_vs_cohesion"] = dict(
         label="Fig. 4.3",
         shows="N_F against D_cohesion",
         inputs={"dataset": "results/forcechains.nc"},
         params={"D_sizes": COHESION_SIZES},
-    ),
-}
+    )
 if PICTURE_SIZES:
     FIGURE_TABLE["fig2_2_initial_packings"] = dict(
         label="Fig. 2.2",

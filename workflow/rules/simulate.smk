@@ -10,7 +10,7 @@ rule simulate:
     log:
         lammps=f"logs/simulate/{CASE_LOG}.lammps.log",
         log=f"logs/simulate/{CASE_LOG}.log",
-    priority: expected_cost
+    priority: simulate_priority
     conda:
         "../envs/lammps.yaml"
     threads: simulate_cores
