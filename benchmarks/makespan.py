@@ -8,6 +8,9 @@ case times:
   knows nothing of their cost; modelled as a random order (mean and worst of 1,000);
 - ``expected cost``: the rules' priority (forcechains.cost), longest expected first;
 - ``measured``: the measured seconds, longest first (the best a ranking can do);
+- ``wide tail``: the rules' priority with ``execution.wide_tail`` (forcechains.cost.wide_tail):
+  the cases it widens run last on all cores, each in its seconds over the measured 2-rank
+  speed-up (forcechains.cost.rank_speedup);
 - the lower bound max(total / cores, longest case).
 
     .venv/bin/python benchmarks/makespan.py docs/results/default_run_cases.csv config/config.yaml
@@ -20,21 +23,11 @@ run (a shared machine: compare the orders with each other, not with another run)
 from __future__ import annotations
 
 import argparse
-import heapq
 
 import numpy as np
 import pandas as pd
 
 from forcechains import build, cost
-
-
-def makespan(seconds: list[float], cores: int) -> float:
-    """Wall time of running ``seconds`` in this order on ``cores`` identical cores, each
-    core taking the next job as soon as it is free."""
-    free = [0.0] * cores
-    for s in seconds:
-        heapq.heappush(free, heapq.heappop(free) + s)
-    return max(free)
 
 
 def main() -> None:
@@ -49,9 +42,14 @@ def main() -> None:
     expected = [cost.expected_cost(system, protocol, r.D_size, r.D_cohesion) for r in cases.itertuples()]
     t = cases["wall_seconds"].to_numpy(float)
     rng = np.random.default_rng(1)
-    arbitrary = np.array([makespan(list(rng.permutation(t)), args.cores) for _ in range(1000)])
-    by_expected = makespan(list(t[np.argsort(expected)[::-1]]), args.cores)
-    by_measured = makespan(sorted(t, reverse=True), args.cores)
+    arbitrary = np.array([cost.list_makespan(list(rng.permutation(t)), args.cores) for _ in range(1000)])
+    by_cost = sorted(range(len(t)), key=lambda i: (-expected[i], i))  # as cost.wide_tail orders
+    by_expected = cost.list_makespan(list(t[by_cost]), args.cores)
+    by_measured = cost.list_makespan(sorted(t, reverse=True), args.cores)
+    speedups = [cost.rank_speedup(system.n_grains, args.cores)] * len(t)
+    wide = cost.wide_tail(expected, args.cores, speedups)
+    narrow = [i for i in by_cost if i not in wide]
+    wide_tail = cost.list_makespan(list(t[narrow]), args.cores) + sum(t[i] / speedups[i] for i in wide)
     bound = max(t.sum() / args.cores, t.max())
     head = f"{len(t)} cases from {args.cases}, {args.cores} cores"
     print(f"{head}; sum {t.sum():.0f} s, longest {t.max():.0f} s\n")
@@ -62,6 +60,7 @@ def main() -> None:
         ("arbitrary (worst of 1,000)", arbitrary.max()),
         ("expected cost first (the rules' priority)", by_expected),
         ("measured seconds first", by_measured),
+        (f"expected cost first, wide tail ({len(wide)} cases on {args.cores} cores)", wide_tail),
         ("lower bound max(sum / cores, longest)", bound),
     ):
         print(f"| {name} | {value:.0f} | {value / bound:.3f} |")

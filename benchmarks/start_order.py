@@ -1,22 +1,28 @@
-"""Wall time of a whole sweep with and without the longest-first start order, measured:
-the sweep from nothing under ``snakemake --cores 2``, once with the rules' priority
-(``execution.longest_first: true``, the default) and once with every job at priority 0
-(``false``), in alternation (A B, then B A in the next round, so that a slow spell of the
+"""Wall time of a whole sweep with and without an execution setting, measured: the sweep
+from nothing under ``snakemake --cores 2``, once with ``execution.<setting>: true`` (the
+default) and once with ``false``, in alternation (A B, then B A in the next round, so that a slow spell of the
 shared machine hits both alike), each in its own directory under ``runs/start_order/``.
-Reports the seconds of each run, the host's CPU steal meanwhile, the share of the machine's
+The settings (``--setting``): ``longest_first``, the start order (the rules' priority
+from the expected cost against every job at priority 0), and ``wide_tail``, the long cases
+left at a sweep's end run on both cores (forcechains.cost.wide_tail). Reports the seconds of
+each run, the host's CPU steal meanwhile, the share of the machine's
 CPU time that processes other than the sweep used meanwhile ("other load": anything else
-running on the machine), and per round the ratio without / with (> 1: longest-first is
-faster). The simulated counterpart from the committed case times is ``makespan.md``
+running on the machine), and per round the ratio without / with (> 1: the setting makes the
+sweep faster). The simulated counterpart from the committed case times is ``makespan.md``
 (`make makespan`).
 
 Rows are kept in a CSV beside the table (``--out`` with ``.csv``): a call appends its runs
 to the rows already there, so that a study too long for one sitting (the paper study takes
-about 1.5 h per run) can be measured one order at a time (``--orders``). A round's ratio is
-given only once both of its orders are measured. ``--fresh`` drops the committed rows.
+about 1.5 h per run) can be measured one order at a time (``--values``). A round's ratio is
+given only once both of its values are measured. ``--fresh`` drops the committed rows;
+``--rounds 0`` only rewrites the table from the CSV. While one setting is measured the other
+is pinned (``PINNED``), and each run records how many of its cases ran on 2 ranks.
 
     .venv/bin/python benchmarks/start_order.py --rounds 2 --fresh --out docs/benchmarks/start_order.md
-    .venv/bin/python benchmarks/start_order.py --configfile config/paper.yaml --orders true \
+    .venv/bin/python benchmarks/start_order.py --configfile config/paper.yaml --values true \
         --out docs/benchmarks/start_order_paper.md
+    .venv/bin/python benchmarks/start_order.py --configfile config/tail.yaml --setting wide_tail \
+        --rounds 2 --out docs/benchmarks/wide_tail.md
 
 Refuses to reuse a run directory (nothing computed is deleted: remove runs/start_order/
 yourself). Run it with nothing else on the machine.
@@ -26,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import math
 import os
 import subprocess
@@ -35,8 +42,15 @@ from pathlib import Path
 
 from timed_run import ROOT, SNAKEMAKE, cpu_jiffies, steal_fraction
 
-ORDERS = {"true": "longest first", "false": "Snakemake's own (priority 0)"}
-FIELDS = ("round", "longest_first", "seconds", "steal", "other_load", "date")
+#: setting -> {value: label}
+SETTINGS = {
+    "longest_first": {"true": "longest first", "false": "Snakemake's own (priority 0)"},
+    "wide_tail": {"true": "long tail on both cores", "false": "every case on one core"},
+}
+#: what the other setting is held at while one is measured: the wide tail needs the
+#: longest-first order; the start order is measured without the wide tail
+PINNED = {"longest_first": "wide_tail: false", "wide_tail": "longest_first: true"}
+FIELDS = ("round", "setting", "value", "seconds", "steal", "other_load", "wide_cases", "date")
 
 
 def other_load(j0: dict[str, int], j1: dict[str, int], own_cpu_s: float, seconds: float) -> float:
@@ -47,14 +61,14 @@ def other_load(j0: dict[str, int], j1: dict[str, int], own_cpu_s: float, seconds
     return max(busy - own_cpu_s, 0.0) / (seconds * (os.cpu_count() or 1))
 
 
-def timed_sweep(configfile: Path, longest_first: str, workdir: Path) -> dict:
+def timed_sweep(configfile: Path, setting: str, value: str, workdir: Path) -> dict:
     """Run the sweep of ``configfile`` from nothing in ``workdir``; its seconds, the steal
     and the other load meanwhile."""
     if workdir.exists():
         raise SystemExit(f"start_order: {workdir} exists; remove it to measure from nothing")
     workdir.mkdir(parents=True)
     override = workdir / "order.yaml"
-    override.write_text(f"execution: {{longest_first: {longest_first}}}\n")
+    override.write_text(f"execution: {{{setting}: {value}, {PINNED[setting]}}}\n")
     cmd = [SNAKEMAKE, "--cores", "2", "--configfile", str(configfile), str(override)]
     cmd += ["--directory", str(workdir)]
     c0, j0, t0 = os.times(), cpu_jiffies(), time.perf_counter()
@@ -64,7 +78,9 @@ def timed_sweep(configfile: Path, longest_first: str, workdir: Path) -> dict:
         raise SystemExit(f"start_order: snakemake failed in {workdir}:\n{proc.stderr[-2000:]}")
     own = (c1.children_user - c0.children_user) + (c1.children_system - c0.children_system)
     measured = bool(j0 and j1)
+    runs = [json.loads(p.read_text()) for p in workdir.glob("results/**/run.json")]
     return {
+        "wide_cases": sum(r.get("tasks", 1) > 1 for r in runs),
         "seconds": seconds,
         "steal": steal_fraction(j0, j1) if measured else math.nan,
         "other_load": other_load(j0, j1, own, seconds) if measured else math.nan,
@@ -73,15 +89,31 @@ def timed_sweep(configfile: Path, longest_first: str, workdir: Path) -> dict:
 
 
 def read_rows(path: Path) -> list[dict]:
-    """Rows of an earlier call (none if the CSV does not exist)."""
+    """Rows of an earlier call (none if the CSV does not exist). A CSV of the first version
+    (a ``longest_first`` column, before ``execution.wide_tail`` existed) reads as the
+    longest_first setting with no case widened."""
     if not path.exists():
         return []
+    rows = []
     with path.open() as f:
-        return [
-            {"round": int(r["round"]), "longest_first": r["longest_first"], "date": r["date"]}
-            | {k: float(r[k]) for k in ("seconds", "steal", "other_load")}
-            for r in csv.DictReader(f)
-        ]
+        for r in csv.DictReader(f):
+            if "setting" not in r:
+                r |= {"setting": "longest_first", "value": r["longest_first"], "wide_cases": "0"}
+            rows.append(
+                {"round": int(r["round"]), "setting": r["setting"], "value": r["value"], "date": r["date"]}
+                | {k: float(r[k]) for k in ("seconds", "steal", "other_load")}
+                | {"wide_cases": int(r["wide_cases"])}
+            )
+    return rows
+
+
+def write_rows(path: Path, rows: list[dict]) -> None:
+    """All rows, by round (a round's two runs in the order they ran)."""
+    rows.sort(key=lambda x: x["round"])
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=FIELDS)
+        w.writeheader()
+        w.writerows(rows)
 
 
 def pct(share: float) -> str:
@@ -91,25 +123,27 @@ def pct(share: float) -> str:
 
 def table(rows: list[dict], command: str) -> list[str]:
     """The markdown table of all rows, with per round the ratio without / with."""
+    setting = rows[0]["setting"]
+    title = {"longest_first": "its start order", "wide_tail": "its long tail on both cores"}[setting]
     lines = [
-        "# A sweep's wall time against its start order, measured",
+        f"# A sweep's wall time against {title}, measured",
         "",
-        f"`{command}`: the whole sweep from nothing on 2 cores, each order in its own directory,",
+        f"`{command}`: the whole sweep from nothing on 2 cores, each run in its own directory,",
         "in alternation; steal = the host's share of this machine's CPU time meanwhile; other load =",
         "the share of the machine's CPU time that processes other than the sweep used meanwhile.",
         "",
-        "| round | order | wall seconds | CPU steal | other load | date |",
-        "|---|---|---|---|---|---|",
+        "| round | run | wall seconds | CPU steal | other load | cases on 2 ranks | date |",
+        "|---|---|---|---|---|---|---|",
     ]
     lines += [
-        f"| {x['round']} | {ORDERS[x['longest_first']]} | {x['seconds']:.0f} | {x['steal']:.1%}"
-        f" | {pct(x['other_load'])} | {x['date']} |"
+        f"| {x['round']} | {SETTINGS[x['setting']][x['value']]} | {x['seconds']:.0f} | {x['steal']:.1%}"
+        f" | {pct(x['other_load'])} | {x['wide_cases']} | {x['date']} |"
         for x in rows
     ]
-    lines += ["", "| round | wall time without / with longest first |", "|---|---|"]
+    lines += ["", f"| round | wall time without / with {setting} |", "|---|---|"]
     for r in sorted({x["round"] for x in rows}):
-        t = {x["longest_first"]: x["seconds"] for x in rows if x["round"] == r}
-        ratio = f"{t['false'] / t['true']:.3f}" if len(t) == 2 else "(one order measured)"
+        t = {x["value"]: x["seconds"] for x in rows if x["round"] == r}
+        ratio = f"{t['false'] / t['true']:.3f}" if len(t) == 2 else "(one of the two measured)"
         lines.append(f"| {r} | {ratio} |")
     return lines
 
@@ -124,12 +158,13 @@ def main() -> None:
         default=None,
         help="number of the first round (default: after the kept rows)",
     )
+    ap.add_argument("--setting", choices=list(SETTINGS), default="longest_first")
     ap.add_argument(
-        "--orders",
+        "--values",
         nargs="+",
-        choices=list(ORDERS),
-        default=list(ORDERS),
-        help="longest_first values to run (default both)",
+        choices=["true", "false"],
+        default=["true", "false"],
+        help="values to run (default both)",
     )
     ap.add_argument("--out", default="docs/benchmarks/start_order.md")
     ap.add_argument("--fresh", action="store_true", help="drop the rows already in the CSV")
@@ -138,20 +173,25 @@ def main() -> None:
     out = ROOT / args.out
     store = out.with_suffix(".csv")
     rows = [] if args.fresh else read_rows(store)
+    if args.rounds < 1 and not rows:
+        raise SystemExit(f"start_order: no rows in {store} and nothing to run (--rounds {args.rounds})")
+    if any(x["setting"] != args.setting for x in rows):
+        raise SystemExit(f"start_order: {store} holds another setting's rows; choose another --out")
     first = args.first_round or max((x["round"] for x in rows), default=0) + 1
     stem = configfile.stem
     for r in range(first, first + args.rounds):
-        names = args.orders if r % 2 == 1 else args.orders[::-1]
-        for lf in names:
-            wd = ROOT / "runs" / "start_order" / f"{stem}_{lf}_{r}"
-            rows.append({"round": r, "longest_first": lf} | timed_sweep(configfile, lf, wd))
+        names = args.values if r % 2 == 1 else args.values[::-1]
+        for value in names:
+            wd = ROOT / "runs" / "start_order" / f"{stem}_{args.setting}_{value}_{r}"
+            rows.append(
+                {"round": r, "setting": args.setting, "value": value}
+                | timed_sweep(configfile, args.setting, value, wd)
+            )
             print(rows[-1], flush=True)
-            rows.sort(key=lambda x: (x["round"], x["date"]))
-            with store.open("w", newline="") as f:
-                w = csv.DictWriter(f, fieldnames=FIELDS)
-                w.writeheader()
-                w.writerows(rows)
-    command = f".venv/bin/python benchmarks/start_order.py --configfile {args.configfile} --out {args.out}"
+            write_rows(store, rows)
+    write_rows(store, rows)  # also a CSV of the first version, in today's columns
+    command = ".venv/bin/python benchmarks/start_order.py"
+    command += f" --configfile {args.configfile} --setting {args.setting} --out {args.out}"
     lines = table(rows, command + " (calls: see the CSV's dates)")
     out.write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
