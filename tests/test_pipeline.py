@@ -177,16 +177,24 @@ def test_an_execution_edit_reruns_nothing(workdir):
     assert "Nothing to be done" in smk(workdir, "-n", "--configfile", "ranks.yaml").stdout
 
 
-def simulate_priorities(output: str) -> dict:
-    """``{(D_size, D_cohesion): priority}`` of the simulate jobs of a dry run (0 where the
-    job prints none)."""
+def simulate_blocks(output: str) -> dict:
+    """``{(D_size, D_cohesion): the job's text}`` of the simulate jobs of a dry run."""
     out = {}
     for block in output.split("\nrule simulate:")[1:]:
         block = block.split("\nrule ")[0]
         ds = float(block.split("D_size=")[1].split(",")[0])
         dc = float(block.split("D_cohesion=")[1].split(",")[0])
-        out[(ds, dc)] = float(block.split("priority: ")[1].split()[0]) if "priority: " in block else 0.0
+        out[(ds, dc)] = block
     return out
+
+
+def simulate_priorities(output: str) -> dict:
+    """``{(D_size, D_cohesion): priority}`` of the simulate jobs of a dry run (0 where the
+    job prints none)."""
+    return {
+        k: float(b.split("priority: ")[1].split()[0]) if "priority: " in b else 0.0
+        for k, b in simulate_blocks(output).items()
+    }
 
 
 def test_the_costliest_cases_start_first_unless_switched_off(tmp_path):
@@ -203,14 +211,13 @@ def test_the_costliest_cases_start_first_unless_switched_off(tmp_path):
 
 def simulate_ranks(output: str) -> dict:
     """``{(D_size, D_cohesion): (threads, MPI ranks)}`` of the simulate jobs of a dry run."""
-    out = {}
-    for block in output.split("\nrule simulate:")[1:]:
-        block = block.split("\nrule ")[0]
-        ds = float(block.split("D_size=")[1].split(",")[0])
-        dc = float(block.split("D_cohesion=")[1].split(",")[0])
-        threads = int(block.split("threads: ")[1].split()[0]) if "threads: " in block else 1
-        out[(ds, dc)] = (threads, int(block.split(" tasks=")[1].split(",")[0]))
-    return out
+    return {
+        k: (
+            int(b.split("threads: ")[1].split()[0]) if "threads: " in b else 1,
+            int(b.split(" tasks=")[1].split(",")[0]),
+        )
+        for k, b in simulate_blocks(output).items()
+    }
 
 
 def test_a_long_tail_runs_last_on_both_cores_unless_switched_off(tmp_path):
