@@ -43,13 +43,12 @@ def main() -> None:
     t = cases["wall_seconds"].to_numpy(float)
     rng = np.random.default_rng(1)
     arbitrary = np.array([cost.list_makespan(list(rng.permutation(t)), args.cores) for _ in range(1000)])
-    by_cost = sorted(range(len(t)), key=lambda i: (-expected[i], i))  # as cost.wide_tail orders
+    by_cost = cost.longest_first(expected)
     by_expected = cost.list_makespan(list(t[by_cost]), args.cores)
     by_measured = cost.list_makespan(sorted(t, reverse=True), args.cores)
     speedups = [cost.rank_speedup(system.n_grains, args.cores)] * len(t)
     wide = cost.wide_tail(expected, args.cores, speedups)
-    narrow = [i for i in by_cost if i not in wide]
-    wide_tail = cost.list_makespan(list(t[narrow]), args.cores) + sum(t[i] / speedups[i] for i in wide)
+    wide_tail = cost.tail_makespan(t, by_cost, wide, speedups, args.cores)
     bound = max(t.sum() / args.cores, t.max())
     head = f"{len(t)} cases from {args.cases}, {args.cores} cores"
     print(f"{head}; sum {t.sum():.0f} s, longest {t.max():.0f} s\n")

@@ -79,6 +79,25 @@ def list_makespan(costs: Sequence[float], cores: int) -> float:
     return max(free)
 
 
+def longest_first(costs: Sequence[float]) -> list[int]:
+    """Indices of ``costs``, largest first (ties by index): the rules' start order."""
+    return sorted(range(len(costs)), key=lambda i: (-costs[i], i))
+
+
+def tail_makespan(
+    times: Sequence[float],
+    order: Sequence[int],
+    wide: set[int] | frozenset[int],
+    speedups: Sequence[float],
+    cores: int,
+) -> float:
+    """Wall time when the cases not in ``wide`` run in ``order`` on ``cores`` cores (list
+    scheduling) and the ``wide`` ones after them, one at a time, each in its time over its
+    speed-up (the model of :func:`wide_tail`)."""
+    rest = list_makespan([times[i] for i in order if i not in wide], cores)
+    return rest + sum(times[i] / speedups[i] for i in wide)
+
+
 def wide_tail(
     costs: Sequence[float],
     cores: int,
@@ -121,17 +140,11 @@ def wide_tail(
         candidates = [True] * n
     if not (len(speedups) == len(candidates) == n):
         raise ValueError(f"wide_tail: {n} costs, {len(speedups)} speedups, {len(candidates)} candidates")
-    order = sorted(range(n), key=lambda i: (-costs[i], i))
     if cores < 2:
         return frozenset()
+    order = longest_first(costs)
     pool = [i for i in order if candidates[i] and speedups[i] > 1.0]
-
-    def modelled(k: int) -> float:
-        wide = set(pool[:k])
-        rest = list_makespan([costs[i] for i in order if i not in wide], cores)
-        return rest + sum(costs[i] / speedups[i] for i in wide)
-
-    times = [modelled(k) for k in range(len(pool) + 1)]
+    times = [tail_makespan(costs, order, set(pool[:k]), speedups, cores) for k in range(len(pool) + 1)]
     worth = [k for k, t in enumerate(times) if k and t < (1.0 - gain) * times[0]]
     if not worth:
         return frozenset()
