@@ -243,7 +243,9 @@ def summary(rows: list[dict]) -> str:
         "",
         "Made by `.venv/bin/python benchmarks/cost_growth.py` (`cost_growth.csv`, `cost_growth.png`; the",
         "calls that made the committed table are in its docstring): one compression per protocol,",
-        "D_size and size (seed 1, D_cohesion 0); seconds on one core.",
+        "D_size and size (seed 1, D_cohesion 0); seconds on one core. The committed main call's runs",
+        "shared the machine's two cores with other work: its seconds compare protocols within one",
+        "size (run one after the other), and their exponents carry that load's drift.",
     ]
     if imported:
         lines += [

@@ -7,7 +7,10 @@ overdamped creep of a disordered packing). Every protocol starts from the same l
 and seed; FIRE's step starts at the protocol's timestep and grows to tmax x timestep
 (2.5e-3 with tmax 2.5, below the stable 2.6e-3). FIRE stops on the largest force on any
 atom, the plate's included, so its force_tol must be tight enough for the balances
-(plate residual / load = force_tol / sites per row): force_tol 2e-3 at 50 sites per row.
+(plate residual / load = force_tol / sites per row): force_tol 2e-3, i.e. 6.7e-5 of the load at
+30 sites per row (the committed run), below balance_tol 1e-4. FIRE's force test is LAMMPS'
+``min_modify norm``: the largest per-atom force (``max``, the default) or the length of the
+global force vector (``two``, stricter by up to sqrt(atoms)); both are run.
 
     .venv/bin/python benchmarks/fire.py --size 30 --seeds 1 2 --cohesion 0.0   (docs/benchmarks/fire.csv, .md)
 
@@ -33,12 +36,13 @@ from forcechains.runner import simulate_in
 from forcechains.steps import chains, extract
 
 #: FIRE's settings: the default protocol's step, tmax x dt = 2.5e-3, a budget of 300,000
-#: iterations (ten times the default protocol's steps on these cases)
+#: iterations (about six times the default protocol's mean steps on the committed cases)
 FIRE = {"preset": "fast", "fire_tmax": 2.5, "max_steps": 300_000}
 #: name -> protocol settings (over the schema's defaults)
 PROTOCOLS: dict[str, dict | str] = {
     "default (damped, fast)": "fast",
     "FIRE 2.0": {**FIRE, "method": "fire", "force_tol": 2e-3},
+    "FIRE 2.0, two-norm force test": {**FIRE, "method": "fire", "force_tol": 2e-3, "fire_norm": "two"},
     "ABC-FIRE": {**FIRE, "method": "fire", "force_tol": 2e-3, "fire_abc": True},
     "FIRE 2.0, then damped": {**FIRE, "method": "fire_damped"},
 }

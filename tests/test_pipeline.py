@@ -347,6 +347,15 @@ def test_speed_vs_error_benchmark_runs_from_its_config(tmp_path):
     summary = pd.read_csv(wd / "results" / "benchmarks" / "speed_vs_error_summary.csv")
     assert sorted(table["protocol"].unique()) == ["fast", "reference", "reference_skin0.6", "viscous"]
     assert len(table) == 4 * 2 * 2 and (table["converged"] == 1).all()
+    # the paired values case by case: |d| = e for the signed observables, and a group's mean
+    # error is the mean over its cases on the set's seeds
+    cases = pd.read_csv(wd / "results" / "benchmarks" / "speed_vs_error_cases.csv")
+    assert len(cases) == 4 * 4 and (cases["e_N_F"] == cases["d_N_F"].abs()).all()
+    fast = table[(table.protocol == "fast") & (table.seed_set == "choose")]
+    for _, group in fast.iterrows():
+        mine = cases[(cases.protocol == "fast") & (cases.D_size == group.D_size) & (cases.seed == 1)]
+        mine = mine[mine.D_cohesion == group.D_cohesion]
+        assert group["e_y_indenter"] == pytest.approx(mine["e_y_indenter"].mean())
     assert sorted(summary["seed_set"].unique()) == ["choose", "confirm"] and len(summary) == 4 * 2
     ref = table[table.protocol == "reference"]
     assert (ref[[f"e_{m}" for m in METRICS]] == 0).all().all()

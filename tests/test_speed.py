@@ -187,6 +187,10 @@ def test_errors_and_floors_are_paired_case_by_case():
     )
     lo, hi = t_interval([0.003 * s for s in SETS["choose"]], 0.95)
     assert (row["d_N_F_lo"], row["d_N_F_hi"]) == pytest.approx((lo, hi))
+    # every observable's mean paired error has its t-interval over the group's seeds too
+    lo, hi = t_interval([ks_distance(cand[k].s, ref[k].s) for k in keys], 0.95)
+    assert (row["e_stress_ks_lo"], row["e_stress_ks_hi"]) == pytest.approx((lo, hi))
+    assert row["e_stress_ks_lo"] < row["e_stress_ks"] < row["e_stress_ks_hi"]
     assert row["d_N_F"] == pytest.approx(0.006) and row["e_N_F"] == pytest.approx(0.006)
 
 
@@ -215,6 +219,21 @@ def test_the_chosen_protocol_is_the_cheapest_accepted_and_confirmed_on_the_other
     assert (summary.loc[summary["chosen"], "confirmed"] == "confirmed").all()
     _, summary = compare(variants, "ref", "twin", {"choose": SETS["choose"]})
     assert list(summary["seed_set"].unique()) == ["choose"] and "held-out" not in speed.choice_line(summary)
+
+
+def test_with_nothing_accepted_the_choice_says_whether_the_reference_passes_its_own_rule():
+    """Nothing chosen: the sentence names no protocol; where the reference itself (zero
+    error) fails the rule against its own floor, it says the rule cannot accept anything."""
+    ref = reference_cases()
+    variants = {"ref": ref, "twin": twin_of(ref, steps=500), "bad": shifted(ref, 0.05, steps=1_000)}
+    _, summary = compare(variants, "ref", "twin", SETS)
+    assert not summary["chosen"].any()
+    own = (summary["protocol"] == "ref") & (summary["seed_set"] == "choose")
+    assert summary.loc[own, "accepted"].all()
+    line = speed.choice_line(summary, "ref")
+    assert line.startswith("No candidate") and "too little power" not in line
+    summary.loc[own, "accepted"] = False
+    assert "too little power" in speed.choice_line(summary, "ref")
 
 
 def test_speedups_over_the_reference_and_its_viscous_counterpart_per_seed_set():
@@ -323,7 +342,9 @@ def test_markdown_states_the_rule_and_has_one_row_per_protocol_and_seed_set():
     assert rows[0].startswith("| ref | choose 1 2 3 | 1.0 | 1.0 |") and "| yes |" in rows[0]
     biased = [r for r in rows if r.startswith("| biased |")]
     assert len(biased) == 2 and all("| 2 | no |" in r for r in biased)
-    assert lines[-1] == "No protocol other than the reference and its twin is accepted on seeds 1 2 3."
+    assert lines[-1] == (
+        "No candidate (a protocol other than the reference and its twin) is accepted on seeds 1 2 3."
+    )
 
 
 def test_per_group_table_shows_where_a_rejected_protocol_errs():

@@ -180,6 +180,13 @@ def _mean(values: np.ndarray) -> float:
     return float(v.mean()) if v.size else math.nan
 
 
+def _interval(values) -> tuple[float, float]:
+    """Two-sided ``CONFIDENCE`` t-interval of the mean of the finite values; NaN with fewer
+    than two."""
+    v = np.asarray(values, float)
+    return t_interval(v, CONFIDENCE) if np.isfinite(v).sum() >= 2 else (math.nan, math.nan)
+
+
 def paired_cases(variants: dict[str, dict], reference: str, twin: str) -> pd.DataFrame:
     """One row per protocol and case: convergence, cost, wall seconds, the paired distances
     ``e_<m>`` and differences ``d_<m>`` to the reference and the twin's ``f_<m>``; NaN on a
@@ -214,9 +221,11 @@ def _group_row(cases: pd.DataFrame) -> dict:
     for m in METRICS:
         row[f"e_{m}"], row[f"floor_{m}"] = _mean(cases[f"e_{m}"]), _mean(cases[f"f_{m}"])
         row[f"ratio_{m}"] = ratio(row[f"e_{m}"], row[f"floor_{m}"])
+        # the 95 % t-interval of the mean paired error (NaN with fewer than 2 seeds)
+        row[f"e_{m}_lo"], row[f"e_{m}_hi"] = _interval(cases[f"e_{m}"])
     for m in SIGNED:
         d = cases[f"d_{m}"].to_numpy(float)
-        lo, hi = t_interval(d, CONFIDENCE) if np.isfinite(d).sum() >= 2 else (math.nan, math.nan)
+        lo, hi = _interval(d)
         row |= {f"d_{m}": _mean(d), f"d_{m}_lo": lo, f"d_{m}_hi": hi}
         row[f"shifted_{m}"] = bool(lo > row[f"floor_{m}"] or hi < -row[f"floor_{m}"])
     row["worst_ratio"] = float(np.max([row[f"ratio_{m}"] for m in METRICS]))
@@ -270,7 +279,8 @@ def compare(
     Returns
     -------
     table
-        One row per seed set, protocol and group: paired means ``e_<m>``, floors, ratios,
+        One row per seed set, protocol and group: paired means ``e_<m>`` with their
+        t-interval ``e_<m>_lo``, ``e_<m>_hi`` (NaN with fewer than 2 seeds), floors, ratios,
         mean shifts ``d_<m>`` with their t-interval (NaN with fewer than 2 seeds), costs.
     summary
         One row per seed set and protocol: costs and speed-ups, worst ratios, rule (b)'s
@@ -445,7 +455,7 @@ def markdown(summary: pd.DataFrame, table: pd.DataFrame | None = None, exclude: 
         cells += [str(int(row["shifted_groups"])), "yes" if row["accepted"] else "no"]
         cells += ["yes" if row["chosen"] else "", row["confirmed"]]
         lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", choice_line(summary)]
+    lines += ["", choice_line(summary, exclude[0] if exclude else None)]
     if table is not None:
         lines += ["", "## Per group", "", group_markdown(table, exclude)]
     return "\n".join(lines).rstrip("\n") + "\n"
@@ -472,13 +482,22 @@ def group_markdown(table: pd.DataFrame, exclude: tuple[str, ...] = ()) -> str:
     return "\n".join(lines) + "\n"
 
 
-def choice_line(summary: pd.DataFrame) -> str:
-    """One sentence: the chosen protocol, its speed-up, and whether the held-out seeds confirm it."""
+def choice_line(summary: pd.DataFrame, reference: str | None = None) -> str:
+    """One sentence: the chosen protocol, its speed-up, and whether the held-out seeds confirm
+    it; with ``reference``, where nothing is chosen, also whether the reference passes the rule
+    against its own floor (if not, the rule has too little power on these cases to accept any)."""
     choose = summary[summary["seed_set"] == "choose"]
     seeds = choose["seeds"].iloc[0] if len(choose) else ""
     chosen = choose[choose["chosen"]]
     if not len(chosen):
-        return f"No protocol other than the reference and its twin is accepted on seeds {seeds}."
+        text = f"No candidate (a protocol other than the reference and its twin) is accepted on seeds {seeds}"
+        own = choose[choose["protocol"] == reference]
+        if len(own) and not own["accepted"].iloc[0]:
+            text += (
+                "; the reference itself, with zero error, is not accepted against its own floor: "
+                "on these cases the rule has too little power to accept any protocol"
+            )
+        return text + "."
     row = chosen.iloc[0]
     t = row["speedup_seconds"]
     seconds = f"{t:.1f} in seconds" if math.isfinite(t) else "seconds unknown (a run resumed)"

@@ -14,6 +14,7 @@ rule speed_vs_error:
         packings=benchmark_case_files("packing.json"),
         runs=benchmark_case_files("run.json"),
     output:
+        cases="results/benchmarks/speed_vs_error_cases.csv",
         table="results/benchmarks/speed_vs_error.csv",
         summary="results/benchmarks/speed_vs_error_summary.csv",
         markdown="results/benchmarks/speed_vs_error_summary.md",

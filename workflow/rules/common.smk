@@ -349,6 +349,7 @@ if len(VARIANTS) > 1 or "" not in VARIANTS:
     ]
     if "benchmark" in config:
         ALL_TARGETS += [
+            "results/benchmarks/speed_vs_error_cases.csv",
             "results/benchmarks/speed_vs_error.csv",
             "results/benchmarks/speed_vs_error_summary.csv",
             "results/figures/speed_vs_error.png",

@@ -9,6 +9,7 @@ p = snakemake.params
 cases = [tuple(c) for c in p.cases]
 variants = {name: speed.load_variant(d, cases) for name, d in p.variants.items()}
 table, summary = speed.compare(variants, p.reference, p.twin, p.seed_sets, p.viscous_reference)
+speed.write_csv(speed.paired_cases(variants, p.reference, p.twin), snakemake.output.cases)
 speed.write_csv(table, snakemake.output.table)
 speed.write_csv(summary, snakemake.output.summary)
 text = speed.markdown(summary, table, (p.reference, p.twin))
