@@ -16,7 +16,9 @@ to the rows already there, so that a study too long for one sitting (the paper s
 about 1.5 h per run) can be measured one order at a time (``--values``). A round's ratio is
 given only once both of its values are measured. ``--fresh`` drops the committed rows;
 ``--rounds 0`` only rewrites the table from the CSV. While one setting is measured the other
-is pinned (``PINNED``), and each run records how many of its cases ran on 2 ranks.
+is pinned (``PINNED``), and each run records how many of its cases ran on 2 ranks and how
+many converged (the pipeline's verdict; for a row measured before that column, read from its
+run directory if it is still there).
 
     .venv/bin/python benchmarks/start_order.py --rounds 2 --fresh --out docs/benchmarks/start_order.md
     .venv/bin/python benchmarks/start_order.py --configfile config/paper.yaml --values true \
@@ -50,7 +52,7 @@ SETTINGS = {
 #: what the other setting is held at while one is measured: the wide tail needs the
 #: longest-first order; the start order is measured without the wide tail
 PINNED = {"longest_first": "wide_tail: false", "wide_tail": "longest_first: true"}
-FIELDS = ("round", "setting", "value", "seconds", "steal", "other_load", "wide_cases", "date")
+FIELDS = ("round", "setting", "value", "seconds", "steal", "other_load", "wide_cases", "converged", "date")
 
 
 def other_load(j0: dict[str, int], j1: dict[str, int], own_cpu_s: float, seconds: float) -> float:
@@ -59,6 +61,26 @@ def other_load(j0: dict[str, int], j1: dict[str, int], own_cpu_s: float, seconds
     hz = os.sysconf("SC_CLK_TCK")
     busy = sum(j1[k] - j0[k] for k in ("user", "nice", "system", "irq", "softirq")) / hz
     return max(busy - own_cpu_s, 0.0) / (seconds * (os.cpu_count() or 1))
+
+
+def run_dir(configfile: Path, setting: str, value: str, round_: int) -> Path:
+    """Where one run of the sweep happens (and stays, for its results to be read)."""
+    return ROOT / "runs" / "start_order" / f"{configfile.stem}_{setting}_{value}_{round_}"
+
+
+def converged(workdir: Path) -> str:
+    """The pipeline's own verdict over a finished run's cases, "k/n" (the ``converged``
+    attribute of every case's state.nc); "" if the run's directory is gone."""
+    import xarray as xr
+
+    states = sorted(workdir.glob("results/**/cases/*/state.nc"))
+    if not states:
+        return ""
+    done = 0
+    for path in states:
+        with xr.open_dataset(path) as st:
+            done += int(st.attrs.get("converged", 0)) == 1
+    return f"{done}/{len(states)}"
 
 
 def timed_sweep(configfile: Path, setting: str, value: str, workdir: Path) -> dict:
@@ -81,6 +103,7 @@ def timed_sweep(configfile: Path, setting: str, value: str, workdir: Path) -> di
     runs = [json.loads(p.read_text()) for p in workdir.glob("results/**/run.json")]
     return {
         "wide_cases": sum(r.get("tasks", 1) > 1 for r in runs),
+        "converged": converged(workdir),
         "seconds": seconds,
         "steal": steal_fraction(j0, j1) if measured else math.nan,
         "other_load": other_load(j0, j1, own, seconds) if measured else math.nan,
@@ -102,7 +125,7 @@ def read_rows(path: Path) -> list[dict]:
             rows.append(
                 {"round": int(r["round"]), "setting": r["setting"], "value": r["value"], "date": r["date"]}
                 | {k: float(r[k]) for k in ("seconds", "steal", "other_load")}
-                | {"wide_cases": int(r["wide_cases"])}
+                | {"wide_cases": int(r["wide_cases"]), "converged": r.get("converged") or ""}
             )
     return rows
 
@@ -132,12 +155,12 @@ def table(rows: list[dict], command: str) -> list[str]:
         "in alternation; steal = the host's share of this machine's CPU time meanwhile; other load =",
         "the share of the machine's CPU time that processes other than the sweep used meanwhile.",
         "",
-        "| round | run | wall seconds | CPU steal | other load | cases on 2 ranks | date |",
-        "|---|---|---|---|---|---|---|",
+        "| round | run | wall seconds | CPU steal | other load | cases on 2 ranks | converged | date |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     lines += [
         f"| {x['round']} | {SETTINGS[x['setting']][x['value']]} | {x['seconds']:.0f} | {x['steal']:.1%}"
-        f" | {pct(x['other_load'])} | {x['wide_cases']} | {x['date']} |"
+        f" | {pct(x['other_load'])} | {x['wide_cases']} | {x['converged'] or 'not recorded'} | {x['date']} |"
         for x in rows
     ]
     lines += ["", f"| round | wall time without / with {setting} |", "|---|---|"]
@@ -178,11 +201,13 @@ def main() -> None:
     if any(x["setting"] != args.setting for x in rows):
         raise SystemExit(f"start_order: {store} holds another setting's rows; choose another --out")
     first = args.first_round or max((x["round"] for x in rows), default=0) + 1
-    stem = configfile.stem
+    for x in rows:  # a run measured before the column: its directory may still say
+        if not x["converged"]:
+            x["converged"] = converged(run_dir(configfile, x["setting"], x["value"], x["round"]))
     for r in range(first, first + args.rounds):
         names = args.values if r % 2 == 1 else args.values[::-1]
         for value in names:
-            wd = ROOT / "runs" / "start_order" / f"{stem}_{args.setting}_{value}_{r}"
+            wd = run_dir(configfile, args.setting, value, r)
             rows.append(
                 {"round": r, "setting": args.setting, "value": value}
                 | timed_sweep(configfile, args.setting, value, wd)
