@@ -200,3 +200,35 @@ def test_the_point_row_stays_pinned_in_x(tmp_path):
     assert run.done == 1 and run.indenter == "points"
     assert ds.attrs["indenter_x_drift"] == 0.0
     assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
+
+
+def test_a_bare_run_runs_every_step_of_its_budget_and_writes_no_state(tmp_path):
+    """The benchmarks' bare run (``render(checks=False)``): the same dynamics with no stop
+    or blow-up check, so it runs all max_steps steps even past the point where the checked
+    run stops converged, and writes no final dumps (equal work for every timed setting);
+    a bare run of another method is refused."""
+    import re
+
+    from forcechains.lammps_input import render
+    from forcechains.lattice import build_packing, write_data_file
+
+    case = Case(1.0, 0.5, 1)
+    checked = simulate_in(tmp_path / "checked", SMALL, physics_of(), protocol(**FAST), case)
+    assert checked.done == 1
+    budget = 2 * checked.steps
+    work = tmp_path / "bare"
+    work.mkdir()
+    packing = build_packing(SMALL, case.D_size, case.seed)
+    write_data_file(packing, work / "in.data")
+    names = dict(data_file="in.data", atoms_dump="atoms.dump", pairs_dump="pairs.dump", summary_file="s.json")
+    text = render(
+        case, packing, physics_of(), protocol(**{**FAST, "max_steps": budget}), checks=False, **names
+    )
+    (work / "in.lmp").write_text(text)
+    engine.run("in.lmp", "log.lammps", cwd=work, label="bare")
+    log = (work / "log.lammps").read_text()
+    loops = [int(n) for n in re.findall(r"Loop time of \S+ on \d+ procs for (\d+) steps", log)]
+    assert max(loops) == budget
+    assert not any((work / f).exists() for f in ("atoms.dump", "pairs.dump", "s.json"))
+    with pytest.raises(ValueError, match="method damped, not 'fire'"):
+        render(case, packing, physics_of(), protocol(**{**FAST, "method": "fire"}), checks=False, **names)
