@@ -223,7 +223,7 @@ def test_the_chosen_protocol_is_the_cheapest_accepted_and_confirmed_on_the_other
 
 def test_with_nothing_accepted_the_choice_says_whether_the_reference_passes_its_own_rule():
     """Nothing chosen: the sentence names no protocol; where the reference itself (zero
-    error) fails the rule against its own floor, it says the rule cannot accept anything."""
+    error) fails the rule against its own floor, it says that the floor's spread is why."""
     ref = reference_cases()
     variants = {"ref": ref, "twin": twin_of(ref, steps=500), "bad": shifted(ref, 0.05, steps=1_000)}
     _, summary = compare(variants, "ref", "twin", SETS)
@@ -231,9 +231,9 @@ def test_with_nothing_accepted_the_choice_says_whether_the_reference_passes_its_
     own = (summary["protocol"] == "ref") & (summary["seed_set"] == "choose")
     assert summary.loc[own, "accepted"].all()
     line = speed.choice_line(summary, "ref")
-    assert line.startswith("No candidate") and "too little power" not in line
+    assert line.startswith("No candidate") and "own spread" not in line
     summary.loc[own, "accepted"] = False
-    assert "too little power" in speed.choice_line(summary, "ref")
+    assert "own spread" in speed.choice_line(summary, "ref")
 
 
 def test_speedups_over_the_reference_and_its_viscous_counterpart_per_seed_set():

@@ -485,7 +485,7 @@ def group_markdown(table: pd.DataFrame, exclude: tuple[str, ...] = ()) -> str:
 def choice_line(summary: pd.DataFrame, reference: str | None = None) -> str:
     """One sentence: the chosen protocol, its speed-up, and whether the held-out seeds confirm
     it; with ``reference``, where nothing is chosen, also whether the reference passes the rule
-    against its own floor (if not, the rule has too little power on these cases to accept any)."""
+    against its own floor (if not, the floor's spread alone defeats rule (b) on these cases)."""
     choose = summary[summary["seed_set"] == "choose"]
     seeds = choose["seeds"].iloc[0] if len(choose) else ""
     chosen = choose[choose["chosen"]]
@@ -495,7 +495,7 @@ def choice_line(summary: pd.DataFrame, reference: str | None = None) -> str:
         if len(own) and not own["accepted"].iloc[0]:
             text += (
                 "; the reference itself, with zero error, is not accepted against its own floor: "
-                "on these cases the rule has too little power to accept any protocol"
+                "on these few cases the floor's own spread puts rule (b)'s bound above its limit"
             )
         return text + "."
     row = chosen.iloc[0]
