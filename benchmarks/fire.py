@@ -69,6 +69,9 @@ def run_one(work: Path, size: int, settings: dict | str, case: Case) -> dict:
         "converged": int(state.attrs["converged"]),  # the pipeline's own verdict
         "fmax_rel": run.fmax_rel,
         "balance_residual": max(run.wall_residual, run.indenter_residual),
+        # which balance fails: the bottom wall's (load not yet through the packing) or the plate's
+        "wall_residual": run.wall_residual,
+        "indenter_residual": run.indenter_residual,
         "N_F": result["N_F"],
         "y_indenter": run.y_indenter,
         "fire_stop": fire_stop(work / "log.lammps"),
@@ -131,11 +134,13 @@ def write_summary(rows: list[dict], args: argparse.Namespace) -> None:
         "",
         f"Made by `.venv/bin/python {command}` (`--summary-only` remakes this file from `fire.csv`):",
         f"D_size 1, D_cohesion {cohesion}, {size} x {size} discs, seeds {seeds}; means over the cases;",
-        "dN_F and dy_indenter paired against the default protocol on the same case; seconds on one",
+        "dN_F and dy_indenter paired against the default protocol on the same case; residuals:",
+        "|force - load| / load of the bottom wall and of the plate at the end; seconds on one",
         "core of a shared machine.",
         "",
-        "| protocol | converged | steps or iterations | seconds | dN_F | dy_indenter | minimiser stop |",
-        "|---|---|---|---|---|---|---|",
+        "| protocol | converged | steps or iterations | seconds | dN_F | dy_indenter "
+        "| wall / plate residual | minimiser stop |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for name in PROTOCOLS:
         sel = [r for r in rows if r["protocol"] == name]
@@ -145,6 +150,8 @@ def write_summary(rows: list[dict], args: argparse.Namespace) -> None:
             f"| {np.mean([float(r['wall_seconds']) for r in sel]):.1f} "
             f"| {np.mean([float(r['dN_F']) for r in sel]):+.4f} "
             f"| {np.mean([float(r['dy_indenter']) for r in sel]):+.2e} "
+            f"| {np.mean([float(r['wall_residual']) for r in sel]):.2g} / "
+            f"{np.mean([float(r['indenter_residual']) for r in sel]):.2g} "
             f"| {'; '.join(sorted({r['fire_stop'] for r in sel if r['fire_stop']}))} |"
         )
     text = "\n".join(lines) + "\n"
