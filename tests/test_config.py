@@ -369,6 +369,31 @@ def test_fire_step_beyond_the_stable_step_is_refused(default_config):
     validate(cfg, SCHEMA)
 
 
+def test_the_stable_step_is_that_of_the_hex_lattices_highest_mode():
+    """Velocity Verlet is stable for dt < 2 / omega_max. The hexagonal lattice with
+    nearest-neighbour springs K_rep (the contact law's repulsive stiffness) and unit masses has
+    the dynamical matrix D(q) = K sum_delta (1 - cos q.delta) delta delta^T over its six
+    neighbours; its largest eigenvalue over the Brillouin zone is 6 K / m (at the zone's M
+    points), so dt_stable = 2 / sqrt(6 K / m) = 2.58e-3 at K = 1e5: STABLE_STEP_AT_1E5
+    (2.6e-3, the bound check_fire_step applies) is that within 1 %."""
+    import numpy as np
+
+    from forcechains.config import STABLE_STEP_AT_1E5
+
+    K = 1.0e5
+    angles = np.arange(6) * np.pi / 3
+    delta = np.stack([np.cos(angles), np.sin(angles)], axis=1)  # unit bonds, spacing 1
+    outer = np.einsum("ni,nj->nij", delta, delta)
+    b1, b2 = 2 * np.pi * np.array([1.0, -1.0 / np.sqrt(3)]), 2 * np.pi * np.array([0.0, 2.0 / np.sqrt(3)])
+    u = np.arange(60) / 60  # includes the M point (u, v) = (1/2, 0)
+    q = (u[:, None, None] * b1 + u[None, :, None] * b2).reshape(-1, 2)
+    weights = 1.0 - np.cos(q @ delta.T)  # (q, neighbour)
+    D = K * np.einsum("qn,nij->qij", weights, outer)
+    omega2_max = float(np.linalg.eigvalsh(D).max())
+    assert omega2_max == pytest.approx(6 * K, rel=1e-12)
+    assert STABLE_STEP_AT_1E5 == pytest.approx(2 / np.sqrt(omega2_max), rel=0.01)
+
+
 def test_config_reference_is_generated_from_the_schema():
     """config/README.md is what `python -m forcechains.schema_doc` makes of the schema now
     (regenerate it after editing the schema), and names every key the schema allows."""

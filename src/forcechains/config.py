@@ -304,8 +304,9 @@ def variant_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
     return out
 
 
-#: The stable Verlet step of the hex lattice's highest mode at K_rep = 1e5 and unit mass
-#: (FACTS.md: 2.6e-3); it scales as sqrt(m / K_rep).
+#: The stable Verlet step of the hex lattice's highest mode at K_rep = 1e5 and unit mass:
+#: 2 / sqrt(6 K_rep / m) = 2.58e-3 (omega^2 = 6 K_rep / m at the Brillouin zone's M points,
+#: nearest-neighbour springs K_rep; tested), rounded; it scales as sqrt(m / K_rep).
 STABLE_STEP_AT_1E5 = 2.6e-3
 
 
