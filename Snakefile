@@ -5,8 +5,8 @@ from snakemake.utils import min_version
 min_version("9.0")
 
 
-# The default sweep, unless --configfile names another config: that one then replaces
-# it whole (Snakemake would otherwise merge the two, adding the default's sweeps).
+# The default sweep; a --configfile is layered on it in common.smk (it states only what it
+# changes, and names its own sweeps and seeds), so Snakemake's own merge is not used.
 if not workflow.overwrite_configfiles:
 
     configfile: "config/config.yaml"

@@ -29,8 +29,7 @@
 # speed_vs_error_summary.csv / .md (per protocol and seed set: speed-ups, acceptance, the
 # choice and its confirmation) and results/figures/speed_vs_error.png. The reference and its
 # twin at the paper's timestep 1e-4 take most of its LAMMPS time.
-system: {sites_per_row: 50, rows: 50, fraction_A: 0.5}
-physics: {K_rep: 1.0e+5, pressure: 4.0, delta_cohesion: 0.01}
+system: {sites_per_row: 50, rows: 50}
 protocol: paper
 sweeps:
   benchmark: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.01, 1.0]}

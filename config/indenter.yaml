@@ -3,9 +3,6 @@
 # 0.005 ... 1 without cohesion, 40 x 40 discs (the default size), the default protocol.
 # `snakemake --cores 2 --configfile config/indenter.yaml`, then `make docs` writes
 # docs/results/indenter.md (paired differences plate - points).
-system: {sites_per_row: 40, rows: 40, fraction_A: 0.5}
-physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
-protocol: fast
 sweeps:
   disorder: {D_size: [0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
 seeds: [1, 2, 3]

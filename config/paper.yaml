@@ -3,9 +3,7 @@
 # contact forces < 1e-2 P a with both balances within 1e-4). The paper's own protocol is
 # `protocol: paper` (dt 1e-4, Langevin at T = 0, KE < 1e-9 per particle): about 10x the steps.
 # The cohesion sweep resolves the onset (0.01) and spans the paper's range; `make paper`.
-system: {sites_per_row: 100, rows: 100, fraction_A: 0.5, indenter: plate}
-physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
-protocol: fast
+system: {sites_per_row: 100, rows: 100}
 sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
   cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.01, 0.1, 1.0]}

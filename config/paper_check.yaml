@@ -8,8 +8,7 @@
 #   .venv/bin/snakemake --cores 2 --configfile config/paper_check.yaml --directory runs/paper_check
 # writes runs/paper_check/results/benchmarks/speed_vs_error*.{csv,md}; the reference at
 # D_size 1 takes millions of steps at this size, most of the run's LAMMPS time.
-system: {sites_per_row: 100, rows: 100, fraction_A: 0.5}
-physics: {K_rep: 1.0e+5, pressure: 4.0, delta_cohesion: 0.01}
+system: {sites_per_row: 100, rows: 100}
 protocol: paper
 sweeps:
   check: {D_size: [0.1, 1.0], D_cohesion: [0.0]}

@@ -4,9 +4,6 @@
 # analysis-only readings (edge criterion, boundary rows, node stress) need no simulation: every
 # run writes them to results/claims_matrix.md. Writes results/study/robustness_claims.md (.csv).
 #   .venv/bin/snakemake --cores 2 --configfile config/robustness.yaml   (about 6 default runs)
-system: {sites_per_row: 40, rows: 40, fraction_A: 0.5, indenter: plate}
-physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
-protocol: fast
 sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
   cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.01, 0.1, 1.0]}

@@ -2,8 +2,7 @@
 # delta_cohesion, the damping time, the edge reading, and the indenter (plate or point row).
 # `snakemake --cores 2 --configfile config/sensitivity.yaml` writes results/study/sensitivity.nc
 # and results/figures/study_sensitivity.png (about 5 minutes).
-system: {sites_per_row: 30, rows: 30, fraction_A: 0.5}
-physics: {K_rep: 1.0e+5, pressure: 4.0, delta_cohesion: 0.01}
+system: {sites_per_row: 30, rows: 30}
 protocol: {timestep: 5.0e-4, damping: 1.0, ke_threshold: 1.0e-9, max_steps: 2000000, thermostat: viscous}
 sweeps:
   main: {D_size: [0.1, 1.0], D_cohesion: [0.0, 0.5]}

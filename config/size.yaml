@@ -1,8 +1,7 @@
 # Size study: how N_F's seed spread and finite-size shift depend on the number of discs
 # (issue: pick the default size from a measurement). `snakemake --cores 2 --configfile config/size.yaml`
 # writes results/study/size.nc and results/figures/study_size.png (about 10 minutes).
-system: {sites_per_row: 50, rows: 50, fraction_A: 0.5}
-physics: {K_rep: 1.0e+5, pressure: 4.0, delta_cohesion: 0.01}
+system: {sites_per_row: 50, rows: 50}
 protocol: {timestep: 5.0e-4, damping: 1.0, ke_threshold: 1.0e-9, max_steps: 2000000, thermostat: viscous}
 sweeps:
   disorder: {D_size: [0.1, 1.0], D_cohesion: [0.0]}

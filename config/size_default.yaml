@@ -2,10 +2,6 @@
 # smaller default costs in finite-size shift. `snakemake --cores 2 --configfile
 # config/size_default.yaml` (about 25 minutes), then `make docs` writes
 # docs/results/size_default.md (group means, their difference and the seed spread).
-system: {sites_per_row: 40, rows: 40, fraction_A: 0.5, indenter: plate}
-physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
-protocol: fast
-analysis: {edge_mean: magnitude}
 sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
   cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.01, 0.1, 1.0]}

@@ -4,9 +4,7 @@
 # runs both cases on both cores, one after the other, instead of one case per core. Measured by
 #   .venv/bin/python benchmarks/start_order.py --configfile config/tail.yaml --setting wide_tail \
 #       --rounds 2 --out docs/benchmarks/wide_tail.md
-system: {sites_per_row: 100, rows: 100, fraction_A: 0.5, indenter: plate}
-physics: {K_rep: 1.0e+5, pressure: 4.0, delta_cohesion: 0.01}
-protocol: fast
+system: {sites_per_row: 100, rows: 100}
 sweeps:
   tail: {D_size: [0.1, 1.0], D_cohesion: [0.0]}
 seeds: [1]

@@ -286,11 +286,11 @@ def test_benchmark_config_pairs_its_twin_with_the_paper_reference():
     Langevin drag at T = 0 written as viscous drag (the same trajectories: the pipeline's
     benchmark test checks it), its twin differs from the reference in the skin only; the
     choose and confirm seeds split the seeds."""
-    import yaml
 
-    from forcechains.config import benchmark_seed_sets, variant_configs
+    from forcechains.config import benchmark_seed_sets, layered, read_yaml, variant_configs
 
-    cfg = yaml.safe_load((pathlib.Path(SCHEMA).parents[2] / "config" / "benchmark.yaml").read_text())
+    config_dir = pathlib.Path(SCHEMA).parents[2] / "config"
+    cfg = layered(read_yaml(config_dir / "config.yaml"), read_yaml(config_dir / "benchmark.yaml"))
     v = variant_configs(validate(cfg, SCHEMA), SCHEMA)
     b = cfg["benchmark"]
     base = {k: val for k, val in copy.deepcopy(cfg).items() if k not in ("variants", "benchmark", "study")}
@@ -331,11 +331,11 @@ def test_variants_merge_validate_and_name_the_variant(default_config):
 def test_shipped_configs_are_valid():
     import yaml
 
-    from forcechains.config import variant_configs
+    from forcechains.config import layered, read_yaml, variant_configs
     from tests.conftest import ROOT
 
     for name in ("config.yaml", "paper.yaml", "size.yaml", "sensitivity.yaml"):
-        cfg = yaml.safe_load((ROOT / "config" / name).read_text())
+        cfg = layered(read_yaml(ROOT / "config" / "config.yaml"), read_yaml(ROOT / "config" / name))
         validate(cfg, SCHEMA)
         assert variant_configs(cfg, SCHEMA)
     paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
@@ -407,3 +407,66 @@ def test_config_reference_is_generated_from_the_schema():
     for section, spec in schema["properties"].items():
         for key in spec.get("properties", {}):
             assert f"| `{key}` |" in text, (section, key)
+
+
+def test_a_study_config_is_layered_on_the_default_section_by_section():
+    """config.layered: a study's nested sections override the default key by key, while its
+    protocol, sweeps, seeds and variants replace the default's whole (merging sweeps would add
+    the default's cases to the study)."""
+    from forcechains.config import layered
+
+    base = {
+        "system": {"sites_per_row": 40, "rows": 40, "indenter": "plate"},
+        "protocol": {"preset": "fast", "damping": 1.0},
+        "sweeps": {"disorder": {"D_size": [0.0, 1.0]}, "cohesion": {"D_size": [0.1]}},
+        "seeds": [1, 2, 3],
+    }
+    study = {
+        "system": {"rows": 100},
+        "protocol": {"timestep": 1e-4},
+        "sweeps": {"check": {"D_size": [1.0]}},
+        "seeds": [7],
+    }
+    out = layered(base, study)
+    assert out["system"] == {"sites_per_row": 40, "rows": 100, "indenter": "plate"}
+    assert out["protocol"] == {"timestep": 1e-4}
+    assert out["sweeps"] == {"check": {"D_size": [1.0]}}
+    assert out["seeds"] == [7]
+    assert base["system"]["rows"] == 40  # the default is not changed in place
+
+
+def _leaves(d: dict, prefix: str = "") -> dict:
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            out.update(_leaves(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = v
+    return out
+
+
+def test_shipped_study_configs_state_only_what_they_change():
+    """No study config under config/ repeats a setting of the default config with the same
+    value (outside the sections it replaces whole): the default has one home, and a study
+    layered on it (config.layered) still validates."""
+    import yaml
+
+    from forcechains.build import load
+    from forcechains.config import REPLACED_WHOLE
+
+    config_dir = pathlib.Path(SCHEMA).parents[2] / "config"
+    default = _leaves(
+        {
+            k: v
+            for k, v in yaml.safe_load((config_dir / "config.yaml").read_text()).items()
+            if k not in REPLACED_WHOLE
+        }
+    )
+    for path in sorted(config_dir.glob("*.yaml")):
+        if path.name == "config.yaml":
+            continue
+        study = yaml.safe_load(path.read_text())
+        mine = _leaves({k: v for k, v in study.items() if k not in REPLACED_WHOLE})
+        repeated = {k: v for k, v in mine.items() if k in default and default[k] == v}
+        assert repeated == {}, (path.name, repeated)
+        assert load(path)["sweeps"] == study["sweeps"]

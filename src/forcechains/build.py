@@ -12,8 +12,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import yaml
-
 from . import config as fcc
 from . import cost
 from .params import Case, Physics, System
@@ -39,20 +37,15 @@ def validated(config: dict) -> dict:
 
 
 def load(path: str | Path) -> dict:
-    """The validated config of a YAML file."""
-    return validated(yaml.safe_load(Path(path).read_text()))
+    """The validated config of a YAML file, layered on the default config as the workflow
+    layers a ``--configfile`` (``config.layered``)."""
+    return validated(fcc.layered(fcc.read_yaml(DEFAULT_CONFIG), fcc.read_yaml(path)))
 
 
 def default_config(**sections: dict | str) -> dict:
-    """The default sweep's config (``config/config.yaml``) with overrides, validated.
-    ``system``, ``physics``, ``analysis``, ``execution`` are merged key by key; ``protocol``
-    replaces the protocol whole (settings, a preset's name, or ``{preset: name, ...}``),
-    the schema filling what it leaves out. For tests, benchmarks and scripts."""
-    base = yaml.safe_load(DEFAULT_CONFIG.read_text())
-    if "protocol" in sections:
-        base["protocol"] = sections.pop("protocol")
-    fcc.expand_preset(base)
-    return validated(fcc.deep_merge(base, sections))
+    """The default sweep's config (``config/config.yaml``) with overrides layered on it as a
+    study config is (``config.layered``), validated. For tests, benchmarks and scripts."""
+    return validated(fcc.layered(fcc.read_yaml(DEFAULT_CONFIG), sections))
 
 
 def system_of(sites_per_row: int, rows: int, **settings) -> System:

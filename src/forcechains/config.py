@@ -227,6 +227,26 @@ def deep_merge(base: dict, overrides: dict) -> dict:
     return out
 
 
+#: Keys a study config replaces whole when layered on the default config: a study names the
+#: sweeps, seeds and variants it runs (merging them would add the default's), and a protocol
+#: is one preset or one set of settings (``{preset: fast, damping: 3}`` to change one).
+REPLACED_WHOLE = ("protocol", "sweeps", "seeds", "variants")
+
+
+def read_yaml(path: str | Path) -> dict:
+    """The mapping of a YAML config file (empty for an empty file)."""
+    return yaml.safe_load(Path(path).read_text()) or {}
+
+
+def layered(base: dict, study: dict) -> dict:
+    """A study config on top of the default one: ``study``'s keys override ``base``'s, nested
+    sections (system, physics, analysis, ...) key by key, the keys of REPLACED_WHOLE whole.
+    A study config then states only what it changes."""
+    out = deep_merge(base, {k: v for k, v in study.items() if k not in REPLACED_WHOLE})
+    out.update({k: json.loads(json.dumps(study[k])) for k in REPLACED_WHOLE if k in study})
+    return out
+
+
 def benchmark_seed_sets(config: dict) -> dict[str, list[int]]:
     """The seed sets of a benchmark config: ``{"choose": [...], "confirm": [...]}``.
 

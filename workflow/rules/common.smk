@@ -10,6 +10,14 @@ from forcechains.provenance import code_fingerprint
 # Validate before any job is scheduled: a bad config stops here with one message.
 SCHEMA = workflow.source_path("../schemas/config.schema.yaml")
 try:
+    # A study config (--configfile) states only what it changes: it is layered on the
+    # default config (forcechains.config.layered), which the Snakefile then did not load.
+    if workflow.overwrite_configfiles:
+        _study = fcc.layered(
+            fcc.read_yaml(workflow.source_path("../../config/config.yaml")), config
+        )
+        config.clear()
+        config.update(_study)
     fcc.validate(config, SCHEMA)
     VARIANTS = fcc.variant_configs(config, SCHEMA)
 except fcc.ConfigError as err:
