@@ -7,6 +7,7 @@ dependencies:
   - xarray=2026.9
   - netcdf4=1.7
   - networkx=3.6
+  - scipy=1.17
   - seaborn=0.13.2
   - matplotlib=3.11
   - jinja2=3.1
