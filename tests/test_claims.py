@@ -1,10 +1,14 @@
 """Claims checker: verdicts follow the numbers, both ways, with the seed spread."""
 
+import math
+
 import numpy as np
 import pytest
 import xarray as xr
+from scipy import stats
 
-from forcechains.claims import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, check, to_markdown
+from forcechains.claims import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, _Sweep, check, to_markdown
+from forcechains.stats import paired
 
 
 def dataset(nf_dis, nf_coh, tension, psi6, noise=0.005, seeds=(1, 2, 3)):
@@ -115,12 +119,105 @@ def test_one_seed_gives_no_comparative_verdict():
 
 
 def test_constant_needs_equivalence_not_just_no_difference():
-    """A plateau whose points differ by 0.03 > margin 0.02 with small noise does not hold;
-    with a margin of 0.05 declared it holds."""
+    """A plateau point 0.06 above the others (0.04 beyond the margin 0.02, seed noise 0.005)
+    does not hold; 0.03 above (significant, but not significantly outside ±0.02 with 3 seeds)
+    is not resolved; with a margin of 0.08 declared the first holds."""
+    far, near = dict(PAPER), dict(PAPER)
+    far["nf_dis"] = {**PAPER["nf_dis"], 0.05: 0.46}
+    near["nf_dis"] = {**PAPER["nf_dis"], 0.05: 0.43}
+    assert verdicts(dataset(**far))["plateau"] == FAILS
+    assert verdicts(dataset(**near))["plateau"] == UNRESOLVED
+    assert {c.name: c.verdict for c in check(dataset(**far), margin=0.08)}["plateau"] == HOLDS
+
+
+def hand_built(mean, se, n=5):
+    """Paired differences with exactly this mean and standard error (n seeds, evenly spread)."""
+    z = np.arange(n) - (n - 1) / 2
+    return paired(mean + se * math.sqrt(n) * z / z.std(ddof=1), np.zeros(n))
+
+
+def plateau_verdict(d, m=6):
+    """The equivalence verdict at alpha 0.05 and margin 0.02 as one of m pairs."""
+    return _Sweep(xr.Dataset(coords={"seed": np.arange(d.n)}), 0.05, 0.02).equivalence(d, m)
+
+
+def test_a_difference_just_beyond_the_margin_follows_the_one_sided_test():
+    """-0.026 ± 0.0015 (n = 5) against ±0.02 as one of 6 pairs: the verdict is the one-sided
+    test of mean < -0.02, t = -4 with 4 degrees of freedom, p = 0.0081 < alpha/6 = 0.0083:
+    does not hold. Its equivalence bound is 0.026 + t(0.95, 4) 0.0015 = 0.0292."""
+    d = hand_built(-0.026, 0.0015)
+    assert (d.n, d.mean, d.se) == (5, pytest.approx(-0.026), pytest.approx(0.0015))
+    p = d.p_outside(0.02)
+    assert p == pytest.approx(stats.t.cdf(-4.0, 4)) and p == pytest.approx(0.00807, abs=1e-5)
+    assert p < 0.05 / 6
+    assert plateau_verdict(d) == FAILS
+    assert d.equivalence_bound(0.05) == pytest.approx(0.026 + 2.131847 * 0.0015, rel=1e-6)
+
+
+def test_a_significant_difference_inside_the_margin_is_not_a_failure():
+    """-0.019 ± 0.0015 (n = 5): significantly below 0 (p = 1.1e-4, below the alpha/12 of a
+    two-sided test against 0, which said "does not hold" before) but inside ±0.02, and TOST
+    does not confirm it (p = 0.27 from below): not resolved."""
+    d = hand_built(-0.019, 0.0015)
+    assert d.p_less() == pytest.approx(1.1e-4, abs=1e-5) and d.p_less() < 0.05 / 12
+    assert d.p_equivalent(0.02) == pytest.approx(stats.t.sf(1 / 1.5, 4)) and d.p_equivalent(0.02) > 0.05
+    assert d.p_outside(0.02) > 0.05 / 6
+    assert plateau_verdict(d) == UNRESOLVED
+
+
+def test_a_difference_well_outside_the_margin_does_not_hold_and_one_inside_holds():
+    """-0.045 ± 0.002 (n = 5): the one-sided test of mean < -0.02 gives p far below
+    alpha/6: does not hold. -0.005 ± 0.0015 passes TOST at alpha: holds; +0.045 ± 0.002
+    fails from above as -0.045 does from below."""
+    d = hand_built(-0.045, 0.002)
+    assert d.p_outside(0.02) == pytest.approx(stats.t.cdf(-12.5, 4)) and d.p_outside(0.02) < 1e-3
+    assert plateau_verdict(d) == FAILS
+    assert plateau_verdict(hand_built(0.045, 0.002)) == FAILS
+    assert plateau_verdict(hand_built(-0.005, 0.0015)) == HOLDS
+
+
+def test_the_plateau_row_reports_its_equivalence_bound():
+    """The plateau's bound is the largest over its pairs of |mean| + t(0.95, n-1) se, rounded
+    up to the next 0.001; the table shows "constant within ±bound: holds", and declaring
+    the bound as the margin makes the claim hold."""
+    from forcechains.claims import shown
+
     shifted = dict(PAPER)
     shifted["nf_dis"] = {**PAPER["nf_dis"], 0.05: 0.43}
-    assert verdicts(dataset(**shifted))["plateau"] == FAILS
-    assert {c.name: c.verdict for c in check(dataset(**shifted), margin=0.05)}["plateau"] == HOLDS
+    ds = dataset(**shifted)
+    (c,) = [c for c in check(ds) if c.name == "plateau"]
+    sizes = [0.005, 0.05, 0.1]
+    nf = {s: ds["N_F"].sel(D_size=s, D_cohesion=0.0).values for s in sizes}
+    largest = max(
+        paired(nf[b], nf[a]).equivalence_bound(0.05) for k, a in enumerate(sizes) for b in sizes[k + 1 :]
+    )
+    assert largest < c.bound <= largest + 0.001
+    assert f"equivalence bound ±{c.bound:.3f}" in c.numbers
+    assert f"constant within ±{c.bound:.3f}: holds" in shown(c)
+    assert f"constant within ±{c.bound:.3f}: holds" in to_markdown(check(ds), ds)
+    assert {c.name: c.verdict for c in check(ds, margin=c.bound)}["plateau"] == HOLDS
+
+
+def test_the_default_margin_says_where_it_comes_from():
+    """The default margin is the schema's default of analysis.claim_margin; the schema's
+    description and the claims header name its source, the default protocol's N_F error,
+    and the quoted range 0.0015-0.023 is that of the committed benchmark file."""
+    import pandas as pd
+    import yaml
+
+    from forcechains.claims import DEFAULT_MARGIN, MARGIN_SOURCE, header
+    from tests.conftest import ROOT, SCHEMA
+
+    spec = yaml.safe_load(SCHEMA.read_text())["properties"]["analysis"]["properties"]["claim_margin"]
+    assert spec["default"] == DEFAULT_MARGIN
+    source = "docs/benchmarks/speed_vs_error/speed_vs_error.csv"
+    assert source in spec["description"] and source in MARGIN_SOURCE
+    table = pd.read_csv(ROOT / source)
+    e = table.loc[table["protocol"] == "fast", "e_N_F"]
+    assert len(e) == 18
+    assert f"{e.min():.2g}-{e.max():.2g}" == "0.0015-0.023"
+    assert "0.0015-0.023" in MARGIN_SOURCE and "0.0015-0.023" in spec["description"]
+    assert MARGIN_SOURCE in " ".join(header(dataset(**PAPER), 0.05, DEFAULT_MARGIN))
 
 
 def test_missing_cases_are_unchecked_and_markdown_lists_all():

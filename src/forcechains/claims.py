@@ -5,13 +5,25 @@ Rules (also written in the table's header):
   D_size and the same packing at every D_cohesion. Only converged cases enter.
 - "rises" / "decreases": a one-sided paired t-test at level ``alpha`` on the seed
   differences. It **holds** when significant; **does not hold** when the opposite direction
-  is significant or the two are equivalent within ``margin``; otherwise **not resolved**.
-- "constant": an equivalence test (two one-sided tests, TOST) against ``margin``, declared
-  in the config before the run (``analysis.claim_margin``). It holds when every pair is
-  equivalent, does not hold when a pair differs significantly, else not resolved.
+  is significant or the two are equivalent within ``margin`` (TOST: any change is smaller
+  than the margin, so not the paper's rise or fall); otherwise **not resolved**. A
+  significant change smaller than the margin still holds (the direction is tested first).
+- "constant within ±margin": an equivalence test against ``margin``, declared in the config
+  before the run (``analysis.claim_margin``). It **holds** when every pair passes TOST (two
+  one-sided tests, each at ``alpha``); **does not hold** only when a pair lies significantly
+  *outside* ±margin (the one-sided test of mean < -margin or of mean > +margin); otherwise
+  **not resolved**: a significant difference inside the margin is not a failure. The row
+  also gives the **equivalence bound**, the smallest margin the data establish at ``alpha``:
+  per pair |mean| + t(1 - alpha, n - 1) se (TOST passes for any margin above it), the
+  largest over the pairs, rounded up to the next 0.001: "constant within ±bound" holds.
+- The default margin 0.02 (``DEFAULT_MARGIN``) is the N_F error of the default protocol: at
+  50 x 50 ``fast`` differs from the paper's protocol by 0.0015-0.023 in mean absolute N_F
+  difference per group (``MARGIN_SOURCE``), so N_F differences below about 0.02 are within
+  the protocol's error.
 - A claim "at every D_size" or "for every pair" holds only if each of its tests does
   (an intersection-union test: level alpha without correction); "does not hold" from any one
-  of m tests uses alpha / m (Bonferroni). Each row says how many tests it makes.
+  of m tests uses alpha / m (Bonferroni) for each of its one-sided tests. Each row says how
+  many tests it makes.
 - With one seed no comparative verdict is given: **not testable (1 seed)**.
 - Order thresholds come from references the code computes, not from the run: |psi_6| = 1 of
   the perfect lattice and |psi_6| of uniform random points (a Poisson gas, ~0.37).
@@ -38,6 +50,15 @@ HOLDS, FAILS, UNRESOLVED, UNCHECKED, MEASURED = (
 )
 ONE_SEED = "not testable (1 seed)"
 
+#: The default equivalence margin in N_F (``analysis.claim_margin``) and where it comes from.
+DEFAULT_MARGIN = 0.02
+MARGIN_SOURCE = (
+    "the default protocol's N_F error: at 50 x 50 `fast` differs from the paper's protocol by "
+    "0.0015-0.023 in mean absolute N_F difference per group (D_size 0.05, 0.1, 1 x D_cohesion 0, "
+    "0.01, 1; seeds 1-3 and 4-6; `docs/benchmarks/speed_vs_error/speed_vs_error.csv`, column "
+    "e_N_F), so N_F differences below about 0.02 are within the protocol's error"
+)
+
 #: Fractions of the way from the random reference to the lattice (|psi_6| = 1).
 ORDERED_FRACTION, DISORDERED_FRACTION = 0.9, 0.5
 
@@ -51,6 +72,8 @@ class Claim:
     tests: int = 0
     #: smallest seed count that would resolve the claim's weakest test (None: not estimable)
     seeds_needed: int | None = None
+    #: "constant" claims: the smallest margin the data establish at alpha, rounded up
+    bound: float | None = None
 
 
 @cache
@@ -101,11 +124,13 @@ class _Sweep:
         return UNRESOLVED
 
     def equivalence(self, d: Paired, m: int = 1) -> str:
+        """Verdict of "a - b within ±margin": TOST at alpha holds; a one-sided test at
+        alpha / m placing the difference below -margin or above +margin does not hold."""
         if d.n < 2:
             return ONE_SEED if self.n_seeds == 1 else UNRESOLVED
         if d.p_equivalent(self.margin) < self.alpha:
             return HOLDS
-        if min(d.p_greater(), d.p_less()) < self.alpha / (2 * m):
+        if d.p_outside(self.margin) < self.alpha / m:
             return FAILS
         return UNRESOLVED
 
@@ -132,7 +157,15 @@ def _needed(ds: list[Paired], alpha: float) -> int | None:
     return None if not counts or None in counts else max(counts)
 
 
-def check(ds: xr.Dataset, alpha: float = 0.05, margin: float = 0.02) -> list[Claim]:
+def _bound(bounds: list[float]) -> float | None:
+    """The claim's equivalence bound: the largest of its pairs', rounded up to the next 0.001
+    (so TOST passes at it); None if a pair has fewer than two seeds."""
+    if not bounds or not all(math.isfinite(b) for b in bounds):
+        return None
+    return (math.floor(max(bounds) * 1000) + 1) / 1000
+
+
+def check(ds: xr.Dataset, alpha: float = 0.05, margin: float = DEFAULT_MARGIN) -> list[Claim]:
     """All claims, in the paper's order, under the rules of the module docstring."""
     sw = _Sweep(ds, alpha, margin)
     out: list[Claim] = []
@@ -192,15 +225,26 @@ def check(ds: xr.Dataset, alpha: float = 0.05, margin: float = 0.02) -> list[Cla
         diffs = {(a, b): paired(nf(b), nf(a)) for a, b in pairs}
         verdicts = [sw.equivalence(d, len(pairs)) for d in diffs.values()]
         worst = max(diffs.items(), key=lambda kv: abs(kv[1].mean))
+        outside = min(diffs.items(), key=lambda kv: kv[1].p_outside(margin))
+        bound = _bound([d.equivalence_bound(alpha) for d in diffs.values()])
         means = ", ".join(f"{x:g}: {sw.mean('N_F', D_size=x, D_cohesion=0.0):.3f}" for x in plateau)
+        numbers = (
+            f"means {means}; largest pair difference {worst[0][1]:g} - {worst[0][0]:g} = {_fmt(worst[1])}"
+        )
+        if bound is not None:
+            numbers += (
+                f"; smallest p of a pair outside ±{margin:g}: {outside[1].p_outside(margin):.2g} "
+                f"({outside[0][1]:g} - {outside[0][0]:g}; alpha/{len(pairs)} = {alpha / len(pairs):.2g}); "
+                f"equivalence bound ±{bound:.3f} (largest over pairs of |mean| + t({1 - alpha:g}, n-1) se)"
+            )
         out.append(
             Claim(
                 "plateau",
                 f"N_F constant for 0 < D_size <= 0.1 (within ±{margin:g})",
                 _combine(verdicts),
-                f"means {means}; largest pair difference "
-                f"{worst[0][1]:g} - {worst[0][0]:g} = {_fmt(worst[1])}",
+                numbers,
                 len(pairs),
+                bound=bound,
             )
         )
     else:
@@ -308,10 +352,17 @@ def header(ds: xr.Dataset, alpha: float, margin: float) -> list[str]:
         + (f"{n_bad} case(s) did not converge and are left out. " if n_bad else "All cases converged. ")
         + f"Rules: differences are paired by seed; 'decreases'/'rises' is a one-sided paired t-test at "
         f"alpha = {alpha:g} (holds if significant; does not hold if the opposite is significant or the two "
-        f"are equivalent within the margin; else not resolved); 'constant' is an equivalence test (TOST) "
-        f"against the declared margin ±{margin:g} in N_F; a claim over several D_size or pairs holds only if "
-        "every test does (intersection-union, no correction needed), its 'does not hold' from any of m tests "
-        "uses alpha/m; one seed gives no comparative verdict. Order thresholds come from |psi_6| of a "
+        f"are equivalent within the margin, i.e. any change is smaller than it; else not resolved); "
+        f"'constant' is an equivalence test against the declared margin ±{margin:g} in N_F: it holds if "
+        "every pair passes TOST (two one-sided tests at alpha), does not hold only if a pair lies "
+        "significantly outside the margin (one-sided test of mean < -margin or > +margin), else not "
+        "resolved (a significant difference inside the margin is no failure); its row also gives the "
+        "equivalence bound, the smallest margin the data establish at alpha (per pair |mean| + "
+        f"t({1 - alpha:g}, n-1) se, the largest over pairs, rounded up). The margin is "
+        f"`analysis.claim_margin`, declared before the run; its default {DEFAULT_MARGIN:g} is "
+        f"{MARGIN_SOURCE}. A claim over several D_size or pairs holds only if every test does "
+        "(intersection-union, no correction needed), its 'does not hold' from any of m tests uses "
+        "alpha/m; one seed gives no comparative verdict. Order thresholds come from |psi_6| of a "
         "random point set and of the lattice, not from the run. Differences: mean ± standard error "
         "over seeds. 'seeds to resolve': the smallest seed count at which the measured mean difference "
         "(in its own direction), with the measured spread, would pass the one-sided test.",
@@ -321,14 +372,23 @@ def header(ds: xr.Dataset, alpha: float, margin: float) -> list[str]:
     ]
 
 
-def to_markdown(claims: list[Claim], ds: xr.Dataset, alpha: float = 0.05, margin: float = 0.02) -> str:
+def shown(c: Claim) -> str:
+    """The statement as the table shows it: a "constant" claim with its equivalence bound."""
+    if c.bound is None:
+        return c.statement
+    return f"{c.statement}; constant within ±{c.bound:.3f}: holds (the bound the data establish)"
+
+
+def to_markdown(
+    claims: list[Claim], ds: xr.Dataset, alpha: float = 0.05, margin: float = DEFAULT_MARGIN
+) -> str:
     lines = header(ds, alpha, margin)
 
     def cell(text: str) -> str:
         return text.replace("|", "\\|")
 
     lines += [
-        f"| {cell(c.statement)} | **{c.verdict}** | {c.tests or '—'} | {cell(c.numbers)} "
+        f"| {cell(shown(c))} | **{c.verdict}** | {c.tests or '—'} | {cell(c.numbers)} "
         f"| {c.seeds_needed or '—'} |"
         for c in claims
     ]

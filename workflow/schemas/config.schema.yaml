@@ -102,7 +102,7 @@ properties:
       claim_alpha: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.05,
                     description: "level of the claims' one-sided and equivalence tests (results/claims.md)"}
       claim_margin: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.02,
-                     description: "equivalence margin in N_F: 'N_F constant' means every pair within it (declared before the run)"}
+                     description: "equivalence margin in N_F, declared before the run: 'N_F constant' holds when every pair of plateau points is shown within it (TOST), does not hold when one lies significantly outside it. Default 0.02: the default protocol's N_F error, `fast` against the paper's protocol at 50 x 50 differing by 0.0015-0.023 in mean absolute N_F difference per group (docs/benchmarks/speed_vs_error/speed_vs_error.csv, column e_N_F)"}
   sweeps:
     description: "named grids of (D_size, D_cohesion); D_size in [0, 1] (paper eq. 2.2), D_cohesion = K_att / K_rep in [0, 1]"
     type: object
