@@ -68,3 +68,11 @@ def test_t_interval_covers_the_mean_with_the_t_quantile():
     assert (lo + hi) / 2 == pytest.approx(2.0)
     assert (hi - lo) / 2 == pytest.approx(4.302653 / math.sqrt(3), rel=1e-6)
     assert t_interval([5.0]) == (5.0, 5.0)
+
+
+def test_differences_equal_up_to_round_off_are_exact():
+    """0.1 - 0.25 in three seeds, one of them a last bit off: sd 0 and exact one-sided p
+    (0 for the true direction, 1 for the other), no t-test on round-off."""
+    d = paired(np.array([0.1, 0.1, np.nextafter(0.1, 1.0)]), np.full(3, 0.25))
+    assert np.ptp(d.values) > 0
+    assert d.sd == 0.0 and d.p_less() == 0.0 and d.p_greater() == 1.0

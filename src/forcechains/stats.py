@@ -83,10 +83,13 @@ class Paired:
 
 
 def paired(a: np.ndarray, b: np.ndarray) -> Paired:
-    """The paired differences a - b (same seeds; NaN where either is missing)."""
+    """The paired differences a - b (same seeds; NaN where either is missing). Differences
+    equal up to round-off (spread below 1e-12 of their size) are identical: sd 0, exact tests."""
     d = np.asarray(a, float) - np.asarray(b, float)
     d = d[np.isfinite(d)]
     sd = float(d.std(ddof=1)) if d.size > 1 else math.nan
+    if d.size > 1 and np.ptp(d) <= 1e-12 * np.abs(d).max():
+        sd = 0.0
     return Paired(d, float(d.mean()) if d.size else math.nan, sd, int(d.size))
 
 
