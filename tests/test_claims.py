@@ -246,3 +246,18 @@ def test_figures_mark_unconverged_and_failed_cases():
     assert "not converged (excluded)" in labels and "failed: no result (see dataset)" in labels
     failed = ax.collections[labels.index("failed: no result (see dataset)")]
     assert failed.get_offsets().tolist() == [[1.0, 0.0]]
+
+
+def test_a_claim_over_every_d_size_fails_only_at_alpha_over_m():
+    """N_F rising with D_cohesion at D_size 0.1 by +0.035 ± 0.01 (3 seeds, one-sided p = 0.036)
+    and falling clearly at D_size 1: the rise is significant at alpha = 0.05 but not at
+    alpha/2 = 0.025 for the claim's 2 tests, so "N_F decreases with D_cohesion" is not
+    resolved, not "does not hold"."""
+    ds = dataset(**PAPER, noise=0.0)
+    d = hand_built(0.035, 0.01, n=3)
+    ds["N_F"].loc[dict(D_size=0.1, D_cohesion=1.0)] = 0.4 + d.values
+    assert d.p_greater() == pytest.approx(stats.t.sf(3.5, 2)) and 0.025 < d.p_greater() < 0.05
+    (c,) = [c for c in check(ds) if c.name == "cohesion"]
+    assert (c.tests, c.verdict) == (2, UNRESOLVED)
+    assert "D_size 0.1 (0 -> 1): +0.035 ± 0.010 (n=3) not resolved" in c.numbers
+    assert "D_size 1 (0 -> 1): -0.150 ± 0.000 (n=3) holds" in c.numbers

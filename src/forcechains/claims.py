@@ -277,7 +277,7 @@ def check(ds: xr.Dataset, alpha: float = 0.05, margin: float = DEFAULT_MARGIN) -
         ("N_F", "cohesion", "N_F decreases with D_cohesion", -1),
         ("fraction_tension", "tension", "more grains in tension (s < 0) as D_cohesion grows", +1),
     ):
-        rows, verdicts, tests = [], [], []
+        spans, tests = [], []
         for dsz in [float(v) for v in ds["D_size"].values]:
             pts = [c for c in coh if np.isfinite(sw.mean(var, D_size=dsz, D_cohesion=c))]
             if len(pts) < 2:
@@ -285,9 +285,14 @@ def check(ds: xr.Dataset, alpha: float = 0.05, margin: float = DEFAULT_MARGIN) -
             d = paired(
                 sw.seeds(var, D_size=dsz, D_cohesion=pts[-1]), sw.seeds(var, D_size=dsz, D_cohesion=pts[0])
             )
+            spans.append((dsz, pts[0], pts[-1]))
             tests.append(d)
-            verdicts.append(sw.direction(d, sign))
-            rows.append(f"D_size {dsz:g} ({pts[0]:g} -> {pts[-1]:g}): {_fmt(d)} {verdicts[-1]}")
+        # "does not hold" from any of the m D_size uses alpha / m (module docstring)
+        verdicts = [sw.direction(d, sign, len(tests)) for d in tests]
+        rows = [
+            f"D_size {dsz:g} ({c0:g} -> {c1:g}): {_fmt(d)} {v}"
+            for (dsz, c0, c1), d, v in zip(spans, tests, verdicts, strict=True)
+        ]
         if verdicts:
             out.append(
                 Claim(
