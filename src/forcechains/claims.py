@@ -112,7 +112,11 @@ class _Sweep:
         return float(np.nanmean(v)) if np.isfinite(v).any() else math.nan
 
     def direction(self, d: Paired, sign: int, m: int = 1) -> str:
-        """Verdict of "a - b has sign ``sign``" from the paired differences ``d``."""
+        """Verdict of "a - b has sign ``sign``" from the paired differences ``d``, as one of
+        ``m`` tests: holds when significant at alpha (tested first, so a significant change
+        smaller than the margin holds); does not hold when the opposite sign is significant,
+        or TOST shows the change within ±margin (smaller than the protocol's error: not the
+        paper's rise or fall), each at alpha / m; else not resolved."""
         if d.n < 2:
             return ONE_SEED if self.n_seeds == 1 else UNRESOLVED
         p_claim = d.p_greater() if sign > 0 else d.p_less()
