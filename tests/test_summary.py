@@ -74,3 +74,24 @@ def test_robustness_summary_pairs_every_variant_with_the_model(tmp_path):
     assert paired.loc["delta_0.02", "N_F_variant"] == pytest.approx(0.39667, abs=1e-5)
     assert (out / "claims.md").read_text() == "x" and (out / "figures" / "study_robustness.png").exists()
     assert "| damping_3 | 3 | 2 |" in (out / "robustness.md").read_text()
+
+
+def test_recheck_decides_the_claims_from_a_cases_table_and_names_what_it_lacks(tmp_path):
+    """summary.recheck: the claims from a per-case table alone (no states); a claim whose
+    quantity the table lacks (fraction_tension) is 'not checked' with the reason, and the
+    N_F claims follow the rules (a rise of 0.4 in every seed holds)."""
+    import pandas as pd
+
+    from forcechains.summary import recheck
+
+    rows = [
+        {"D_size": s, "D_cohesion": 0.0, "seed": k, "N_F": 0.0 if s == 0 else 0.4 + 0.001 * k, "converged": 1}
+        for s in (0.0, 0.005)
+        for k in (1, 2, 3)
+    ]
+    pd.DataFrame(rows).to_csv(tmp_path / "cases.csv", index=False)
+    recheck(tmp_path / "cases.csv", tmp_path / "claims.md", alpha=0.05, margin=0.02)
+    text = (tmp_path / "claims.md").read_text()
+    assert "| **not checked** | — | no fraction_tension in the dataset |" in text
+    assert "sharp rise of N_F at small D_size (0 -> 0.005, to at least half the peak) | **holds**" in text
+    assert "All cases converged." in text

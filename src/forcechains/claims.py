@@ -281,6 +281,9 @@ def check(ds: xr.Dataset, alpha: float = 0.05, margin: float = DEFAULT_MARGIN) -
         ("N_F", "cohesion", "N_F decreases with D_cohesion", -1),
         ("fraction_tension", "tension", "more grains in tension (s < 0) as D_cohesion grows", +1),
     ):
+        if var not in ds:
+            out.append(Claim(name, statement, UNCHECKED, f"no {var} in the dataset"))
+            continue
         spans, tests = [], []
         for dsz in [float(v) for v in ds["D_size"].values]:
             pts = [c for c in coh if np.isfinite(sw.mean(var, D_size=dsz, D_cohesion=c))]

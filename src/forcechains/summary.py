@@ -13,6 +13,7 @@ import pandas as pd
 import xarray as xr
 
 from .atomic import write_text_atomic
+from .claims import DEFAULT_MARGIN, check, to_markdown
 from .matrix import nf_under
 from .state import open_state
 
@@ -384,6 +385,21 @@ def whole_matrix(model: Path, study: xr.Dataset, base: str, out_stem: Path) -> p
     return table
 
 
+def recheck(cases_csv: Path, out: Path, alpha: float, margin: float) -> None:
+    """The claims under the current rules from a committed per-case table (``*_cases.csv``):
+    what a rule change does to a run's verdicts without its states. Claims that need a
+    quantity the table lacks (fraction_tension) say so."""
+    cases = pd.read_csv(cases_csv)
+    keep = [c for c in ("N_F", "converged", "psi6", "fraction_tension") if c in cases]
+    ds = cases.set_index(["D_size", "D_cohesion", "seed"])[keep].to_xarray()
+    text = to_markdown(check(ds, alpha, margin), ds, alpha, margin)
+    preface = (
+        f"Recomputed by `python -m forcechains.summary recheck` from `{cases_csv.name}` (per-case N_F, "
+        "psi6, convergence) under the claim rules of the current code. Do not edit.\n\n"
+    )
+    _write(out, preface + text)
+
+
 #: Subcommands: help and their path options with defaults.
 COMMANDS = {
     "default": (
@@ -397,6 +413,10 @@ COMMANDS = {
             "time": "docs/results/paper/paper_run_time.json",
             "out": "docs/results/paper",
         },
+    ),
+    "recheck": (
+        "the paper study's claims under the current rules, from its committed per-case table",
+        {"cases": "docs/results/paper/paper_run_cases.csv", "out": "docs/results/paper/claims_recheck.md"},
     ),
     "indenter": (
         "the plate against the point row",
@@ -431,6 +451,8 @@ def main(argv: list[str] | None = None) -> None:
     args = ap.parse_args(argv)
     if args.what in ("default", "paper"):
         default_run(args.results, args.out, args.time, stem=f"{args.what}_run")
+    elif args.what == "recheck":
+        recheck(args.cases, args.out, alpha=0.05, margin=DEFAULT_MARGIN)
     elif args.what == "indenter":
         indenter_study(args.study, args.out)
     elif args.what == "robustness":
