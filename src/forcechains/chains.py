@@ -15,6 +15,29 @@
 
 N_F = nodes left / number of grains.
 
+Node threshold (``node_threshold``; analysis-only readings, docs/model.md):
+
+- ``mean`` (default, the paper): s_i > 1, with the tie margin below;
+- ``percentile60`` (the authors' 2021 prototype, ``graph_analysis.py``): grains whose
+  compressive stress is at or above its 60th percentile (``np.percentile``, linear), a tie
+  within the margin counting as at. The prototype reads -sigma >= P60(-sigma) with LAMMPS'
+  sign; here the percentile is taken of s = sigma / mean sigma, which is compression
+  positive whatever the sign convention as long as the mean stress is compressive (a loaded
+  packing), and gives the same set: about 40 % of the grains (more with ties). The prototype
+  judged the per-atom virial S_yy (LAMMPS' ``stress/atom``, its dump column ``c_3[2]``), not
+  S_yy / (pi R^2): the caller chooses the stress (``matrix``: ``stress = virial``).
+
+The prototype's other choices are existing options: its component cut (components of
+<= 25 nodes removed) is ``min_size = 26``; its notebook's (<= 3 removed) is ``min_size = 4``,
+the paper's own. Its edge mean is "over every row of the pair dump": its dump lists every
+grain-grain pair within its table's cutoff, 1.1 r_rep, zero forces included, about 1.6 times
+the pairs in contact. ``pair_rows = "all"`` keeps every pair given, zero forces included, in
+the population (the default ``nonzero`` drops them, see Nonzero below); the caller supplies
+the rows (``matrix.prototype_rows``). With the signed mean a zero force can pass a negative
+mean, so ``all`` is meant for the magnitude reading, the prototype's. Its edge test is
+|F| / mean |F| >= 1, the model's |F| > mean |F| with the tie margin: the same edges except
+at ties (the perfect lattice, where all inclined pairs carry the same force).
+
 Ties. "Exceeds" means by more than a relative ``tie_tol`` (*assumption*, default
 1e-3): a value equal to its mean within the precision of the equilibrium is not above
 it. In the perfect lattice every force equals the column load to ~1e-5, and without
@@ -61,6 +84,10 @@ EDGE_MEANS = ("magnitude", "signed", "repulsive")
 ZERO_FORCE = 1e-9
 
 
+#: PAIR_ROWS: which of the given pairs form the edge population; the first is the default.
+PAIR_ROWS = ("nonzero", "all")
+
+
 def nonzero_pairs(force: np.ndarray) -> np.ndarray:
     """Mask of the pairs with a nonzero force (beyond round-off, see ZERO_FORCE)."""
     force = np.abs(np.asarray(force, dtype=float))
@@ -83,6 +110,27 @@ def exceeds(values: np.ndarray, threshold: float, tie_tol: float) -> np.ndarray:
     return np.asarray(values) > threshold + tie_tol * abs(threshold)
 
 
+def at_or_above(values: np.ndarray, threshold: float, tie_tol: float) -> np.ndarray:
+    """values >= threshold, or below it by at most tie_tol * |threshold| (a tie is at it)."""
+    return np.asarray(values) >= threshold - tie_tol * abs(threshold)
+
+
+#: NODE_THRESHOLDS: the readings of the node criterion; the first is the default.
+NODE_THRESHOLDS = ("mean", "percentile60")
+#: The prototype's node percentile (of the compressive stress).
+NODE_PERCENTILE = 60.0
+
+
+def node_set(s: np.ndarray, node_threshold: str, tie_tol: float) -> np.ndarray:
+    """Mask of the node candidates among normalized stresses ``s`` under a reading of
+    NODE_THRESHOLDS (module docstring)."""
+    if node_threshold not in NODE_THRESHOLDS:
+        raise ValueError(f"node_threshold = {node_threshold!r}: allowed are {list(NODE_THRESHOLDS)}")
+    if node_threshold == "mean":
+        return exceeds(s, 1.0, tie_tol)
+    return at_or_above(s, float(np.percentile(s, NODE_PERCENTILE)), tie_tol)
+
+
 def force_chains(
     ids: np.ndarray,
     sigma_yy: np.ndarray,
@@ -94,6 +142,8 @@ def force_chains(
     tie_tol: float = 1e-3,
     edge_mean: str = "magnitude",
     exclude: np.ndarray | None = None,
+    node_threshold: str = "mean",
+    pair_rows: str = "nonzero",
 ) -> ChainResult:
     """Build the force-chain network of one packing.
 
@@ -109,18 +159,29 @@ def force_chains(
     exclude
         Ids of grains that may not be nodes (e.g. the boundary rows, to show what they do
         to N_F); they still count in the mean stress and in the number of grains.
+    node_threshold
+        The reading of the node criterion, one of NODE_THRESHOLDS (module docstring).
+    pair_rows
+        ``nonzero`` (default): the pairs with a nonzero force form the population; ``all``:
+        every pair given, zero forces included (the prototype's rows, module docstring).
     """
+    if pair_rows not in PAIR_ROWS:
+        raise ValueError(f"pair_rows = {pair_rows!r}: allowed are {list(PAIR_ROWS)}")
     if edge_mean not in EDGE_MEANS:
         raise ValueError(f"edge_mean = {edge_mean!r}: allowed are {list(EDGE_MEANS)}")
     ids = np.asarray(ids)
     s = normalized_stress(sigma_yy)
     node_mask = exceeds(s, 1.0, tie_tol)
+    if node_threshold != "mean":
+        node_mask = node_set(s, node_threshold, tie_tol)
     if exclude is not None:
         node_mask &= ~np.isin(ids, exclude)
     g0 = nx.Graph()
     for i, si in zip(ids[node_mask], s[node_mask], strict=True):
         g0.add_node(int(i), s=float(si))
     keep = nonzero_pairs(force)
+    if pair_rows == "all":
+        keep = np.ones_like(keep)
     force = np.asarray(force, dtype=float)[keep]
     pair_i, pair_j = np.asarray(pair_i)[keep], np.asarray(pair_j)[keep]
     if force.size:

@@ -1,0 +1,103 @@
+"""The authors' prototype readings of the force-chain criteria (chains.py docstring): the node
+threshold at the 60th percentile of compressive stress, the component cut, and the pair rows
+of the edge mean, on hand-built cases whose answers differ between readings."""
+
+import numpy as np
+import pytest
+
+from forcechains.chains import NODE_THRESHOLDS, PAIR_ROWS, force_chains
+
+
+def ladder():
+    """Ten grains 1..10 with compressive stress c_i = i (LAMMPS sign: sigma = -c), a path of
+    strong pairs 1-2-...-10 (F = 10) and weak pairs i-(i+2) (F = 1): mean |F| = 98/17 = 5.8,
+    so exactly the path's pairs are edges. Node sets: s > 1 (mean c 5.5) gives {6..10};
+    compressive stress at or above its 60th percentile (6.4) gives {7..10}; the percentile
+    of the signed sigma (the wrong sign) would give {1..4}."""
+    ids = np.arange(1, 11)
+    c = ids.astype(float)
+    path = [(i, i + 1, 10.0) for i in range(1, 10)]
+    weak = [(i, i + 2, 1.0) for i in range(1, 9)]
+    pi, pj, f = (np.array(v) for v in zip(*(path + weak), strict=True))
+    return ids, -c, pi, pj, f
+
+
+def test_percentile_nodes_differ_from_mean_nodes_and_read_compression():
+    ids, sigma, pi, pj, f = ladder()
+    model = force_chains(ids, sigma, pi, pj, f)
+    proto = force_chains(ids, sigma, pi, pj, f, node_threshold="percentile60")
+    assert sorted(model.graph.nodes) == [6, 7, 8, 9, 10] and model.N_F == pytest.approx(0.5)
+    assert sorted(proto.graph.nodes) == [7, 8, 9, 10] and proto.N_F == pytest.approx(0.4)
+    # sign-free: the same stresses compression-positive give the same nodes
+    again = force_chains(ids, -sigma, pi, pj, f, node_threshold="percentile60")
+    assert sorted(again.graph.nodes) == [7, 8, 9, 10]
+    assert NODE_THRESHOLDS[0] == "mean"
+
+
+def test_percentile_is_at_or_above_and_a_tie_counts_as_at():
+    """All grains at one stress to round-off (a perfect lattice's bulk): every grain is at
+    the 60th percentile within the tie margin, so all are nodes; s > 1 picks none. Without
+    the margin round-off alone decides which grains are nodes."""
+    rng = np.random.default_rng(1)
+    ids = np.arange(1, 11)
+    sigma = -(1.0 + 1e-9 * rng.standard_normal(10))
+    pi, pj = ids[:-1], ids[1:]
+    f = np.full(9, 10.0)
+    proto = force_chains(ids, sigma, pi, pj, f, node_threshold="percentile60")
+    assert proto.n_nodes_before == 10
+    assert force_chains(ids, sigma, pi, pj, f).n_nodes_before == 0
+    literal = force_chains(ids, sigma, pi, pj, f, node_threshold="percentile60", tie_tol=0.0)
+    assert 4 <= literal.n_nodes_before < 10
+
+
+def paths(*sizes):
+    """Disjoint paths of strong pairs (F = 10) with the given numbers of nodes, every grain
+    a node (stress 2) and one weak grain per path (stress 0, F = 1 to its path's end), so
+    that mean |F| < 10 and mean stress < 2."""
+    ids, sigma, pairs, start = [], [], [], 1
+    for n in sizes:
+        ids += list(range(start, start + n + 1))
+        sigma += [-2.0] * n + [0.0]
+        pairs += [(k, k + 1, 10.0) for k in range(start, start + n - 1)]
+        pairs += [(start + n - 1, start + n, 1.0)]
+        start += n + 1
+    pi, pj, f = (np.array(v) for v in zip(*pairs, strict=True))
+    return np.array(ids), np.array(sigma), pi, pj, f
+
+
+def test_prototype_cut_removes_components_of_up_to_25_nodes():
+    """min_size 26 (the prototype's script, <= 25 removed) keeps only the 26-node path;
+    min_size 4 (the paper's < 4, the prototype notebook's <= 3) keeps 4, 25 and 26 and
+    drops 3."""
+    ids, sigma, pi, pj, f = paths(3, 4, 25, 26)
+    proto = force_chains(ids, sigma, pi, pj, f, min_size=26)
+    model = force_chains(ids, sigma, pi, pj, f)
+    assert proto.chain_sizes == [26] and proto.N_F == pytest.approx(26 / ids.size)
+    assert model.chain_sizes == [26, 25, 4]
+
+
+def test_every_pair_row_lowers_the_mean_and_makes_the_ties_edges():
+    """A perfect-lattice-like case: every contact carries one force, so none exceeds the mean
+    of the nonzero forces (no edge: N_F = 0). The prototype's mean is over every row of its
+    pair dump, zero-force neighbours included: the mean falls to 5/8 of the force and every
+    contact is an edge (N_F = 1; every grain is a node, at the percentile within the tie)."""
+    ids = np.arange(1, 7)
+    sigma = -np.array([1.0, 1.0, 1.0, 1.0, 1.0, 1.0])
+    contact = [(1, 2), (2, 3), (3, 4), (4, 5), (5, 6)]
+    gaps = [(1, 3), (2, 4), (3, 5)]  # neighbours within the prototype's 1.1 r_rep, F = 0
+    pi = np.array([p[0] for p in contact + gaps])
+    pj = np.array([p[1] for p in contact + gaps])
+    f = np.r_[np.full(5, 10.0), np.zeros(3)]
+    kw = dict(node_threshold="percentile60")
+    assert force_chains(ids, sigma, pi, pj, f, **kw).N_F == 0.0
+    every = force_chains(ids, sigma, pi, pj, f, pair_rows="all", **kw)
+    assert every.N_F == 1.0 and every.graph.number_of_edges() == 5
+    assert PAIR_ROWS == ("nonzero", "all")
+
+
+def test_unknown_readings_are_refused():
+    ids, sigma, pi, pj, f = ladder()
+    with pytest.raises(ValueError, match="node_threshold"):
+        force_chains(ids, sigma, pi, pj, f, node_threshold="median")
+    with pytest.raises(ValueError, match="pair_rows"):
+        force_chains(ids, sigma, pi, pj, f, pair_rows="some")
