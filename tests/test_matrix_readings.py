@@ -1,0 +1,89 @@
+"""The matrix's readings beyond the first twelve (matrix.py docstring): the branch split, the
+prototype's node threshold, component cut and pair rows, each on the model's reading, and the
+prototype's readings together."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from forcechains.chains import force_chains
+from forcechains.matrix import (
+    MORE_READINGS,
+    PROTOTYPE_MIN_SIZE,
+    all_readings,
+    label,
+    nf_under,
+    prototype_rows,
+    readings,
+)
+from forcechains.stress import resplit_sigma_yy
+
+KW = dict(min_size=4, tie_tol=1e-3)
+
+
+def test_the_twelve_come_first_unchanged_then_each_more_reading_on_the_model():
+    """The first twelve readings and their labels are the existing ones (the model's first);
+    each further one differs from the model's reading in the choices it names; labels are
+    unique. The prototype's notebook cut (<= 3 removed) is the model's min_size 4, so it has
+    no row of its own."""
+    rs = all_readings()
+    assert rs[:12] == readings()
+    assert label(rs[0]) == "magnitude, boundary included, sigma"
+    assert len(rs) == 12 + len(MORE_READINGS) and len({label(r) for r in rs}) == len(rs)
+    for r, more in zip(rs[12:], MORE_READINGS, strict=True):
+        assert r == rs[0] | more
+    assert {"min_size": 4} not in MORE_READINGS and PROTOTYPE_MIN_SIZE == 26
+    assert "components of <= 25 removed" in label(rs[0] | {"min_size": 26})
+
+
+def test_each_more_reading_is_the_kernel_with_that_choice(fixture_state):
+    """On a state LAMMPS wrote: the branch reading judges nodes by the resplit sigma_yy; the
+    percentile reading, the cut and the pair rows are force_chains with that option."""
+    st = fixture_state
+    ids, sigma = st["id"].values, st["sigma_yy"].values
+    pairs = tuple(st[v].values for v in ("pair_i", "pair_j", "force"))
+    model = readings()[0]
+    where = (st[v].values for v in ("radius", "x", "y"))
+    branch = resplit_sigma_yy(ids, *where, sigma, *pairs, float(st.attrs["Lx"]), "branch")
+    assert not np.allclose(branch, sigma)  # D_size 1: unequal radii
+    assert nf_under(st, model | {"split": "branch"}, **KW) == force_chains(ids, branch, *pairs, **KW).N_F
+    p60 = force_chains(ids, sigma, *pairs, node_threshold="percentile60", **KW)
+    assert nf_under(st, model | {"node_threshold": "percentile60"}, **KW) == p60.N_F
+    cut = force_chains(ids, sigma, *pairs, min_size=26, tie_tol=1e-3).N_F
+    assert nf_under(st, model | {"min_size": 26}, **KW) == cut
+    rows = prototype_rows(st)
+    every = force_chains(ids, sigma, *rows, pair_rows="all", **KW).N_F
+    assert nf_under(st, model | {"pair_rows": "prototype"}, **KW) == every
+
+
+def grid_state(gap):
+    """Four grains of radius 0.5 in a row at spacing 1 (in contact, F = 10), periodic in
+    x with Lx = 4 (grain 4 touches grain 1 across the boundary), and grain 5 above grain 1
+    at centre distance 1 + gap."""
+    x = np.array([0.5, 1.5, 2.5, 3.5, 0.5])
+    y = np.array([0.5, 0.5, 0.5, 0.5, 1.5 + gap])
+    ds = xr.Dataset(
+        {
+            "id": ("particle", np.arange(1, 6)),
+            "radius": ("particle", np.full(5, 0.5)),
+            "x": ("particle", x),
+            "y": ("particle", y),
+            "pair_i": ("pair", np.array([1, 2, 3, 4])),
+            "pair_j": ("pair", np.array([2, 3, 4, 1])),
+            "force": ("pair", np.full(4, 10.0)),
+        },
+        attrs={"Lx": 4.0},
+    )
+    return ds
+
+
+@pytest.mark.parametrize(("gap", "extra"), [(0.05, 1), (0.15, 0)])
+def test_prototype_rows_add_every_pair_within_1_1_r_rep_with_zero_force(gap, extra):
+    """The state's pairs stay as they are (the periodic one included, not doubled); a
+    neighbour 5 % beyond contact joins with F = 0, one 15 % beyond does not; the two
+    diagonal neighbours of grain 5 (distance > 1.1) neither."""
+    pi, pj, f = prototype_rows(grid_state(gap))
+    assert list(pi[:4]) == [1, 2, 3, 4] and list(f[:4]) == [10.0] * 4
+    assert len(f) == 4 + extra and np.all(f[4:] == 0.0)
+    if extra:
+        assert {int(pi[4]), int(pj[4])} == {1, 5}
