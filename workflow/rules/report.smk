@@ -18,7 +18,8 @@ rule claims:
 
 rule claims_matrix:
     """Each claim under every analysis-only reading (edge criterion, boundary rows, node
-    stress), recomputed from the equilibrium states."""
+    stress; stress split, node threshold, component cut, pair rows, the authors' prototype's
+    readings), recomputed from the equilibrium states."""
     input:
         dataset="results/forcechains.nc",
         states=[f"results/cases/{c.name}/state.nc" for c in CASES],
