@@ -80,8 +80,9 @@ def test_the_balance_clause_keeps_an_unbalanced_state_running(tmp_path, stop, th
     the way (1e3: true at every check, KE and contact residual alike), the run must still
     go on until the wall and the indenter balance the load; the same LAMMPS input with the
     balance clause deleted stops at the first check (step 50), the wall far from balance.
-    Either arm alone would prove nothing."""
-    settings = {"stop": stop, threshold: 1e3, "check_every": 50}
+    Either arm alone would prove nothing. (No unloaded stage, and the first check that meets
+    the criterion stops: hold 0, so that the first check is step 50.)"""
+    settings = {"stop": stop, threshold: 1e3, "check_every": 50, "settle": False, "hold": 0.0}
     run, _ = run_case(tmp_path / "with", Case(0.1, 0.0, 1), **settings)
     assert run.done == 1 and run.steps > 50
     assert max(run.wall_residual, run.indenter_residual) < 1e-4

@@ -202,12 +202,15 @@ def column_packing(rows: int, Lx: float = 2.0) -> Packing:
 
 def test_single_column_carries_its_share_exactly(tmp_path):
     """Every contact of a column under the whole indenter carries F = P Lx; the wall
-    reacts P Lx; interior grains have sigma_yy = -r F / (pi R^2), r = 2R - F/K_rep."""
+    reacts P Lx; interior grains have sigma_yy = -r F / (pi R^2), r = 2R - F/K_rep. (A hard
+    case for the stop: the 20-point indenter row sinks into the damped column in a slow
+    oscillation whose balance residual crosses 1e-4 at step 262,900 and is 7e-4 again by
+    300,000; the stop that must hold over a damping time waits until ~419,000 steps.)"""
     packing = column_packing(6)
     (tmp_path / "packing.json").write_text(
         f'{{"Lx": {packing.Lx}, "a": 1.0, "R_A": 0.5, "R_B": 0.5, "y_indenter": {packing.y_indenter}}}'
     )
-    proto = protocol(timestep=5e-4, damping=1.0, max_steps=300_000, thermostat="viscous")
+    proto = protocol(timestep=5e-4, damping=1.0, max_steps=1_000_000, thermostat="viscous")
     simulate_in(
         tmp_path, System(1, 6, 0.5, 0.1, "points"), physics_of(), proto, Case(0.0, 0.0, 1), packing=packing
     )

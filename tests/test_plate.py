@@ -299,9 +299,12 @@ def test_default_timestep_quenches_a_case_that_locks_at_a_larger_one(tmp_path):
     an oscillation of period 10 steps across a kink of the law that the drag never removes:
     KE < 1e-9 per particle and both balances within 1e-4 (the paper's test and the balances
     would accept it), but the contact residual stays > 1e-2 P a, so the stop refuses it. At
-    the default dt 1e-3 the same case converges (measured 18,400 steps)."""
+    the default dt 1e-3 the same case converges. The lock is on the path loaded at t = 0
+    (settle off): after the unloaded stage this case reaches another packing, which converges
+    at dt 1.5e-3 too (26,700 steps, measured), so the lock is a property of a path, not of
+    the case."""
     case, system = Case(0.05, 0.003, 2), system_of(50, 50)
-    locked = fast(**{"timestep": 1.5e-3, "max_steps": 30_000})
+    locked = fast(**{"timestep": 1.5e-3, "max_steps": 30_000, "settle": False})
     run = simulate_in(tmp_path / "locked", system, physics_of(), locked, case)
     assert run.done == 0
     assert run.ke_per_particle < 1e-9 and max(run.wall_residual, run.indenter_residual) < 1e-4

@@ -21,6 +21,7 @@ SCALARS = {
     "largest_chain": ("nodes in the largest force chain", "1"),
     "fraction_tension": ("fraction of grains with normalized sigma_yy < 0 (tension)", "1"),
     "steps": ("LAMMPS steps run", "1"),
+    "settle_steps": ("steps of the unloaded stage before the load (included in steps)", "1"),
     "wall_seconds": ("wall time of the LAMMPS run", "s"),
     "ke_per_particle": ("final kinetic energy per particle", "K_rep d^2"),
     "wall_residual": ("|wall reaction - P Lx| / (P Lx) at the end", "1"),
@@ -46,6 +47,9 @@ DERIVED_SCALARS = ("mean_sigma_yy", "psi6", "grains_outside", "failed")
 #: The analysis reading that produced N_F (chains.json), recorded in forcechains.nc.
 CHAIN_READING = ("edge_mean", "tie_tol", "min_chain_size")
 STATE_SCALARS = tuple(k for k in SCALARS if k not in CHAIN_SCALARS + DERIVED_SCALARS)
+#: State attributes that states written before they existed lack (NaN in the dataset).
+OPTIONAL_STATE_SCALARS = ("settle_steps",)
+NAN = float("nan")
 
 
 class AggregationError(ValueError):
@@ -149,7 +153,7 @@ def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | P
             "attrs": a,
         }
     for k in STATE_SCALARS:
-        rec[k] = float(a[k])
+        rec[k] = float(a[k]) if k in a or k not in OPTIONAL_STATE_SCALARS else NAN
     rec["grains_outside"] = float(a["grains_above_indenter"] + a["grains_below_wall"])
     rec["failed"] = float(a.get("failed", 0))
     for k in CHAIN_SCALARS:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import jinja2
@@ -108,14 +109,18 @@ def render(
     restart_file: str | None = None,
     checkpoint_pattern: str | None = None,
     checks: bool = True,
+    settle_file: str = "settle.json",
 ) -> str:
     """The complete LAMMPS input text for one case; ``restart_file`` resumes from a
     checkpoint, ``checkpoint_pattern`` (``dir/ckpt.*``) writes them every
     ``protocol.checkpoint_every`` steps. ``checks = False`` renders a bare run for
     benchmarks: ``protocol.max_steps`` steps of the same dynamics without the stop and
-    blow-up checks, without thermo output and without the final state (damped only)."""
+    blow-up checks, without thermo output and without the final state (damped only).
+    ``settle_file``: where the unloaded stage (``protocol.settle``) writes its step count
+    and whether it settled (JSON)."""
     if not checks and protocol.method != "damped":
         raise ValueError(f"a bare run (checks = False) is of method damped, not {protocol.method!r}")
+    dynamics = protocol.max_steps > 0  # 0: the lattice shortcut, one evaluation of its equilibrium
     return (
         _environment()
         .get_template("compress.lmp.j2")
@@ -143,8 +148,19 @@ def render(
             restart_file=restart_file,
             checkpoint_pattern=checkpoint_pattern,
             checks=checks,
+            settle=protocol.settle and dynamics and restart_file is None,
+            settle_file=settle_file,
+            use_hold=protocol.hold > 0 and dynamics,
+            hold_checks=hold_checks(protocol),
         )
     )
+
+
+def hold_checks(protocol: Protocol) -> int:
+    """Consecutive checks at which a stop criterion must hold: enough that the first and the
+    last are ``protocol.hold`` damping times apart (1 for hold 0: the first check decides)."""
+    span = protocol.hold * protocol.damping / (protocol.check_every * protocol.timestep)
+    return math.ceil(span - 1e-9) + 1 if protocol.hold > 0 else 1
 
 
 def render_probe(

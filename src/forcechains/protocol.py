@@ -23,7 +23,10 @@ class Protocol:
     < velocity_tol, d per time unit). FIRE always stops on the force criterion.
     fire_*: LAMMPS' FIRE 2.0 settings (``min_modify``): largest step fire_tmax x timestep,
     integrator, force norm of the stop test, half step back, ABC-FIRE, uphill-step limit.
-    skin: neighbour-list skin (d). No defaults here: the schema holds them, ``build.protocol``
+    skin: neighbour-list skin (d). settle: the paper's unloaded stage first (damped dynamics,
+    indenter held, until kinetic energy per particle < ke_threshold holds). hold: damping
+    times over which a damped stop criterion must hold at consecutive checks (0: the first
+    check that meets it stops). No defaults here: the schema holds them, ``build.protocol``
     makes this from a validated config.
     """
 
@@ -48,6 +51,8 @@ class Protocol:
     fire_abc: bool
     fire_vdfmax: int
     skin: float
+    settle: bool
+    hold: float
 
     def __post_init__(self) -> None:
         allowed = {

@@ -53,6 +53,10 @@ class RunRecord:
     fnet_rel: float = NAN
     max_grain_speed: float = NAN
     indenter_speed: float = NAN
+    #: the unloaded stage (protocol.settle): its steps, and 1 if its criterion held; a run
+    #: without the stage (or recorded before it existed) has 0 steps and nothing unsettled
+    settle_steps: int = 0
+    settled: int = 1
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), indent=1)

@@ -116,6 +116,9 @@ def simulate(
         (ckpt / "key").write_text(key)
     with tempfile.TemporaryDirectory(prefix=".simulate-", dir=out_dir) as tmp:
         work = Path(tmp)
+        # the unloaded stage's record: beside the checkpoints, so that a resumed run has it
+        settle_file = (ckpt or work) / "settle.json"
+        settle_name = str(settle_file) if ckpt else settle_file.name  # LAMMPS runs in work/
         if equilibrium is not None:
             write_data_file(equilibrium, work / "in.data")
         else:
@@ -134,6 +137,7 @@ def simulate(
                 summary_file="summary.json",
                 restart_file=str(restart) if restart else None,
                 checkpoint_pattern=str(ckpt / "ckpt.*") if ckpt else None,
+                settle_file=settle_name,
             )
             (work / "in.lmp").write_text(text)
             try:
@@ -171,7 +175,8 @@ def simulate(
             for name in ("atoms.dump", "pairs.dump"):
                 (work / name).write_text(FAILED_DUMP)
         else:
-            run = RunRecord(failed=0, reason="", **read_summary(work / "summary.json"), **meta)
+            settle = json.loads(settle_file.read_text()) if settle_file.exists() else {}
+            run = RunRecord(failed=0, reason="", **read_summary(work / "summary.json"), **settle, **meta)
             if ckpt and run.done:
                 shutil.rmtree(ckpt, ignore_errors=True)
         for src, dst in (("in.lmp", input_file), ("atoms.dump", atoms_dump), ("pairs.dump", pairs_dump)):

@@ -112,7 +112,7 @@ def failed_state(run: RunRecord, attrs: dict) -> xr.Dataset:
     )
     ds.attrs.update(attrs)
     nan = float("nan")
-    ds.attrs.update({k: nan for k in ("steps", *RUN_ATTRS, *CHECK_ATTRS)})
+    ds.attrs.update({k: nan for k in ("steps", "settle_steps", *RUN_ATTRS, *CHECK_ATTRS)})
     ds.attrs.update(
         wall_seconds=float(run.wall_seconds),
         converged=0,
@@ -211,6 +211,7 @@ def build_state(
     converged = (
         max_overlap < MAX_OVERLAP
         and bool(run.done)
+        and bool(run.settled)
         and n_above == 0
         and n_below == 0
         and indenter_tilt == 0.0
@@ -221,6 +222,8 @@ def build_state(
     reasons = []
     if not run.done:
         reasons.append(f"stop criterion not met in {run.steps} steps")
+    if not run.settled:
+        reasons.append(f"the unloaded stage did not settle in {run.settle_steps} steps")
     if n_above or n_below:
         reasons.append(f"{n_above} grains above the indenter, {n_below} below the wall")
     if indenter_tilt:
@@ -269,6 +272,7 @@ def build_state(
         stress_sign="tension positive (LAMMPS); compression gives sigma_yy < 0",
         force_sign="repulsion positive",
         steps=int(run.steps),
+        settle_steps=int(run.settle_steps),
         **{k: float(getattr(run, k)) for k in RUN_ATTRS},
         **checks,
         indenter=run.indenter,

@@ -71,6 +71,10 @@ properties:
       fire_vdfmax: {type: integer, minimum: 1, default: 2000,
                     description: "FIRE stops after this many consecutive uphill steps (min_modify vdfmax)"}
       skin: {type: number, exclusiveMinimum: 0, maximum: 2, default: 0.3, description: neighbour-list skin (d)}
+      settle: {type: boolean, default: true,
+               description: "the paper's unloaded stage before the load: damped dynamics with the indenter held and not pushing, until the kinetic energy per particle is below ke_threshold at consecutive checks spanning `hold` damping times (the paper, Simulation Setup)"}
+      hold: {type: number, minimum: 0, maximum: 100, default: 1.0,
+             description: "damping times over which a damped stop criterion (and the unloaded stage's) must hold at consecutive checks before the run stops; 0: the first check that meets it stops (a snapshot)"}
   execution:
     description: "how a LAMMPS run uses the cores (read per variant); changing it re-runs nothing"
     type: object
