@@ -1,0 +1,26 @@
+# The stop that holds over a damping time against the snapshot stop (docs/model.md, "Loading"),
+# by the paired rule of config/benchmark.yaml (forcechains.speed: each protocol's paired
+# distances to the reference against the reference's round-off twin, rule (a)-(c) there), at
+# 30 x 30 discs on seeds never used before (11-14), D_size 0.1 and 1 x D_cohesion 0 and 0.01.
+# The reference is the paper's protocol (dt 1e-4; its Langevin drag written as viscous drag,
+# bit-identical) with the unloaded stage and the held stop, as every protocol here: a
+# reference that stopped on a snapshot would carry the error this compares. `fast` is the
+# default protocol; `fast_snapshot` the same with the first check that meets the criterion
+# stopping the run (hold 0).
+#   .venv/bin/snakemake --cores 2 --configfile config/hold_check.yaml --directory runs/hold_check
+system: {sites_per_row: 30, rows: 30}
+protocol: paper
+sweeps:
+  hold: {D_size: [0.1, 1.0], D_cohesion: [0.0, 0.01]}
+seeds: [11, 12, 13, 14]
+study: {name: hold_check, x: variant}
+benchmark:
+  reference: reference
+  twin: reference_skin0.6
+  choose_seeds: [11, 12]
+  confirm_seeds: [13, 14]
+variants:
+  reference: {protocol: {preset: paper, thermostat: viscous}}
+  reference_skin0.6: {protocol: {preset: paper, thermostat: viscous, skin: 0.6}}
+  fast: {protocol: fast}
+  fast_snapshot: {protocol: {preset: fast, hold: 0.0}}
