@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper paper-check benchmark robustness makespan indenter docs reference mutations test lint dry-run clean
+.PHONY: setup run paper paper-check hold-check stages benchmark robustness makespan indenter docs reference mutations test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -37,6 +37,18 @@ paper-check: $(STAMP)
 	mkdir -p docs/benchmarks/paper_check
 	cp runs/paper_check/results/benchmarks/speed_vs_error* runs/paper_check/results/figures/speed_vs_error.png \
 		docs/benchmarks/paper_check/
+
+# the stop that holds against the snapshot stop, by the paired rule (config/hold_check.yaml)
+hold-check: $(STAMP)
+	$(BIN)/snakemake --cores 2 --configfile config/hold_check.yaml --directory runs/hold_check
+	mkdir -p docs/benchmarks/hold_check
+	cp runs/hold_check/results/benchmarks/speed_vs_error* runs/hold_check/results/figures/speed_vs_error.png \
+		docs/benchmarks/hold_check/
+
+# the unloaded stage and the held stop, paired on the default sweep (config/stages.yaml)
+stages: $(STAMP)
+	$(BIN)/snakemake --cores 2 --configfile config/stages.yaml
+	$(BIN)/python -m forcechains.summary stages
 
 # the claims under the choices that need their own simulations (config/robustness.yaml:
 # damping time, delta_cohesion, the point row; wall time in docs/results/robustness/robustness.md)
@@ -89,6 +101,8 @@ lint: $(STAMP)
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/sensitivity.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/size_default.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/robustness.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/stages.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/hold_check.yaml --directory runs/hold_check
 
 clean:
 	rm -rf results logs .snakemake
