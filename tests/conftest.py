@@ -61,7 +61,7 @@ FIXTURE_ATTRS = {
 @pytest.fixture
 def fixture_state_file(fixtures, tmp_path) -> Path:
     """state.nc extracted from the fixture dumps real LAMMPS wrote (6 x 6, D_size 1,
-    D_cohesion 0.5, point-row indenter, at equilibrium)."""
+    D_cohesion 0.5, under the plate, at a strict equilibrium)."""
     from forcechains.steps import extract
 
     out = tmp_path / "state.nc"

@@ -1,5 +1,5 @@
 """state.nc from real LAMMPS dumps, checked against physical law (fixture: 6 x 6,
-D_size = 1, D_cohesion = 0.5, at equilibrium)."""
+D_size = 1, D_cohesion = 0.5, under the plate, at equilibrium: tests/fixtures/make_fixtures.py)."""
 
 import numpy as np
 import pytest
@@ -54,10 +54,11 @@ def test_engine_force_is_the_law(state):
 
 def test_every_grain_in_static_balance(fixtures):
     """Newton's first law, grain by grain: the net force on every grain, summed from the
-    pair list LAMMPS wrote (grain and point-indenter pairs, F along the minimum-image
-    centre line, repulsion positive) and the bottom wall's contact K_rep (R - y)+ recomputed
-    from the position, is below 1e-4 P a (the KE stop leaves about 2e-5 P a here); and the
-    recomputed wall reaction, summed over grains, is the load P L_x."""
+    pair list LAMMPS wrote (F along the minimum-image centre line, repulsion positive), the
+    bottom wall's contact K_rep (R - y)+ up and the plate's K_rep (R - (y_p - y))+ down,
+    recomputed from the positions, is below the fixture's stop 1e-5 P a; the wall's and the
+    plate's reactions, summed over grains, are each the load P L_x (to its balance 1e-6). The
+    plate has no pair in the list: it acts on the grains only as a flat wall."""
     import json
 
     from forcechains.periodic import minimum_image
@@ -77,24 +78,54 @@ def test_every_grain_in_static_balance(fixtures):
         np.add.at(fx, k, sign * F * dx / r)
         np.add.at(fy, k, sign * F * dy / r)
     grain = atoms["type"].to_numpy() != 3
+    (y_p,) = y[~grain]
     wall = np.where(grain, K * np.clip(R - y, 0.0, None), 0.0)
-    fy += wall
+    plate = np.where(grain, K * np.clip(R - (y_p - y), 0.0, None), 0.0)
+    fy += wall - plate
     load_per_column = 4.0 * meta["a"]
-    assert np.hypot(fx, fy)[grain].max() < 1e-4 * load_per_column
-    assert wall.sum() == pytest.approx(4.0 * meta["Lx"], rel=1e-4)
-    assert ((pairs["type_i"] == 3) | (pairs["type_j"] == 3)).any(), "the indenter's contacts are in the sum"
+    assert np.hypot(fx, fy)[grain].max() < 1e-5 * load_per_column
+    assert wall.sum() == pytest.approx(4.0 * meta["Lx"], rel=1e-6)
+    assert plate.sum() == pytest.approx(4.0 * meta["Lx"], rel=1e-6)
+    assert not ((pairs["type_i"] == 3) | (pairs["type_j"] == 3)).any()
 
 
 def test_mean_stress_matches_load(state):
-    """Virial theorem at static equilibrium: the sum of sigma_yy A over all atoms is
-    -(load x indenter height). LAMMPS gives half of each grain-indenter pair's virial
-    to the indenter point, so the grains hold -load (h - R_top / 2), with the top-row
-    radius R_top between R_B = 0.45 and R_A = 0.55 (tolerance 1e-3 for residual motion)."""
+    """Virial theorem at static equilibrium (docs/model.md, "Measurements"): with every
+    boundary contact counted in full, the grains' sigma_yy pi R^2 (LAMMPS' stress/atom,
+    tension positive) sum to -P L_x h, h the plate's height above the wall, to 1e-5 (the
+    fixture is balanced to 1e-6). Half a plate contact would leave the sum short by about
+    P L_x R / 2 = 5 % of it (R ~ 0.5 of h ~ 5.6)."""
     area = np.pi * state["radius"].values ** 2
     total = float(np.sum(state["sigma_yy"].values * area))
     load, h = state.attrs["indenter_load"], state.attrs["y_indenter"]
-    assert total < 0  # compression, tension-positive convention
-    assert -load * (h - 0.5 * 0.45) * (1 + 1e-3) <= total <= -load * (h - 0.5 * 0.55) * (1 - 1e-3)
+    assert load == pytest.approx(4.0 * state.attrs["Lx"], rel=1e-12)
+    assert total == pytest.approx(-load * h, rel=1e-5)
+
+
+def test_stress_from_forces_counts_both_boundaries_in_full(fixtures):
+    """stress.virial_stress, the Python layer's stress, on the fixture's equilibrium under
+    the plate: recomputed from the pair list, the wall and the plate (each in full), every
+    grain's S_xx, S_yy, S_xy equals LAMMPS' stress/atom to 1e-8 of the largest, and the
+    recomputed S_yy sum to -P L_x h to 1e-5. A wall or plate contact counted half (as LAMMPS
+    gives a pair) fails both: the boundary rows' S_yy lose F (R - F / K_rep) / 2 each."""
+    import json
+
+    from forcechains.readers import read_atoms, read_pairs
+    from forcechains.stress import stress_balance_residual, virial_stress
+
+    _, atoms = read_atoms(fixtures / "small_atoms.dump")
+    _, pairs = read_pairs(fixtures / "small_pairs.dump")
+    meta = json.loads((fixtures / "small_packing.json").read_text())
+    plate = atoms["type"].to_numpy() == 3
+    (y_p,) = atoms["y"].to_numpy()[plate]
+    S = virial_stress(atoms, pairs, meta["Lx"], K, plate_y=float(y_p))
+    scale = max(float(np.abs(atoms[c]).max()) for c in ("S_xx", "S_yy", "S_xy"))
+    for k in ("xx", "yy", "xy"):
+        assert np.abs(S[k] - atoms[f"S_{k}"].to_numpy()).max() < 1e-8 * scale, k
+    assert S["yy"][plate] == 0.0  # the plate's atom takes no share
+    load = 4.0 * meta["Lx"]
+    assert S["yy"].sum() == pytest.approx(-load * y_p, rel=1e-5)
+    assert stress_balance_residual(S["yy"].sum(), 4.0, meta["Lx"], float(y_p)) < 1e-5
 
 
 def test_corrupted_pair_dump_is_refused(fixtures, tmp_path):
