@@ -19,7 +19,8 @@ def chain_system():
 
 def test_counted_by_hand():
     res = force_chains(*chain_system())
-    # mean force = 42.1/8 = 5.26: strong edges are the five with F = 10; 5-6 is weak.
+    # mean |F| = (5 x 10 + 0.1 + 2 x 1) / 8 = 52.1 / 8 = 6.51: the five pairs with F = 10 are
+    # edges (6-7 among them, a component of 2: removed); 5-6 (0.1) is not.
     assert res.n_nodes_before == 7
     assert res.n_chains == 1 and res.chain_sizes == [5]
     assert res.N_F == pytest.approx(5 / 10)
@@ -64,23 +65,33 @@ def test_magnitude_reading_is_the_default_and_weighs_attraction_by_its_size():
 
 
 def test_zero_force_pairs_are_not_in_the_population():
-    """The pair population is the pairs with nonzero force (docs/model.md): pairs inside the cutoff
-    with F = 0 (the kink at r_rep, round-off ~1e-13) change no threshold, under every
-    reading, so N_F has no jump from how many such pairs the cutoff happens to list."""
-    ids, sigma, pi, pj, f = chain_system()
-    extra_i, extra_j = np.array([8, 9, 1]), np.array([10, 1, 3])
-    zeros = np.array([0.0, 3e-13, -2e-13])
+    """The pair population is the pairs with nonzero force (docs/model.md): pairs inside the
+    cutoff with F = 0 (the kink at r_rep, round-off ~1e-13 of a cohesive coefficient) are
+    left out of the edge mean, under every reading, so N_F has no jump from how many such
+    pairs the cutoff happens to list.
+
+    Nodes 1-4 (s = 2 / 1.05 = 1.90; grains 5-8 at s = 0.095) on a path 1-2-3-4 with F = 10,
+    10, 4, and weak pairs 5-6, 7-8 with F = 1. Without the zero pairs: mean |F| = 26 / 5 =
+    5.2, so 3-4 (4) is no edge, {1, 2, 3} is removed, N_F = 0. Counting the three zero
+    pairs: mean 26 / 8 = 3.25 < 4, the path of 4 stays and N_F would be 4 / 8 (the signed
+    mean likewise; the repulsive mean would count 3e-13 as a repulsive pair: 26 / 6 = 4.33)."""
+    ids = np.arange(1, 9)
+    sigma = -np.array([2, 2, 2, 2, 0.1, 0.1, 0.1, 0.1])  # mean -8.4 / 8 = -1.05
+    pi, pj = np.array([1, 2, 3, 5, 7]), np.array([2, 3, 4, 6, 8])
+    f = np.array([10.0, 10.0, 4.0, 1.0, 1.0])
+    zi, zj, zeros = np.array([5, 6, 5]), np.array([7, 8, 8]), np.array([0.0, 3e-13, -2e-13])
     for reading in ("magnitude", "signed", "repulsive"):
         base = force_chains(ids, sigma, pi, pj, f, edge_mean=reading)
+        assert base.n_nodes_before == 4 and base.N_F == 0.0, reading
         more = force_chains(
             ids,
             sigma,
-            np.concatenate([pi, extra_i]),
-            np.concatenate([pj, extra_j]),
+            np.concatenate([pi, zi]),
+            np.concatenate([pj, zj]),
             np.concatenate([f, zeros]),
             edge_mean=reading,
         )
-        assert more.N_F == base.N_F and more.chain_sizes == base.chain_sizes
+        assert more.N_F == 0.0 and more.graph_before.number_of_edges() == 2, reading
 
 
 def test_uniform_lattice_has_no_chains():
@@ -99,8 +110,13 @@ def test_uniform_lattice_has_no_chains():
 
 
 def test_tension_gives_negative_normalized_stress():
+    """s_i = sigma_yy,i / mean_j sigma_yy,j (docs/model.md), sign-free: stresses -3, -2, +1
+    (tension positive) have mean -4/3, so s = 9/4, 3/2 and -3/4: the grain in tension is
+    below zero, and the same s comes from the compression-positive convention (3, 2, -1).
+    A vanishing mean stress cannot normalize and is refused."""
     s = normalized_stress(np.array([-3.0, -2.0, 1.0]))
-    assert s[2] < 0 and s.mean() == pytest.approx(1.0)
+    assert s == pytest.approx([2.25, 1.5, -0.75], rel=1e-15)
+    assert normalized_stress(np.array([3.0, 2.0, -1.0])) == pytest.approx([2.25, 1.5, -0.75], rel=1e-15)
     with pytest.raises(ValueError, match="mean sigma_yy"):
         normalized_stress(np.zeros(3))
 

@@ -1,9 +1,9 @@
-"""The robustness matrix's readings on a state real LAMMPS wrote (fixture: 6 x 6, D_size 1,
-D_cohesion 0.5, point-row indenter, at equilibrium)."""
+"""The robustness matrix's readings, counted by hand on a hand-built state."""
 
 import numpy as np
+import pytest
+import xarray as xr
 
-from forcechains.chains import force_chains
 from forcechains.matrix import boundary_rows, label, nf_under, readings, to_markdown
 
 
@@ -15,23 +15,62 @@ def test_readings_are_every_combination_the_model_first():
     assert rs[0] == {"edge_mean": "magnitude", "boundary_rows": "included", "stress": "sigma"}
 
 
-def test_each_reading_is_the_kernel_with_that_choice(fixture_state):
-    state = fixture_state
-    """The model's reading is chains.force_chains as the pipeline calls it; excluding the
-    boundary rows equals force_chains with those ids excluded (never more nodes); the virial
-    reading judges nodes by sigma_yy pi R^2."""
-    args = (state["id"].values, state["sigma_yy"].values, state["pair_i"].values, state["pair_j"].values)
-    kw = dict(min_size=4, tie_tol=1e-3)
-    model = dict(edge_mean="magnitude", boundary_rows="included", stress="sigma")
-    assert nf_under(state, model, **kw) == force_chains(*args, state["force"].values, **kw).N_F
-    out = dict(model, boundary_rows="excluded")
-    ids = boundary_rows(state)
-    assert 0 < ids.size < state.sizes["particle"]
-    expected = force_chains(*args, state["force"].values, exclude=ids, **kw).N_F
-    assert nf_under(state, out, **kw) == expected <= nf_under(state, model, **kw)
-    virial = state["sigma_yy"].values * np.pi * state["radius"].values ** 2
-    v = force_chains(args[0], virial, args[2], args[3], state["force"].values, **kw).N_F
-    assert nf_under(state, dict(model, stress="virial"), **kw) == v
+def hand_state():
+    """17 grains under a plate at y_I = 10 (the fields nf_under reads), counted by hand.
+
+    Grains 1-14 at sigma_yy = -2, grains 15-17 at -0.2; all R = 0.5 except grain 4
+    (R = 0.25). Grain 1 touches the wall (y = 0.4 < R), grain 17 the plate (10 - 9.6 < R).
+    Pairs: chain A 1-2-3-4-5 (four F = 10); chain B 6-7-8-9 (6-7, 7-8: F = 10; 8-9: F = -10,
+    the strongest pull); chain C 10-11-12-13-14 (F = 10, 8, 10, 10); weak 15-16, 16-17 (F = 1).
+    Nodes by sigma: mean sigma = -(14 x 2 + 3 x 0.2) / 17 = -1.682, s = 1.19 for grains 1-14."""
+    ids = np.arange(1, 18)
+    sigma = -np.array([2.0] * 14 + [0.2] * 3)
+    radius = np.full(17, 0.5)
+    radius[3] = 0.25
+    y = np.array([0.4, 1.4, 2.4, 3.4, 4.4, 2.0, 3.0, 4.0, 5.0, 5.0, 6.0, 7.0, 8.0, 8.5, 7.0, 8.0, 9.6])
+    pairs = [(1, 2, 10), (2, 3, 10), (3, 4, 10), (4, 5, 10), (6, 7, 10), (7, 8, 10), (8, 9, -10)]
+    pairs += [(10, 11, 10), (11, 12, 8), (12, 13, 10), (13, 14, 10), (15, 16, 1), (16, 17, 1)]
+    pi, pj, f = (np.array(c) for c in zip(*pairs, strict=True))
+    return xr.Dataset(
+        {
+            "id": ("particle", ids),
+            "sigma_yy": ("particle", sigma),
+            "radius": ("particle", radius),
+            "y": ("particle", y),
+            "pair_i": ("pair", pi),
+            "pair_j": ("pair", pj),
+            "force": ("pair", f.astype(float)),
+        },
+        attrs={"y_indenter": 10.0},
+    )
+
+
+@pytest.mark.parametrize(
+    "reading, expected",
+    [
+        # mean |F| = (10 x 10 + 8 + 2) / 13 = 8.46: the ten |F| = 10 pairs are edges (8-9 too),
+        # 11-12 (8) is not: A (5) and B (4) stay, C splits into {10, 11} and {12, 13, 14}
+        (dict(edge_mean="magnitude", boundary_rows="included", stress="sigma"), 9 / 17),
+        # the boundary grains 1 and 17 are no nodes: A is 2-3-4-5 (4, kept), B stays
+        (dict(edge_mean="magnitude", boundary_rows="excluded", stress="sigma"), 8 / 17),
+        # nodes by sigma_yy pi R^2: grain 4 carries 2 x 1/4 = 0.5 (units pi/4), the mean is
+        # (13 x 2 + 0.5 + 3 x 0.2) / 17 = 1.594, so s_4 = 0.31: A breaks into {1, 2, 3}, {5}
+        (dict(edge_mean="magnitude", boundary_rows="included", stress="virial"), 4 / 17),
+        # mean F = (9 x 10 - 10 + 8 + 2) / 13 = 6.92: 11-12 passes, 8-9 does not: A (5), C (5)
+        (dict(edge_mean="signed", boundary_rows="included", stress="sigma"), 10 / 17),
+        # mean of F > 0 = (90 + 8 + 2) / 12 = 8.33: neither 8-9 nor 11-12: A only
+        (dict(edge_mean="repulsive", boundary_rows="included", stress="sigma"), 5 / 17),
+    ],
+    ids=["model", "boundary-excluded", "virial", "signed", "repulsive"],
+)
+def test_each_reading_counted_by_hand(reading, expected):
+    """Each reading of the matrix changes exactly the choice it names (docs/model.md): the
+    edge criterion, the boundary rows (grains within R of the wall or the plate) out of the
+    node set, the node stress sigma_yy or the virial sigma_yy pi R^2. Oracle: N_F counted by
+    hand on a hand-built state (hand_state), not the kernel the matrix calls."""
+    state = hand_state()
+    assert list(boundary_rows(state)) == [1, 17]
+    assert nf_under(state, reading, min_size=4, tie_tol=1e-3) == pytest.approx(expected, rel=1e-15)
 
 
 def test_markdown_marks_a_claim_that_changes_with_the_reading():
