@@ -97,10 +97,32 @@ def test_a_dump_without_a_named_column_is_refused(fixtures, tmp_path):
 
 
 def test_run_record_round_trip_and_incomplete_record(fixtures, tmp_path):
+    """RunRecord.read holds what the file says: every value of the fixture's run.json (written
+    by runner.simulate) is the record's, unchanged; a record written by to_json reads back
+    equal to the record that was written, a failed run's (failed = 1, its reason, NaN
+    measurements) included, not to a second reading of itself; a record lacking a required
+    field is refused."""
+    raw = json.loads((fixtures / "small_run.json").read_text())
     run = RunRecord.read(fixtures / "small_run.json")
-    (tmp_path / "run.json").write_text(run.to_json())
-    again = RunRecord.read(tmp_path / "run.json")
-    assert again.to_json() == run.to_json()  # NaN-safe equality of every field
+    assert {k: getattr(run, k) for k in raw} == raw
+    assert run.failed == 0 and run.done == 1 and run.indenter == "plate"
+    failed = RunRecord(
+        failed=1,
+        reason="ERROR: Lost atoms",
+        done=0,
+        steps=-1,
+        wall_seconds=2.5,
+        max_steps=1000,
+        tasks=2,
+        lammps_version="22 Jul 2025",
+        project_version="abc",
+        indenter="plate",
+    )
+    for record in (run, failed):
+        (tmp_path / "run.json").write_text(record.to_json())
+        back = RunRecord.read(tmp_path / "run.json")
+        assert back.to_json() == record.to_json()  # NaN-safe equality of every field
+    assert back.failed == 1 and back.reason == "ERROR: Lost atoms"
     (tmp_path / "bad.json").write_text(json.dumps({"steps": 3}))
     with pytest.raises(ReadError, match="incomplete run record"):
         RunRecord.read(tmp_path / "bad.json")
