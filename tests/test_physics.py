@@ -261,7 +261,8 @@ def test_criterion_is_not_fooled_by_start_or_turning_points(tmp_path):
     residual 1. (2) At each turning point of the oscillation KE falls below 3 % of its
     peak, while the wall and indenter are far from balance (residual > 0.1). (3) Then the
     same run with the KE threshold set to 3 % of that peak, so that KE alone would stop at
-    the first deep turning point: it runs past it, because the balances are off there."""
+    the first deep turning point: it runs past it and past every later step of low KE, each
+    with a balance off by more than 0.1, to the end of its budget (not converged)."""
     settings = dict(damping=1e3, max_steps=6000, thermo_every=1, check_every=1)
     run, _ = run_case(tmp_path / "probe", Case(0.0, 0.0, 1), **settings)
     assert run.done == 0
@@ -273,7 +274,13 @@ def test_criterion_is_not_fooled_by_start_or_turning_points(tmp_path):
     assert len(deep) >= 3
     assert np.all(np.maximum(wall[deep], ind[deep]) > 0.1)
     first_deep = int(th["Step"].to_numpy()[deep[0]])
-    run2, _ = run_case(tmp_path / "threshold", Case(0.0, 0.0, 1), ke_threshold=0.03 * ke.max(), **settings)
+    threshold = 0.03 * ke.max()
+    run2, _ = run_case(tmp_path / "threshold", Case(0.0, 0.0, 1), ke_threshold=threshold, **settings)
     assert run2.steps > first_deep
-    if run2.done:  # it may stop later, where KE is low AND both balances hold
-        assert max(run2.wall_residual, run2.indenter_residual) < 1e-4
+    th2 = read_thermo(tmp_path / "threshold" / "log.lammps")
+    low = (th2["v_ke_pp"].to_numpy() < threshold) & (th2["Step"].to_numpy() > 0)
+    assert low.sum() >= 3  # KE alone would have stopped it at each of these steps ...
+    assert np.all(np.maximum(th2["v_wall_res"].to_numpy(), th2["v_ind_res"].to_numpy())[low] > 0.1)
+    # ... the balances refused every one: it ran its whole budget and ends unbalanced
+    assert run2.done == 0 and run2.steps == settings["max_steps"]
+    assert max(run2.wall_residual, run2.indenter_residual) > 1e-4

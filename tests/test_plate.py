@@ -9,7 +9,7 @@ import pytest
 
 from forcechains.build import physics_of, system_of
 from forcechains.chains import force_chains
-from forcechains.lattice import TYPE_INDENTER, Packing
+from forcechains.lattice import TYPE_INDENTER, Packing, read_packing
 from forcechains.params import Case, Physics, System
 from forcechains.probe import run_probe
 from forcechains.readers import read_thermo
@@ -203,7 +203,11 @@ def test_disordered_cohesive_equilibrium_under_the_plate(tmp_path):
     """D_size 1, D_cohesion 1, 12 x 12, the default protocol: the plate only moved in y
     (its x is L_x / 2 to the last bit); wall and plate reactions recomputed from the final
     positions equal P L_x within balance_tol; every grain's net contact force recomputed from
-    positions and the law is below force_tol P a and equals the recorded residual."""
+    positions and the law is below force_tol P a and equals the recorded residual. The
+    recorded largest grain speed is that of the same state's kinetic energy (unit masses):
+    the grains' KE, the total ke_per_particle x (grains + plate) less the plate's
+    M v_I^2 / 2, lies between N_g v_max^2 / 2 (every grain at the largest speed) and
+    v_max^2 / 2 (one grain moving)."""
     case = Case(1.0, 1.0, 2)
     run = simulate_in(tmp_path, system_of(12, 12), physics_of(), DEFAULT, case)
     ds = extract_in(tmp_path, case)
@@ -216,7 +220,12 @@ def test_disordered_cohesive_equilibrium_under_the_plate(tmp_path):
     residual = contact_residuals(ds) / (P * a["lattice_spacing"])
     assert residual.max() < DEFAULT.force_tol
     assert residual.max() == pytest.approx(a["contact_force_residual"], rel=1e-6)
-    assert a["max_grain_speed"] >= 0.0
+    n_grains = ds.sizes["particle"]
+    plate_mass = read_packing(tmp_path / "in.data", tmp_path / "packing.json").indenter_mass
+    ke_grains = run.ke_per_particle * (n_grains + 1) - plate_mass * run.indenter_speed**2 / 2
+    v_max = a["max_grain_speed"]
+    assert v_max == run.max_grain_speed and 0.0 < ke_grains
+    assert v_max**2 / 2 <= ke_grains * (1 + 1e-9) and ke_grains <= n_grains * v_max**2 / 2 * (1 + 1e-9)
 
 
 def test_contact_force_stop_refuses_a_creeping_state(tmp_path):
@@ -225,7 +234,8 @@ def test_contact_force_stop_refuses_a_creeping_state(tmp_path):
     Overdamped, their net force m a is ~ 2e-3 of the contact force: LAMMPS' fmax after the
     drag falls below force_tol P a while the contacts are still far from balance. The stop
     must refuse those states (the run goes on) and end only when the contact force itself
-    is below force_tol P a."""
+    is below force_tol P a, as recomputed from the final positions: the pair's K_rep (2R - r)_+
+    and every grain's net contact force."""
     Lx, R = 4.0, 0.5
     F = P * Lx
     gap = R - F / K
@@ -255,8 +265,13 @@ def test_contact_force_stop_refuses_a_creeping_state(tmp_path):
     assert run.done == 1 and run.steps > blind["Step"].min() + 1000
     assert run.fmax_rel < tol
     ds = extract_in(tmp_path, Case(0.0, 0.0, 1))
-    pair = (ds["pair_i"].values == 6) & (ds["pair_j"].values == 7)
-    assert pair.sum() == 0 or abs(ds["force"].values[pair][0]) < tol * P * 1.0
+    # the pushing pair's contact force from the final positions, listed by LAMMPS or not
+    # (once apart it is not), and every grain's net contact force, recomputed: below tol P a
+    at = {int(i): k for k, i in enumerate(ds["id"].values)}
+    x, y = ds["x"].values, ds["y"].values
+    r67 = math.hypot(x[at[6]] - x[at[7]], y[at[6]] - y[at[7]])
+    assert K * max(2 * R - r67, 0.0) < tol * P * 1.0
+    assert contact_residuals(ds).max() < tol * P * 1.0
 
 
 def test_magnitude_and_signed_edge_readings_count_by_hand(tmp_path):
