@@ -24,6 +24,25 @@ def test_hex_peaks_and_large_r_limit():
     assert np.sum(rho * g[shell] * 2 * math.pi * r[shell] * 0.02) == pytest.approx(6.0, rel=0.02)
 
 
+def test_the_density_is_that_of_the_reference_band():
+    """g(r) is normalised by the density of the grains it is measured around, those of the
+    interior band r_max <= y <= H - r_max (module docstring), not by the slab's: the 40 x 40
+    hex lattice (a = 1.1, r_max = 4) with 400 more points crowded into y < 1, farther than
+    1.5 a below every reference, still has 6 neighbours in its first shell (the band's
+    density is the lattice's); normalised by the slab's density, (1600 + 400) / 1600 times
+    the lattice's, it would count 6 x 1600 / 2000 = 4.8."""
+    a = 1.1
+    x, y = hex_lattice(40, 40, a, 0.5 * a)
+    H = y.max() + 0.5 * a
+    rng = np.random.default_rng(2)
+    xs = np.concatenate([x, rng.uniform(0, 40 * a, 400)])
+    ys = np.concatenate([y, rng.uniform(0, 1.0, 400)])
+    r, g = rdf(xs, ys, 40 * a, H, r_max=4.0, dr=0.02)
+    rho = 1 / (a * a * math.sqrt(3) / 2)
+    shell = (r > 0.9 * a) & (r < 1.1 * a)
+    assert np.sum(rho * g[shell] * 2 * math.pi * r[shell] * 0.02) == pytest.approx(6.0, rel=0.02)
+
+
 def test_random_gas_is_flat():
     rng = np.random.default_rng(1)
     x = rng.uniform(0, 60, 20000)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from forcechains.build import physics_of, system_of
-from forcechains.lattice import build_packing
+from forcechains.lattice import TYPE_INDENTER, build_packing
 from forcechains.params import Case
 from forcechains.runner import simulate_in
 from forcechains.shortcut import lattice_equilibrium, row_spacing
@@ -40,6 +40,35 @@ def test_shortcut_applies_only_where_the_symmetry_holds():
     assert lattice_equilibrium(build_packing(points(0.1), 0.0, 1), phys) is not None
     assert lattice_equilibrium(build_packing(points(0.05), 0.0, 1), phys) is not None
     assert lattice_equilibrium(build_packing(points(0.07), 0.0, 1), phys) is None
+
+
+def test_the_short_circuit_is_an_equilibrium_grain_by_grain():
+    """The positions lattice_equilibrium returns (12 x 12 discs, R = 1/2, under the plate),
+    held to statics by hand: every grain's net force from its contacts K_rep (2R - r)_+
+    (minimum image in x; the horizontal neighbours sit at r = 2R exactly and carry nothing),
+    the wall's K_rep (R - y)_+ up and the plate's K_rep (R - (y_I - y))_+ down is below 1e-6
+    P a; the bottom row sits at y_0 = R - P a / K_rep, the plate R - P a / K_rep above the top
+    row, and wall and plate each carry the load P L_x, one column's P a per grain."""
+    p = lattice_equilibrium(build_packing(system_of(12, 12), 0.0, 1), physics_of())
+    assert p is not None and p.indenter == "plate"
+    grain = p.type != TYPE_INDENTER
+    x, y, R, a = p.x[grain], p.y[grain], 0.5, p.a
+    dx = x[:, None] - x[None, :]
+    dx -= p.Lx * np.round(dx / p.Lx)
+    dy = y[:, None] - y[None, :]
+    r = np.hypot(dx, dy)
+    np.fill_diagonal(r, np.inf)
+    f = K * np.clip(2 * R - r, 0.0, None)  # repulsion along the centre line
+    fx, fy = (f * dx / r).sum(axis=1), (f * dy / r).sum(axis=1)
+    wall = K * np.clip(R - y, 0.0, None)
+    plate = K * np.clip(R - (p.y_indenter - y), 0.0, None)
+    assert np.hypot(fx, fy + wall - plate).max() < 1e-6 * P * a
+    assert y.min() == pytest.approx(R - P * a / K, rel=1e-12)
+    assert p.y_indenter - y.max() == pytest.approx(R - P * a / K, rel=1e-9)
+    assert p.y[~grain] == p.y_indenter
+    assert wall.sum() == pytest.approx(P * p.Lx, rel=1e-9)
+    assert plate.sum() == pytest.approx(P * p.Lx, rel=1e-9)
+    assert np.count_nonzero(wall) == np.count_nonzero(plate) == 12
 
 
 def run(tmp_path, D_coh, shortcut):

@@ -162,3 +162,46 @@ def test_nan_pair_force_is_recomputed_from_the_law(fixtures, tmp_path):
 
     with pytest.raises(ReadError, match="non-finite"):
         build_state(fixtures / "small_atoms.dump", bad, run, attrs)
+
+
+def fixture_attrs(fixtures) -> dict:
+    """The attributes steps.extract gives build_state for the fixture (its case and L_x)."""
+    import json
+
+    from tests.conftest import FIXTURE_ATTRS
+
+    return {**FIXTURE_ATTRS, "Lx": json.loads((fixtures / "small_packing.json").read_text())["Lx"]}
+
+
+def test_a_state_off_the_stress_balance_is_not_converged(fixtures):
+    """A state is accepted as equilibrium only if sum S_yy = -P L_x h within stress_tol
+    (1e-3; docs/model.md): the fixture read as if the load were P = 4.2 instead of 4 is
+    off by 0.2 / 4.2 = 4.8 %, and nothing else is wrong with it. It is flagged not converged
+    and says why; read at P = 4 it converges."""
+    run = RunRecord.read(fixtures / "small_run.json")
+    dumps = (fixtures / "small_atoms.dump", fixtures / "small_pairs.dump")
+    ok = build_state(*dumps, run, fixture_attrs(fixtures))
+    assert ok.attrs["converged"] == 1 and ok.attrs["stress_balance_residual"] < 1e-5
+    off = build_state(*dumps, run, {**fixture_attrs(fixtures), "pressure": 4.2})
+    assert off.attrs["stress_balance_residual"] == pytest.approx(0.2 / 4.2, rel=1e-4)
+    assert off.attrs["converged"] == 0
+    assert off.attrs["not_converged_reason"].startswith("stress balance residual 0.0476")
+
+
+def test_a_state_whose_forces_do_not_give_its_stress_is_not_converged(fixtures, tmp_path):
+    """The per-grain stress recomputed from the pair list must reproduce LAMMPS' stress/atom
+    to RECOMPUTE_TOL (1e-8): the strongest pair's force raised by 1e-5 of itself (about 4e-4,
+    moving two grains' S by ~1e-4 of the largest S) is refused, nothing else changed."""
+    lines = (fixtures / "small_pairs.dump").read_text().splitlines()
+    body = [k for k in range(9, len(lines)) if lines[k].strip()]
+    k = max(body, key=lambda n: abs(float(lines[n].split()[5])))
+    parts = lines[k].split()
+    lines[k] = " ".join(parts[:5] + [repr(float(parts[5]) * (1 + 1e-5))])
+    bad = tmp_path / "pairs.dump"
+    bad.write_text("\n".join(lines) + "\n")
+    run = RunRecord.read(fixtures / "small_run.json")
+    ds = build_state(fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures))
+    assert 1e-8 < ds.attrs["stress_recompute_residual"] < 1e-4
+    assert ds.attrs["stress_balance_residual"] < 1e-5
+    assert ds.attrs["converged"] == 0
+    assert ds.attrs["not_converged_reason"].startswith("stress from forces differs from LAMMPS")
