@@ -4,9 +4,17 @@ which tests catch which bug.
 
     .venv/bin/python tests/mutation_check.py            # every mutation (~2 min each)
     .venv/bin/python tests/mutation_check.py --list     # what they are
+    .venv/bin/python tests/mutation_check.py --fast     # kernel mutants only (< 2 min, CI)
 
 A mutation that no test can catch because it does not change what the code computes (an
 equivalent mutant) is reported as such, with the reason, not counted as caught.
+
+Kernel mutants (``kernel=True``) are bugs in the Python analysis (chains, stress, state, the
+matrix, rdf, order, shortcut, the contact law, the run record) that tests without LAMMPS
+catch; each names those test files (``kernel_tests``). ``--fast`` applies each kernel mutant
+in turn to one copy of the code and runs only its kernel test files (``-m "not lammps"``), after
+checking that they pass unmutated; it writes nothing and exits non-zero if a non-equivalent
+kernel mutant survives.
 """
 
 from __future__ import annotations
@@ -36,14 +44,41 @@ class Mutation:
     equivalent: str = ""
     #: how many times ``old`` occurs (each one is mutated)
     count: int = 1
+    #: a bug in the Python analysis that tests without LAMMPS catch (the ``--fast`` subset)
+    kernel: bool = False
+    #: those tests: files (or pytest node ids) under tests/, run by ``--fast``
+    kernel_tests: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        if self.kernel != bool(self.kernel_tests):
+            raise ValueError(f"{self.name}: a kernel mutant names its kernel tests, and only it does")
+
+
+CHAINS = "src/forcechains/chains.py"
+STRESS = "src/forcechains/stress.py"
+STATE = "src/forcechains/state.py"
+MATRIX = "src/forcechains/matrix.py"
+COMPRESS = "src/forcechains/templates/compress.lmp.j2"
+T_CHAINS, T_CLAUSES, T_MATRIX = "tests/test_chains.py", "tests/test_clauses.py", "tests/test_matrix.py"
+T_STATE, T_READERS = "tests/test_state.py", "tests/test_readers.py"
+#: test_rdf.py's node ids (its random-gas test alone takes 8 s)
+T_HEX = "tests/test_rdf.py::test_hex_peaks_and_large_r_limit"
+T_BAND = "tests/test_rdf.py::test_the_density_is_that_of_the_reference_band"
+T_PSI6 = "tests/test_rdf.py::test_hexatic_order_limits"
+
+
+def kernel(name: str, file: str, old: str, new: str, *tests: str, **kw) -> Mutation:
+    """A kernel mutant: caught by ``tests`` without LAMMPS."""
+    return Mutation(name, file, old, new, kernel=True, kernel_tests=tests, **kw)
 
 
 MUTATIONS = [
-    Mutation(
+    kernel(
         "the law's middle breakpoint at 0.5 r_cut (instead of (r_rep + r_cut) / 2)",
         "src/forcechains/contact.py",
         "return r_rep, 0.5 * (r_rep + r_cut), r_cut",
         "return r_rep, 0.5 * r_cut, r_cut",
+        "tests/test_contact.py",
     ),
     Mutation(
         "the bottom wall's stiffness halved",
@@ -52,35 +87,401 @@ MUTATIONS = [
         "wall/harmonic ylo 0.0 {{ K_rep / 4 }}",
         count=2,  # the walls of both grain classes
     ),
-    Mutation(
+    # ---- force chains: every clause (tests/test_clauses.py)
+    kernel(
         "chains of 3 grains kept (minimum size 3 instead of 4)",
-        "src/forcechains/chains.py",
+        CHAINS,
         "if len(comp) < min_size:",
         "if len(comp) < min_size - 1:",
+        T_CHAINS,
+        T_CLAUSES,
     ),
-    Mutation(
+    kernel(
+        "chains of 4 grains removed (minimum size 5: <= instead of <)",
+        CHAINS,
+        "if len(comp) < min_size:",
+        "if len(comp) <= min_size:",
+        T_CLAUSES,
+    ),
+    kernel(
+        "the default minimum chain size 5",
+        CHAINS,
+        "    min_size: int = 4,\n",
+        "    min_size: int = 5,\n",
+        T_CLAUSES,
+    ),
+    kernel(
         "the normalized stress without its mean (s = sigma_yy)",
-        "src/forcechains/chains.py",
+        CHAINS,
         "    return sigma_yy / mean\n",
         "    return sigma_yy\n",
+        T_CHAINS,
+    ),
+    kernel(
+        "the normalized stress by minus the mean's magnitude (right only if compression is negative)",
+        CHAINS,
+        "    mean = sigma_yy.mean()\n",
+        "    mean = -abs(sigma_yy.mean())\n",
+        T_CHAINS,
+    ),
+    kernel(
+        "the node threshold loosened to s > 0.9",
+        CHAINS,
+        "node_mask = exceeds(s, 1.0, tie_tol)",
+        "node_mask = exceeds(s, 0.9, tie_tol)",
+        T_CLAUSES,
+    ),
+    kernel(
+        "'exceeds' not strict (>= instead of >): nodes and edges at their mean pass",
+        CHAINS,
+        "return np.asarray(values) > threshold + tie_tol * abs(threshold)",
+        "return np.asarray(values) >= threshold + tie_tol * abs(threshold)",
+        T_CLAUSES,
+    ),
+    kernel(
+        "the tie margin dropped from 'exceeds' (nodes and edges)",
+        CHAINS,
+        "return np.asarray(values) > threshold + tie_tol * abs(threshold)",
+        "return np.asarray(values) > threshold",
+        T_CLAUSES,
+        T_CHAINS,
+    ),
+    kernel(
+        "the tie margin dropped from the node threshold",
+        CHAINS,
+        "node_mask = exceeds(s, 1.0, tie_tol)",
+        "node_mask = exceeds(s, 1.0, 0.0)",
+        T_CLAUSES,
+    ),
+    kernel(
+        "the tie margin dropped from the edge threshold",
+        CHAINS,
+        "strong = exceeds(weight, mean, tie_tol)",
+        "strong = exceeds(weight, mean, 0.0)",
+        T_CLAUSES,
+    ),
+    kernel(
+        "the default tie margin 0",
+        CHAINS,
+        "    tie_tol: float = 1e-3,\n",
+        "    tie_tol: float = 0.0,\n",
+        T_CLAUSES,
+        T_CHAINS,
+    ),
+    kernel(
+        "the default tie margin loosened to 1e-2",
+        CHAINS,
+        "    tie_tol: float = 1e-3,\n",
+        "    tie_tol: float = 1e-2,\n",
+        T_CLAUSES,
+    ),
+    kernel(
+        "zero-force pairs in the population of the edge mean (the filter dropped)",
+        CHAINS,
+        "    keep = nonzero_pairs(force)\n",
+        "    keep = np.ones(np.shape(force), bool)\n",
+        T_CHAINS,
+        T_CLAUSES,
+    ),
+    kernel(
+        "round-off forces (1e-13) counted as nonzero (ZERO_FORCE = 0)",
+        CHAINS,
+        "ZERO_FORCE = 1e-9\n",
+        "ZERO_FORCE = 0.0\n",
+        T_CLAUSES,
+    ),
+    kernel(
+        "the edge mean over node-node pairs only",
+        CHAINS,
+        "        weight, mean = edge_threshold(force, edge_mean)\n",
+        "        weight = edge_threshold(force, edge_mean)[0]\n"
+        "        among = np.isin(pair_i, list(g0)) & np.isin(pair_j, list(g0))\n"
+        "        mean = edge_threshold(force[among], edge_mean)[1]\n",
+        T_CLAUSES,
+    ),
+    kernel(
+        "edges with one node end (or instead of and)",
+        CHAINS,
+        "if int(i) in g0 and int(j) in g0:",
+        "if int(i) in g0 or int(j) in g0:",
+        T_CLAUSES,
+        T_MATRIX,
+    ),
+    kernel(
+        "every pair of two nodes an edge (no force threshold: nodes by s only)",
+        CHAINS,
+        "strong = exceeds(weight, mean, tie_tol)",
+        "strong = np.ones(weight.shape, bool)",
+        T_CLAUSES,
+    ),
+    kernel(
+        "the magnitude reading on the signed force (weight F, not |F|)",
+        CHAINS,
+        '    weight = np.abs(force) if edge_mean == "magnitude" else force\n',
+        "    weight = force\n",
+        T_CLAUSES,
+        T_CHAINS,
+    ),
+    # ---- the per-grain stress (tests/test_clauses.py on a hand-built column, tests/test_state.py
+    # on the fixture's equilibrium)
+    kernel(
+        "the bottom wall's contact dropped from sigma",
+        STRESS,
+        '    S["yy"] -= F_wall * y\n',
+        "",
+        T_CLAUSES,
+        T_STATE,
+    ),
+    kernel(
+        "the bottom wall's contact counted half in sigma",
+        STRESS,
+        'S["yy"] -= F_wall * y',
+        'S["yy"] -= 0.5 * F_wall * y',
+        T_CLAUSES,
+        T_STATE,
+    ),
+    kernel(
+        "the plate's contact dropped from sigma",
+        STRESS,
+        '        S["yy"] -= F_plate * gap\n',
+        "",
+        T_CLAUSES,
+        T_STATE,
+    ),
+    kernel(
+        "the plate's contact counted half in sigma (as LAMMPS gives a pair)",
+        STRESS,
+        'S["yy"] -= F_plate * gap',
+        'S["yy"] -= 0.5 * F_plate * gap',
+        T_CLAUSES,
+        T_STATE,
+    ),
+    kernel(
+        "the wall pulls as well as pushes in sigma (K_rep (R - y) unclipped)",
+        STRESS,
+        "F_wall = np.where(grain, K_rep * np.clip(R - y, 0.0, None), 0.0)",
+        "F_wall = np.where(grain, K_rep * (R - y), 0.0)",
+        T_CLAUSES,
+    ),
+    kernel(
+        "a pair's virial to its first grain only (not half each)",
+        STRESS,
+        "        np.add.at(S[k], j, -w)\n",
+        "",
+        T_CLAUSES,
+        T_STATE,
+    ),
+    kernel(
+        "the pair's branch vector without the minimum image in x",
+        STRESS,
+        "dx = minimum_image(x[i] - x[j], Lx)",
+        "dx = x[i] - x[j]",
+        T_CLAUSES,
+    ),
+    kernel(
+        "the stress balance without the plate's height (sum S_yy / L_x against P)",
+        STRESS,
+        "return abs(S_yy_total / (Lx * height) + pressure) / pressure",
+        "return abs(S_yy_total / Lx + pressure) / pressure",
+        T_CLAUSES,
+        T_STATE,
+    ),
+    # ---- the state (tests/test_state.py on the fixture)
+    kernel(
+        "the state's stress recomputed without the plate (a plate state read as a point row)",
+        STATE,
+        '    plate = run.indenter == "plate"\n',
+        "    plate = False\n",
+        T_STATE,
+    ),
+    kernel(
+        "sigma = S / (pi R), not S / (pi R^2)",
+        STATE,
+        'area = np.pi * grains["radius"].to_numpy() ** 2',
+        'area = np.pi * grains["radius"].to_numpy()',
+        T_STATE,
+    ),
+    kernel(
+        "sigma_yy taken from S_xx",
+        STATE,
+        '"sigma_yy": ("particle", grains["S_yy"].to_numpy() / area),',
+        '"sigma_yy": ("particle", grains["S_xx"].to_numpy() / area),',
+        T_STATE,
+    ),
+    kernel(
+        "a state whose stress does not balance the load accepted as converged",
+        STATE,
+        "        and balance < stress_tol\n",
+        "",
+        T_STATE,
+    ),
+    kernel(
+        "a state whose stress differs from the recomputed one accepted as converged",
+        STATE,
+        "        and recompute < RECOMPUTE_TOL\n",
+        "",
+        T_STATE,
+    ),
+    # ---- the robustness matrix (tests/test_matrix.py, counted by hand)
+    kernel(
+        "the matrix's boundary rows without the wall's",
+        MATRIX,
+        'touching = (y < R) | (float(state.attrs["y_indenter"]) - y < R)',
+        'touching = float(state.attrs["y_indenter"]) - y < R',
+        T_MATRIX,
+    ),
+    kernel(
+        "the matrix's virial reading judged by sigma (S = sigma pi R^2 dropped)",
+        MATRIX,
+        '        stress = stress * np.pi * state["radius"].values ** 2\n',
+        "        stress = stress * np.pi\n",
+        T_MATRIX,
+    ),
+    kernel(
+        "the matrix's edge reading ignored (always magnitude)",
+        MATRIX,
+        '        edge_mean=reading["edge_mean"],\n',
+        '        edge_mean="magnitude",\n',
+        T_MATRIX,
+    ),
+    kernel(
+        "the matrix's boundary rows never excluded",
+        MATRIX,
+        'exclude = boundary_rows(state) if reading["boundary_rows"] == "excluded" else None',
+        "exclude = None",
+        T_MATRIX,
+    ),
+    # ---- g(r) and packing order (tests/test_rdf.py)
+    kernel(
+        "g(r) references in the boundary layers too (the walls not handled)",
+        "src/forcechains/rdf.py",
+        "    ref = (y >= r_max) & (y <= H - r_max)\n",
+        "    ref = np.ones(y.size, bool)\n",
+        T_HEX,
+        T_BAND,
+    ),
+    kernel(
+        "g(r) without the minimum image in x",
+        "src/forcechains/rdf.py",
+        "d = np.hypot(minimum_image(x - x[k], Lx), y - y[k])",
+        "d = np.hypot(x - x[k], y - y[k])",
+        T_HEX,
+        T_BAND,
+    ),
+    kernel(
+        "g(r) normalised by the density of the whole slab (not the reference band)",
+        "src/forcechains/rdf.py",
+        "density = np.count_nonzero(ref) / band_area",
+        "density = x.size / (Lx * H)",
+        T_BAND,
+    ),
+    kernel(
+        "psi_4 instead of psi_6",
+        "src/forcechains/order.py",
+        "np.abs(np.exp(6j * theta).mean(axis=1))",
+        "np.abs(np.exp(4j * theta).mean(axis=1))",
+        T_PSI6,
+    ),
+    kernel(
+        "|psi_6| over the boundary rows too",
+        "src/forcechains/order.py",
+        "inner = np.flatnonzero((y > margin) & (y < H - margin))",
+        "inner = np.arange(y.size)",
+        T_PSI6,
+    ),
+    kernel(
+        "|psi_6| without the minimum image in x",
+        "src/forcechains/order.py",
+        "dx = minimum_image(x[None, :] - x[rows, None], Lx)",
+        "dx = x[None, :] - x[rows, None]",
+        T_PSI6,
+    ),
+    # ---- the perfect-lattice short-circuit (tests/test_shortcut.py, statics by hand)
+    kernel(
+        "the short-circuit's bottom row not pressed into the wall (y_0 = R)",
+        "src/forcechains/shortcut.py",
+        "    y0 = R - F / K\n",
+        "    y0 = R\n",
+        "tests/test_shortcut.py",
+    ),
+    kernel(
+        "the short-circuit's column load P L_x instead of P a",
+        "src/forcechains/shortcut.py",
+        "    F = physics.pressure * a\n",
+        "    F = physics.pressure * packing.Lx\n",
+        "tests/test_shortcut.py",
+    ),
+    kernel(
+        "the short-circuit's plate not pressed into the top row (at R above it)",
+        "src/forcechains/shortcut.py",
+        "y_top + R - F / K",
+        "y_top + R",
+        "tests/test_shortcut.py",
+        count=2,  # the plate atom's height and the packing's y_indenter
+    ),
+    kernel(
+        "the short-circuit's row spacing without the bond angle (2 f = F)",
+        "src/forcechains/shortcut.py",
+        "return 2.0 * K_rep * (a - d) * h / d - F",
+        "return 2.0 * K_rep * (a - d) - F",
+        "tests/test_shortcut.py",
+    ),
+    # ---- the run record (tests/test_readers.py)
+    kernel(
+        "a failed run's record read as a success (failed forced to 0)",
+        "src/forcechains/record.py",
+        '        data.setdefault("failed", 0)\n',
+        '        data["failed"] = 0\n',
+        T_READERS,
+    ),
+    # ---- LAMMPS: the load, the stop, the plate (the full suite)
+    Mutation(
+        "the load P a (one column's) instead of P L_x",
+        "src/forcechains/lammps_input.py",
+        "            load=physics.pressure * packing.Lx,\n",
+        "            load=physics.pressure * packing.a,\n",
     ),
     Mutation(
         "the balance clause dropped from the stop",
-        "src/forcechains/templates/compress.lmp.j2",
+        COMPRESS,
         "&&v_balanced",
         "",
         count=3,  # the ke, force and velocity stops
     ),
     Mutation(
+        "the balance clause dropped from the KE stop only",
+        COMPRESS,
+        "variable        done equal (v_ke_pp<{{ protocol.ke_threshold }})&&v_balanced",
+        "variable        done equal (v_ke_pp<{{ protocol.ke_threshold }})",
+    ),
+    Mutation(
+        "the force stop on LAMMPS' fmax after the drag (m a) instead of the contact forces",
+        COMPRESS,
+        "variable        done equal (v_fmax_rel<",
+        "variable        done equal (v_fnet_rel<",
+    ),
+    Mutation(
+        "the recorded grain speed squared (sqrt dropped)",
+        COMPRESS,
+        "variable        speed atom sqrt(vx^2+vy^2)",
+        "variable        speed atom vx^2+vy^2",
+    ),
+    Mutation(
+        "the plate's contacts left out of LAMMPS' stress/atom",
+        "src/forcechains/templates/interactions.lmp.j2",
+        "fix_modify      plateA virial yes\nfix_modify      plateB virial yes\n",
+        "",
+    ),
+    Mutation(
         "the point-row indenter free in x (its setforce dropped)",
-        "src/forcechains/templates/compress.lmp.j2",
+        COMPRESS,
         "# plus its share of the load, so the row translates rigidly and stays horizontal.\n"
         "fix             ind_x indenter setforce 0.0 NULL 0.0\n",
         "# plus its share of the load, so the row translates rigidly and stays horizontal.\n",
     ),
     Mutation(
         "the plate free in x (its setforce dropped)",
-        "src/forcechains/templates/compress.lmp.j2",
+        COMPRESS,
         "variable        plate_energy atom {{ load }}*y\n"
         "fix             ind_x indenter setforce 0.0 NULL 0.0\n",
         "variable        plate_energy atom {{ load }}*y\n",
@@ -90,9 +491,74 @@ MUTATIONS = [
 ]
 
 COPY = ("src", "tests", "workflow", "config", "docs", "Snakefile", "pyproject.toml")
+#: What the kernel tests need (no docs, no Snakefile).
+FAST_COPY = ("src", "tests", "workflow", "config", "pyproject.toml")
+#: The kernel tests: no LAMMPS, no Snakemake, no SLURM.
+FAST_MARKERS = "not lammps and not pipeline and not slurm"
+#: Compiled files are not copied (a stale .pyc of the same size and second would hide a mutant).
+IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".pytest_cache")
 #: The suite stops after this many failures: enough to say which tests catch a bug, and a
 #: caught mutation costs less than a whole suite.
 MAXFAIL = 3
+
+
+def check_targets(mutations: list[Mutation]) -> None:
+    """Every mutation's ``old`` occurs exactly ``count`` times in its file; else exit naming each."""
+    wrong = []
+    for m in mutations:
+        n = (ROOT / m.file).read_text().count(m.old)
+        if n != m.count:
+            wrong.append(f"{m.name} ({m.file}): the text to mutate occurs {n} times, not {m.count}")
+    if wrong:
+        raise SystemExit("\n".join(wrong))
+
+
+def _pytest(args: list[str], cwd: Path) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-rf", "-p", "no:cacheprovider", *args],
+        cwd=cwd,
+        env={**_env(), "PYTHONPATH": str(cwd / "src"), "PYTHONDONTWRITEBYTECODE": "1"},
+        capture_output=True,
+        text=True,
+    )
+
+
+def _failed(proc: subprocess.CompletedProcess) -> list[str]:
+    failed = sorted(set(re.findall(r"^FAILED (\S+)", proc.stdout, re.M)))
+    if proc.returncode not in (0, 1):
+        failed.append(f"(pytest exit {proc.returncode}: {proc.stdout[-300:]})")
+    return failed
+
+
+def run_fast(mutations: list[Mutation]) -> list[tuple[Mutation, list[str], float]]:
+    """Each kernel mutant applied in turn to one copy of the code, its kernel tests run
+    without LAMMPS; the copy restored between mutants. The kernel tests must pass unmutated."""
+    tmp = Path(tempfile.mkdtemp(prefix="mutation-fast-"))
+    try:
+        for item in FAST_COPY:
+            src = ROOT / item
+            if src.is_dir():
+                shutil.copytree(src, tmp / item, ignore=IGNORE)
+            else:
+                shutil.copy(src, tmp / item)
+        files = sorted({t for m in mutations for t in m.kernel_tests})
+        base = _pytest(["-m", FAST_MARKERS, *files], tmp)
+        if base.returncode != 0:
+            raise SystemExit(f"the kernel tests fail without a mutation:\n{base.stdout[-2000:]}")
+        results = []
+        for m in mutations:
+            target = tmp / m.file
+            text = target.read_text()
+            target.write_text(text.replace(m.old, m.new))
+            try:
+                t0 = time.perf_counter()
+                proc = _pytest([f"--maxfail={MAXFAIL}", "-m", FAST_MARKERS, *m.kernel_tests], tmp)
+                results.append((m, _failed(proc), time.perf_counter() - t0))
+            finally:
+                target.write_text(text)
+        return results
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 def run_suite(mutation: Mutation, keep: bool = False) -> tuple[list[str], float]:
@@ -101,7 +567,10 @@ def run_suite(mutation: Mutation, keep: bool = False) -> tuple[list[str], float]
     try:
         for item in COPY:
             src = ROOT / item
-            (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp / item)
+            if src.is_dir():
+                shutil.copytree(src, tmp / item, ignore=IGNORE)
+            else:
+                shutil.copy(src, tmp / item)
         target = tmp / mutation.file
         text = target.read_text()
         if text.count(mutation.old) != mutation.count:
@@ -111,29 +580,8 @@ def run_suite(mutation: Mutation, keep: bool = False) -> tuple[list[str], float]
             )
         target.write_text(text.replace(mutation.old, mutation.new))
         t0 = time.perf_counter()
-        proc = subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "pytest",
-                "-q",
-                "-rf",
-                "-p",
-                "no:cacheprovider",
-                f"--maxfail={MAXFAIL}",
-                "-m",
-                "not pipeline and not slurm",
-            ],
-            cwd=tmp,
-            env={**_env(), "PYTHONPATH": str(tmp / "src")},
-            capture_output=True,
-            text=True,
-        )
-        seconds = time.perf_counter() - t0
-        failed = sorted(set(re.findall(r"^FAILED (\S+)", proc.stdout, re.M)))
-        if proc.returncode not in (0, 1):
-            failed.append(f"(pytest exit {proc.returncode}: {proc.stdout[-300:]})")
-        return failed, seconds
+        proc = _pytest([f"--maxfail={MAXFAIL}", "-m", "not pipeline and not slurm"], tmp)
+        return _failed(proc), time.perf_counter() - t0
     finally:
         if not keep:
             shutil.rmtree(tmp, ignore_errors=True)
@@ -154,7 +602,8 @@ def report(results: list[tuple[Mutation, list[str], float]]) -> str:
         f"Generated by `.venv/bin/python tests/mutation_check.py` on {date.today()}: each deliberate",
         "bug applied alone to a copy of the repository, then the test suite without the Snakemake",
         f"pipeline tests (`pytest -m 'not pipeline and not slurm' --maxfail={MAXFAIL}`, real LAMMPS",
-        f"included): a caught bug lists the first {MAXFAIL} tests that fail on it.",
+        f"included): a caught bug lists the first {MAXFAIL} tests that fail on it. Kernel mutants",
+        "(bugs in the Python analysis) name the tests without LAMMPS that `--fast` holds them to.",
         "",
         f"**{caught} of {real} mutations caught**"
         + (
@@ -163,15 +612,16 @@ def report(results: list[tuple[Mutation, list[str], float]]) -> str:
             else "."
         ),
         "",
-        "| mutation | caught by | suite seconds |",
-        "|---|---|---|",
+        "| mutation | caught by | kernel tests (`--fast`) | suite seconds |",
+        "|---|---|---|---|",
     ]
     for m, failed, seconds in results:
         if m.equivalent:
             who = f"equivalent mutant: {m.equivalent}" + (f" (failed: {', '.join(failed)})" if failed else "")
         else:
             who = "<br>".join(f"`{f}`" for f in failed) if failed else "**NOT CAUGHT**"
-        lines.append(f"| {m.name} (`{m.file}`) | {who} | {seconds:.0f} |")
+        fast = "<br>".join(f"`{f}`" for f in m.kernel_tests) or "(needs LAMMPS)"
+        lines.append(f"| {m.name} (`{m.file}`) | {who} | {fast} | {seconds:.0f} |")
     return "\n".join(lines) + "\n"
 
 
@@ -179,12 +629,32 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--list", action="store_true", help="print the mutations and stop")
     parser.add_argument("--only", type=int, nargs="*", help="indices of the mutations to run")
+    parser.add_argument(
+        "--fast",
+        action="store_true",
+        help="the kernel mutants only, each against its kernel tests (no LAMMPS); writes nothing",
+    )
     args = parser.parse_args()
     if args.list:
         for k, m in enumerate(MUTATIONS):
-            print(k, m.name, f"({m.file})")
+            tag = f" [kernel: {', '.join(m.kernel_tests)}]" if m.kernel else ""
+            print(k, m.name, f"({m.file}){tag}")
         return
     chosen = [MUTATIONS[k] for k in args.only] if args.only else MUTATIONS
+    check_targets(chosen)
+    if args.fast:
+        t0 = time.perf_counter()
+        results = run_fast([m for m in chosen if m.kernel])
+        for m, failed, seconds in results:
+            verdict = "equivalent" if m.equivalent else (f"{len(failed)} failing" if failed else "SURVIVED")
+            print(f"{seconds:5.1f} s  {verdict:12s} {m.name}", flush=True)
+        missed = [m.name for m, f, _ in results if not f and not m.equivalent]
+        caught = sum(1 for m, f, _ in results if f and not m.equivalent)
+        real = sum(1 for m, _, _ in results if not m.equivalent)
+        print(f"{caught} of {real} kernel mutants caught in {time.perf_counter() - t0:.0f} s")
+        if missed:
+            raise SystemExit(f"not caught: {missed}")
+        return
     results = []
     for m in chosen:
         failed, seconds = run_suite(m)
