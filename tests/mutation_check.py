@@ -65,6 +65,7 @@ T_STATE, T_READERS = "tests/test_state.py", "tests/test_readers.py"
 T_HEX = "tests/test_rdf.py::test_hex_peaks_and_large_r_limit"
 T_BAND = "tests/test_rdf.py::test_the_density_is_that_of_the_reference_band"
 T_PSI6 = "tests/test_rdf.py::test_hexatic_order_limits"
+T_PSI6_ONE = "tests/test_rdf.py::test_psi6_of_one_grain_by_hand"
 
 
 def kernel(name: str, file: str, old: str, new: str, *tests: str, **kw) -> Mutation:
@@ -322,12 +323,47 @@ MUTATIONS = [
         "",
         T_STATE,
     ),
+    kernel(
+        "the state's recompute residual averaged over atoms (not the worst grain)",
+        STATE,
+        "    recompute = max(float(np.abs(S[k] - atoms[c]).max()) for k, c in components) / scale\n",
+        "    recompute = max(float(np.abs(S[k] - atoms[c]).mean()) for k, c in components) / scale\n",
+        T_STATE,
+    ),
+    kernel(
+        "sigma_xx taken from S_yy",
+        STATE,
+        '"sigma_xx": ("particle", grains["S_xx"].to_numpy() / area),',
+        '"sigma_xx": ("particle", grains["S_yy"].to_numpy() / area),',
+        T_STATE,
+    ),
+    kernel(
+        "the overlap relative to the larger disc (not the smaller)",
+        STATE,
+        "/ np.minimum(Ri, Rj) if len(gg)",
+        "/ np.maximum(Ri, Rj) if len(gg)",
+        T_STATE,
+    ),
+    kernel(
+        "the state's pair list with the indenter's pairs (not grain-grain only)",
+        STATE,
+        'gg = pairs[(pairs["type_i"] != TYPE_INDENTER) & (pairs["type_j"] != TYPE_INDENTER)]',
+        "gg = pairs",
+        T_STATE,
+    ),
     # ---- the robustness matrix (tests/test_matrix.py, counted by hand)
     kernel(
         "the matrix's boundary rows without the wall's",
         MATRIX,
         'touching = (y < R) | (float(state.attrs["y_indenter"]) - y < R)',
         'touching = float(state.attrs["y_indenter"]) - y < R',
+        T_MATRIX,
+    ),
+    kernel(
+        "the matrix's boundary rows within a diameter of the wall (not a radius)",
+        MATRIX,
+        'touching = (y < R) | (float(state.attrs["y_indenter"]) - y < R)',
+        'touching = (y < 2 * R) | (float(state.attrs["y_indenter"]) - y < R)',
         T_MATRIX,
     ),
     kernel(
@@ -381,6 +417,13 @@ MUTATIONS = [
         "np.abs(np.exp(6j * theta).mean(axis=1))",
         "np.abs(np.exp(4j * theta).mean(axis=1))",
         T_PSI6,
+    ),
+    kernel(
+        "|psi_6| over the 5 nearest neighbours (not 6)",
+        "src/forcechains/order.py",
+        "nn = np.argpartition(d2, 6, axis=1)[:, :6]",
+        "nn = np.argpartition(d2, 5, axis=1)[:, :5]",
+        T_PSI6_ONE,
     ),
     kernel(
         "|psi_6| over the boundary rows too",

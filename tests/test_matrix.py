@@ -19,7 +19,8 @@ def hand_state():
     """17 grains under a plate at y_I = 10 (the fields nf_under reads), counted by hand.
 
     Grains 1-14 at sigma_yy = -2, grains 15-17 at -0.2; all R = 0.5 except grain 4
-    (R = 0.25). Grain 1 touches the wall (y = 0.4 < R), grain 17 the plate (10 - 9.6 < R).
+    (R = 0.25). Grain 1 touches the wall (y = 0.4 < R), grain 17 the plate (10 - 9.6 < R);
+    grains 6 (y = 0.52) and 14 (10 - 9.45 = 0.55) are near them but do not touch.
     Pairs: chain A 1-2-3-4-5 (four F = 10); chain B 6-7-8-9 (6-7, 7-8: F = 10; 8-9: F = -10,
     the strongest pull); chain C 10-11-12-13-14 (F = 10, 8, 10, 10); weak 15-16, 16-17 (F = 1).
     Nodes by sigma: mean sigma = -(14 x 2 + 3 x 0.2) / 17 = -1.682, s = 1.19 for grains 1-14."""
@@ -27,7 +28,7 @@ def hand_state():
     sigma = -np.array([2.0] * 14 + [0.2] * 3)
     radius = np.full(17, 0.5)
     radius[3] = 0.25
-    y = np.array([0.4, 1.4, 2.4, 3.4, 4.4, 2.0, 3.0, 4.0, 5.0, 5.0, 6.0, 7.0, 8.0, 8.5, 7.0, 8.0, 9.6])
+    y = np.array([0.4, 1.4, 2.4, 3.4, 4.4, 0.52, 3.0, 4.0, 5.0, 5.0, 6.0, 7.0, 8.0, 9.45, 7.0, 8.0, 9.6])
     pairs = [(1, 2, 10), (2, 3, 10), (3, 4, 10), (4, 5, 10), (6, 7, 10), (7, 8, 10), (8, 9, -10)]
     pairs += [(10, 11, 10), (11, 12, 8), (12, 13, 10), (13, 14, 10), (15, 16, 1), (16, 17, 1)]
     pi, pj, f = (np.array(c) for c in zip(*pairs, strict=True))

@@ -71,3 +71,18 @@ def test_hexatic_order_limits():
     x2 = x + rng.normal(0, 0.15, x.size)
     y2 = y + rng.normal(0, 0.15, y.size)
     assert 0.3 < mean_hexatic(x2, y2, 20.0, y.max() + 0.5) < 0.95
+
+
+def test_psi6_of_one_grain_by_hand():
+    """|psi_6,i| = |(1/6) sum over the 6 nearest neighbours of exp(6 i theta)|: a grain with
+    five neighbours at distance 1 and angles 0, 60, ..., 240 deg and a sixth at distance 1.05
+    and 300 + 15 deg has |5 + exp(i 90 deg)| / 6 = sqrt(26) / 6 = 0.8498 (the five alone would
+    give 1, seven neighbours would take in the grain at distance 2)."""
+    from forcechains.order import hexatic
+
+    angles = np.radians([0, 60, 120, 180, 240, 315])
+    dist = np.array([1, 1, 1, 1, 1, 1.05])
+    x = np.concatenate([[10.0], 10.0 + dist * np.cos(angles), [12.0]])
+    y = np.concatenate([[5.0], 5.0 + dist * np.sin(angles), [5.0]])
+    psi = hexatic(x, y, 20.0, 10.0)
+    assert psi[0] == pytest.approx(math.sqrt(26) / 6, rel=1e-12)

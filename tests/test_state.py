@@ -39,6 +39,58 @@ def test_contract(state):
     assert "tension positive" in state["sigma_yy"].attrs["description"]
 
 
+def test_stress_and_overlap_are_the_dump_s_by_hand(state, fixtures):
+    """Each grain's sigma_xx, sigma_yy, sigma_xy is LAMMPS' S of that component (c_st[1],
+    c_st[2], c_st[4] of the dump) over the disc's area pi R^2, and max_overlap is the largest
+    (R_i + R_j - r) / min(R_i, R_j) over the grain pairs, recomputed here pair by pair."""
+    from forcechains.readers import read_atoms
+
+    _, atoms = read_atoms(fixtures / "small_atoms.dump")
+    grains = atoms[atoms["type"] != 3].set_index("id").loc[state["id"].values]
+    area = np.pi * grains["radius"].to_numpy() ** 2
+    for k in ("xx", "yy", "xy"):
+        assert np.array_equal(state[f"sigma_{k}"].values, grains[f"S_{k}"].to_numpy() / area), k
+    R = dict(zip(state["id"].values, state["radius"].values, strict=True))
+    overlaps = [
+        (R[int(i)] + R[int(j)] - r) / min(R[int(i)], R[int(j)])
+        for i, j, r in zip(
+            state["pair_i"].values, state["pair_j"].values, state["distance"].values, strict=True
+        )
+    ]
+    assert state.attrs["max_overlap"] == pytest.approx(max(overlaps), rel=1e-12)
+    assert 0 < state.attrs["max_overlap"] < 0.05
+
+
+def test_overlap_is_relative_to_the_smaller_disc(fixtures, tmp_path):
+    """max_overlap measures (R_i + R_j - r) / min(R_i, R_j), the small-overlap model's
+    validity: an A-B pair (R 0.55 and 0.45) listed 0.01 closer than contact reads
+    0.01 / 0.45 = 0.0222 (by the larger disc it would be 0.0182)."""
+    lines = (fixtures / "small_pairs.dump").read_text().splitlines()
+    k = next(n for n in range(9, len(lines)) if sorted(lines[n].split()[2:4]) == ["1", "2"])
+    parts = lines[k].split()
+    lines[k] = " ".join(parts[:4] + [repr(1.0 - 0.01), parts[5]])
+    bad = tmp_path / "pairs.dump"
+    bad.write_text("\n".join(lines) + "\n")
+    run = RunRecord.read(fixtures / "small_run.json")
+    ds = build_state(fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures))
+    assert ds.attrs["max_overlap"] == pytest.approx(0.01 / 0.45, rel=1e-9)
+
+
+def test_the_pair_list_is_grain_pairs_only(fixtures, tmp_path):
+    """The state's pairs are grain-grain pairs (docs/model.md, "Pair list"): a pair with the
+    indenter's atom (as a point row has), appended to the fixture's dump, is not among them."""
+    lines = (fixtures / "small_pairs.dump").read_text().splitlines()
+    n = int(lines[3])
+    lines[3] = str(n + 1)
+    lines.append("36 37 1 3 0.5 1.0")  # grain 36 and the plate's atom (id 37, type 3)
+    bad = tmp_path / "pairs.dump"
+    bad.write_text("\n".join(lines) + "\n")
+    run = RunRecord.read(fixtures / "small_run.json")
+    ds = build_state(fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures))
+    assert ds.sizes["pair"] == n
+    assert 37 not in set(ds["pair_i"].values) | set(ds["pair_j"].values)
+
+
 def test_engine_force_is_the_law(state):
     """Every grain-grain pair force LAMMPS applied equals the law of docs/model.md at its distance."""
     r = dict(zip(state["id"].values, state["radius"].values, strict=True))
@@ -189,19 +241,21 @@ def test_a_state_off_the_stress_balance_is_not_converged(fixtures):
 
 
 def test_a_state_whose_forces_do_not_give_its_stress_is_not_converged(fixtures, tmp_path):
-    """The per-grain stress recomputed from the pair list must reproduce LAMMPS' stress/atom
-    to RECOMPUTE_TOL (1e-8): the strongest pair's force raised by 1e-5 of itself (about 4e-4,
-    moving two grains' S by ~1e-4 of the largest S) is refused, nothing else changed."""
+    """The per-grain stress recomputed from the pair list must reproduce LAMMPS' stress/atom,
+    on every grain, to RECOMPUTE_TOL (1e-8) of the largest |S|: the strongest pair's force
+    (|F| = 29) raised by 1e-7 of itself moves its two grains' S by ~1.5e-6, about 4e-8 of the
+    largest |S| (the fixture recomputes to 5e-15), and the state is refused, nothing else
+    changed. (Averaged over the 37 atoms the error would be 20 x smaller, below the tolerance.)"""
     lines = (fixtures / "small_pairs.dump").read_text().splitlines()
     body = [k for k in range(9, len(lines)) if lines[k].strip()]
     k = max(body, key=lambda n: abs(float(lines[n].split()[5])))
     parts = lines[k].split()
-    lines[k] = " ".join(parts[:5] + [repr(float(parts[5]) * (1 + 1e-5))])
+    lines[k] = " ".join(parts[:5] + [repr(float(parts[5]) * (1 + 1e-7))])
     bad = tmp_path / "pairs.dump"
     bad.write_text("\n".join(lines) + "\n")
     run = RunRecord.read(fixtures / "small_run.json")
     ds = build_state(fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures))
-    assert 1e-8 < ds.attrs["stress_recompute_residual"] < 1e-4
+    assert 2e-8 < ds.attrs["stress_recompute_residual"] < 1e-7
     assert ds.attrs["stress_balance_residual"] < 1e-5
     assert ds.attrs["converged"] == 0
     assert ds.attrs["not_converged_reason"].startswith("stress from forces differs from LAMMPS")
