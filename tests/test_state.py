@@ -1,5 +1,5 @@
 """state.nc from real LAMMPS dumps, checked against physical law (fixture: 6 x 6,
-D_size = 1, D_cohesion = 0.5, at equilibrium)."""
+D_size = 1, D_cohesion = 0.5, under the plate, at equilibrium: tests/fixtures/make_fixtures.py)."""
 
 import numpy as np
 import pytest
@@ -39,6 +39,58 @@ def test_contract(state):
     assert "tension positive" in state["sigma_yy"].attrs["description"]
 
 
+def test_stress_and_overlap_are_the_dump_s_by_hand(state, fixtures):
+    """Each grain's sigma_xx, sigma_yy, sigma_xy is LAMMPS' S of that component (c_st[1],
+    c_st[2], c_st[4] of the dump) over the disc's area pi R^2, and max_overlap is the largest
+    (R_i + R_j - r) / min(R_i, R_j) over the grain pairs, recomputed here pair by pair."""
+    from forcechains.readers import read_atoms
+
+    _, atoms = read_atoms(fixtures / "small_atoms.dump")
+    grains = atoms[atoms["type"] != 3].set_index("id").loc[state["id"].values]
+    area = np.pi * grains["radius"].to_numpy() ** 2
+    for k in ("xx", "yy", "xy"):
+        assert np.array_equal(state[f"sigma_{k}"].values, grains[f"S_{k}"].to_numpy() / area), k
+    R = dict(zip(state["id"].values, state["radius"].values, strict=True))
+    overlaps = [
+        (R[int(i)] + R[int(j)] - r) / min(R[int(i)], R[int(j)])
+        for i, j, r in zip(
+            state["pair_i"].values, state["pair_j"].values, state["distance"].values, strict=True
+        )
+    ]
+    assert state.attrs["max_overlap"] == pytest.approx(max(overlaps), rel=1e-12)
+    assert 0 < state.attrs["max_overlap"] < 0.05
+
+
+def test_overlap_is_relative_to_the_smaller_disc(fixtures, tmp_path):
+    """max_overlap measures (R_i + R_j - r) / min(R_i, R_j), the small-overlap model's
+    validity: an A-B pair (R 0.55 and 0.45) listed 0.01 closer than contact reads
+    0.01 / 0.45 = 0.0222 (by the larger disc it would be 0.0182)."""
+    lines = (fixtures / "small_pairs.dump").read_text().splitlines()
+    k = next(n for n in range(9, len(lines)) if sorted(lines[n].split()[2:4]) == ["1", "2"])
+    parts = lines[k].split()
+    lines[k] = " ".join(parts[:4] + [repr(1.0 - 0.01), parts[5]])
+    bad = tmp_path / "pairs.dump"
+    bad.write_text("\n".join(lines) + "\n")
+    run = RunRecord.read(fixtures / "small_run.json")
+    ds = build_state(fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures))
+    assert ds.attrs["max_overlap"] == pytest.approx(0.01 / 0.45, rel=1e-9)
+
+
+def test_the_pair_list_is_grain_pairs_only(fixtures, tmp_path):
+    """The state's pairs are grain-grain pairs (docs/model.md, "Pair list"): a pair with the
+    indenter's atom (as a point row has), appended to the fixture's dump, is not among them."""
+    lines = (fixtures / "small_pairs.dump").read_text().splitlines()
+    n = int(lines[3])
+    lines[3] = str(n + 1)
+    lines.append("36 37 1 3 0.5 1.0")  # grain 36 and the plate's atom (id 37, type 3)
+    bad = tmp_path / "pairs.dump"
+    bad.write_text("\n".join(lines) + "\n")
+    run = RunRecord.read(fixtures / "small_run.json")
+    ds = build_state(fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures))
+    assert ds.sizes["pair"] == n
+    assert 37 not in set(ds["pair_i"].values) | set(ds["pair_j"].values)
+
+
 def test_engine_force_is_the_law(state):
     """Every grain-grain pair force LAMMPS applied equals the law of docs/model.md at its distance."""
     r = dict(zip(state["id"].values, state["radius"].values, strict=True))
@@ -54,10 +106,11 @@ def test_engine_force_is_the_law(state):
 
 def test_every_grain_in_static_balance(fixtures):
     """Newton's first law, grain by grain: the net force on every grain, summed from the
-    pair list LAMMPS wrote (grain and point-indenter pairs, F along the minimum-image
-    centre line, repulsion positive) and the bottom wall's contact K_rep (R - y)+ recomputed
-    from the position, is below 1e-4 P a (the KE stop leaves about 2e-5 P a here); and the
-    recomputed wall reaction, summed over grains, is the load P L_x."""
+    pair list LAMMPS wrote (F along the minimum-image centre line, repulsion positive), the
+    bottom wall's contact K_rep (R - y)+ up and the plate's K_rep (R - (y_p - y))+ down,
+    recomputed from the positions, is below the fixture's stop 1e-5 P a; the wall's and the
+    plate's reactions, summed over grains, are each the load P L_x (to its balance 1e-6). The
+    plate has no pair in the list: it acts on the grains only as a flat wall."""
     import json
 
     from forcechains.periodic import minimum_image
@@ -77,24 +130,54 @@ def test_every_grain_in_static_balance(fixtures):
         np.add.at(fx, k, sign * F * dx / r)
         np.add.at(fy, k, sign * F * dy / r)
     grain = atoms["type"].to_numpy() != 3
+    (y_p,) = y[~grain]
     wall = np.where(grain, K * np.clip(R - y, 0.0, None), 0.0)
-    fy += wall
+    plate = np.where(grain, K * np.clip(R - (y_p - y), 0.0, None), 0.0)
+    fy += wall - plate
     load_per_column = 4.0 * meta["a"]
-    assert np.hypot(fx, fy)[grain].max() < 1e-4 * load_per_column
-    assert wall.sum() == pytest.approx(4.0 * meta["Lx"], rel=1e-4)
-    assert ((pairs["type_i"] == 3) | (pairs["type_j"] == 3)).any(), "the indenter's contacts are in the sum"
+    assert np.hypot(fx, fy)[grain].max() < 1e-5 * load_per_column
+    assert wall.sum() == pytest.approx(4.0 * meta["Lx"], rel=1e-6)
+    assert plate.sum() == pytest.approx(4.0 * meta["Lx"], rel=1e-6)
+    assert not ((pairs["type_i"] == 3) | (pairs["type_j"] == 3)).any()
 
 
 def test_mean_stress_matches_load(state):
-    """Virial theorem at static equilibrium: the sum of sigma_yy A over all atoms is
-    -(load x indenter height). LAMMPS gives half of each grain-indenter pair's virial
-    to the indenter point, so the grains hold -load (h - R_top / 2), with the top-row
-    radius R_top between R_B = 0.45 and R_A = 0.55 (tolerance 1e-3 for residual motion)."""
+    """Virial theorem at static equilibrium (docs/model.md, "Measurements"): with every
+    boundary contact counted in full, the grains' sigma_yy pi R^2 (LAMMPS' stress/atom,
+    tension positive) sum to -P L_x h, h the plate's height above the wall, to 1e-5 (the
+    fixture is balanced to 1e-6). Half a plate contact would leave the sum short by about
+    P L_x R / 2 = 5 % of it (R ~ 0.5 of h ~ 5.6)."""
     area = np.pi * state["radius"].values ** 2
     total = float(np.sum(state["sigma_yy"].values * area))
     load, h = state.attrs["indenter_load"], state.attrs["y_indenter"]
-    assert total < 0  # compression, tension-positive convention
-    assert -load * (h - 0.5 * 0.45) * (1 + 1e-3) <= total <= -load * (h - 0.5 * 0.55) * (1 - 1e-3)
+    assert load == pytest.approx(4.0 * state.attrs["Lx"], rel=1e-12)
+    assert total == pytest.approx(-load * h, rel=1e-5)
+
+
+def test_stress_from_forces_counts_both_boundaries_in_full(fixtures):
+    """stress.virial_stress, the Python layer's stress, on the fixture's equilibrium under
+    the plate: recomputed from the pair list, the wall and the plate (each in full), every
+    grain's S_xx, S_yy, S_xy equals LAMMPS' stress/atom to 1e-8 of the largest, and the
+    recomputed S_yy sum to -P L_x h to 1e-5. A wall or plate contact counted half (as LAMMPS
+    gives a pair) fails both: the boundary rows' S_yy lose F (R - F / K_rep) / 2 each."""
+    import json
+
+    from forcechains.readers import read_atoms, read_pairs
+    from forcechains.stress import stress_balance_residual, virial_stress
+
+    _, atoms = read_atoms(fixtures / "small_atoms.dump")
+    _, pairs = read_pairs(fixtures / "small_pairs.dump")
+    meta = json.loads((fixtures / "small_packing.json").read_text())
+    plate = atoms["type"].to_numpy() == 3
+    (y_p,) = atoms["y"].to_numpy()[plate]
+    S = virial_stress(atoms, pairs, meta["Lx"], K, plate_y=float(y_p))
+    scale = max(float(np.abs(atoms[c]).max()) for c in ("S_xx", "S_yy", "S_xy"))
+    for k in ("xx", "yy", "xy"):
+        assert np.abs(S[k] - atoms[f"S_{k}"].to_numpy()).max() < 1e-8 * scale, k
+    assert S["yy"][plate] == 0.0  # the plate's atom takes no share
+    load = 4.0 * meta["Lx"]
+    assert S["yy"].sum() == pytest.approx(-load * y_p, rel=1e-5)
+    assert stress_balance_residual(S["yy"].sum(), 4.0, meta["Lx"], float(y_p)) < 1e-5
 
 
 def test_corrupted_pair_dump_is_refused(fixtures, tmp_path):
@@ -131,3 +214,49 @@ def test_nan_pair_force_is_recomputed_from_the_law(fixtures, tmp_path):
 
     with pytest.raises(ReadError, match="non-finite"):
         build_state(fixtures / "small_atoms.dump", bad, run, attrs)
+
+
+def fixture_attrs(fixtures) -> dict:
+    """The attributes steps.extract gives build_state for the fixture (its case and L_x)."""
+    import json
+
+    from tests.conftest import FIXTURE_ATTRS
+
+    return {**FIXTURE_ATTRS, "Lx": json.loads((fixtures / "small_packing.json").read_text())["Lx"]}
+
+
+def test_a_state_off_the_stress_balance_is_not_converged(fixtures):
+    """A state is accepted as equilibrium only if sum S_yy = -P L_x h within stress_tol
+    (1e-3; docs/model.md): the fixture read as if the load were P = 4.2 instead of 4 is
+    off by 0.2 / 4.2 = 4.8 %, and nothing else is wrong with it. It is flagged not converged
+    and says why; read at P = 4 it converges."""
+    run = RunRecord.read(fixtures / "small_run.json")
+    dumps = (fixtures / "small_atoms.dump", fixtures / "small_pairs.dump")
+    ok = build_state(*dumps, run, fixture_attrs(fixtures))
+    assert ok.attrs["converged"] == 1 and ok.attrs["stress_balance_residual"] < 1e-5
+    off = build_state(*dumps, run, {**fixture_attrs(fixtures), "pressure": 4.2})
+    assert off.attrs["stress_balance_residual"] == pytest.approx(0.2 / 4.2, rel=1e-4)
+    assert off.attrs["converged"] == 0
+    assert off.attrs["not_converged_reason"].startswith("stress balance residual 0.0476")
+
+
+def test_a_state_whose_forces_do_not_give_its_stress_is_not_converged(fixtures, tmp_path):
+    """The per-grain stress recomputed from the pair list must reproduce LAMMPS' stress/atom,
+    on every grain, to RECOMPUTE_TOL (1e-8) of the largest |S|: the strongest pair's force
+    (|F| = 29.1, a B-B pair at r = 0.900) raised by 1e-7 of itself moves its two grains' S by
+    up to 1.1e-6, 3.0e-8 of the largest |S| = 36.8 (the fixture recomputes to 5e-15), and the
+    state is refused, nothing else changed. (Averaged over the 37 atoms, two of them moved, the
+    error would be ~18 x smaller, below the tolerance.)"""
+    lines = (fixtures / "small_pairs.dump").read_text().splitlines()
+    body = [k for k in range(9, len(lines)) if lines[k].strip()]
+    k = max(body, key=lambda n: abs(float(lines[n].split()[5])))
+    parts = lines[k].split()
+    lines[k] = " ".join(parts[:5] + [repr(float(parts[5]) * (1 + 1e-7))])
+    bad = tmp_path / "pairs.dump"
+    bad.write_text("\n".join(lines) + "\n")
+    run = RunRecord.read(fixtures / "small_run.json")
+    ds = build_state(fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures))
+    assert 2e-8 < ds.attrs["stress_recompute_residual"] < 1e-7
+    assert ds.attrs["stress_balance_residual"] < 1e-5
+    assert ds.attrs["converged"] == 0
+    assert ds.attrs["not_converged_reason"].startswith("stress from forces differs from LAMMPS")
