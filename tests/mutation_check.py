@@ -275,8 +275,8 @@ MUTATIONS = [
     kernel(
         "the pair's branch vector without the minimum image in x",
         STRESS,
-        "dx = minimum_image(x[i] - x[j], Lx)",
-        "dx = x[i] - x[j]",
+        "    dx = minimum_image(x[i] - x[j], Lx)\n    dy = y[i] - y[j]\n    r = np.hypot(dx, dy)\n",
+        "    dx = x[i] - x[j]\n    dy = y[i] - y[j]\n    r = np.hypot(dx, dy)\n",
         T_CLAUSES,
     ),
     kernel(
@@ -438,6 +438,47 @@ MUTATIONS = [
         "dx = minimum_image(x[None, :] - x[rows, None], Lx)",
         "dx = x[None, :] - x[rows, None]",
         T_PSI6,
+    ),
+    # ---- the readings beside the model's (tests/test_stress_split.py, test_chain_readings.py)
+    kernel(
+        "the branch split's shares swapped (R_j / (R_i + R_j) to grain i)",
+        STRESS,
+        "    return R_i / (R_i + R_j)\n",
+        "    return R_j / (R_i + R_j)\n",
+        "tests/test_stress_split.py",
+    ),
+    kernel(
+        "the prototype's node percentile at 50 instead of 60",
+        "src/forcechains/chains.py",
+        "NODE_PERCENTILE = 60.0\n",
+        "NODE_PERCENTILE = 50.0\n",
+        "tests/test_chain_readings.py",
+    ),
+    kernel(
+        "the prototype's every pair row read as the nonzero ones",
+        "src/forcechains/chains.py",
+        "        keep = np.ones_like(keep)\n",
+        "        keep = keep\n",
+        "tests/test_chain_readings.py",
+    ),
+    # ---- the unloaded stage and the stop that holds (tests/test_stages.py, real LAMMPS)
+    Mutation(
+        "the stop on a snapshot (a hold window of one check)",
+        COMPRESS,
+        "v_done ave window {{ hold_checks }}",
+        "v_done ave window 1",
+    ),
+    Mutation(
+        "the unloaded stage ends at its first check (no hold window)",
+        COMPRESS,
+        "variable        settle_held equal (f_settle_window>=1)&&(step>=v_settle_from)",
+        "variable        settle_held equal v_settled",
+    ),
+    Mutation(
+        "the indenter pushes with the load during the unloaded stage",
+        COMPRESS,
+        "fix             settle_hold indenter setforce 0.0 0.0 0.0\n",
+        "fix             settle_hold indenter setforce 0.0 NULL 0.0\n",
     ),
     # ---- the perfect-lattice short-circuit (tests/test_shortcut.py, statics by hand)
     kernel(

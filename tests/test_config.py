@@ -469,4 +469,5 @@ def test_shipped_study_configs_state_only_what_they_change():
         mine = _leaves({k: v for k, v in study.items() if k not in REPLACED_WHOLE})
         repeated = {k: v for k, v in mine.items() if k in default and default[k] == v}
         assert repeated == {}, (path.name, repeated)
-        assert load(path)["sweeps"] == study["sweeps"]
+        if "sweeps" in study:  # a study that names no sweeps runs the default's
+            assert load(path)["sweeps"] == study["sweeps"]
