@@ -26,6 +26,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from datetime import date
 from pathlib import Path
@@ -48,6 +49,9 @@ class Mutation:
     kernel: bool = False
     #: those tests: files (or pytest node ids) under tests/, run by ``--fast``
     kernel_tests: tuple[str, ...] = ()
+    #: tests the full check runs first (a kernel mutant's are its kernel tests): if one fails
+    #: the mutant is caught and the rest of the suite is not run for it
+    first: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if self.kernel != bool(self.kernel_tests):
@@ -87,6 +91,7 @@ MUTATIONS = [
         "wall/harmonic ylo 0.0 {{ K_rep / 2 }}",
         "wall/harmonic ylo 0.0 {{ K_rep / 4 }}",
         count=2,  # the walls of both grain classes
+        first=("tests/test_engine.py",),
     ),
     # ---- force chains: every clause (tests/test_clauses.py)
     kernel(
@@ -467,18 +472,21 @@ MUTATIONS = [
         COMPRESS,
         "v_done ave window {{ hold_checks }}",
         "v_done ave window 1",
+        first=("tests/test_stages.py",),
     ),
     Mutation(
         "the unloaded stage ends at its first check (no hold window)",
         COMPRESS,
         "variable        settle_held equal (f_settle_window>=1)&&(step>=v_settle_from)",
         "variable        settle_held equal v_settled",
+        first=("tests/test_stages.py",),
     ),
     Mutation(
         "the indenter pushes with the load during the unloaded stage",
         COMPRESS,
         "fix             settle_hold indenter setforce 0.0 0.0 0.0\n",
         "fix             settle_hold indenter setforce 0.0 NULL 0.0\n",
+        first=("tests/test_stages.py",),
     ),
     # ---- the perfect-lattice short-circuit (tests/test_shortcut.py, statics by hand)
     kernel(
@@ -531,24 +539,28 @@ MUTATIONS = [
         "&&v_balanced",
         "",
         count=3,  # the ke, force and velocity stops
+        first=("tests/test_engine.py",),
     ),
     Mutation(
         "the balance clause dropped from the KE stop only",
         COMPRESS,
         "variable        done equal (v_ke_pp<{{ protocol.ke_threshold }})&&v_balanced",
         "variable        done equal (v_ke_pp<{{ protocol.ke_threshold }})",
+        first=("tests/test_physics.py",),
     ),
     Mutation(
         "the force stop on LAMMPS' fmax after the drag (m a) instead of the contact forces",
         COMPRESS,
         "variable        done equal (v_fmax_rel<",
         "variable        done equal (v_fnet_rel<",
+        first=("tests/test_plate.py",),
     ),
     Mutation(
         "the recorded grain speed squared (sqrt dropped)",
         COMPRESS,
         "variable        speed atom sqrt(vx^2+vy^2)",
         "variable        speed atom vx^2+vy^2",
+        first=("tests/test_plate.py",),
     ),
     Mutation(
         "the plate's contacts left out of LAMMPS' stress/atom",
@@ -562,6 +574,7 @@ MUTATIONS = [
         "# plus its share of the load, so the row translates rigidly and stays horizontal.\n"
         "fix             ind_x indenter setforce 0.0 NULL 0.0\n",
         "# plus its share of the load, so the row translates rigidly and stays horizontal.\n",
+        first=("tests/test_engine.py::test_the_point_row_stays_pinned_in_x",),
     ),
     Mutation(
         "the plate free in x (its setforce dropped)",
@@ -614,61 +627,69 @@ def _failed(proc: subprocess.CompletedProcess) -> list[str]:
     return failed
 
 
-def run_fast(mutations: list[Mutation]) -> list[tuple[Mutation, list[str], float]]:
-    """Each kernel mutant applied in turn to one copy of the code, its kernel tests run
-    without LAMMPS; the copy restored between mutants. The kernel tests must pass unmutated."""
-    tmp = Path(tempfile.mkdtemp(prefix="mutation-fast-"))
+#: Mutants checked side by side (each in its own copy): CI and this machine have 2 cores.
+WORKERS = 2
+
+
+def _copy(items: tuple[str, ...]) -> Path:
+    tmp = Path(tempfile.mkdtemp(prefix="mutation-"))
+    for item in items:
+        src = ROOT / item
+        if src.is_dir():
+            shutil.copytree(src, tmp / item, ignore=IGNORE)
+        else:
+            shutil.copy(src, tmp / item)
+    return tmp
+
+
+def _mutated(m: Mutation, items: tuple[str, ...], runs: list[list[str]]) -> tuple[list[str], float]:
+    """Failed test ids of the first of ``runs`` (pytest argument lists) that fails on a copy
+    with ``m`` applied; seconds."""
+    tmp = _copy(items)
     try:
-        for item in FAST_COPY:
-            src = ROOT / item
-            if src.is_dir():
-                shutil.copytree(src, tmp / item, ignore=IGNORE)
-            else:
-                shutil.copy(src, tmp / item)
-        files = sorted({t for m in mutations for t in m.kernel_tests})
-        base = _pytest(["-m", FAST_MARKERS, *files], tmp)
-        if base.returncode != 0:
-            raise SystemExit(f"the kernel tests fail without a mutation:\n{base.stdout[-2000:]}")
-        results = []
-        for m in mutations:
-            target = tmp / m.file
-            text = target.read_text()
-            target.write_text(text.replace(m.old, m.new))
-            try:
-                t0 = time.perf_counter()
-                proc = _pytest([f"--maxfail={MAXFAIL}", "-m", FAST_MARKERS, *m.kernel_tests], tmp)
-                results.append((m, _failed(proc), time.perf_counter() - t0))
-            finally:
-                target.write_text(text)
-        return results
+        target = tmp / m.file
+        target.write_text(target.read_text().replace(m.old, m.new))
+        t0 = time.perf_counter()
+        failed: list[str] = []
+        for args in runs:
+            failed = _failed(_pytest([f"--maxfail={MAXFAIL}", *args], tmp))
+            if failed:
+                break
+        return failed, time.perf_counter() - t0
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def run_suite(mutation: Mutation, keep: bool = False) -> tuple[list[str], float]:
-    """Failed test ids of the suite (no pipeline, no SLURM) on a mutated copy; seconds."""
-    tmp = Path(tempfile.mkdtemp(prefix="mutation-"))
+def _side_by_side(task, mutations: list[Mutation]) -> list[tuple[Mutation, list[str], float]]:
+    with ThreadPoolExecutor(max_workers=WORKERS) as pool:
+        return [(m, *r) for m, r in zip(mutations, pool.map(task, mutations), strict=True)]
+
+
+def run_fast(mutations: list[Mutation]) -> list[tuple[Mutation, list[str], float]]:
+    """Each kernel mutant in its own copy of the code, its kernel tests run without LAMMPS
+    (WORKERS at a time). The kernel tests must pass unmutated."""
+    files = sorted({t for m in mutations for t in m.kernel_tests})
+    tmp = _copy(FAST_COPY)
     try:
-        for item in COPY:
-            src = ROOT / item
-            if src.is_dir():
-                shutil.copytree(src, tmp / item, ignore=IGNORE)
-            else:
-                shutil.copy(src, tmp / item)
-        target = tmp / mutation.file
-        text = target.read_text()
-        if text.count(mutation.old) != mutation.count:
-            raise SystemExit(
-                f"{mutation.file}: the text to mutate occurs {text.count(mutation.old)} times, "
-                f"not {mutation.count}"
-            )
-        target.write_text(text.replace(mutation.old, mutation.new))
-        t0 = time.perf_counter()
-        proc = _pytest([f"--maxfail={MAXFAIL}", "-m", "not pipeline and not slurm"], tmp)
-        return _failed(proc), time.perf_counter() - t0
+        base = _pytest(["-m", FAST_MARKERS, *files], tmp)
     finally:
-        if not keep:
-            shutil.rmtree(tmp, ignore_errors=True)
+        shutil.rmtree(tmp, ignore_errors=True)
+    if base.returncode != 0:
+        raise SystemExit(f"the kernel tests fail without a mutation:\n{base.stdout[-2000:]}")
+    return _side_by_side(lambda m: _mutated(m, FAST_COPY, [["-m", FAST_MARKERS, *m.kernel_tests]]), mutations)
+
+
+def run_suite(mutations: list[Mutation]) -> list[tuple[Mutation, list[str], float]]:
+    """Each mutant in its own copy of the repository against the suite without the pipeline
+    and SLURM tests (LAMMPS included), WORKERS at a time: its ``first`` tests (or kernel
+    tests) before the whole suite, which runs only if they all pass."""
+    suite = ["-m", "not pipeline and not slurm"]
+
+    def task(m: Mutation) -> tuple[list[str], float]:
+        first = m.first or m.kernel_tests
+        return _mutated(m, COPY, ([[*suite, *first]] if first else []) + [suite])
+
+    return _side_by_side(task, mutations)
 
 
 def _env() -> dict:
@@ -739,11 +760,11 @@ def main() -> None:
         if missed:
             raise SystemExit(f"not caught: {missed}")
         return
-    results = []
-    for m in chosen:
-        failed, seconds = run_suite(m)
+    t0 = time.perf_counter()
+    results = run_suite(chosen)
+    for m, failed, seconds in results:
         print(f"{m.name}: {len(failed)} failing tests in {seconds:.0f} s", flush=True)
-        results.append((m, failed, seconds))
+    print(f"{len(results)} mutations in {time.perf_counter() - t0:.0f} s")
     text = report(results)
     if not args.only:
         OUT.write_text(text)
