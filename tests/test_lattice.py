@@ -82,3 +82,126 @@ def test_bad_system_is_refused():
         build_packing(system_of(10, 8), 1.5, seed=1)
     with pytest.raises(ValueError, match="fraction_A"):
         assign_types(10, 1.2, seed=1)
+
+
+def amorphous(n: int = 20, rows: int | None = None, **settings) -> System:
+    return system_of(n, rows or n, start="amorphous", **settings)
+
+
+@pytest.mark.parametrize("D_size", [0.0, 0.1, 1.0])
+def test_amorphous_start_has_the_lattice_grains_without_overlap_inside_the_box(D_size):
+    """system.start amorphous: the lattice case's grains (N, radii, A/B counts of the seed),
+    box width, indenter and mass; random positions that overlap nowhere (every gap > 0, minimum
+    image in x), inside the slab above the wall, filling AMORPHOUS_FILL of it; the plate touches
+    the highest grain."""
+    from forcechains.lattice import AMORPHOUS_FILL
+
+    lat = build_packing(system_of(20, 20), D_size, seed=5)
+    p = build_packing(amorphous(), D_size, seed=5)
+    assert p.start == "amorphous" and lat.start == "lattice"
+    assert p.n_grains == lat.n_grains == 400
+    g = p.type != TYPE_INDENTER
+    assert sorted(p.type[g]) == sorted(lat.type[lat.type != TYPE_INDENTER])
+    assert np.array_equal(p.type, lat.type) and np.array_equal(p.radius, lat.radius)
+    assert (p.Lx, p.a, p.R_A, p.R_B, p.indenter, p.indenter_mass) == (
+        lat.Lx,
+        lat.a,
+        lat.R_A,
+        lat.R_B,
+        lat.indenter,
+        lat.indenter_mass,
+    )
+    x, y, r = p.x[g], p.y[g], p.radius[g]
+    assert np.all((x >= 0) & (x < p.Lx))
+    assert np.all(y - r >= 0.0)
+    d = min_periodic_distance(x, y, p.Lx)
+    assert np.all(d > r[:, None] + r[None, :])
+    assert p.y_indenter == pytest.approx((y + r).max(), rel=1e-15)
+    assert np.all(p.y[~g] == p.y_indenter) and p.y_box_hi > p.y_indenter
+    assert np.sum(np.pi * r**2) / (p.Lx * p.y_indenter) == pytest.approx(AMORPHOUS_FILL, rel=0.01)
+
+
+def test_amorphous_start_is_reproducible_by_seed_and_differs_across_seeds():
+    """The positions follow the seed (the same packing twice), another seed gives another one;
+    the same seed's A/B assignment is the lattice's."""
+    a1, a2 = build_packing(amorphous(), 1.0, seed=1), build_packing(amorphous(), 1.0, seed=1)
+    b = build_packing(amorphous(), 1.0, seed=2)
+    assert np.array_equal(a1.x, a2.x) and np.array_equal(a1.y, a2.y)
+    assert not np.allclose(a1.x, b.x)
+    assert not np.array_equal(a1.type, b.type)
+
+
+def test_amorphous_start_is_not_a_lattice_and_gets_no_shortcut():
+    """A monodisperse amorphous start lacks the lattice's symmetry: the perfect-lattice
+    short-circuit (equilibrium by symmetry) refuses it."""
+    from forcechains.build import physics_of
+    from forcechains.order import mean_hexatic
+    from forcechains.shortcut import lattice_equilibrium
+
+    p = build_packing(amorphous(), 0.0, seed=1)
+    assert lattice_equilibrium(p, physics_of()) is None
+    assert lattice_equilibrium(build_packing(system_of(20, 20), 0.0, seed=1), physics_of()) is not None
+    g = p.type != TYPE_INDENTER
+    assert mean_hexatic(p.x[g], p.y[g], p.Lx, p.y_indenter) < 0.7
+
+
+def test_amorphous_packing_files_round_trip(tmp_path):
+    """make_packing / read_packing keep the start (packing.json) and the positions."""
+    from forcechains.lattice import make_packing, read_packing
+    from forcechains.params import Case
+
+    make_packing(amorphous(10), Case(1.0, 0.0, 3), tmp_path / "in.data", tmp_path / "packing.json")
+    back = read_packing(tmp_path / "in.data", tmp_path / "packing.json")
+    p = build_packing(amorphous(10), 1.0, seed=3)
+    assert back.start == "amorphous"
+    assert np.array_equal(back.x, p.x) and np.array_equal(back.y, p.y)
+    assert back.y_box_hi == p.y_box_hi
+
+
+def test_random_sequential_addition_refuses_an_overfull_slab():
+    """Beyond RSA's saturation the placement stops with a message, not an endless loop."""
+    from forcechains.lattice import random_sequential_addition
+
+    radius = np.full(200, 0.5)
+    H = 200 * np.pi * 0.25 / (0.7 * 10.0)  # fill 0.7 > RSA saturation 0.547
+    with pytest.raises(RuntimeError, match="lower the fill fraction"):
+        random_sequential_addition(radius, 10.0, H, seed=1, batch=64, max_batches=200)
+
+
+def test_unknown_start_is_refused():
+    with pytest.raises(ValueError, match=r"system.start = 'random': allowed are \['lattice', 'amorphous'\]"):
+        System(10, 8, 0.5, 0.1, "plate", start="random")
+
+
+@pytest.mark.lammps
+def test_an_amorphous_start_converges_under_the_default_protocol(tmp_path):
+    """Real LAMMPS, 10 x 10 discs at D_size 1 from random positions, the default protocol
+    (fast): the plate compacts the half-filled slab to a jammed packing and the run stops on
+    its criterion (both balances, contact forces), with every grain between wall and plate,
+    overlaps small, the packing far denser than its start and locally disordered."""
+    from forcechains.build import default_config, physics, protocol, system
+    from forcechains.params import Case
+    from forcechains.runner import simulate_in
+    from forcechains.state import open_state
+    from forcechains.steps import extract
+
+    cfg = default_config(system={"sites_per_row": 10, "rows": 10, "start": "amorphous"})
+    case = Case(1.0, 0.0, 1)
+    run = simulate_in(tmp_path, system(cfg), physics(cfg, 0.0), protocol(cfg), case)
+    assert run.done == 1 and run.failed == 0
+    extract(
+        tmp_path / "atoms.dump",
+        tmp_path / "pairs.dump",
+        tmp_path / "run.json",
+        tmp_path / "packing.json",
+        tmp_path / "state.nc",
+        {"D_size": 1.0, "D_cohesion": 0.0, "seed": 1, "K_rep": 1e5, "pressure": 4.0},
+    )
+    st = open_state(tmp_path / "state.nc")
+    assert st.attrs["converged"] == 1
+    assert st.attrs["grains_above_indenter"] == 0 and st.attrs["grains_below_wall"] == 0
+    start = build_packing(system(cfg), 1.0, 1)
+    r = st["radius"].values
+    phi = float(np.sum(np.pi * r**2)) / (start.Lx * st.attrs["y_indenter"])
+    assert 0.75 < phi < 0.92  # from 0.5: jammed
+    assert st.attrs["y_indenter"] < 0.7 * start.y_indenter

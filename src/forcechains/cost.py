@@ -15,6 +15,11 @@ in the paper's time units::
 
 (fits every group mean of both runs within 36 %; the damping factor is the ratio of the
 largest case's steps at damping 0.1 and 1 in FACTS.md; above 1 it is not measured and left 1).
+An amorphous start (``system.start``, the order reference) first compacts its half-filled
+slab: the plate pushes a growing layer against the drag, so that phase takes a time growing
+as rows^2, ``+ 0.0625 rows^2 / damping`` (measured at D_size 1 under the default protocol:
+51,000-55,000 steps at 20 x 20, 148,000-191,000 at 40 x 40, against 62,000 and 176,000
+modelled; the wall carries no load for the first ~100,000 steps at 40 x 40).
 Expected cost = T / timestep x particles, in LAMMPS particle-steps.
 
 Where a few long cases would remain alone at the end of a sweep, :func:`wide_tail` picks
@@ -40,7 +45,8 @@ def expected_time(system: System, protocol: Protocol, D_size: float, D_cohesion:
         creep *= 0.45
     if protocol.damping < 1.0:
         creep *= protocol.damping**-0.55
-    return 16.0 + creep
+    compaction = 0.0625 * system.rows**2 / protocol.damping if system.start == "amorphous" else 0.0
+    return 16.0 + creep + compaction
 
 
 def expected_cost(system: System, protocol: Protocol, D_size: float, D_cohesion: float) -> float:

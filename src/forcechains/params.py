@@ -82,6 +82,8 @@ class Physics:
 #: Indenter models: the flat frictionless plate (default, docs/model.md) and the row of point
 #: particles (kept for comparison).
 INDENTERS = ("plate", "points")
+#: Initial arrangements: the paper's lattice, or random positions (the amorphous reference).
+STARTS = ("lattice", "amorphous")
 
 
 @dataclass(frozen=True)
@@ -92,6 +94,8 @@ class System:
     indenter: ``plate`` (a flat, frictionless, rigid plate with one degree of freedom, its
     height; mass = sites_per_row, about one per column) or ``points`` (a rigid row of point
     particles at ``indenter_spacing``, unit mass each, pinned in x: a corrugated wall).
+    start: ``lattice`` (the paper's hex lattice) or ``amorphous`` (the same grains at random
+    non-overlapping positions: the disorder reference of the order claim; ``lattice.py``).
     """
 
     sites_per_row: int
@@ -99,10 +103,13 @@ class System:
     fraction_A: float
     indenter_spacing: float
     indenter: str
+    start: str = "lattice"
 
     def __post_init__(self) -> None:
         if self.indenter not in INDENTERS:
             raise ValueError(f"system.indenter = {self.indenter!r}: allowed are {list(INDENTERS)}")
+        if self.start not in STARTS:
+            raise ValueError(f"system.start = {self.start!r}: allowed are {list(STARTS)}")
 
     @property
     def n_grains(self) -> int:

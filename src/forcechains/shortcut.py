@@ -68,8 +68,8 @@ def indenter_gap(offsets: np.ndarray, R: float, K_rep: float, F: float) -> float
 def lattice_equilibrium(packing: Packing, physics: Physics, tol: float = 1e-9) -> Packing | None:
     """The equilibrium positions of a monodisperse lattice packing, or None when the
     packing lacks the symmetry (bidisperse radii, or top grains seeing different
-    indenter points; a plate is the same for every grain)."""
-    if packing.R_A != packing.R_B:
+    indenter points; a plate is the same for every grain), or an amorphous start."""
+    if packing.R_A != packing.R_B or packing.start != "lattice":
         return None
     a, R, K = packing.a, packing.R_A, physics.K_rep
     grain = packing.type != TYPE_INDENTER
