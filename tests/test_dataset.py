@@ -85,3 +85,52 @@ def test_the_reading_that_produced_N_F_is_recorded_and_never_mixed():
     b["reading"]["edge_mean"] = "signed"
     with pytest.raises(AggregationError, match=r"edge_mean: \['magnitude', 'signed'\]"):
         assemble([a, b])
+
+
+def test_the_amorphous_reference_enters_as_ref_variables_and_leaves_the_sweep_alone():
+    """attach_reference: the reference's cases (its own dataset) become ref_<name> variables
+    over (ref_D_size, ref_seed[, r]) with their units and a description naming the reference;
+    every variable of the sweep stays as it was; a reference with other g(r) bins or with
+    cohesion is refused."""
+    from forcechains.dataset import REFERENCE_VARIABLES, attach_reference
+
+    sweep = assemble([record(0.0, 0.0, 1, 0.0), record(1.0, 0.0, 1, 0.4), record(1.0, 0.0, 2, 0.41)])
+    refs = [record(1.0, 0.0, s, 0.39) for s in (1, 2, 3)]
+    for k, rec in enumerate(refs):
+        rec.update(psi6=0.64 + 0.01 * k, psi6_global=0.06, g_first_min=0.36)
+    ref = assemble(refs)
+    out = attach_reference(sweep, ref)
+    for name in REFERENCE_VARIABLES:
+        assert f"ref_{name}" in out
+    assert out["ref_psi6"].dims == ("ref_D_size", "ref_seed")
+    assert out["ref_g_r"].dims == ("ref_D_size", "ref_seed", "r")
+    assert list(out["ref_seed"].values) == [1, 2, 3] and list(out["ref_D_size"].values) == [1.0]
+    assert out["ref_psi6"].sel(ref_D_size=1.0, ref_seed=2) == pytest.approx(0.65)
+    assert out["ref_psi6"].attrs["description"].startswith("amorphous reference: ")
+    assert out["ref_psi6_global"].attrs["units"] == "1"
+    for name in sweep.data_vars:
+        assert out[name].equals(sweep[name]), name
+    assert "ref_psi6" not in sweep
+    other_bins = [dict(r, r=np.array([0.5, 2.5])) for r in refs]
+    with pytest.raises(AggregationError, match="bins"):
+        attach_reference(sweep, assemble(other_bins))
+    with pytest.raises(AggregationError, match="D_cohesion"):
+        attach_reference(sweep, assemble([*refs, record(1.0, 0.5, 1, 0.3)]))
+
+
+def test_the_rdf_step_records_local_and_global_order_and_the_first_minimum(fixture_state_file, tmp_path):
+    """rdf.nc carries psi6 (local), psi6_global and g_first_min of the case; load_case puts
+    them in its record."""
+    import xarray as xr
+
+    from forcechains.order import order_parameters
+    from forcechains.rdf import first_minimum
+    from forcechains.state import open_state
+    from forcechains.steps import radial_distribution
+
+    radial_distribution(fixture_state_file, tmp_path / "rdf.nc", r_max=2.0, dr=0.05)
+    st = open_state(fixture_state_file)
+    local, glob = order_parameters(st["x"].values, st["y"].values, st.attrs["Lx"], st.attrs["y_indenter"])
+    with xr.open_dataset(tmp_path / "rdf.nc") as rd:
+        assert rd.attrs["psi6"] == local and rd.attrs["psi6_global"] == glob
+        assert rd.attrs["g_first_min"] == first_minimum(rd["r"].values, rd["g_r"].values)

@@ -56,7 +56,7 @@ def test_lowest_row_touches_wall_and_indenter_touches_top(indenter):
 
 def test_bad_indenter_kind_is_refused():
     with pytest.raises(ValueError, match=r"system.indenter = 'wall': allowed are \['plate', 'points'\]"):
-        System(10, 8, 0.5, 0.1, indenter="wall")
+        System(10, 8, 0.5, 0.1, indenter="wall", start="lattice")
 
 
 def test_fraction_and_seed_reproducibility():

@@ -212,7 +212,12 @@ def test_single_column_carries_its_share_exactly(tmp_path):
     )
     proto = protocol(timestep=5e-4, damping=1.0, max_steps=1_000_000, thermostat="viscous")
     simulate_in(
-        tmp_path, System(1, 6, 0.5, 0.1, "points"), physics_of(), proto, Case(0.0, 0.0, 1), packing=packing
+        tmp_path,
+        System(1, 6, 0.5, 0.1, "points", "lattice"),
+        physics_of(),
+        proto,
+        Case(0.0, 0.0, 1),
+        packing=packing,
     )
     attrs = {"D_size": 0.0, "D_cohesion": 0.0, "seed": 1, "K_rep": K, "pressure": 4.0}
     t_ = tmp_path

@@ -137,7 +137,12 @@ def test_single_column_under_the_plate(tmp_path):
     packing = hand_packing(np.full(n, 0.7), yg, Lx, yg[-1] + R)
     write_meta(tmp_path, packing)
     run = simulate_in(
-        tmp_path, System(2, n, 0.5, 0.1, "plate"), physics_of(), DEFAULT, Case(0.0, 0.0, 1), packing=packing
+        tmp_path,
+        System(2, n, 0.5, 0.1, "plate", "lattice"),
+        physics_of(),
+        DEFAULT,
+        Case(0.0, 0.0, 1),
+        packing=packing,
     )
     ds = extract_in(tmp_path, Case(0.0, 0.0, 1))
     assert run.done == 1 and ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]

@@ -86,3 +86,69 @@ def test_psi6_of_one_grain_by_hand():
     y = np.concatenate([[5.0], 5.0 + dist * np.sin(angles), [5.0]])
     psi = hexatic(x, y, 20.0, 10.0)
     assert psi[0] == pytest.approx(math.sqrt(26) / 6, rel=1e-12)
+
+
+def test_local_and_global_order_of_a_lattice_are_both_one():
+    """The perfect triangular lattice (any spacing): local mean |psi_6,i| = global
+    |mean psi_6,i| = 1, and the local value is mean_hexatic's, bit for bit."""
+    from forcechains.order import mean_hexatic, order_parameters
+
+    for a in (1.0, 1.1):
+        x, y = hex_lattice(20, 20, a, 0.5 * a)
+        H = y.max() + 0.5 * a
+        local, glob = order_parameters(x, y, 20 * a, H)
+        assert local == pytest.approx(1.0, abs=1e-12) and glob == pytest.approx(1.0, abs=1e-12)
+        assert local == mean_hexatic(x, y, 20 * a, H)
+
+
+def rotated_patches(n: int = 6, side: float = 15.0, seed: int = 2):
+    """n x n square patches of a triangular lattice (spacing 1), patch k rotated by
+    k x 60 deg / n^2 (placed in random order): every neighbourhood triangular, the
+    orientations 6 theta spread evenly over the circle."""
+    rng = np.random.default_rng(seed)
+    angles = rng.permutation(np.arange(n * n) * (math.pi / 3) / (n * n))
+    base_x, base_y = hex_lattice(40, 40, 1.0, 0.0)
+    base_x, base_y = base_x - base_x.mean(), base_y - base_y.mean()
+    xs, ys = [], []
+    for k, theta in enumerate(angles):
+        c, s = math.cos(theta), math.sin(theta)
+        x, y = c * base_x - s * base_y, s * base_x + c * base_y
+        keep = (np.abs(x) < side / 2) & (np.abs(y) < side / 2)
+        xs.append(x[keep] + (k % n + 0.5) * side)
+        ys.append(y[keep] + (k // n + 0.5) * side)
+    return np.concatenate(xs), np.concatenate(ys), n * side
+
+
+def test_rotated_crystallites_are_ordered_locally_but_not_globally():
+    """Triangular patches of evenly spread orientations: each grain's neighbourhood is
+    triangular (local |psi_6| near 1; grains at a patch border lower it), the phases cancel
+    (global |<psi_6>| near 0) -- the two readings separate orientational order of the whole
+    packing from local order."""
+    from forcechains.order import order_parameters
+
+    x, y, L = rotated_patches()
+    local, glob = order_parameters(x, y, L, L)
+    assert local > 0.8
+    assert glob < 0.05
+
+
+def test_first_minimum_of_g_is_zero_in_every_triangular_lattice_and_not_in_a_square_one():
+    """g(r) at its first minimum (mean over 1.2 <= r <= 1.45): exactly 0 in the triangular
+    lattice at the spacing of every D_size in [0, 1] (a = 1 ... 1.1: neighbours at a <= 1.1
+    and sqrt(3) a >= 1.73, none in the window); in a square lattice (spacing 1) its
+    diagonal sqrt(2) lies in the window: 4 neighbours in one bin of width dr,
+    g = 4 / (rho 2 pi r dr) there, averaged over the window's bins."""
+    from forcechains.rdf import FIRST_MIN, first_minimum
+
+    for a in (1.0, 1.05, 1.1):
+        x, y = hex_lattice(30, 30, a, 0.5 * a)
+        r, g = rdf(x, y, 30 * a, y.max() + 0.5 * a)
+        assert first_minimum(r, g) == 0.0
+    i, j = np.meshgrid(np.arange(30), np.arange(30))
+    x, y = i.ravel() + 0.5, j.ravel() + 0.5
+    r, g = rdf(x, y, 30.0, 30.0, r_max=5.0, dr=0.02)
+    inside = (r >= FIRST_MIN[0]) & (r <= FIRST_MIN[1])
+    k = np.argmin(np.abs(r - math.sqrt(2)))
+    rho = 1.0  # the interior band's density of a unit square lattice
+    expected = 4 / (rho * 2 * math.pi * r[k] * 0.02) / inside.sum()
+    assert first_minimum(r, g) == pytest.approx(expected, rel=0.02)

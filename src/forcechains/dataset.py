@@ -1,6 +1,8 @@
 """All cases of a sweep in one xarray dataset, coords (D_size, D_cohesion, seed, r).
 
-Grid points that were not run are NaN (and ``converged`` is -1 there: "not run").
+Grid points that were not run are NaN (and ``converged`` is -1 there: "not run"). A sweep
+with an amorphous reference (``order_reference``) also holds the reference's cases as
+``ref_*`` variables over (ref_D_size, ref_seed) (:func:`attach_reference`).
 """
 
 from __future__ import annotations
@@ -38,12 +40,21 @@ SCALARS = {
     "max_overlap": ("largest pair overlap / smaller radius", "1"),
     "failed": ("1 = the simulation failed (no state), 0 = it ran", "1"),
     "psi6": ("mean hexatic order |psi_6| of interior grains (1 = triangular lattice)", "1"),
+    "psi6_global": (
+        "global hexatic order |<psi_6>|: modulus of the mean psi_6,i of interior grains "
+        "(1 = triangular lattice, ~0 without a common orientation)",
+        "1",
+    ),
+    "g_first_min": (
+        "g(r) at its first minimum: mean g over 1.2 <= r <= 1.45 d (0 in any triangular lattice)",
+        "1",
+    ),
 }
 
 
 #: SCALARS read from chains.json, and those load_case derives; the rest are state attributes.
 CHAIN_SCALARS = ("N_F", "n_chains", "largest_chain", "fraction_tension")
-DERIVED_SCALARS = ("mean_sigma_yy", "psi6", "grains_outside", "failed")
+DERIVED_SCALARS = ("mean_sigma_yy", "psi6", "psi6_global", "g_first_min", "grains_outside", "failed")
 #: The analysis reading that produced N_F (chains.json), recorded in forcechains.nc.
 CHAIN_READING = ("edge_mean", "tie_tol", "min_chain_size")
 STATE_SCALARS = tuple(k for k in SCALARS if k not in CHAIN_SCALARS + DERIVED_SCALARS)
@@ -150,6 +161,8 @@ def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | P
             "g_r": rd["g_r"].values,
             "mean_sigma_yy": float(st["sigma_yy"].mean()),
             "psi6": float(rd.attrs["psi6"]),
+            "psi6_global": float(rd.attrs["psi6_global"]),
+            "g_first_min": float(rd.attrs["g_first_min"]),
             "attrs": a,
         }
     for k in STATE_SCALARS:
@@ -160,6 +173,35 @@ def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | P
         rec[k] = float(chains[k])
     rec["reading"] = {k: chains[k] for k in CHAIN_READING if k in chains}
     return rec
+
+
+#: What the sweep's dataset keeps of its amorphous reference's, as ``ref_<name>``.
+REFERENCE_VARIABLES = ("converged", "psi6", "psi6_global", "g_first_min", "N_F", "steps", "y_indenter", "g_r")
+
+
+def attach_reference(ds: xr.Dataset, reference: xr.Dataset) -> xr.Dataset:
+    """``ds`` with its amorphous reference's cases (the dataset :func:`assemble` made of them,
+    all at D_cohesion 0) as ``ref_<name>`` variables over (ref_D_size, ref_seed[, r]) for
+    every name of REFERENCE_VARIABLES; ``ds`` itself is not changed."""
+    if not np.array_equal(reference["r"].values, ds["r"].values):
+        raise AggregationError("the amorphous reference's g(r) bins differ from the sweep's")
+    if list(reference["D_cohesion"].values) != [0.0]:
+        raise AggregationError(
+            f"the amorphous reference has D_cohesion {list(reference['D_cohesion'].values)}: allowed is [0.0]"
+        )
+    ref = reference.isel(D_cohesion=0, drop=True).rename(D_size="ref_D_size", seed="ref_seed")
+    out = ds.copy()
+    for name in REFERENCE_VARIABLES:
+        var = ref[name]
+        out[f"ref_{name}"] = var
+        desc = var.attrs.get("description", name)
+        out[f"ref_{name}"].attrs.update(var.attrs, description=f"amorphous reference: {desc}")
+    out["ref_D_size"].attrs.update(description="D_size of the amorphous reference's packings", units="1")
+    out["ref_seed"].attrs.update(description="seed of an amorphous reference packing (A/B and positions)")
+    out.attrs["reference_start"] = "amorphous"
+    if "config_hash" in reference.attrs:
+        out.attrs["reference_config_hash"] = reference.attrs["config_hash"]
+    return out
 
 
 def combine_variants(

@@ -103,7 +103,7 @@ class System:
     fraction_A: float
     indenter_spacing: float
     indenter: str
-    start: str = "lattice"
+    start: str
 
     def __post_init__(self) -> None:
         if self.indenter not in INDENTERS:

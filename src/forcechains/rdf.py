@@ -6,6 +6,16 @@ interior band r_max <= y <= H - r_max: every circle of radius <= r_max around a
 reference then lies inside the slab, so the 2D shell normalisation 2 pi r dr needs no
 edge correction. Neighbours are all grains (minimum image in x). The density is that
 of the interior band, so g(r) -> 1 at large r.
+
+The feature the order claims read (docs/model.md, "Packing order"): the height of g(r) at
+its first minimum, the mean of g over FIRST_MIN = 1.2 <= r <= 1.45 (d = 1, the mean diameter
+R_A + R_B at every D_size). The window lies between the first shell (contacts at
+2 R_B ... 2 R_A <= 1.1) and the nearest second neighbours of any triangulated packing of
+the two radii (two triangles sharing an edge: sqrt(3) 2 R_B >= 1.56), so it is empty in
+every triangular lattice at every D_size in [0, 1] (the lattice's value is exactly 0) and
+collects the pairs of non-triangular arrangements: the diagonal sqrt(2) d of a square
+(4-ring), open gaps. It is a local measure, like |psi_6|, read on g(r) as the paper reads
+packing order (its RDF figure).
 """
 
 from __future__ import annotations
@@ -54,3 +64,15 @@ def rdf(
     shell = np.pi * (edges[1:] ** 2 - edges[:-1] ** 2)
     g = counts / (np.count_nonzero(ref) * density * shell)
     return 0.5 * (edges[1:] + edges[:-1]), g
+
+
+#: The window (d) of g(r)'s first minimum: between contacts (<= 1.1) and sqrt(3) x 0.9 = 1.56.
+FIRST_MIN = (1.2, 1.45)
+
+
+def first_minimum(r: np.ndarray, g: np.ndarray, window: tuple[float, float] = FIRST_MIN) -> float:
+    """Mean g over the bins whose centres lie in ``window`` (the height of g(r)'s first
+    minimum; 0 for a triangular lattice; NaN if no bin lies there)."""
+    r = np.asarray(r, float)
+    inside = (r >= window[0]) & (r <= window[1])
+    return float(np.asarray(g, float)[inside].mean()) if inside.any() else float("nan")

@@ -11,9 +11,9 @@ import xarray as xr
 
 from .atomic import replacing, write_text_atomic
 from .chains import force_chains
-from .order import mean_hexatic
+from .order import order_parameters
 from .provenance import params_hash, project_version, provenance
-from .rdf import bin_centres, rdf
+from .rdf import bin_centres, first_minimum, rdf
 from .record import RunRecord
 from .state import atomic_write_netcdf, build_state, failed_state, open_state
 
@@ -107,20 +107,28 @@ def chains(
 
 
 def radial_distribution(state_file: str | Path, out_file: str | Path, *, r_max: float, dr: float) -> None:
-    """g(r) of one case → netCDF with coordinate r."""
+    """g(r) of one case → netCDF with coordinate r, and the packing order in its attributes:
+    ``psi6`` (local: mean |psi_6,i|), ``psi6_global`` (|mean psi_6,i|) and ``g_first_min``
+    (g(r) at its first minimum, ``rdf.first_minimum``)."""
     ds = open_state(state_file)
     a = ds.attrs["lattice_spacing"]
     if ds.attrs.get("failed", 0):
         r = bin_centres(r_max, dr)
-        g, psi6 = np.full(r.size, np.nan), float("nan")
+        g, psi6, psi6_global = np.full(r.size, np.nan), float("nan"), float("nan")
     else:
         x, y, Lx, H = ds["x"].values, ds["y"].values, ds.attrs["Lx"], ds.attrs["y_indenter"]
         r, g = rdf(x, y, Lx, H, r_max=r_max, dr=dr)
-        psi6 = mean_hexatic(x, y, Lx, H)
+        psi6, psi6_global = order_parameters(x, y, Lx, H)
     out = xr.Dataset({"g_r": ("r", g)}, coords={"r": r})
     out["r"].attrs.update(units="d", description="centre distance")
     out["g_r"].attrs.update(units="1", description="radial distribution of grain centres (2D)")
-    out.attrs.update(lattice_spacing=a, psi6=psi6, **provenance(ds.attrs))
+    out.attrs.update(
+        lattice_spacing=a,
+        psi6=psi6,
+        psi6_global=psi6_global,
+        g_first_min=first_minimum(r, g),
+        **provenance(ds.attrs),
+    )
     atomic_write_netcdf(out, out_file)
 
 
