@@ -50,3 +50,5 @@ variants:
   fast: {protocol: fast}
   fast_dt5e-4: {protocol: {preset: fast, timestep: 5.0e-4}}
   fast_force3e-2: {protocol: {preset: fast, force_tol: 3.0e-2}}
+# The benchmark times protocols on its cases: no order reference
+order_reference: {D_size: []}

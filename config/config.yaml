@@ -15,3 +15,7 @@ sweeps:
   # 125 D_cohesion P a, i.e. 1.25 P a at 0.01: where cohesion starts to matter
   cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.01, 0.1, 1.0]}
 seeds: [1, 2, 3]
+# The disorder reference of the order claims (docs/model.md, "Packing order"): amorphous packings
+# of the same grains, box, load and protocol from random non-overlapping positions, at D_size 1,
+# one per seed (absent seeds: the sweep's), under results/reference/cases/; [] turns it off.
+order_reference: {D_size: [1.0]}

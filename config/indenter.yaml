@@ -10,3 +10,5 @@ study: {name: indenter, x: variant}
 variants:
   plate: {system: {indenter: plate}}
   points: {system: {indenter: points, indenter_spacing: 0.1}}
+# N_F under the two indenters: no order reference
+order_reference: {D_size: []}

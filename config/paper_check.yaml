@@ -25,3 +25,5 @@ variants:
   reference_skin0.6: {protocol: {preset: paper, thermostat: viscous, skin: 0.6}}
   # the default protocol (config/config.yaml)
   fast: {protocol: fast}
+# A check of the protocol on its cases: no order reference
+order_reference: {D_size: []}

@@ -17,3 +17,5 @@ variants:
   edge_mean_signed: {analysis: {edge_mean: signed}}
   edge_mean_repulsive: {analysis: {edge_mean: repulsive}}
   indenter_points: {system: {indenter: points, indenter_spacing: 0.1}}
+# A study of N_F under the open assumptions: no order reference
+order_reference: {D_size: []}

@@ -12,3 +12,5 @@ variants:
   n900: {system: {sites_per_row: 30, rows: 30}}
   n2500: {system: {sites_per_row: 50, rows: 50}}
   n4900: {system: {sites_per_row: 70, rows: 70}}
+# A study of N_F against size: no order reference (its D_size 1 cases would double the cost)
+order_reference: {D_size: []}

@@ -10,3 +10,5 @@ study: {name: size_default, x: n_grains}
 variants:
   n1600: {}
   n2500: {system: {sites_per_row: 50, rows: 50}}
+# N_F's finite-size shift: no order reference
+order_reference: {D_size: []}

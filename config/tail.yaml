@@ -8,3 +8,5 @@ system: {sites_per_row: 100, rows: 100}
 sweeps:
   tail: {D_size: [0.1, 1.0], D_cohesion: [0.0]}
 seeds: [1]
+# Measures the wall time of these two cases: no order reference
+order_reference: {D_size: []}

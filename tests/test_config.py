@@ -471,3 +471,50 @@ def test_shipped_study_configs_state_only_what_they_change():
         assert repeated == {}, (path.name, repeated)
         if "sweeps" in study:  # a study that names no sweeps runs the default's
             assert load(path)["sweeps"] == study["sweeps"]
+
+
+def test_the_order_reference_is_the_sweep_from_random_positions():
+    """order_reference: the sweep's validated config with system.start amorphous, one sweep of
+    the reference's D_size without cohesion, its seeds (absent: the sweep's); the system,
+    physics, protocol and analysis are the sweep's; it has no reference of its own. An empty
+    D_size list turns it off; each variant of a study gets its own under its directory."""
+    from forcechains.build import SCHEMA, default_config
+    from forcechains.config import cases, reference_config, reference_configs, variant_configs
+
+    c = default_config()
+    assert c["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
+    assert c["system"]["start"] == "lattice"
+    ref = reference_config(c, SCHEMA)
+    assert ref["system"] == {**c["system"], "start": "amorphous"}
+    for key in ("physics", "protocol", "analysis", "execution"):
+        assert ref[key] == c[key], key
+    assert [(k.D_size, k.D_cohesion, k.seed) for k in cases(ref)] == [(1.0, 0.0, s) for s in (1, 2, 3)]
+    assert reference_config(ref, SCHEMA) is None
+    mine = default_config(seeds=[4, 5], order_reference={"D_size": [0.1, 1.0], "seeds": [7, 8, 9]})
+    assert {(k.D_size, k.seed) for k in cases(reference_config(mine, SCHEMA))} == {
+        (d, s) for d in (0.1, 1.0) for s in (7, 8, 9)
+    }
+    assert default_config(seeds=[4, 5])["order_reference"]["seeds"] == [4, 5]
+    assert reference_config(default_config(order_reference={"D_size": []}), SCHEMA) is None
+    variants = {"a": {}, "b": {"system": {"rows": 20}}}
+    study = default_config(study={"name": "s", "x": "variant"}, variants=variants)
+    refs = reference_configs(variant_configs(study, SCHEMA), SCHEMA)
+    assert sorted(refs) == ["variants/a/reference/", "variants/b/reference/"]
+    assert refs["variants/b/reference/"]["system"]["rows"] == 20
+
+
+def test_shipped_configs_choose_their_order_reference():
+    """The default sweep, the paper's study and the robustness study (claims under each
+    choice) build the amorphous reference at D_size 1 (the paper study on 3 of its 5 seeds: each
+    case costs about 1 M steps at 10,000 discs); the studies of N_F alone and the benchmarks of
+    protocols and wall time build none."""
+    from forcechains.build import SCHEMA, load
+    from forcechains.config import reference_config
+
+    config_dir = pathlib.Path(SCHEMA).parents[2] / "config"
+    assert load(config_dir / "config.yaml")["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
+    assert load(config_dir / "paper.yaml")["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
+    assert load(config_dir / "robustness.yaml")["order_reference"]["D_size"] == [1.0]
+    off = ("benchmark", "paper_check", "tail", "size", "sensitivity", "indenter", "size_default")
+    for name in off:
+        assert reference_config(load(config_dir / f"{name}.yaml"), SCHEMA) is None, name

@@ -160,6 +160,8 @@ def validate(config: dict, schema_path: str | Path) -> dict:
             raise ConfigError(f"config key {_key([*e.path, missing[0]])} is missing: it is required")
         raise ConfigError(f"config key {_key(e.path)} = {e.instance!r}: allowed is {_allowed(e)}")
     _fill_defaults(config, schema)
+    # the reference's seeds default to the sweep's own (a value the schema cannot hold)
+    config["order_reference"].setdefault("seeds", list(config["seeds"]))
     _integers_as_int(config, schema)
     check_physics(config)
     check_fire_step(config)
@@ -321,6 +323,42 @@ def variant_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
             out[f"variants/{name}/"] = validate(merged, schema_path)
         except ConfigError as err:
             raise ConfigError(f"in variants.{name}: {err}") from err
+    return out
+
+
+#: Results sub-directory of a sweep's amorphous reference, below the sweep's own.
+REFERENCE_DIR = "reference/"
+
+
+def reference_config(config: dict, schema_path: str | Path) -> dict | None:
+    """The config of a sweep's amorphous reference (``order_reference``), or None if it has
+    none: the sweep's validated config with ``system.start: amorphous``, one sweep of the
+    reference's D_size at D_cohesion 0 and the reference's seeds; everything else (system
+    size, physics, protocol, execution, analysis) is the sweep's. It has no reference,
+    variants, study or benchmark of its own."""
+    ref = config.get("order_reference", {})
+    if not ref.get("D_size"):
+        return None
+    out = {k: v for k, v in config.items() if k not in ("variants", "study", "benchmark")}
+    out = deep_merge(out, {"system": {"start": "amorphous"}})
+    out["sweeps"] = {"order_reference": {"D_size": list(ref["D_size"]), "D_cohesion": [0.0]}}
+    out["seeds"] = list(ref["seeds"])
+    out["order_reference"] = {"D_size": []}
+    try:
+        return validate(out, schema_path)
+    except ConfigError as err:
+        raise ConfigError(f"in order_reference: {err}") from err
+
+
+def reference_configs(variants: dict[str, dict], schema_path: str | Path) -> dict[str, dict]:
+    """The amorphous references of a sweep's variants (``variant_configs``), keyed by their
+    results sub-directory: ``reference/`` for the sweep itself, ``variants/<name>/reference/``
+    for a variant; a variant without a reference is left out."""
+    out = {}
+    for vdir, c in variants.items():
+        ref = reference_config(c, schema_path)
+        if ref is not None:
+            out[f"{vdir}{REFERENCE_DIR}"] = ref
     return out
 
 

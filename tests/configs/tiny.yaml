@@ -7,3 +7,5 @@ sweeps:
   disorder: {D_size: [0.0, 1.0], D_cohesion: [0.0]}
   cohesion: {D_size: [1.0], D_cohesion: [0.5]}
 seeds: [1]
+# no amorphous order reference here (tests/test_pipeline.py runs one of its own)
+order_reference: {D_size: []}

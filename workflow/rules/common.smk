@@ -20,11 +20,16 @@ try:
         config.update(_study)
     fcc.validate(config, SCHEMA)
     VARIANTS = fcc.variant_configs(config, SCHEMA)
+    # each sweep's amorphous reference of the order claims (order_reference)
+    REFERENCES = fcc.reference_configs(VARIANTS, SCHEMA)
 except fcc.ConfigError as err:
     raise WorkflowError(f"invalid configuration: {err}")
 
 # {vdir} is "" for the sweep itself (results/cases/...) and "variants/<name>/" for a
-# variant of a study config (results/variants/<name>/cases/...).
+# variant of a study config (results/variants/<name>/cases/...); a sweep's amorphous
+# reference adds "reference/" to its own (results/reference/cases/...,
+# results/variants/<name>/reference/cases/...): its cases run through the same rules.
+CONFIGS = {**VARIANTS, **REFERENCES}
 CASES = fcc.cases(config)
 CASE_DIR = "results/{vdir}cases/Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
 CASE_LOG = "{vdir}Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
@@ -32,7 +37,7 @@ STUDY_NAME = config.get("study", {}).get("name", "study")
 
 
 wildcard_constraints:
-    vdir=r"(variants/[A-Za-z0-9_.-]+/)?",
+    vdir=r"(variants/[A-Za-z0-9_.-]+/)?(reference/)?",
     D_size=r"[0-9.e+-]+",
     D_cohesion=r"[0-9.e+-]+",
     seed=r"\d+",
@@ -46,8 +51,8 @@ def case_of(wildcards):
 
 
 def cfg(wildcards):
-    """The (validated) config of the job's variant."""
-    return VARIANTS[wildcards.vdir]
+    """The (validated) config of the job's variant or reference."""
+    return CONFIGS[wildcards.vdir]
 
 
 def packing_params(wildcards):
@@ -78,7 +83,7 @@ def local_cores():
 def wide():
     """The long cases that run last on all cores (execution.wide_tail, forcechains.cost);
     computed on first use, when the jobs are built and the executor is known."""
-    return build.wide_cases(VARIANTS, local_cores())
+    return build.wide_cases(CONFIGS, local_cores())
 
 
 def is_wide(wildcards):
@@ -125,7 +130,7 @@ def tail_priority():
     """Below every other compression's priority and above the analysis jobs' 0: a case of
     the wide tail starts once the others have started and all cores are free."""
     return 0.5 * min(
-        case_cost(c, case) for c in VARIANTS.values() for case in fcc.cases(c)
+        case_cost(c, case) for c in CONFIGS.values() for case in fcc.cases(c)
     )
 
 
@@ -167,9 +172,10 @@ def claims_analysis(wildcards):
 
 
 def variant_case_files(wildcards):
-    """Per-case outputs the aggregate of a variant needs."""
+    """Per-case outputs the aggregate of a variant (or reference) needs, and the dataset of
+    its amorphous reference where it has one."""
     names = [c.name for c in fcc.cases(cfg(wildcards))]
-    return {
+    files = {
         kind: [f"results/{wildcards.vdir}cases/{n}/{file}" for n in names]
         for kind, file in (
             ("states", "state.nc"),
@@ -177,6 +183,10 @@ def variant_case_files(wildcards):
             ("rdfs", "rdf.nc"),
         )
     }
+    ref = f"{wildcards.vdir}{fcc.REFERENCE_DIR}"
+    if ref in REFERENCES:
+        files["reference"] = f"results/{ref}forcechains.nc"
+    return files
 
 
 def variant_hash(wildcards):

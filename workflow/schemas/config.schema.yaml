@@ -134,6 +134,28 @@ properties:
     minItems: 1
     uniqueItems: true
     items: {type: integer, minimum: 0}
+  order_reference:
+    description: >-
+      the disorder reference of the order claims (docs/model.md, "Packing order"): amorphous
+      packings built like the sweep's cases (same system, physics, protocol; system.start
+      amorphous), without cohesion, under results/<sweep>reference/cases/; their local and global
+      |psi_6| and g(r) first minimum enter the sweep's dataset as ref_* variables
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      D_size:
+        type: array
+        uniqueItems: true
+        items: {type: number, minimum: 0, maximum: 1}
+        default: [1.0]
+        description: "D_size of the reference packings (the paper's disordered case 1 by default); an empty list: no reference, the order claims are not checked"
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+        description: "seeds of the reference packings (A/B assignment and positions); absent: the sweep's seeds. One seed gives no order verdict"
   variants:
     description: >-
       Optional: named sets of overrides (system/physics/protocol/analysis); each variant is a

@@ -1,6 +1,9 @@
-"""Snakemake adapter: all cases → results/forcechains.nc."""
+"""Snakemake adapter: all cases → results/forcechains.nc (with the amorphous reference's
+cases as ref_* variables where the sweep has one)."""
 
-from forcechains.dataset import assemble, load_case
+import xarray as xr
+
+from forcechains.dataset import assemble, attach_reference, load_case
 from forcechains.engine import lammps_version
 from forcechains.logs import log_to
 from forcechains.provenance import project_version
@@ -17,5 +20,9 @@ ds = assemble(
         "lammps_version": lammps_version(),
     },
 )
+if "reference" in i.keys():
+    with xr.open_dataset(i.reference) as ref:
+        ds = attach_reference(ds, ref.load())
+    log.info("amorphous reference %s attached", i.reference)
 atomic_write_netcdf(ds, snakemake.output.dataset)
 log.info("%d cases, %d converged", len(records), int((ds["converged"] == 1).sum()))
