@@ -10,45 +10,82 @@ from scipy import stats
 from forcechains.claims import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, _Sweep, check, to_markdown
 from forcechains.stats import paired
 
+#: The amorphous reference at D_size 1: (mean, sd over its seeds) of each order measure.
+REF = {"psi6": (0.64, 0.01), "psi6_global": (0.06, 0.01), "g_first_min": (0.36, 0.015)}
 
-def dataset(nf_dis, nf_coh, tension, psi6, noise=0.005, seeds=(1, 2, 3)):
+
+def spread(n, sd):
+    """n values of mean 0 and sample standard deviation exactly ``sd`` (0 for one)."""
+    z = np.arange(n) - (n - 1) / 2
+    return sd * z / z.std(ddof=1) if n > 1 else np.zeros(n)
+
+
+def dataset(
+    nf_dis,
+    nf_coh,
+    tension,
+    psi6,
+    noise=0.005,
+    seeds=(1, 2, 3),
+    order=None,
+    ref=REF,
+    ref_seeds=(1, 2, 3),
+    order_noise=0.003,
+):
     """Synthetic sweep, 3 seeds: N_F per D_size at D_cohesion 0 (``nf_dis``), and at
     D_size 0.1 and 1 for D_cohesion 0.5 and 1 (``nf_coh[s][1:]``; index 0 is unused, the
-    cohesionless value comes from ``nf_dis``), tension per D_cohesion."""
+    cohesionless value comes from ``nf_dis``), tension per D_cohesion. Order measures per
+    D_size: local ``psi6`` and ``order`` = {psi6_global: {...}, g_first_min: {...}} (the same
+    spread ``order_noise`` over seeds for D_size > 0); the amorphous reference at D_size 1
+    from ``ref`` (mean, sd) on ``ref_seeds`` (None: no reference)."""
     sizes = [0.0, 0.005, 0.05, 0.1, 1.0]
     coh = [0.0, 0.5, 1.0]
     seeds = list(seeds)
     n = len(seeds)
     rng = np.random.default_rng(0)
     shape = (len(sizes), len(coh), len(seeds))
+    measures = {"psi6": psi6, **(order or {})}
     NF = np.full(shape, np.nan)
     T = np.full(shape, np.nan)
-    P = np.full(shape, np.nan)
+    orders = {k: np.full(shape, np.nan) for k in measures}
     conv = np.full(shape, -1)
     for i, s in enumerate(sizes):
         NF[i, 0] = nf_dis[s] + noise * rng.standard_normal(n) * (s > 0)
         T[i, 0] = 0.0
-        P[i, 0] = psi6[s]
         conv[i, 0] = 1
+        for k, values in measures.items():
+            orders[k][i, :] = values[s] + spread(n, order_noise) * (s > 0)
     for i, s in enumerate(sizes):
         if s in (0.1, 1.0):
             for k in (1, 2):
                 NF[i, k] = nf_coh[s][k] + noise * rng.standard_normal(n)
                 T[i, k] = tension[k]
-                P[i, k] = psi6[s]
                 conv[i, k] = 1
     dims = ("D_size", "D_cohesion", "seed")
-    return xr.Dataset(
-        {"N_F": (dims, NF), "fraction_tension": (dims, T), "psi6": (dims, P), "converged": (dims, conv)},
+    out = xr.Dataset(
+        {"N_F": (dims, NF), "fraction_tension": (dims, T), "converged": (dims, conv)}
+        | {k: (dims, v) for k, v in orders.items()},
         coords={"D_size": sizes, "D_cohesion": coh, "seed": seeds},
     )
+    if ref is not None:
+        rdims = ("ref_D_size", "ref_seed")
+        m = len(ref_seeds)
+        out = out.assign_coords(ref_D_size=[1.0], ref_seed=list(ref_seeds))
+        out["ref_converged"] = (rdims, np.ones((1, m), int))
+        for k, (mean, sd) in ref.items():
+            out[f"ref_{k}"] = (rdims, (mean + spread(m, sd))[None, :])
+    return out
 
 
 PAPER = dict(
     nf_dis={0.0: 0.0, 0.005: 0.4, 0.05: 0.4, 0.1: 0.4, 1.0: 0.25},
     nf_coh={0.1: [0.4, 0.3, 0.2], 1.0: [0.25, 0.2, 0.1]},
     tension=[0.0, 0.3, 0.5],
-    psi6={0.0: 1.0, 0.005: 1.0, 0.05: 0.99, 0.1: 0.98, 1.0: 0.6},
+    psi6={0.0: 1.0, 0.005: 1.0, 0.05: 0.99, 0.1: 0.98, 1.0: 0.66},
+    order={
+        "psi6_global": {0.0: 1.0, 0.005: 1.0, 0.05: 0.99, 0.1: 0.98, 1.0: 0.1},
+        "g_first_min": {0.0: 0.0, 0.005: 0.0, 0.05: 0.0, 0.1: 0.0, 1.0: 0.33},
+    },
 )
 
 
@@ -64,38 +101,80 @@ def test_paper_like_data_satisfies_every_claim():
 
 
 def test_transition_is_interpolated_where_psi6_crosses():
-    """psi6 0.98 at D_size 0.1 and 0.6 at 1: the crossing of the ordered threshold (90 % of
-    the way from the random reference to the lattice) by linear interpolation."""
-    from forcechains.claims import order_thresholds
-
-    hi, _ = order_thresholds()
+    """Local psi6 0.98 at D_size 0.1 and 0.66 at 1: the crossing of the near-hexagonal line
+    (90 % of the way from the amorphous reference's 0.64 to the lattice, 0.964) by linear
+    interpolation."""
+    hi = 0.64 + 0.9 * (1 - 0.64)
     (c,) = [c for c in check(dataset(**PAPER)) if c.name == "transition"]
-    assert f"D_size ≈ {0.1 + (0.98 - hi) / 0.38 * 0.9:.2f}" in c.numbers
+    assert f"D_size ≈ {0.1 + (0.98 - hi) / (0.98 - 0.66) * 0.9:.2f}" in c.numbers
+    assert f"line {hi:.3f}" in c.numbers
 
 
-def test_order_thresholds_come_from_the_references():
-    """The random reference is the mean |psi_6| of a Poisson point set (about 0.37, not a
-    number of this run); the thresholds sit 90 % and 50 % of the way to the lattice's 1."""
-    from forcechains.claims import order_thresholds, psi6_random
+def test_order_is_judged_against_the_amorphous_reference_and_the_lattice_only():
+    """No Poisson gas anywhere: the order rows name the amorphous reference's local and
+    global |psi6| (and g(r) first minimum) with their seed spread, the lattice's exact
+    values, the cases' values and where they lie; the header states the rule."""
+    import forcechains.claims as claims
 
-    r = psi6_random()
-    assert 0.3 < r < 0.45
-    assert order_thresholds() == pytest.approx((r + 0.9 * (1 - r), r + 0.5 * (1 - r)))
+    assert not hasattr(claims, "psi6_random") and not hasattr(claims, "order_thresholds")
+    ds = dataset(**PAPER)
+    rows = {c.name: c for c in check(ds)}
+    dis = rows["disorder"]
+    assert "local |psi6|: amorphous (D_size 1) 0.640 ± 0.010 (n=3), lattice 1" in dis.numbers
+    assert "global |<psi6>|: amorphous (D_size 1) 0.060 ± 0.010 (n=3), lattice 1" in dis.numbers
+    assert "g(r) first minimum: amorphous (D_size 1) 0.360 ± 0.015 (n=3), lattice 0" in dis.numbers
+    assert "D_size 1: 0.660 ± 0.003 (n=3); 6% of the way" in dis.numbers
+    assert dis.tests == 3 and rows["order"].tests == 3 * 4
+    md = to_markdown(check(ds), ds)
+    assert "poisson" not in md.lower() and "random point" not in md.lower() and "random 0." not in md
+    assert "amorphous reference" in md and "Welch" in md
+
+
+def test_the_order_verdict_is_a_welch_test_of_where_the_cases_lie():
+    """The claim "disordered" at D_size 1: the cases short of half way from the reference to the lattice,
+    by a one-sided Welch test of the cases' seeds against the reference's mapped onto the
+    midpoint (scipy.stats.ttest_ind, unequal variances). Global |<psi6>| 0.48 ± 0.037 against
+    the reference's 0.06 ± 0.01 (45 % of the way): p = 0.07, not resolved; 0.75 ± 0.01 (73 %)
+    significantly beyond: does not hold (at alpha / 3); 0.2: holds."""
+    from forcechains.stats import between
+
+    def disorder(global_at_1, sd):
+        ds = dataset(**PAPER)
+        ds["psi6_global"].loc[dict(D_size=1.0)] = global_at_1 + spread(3, sd)
+        return next(c for c in check(ds) if c.name == "disorder"), ds
+
+    c, ds = disorder(0.48, 0.037)
+    cases = ds["psi6_global"].sel(D_size=1.0, D_cohesion=0.0).values
+    refs = ds["ref_psi6_global"].values.ravel()
+    p = stats.ttest_ind(cases, 0.5 * refs + 0.5, equal_var=False, alternative="less").pvalue
+    assert between(cases, refs, 1.0).p_short(0.5) == pytest.approx(p)
+    assert 0.05 < p < 0.1
+    assert c.verdict == UNRESOLVED and "global |<psi6>|" in c.numbers and "not resolved" in c.numbers
+    assert disorder(0.75, 0.01)[0].verdict == FAILS
+    assert disorder(0.2, 0.01)[0].verdict == HOLDS
 
 
 def test_each_claim_can_fail():
     """Data against every claim: each comparative claim does not hold (the opposite is
-    significant, or equal within the margin), the order claim fails on |psi6|."""
+    significant, or equal within the margin); the order claims fail on local |psi6| (0.8 at
+    D_size 0.05, short of 90 % of the way to the lattice; 0.95 at D_size 1, beyond half way)."""
     bad = dict(PAPER)
     bad["nf_dis"] = {0.0: 0.0, 0.005: 0.1, 0.05: 0.3, 0.1: 0.4, 1.0: 0.5}  # no sharp rise, rising
     bad["nf_coh"] = {0.1: [0.4, 0.45, 0.5], 1.0: [0.5, 0.6, 0.7]}
     bad["tension"] = [0.0, 0.0, 0.0]
-    bad["psi6"] = {0.0: 1.0, 0.005: 1.0, 0.05: 0.8, 0.1: 0.7, 1.0: 0.6}
+    bad["psi6"] = {0.0: 1.0, 0.005: 1.0, 0.05: 0.8, 0.1: 0.7, 1.0: 0.95}
     v = verdicts(dataset(**bad))
-    assert "0.05" in next(c.numbers for c in check(dataset(**bad)) if c.name == "transition")
-    for name in ("rise", "plateau", "decrease", "cohesion", "tension", "order"):
+    for name in ("rise", "plateau", "decrease", "cohesion", "tension", "order", "disorder"):
         assert v[name] == FAILS, name
     assert v["zero"] == HOLDS
+    bad["psi6"] = {0.0: 1.0, 0.005: 1.0, 0.05: 0.8, 0.1: 0.7, 1.0: 0.6}
+    assert "0.05" in next(c.numbers for c in check(dataset(**bad)) if c.name == "transition")
+
+
+def test_without_a_reference_the_order_claims_are_not_checked():
+    """No ref_* variables (order_reference off): the order rows say so, no verdict."""
+    v = verdicts(dataset(**PAPER, ref=None))
+    assert v["order"] == v["disorder"] == v["transition"] == UNCHECKED
 
 
 def test_noise_larger_than_the_difference_is_not_resolved():
@@ -109,13 +188,15 @@ def test_noise_larger_than_the_difference_is_not_resolved():
 
 
 def test_one_seed_gives_no_comparative_verdict():
-    """With one seed every comparative claim is "not testable (1 seed)"; the exact N_F = 0
-    of the lattice is still checked."""
+    """With one seed every comparative claim is "not testable (1 seed)", the order claims too
+    (one seed of the sweep, or of the amorphous reference); the exact N_F = 0 of the lattice
+    is still checked."""
     v = verdicts(dataset(**PAPER, seeds=(1,)))
     assert v.pop("zero") == HOLDS
     v.pop("transition")
-    v.pop("order")  # thresholds from references: a property of each packing, not a comparison
     assert set(v.values()) == {ONE_SEED}, v
+    v = verdicts(dataset(**PAPER, ref_seeds=(1,)))
+    assert v["order"] == v["disorder"] == ONE_SEED
 
 
 def test_constant_needs_equivalence_not_just_no_difference():
@@ -226,7 +307,7 @@ def test_missing_cases_are_unchecked_and_markdown_lists_all():
     v = verdicts(ds)
     assert v["zero"] == UNCHECKED and v["rise"] == UNCHECKED
     md = to_markdown(check(ds), ds)
-    assert md.count("\n| ") == 1 + 8  # header + one row per claim and the transition
+    assert md.count("\n| ") == 1 + 9  # header + one row per claim and the transition
 
 
 def test_figures_mark_unconverged_and_failed_cases():

@@ -60,3 +60,45 @@ def test_chain_size_distribution_is_the_fraction_of_chains_at_least_n():
     assert list(line.get_xdata()) == [4, 10, 100]
     assert list(line.get_ydata()) == [1.0, 0.5, 0.25]
     assert line.get_drawstyle() == "steps-pre"
+
+
+def test_order_figures_show_the_amorphous_reference():
+    """N_F against local and global order marks the amorphous reference's packings (black
+    stars); the g(r) panel at the reference's D_size draws its mean g(r) dashed."""
+    import xarray as xr
+
+    from forcechains.figures import nf_vs_order, rdf_panels
+
+    r = np.arange(0.01, 3.0, 0.02)
+    dims = ("D_size", "D_cohesion", "seed")
+    ds = xr.Dataset(
+        {
+            "N_F": (dims, np.full((2, 1, 2), 0.4)),
+            "psi6": (dims, [[[1.0, 1.0]], [[0.69, 0.7]]]),
+            "psi6_global": (dims, [[[1.0, 1.0]], [[0.45, 0.5]]]),
+            "converged": (dims, np.ones((2, 1, 2), int)),
+            "g_r": ((*dims, "r"), np.ones((2, 1, 2, r.size))),
+            "ref_converged": (("ref_D_size", "ref_seed"), [[1, 1, 1]]),
+            "ref_N_F": (("ref_D_size", "ref_seed"), [[0.39, 0.4, 0.41]]),
+            "ref_psi6": (("ref_D_size", "ref_seed"), [[0.63, 0.64, 0.65]]),
+            "ref_psi6_global": (("ref_D_size", "ref_seed"), [[0.05, 0.06, 0.07]]),
+            "ref_g_r": (("ref_D_size", "ref_seed", "r"), np.ones((1, 3, r.size))),
+        },
+        coords={
+            "D_size": [0.1, 1.0],
+            "D_cohesion": [0.0],
+            "seed": [1, 2],
+            "r": r,
+            "ref_D_size": [1.0],
+            "ref_seed": [1, 2, 3],
+        },
+    )
+    fig = nf_vs_order(ds)
+    for ax in fig.axes[:2]:
+        stars = [c for c in ax.collections if c.get_label().startswith("amorphous reference")]
+        assert len(stars) == 1 and len(stars[0].get_offsets()) == 3
+    panels = rdf_panels(ds, [0.1, 1.0]).axes
+    assert [ln.get_label() for ln in panels[1].lines if ln.get_label().startswith("amorphous")] == [
+        "amorphous reference (3 seeds)"
+    ]
+    assert not [ln for ln in panels[0].lines if ln.get_label().startswith("amorphous")]

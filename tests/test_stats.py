@@ -76,3 +76,32 @@ def test_differences_equal_up_to_round_off_are_exact():
     d = paired(np.array([0.1, 0.1, np.nextafter(0.1, 1.0)]), np.full(3, 0.25))
     assert np.ptp(d.values) > 0
     assert d.sd == 0.0 and d.p_less() == 0.0 and d.p_greater() == 1.0
+
+
+def test_between_places_cases_on_the_line_from_a_reference_to_an_exact_value():
+    """Between: the fraction of the way from the reference's mean to the exact value, and
+    one-sided Welch tests of it against phi, equal to scipy's ttest_ind of the cases against
+    the reference's seeds mapped onto the point phi of the way (whose spread is (1 - phi)
+    times the reference's); the same when the exact value lies below the reference (g(r) at
+    its first minimum: lattice 0); a side without spread falls back to the one-sample test;
+    no spread anywhere decides exactly; one seed on either side gives NaN."""
+    from forcechains.stats import between
+
+    cases, ref = np.array([0.45, 0.48, 0.52]), np.array([0.05, 0.06, 0.07])
+    b = between(cases, ref, 1.0)
+    assert b.fraction == pytest.approx((cases.mean() - 0.06) / 0.94)
+    line = 0.5 * ref + 0.5
+    assert b.p_short(0.5) == pytest.approx(
+        stats.ttest_ind(cases, line, equal_var=False, alternative="less").pvalue
+    )
+    assert b.p_beyond(0.5) == pytest.approx(1 - b.p_short(0.5))
+    down = between(1 - cases, 1 - ref, 0.0)  # mirrored: exact value below the reference
+    assert down.fraction == pytest.approx(b.fraction)
+    assert down.p_short(0.5) == pytest.approx(b.p_short(0.5))
+    lattice = between([1.0, 1.0, 1.0], ref + 0.6, 1.0)
+    p = stats.ttest_1samp(0.1 * (ref + 0.6) + 0.9, 1.0, alternative="less").pvalue
+    assert lattice.p_beyond(0.9) == pytest.approx(p)
+    assert between([1.0, 1.0], [0.6, 0.6], 1.0).p_beyond(0.9) == 0.0
+    assert math.isnan(between([0.5], ref, 1.0).p_short(0.5))
+    assert math.isnan(between(cases, [0.06], 1.0).p_short(0.5))
+    assert math.isnan(between(cases, [0.06, np.nan], 1.0).p_short(0.5))

@@ -25,21 +25,31 @@ Rules (also written in the table's header):
   of m tests uses alpha / m (Bonferroni) for each of its one-sided tests. Each row says how
   many tests it makes.
 - With one seed no comparative verdict is given: **not testable (1 seed)**.
-- Order thresholds come from references the code computes, not from the run: |psi_6| = 1 of
-  the perfect lattice and |psi_6| of uniform random points (a Poisson gas, ~0.37).
-  "Near-hexagonal" is above 90 % of the way from random to lattice, "disordered" below half.
+- Packing order (docs/model.md, "Packing order") is judged between two references the
+  pipeline builds: the perfect lattice (exact: local |psi_6| = global |<psi_6>| = 1, g(r) at
+  its first minimum 0, no spread) and the amorphous reference (``order_reference``: the same
+  grains, box, load and protocol from random positions; several seeds, ``ref_*`` variables).
+  Each of the three measures (ORDER_MEASURES) places the cases at a fraction of the way from
+  the reference (0) to the lattice (1). "Near-hexagonal" at a D_size: beyond 90 % of the way
+  (ORDERED_FRACTION); "disordered": short of half way (DISORDERED_FRACTION), nearer the
+  amorphous packing than the lattice. Each is an unpaired one-sided Welch t-test at ``alpha``
+  of the cases' seeds against the reference's (``stats.Between``): holds when the cases lie
+  significantly on the claim's side; does not hold when significantly on the other side (at
+  alpha / m for a claim of m tests); else not resolved. A claim holds only if every measure
+  (and every D_size) does. The reference is the one at the case's D_size where
+  ``order_reference`` has it, else the one at its largest D_size. One seed in the sweep or the
+  reference: not testable. Without a reference the order claims are not checked.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
 import xarray as xr
 
-from .stats import Paired, paired
+from .stats import Between, Paired, between, paired
 
 HOLDS, FAILS, UNRESOLVED, UNCHECKED, MEASURED = (
     "holds",
@@ -59,8 +69,16 @@ MARGIN_SOURCE = (
     "e_N_F), so N_F differences below about 0.02 are within the protocol's error"
 )
 
-#: Fractions of the way from the random reference to the lattice (|psi_6| = 1).
+#: Fractions of the way from the amorphous reference to the lattice: "near-hexagonal" beyond
+#: the first, "disordered" short of the second (nearer the reference than the lattice).
 ORDERED_FRACTION, DISORDERED_FRACTION = 0.9, 0.5
+
+#: The order measures: dataset variable, label, the perfect lattice's exact value.
+ORDER_MEASURES = (
+    ("psi6", "local |psi6|", 1.0),
+    ("psi6_global", "global |<psi6>|", 1.0),
+    ("g_first_min", "g(r) first minimum", 0.0),
+)
 
 
 @dataclass
@@ -74,22 +92,6 @@ class Claim:
     seeds_needed: int | None = None
     #: "constant" claims: the smallest margin the data establish at alpha, rounded up
     bound: float | None = None
-
-
-@cache
-def psi6_random(n: int = 3600, seed: int = 0) -> float:
-    """Mean |psi_6| of ``n`` uniform random points in a square periodic-in-x slab."""
-    from .order import mean_hexatic
-
-    L = math.sqrt(n)
-    rng = np.random.default_rng(seed)
-    return mean_hexatic(rng.uniform(0, L, n), rng.uniform(0, L, n), L, L)
-
-
-def order_thresholds() -> tuple[float, float]:
-    """(ordered above, disordered below) in |psi_6|, from the references."""
-    r = psi6_random()
-    return r + ORDERED_FRACTION * (1 - r), r + DISORDERED_FRACTION * (1 - r)
 
 
 def _has(ds: xr.Dataset, dim: str, value: float) -> bool:
@@ -318,39 +320,134 @@ def check(ds: xr.Dataset, alpha: float = 0.05, margin: float = DEFAULT_MARGIN) -
     return out
 
 
+class _Reference:
+    """The amorphous reference's converged seed values (``ref_*`` variables, dims ref_D_size
+    and ref_seed), as a dataset holds them."""
+
+    def __init__(self, ds: xr.Dataset) -> None:
+        self.ds = ds
+        self.present = "ref_converged" in ds and int(ds.sizes.get("ref_D_size", 0)) > 0
+        self.n_seeds = int(ds.sizes.get("ref_seed", 0)) if self.present else 0
+        self.sizes = [float(v) for v in ds["ref_D_size"].values] if self.present else []
+
+    def size_for(self, D_size: float) -> float:
+        """The reference D_size a case's D_size is judged against: its own where run, else
+        the largest."""
+        same = [s for s in self.sizes if np.isclose(s, D_size)]
+        return same[0] if same else max(self.sizes)
+
+    def seeds(self, var: str, D_size: float) -> np.ndarray:
+        sel = dict(ref_D_size=D_size)
+        v = self.ds[f"ref_{var}"].sel(**sel).where(self.ds["ref_converged"].sel(**sel) == 1)
+        return v.values.astype(float).ravel()
+
+
+def _spread(values: np.ndarray) -> str:
+    """'mean ± sd (n=k)' over the finite seed values ('mean (n=1)' for one)."""
+    v = values[np.isfinite(values)]
+    if v.size == 0:
+        return "—"
+    if v.size == 1:
+        return f"{v[0]:.3f} (n=1)"
+    return f"{v.mean():.3f} ± {v.std(ddof=1):.3f} (n={v.size})"
+
+
+def _placed(sw: _Sweep, ref: _Reference, b: Between, phi: float, ordered: bool, m: int) -> str:
+    """Verdict of "the cases lie beyond ``phi`` of the way to the lattice" (``ordered``) or
+    "short of ``phi``", as one of ``m`` tests (module docstring)."""
+    if b.n_cases < 2 or b.n_reference < 2:
+        return ONE_SEED if 1 in (sw.n_seeds, ref.n_seeds) else UNRESOLVED
+    p_claim, p_opposite = (b.p_beyond(phi), b.p_short(phi)) if ordered else (b.p_short(phi), b.p_beyond(phi))
+    if p_claim < sw.alpha:
+        return HOLDS
+    if p_opposite < sw.alpha / m:
+        return FAILS
+    return UNRESOLVED
+
+
 def _order_claims(ds: xr.Dataset, sw: _Sweep, sizes: list[float]) -> list[Claim]:
-    hi, lo = order_thresholds()
-    ref = f"thresholds from the references: random {psi6_random():.3f}, lattice 1"
-    if "psi6" not in ds or not sizes:
-        return [Claim("order", "near-hexagonal up to D_size 0.1, disordered at 1", UNCHECKED, "no psi6")]
-    psi = {s: sw.mean("psi6", D_size=s, D_cohesion=0.0) for s in sizes}
+    """The claims "near-hexagonal up to D_size 0.1" and "disordered at D_size 1", judged between the
+    lattice and the amorphous reference (module docstring), and the D_size where local
+    |psi6| leaves the near-hexagonal range (measured)."""
+    way = "of the way from the amorphous reference to the lattice"
+    near = f"near-hexagonal up to D_size 0.1 (beyond {ORDERED_FRACTION:.0%} {way})"
+    dis = f"disordered at D_size 1 (short of {DISORDERED_FRACTION:.0%} {way})"
+    transition = "size -> positional disorder: D_size where local |psi6| falls below the near-hexagonal line"
+    named = (("order", near), ("disorder", dis), ("transition", transition))
+    ref = _Reference(ds)
+    measures = [m for m in ORDER_MEASURES if m[0] in ds and f"ref_{m[0]}" in ds]
+    if not ref.present or not measures:
+        why = "no amorphous reference (order_reference) in the dataset"
+        return [Claim(n, t, UNCHECKED, why) for n, t in named]
+    if not sizes:
+        return [Claim(n, t, UNCHECKED, "no converged case") for n, t in named]
+
+    def cases(var: str, s: float) -> np.ndarray:
+        return sw.seeds(var, D_size=s, D_cohesion=0.0)
+
+    def row(var: str, label: str, exact: float, pts: list[float], phi: float, ordered: bool, m: int):
+        """One measure's tests over the D_size ``pts``, and its text: the references', the
+        cases' values (mean ± sd over seeds), where they lie, the weakest p, the verdict."""
+        tests = [between(cases(var, s), ref.seeds(var, ref.size_for(s)), exact) for s in pts]
+        verdicts = [_placed(sw, ref, b, phi, ordered, m) for b in tests]
+        refs = sorted({ref.size_for(s) for s in pts})
+        text = f"{label}: " + ", ".join(
+            f"amorphous (D_size {rs:g}) {_spread(ref.seeds(var, rs))}" for rs in refs
+        )
+        text += f", lattice {exact:g}; D_size " + ", ".join(f"{s:g}: {_spread(cases(var, s))}" for s in pts)
+        fracs = sorted(
+            {f"{b.fraction:.0%}" for b in tests if math.isfinite(b.fraction)}, key=lambda t: float(t[:-1])
+        )
+        if fracs:
+            text += f"; {fracs[0]}{'–' + fracs[-1] if len(fracs) > 1 else ''} of the way"
+        ps = [b.p_beyond(phi) if ordered else b.p_short(phi) for b in tests]
+        ps = [p for p in ps if math.isfinite(p)]
+        if ps:
+            text += f", {'largest ' if len(ps) > 1 else ''}p {max(ps):.2g}"
+        verdict = _combine(verdicts)
+        others = [f"{s:g} {v}" for s, v in zip(pts, verdicts, strict=True) if v != verdict]
+        text += f": {verdict}" + (f" ({', '.join(others)})" if others else "")
+        return verdicts, text
+
     out = []
-    ordered = [s for s in sizes if s <= 0.1]
-    if ordered and 1.0 in sizes:
-        ok = all(psi[s] > hi for s in ordered) and psi[1.0] < lo
-        out.append(
-            Claim(
-                "order",
-                f"near-hexagonal up to D_size 0.1 (|psi6| > {hi:.3f}), disordered at 1 (< {lo:.3f})",
-                HOLDS if ok else FAILS,
-                "; ".join(f"{s:g}: {psi[s]:.3f}" for s in ordered) + f"; 1: {psi[1.0]:.3f} ({ref})",
-                len(ordered) + 1,
-            )
-        )
-    else:
-        out.append(
-            Claim("order", "near-hexagonal up to D_size 0.1, disordered at 1", UNCHECKED, "cases missing")
-        )
-    statement = f"size -> positional disorder: D_size where mean |psi6| falls below {hi:.3f}"
+    ordered_sizes = [s for s in sizes if s <= 0.1]
+    for name, statement, pts, phi, is_ordered in (
+        ("order", near, ordered_sizes, ORDERED_FRACTION, True),
+        ("disorder", dis, [1.0] if 1.0 in sizes else [], DISORDERED_FRACTION, False),
+    ):
+        if not pts:
+            out.append(Claim(name, statement, UNCHECKED, "cases missing"))
+            continue
+        m = len(pts) * len(measures)
+        verdicts, rows = [], []
+        for var, label, exact in measures:
+            v, text = row(var, label, exact, pts, phi, is_ordered, m)
+            verdicts += v
+            rows.append(text)
+        out.append(Claim(name, statement, _combine(verdicts), " — ".join(rows), m))
+
+    # where local |psi6| crosses the near-hexagonal line of the reference at the largest D_size
+    r_size = max(ref.sizes)
+    r_psi = ref.seeds("psi6", r_size)
+    r_psi = r_psi[np.isfinite(r_psi)]
+    if "psi6" not in ds or r_psi.size == 0:
+        out.append(Claim("transition", transition, UNCHECKED, "no local |psi6| of the reference"))
+        return out
+    hi = float(r_psi.mean()) + ORDERED_FRACTION * (1.0 - float(r_psi.mean()))
+    psi = {s: sw.mean("psi6", D_size=s, D_cohesion=0.0) for s in sizes}
     pts = [(s, psi[s]) for s in sizes]
+    line = (
+        f"line {hi:.3f}: {ORDERED_FRACTION:.0%} of the way from the amorphous reference "
+        f"(D_size {r_size:g}, {r_psi.mean():.3f}) to the lattice"
+    )
     for (a, pa), (b, pb) in zip(pts, pts[1:], strict=False):
         if pa >= hi > pb:
             d = a + (pa - hi) / (pa - pb) * (b - a)
-            numbers = f"D_size ≈ {d:.2f} (linear between {a:g}: {pa:.3f} and {b:g}: {pb:.3f})"
+            numbers = f"D_size ≈ {d:.2f} (linear between {a:g}: {pa:.3f} and {b:g}: {pb:.3f}; {line})"
             break
     else:
-        numbers = f"no crossing in D_size {pts[0][0]:g}–{pts[-1][0]:g}"
-    out.append(Claim("transition", statement, MEASURED, numbers))
+        numbers = f"no crossing in D_size {pts[0][0]:g}–{pts[-1][0]:g} ({line})"
+    out.append(Claim("transition", transition, MEASURED, numbers))
     return out
 
 
@@ -374,10 +471,17 @@ def header(ds: xr.Dataset, alpha: float, margin: float) -> list[str]:
         f"`analysis.claim_margin`, declared before the run; its default {DEFAULT_MARGIN:g} is "
         f"{MARGIN_SOURCE}. A claim over several D_size or pairs holds only if every test does "
         "(intersection-union, no correction needed), its 'does not hold' from any of m tests uses "
-        "alpha/m; one seed gives no comparative verdict. Order thresholds come from |psi_6| of a "
-        "random point set and of the lattice, not from the run. Differences: mean ± standard error "
-        "over seeds. 'seeds to resolve': the smallest seed count at which the measured mean difference "
-        "(in its own direction), with the measured spread, would pass the one-sided test.",
+        "alpha/m; one seed gives no comparative verdict. Packing order is judged between the perfect "
+        "lattice (local |psi6| = global |<psi6>| = 1, g(r) first minimum 0, exact) and the amorphous "
+        "reference (the same grains, box, load and protocol started from random non-overlapping "
+        f"positions, its own seeds): each measure places the cases a fraction of the way from the "
+        f"reference to the lattice; 'near-hexagonal' is beyond {ORDERED_FRACTION:.0%}, 'disordered' short "
+        f"of {DISORDERED_FRACTION:.0%}, each an unpaired one-sided Welch t-test at alpha of the cases' "
+        "seeds against the reference's (holds if significant on the claim's side, does not hold if "
+        "significant on the other at alpha/m, else not resolved), every measure and D_size required; "
+        "order values: mean ± sd over seeds. Differences: mean ± standard error over seeds. 'seeds to "
+        "resolve': the smallest seed count at which the measured mean difference (in its own "
+        "direction), with the measured spread, would pass the one-sided test.",
         "",
         "| claim | verdict | tests | numbers | seeds to resolve |",
         "|---|---|---|---|---|",

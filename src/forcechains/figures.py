@@ -132,6 +132,13 @@ def rdf_panels(ds: xr.Dataset, D_sizes: list[float], D_cohesion: float = 0.0) ->
         if int(ok.sum()):
             g = sub["g_r"].where(ok).mean("seed")
             ax.plot(sub["r"] / a, g, lw=1, color="k")
+            if "ref_g_r" in ds and bool(np.isclose(ds["ref_D_size"].values, dsz).any()):
+                ref = ds.sel(ref_D_size=dsz, method="nearest")
+                n_ref = int((ref["ref_converged"] == 1).sum())
+                g_ref = ref["ref_g_r"].where(ref["ref_converged"] == 1).mean("ref_seed")
+                label = f"amorphous reference ({n_ref} seeds)"
+                ax.plot(ds["r"] / a, g_ref, lw=0.8, ls="--", color="tab:blue", label=label)
+                ax.legend(fontsize=7)
         else:
             ax.text(0.5, 0.5, "no converged case", transform=ax.transAxes, ha="center", color="red")
         for p in HEX_PEAKS:
@@ -174,20 +181,43 @@ def contact_law(delta: float) -> plt.Figure:
     return fig
 
 
+def _reference_points(ds: xr.Dataset, var: str) -> tuple[np.ndarray, np.ndarray]:
+    """(order measure, N_F) of the amorphous reference's converged packings (empty without)."""
+    if f"ref_{var}" not in ds or "ref_N_F" not in ds:
+        return np.array([]), np.array([])
+    ok = (ds["ref_converged"] == 1).values.ravel()
+    return ds[f"ref_{var}"].values.ravel()[ok], ds["ref_N_F"].values.ravel()[ok]
+
+
 def nf_vs_order(ds: xr.Dataset) -> plt.Figure:
-    """N_F against the packing order |psi_6| (cohesionless cases), one colour per D_size."""
-    fig, ax = plt.subplots(figsize=(5, 3.6))
-    df = ds.sel(D_cohesion=0.0)[["N_F", "psi6", "converged"]].to_dataframe().reset_index()
+    """N_F against the packing order (cohesionless cases), one colour per D_size: the local
+    |psi_6| (mean of |psi_6,i|) and the global |<psi_6>| (modulus of the mean); the amorphous
+    reference's packings as black stars, the perfect lattice at 1."""
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharey=True, layout="constrained")
+    cols = ["N_F", "psi6", "converged"] + (["psi6_global"] if "psi6_global" in ds else [])
+    df = ds.sel(D_cohesion=0.0)[cols].to_dataframe().reset_index()
     good = df[df["converged"] == 1].copy()
     good["D_size"] = good["D_size"].map(lambda v: f"{v:g}")
-    sns.scatterplot(data=good, x="psi6", y="N_F", hue="D_size", ax=ax, s=30)
     bad = df[df["converged"] == 0]
-    if len(bad):
-        ax.scatter(bad["psi6"], bad["N_F"], marker="x", color="red", label="not converged")
-    ax.set_xlabel(r"packing order $\langle|\psi_6|\rangle$ (1 = triangular lattice)")
-    ax.set_ylabel(r"$N_F$")
-    ax.set_title(rf"$D_\mathrm{{cohesion}} = 0$; {_seeds_note(ds)}", fontsize=9)
-    ax.legend(title=r"$D_\mathrm{size}$", fontsize=7)
+    panels = (
+        ("psi6", r"local order $\langle|\psi_{6,i}|\rangle$ (1 = triangular lattice)"),
+        ("psi6_global", r"global order $|\langle\psi_{6,i}\rangle|$ (1 = triangular lattice)"),
+    )
+    for ax, (var, label) in zip(axes, panels, strict=True):
+        if var not in df:
+            ax.set_visible(False)
+            continue
+        sns.scatterplot(data=good, x=var, y="N_F", hue="D_size", ax=ax, s=30, legend=var == "psi6")
+        if len(bad):
+            ax.scatter(bad[var], bad["N_F"], marker="x", color="red", label="not converged")
+        rx, ry = _reference_points(ds, var)
+        if rx.size:
+            sizes = ", ".join(f"{v:g}" for v in ds["ref_D_size"].values)
+            ax.scatter(rx, ry, marker="*", s=70, color="k", label=f"amorphous reference (D_size {sizes})")
+            ax.legend(fontsize=7)
+        ax.set_xlabel(label)
+    axes[0].set_ylabel(r"$N_F$")
+    fig.suptitle(rf"$D_\mathrm{{cohesion}} = 0$; {_seeds_note(ds)}", fontsize=9)
     return fig
 
 

@@ -1,7 +1,9 @@
 """Small-sample statistics over seeds: paired one-sided t-tests, equivalence (TOST), the
-equivalence bound and t-intervals. The t distribution and the tests are ``scipy.stats``
-(``stats.t``, ``stats.ttest_1samp`` on the paired differences); ``t_sf`` and ``t_ppf`` are
-thin wrappers, tested against tabulated values."""
+equivalence bound and t-intervals; and the unpaired (Welch) test of where a set of cases lies
+on the line from a reference set to an exact value. The t distribution and the tests are
+``scipy.stats`` (``stats.t``, ``stats.ttest_1samp`` on the paired differences,
+``stats.ttest_ind`` for Welch); ``t_sf`` and ``t_ppf`` are thin wrappers, tested against
+tabulated values."""
 
 from __future__ import annotations
 
@@ -105,3 +107,105 @@ def t_interval(values, level: float = 0.95) -> tuple[float, float]:
         return m, m
     half = t_ppf(0.5 + level / 2, v.size - 1) * float(v.std(ddof=1)) / math.sqrt(v.size)
     return m - half, m + half
+
+
+def _finite(values) -> np.ndarray:
+    v = np.asarray(values, float).ravel()
+    return v[np.isfinite(v)]
+
+
+def _constant(v: np.ndarray) -> bool:
+    """Equal values up to round-off (spread below 1e-12 of their size)."""
+    return bool(np.ptp(v) <= 1e-12 * max(float(np.abs(v).max()), 1e-300))
+
+
+@dataclass(frozen=True)
+class Between:
+    """Where the cases (seed values ``cases``) lie on the line from a reference (seed values
+    ``reference``, independent of the cases: unpaired) to an exact value ``exact`` (known
+    without spread, e.g. the perfect lattice's): the fraction of the way
+    (mean cases - mean reference) / (exact - mean reference), 0 at the reference, 1 at the
+    exact value, and one-sided Welch tests of it against a given fraction ``phi``.
+
+    "fraction > phi" is "mean cases lies beyond reference + phi (exact - reference) on the
+    exact value's side": a Welch test of the cases against the reference's seeds mapped onto
+    that point, (1 - phi) r_k + phi exact, whose mean is the point and whose variance is
+    (1 - phi)^2 that of the reference (``scipy.stats.ttest_ind``, ``equal_var=False``)."""
+
+    cases: np.ndarray = field(repr=False, compare=False)
+    reference: np.ndarray = field(repr=False, compare=False)
+    exact: float
+
+    @property
+    def n_cases(self) -> int:
+        return int(self.cases.size)
+
+    @property
+    def n_reference(self) -> int:
+        return int(self.reference.size)
+
+    @staticmethod
+    def _sd(v: np.ndarray) -> float:
+        return float(v.std(ddof=1)) if v.size > 1 else math.nan
+
+    @property
+    def mean_cases(self) -> float:
+        return float(self.cases.mean()) if self.cases.size else math.nan
+
+    @property
+    def sd_cases(self) -> float:
+        return self._sd(self.cases)
+
+    @property
+    def mean_reference(self) -> float:
+        return float(self.reference.mean()) if self.reference.size else math.nan
+
+    @property
+    def sd_reference(self) -> float:
+        return self._sd(self.reference)
+
+    @property
+    def fraction(self) -> float:
+        """(mean cases - mean reference) / (exact - mean reference); NaN where undefined."""
+        span = self.exact - self.mean_reference
+        if not (math.isfinite(span) and span != 0.0 and math.isfinite(self.mean_cases)):
+            return math.nan
+        return (self.mean_cases - self.mean_reference) / span
+
+    def _p(self, phi: float, beyond: bool) -> float:
+        """One-sided Welch p of H0: fraction <= phi (``beyond``) or fraction >= phi; NaN with
+        fewer than two seeds on either side or a reference at the exact value."""
+        if self.n_cases < 2 or self.n_reference < 2:
+            return math.nan
+        side = math.copysign(1.0, self.exact - self.mean_reference)
+        if self.exact == self.mean_reference:
+            return math.nan
+        line = (1.0 - phi) * self.reference + phi * self.exact
+        # beyond the line on the exact value's side: the cases' mean above it (side +1) or below
+        greater = beyond == (side > 0)
+        alternative = "greater" if greater else "less"
+        fixed_cases, fixed_line = _constant(self.cases), _constant(line)
+        if fixed_cases and fixed_line:  # no spread on either side: exact
+            d = self.mean_cases - float(line.mean())
+            return 0.0 if (d > 0 if greater else d < 0) else 1.0
+        # one side without spread (e.g. the perfect lattice's cases): Welch's limit, the
+        # one-sample t-test of the other side against it
+        if fixed_cases:
+            flipped = "less" if greater else "greater"
+            return float(stats.ttest_1samp(line, self.mean_cases, alternative=flipped).pvalue)
+        if fixed_line:
+            return float(stats.ttest_1samp(self.cases, float(line.mean()), alternative=alternative).pvalue)
+        return float(stats.ttest_ind(self.cases, line, equal_var=False, alternative=alternative).pvalue)
+
+    def p_beyond(self, phi: float) -> float:
+        """p of H0: fraction <= phi (small when the cases lie significantly beyond phi)."""
+        return self._p(phi, True)
+
+    def p_short(self, phi: float) -> float:
+        """p of H0: fraction >= phi (small when the cases lie significantly short of phi)."""
+        return self._p(phi, False)
+
+
+def between(cases, reference, exact: float) -> Between:
+    """:class:`Between` of the finite values of ``cases`` and ``reference``."""
+    return Between(_finite(cases), _finite(reference), float(exact))
