@@ -471,3 +471,39 @@ def test_slurm_profile_reproduces_the_local_dataset(workdir, tmp_path):
     assert_same_dataset(
         local, wd / "results" / "forcechains.nc", ("N_F", "n_chains", "steps", "converged", "g_r")
     )
+
+
+def test_the_amorphous_reference_runs_as_cases_of_the_dag_and_judges_order(tmp_path):
+    """order_reference on a tiny sweep (12 x 12 discs, D_size 0 and 1, 2 seeds, the default
+    protocol): the dry run plans the reference's packings and compressions under
+    results/reference/cases/ beside the sweep's; after the run its dataset and the sweep's
+    ref_* variables hold them, the claims judge order against them (no Poisson gas), and a
+    rerun has nothing to do (cached like any case)."""
+    wd = copy_workflow(tmp_path / "wf")
+    cfg = {
+        "system": {"sites_per_row": 12, "rows": 12},
+        "analysis": {"rdf_r_max": 3.0},
+        "sweeps": {"disorder": {"D_size": [0.0, 1.0], "D_cohesion": [0.0]}},
+        "seeds": [1, 2],
+        "order_reference": {"D_size": [1.0]},
+    }
+    (wd / "ref.yaml").write_text(yaml.safe_dump(cfg))
+    dry = smk(wd, "-n", "--configfile", "ref.yaml").stdout
+    counts = job_counts(dry)
+    assert counts["simulate"] == 4 + 2 and counts["packing"] == 4 + 2 and counts["aggregate"] == 2, counts
+    for seed in (1, 2):
+        assert f"results/reference/cases/Dsize1.0_Dcoh0.0_seed{seed}/run.json" in dry
+    smk(wd, "--configfile", "ref.yaml")
+    meta = yaml.safe_load((wd / "results/reference/cases/Dsize1.0_Dcoh0.0_seed1/packing.json").read_text())
+    assert meta["start"] == "amorphous"
+    with xr.open_dataset(wd / "results" / "forcechains.nc") as ds:
+        assert list(ds["ref_seed"].values) == [1, 2] and list(ds["ref_D_size"].values) == [1.0]
+        assert int((ds["ref_converged"] == 1).sum()) == 2
+        assert float(ds["ref_psi6"].max()) < 0.9 and float(ds["ref_psi6_global"].max()) < 0.5
+        assert float(ds["psi6_global"].sel(D_size=0.0).min()) == pytest.approx(1.0)
+        assert float(ds["g_first_min"].sel(D_size=0.0).max()) == 0.0
+    claims = (wd / "results" / "claims.md").read_text()
+    row = next(ln for ln in claims.splitlines() if ln.startswith("| disordered at D_size 1"))
+    assert "local \\|psi6\\|: amorphous (D_size 1)" in row and "(n=2)" in row and "not checked" not in row
+    assert "poisson" not in claims.lower()
+    assert "Nothing to be done" in smk(wd, "-n", "--configfile", "ref.yaml").stdout
