@@ -306,7 +306,7 @@ def test_missing_cases_are_unchecked_and_markdown_lists_all():
     ds = dataset(**PAPER).sel(D_size=[0.1, 1.0])
     v = verdicts(ds)
     assert v["zero"] == UNCHECKED and v["rise"] == UNCHECKED
-    md = to_markdown(check(ds), ds)
+    md = to_markdown(check(ds), ds).split("## Packing order")[0]
     assert md.count("\n| ") == 1 + 9  # header + one row per claim and the transition
 
 
@@ -342,3 +342,16 @@ def test_a_claim_over_every_d_size_fails_only_at_alpha_over_m():
     assert (c.tests, c.verdict) == (2, UNRESOLVED)
     assert "D_size 0.1 (0 -> 1): +0.035 ± 0.010 (n=3) not resolved" in c.numbers
     assert "D_size 1 (0 -> 1): -0.150 ± 0.000 (n=3) holds" in c.numbers
+
+
+def test_the_claims_page_tables_the_order_of_every_group_the_lattice_and_the_reference():
+    """Below the claims: local |psi6|, global |<psi6>| and g(r) first minimum (mean ± sd over
+    converged seeds) of every group of cases, the perfect lattice's exact values beside them
+    and the amorphous reference's."""
+    ds = dataset(**PAPER)
+    table = to_markdown(check(ds), ds).split("## Packing order")[1]
+    assert "| local \\|psi6\\| | global \\|<psi6>\\| | g(r) first minimum |" in table
+    assert "| perfect lattice (exact) | — | 1 | 1 | 0 |" in table
+    assert "| D_size 1, D_cohesion 0 | 3 | 0.660 ± 0.003 | 0.100 ± 0.003 | 0.330 ± 0.003 |" in table
+    assert "| amorphous reference, D_size 1 | 3 | 0.640 ± 0.010 | 0.060 ± 0.010 | 0.360 ± 0.015 |" in table
+    assert table.count("\n| D_size ") == 5 + 2 * 2  # cohesionless D_size, and 0.1, 1 at two cohesions

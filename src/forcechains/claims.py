@@ -342,14 +342,16 @@ class _Reference:
         return v.values.astype(float).ravel()
 
 
-def _spread(values: np.ndarray) -> str:
-    """'mean ± sd (n=k)' over the finite seed values ('mean (n=1)' for one)."""
+def _spread(values: np.ndarray, count: bool = True) -> str:
+    """'mean ± sd (n=k)' over the finite seed values ('mean (n=1)' for one; without the
+    count where ``count`` is false)."""
     v = values[np.isfinite(values)]
+    n = f" (n={v.size})" if count else ""
     if v.size == 0:
         return "—"
     if v.size == 1:
-        return f"{v[0]:.3f} (n=1)"
-    return f"{v.mean():.3f} ± {v.std(ddof=1):.3f} (n={v.size})"
+        return f"{v[0]:.3f}{n}"
+    return f"{v.mean():.3f} ± {v.std(ddof=1):.3f}{n}"
 
 
 def _placed(sw: _Sweep, ref: _Reference, b: Between, phi: float, ordered: bool, m: int) -> str:
@@ -495,6 +497,42 @@ def shown(c: Claim) -> str:
     return f"{c.statement}; constant within ±{c.bound:.3f}: holds (the bound the data establish)"
 
 
+def order_table(ds: xr.Dataset) -> list[str]:
+    """Markdown lines: the packing order of every group of converged cases, of the perfect
+    lattice (exact) and of the amorphous reference, mean ± sd over seeds, for each of
+    ORDER_MEASURES in the dataset (none without local |psi6|)."""
+    measures = [m for m in ORDER_MEASURES if m[0] in ds]
+    if "psi6" not in ds:
+        return []
+    head = "| packing | seeds | " + " | ".join(label.replace("|", "\\|") for _, label, _ in measures) + " |"
+    lines = [
+        "",
+        "## Packing order (mean ± sd over converged seeds)",
+        "",
+        head,
+        "|" + "---|" * (2 + len(measures)),
+        "| perfect lattice (exact) | — | " + " | ".join(f"{exact:g}" for _, _, exact in measures) + " |",
+    ]
+    ok = ds["converged"] == 1
+    for dc in ds["D_cohesion"].values:
+        for dsz in ds["D_size"].values:
+            sel = dict(D_size=dsz, D_cohesion=dc)
+            n = int(ok.sel(**sel).sum())
+            if n == 0:
+                continue
+            cells = [
+                _spread(ds[v].sel(**sel).where(ok.sel(**sel)).values.astype(float), False)
+                for v, _, _ in measures
+            ]
+            lines.append(f"| D_size {dsz:g}, D_cohesion {dc:g} | {n} | " + " | ".join(cells) + " |")
+    ref = _Reference(ds)
+    for rs in ref.sizes:
+        cells = [_spread(ref.seeds(v, rs), False) if f"ref_{v}" in ds else "—" for v, _, _ in measures]
+        n = int((ds["ref_converged"].sel(ref_D_size=rs) == 1).sum())
+        lines.append(f"| amorphous reference, D_size {rs:g} | {n} | " + " | ".join(cells) + " |")
+    return lines
+
+
 def to_markdown(
     claims: list[Claim], ds: xr.Dataset, alpha: float = 0.05, margin: float = DEFAULT_MARGIN
 ) -> str:
@@ -508,4 +546,5 @@ def to_markdown(
         f"| {c.seeds_needed or '—'} |"
         for c in claims
     ]
+    lines += order_table(ds)
     return "\n".join(lines) + "\n"

@@ -29,6 +29,8 @@ CASE_COLUMNS = (
     "indenter_residual",
     "y_indenter",
     "psi6",
+    "psi6_global",
+    "g_first_min",
 )
 
 
@@ -388,9 +390,14 @@ def whole_matrix(model: Path, study: xr.Dataset, base: str, out_stem: Path) -> p
 def recheck(cases_csv: Path, out: Path, alpha: float, margin: float) -> None:
     """The claims under the current rules from a committed per-case table (``*_cases.csv``):
     what a rule change does to a run's verdicts without its states. Claims that need a
-    quantity the table lacks (fraction_tension) say so."""
+    quantity the table lacks (fraction_tension; the amorphous reference of the order claims)
+    say so."""
     cases = pd.read_csv(cases_csv)
-    keep = [c for c in ("N_F", "converged", "psi6", "fraction_tension") if c in cases]
+    keep = [
+        c
+        for c in ("N_F", "converged", "psi6", "psi6_global", "g_first_min", "fraction_tension")
+        if c in cases
+    ]
     ds = cases.set_index(["D_size", "D_cohesion", "seed"])[keep].to_xarray()
     text = to_markdown(check(ds, alpha, margin), ds, alpha, margin)
     preface = (
