@@ -24,3 +24,5 @@ variants:
   reference_skin0.6: {protocol: {preset: paper, thermostat: viscous, skin: 0.6}}
   fast: {protocol: fast}
   fast_snapshot: {protocol: {preset: fast, hold: 0.0}}
+# A check of the stop by the benchmark's paired rule: no order reference
+order_reference: {D_size: []}

@@ -9,3 +9,5 @@ variants:
   model: {}
   load_at_t0: {protocol: {preset: fast, settle: false}}
   snapshot_stop: {protocol: {preset: fast, settle: false, hold: 0.0}}
+# The stage's and the stop's effect on the default sweep: no order reference
+order_reference: {D_size: []}

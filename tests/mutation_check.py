@@ -414,8 +414,8 @@ MUTATIONS = [
     kernel(
         "psi_4 instead of psi_6",
         "src/forcechains/order.py",
-        "np.abs(np.exp(6j * theta).mean(axis=1))",
-        "np.abs(np.exp(4j * theta).mean(axis=1))",
+        "np.exp(6j * theta).mean(axis=1)",
+        "np.exp(4j * theta).mean(axis=1)",
         T_PSI6,
     ),
     kernel(
