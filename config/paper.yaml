@@ -8,10 +8,10 @@ sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
   cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.01, 0.1, 1.0]}
 seeds: [1, 2, 3, 4, 5]
-# The amorphous reference on 3 seeds, not 5: from random positions at 10,000 discs the plate
-# first compacts a half-filled slab, about 0.9-1.05 M steps per case under `fast` (rows^2:
-# 53,000 steps at 20 x 20, 148,000-191,000 at 40 x 40, 369,000 at 60 x 60), 4-5x a lattice
-# case at D_size 1, close to `fast`'s budget of 1 M steps (a case beyond it is flagged not
-# converged and left out of the order verdict); its seed spread is small (local |psi6| sd 0.01,
-# global 0.001 at 40 x 40).
+# The amorphous reference on 3 seeds, not 5: from random positions the plate first compacts a
+# half-filled slab, 0.6-1.1 M steps per case at 10,000 discs under `fast` (54,600-78,600 steps
+# at 20 x 20, 168,800-173,700 at 40 x 40, 299,200 at 60 x 60), 3-5x a lattice case at D_size 1
+# and up to `fast`'s budget of 1 M steps (a case beyond it is flagged not converged and left
+# out of the order verdict); its seed spread is small beside the distances the order claims
+# test (local |psi6| sd 0.013, global 0.04 at 40 x 40).
 order_reference: {seeds: [1, 2, 3]}

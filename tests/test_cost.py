@@ -120,15 +120,16 @@ def test_rank_speedup_is_the_measured_ratio_between_and_beyond_the_measured_size
     assert cost.rank_speedup(sizes[-1] * 10, 2) == pytest.approx(cost.TWO_RANKS[sizes[-1]])
 
 
-#: Steps of amorphous starts at D_size 1 under the default protocol (seeds 1-3; 60 x 60 seed 1),
-#: measured for the order reference (docs/model.md, "Packing order").
-AMORPHOUS_STEPS = {20: (50_700, 52_300, 55_200), 40: (147_900, 152_000, 190_900), 60: (368_900,)}
+#: Steps of amorphous starts at D_size 1 under the default protocol (unloaded stage and held
+#: stop; seeds 1-3, 60 x 60 seed 1), measured for the order reference (docs/model.md, "Packing
+#: order").
+AMORPHOUS_STEPS = {20: (57_000, 78_600, 54_600), 40: (173_700, 168_800, 169_200), 60: (299_200,)}
 
 
 def test_an_amorphous_start_adds_its_compaction():
     """The amorphous start first compacts its half-filled slab: the model adds 0.0625 rows^2 /
     damping to the lattice's time and lies within 20 % of the measured mean steps at 20, 40
-    and 60 rows (their growth ~ rows^2, the lattice's term alone would miss it by 2-3x)."""
+    and 60 rows (the lattice's term alone would miss them by up to 2.4x)."""
     for rows, steps in AMORPHOUS_STEPS.items():
         cfg = build.default_config(system={"sites_per_row": rows, "rows": rows, "start": "amorphous"})
         lattice = build.default_config(system={"sites_per_row": rows, "rows": rows})

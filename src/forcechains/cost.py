@@ -17,9 +17,10 @@ in the paper's time units::
 largest case's steps at damping 0.1 and 1 in FACTS.md; above 1 it is not measured and left 1).
 An amorphous start (``system.start``, the order reference) first compacts its half-filled
 slab: the plate pushes a growing layer against the drag, so that phase takes a time growing
-as rows^2, ``+ 0.0625 rows^2 / damping`` (measured at D_size 1 under the default protocol:
-51,000-55,000 steps at 20 x 20, 148,000-191,000 at 40 x 40, against 62,000 and 176,000
-modelled; the wall carries no load for the first ~100,000 steps at 40 x 40).
+as rows^2, ``+ 0.0625 rows^2 / damping`` (measured at D_size 1 under the default protocol,
+unloaded stage and held stop included: 54,600-78,600 steps at 20 x 20, 168,800-173,700 at
+40 x 40, 299,200 at 60 x 60, against 62,000, 176,000 and 351,000 modelled; the wall carries
+no load for the first ~100,000 steps at 40 x 40).
 Expected cost = T / timestep x particles, in LAMMPS particle-steps.
 
 Where a few long cases would remain alone at the end of a sweep, :func:`wide_tail` picks
