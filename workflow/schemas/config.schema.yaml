@@ -17,6 +17,8 @@ properties:
                  description: "the indenter: a flat frictionless rigid plate (the model) or a row of point particles (comparison)"}
       indenter_spacing: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 0.1,
                          description: "spacing of the point-row indenter's particles (indenter points; at most 0.1)"}
+      start: {enum: [lattice, amorphous], default: lattice,
+              description: "the initial positions: the paper's hex lattice, or the same grains (N, radii, A/B counts, box width, wall, indenter) at random non-overlapping positions filling half a slab of that width (the amorphous reference of the order claim, order_reference)"}
   physics:
     description: "material and load, reduced units: K_rep in force per length, pressure in force per unit width"
     type: object
@@ -132,6 +134,28 @@ properties:
     minItems: 1
     uniqueItems: true
     items: {type: integer, minimum: 0}
+  order_reference:
+    description: >-
+      the disorder reference of the order claims (docs/model.md, "Packing order"): amorphous
+      packings built like the sweep's cases (same system, physics, protocol; system.start
+      amorphous), without cohesion, under results/<sweep>reference/cases/; their local and global
+      |psi_6| and g(r) first minimum enter the sweep's dataset as ref_* variables
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      D_size:
+        type: array
+        uniqueItems: true
+        items: {type: number, minimum: 0, maximum: 1}
+        default: [1.0]
+        description: "D_size of the reference packings (the paper's disordered case 1 by default); an empty list: no reference, the order claims are not checked"
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+        description: "seeds of the reference packings (A/B assignment and positions); absent: the sweep's seeds. One seed gives no order verdict"
   variants:
     description: >-
       Optional: named sets of overrides (system/physics/protocol/analysis); each variant is a
