@@ -15,3 +15,6 @@ seeds: [1, 2, 3, 4, 5]
 # out of the order verdict); its seed spread is small beside the distances the order claims
 # test (local |psi6| sd 0.013, global 0.04 at 40 x 40).
 order_reference: {seeds: [1, 2, 3]}
+# the amorphous references compact from a half-filled slab: about 0.6-1.1 M steps at this size
+# (extrapolated from 20 x 20 to 60 x 60), past fast's budget of 1 M
+protocol: {preset: fast, max_steps: 2000000}
