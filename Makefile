@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper paper-check hold-check stages benchmark robustness makespan indenter docs reference mutations test lint dry-run clean
+.PHONY: setup run paper paper-check hold-check stages benchmark robustness makespan indenter docs reference mutations mutations-fast test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -81,9 +81,14 @@ reference: $(STAMP)
 	$(BIN)/python -m forcechains.schema_doc > config/README.md
 	$(BIN)/python tests/suite_table.py > docs/tests.md
 
-# deliberate bugs, one at a time: which tests catch which (docs/mutations.md; ~15 min)
+# deliberate bugs, one at a time: which tests catch which (docs/mutations.md)
 mutations: $(STAMP)
 	$(BIN)/python tests/mutation_check.py
+
+# the kernel mutants against the kernel tests (no LAMMPS, about 2 min): CI fails if the
+# suite loses the power to catch one
+mutations-fast: $(STAMP)
+	$(BIN)/python tests/mutation_check.py --fast
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
