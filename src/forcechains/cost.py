@@ -43,11 +43,20 @@ def expected_time(system: System, protocol: Protocol, D_size: float, D_cohesion:
     """Simulated time (paper time units) a case is expected to need to reach equilibrium."""
     creep = 60.0 * D_size * (system.rows / 40.0) ** 1.5
     if D_cohesion > 0:
-        creep *= 0.45
+        creep *= 0.35
     if protocol.damping < 1.0:
         creep *= protocol.damping**-0.55
     compaction = 0.0625 * system.rows**2 / protocol.damping if system.start == "amorphous" else 0.0
-    return 16.0 + creep + compaction
+    # the held stop waits out its window and the criterion's wobbles: about 6 damping times
+    # more (measured on the default run, 40 x 40: +5 to +8); the unloaded stage lasts one hold
+    # window, except where cohesion pulls the near-lattice (D_size <= 0.1) together first:
+    # about 22 damping times (19,000-38,000 steps at dt 1e-3, damping 1)
+    hold = 6.0 * protocol.hold * protocol.damping
+    settle = 0.0
+    if protocol.settle:
+        pulled = D_cohesion > 0 and D_size <= 0.1
+        settle = 22.0 * protocol.damping if pulled else protocol.hold * protocol.damping
+    return 16.0 + creep + compaction + hold + settle
 
 
 def expected_cost(system: System, protocol: Protocol, D_size: float, D_cohesion: float) -> float:
