@@ -436,8 +436,10 @@ def stages_study(results: Path, out: Path, name: str = "stages") -> None:
                 "",
                 markdown(tables[-1].drop(columns=["comparison", "quantity"])),
             ]
-    converged = {str(v): int(st["converged"].sel(variant=v).sum()) for v in st["variant"].values}
-    lines += [f"Converged cases per variant: {converged}.", ""]
+    # converged is 1 / 0 on the cases and a fill value (-1) where the grid has no case
+    converged = {str(v): int((st["converged"].sel(variant=v) == 1).sum()) for v in st["variant"].values}
+    cases = {str(v): int((st["converged"].sel(variant=v) >= 0).sum()) for v in st["variant"].values}
+    lines += [f"Converged cases per variant: {converged} of {cases}.", ""]
     out.mkdir(parents=True, exist_ok=True)
     _write(out / f"{name}.md", "\n".join(lines))
     _write(out / "paired.csv", pd.concat(tables, ignore_index=True).to_csv(index=False))
