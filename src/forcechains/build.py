@@ -14,6 +14,7 @@ from pathlib import Path
 
 from . import config as fcc
 from . import cost
+from .axes import case_config
 from .params import Case, Physics, System
 from .protocol import Execution, Protocol
 
@@ -114,8 +115,8 @@ def wide_cases(variants: dict[str, dict], cores: int) -> frozenset[tuple[str, st
         return frozenset()
     keys, costs, speedups, candidates = [], [], [], []
     for vdir, c in variants.items():
-        sys_, proto = system(c), protocol(c)
         for case in fcc.cases(c):
+            sys_, proto = system(case_config(c, case)), protocol(case_config(c, case))
             keys.append((vdir, case.name))
             costs.append(cost.expected_cost(sys_, proto, case.D_size, case.D_cohesion))
             speedups.append(cost.rank_speedup(sys_.n_grains, cores))

@@ -1,7 +1,8 @@
 """Sweep configuration: validation against the JSON schema, and the list of cases.
 
-A case is (D_size, D_cohesion, seed). The cases of a config are the union of every
-sweep's grid times the seeds; a point shared by two sweeps is one case.
+A case is (D_size, D_cohesion, seed), and its values of any extra axes a sweep lists
+(``forcechains.axes``). The cases of a config are the union of every sweep's grid times the
+seeds; a point shared by two sweeps is one case.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from typing import Any
 import jsonschema
 import yaml
 
+from . import axes as fcaxes
 from .params import Case, radii
 from .presets import PRESETS
 from .protocol import FIRE_METHODS
@@ -165,7 +167,23 @@ def validate(config: dict, schema_path: str | Path) -> dict:
     _integers_as_int(config, schema)
     check_physics(config)
     check_fire_step(config)
+    check_axes(config, schema)
     return config
+
+
+def check_axes(config: dict, schema: dict) -> None:
+    """Refuse a sweep's extra axis the schema does not allow (``axes.check``), and a point
+    of the axes whose settings the model refuses (check_physics, check_fire_step)."""
+    fcaxes.check(config, schema)
+    combos = {tuple(sorted(at.items())) for _, at in fcaxes.points(config)}
+    for combo in sorted(combos):
+        applied = fcaxes.apply(config, dict(combo))
+        try:
+            check_physics(applied)
+            check_fire_step(applied)
+        except ConfigError as err:
+            where = ", ".join(f"{k} = {v!r}" for k, v in combo)
+            raise ConfigError(f"at the sweep point {where}: {err}") from err
 
 
 #: Largest mean contact overlap accepted, as a fraction of the smallest radius.
@@ -195,15 +213,9 @@ def check_physics(config: dict) -> None:
 
 
 def cases(config: dict) -> list[Case]:
-    """Union of every sweep's grid times the seeds, sorted, each case once."""
-    points = {
-        (float(ds), float(dc), int(seed))
-        for sweep in config["sweeps"].values()
-        for ds in sweep["D_size"]
-        for dc in sweep["D_cohesion"]
-        for seed in config["seeds"]
-    }
-    return [Case(*p) for p in sorted(points)]
+    """Union of every sweep's grid (the product of its axes) times the seeds, sorted, each
+    case once (``axes.cases``: a case at every axis default is the plain case)."""
+    return fcaxes.cases(config)
 
 
 def config_hash(config: dict) -> str:

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import yaml
 
+from .axes import allowed_keys
 from .build import SCHEMA
 from .config import bounds
 from .presets import PRESETS
@@ -80,7 +81,17 @@ def render(schema_path: str | Path = SCHEMA) -> str:
             out += [""]
         if name == "sweeps":
             out += [
-                "Each sweep is a grid `D_size × D_cohesion`; the cases are the union over sweeps × seeds.",
+                "Each sweep is a grid `D_size × D_cohesion` (× any extra axes); the cases are the union "
+                "over sweeps × seeds.",
+                "",
+                "An extra axis is a numeric setting of `physics`, `system` or `protocol` by its dotted key, "
+                "with its values, e.g. `sweeps: {pressure: {D_size: [1.0], D_cohesion: [0.0], "
+                "physics.pressure: [1.0, 4.0, 16.0]}}`; each value is validated as that key is. A case "
+                "at the key's own value is the case without the axis; elsewhere its directory gets the "
+                "suffix `_<setting><value>` (`Dsize1.0_Dcoh0.0_seed1_pressure16.0`), and the dataset a "
+                "dimension `<setting>`. Allowed keys: "
+                + ", ".join(f"`{k}`" for k in allowed_keys(schema))
+                + " (`system.start` and the named choices are not axes: compare them as `variants`).",
                 "",
             ]
     return "\n".join(out).rstrip("\n") + "\n"

@@ -110,13 +110,23 @@ properties:
       claim_margin: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.02,
                      description: "equivalence margin in N_F, declared before the run: 'N_F constant' holds when every pair of plateau points is shown within it (TOST), does not hold when one lies significantly outside it. Default 0.02: the default protocol's N_F error, `fast` against the paper's protocol at 50 x 50 differing by 0.0015-0.023 in mean absolute N_F difference per group (docs/benchmarks/speed_vs_error/speed_vs_error.csv, column e_N_F)"}
   sweeps:
-    description: "named grids of (D_size, D_cohesion); D_size in [0, 1] (paper eq. 2.2), D_cohesion = K_att / K_rep in [0, 1]"
+    description: "named grids of (D_size, D_cohesion[, dotted keys of physics, system, protocol]); D_size in [0, 1] (paper eq. 2.2), D_cohesion = K_att / K_rep in [0, 1]"
     type: object
     minProperties: 1
     additionalProperties:
       type: object
       additionalProperties: false
       required: [D_size, D_cohesion]
+      patternProperties:
+        "^(physics|system|protocol)[.][A-Za-z_]+$":
+          description: >-
+            an extra axis: a numeric setting of physics, system or protocol by its dotted key,
+            with its values (each valid for that key), e.g. physics.pressure: [1.0, 4.0, 16.0];
+            a case at the key's own value is the case without the axis, one elsewhere gets
+            the suffix _<setting><value> (forcechains.axes; system.start is refused)
+          type: array
+          minItems: 1
+          uniqueItems: true
       properties:
         D_size:
           type: array
