@@ -134,3 +134,54 @@ def test_the_rdf_step_records_local_and_global_order_and_the_first_minimum(fixtu
     with xr.open_dataset(tmp_path / "rdf.nc") as rd:
         assert rd.attrs["psi6"] == local and rd.attrs["psi6_global"] == glob
         assert rd.attrs["g_first_min"] == first_minimum(rd["r"].values, rd["g_r"].values)
+
+
+def test_an_extra_axis_is_a_dimension_with_its_units_and_the_claims_read_its_default():
+    """A pressure sweep (forcechains.axes): a `pressure` dimension between D_cohesion and seed
+    with the axis' units, config key and default; the cases may differ in pressure, which is
+    then no dataset attribute; at_default selects the default (or the nearest value)."""
+    from forcechains.axes import at_default, extra_dims
+    from forcechains.claims import check
+
+    axis = {"name": "pressure", "config_key": "physics.pressure", "units": "force / d", "description": "load"}
+    recs = []
+    for p, nf in ((1.0, 0.2), (4.0, 0.3), (16.0, 0.4)):
+        for seed in (1, 2):
+            r = record(1.0, 0.0, seed, nf + 0.01 * seed)
+            r["attrs"] = {"K_rep": 1e5, "pressure": p}
+            recs.append({**r, "axes": {"pressure": p}})
+    out = assemble(recs, axes=[{**axis, "default": 4.0}])
+    assert out["N_F"].dims == ("D_size", "D_cohesion", "pressure", "seed")
+    assert list(out["pressure"].values) == [1.0, 4.0, 16.0]
+    assert out["pressure"].attrs["units"] == "force / d" and "pressure" not in out.attrs
+    assert extra_dims(out) == ["pressure"]
+    sel = at_default(out)
+    assert "pressure" not in sel.dims and sel.attrs["axes_selected"] == "pressure = 4 (the default)"
+    assert float(sel["N_F"].sel(D_size=1.0, D_cohesion=0.0, seed=2)) == pytest.approx(0.32)
+    assert {c.name for c in check(out)} == {c.name for c in check(sel)}
+    off = assemble(recs, axes=[{**axis, "default": 5.0}])
+    assert at_default(off).attrs["axes_selected"] == "pressure = 4 (nearest the default 5)"
+    with pytest.raises(AggregationError, match="pressure"):  # without the axis: mixed physics
+        assemble([{k: v for k, v in r.items() if k != "axes"} for r in recs])
+
+
+def test_the_nf_against_an_axis_figure_names_the_axis_and_its_units():
+    from forcechains.axis_figures import nf_vs_axis
+
+    axis = {"name": "pressure", "config_key": "physics.pressure", "units": "force / d", "description": "load"}
+    recs = [
+        {
+            **record(d, 0.0, s, 0.1 * p + 0.01 * s),
+            "attrs": {"K_rep": 1e5, "pressure": p},
+            "axes": {"pressure": p},
+        }
+        for d in (0.1, 1.0)
+        for p in (1.0, 4.0, 16.0)
+        for s in (1, 2, 3)
+    ]
+    fig = nf_vs_axis(assemble(recs, axes=[{**axis, "default": 4.0}]), "pressure")
+    ax = fig.axes[0]
+    assert ax.get_xlabel() == "physics.pressure [force / d]" and ax.get_xscale() == "log"
+    assert len(ax.get_legend().get_texts()) == 2
+    with pytest.raises(ValueError, match="extra axes"):
+        nf_vs_axis(assemble(recs, axes=[{**axis, "default": 4.0}]), "rows")

@@ -507,3 +507,32 @@ def test_the_amorphous_reference_runs_as_cases_of_the_dag_and_judges_order(tmp_p
     assert "local \\|psi6\\|: amorphous (D_size 1)" in row and "(n=2)" in row and "not checked" not in row
     assert "poisson" not in claims.lower()
     assert "Nothing to be done" in smk(wd, "-n", "--configfile", "ref.yaml").stdout
+
+
+def test_a_pressure_sweep_runs_from_its_config_alone(tmp_path):
+    """An extra axis by config alone (forcechains.axes): physics.pressure at 1, 4 and 16 on
+    10 x 10 discs, one seed. The case at the default pressure 4 is the plain case, the
+    others carry the suffix; the dataset has a `pressure` dimension with its units, N_F is
+    finite and converged at each value, and the N_F-against-pressure figure is drawn."""
+    wd = copy_workflow(tmp_path / "wf", ROOT / "tests" / "configs" / "tiny_pressure.yaml")
+    smk(wd, "--configfile", "tiny.yaml")
+    cases = sorted(p.name for p in (wd / "results" / "cases").iterdir())
+    assert cases == [
+        "Dsize1.0_Dcoh0.0_seed1",
+        "Dsize1.0_Dcoh0.0_seed1_pressure1.0",
+        "Dsize1.0_Dcoh0.0_seed1_pressure16.0",
+    ], cases
+    with xr.open_dataset(wd / "results" / "forcechains.nc") as ds:
+        assert ds["N_F"].dims == ("D_size", "D_cohesion", "pressure", "seed")
+        assert list(ds["pressure"].values) == [1.0, 4.0, 16.0]
+        assert ds["pressure"].attrs["units"] == "force / d"
+        assert ds["pressure"].attrs["config_key"] == "physics.pressure"
+        assert (ds["converged"] == 1).all()
+        nf = ds["N_F"].sel(D_size=1.0, D_cohesion=0.0, seed=1).values
+        assert np.isfinite(nf).all() and ((nf > 0) & (nf < 1)).all(), nf
+        y = ds["y_indenter"].sel(D_size=1.0, D_cohesion=0.0, seed=1).values
+        assert y[0] > y[1] > y[2], y  # a larger load compresses more
+    for ext in ("png", "pdf"):
+        assert (wd / "results" / "figures" / f"fig_nf_vs_pressure.{ext}").stat().st_size > 1000
+    assert "pressure = 4 (the default)" in (wd / "results" / "claims.md").read_text()
+    assert "nothing to be done" in smk(wd, "-n", "--configfile", "tiny.yaml").stdout.lower()

@@ -49,6 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
+from .axes import at_default
 from .stats import Between, Paired, between, paired
 
 HOLDS, FAILS, UNRESOLVED, UNCHECKED, MEASURED = (
@@ -172,7 +173,9 @@ def _bound(bounds: list[float]) -> float | None:
 
 
 def check(ds: xr.Dataset, alpha: float = 0.05, margin: float = DEFAULT_MARGIN) -> list[Claim]:
-    """All claims, in the paper's order, under the rules of the module docstring."""
+    """All claims, in the paper's order, under the rules of the module docstring; on a
+    dataset with extra axes (``forcechains.axes``), at each one's default."""
+    ds = at_default(ds)
     sw = _Sweep(ds, alpha, margin)
     out: list[Claim] = []
     dis = _has(ds, "D_cohesion", 0.0)
@@ -536,7 +539,10 @@ def order_table(ds: xr.Dataset) -> list[str]:
 def to_markdown(
     claims: list[Claim], ds: xr.Dataset, alpha: float = 0.05, margin: float = DEFAULT_MARGIN
 ) -> str:
+    ds = at_default(ds)
     lines = header(ds, alpha, margin)
+    if "axes_selected" in ds.attrs:
+        lines += ["", f"Read at the extra axes' defaults: {ds.attrs['axes_selected']}."]
 
     def cell(text: str) -> str:
         return text.replace("|", "\\|")

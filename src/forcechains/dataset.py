@@ -1,4 +1,5 @@
-"""All cases of a sweep in one xarray dataset, coords (D_size, D_cohesion, seed, r).
+"""All cases of a sweep in one xarray dataset, coords (D_size, D_cohesion, seed, r), and a
+dimension per extra axis of the sweep (``forcechains.axes``) between D_cohesion and seed.
 
 Grid points that were not run are NaN (and ``converged`` is -1 there: "not run"). A sweep
 with an amorphous reference (``order_reference``) also holds the reference's cases as
@@ -72,24 +73,29 @@ def assemble(
     *,
     physics_keys: Sequence[str] = ("K_rep", "pressure"),
     attrs: dict | None = None,
+    axes: Sequence[dict] = (),
 ) -> xr.Dataset:
     """Combine per-case records into one dataset.
 
     Each record is a dict with keys ``D_size, D_cohesion, seed, converged``, the
     SCALARS, ``r`` and ``g_r`` (arrays), and ``attrs`` (the case's state attributes).
-    Cases must agree on every ``physics_keys`` attribute.
+    Cases must agree on every ``physics_keys`` attribute, except the settings of the
+    sweep's extra ``axes`` (``forcechains.axes``: each a dict of the coordinate's ``name``,
+    ``config_key``, ``units``, ``description``, ``default``): each is a dimension between
+    D_cohesion and seed, and each record gives its values as ``record["axes"][name]``.
     """
     if not cases:
         raise AggregationError("no cases to aggregate")
+    varied = {_attr_name(a["config_key"]) for a in axes}
     keys = set(physics_keys) | {
         k for c in cases for k in c["attrs"] if k.startswith(("protocol_", "system_"))
     }
-    for key in sorted(keys):
+    for key in sorted(keys - varied):
         values = {str(c["attrs"].get(key)) for c in cases}
         if len(values) > 1:
             raise AggregationError(f"cases disagree on {key}: {sorted(values)}; run them as separate sweeps")
     cohesive = {str(c["attrs"].get("delta_cohesion")) for c in cases if c["D_cohesion"] > 0}
-    if len(cohesive) > 1:
+    if len(cohesive) > 1 and "delta_cohesion" not in varied:
         raise AggregationError(f"cohesive cases disagree on delta_cohesion: {sorted(cohesive)}")
     r = np.asarray(cases[0]["r"])
     for c in cases:
@@ -98,23 +104,29 @@ def assemble(
     ds_vals = sorted({c["D_size"] for c in cases})
     dc_vals = sorted({c["D_cohesion"] for c in cases})
     seeds = sorted({c["seed"] for c in cases})
-    shape = (len(ds_vals), len(dc_vals), len(seeds))
+    names = [a["name"] for a in axes]
+    axis_vals = [sorted({c["axes"][n] for c in cases}) for n in names]
+    shape = (len(ds_vals), len(dc_vals), *map(len, axis_vals), len(seeds))
     data = {k: np.full(shape, np.nan) for k in SCALARS}
     converged = np.full(shape, -1, dtype=np.int8)
     g_r = np.full((*shape, r.size), np.nan)
     reasons = np.full(shape, "", dtype=object)
     for c in cases:
-        idx = (ds_vals.index(c["D_size"]), dc_vals.index(c["D_cohesion"]), seeds.index(c["seed"]))
+        at = tuple(v.index(c["axes"][n]) for n, v in zip(names, axis_vals, strict=True))
+        idx = (ds_vals.index(c["D_size"]), dc_vals.index(c["D_cohesion"]), *at, seeds.index(c["seed"]))
         for k in SCALARS:
             data[k][idx] = c[k]
         converged[idx] = int(c["converged"])
         g_r[idx] = c["g_r"]
         reasons[idx] = c.get("reason", "")
-    dims = ("D_size", "D_cohesion", "seed")
+    dims = ("D_size", "D_cohesion", *names, "seed")
+    extra = dict(zip(names, axis_vals, strict=True))
     out = xr.Dataset(
         {k: (dims, v) for k, v in data.items()},
-        coords={"D_size": ds_vals, "D_cohesion": dc_vals, "seed": seeds, "r": r},
+        coords={"D_size": ds_vals, "D_cohesion": dc_vals, **extra, "seed": seeds, "r": r},
     )
+    for a in axes:
+        out[a["name"]].attrs.update({k: v for k, v in a.items() if k != "name"})
     for k, (desc, units) in SCALARS.items():
         out[k].attrs.update(description=desc, units=units)
     out["converged"] = (dims, converged)
@@ -129,7 +141,8 @@ def assemble(
     out["D_cohesion"].attrs.update(description="cohesion factor K_att / K_rep", units="1")
     first = cases[0]["attrs"]
     for key in physics_keys:
-        out.attrs[key] = first[key]
+        if key not in varied:  # an axis' values are its coordinate's
+            out.attrs[key] = first[key]
     # which reading produced N_F (every case must agree), and which indenter model
     for key in CHAIN_READING:
         values = {str(c["reading"].get(key)) for c in cases if "reading" in c}
@@ -142,6 +155,12 @@ def assemble(
     out.attrs["indenter"] = str(first.get("indenter", "points"))
     out.attrs.update(attrs or {})
     return out
+
+
+def _attr_name(key: str) -> str:
+    """The state attribute of a dotted config key (build.case_attrs)."""
+    section, _, setting = key.partition(".")
+    return setting if section == "physics" else f"{section}_{setting}"
 
 
 def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | Path) -> dict:

@@ -279,6 +279,14 @@ def _load(path) -> xr.Dataset:
         return ds.load()
 
 
+def _sweep(path) -> xr.Dataset:
+    """The dataset at each extra axis' default (``axes.at_default``), as the paper's figures
+    read it."""
+    from .axes import at_default
+
+    return at_default(_load(path))
+
+
 def _stress_cdf(inputs: dict, params: dict) -> plt.Figure:
     from .maps import stress_cdfs
 
@@ -362,17 +370,21 @@ FIGURES = {
     "fig2_2_initial_packings": _initial_packings,
     "fig2_3_stress_maps": _stress_maps,
     "fig2_4_network": _network,
-    "fig4_1_nf_vs_disorder": lambda i, p: nf_vs_disorder(_load(i["dataset"][0])),
-    "fig4_2_rdf": lambda i, p: rdf_panels(_load(i["dataset"][0]), p["D_sizes"]),
-    "fig4_3_nf_vs_cohesion": lambda i, p: nf_vs_cohesion(_load(i["dataset"][0]), p["D_sizes"]),
+    "fig4_1_nf_vs_disorder": lambda i, p: nf_vs_disorder(_sweep(i["dataset"][0])),
+    "fig4_2_rdf": lambda i, p: rdf_panels(_sweep(i["dataset"][0]), p["D_sizes"]),
+    "fig4_3_nf_vs_cohesion": lambda i, p: nf_vs_cohesion(_sweep(i["dataset"][0]), p["D_sizes"]),
     "fig4_4_stress_cdf": _stress_cdf,
-    "fig_nf_vs_order": lambda i, p: nf_vs_order(_load(i["dataset"][0])),
+    "fig_nf_vs_order": lambda i, p: nf_vs_order(_sweep(i["dataset"][0])),
     "fig_chain_sizes": _chain_sizes,
 }
 
 
 def draw(name: str, inputs: dict, params: dict) -> plt.Figure:
     """Figure ``name`` (a key of ``FIGURES``) from its input files and settings."""
+    if name.startswith("fig_nf_vs_") and "axis" in params:  # an extra axis (figure_table)
+        from .axis_figures import nf_vs_axis
+
+        return nf_vs_axis(_load(inputs["dataset"][0]), params["axis"])
     if name not in FIGURES:
         raise ValueError(f"figure {name!r}: unknown; allowed are {sorted(FIGURES)}")
     return FIGURES[name](inputs, params)

@@ -296,8 +296,10 @@ def main(argv: list[str] | None = None) -> None:
 
 def sweep_matrix(dataset_file: Path, state_files: list[Path], *, alpha: float, margin: float) -> pd.DataFrame:
     """:func:`matrix` of a sweep's dataset file and states, its chain settings from the dataset."""
+    from .axes import at_default
+
     with xr.open_dataset(dataset_file) as ds:
-        ds = ds.load()
+        ds = at_default(ds.load())  # the states are those at every default (report.smk)
     return matrix(
         ds,
         state_files,

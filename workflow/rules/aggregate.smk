@@ -11,5 +11,6 @@ rule aggregate:
         "../envs/analysis.yaml"
     params:
         config_hash=variant_hash,
+        axes=variant_axes,
     script:
         "../scripts/aggregate.py"

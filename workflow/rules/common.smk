@@ -1,10 +1,11 @@
 # Helpers shared by all rules: config validation, the case list, per-case params.
 import functools
 
+import forcechains.axes as fcaxes
 import forcechains.build as build
 import forcechains.config as fcc
 import forcechains.cost as fccost
-from forcechains.params import case_name
+from forcechains.figure_table import figure_table
 from forcechains.provenance import code_fingerprint
 
 # Validate before any job is scheduled: a bad config stops here with one message.
@@ -31,8 +32,9 @@ except fcc.ConfigError as err:
 # results/variants/<name>/reference/cases/...): its cases run through the same rules.
 CONFIGS = {**VARIANTS, **REFERENCES}
 CASES = fcc.cases(config)
-CASE_DIR = "results/{vdir}cases/Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
-CASE_LOG = "{vdir}Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}"
+# {axes} is "" for a case at every extra axis' default, else its fragments (forcechains.axes)
+CASE_DIR = "results/{vdir}cases/Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}{axes}"
+CASE_LOG = "{vdir}Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}{axes}"
 STUDY_NAME = config.get("study", {}).get("name", "study")
 
 
@@ -41,12 +43,16 @@ wildcard_constraints:
     D_size=r"[0-9.e+-]+",
     D_cohesion=r"[0-9.e+-]+",
     seed=r"\d+",
+    axes=r"(_[A-Za-z_]+[0-9.e+-]+)*",
 
 
 def case_of(wildcards):
-    """The Case of a job's wildcards (validated ranges)."""
-    return fcc.Case(
-        float(wildcards.D_size), float(wildcards.D_cohesion), int(wildcards.seed)
+    """The case of a job's wildcards (validated ranges; its extra axes' values)."""
+    return fcaxes.SweepCase(
+        float(wildcards.D_size),
+        float(wildcards.D_cohesion),
+        int(wildcards.seed),
+        fcaxes.parse(cfg(wildcards), wildcards.axes),
     )
 
 
@@ -55,15 +61,21 @@ def cfg(wildcards):
     return CONFIGS[wildcards.vdir]
 
 
+def case_cfg(wildcards):
+    """The config the job's case runs: its variant's with the case's axis values applied
+    (the variant's own where the case is at every default)."""
+    return fcaxes.case_config(cfg(wildcards), case_of(wildcards))
+
+
 def packing_params(wildcards):
     """Everything the initial packing depends on (system, D_size, seed)."""
-    return build.packing_params(cfg(wildcards), case_of(wildcards))
+    return build.packing_params(case_cfg(wildcards), case_of(wildcards))
 
 
 def simulate_params(wildcards):
     """Everything a compression run depends on, and nothing else: delta_cohesion only
     for cohesive cases, so editing it re-runs exactly those."""
-    return build.simulate_params(cfg(wildcards), case_of(wildcards))
+    return build.simulate_params(case_cfg(wildcards), case_of(wildcards))
 
 
 def local_cores():
@@ -109,6 +121,7 @@ def simulate_omp_threads(wildcards):
 
 def case_cost(c, case):
     """A case's expected LAMMPS particle-steps in millions (forcechains.cost)."""
+    c = fcaxes.case_config(c, case)
     return (
         fccost.expected_cost(
             build.system(c), build.protocol(c), case.D_size, case.D_cohesion
@@ -148,7 +161,7 @@ def checkpoint_dir(wildcards):
 
 def case_attrs(wildcards):
     """Attributes stored in state.nc: case, physics and protocol values."""
-    return build.case_attrs(cfg(wildcards), case_of(wildcards))
+    return build.case_attrs(case_cfg(wildcards), case_of(wildcards))
 
 
 def extract_analysis(wildcards):
@@ -189,136 +202,33 @@ def variant_case_files(wildcards):
     return files
 
 
+def variant_axes(wildcards):
+    """The extra axes of a variant's dataset (forcechains.axes): their coordinates'
+    attributes, and each grid point as (index of its case's files, its axis values); empty
+    for a sweep without extra axes."""
+    c = cfg(wildcards)
+    found = fcaxes.axes(c, fcc.read_yaml(SCHEMA))
+    if not found:
+        return {}
+    index = {case: i for i, case in enumerate(fcc.cases(c))}
+    names = {a.key: a.name for a in found}
+    return {
+        "axes": [{"name": a.name, **fcaxes.coords_attrs(a)} for a in found],
+        "points": [
+            [index[case], {names[k]: v for k, v in at.items()}]
+            for case, at in fcaxes.points(c)
+        ],
+    }
+
+
 def variant_hash(wildcards):
     return build.results_hash(cfg(wildcards))
 
 
-def sweep_sizes(name):
-    """D_size values of a sweep (for figures)."""
-    return sorted({float(v) for v in config["sweeps"].get(name, {}).get("D_size", [])})
-
-
-def nearest(values, target):
-    """The value of ``values`` closest to ``target``."""
-    return sorted(values, key=lambda v: (abs(v - target), v))[0]
-
-
-def state_file(D_size, D_cohesion, seed):
-    return f"results/cases/{case_name(D_size, D_cohesion, seed)}/state.nc"
-
-
-# Which cases the per-case figures show: the paper's D_size 0.1 and 1 (or the nearest
-# in this sweep), cohesionless, first seed; the stress CDFs use every seed.
-SEEDS = sorted(int(s) for s in config["seeds"])
-COHESIONLESS_SIZES = sorted({c.D_size for c in CASES if c.D_cohesion == 0.0})
-PICTURE_SIZES = (
-    sorted({nearest(COHESIONLESS_SIZES, t) for t in (0.1, 1.0)})
-    if COHESIONLESS_SIZES
-    else []
-)
-NETWORK_SIZE = nearest(COHESIONLESS_SIZES, 1.0) if COHESIONLESS_SIZES else None
-COHESION_SIZES = sweep_sizes("cohesion")
-CDF_SIZES = (
-    sorted({nearest(COHESION_SIZES, t) for t in (0.1, 1.0)}) if COHESION_SIZES else []
-)
-CDF_CASES = [c for c in CASES if c.D_size in CDF_SIZES]
-RDF_SIZES = [
-    d for d in sweep_sizes("disorder") if d in (0.0, 0.005, 0.01, 0.05, 0.1, 1.0)
-] or sweep_sizes("disorder")
-
-
-def case_file(D_size, D_cohesion, seed, file):
-    return f"results/cases/{case_name(D_size, D_cohesion, seed)}/{file}"
-
-
-# The paper's figures, one row each: what the figure rule reads (named inputs), the
-# settings it passes (params), its report category and its labels in the report.
-# A figure whose cases the sweep lacks is left out.
-FIGURE_TABLE = {
-    "fig2_1_contact_law": dict(
-        label="Fig. 2.1b",
-        shows="the contact law",
-        inputs={},
-        params={"delta_cohesion": config["physics"]["delta_cohesion"]},
-    ),
-    "fig4_1_nf_vs_disorder": dict(
-        label="Fig. 4.1",
-        shows="N_F against D_size",
-        inputs={"dataset": "results/forcechains.nc"},
-        params={},
-    ),
-}
-if RDF_SIZES:
-    FIGURE_TABLE["fig4_2_rdf"] = dict(
-        label="Fig. 4.2",
-        shows="g(r) per D_size",
-        inputs={"dataset": "results/forcechains.nc"},
-        params={"D_sizes": RDF_SIZES},
-    )
-if COHESION_SIZES:
-    FIGURE_TABLE["fig4_3_nf_vs_cohesion"] = dict(
-        label="Fig. 4.3",
-        shows="N_F against D_cohesion",
-        inputs={"dataset": "results/forcechains.nc"},
-        params={"D_sizes": COHESION_SIZES},
-    )
-if PICTURE_SIZES:
-    FIGURE_TABLE["fig2_2_initial_packings"] = dict(
-        label="Fig. 2.2",
-        shows="initial packings",
-        inputs={
-            "data": [
-                case_file(d, 0.0, SEEDS[0], "initial.data") for d in PICTURE_SIZES
-            ],
-            "meta": [
-                case_file(d, 0.0, SEEDS[0], "packing.json") for d in PICTURE_SIZES
-            ],
-        },
-        params={"D_sizes": PICTURE_SIZES},
-    )
-    FIGURE_TABLE["fig2_3_stress_maps"] = dict(
-        label="Fig. 2.3",
-        shows="stress maps",
-        inputs={"states": [state_file(d, 0.0, SEEDS[0]) for d in PICTURE_SIZES]},
-        params={"pressure": config["physics"]["pressure"]},
-    )
-    FIGURE_TABLE["fig2_4_network"] = dict(
-        label="Fig. 2.4",
-        shows="force-chain network",
-        inputs={
-            "states": [state_file(NETWORK_SIZE, 0.0, SEEDS[0])],
-            "graph": [case_file(NETWORK_SIZE, 0.0, SEEDS[0], "chains.graphml")],
-        },
-        params={},
-    )
-    FIGURE_TABLE["fig_nf_vs_order"] = dict(
-        label="beyond the paper",
-        shows="N_F against packing order",
-        category="Packing order",
-        inputs={"dataset": "results/forcechains.nc"},
-        params={},
-    )
-if CDF_SIZES:
-    FIGURE_TABLE["fig_chain_sizes"] = dict(
-        label="beyond the paper",
-        shows="chain-size distributions",
-        category="Force chains",
-        inputs={
-            "chains": [
-                case_file(c.D_size, c.D_cohesion, c.seed, "chains.json")
-                for c in CDF_CASES
-            ]
-        },
-        params={"title": f"all chains of {len(SEEDS)} seed(s) pooled per group"},
-    )
-    FIGURE_TABLE["fig4_4_stress_cdf"] = dict(
-        label="Fig. 4.4",
-        shows="stress distributions",
-        inputs={
-            "states": [state_file(c.D_size, c.D_cohesion, c.seed) for c in CDF_CASES]
-        },
-        params={"n_seeds": len(SEEDS)},
-    )
+# The figures, one row each (forcechains.figure_table: what the figure rule reads, the
+# settings it passes, its report category and labels, the axes it plots); a figure whose
+# axes the sweeps do not vary is left out.
+FIGURE_TABLE = figure_table(config, CASES)
 FIGURES = expand(
     "results/figures/{stem}.{ext}", stem=sorted(FIGURE_TABLE), ext=["png", "pdf"]
 )

@@ -22,7 +22,8 @@ rule claims_matrix:
     readings), recomputed from the equilibrium states."""
     input:
         dataset="results/forcechains.nc",
-        states=[f"results/cases/{c.name}/state.nc" for c in CASES],
+        # the cases at every extra axis' default: those the claims read (axes.at_default)
+        states=[f"results/cases/{c.name}/state.nc" for c in CASES if not c.axes],
     output:
         md=report(
             "results/claims_matrix.md",

@@ -12,8 +12,12 @@ from forcechains.state import atomic_write_netcdf
 log = log_to(snakemake.log[0])
 i = snakemake.input
 records = [load_case(s, c, r) for s, c, r in zip(i.states, i.chains, i.rdfs, strict=True)]
+axes = dict(snakemake.params.axes)
+if axes:  # a record per grid point: its case's, at the point's extra-axis values
+    records = [{**records[k], "axes": at} for k, at in axes["points"]]
 ds = assemble(
     records,
+    axes=axes.get("axes", ()),
     attrs={
         "config_hash": snakemake.params.config_hash,
         "project_version": project_version(),
