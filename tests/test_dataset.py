@@ -185,3 +185,22 @@ def test_the_nf_against_an_axis_figure_names_the_axis_and_its_units():
     assert len(ax.get_legend().get_texts()) == 2
     with pytest.raises(ValueError, match="extra axes"):
         nf_vs_axis(assemble(recs, axes=[{**axis, "default": 4.0}]), "rows")
+
+
+def test_the_axis_summary_table_has_a_row_per_value_and_names_its_command():
+    from forcechains.axis_summary import summary
+
+    axis = {"name": "pressure", "config_key": "physics.pressure", "units": "force / d", "description": "load"}
+    recs = [
+        {
+            **record(1.0, 0.0, s, 0.1 * p + 0.01 * s),
+            "attrs": {"K_rep": 1e5, "pressure": p},
+            "axes": {"pressure": p},
+        }
+        for p in (1.0, 4.0, 16.0)
+        for s in (1, 2, 3)
+    ]
+    text = summary(assemble(recs, axes=[{**axis, "default": 4.0}]), "pressure", "snakemake --cores 2")
+    rows = [ln for ln in text.splitlines() if ln.startswith("| 1 |")]
+    assert len(rows) == 3 and "| 16 | 3/3 | 1.620 ± 0.010 |" in rows[2], rows
+    assert "Made by `snakemake --cores 2`" in text and "physics.pressure" in text

@@ -247,14 +247,15 @@ def test_a_long_tail_runs_last_on_both_cores_unless_switched_off(tmp_path):
 
 
 def test_a_sweep_of_its_own_plans_only_the_figures_its_cases_can_draw(tmp_path):
-    """A sweep named neither disorder nor cohesion (config/tail.yaml: one sweep, two cases)
-    plans no g(r) panels (fig. 4.2, drawn for the disorder sweep's values) and no N_F
-    against cohesion (fig. 4.3, for the cohesion sweep's), instead of a figure job that
-    fails on an empty panel list; N_F against D_size is drawn from its cases."""
+    """A sweep named neither disorder nor cohesion (config/tail.yaml: one sweep, two cases,
+    D_size varied at D_cohesion 0) plans the figures of the axes it varies, whatever its
+    name (forcechains.figure_table): N_F against D_size and g(r) per D_size, and no N_F
+    against cohesion (fig. 4.3: no sweep varies D_cohesion), instead of a figure job that
+    fails on an empty panel list."""
     wd = copy_workflow(tmp_path / "wf", config=ROOT / "config" / "tail.yaml")
     figures = set(re.findall(r"figure=(\w+)", smk(wd, "-n", "--configfile", "tiny.yaml").stdout))
-    assert "fig4_1_nf_vs_disorder" in figures, figures
-    assert not figures & {"fig4_2_rdf", "fig4_3_nf_vs_cohesion"}, figures
+    assert {"fig4_1_nf_vs_disorder", "fig4_2_rdf"} <= figures, figures
+    assert "fig4_3_nf_vs_cohesion" not in figures, figures
 
 
 def test_editing_the_timestep_reruns_every_case(workdir):
