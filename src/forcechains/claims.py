@@ -541,8 +541,8 @@ def to_markdown(
 ) -> str:
     ds = at_default(ds)
     lines = header(ds, alpha, margin)
-    if "axes_selected" in ds.attrs:
-        lines += ["", f"Read at the extra axes' defaults: {ds.attrs['axes_selected']}."]
+    if "axes_selected" in ds.attrs:  # below the title, above the rules and the table
+        lines[2:2] = [f"Read at the extra axes' defaults: {ds.attrs['axes_selected']}.", ""]
 
     def cell(text: str) -> str:
         return text.replace("|", "\\|")
