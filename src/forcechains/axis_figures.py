@@ -20,6 +20,13 @@ from .axes import at_default, extra_dims  # noqa: E402
 from .stats import t_interval  # noqa: E402
 
 
+def load_at_default(path) -> xr.Dataset:
+    """A dataset file at each extra axis' default (``axes.at_default``), as the paper's
+    figures read it."""
+    with xr.open_dataset(path) as ds:
+        return at_default(ds.load())
+
+
 def nf_vs_axis(ds: xr.Dataset, axis: str) -> plt.Figure:
     """N_F against the extra axis ``axis`` (a dimension of ``ds``)."""
     if axis not in extra_dims(ds):

@@ -20,6 +20,7 @@ import pandas as pd  # noqa: E402
 import seaborn as sns  # noqa: E402
 import xarray as xr  # noqa: E402
 
+from .axis_figures import load_at_default, nf_vs_axis  # noqa: E402
 from .params import radii  # noqa: E402
 from .stats import t_interval  # noqa: E402
 
@@ -279,14 +280,6 @@ def _load(path) -> xr.Dataset:
         return ds.load()
 
 
-def _sweep(path) -> xr.Dataset:
-    """The dataset at each extra axis' default (``axes.at_default``), as the paper's figures
-    read it."""
-    from .axes import at_default
-
-    return at_default(_load(path))
-
-
 def _stress_cdf(inputs: dict, params: dict) -> plt.Figure:
     from .maps import stress_cdfs
 
@@ -370,11 +363,11 @@ FIGURES = {
     "fig2_2_initial_packings": _initial_packings,
     "fig2_3_stress_maps": _stress_maps,
     "fig2_4_network": _network,
-    "fig4_1_nf_vs_disorder": lambda i, p: nf_vs_disorder(_sweep(i["dataset"][0])),
-    "fig4_2_rdf": lambda i, p: rdf_panels(_sweep(i["dataset"][0]), p["D_sizes"]),
-    "fig4_3_nf_vs_cohesion": lambda i, p: nf_vs_cohesion(_sweep(i["dataset"][0]), p["D_sizes"]),
+    "fig4_1_nf_vs_disorder": lambda i, p: nf_vs_disorder(load_at_default(i["dataset"][0])),
+    "fig4_2_rdf": lambda i, p: rdf_panels(load_at_default(i["dataset"][0]), p["D_sizes"]),
+    "fig4_3_nf_vs_cohesion": lambda i, p: nf_vs_cohesion(load_at_default(i["dataset"][0]), p["D_sizes"]),
     "fig4_4_stress_cdf": _stress_cdf,
-    "fig_nf_vs_order": lambda i, p: nf_vs_order(_sweep(i["dataset"][0])),
+    "fig_nf_vs_order": lambda i, p: nf_vs_order(load_at_default(i["dataset"][0])),
     "fig_chain_sizes": _chain_sizes,
 }
 
@@ -382,8 +375,6 @@ FIGURES = {
 def draw(name: str, inputs: dict, params: dict) -> plt.Figure:
     """Figure ``name`` (a key of ``FIGURES``) from its input files and settings."""
     if name.startswith("fig_nf_vs_") and "axis" in params:  # an extra axis (figure_table)
-        from .axis_figures import nf_vs_axis
-
         return nf_vs_axis(_load(inputs["dataset"][0]), params["axis"])
     if name not in FIGURES:
         raise ValueError(f"figure {name!r}: unknown; allowed are {sorted(FIGURES)}")
