@@ -284,14 +284,3 @@ def at_default(ds, keep: Iterable[str] = ()):
     if notes:
         ds.attrs["axes_selected"] = "; ".join(notes)
     return ds
-
-
-def varied(config: dict, axis: str) -> list[dict]:
-    """The sweeps (grids) that vary ``axis`` (D_size, D_cohesion or a dotted key): more
-    than one value of it."""
-    return [g for g in config["sweeps"].values() if len(g.get(axis, [])) > 1]
-
-
-def values_of(grids: Iterable[dict], axis: str) -> list[float]:
-    """The sorted values an axis takes in some grids."""
-    return sorted({float(v) for g in grids for v in g.get(axis, [])})

@@ -3,15 +3,17 @@
 One row per figure (``workflow/rules/common.smk`` builds ``FIGURE_TABLE`` from
 :func:`figure_table`): what the rule reads (named inputs), the settings it passes (params),
 its report category and labels, and the axes it plots (``axes``). A figure is drawn when
-the config's sweeps vary the axes it plots (``forcechains.axes.varied``), whatever the
-sweeps are called:
+the config's cases (the union of its sweeps' grids) take two values or more on the axes it
+plots, whatever the sweeps are called:
 
-- N_F against D_size (fig. 4.1) and g(r) per D_size (fig. 4.2): a sweep varies D_size at
-  D_cohesion 0; N_F against D_cohesion and the stress and chain-size distributions: a sweep
-  varies D_cohesion (the D_size values of those sweeps);
-- N_F against an extra axis (``fig_nf_vs_<name>``): a sweep varies that axis;
+- N_F against D_size (fig. 4.1) and g(r) per D_size (fig. 4.2): two D_size or more at
+  D_cohesion 0; N_F against D_cohesion and the stress and chain-size distributions: the
+  D_size values with two D_cohesion or more;
+- N_F against an extra axis (``fig_nf_vs_<name>``): two values or more of it;
 - the per-case pictures (figs. 2.2-2.4, N_F against order): cohesionless cases at every
   extra axis' default, the first seed.
+
+Only the cases at every extra axis' default count for the paper's figures.
 
 The dataset figures read the dataset at each extra axis' default (``axes.at_default``).
 """
@@ -48,10 +50,13 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
     seeds = sorted(int(s) for s in config["seeds"])
     plain = [c for c in cases if not getattr(c, "axes", ())]
     cohesionless = sorted({c.D_size for c in plain if c.D_cohesion == 0.0})
-    size_sweeps = [g for g in fcaxes.varied(config, "D_size") if 0.0 in g["D_cohesion"]]
-    disorder_sizes = fcaxes.values_of(size_sweeps, "D_size")
+    # an axis is varied where the cases (the union of the sweeps) take two values or more of it
+    disorder_sizes = cohesionless if len(cohesionless) > 1 else []
     rdf_sizes = [d for d in disorder_sizes if d in (0.0, 0.005, 0.01, 0.05, 0.1, 1.0)] or disorder_sizes
-    cohesion_sizes = fcaxes.values_of(fcaxes.varied(config, "D_cohesion"), "D_size")
+    cohesions: dict[float, set] = {}
+    for c in plain:
+        cohesions.setdefault(c.D_size, set()).add(c.D_cohesion)
+    cohesion_sizes = sorted(d for d, v in cohesions.items() if len(v) > 1)
     cdf_sizes = sorted({nearest(cohesion_sizes, t) for t in (0.1, 1.0)}) if cohesion_sizes else []
     cdf_cases = [c for c in plain if c.D_size in cdf_sizes]
 
@@ -64,9 +69,9 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
             params={"delta_cohesion": config["physics"]["delta_cohesion"]},
         )
     }
-    if disorder_sizes and cohesionless:
+    if disorder_sizes:
         table["fig4_1_nf_vs_disorder"] = _dataset_row("Fig. 4.1", "N_F against D_size", ("D_size",), {})
-    if rdf_sizes and cohesionless:
+    if rdf_sizes:
         table["fig4_2_rdf"] = _dataset_row(
             "Fig. 4.2", "g(r) per D_size", ("r", "D_size"), {"D_sizes": rdf_sizes}
         )
@@ -74,8 +79,9 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
         table["fig4_3_nf_vs_cohesion"] = _dataset_row(
             "Fig. 4.3", "N_F against D_cohesion", ("D_cohesion", "D_size"), {"D_sizes": cohesion_sizes}
         )
+    points = fcaxes.points(config)
     for key in fcaxes.keys(config):
-        if fcaxes.varied(config, key):
+        if len({at[key] for _, at in points}) > 1:
             name = key.split(".")[-1]
             table[f"fig_nf_vs_{name}"] = _dataset_row(
                 "beyond the paper",
