@@ -133,8 +133,8 @@ MUTATIONS = [
     kernel(
         "the node threshold loosened to s > 0.9",
         CHAINS,
-        "node_mask = exceeds(s, 1.0, tie_tol)",
-        "node_mask = exceeds(s, 0.9, tie_tol)",
+        "return exceeds(s, 1.0, tie_tol)",
+        "return exceeds(s, 0.9, tie_tol)",
         T_CLAUSES,
     ),
     kernel(
@@ -155,8 +155,8 @@ MUTATIONS = [
     kernel(
         "the tie margin dropped from the node threshold",
         CHAINS,
-        "node_mask = exceeds(s, 1.0, tie_tol)",
-        "node_mask = exceeds(s, 1.0, 0.0)",
+        "return exceeds(s, 1.0, tie_tol)",
+        "return exceeds(s, 1.0, 0.0)",
         T_CLAUSES,
     ),
     kernel(

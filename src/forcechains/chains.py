@@ -171,9 +171,7 @@ def force_chains(
         raise ValueError(f"edge_mean = {edge_mean!r}: allowed are {list(EDGE_MEANS)}")
     ids = np.asarray(ids)
     s = normalized_stress(sigma_yy)
-    node_mask = exceeds(s, 1.0, tie_tol)
-    if node_threshold != "mean":
-        node_mask = node_set(s, node_threshold, tie_tol)
+    node_mask = node_set(s, node_threshold, tie_tol)
     if exclude is not None:
         node_mask &= ~np.isin(ids, exclude)
     g0 = nx.Graph()

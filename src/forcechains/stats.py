@@ -90,7 +90,7 @@ def paired(a: np.ndarray, b: np.ndarray) -> Paired:
     d = np.asarray(a, float) - np.asarray(b, float)
     d = d[np.isfinite(d)]
     sd = float(d.std(ddof=1)) if d.size > 1 else math.nan
-    if d.size > 1 and np.ptp(d) <= 1e-12 * np.abs(d).max():
+    if d.size > 1 and _constant(d):
         sd = 0.0
     return Paired(d, float(d.mean()) if d.size else math.nan, sd, int(d.size))
 
