@@ -48,7 +48,7 @@ hold-check: $(STAMP)
 # the unloaded stage and the held stop, paired on the default sweep (config/stages.yaml)
 stages: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/stages.yaml
-	$(BIN)/python -m forcechains.summary stages
+	$(BIN)/python -m forcechains.study.summary stages
 
 # the claims under the choices that need their own simulations (config/robustness.yaml:
 # damping time, delta_cohesion, the point row; wall time in docs/results/robustness/robustness.md)
@@ -69,16 +69,16 @@ indenter: $(STAMP)
 # docs/results from what the runs wrote: `make run`, `make indenter`, `make robustness` and
 # `snakemake --cores 2 --configfile config/size_default.yaml` first
 docs: $(STAMP)
-	$(BIN)/python -m forcechains.summary default
-	if [ -f runs/paper/results/forcechains.nc ]; then $(BIN)/python -m forcechains.summary paper; fi
-	$(BIN)/python -m forcechains.summary indenter
-	if [ -f results/study/robustness.nc ]; then $(BIN)/python -m forcechains.summary robustness; fi
-	$(BIN)/python -m forcechains.summary size
+	$(BIN)/python -m forcechains.study.summary default
+	if [ -f runs/paper/results/forcechains.nc ]; then $(BIN)/python -m forcechains.study.summary paper; fi
+	$(BIN)/python -m forcechains.study.summary indenter
+	if [ -f results/study/robustness.nc ]; then $(BIN)/python -m forcechains.study.summary robustness; fi
+	$(BIN)/python -m forcechains.study.summary size
 
 # the references generated from the code: config keys from the schema, the test table from
 # the tests' docstrings (tests check both are current)
 reference: $(STAMP)
-	$(BIN)/python -m forcechains.schema_doc > config/README.md
+	$(BIN)/python -m forcechains.config.schema_doc > config/README.md
 	$(BIN)/python tests/suite_table.py > docs/tests.md
 
 # deliberate bugs, one at a time: which tests catch which (docs/mutations.md)

@@ -10,11 +10,11 @@ import statistics
 from collections.abc import Callable
 from pathlib import Path
 
-from forcechains import engine
-from forcechains.lammps_input import render
-from forcechains.lattice import Packing, build_packing, write_data_file
-from forcechains.params import Case, Physics, System
-from forcechains.protocol import SERIAL, Execution, Protocol
+from forcechains.model.lattice import Packing, build_packing, write_data_file
+from forcechains.model.params import Case, Physics, System
+from forcechains.model.protocol import SERIAL, Execution, Protocol
+from forcechains.simulate import engine
+from forcechains.simulate.lammps_input import render
 
 FILES = dict(
     data_file="in.data", atoms_dump="atoms.dump", pairs_dump="pairs.dump", summary_file="summary.json"

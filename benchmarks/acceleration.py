@@ -18,10 +18,10 @@ from pathlib import Path
 
 from _bench import alternating, bare_seconds, median, write_csv
 
-from forcechains.build import physics_of, protocol_of, system_of
-from forcechains.lattice import build_packing
-from forcechains.params import Case
-from forcechains.protocol import SERIAL, Execution
+from forcechains.config.build import physics_of, protocol_of, system_of
+from forcechains.model.lattice import build_packing
+from forcechains.model.params import Case
+from forcechains.model.protocol import SERIAL, Execution
 
 BASE = protocol_of("fast")  # the default protocol (config/config.yaml)
 SETTINGS = {

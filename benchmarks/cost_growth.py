@@ -44,10 +44,10 @@ import numpy as np
 import xarray as xr
 from _bench import write_csv
 
-from forcechains.build import physics_of, protocol_of, system_of
-from forcechains.params import Case, case_name
-from forcechains.runner import simulate_in
-from forcechains.speed import resumed_run
+from forcechains.bench.speed import resumed_run
+from forcechains.config.build import physics_of, protocol_of, system_of
+from forcechains.model.params import Case, case_name
+from forcechains.simulate.runner import simulate_in
 
 #: name -> protocol; the reference also with viscous drag (the same dynamics without random
 #: numbers), so that the default's speed-up in seconds is not only a cheaper thermostat

@@ -23,12 +23,12 @@ from pathlib import Path
 
 from _bench import FILES, alternating, median, run_input
 
-from forcechains.build import physics_of, protocol_of, system_of
-from forcechains.lammps_input import render, render_probe
-from forcechains.lattice import Packing, build_packing, write_data_file
-from forcechains.params import Case
-from forcechains.readers import read_atoms
-from forcechains.runner import simulate_in
+from forcechains.config.build import physics_of, protocol_of, system_of
+from forcechains.model.lattice import Packing, build_packing, write_data_file
+from forcechains.model.params import Case
+from forcechains.simulate.lammps_input import render, render_probe
+from forcechains.simulate.readers import read_atoms
+from forcechains.simulate.runner import simulate_in
 
 STEPS = 20_000
 SYSTEM = system_of(50, 50)

@@ -30,9 +30,9 @@ from pathlib import Path
 import numpy as np
 from _bench import write_csv
 
-from forcechains.build import physics_of, protocol_of, system_of
-from forcechains.params import Case
-from forcechains.runner import simulate_in
+from forcechains.config.build import physics_of, protocol_of, system_of
+from forcechains.model.params import Case
+from forcechains.simulate.runner import simulate_in
 from forcechains.steps import chains, extract
 
 #: FIRE's settings: the default protocol's step, tmax x dt = 2.5e-3, a budget of 300,000

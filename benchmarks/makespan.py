@@ -6,11 +6,11 @@ case times:
 
 - ``arbitrary``: without priorities Snakemake starts equal-priority jobs in an order that
   knows nothing of their cost; modelled as a random order (mean and worst of 1,000);
-- ``expected cost``: the rules' priority (forcechains.cost), longest expected first;
+- ``expected cost``: the rules' priority (forcechains.bench.cost), longest expected first;
 - ``measured``: the measured seconds, longest first (the best a ranking can do);
-- ``wide tail``: the rules' priority with ``execution.wide_tail`` (forcechains.cost.wide_tail):
+- ``wide tail``: the rules' priority with ``execution.wide_tail`` (forcechains.bench.cost.wide_tail):
   the cases it widens run last on all cores, each in its seconds over the measured 2-rank
-  speed-up (forcechains.cost.rank_speedup);
+  speed-up (forcechains.bench.cost.rank_speedup);
 - the lower bound max(total / cores, longest case).
 
     .venv/bin/python benchmarks/makespan.py docs/results/default_run_cases.csv config/config.yaml
@@ -27,7 +27,8 @@ import argparse
 import numpy as np
 import pandas as pd
 
-from forcechains import build, cost
+from forcechains.bench import cost
+from forcechains.config import build
 
 
 def main() -> None:

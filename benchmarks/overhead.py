@@ -12,10 +12,10 @@ import tempfile
 import time
 from pathlib import Path
 
-from forcechains.build import physics_of, protocol_of, system_of
-from forcechains.lattice import make_packing
-from forcechains.params import Case
-from forcechains.runner import simulate_in
+from forcechains.config.build import physics_of, protocol_of, system_of
+from forcechains.model.lattice import make_packing
+from forcechains.model.params import Case
+from forcechains.simulate.runner import simulate_in
 from forcechains.steps import chains, extract, radial_distribution
 
 

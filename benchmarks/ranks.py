@@ -1,5 +1,5 @@
 """Speed-up of one whole compression on 2 MPI ranks over 1 rank, against the number of
-discs: the input of ``execution.wide_tail`` (forcechains.cost.TWO_RANKS).
+discs: the input of ``execution.wide_tail`` (forcechains.bench.cost.TWO_RANKS).
 
 Each size runs the same creeping case (D_size 1, D_cohesion 0, seed 1, the default
 protocol, checks and output included, as the pipeline runs it) on 1 and on 2 ranks, in
@@ -26,10 +26,10 @@ from pathlib import Path
 
 from _bench import median, write_csv
 
-from forcechains.build import physics_of, protocol_of, system_of
-from forcechains.params import Case
-from forcechains.protocol import SERIAL, Execution
-from forcechains.runner import simulate_in
+from forcechains.config.build import physics_of, protocol_of, system_of
+from forcechains.model.params import Case
+from forcechains.model.protocol import SERIAL, Execution
+from forcechains.simulate.runner import simulate_in
 
 RANKS = {1: SERIAL, 2: Execution(tasks=2, omp_threads=1)}
 

@@ -19,10 +19,10 @@ from dataclasses import replace
 
 from _bench import write_csv
 
-from forcechains.build import physics_of, protocol_of, system_of
-from forcechains.engine import SimulationError
-from forcechains.params import Case
-from forcechains.runner import simulate_in
+from forcechains.config.build import physics_of, protocol_of, system_of
+from forcechains.model.params import Case
+from forcechains.simulate.engine import SimulationError
+from forcechains.simulate.runner import simulate_in
 
 CASES = [
     # label, D_size, D_cohesion, delta_cohesion

@@ -4,7 +4,7 @@ default) and once with ``false``, in alternation (A B, then B A in the next roun
 shared machine hits both alike), each in its own directory under ``runs/start_order/``.
 The settings (``--setting``): ``longest_first``, the start order (the rules' priority
 from the expected cost against every job at priority 0), and ``wide_tail``, the long cases
-left at a sweep's end run on both cores (forcechains.cost.wide_tail). Reports the seconds of
+left at a sweep's end run on both cores (forcechains.bench.cost.wide_tail). Reports the seconds of
 each run, the host's CPU steal meanwhile, the share of the machine's
 CPU time that processes other than the sweep used meanwhile ("other load": anything else
 running on the machine), and per round the ratio without / with (> 1: the setting makes the

@@ -1,6 +1,6 @@
 # Speed against error at the production size (50 x 50 discs). Every variant is a protocol
 # run on the same cases (same lattice, same seed: 3 D_size x 3 D_cohesion x 6 seeds) and
-# compared with the reference, the paper's protocol, case by case (forcechains.speed): the
+# compared with the reference, the paper's protocol, case by case (forcechains.bench.speed): the
 # paired distance e_k of each case to the reference's same case (|N_F - N_F,ref|,
 # |y_indenter - y_ref|, KS distance of the normalized sigma_yy, L2 distance of g(r)), the
 # signed difference d_k of N_F and y_indenter, and the round-off floor f_k: the same

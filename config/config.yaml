@@ -2,7 +2,7 @@
 # run"). Edit to make a new sweep; `protocol: paper` selects the paper's own protocol.
 system: {sites_per_row: 40, rows: 40, fraction_A: 0.5, indenter: plate}
 physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
-# The "fast" preset (forcechains.presets): the reference's damping time 1 (the authors'),
+# The "fast" preset (forcechains.model.presets): the reference's damping time 1 (the authors'),
 # a step 10x the paper's, viscous drag (Langevin at T = 0 without random numbers) and the
 # stop on contact forces, < 1e-2 P a with both balances within 1e-4 (docs/model.md).
 # `protocol: paper` selects the paper's own; `protocol: {preset: fast, timestep: 5.0e-4}`

@@ -1,5 +1,5 @@
 # The stop that holds over a damping time against the snapshot stop (docs/model.md, "Loading"),
-# by the paired rule of config/benchmark.yaml (forcechains.speed: each protocol's paired
+# by the paired rule of config/benchmark.yaml (forcechains.bench.speed: each protocol's paired
 # distances to the reference against the reference's round-off twin, rule (a)-(c) there), at
 # 30 x 30 discs on seeds never used before (11-14), D_size 0.1 and 1 x D_cohesion 0 and 0.01.
 # The reference is the paper's protocol (dt 1e-4; its Langevin drag written as viscous drag,

@@ -1,5 +1,5 @@
 # The chosen default against the reference at the paper's size (100 x 100 discs): the
-# paired comparison of config/benchmark.yaml (forcechains.speed, the same acceptance rule,
+# paired comparison of config/benchmark.yaml (forcechains.bench.speed, the same acceptance rule,
 # the reference's round-off twin as the floor) on 2 groups x 2 seeds, D_size 0.1 (near the
 # lattice) and 1 (the creeping packings, where the two protocols' stops differ most), both
 # cohesionless. A check, not a choice: the protocol was chosen at 50 x 50 (config/benchmark.yaml);

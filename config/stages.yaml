@@ -2,8 +2,8 @@
 # the model on the default sweep's lattices and seeds (40 x 40 discs, both sweeps, 3 seeds):
 # the model (unloaded stage, stop held over one damping time), the load at t = 0 with the held
 # stop, and the load at t = 0 with the snapshot stop (the model as it was before both; its
-# dataset equals that run's, checked with forcechains.same_dataset). Then
-#   .venv/bin/python -m forcechains.summary stages   writes docs/results/stages/.
+# dataset equals that run's, checked with forcechains.study.same_dataset). Then
+#   .venv/bin/python -m forcechains.study.summary stages   writes docs/results/stages/.
 study: {name: stages, x: variant}
 variants:
   model: {}

@@ -21,7 +21,7 @@ def default_config() -> dict:
     """config/config.yaml as written, its named protocol expanded (not yet validated)."""
     import yaml
 
-    from forcechains.config import expand_preset
+    from forcechains.config.validate import expand_preset
 
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     expand_preset(cfg)
@@ -33,7 +33,7 @@ def protocol(**settings):
     ``settings`` on top, not validated: a test may step beyond the schema on purpose."""
     from dataclasses import replace
 
-    from forcechains.build import protocol_of
+    from forcechains.config.build import protocol_of
 
     return replace(protocol_of("paper"), **settings)
 
@@ -42,7 +42,7 @@ def fast(**settings):
     """The default protocol (``fast``) with ``settings`` on top, not validated."""
     from dataclasses import replace
 
-    from forcechains.build import protocol_of
+    from forcechains.config.build import protocol_of
 
     return replace(protocol_of("fast"), **settings)
 

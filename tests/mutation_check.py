@@ -58,11 +58,11 @@ class Mutation:
             raise ValueError(f"{self.name}: a kernel mutant names its kernel tests, and only it does")
 
 
-CHAINS = "src/forcechains/chains.py"
-STRESS = "src/forcechains/stress.py"
-STATE = "src/forcechains/state.py"
-MATRIX = "src/forcechains/matrix.py"
-COMPRESS = "src/forcechains/templates/compress.lmp.j2"
+CHAINS = "src/forcechains/analyse/chains.py"
+STRESS = "src/forcechains/analyse/stress.py"
+STATE = "src/forcechains/analyse/state.py"
+MATRIX = "src/forcechains/study/matrix.py"
+COMPRESS = "src/forcechains/simulate/templates/compress.lmp.j2"
 T_CHAINS, T_CLAUSES, T_MATRIX = "tests/test_chains.py", "tests/test_clauses.py", "tests/test_matrix.py"
 T_STATE, T_READERS = "tests/test_state.py", "tests/test_readers.py"
 #: test_rdf.py's node ids (its random-gas test alone takes 8 s)
@@ -80,14 +80,14 @@ def kernel(name: str, file: str, old: str, new: str, *tests: str, **kw) -> Mutat
 MUTATIONS = [
     kernel(
         "the law's middle breakpoint at 0.5 r_cut (instead of (r_rep + r_cut) / 2)",
-        "src/forcechains/contact.py",
+        "src/forcechains/model/contact.py",
         "return r_rep, 0.5 * (r_rep + r_cut), r_cut",
         "return r_rep, 0.5 * r_cut, r_cut",
         "tests/test_contact.py",
     ),
     Mutation(
         "the bottom wall's stiffness halved",
-        "src/forcechains/templates/interactions.lmp.j2",
+        "src/forcechains/simulate/templates/interactions.lmp.j2",
         "wall/harmonic ylo 0.0 {{ K_rep / 2 }}",
         "wall/harmonic ylo 0.0 {{ K_rep / 4 }}",
         count=2,  # the walls of both grain classes
@@ -395,7 +395,7 @@ MUTATIONS = [
     # ---- g(r) and packing order (tests/test_rdf.py)
     kernel(
         "g(r) references in the boundary layers too (the walls not handled)",
-        "src/forcechains/rdf.py",
+        "src/forcechains/analyse/rdf.py",
         "    ref = (y >= r_max) & (y <= H - r_max)\n",
         "    ref = np.ones(y.size, bool)\n",
         T_HEX,
@@ -403,7 +403,7 @@ MUTATIONS = [
     ),
     kernel(
         "g(r) without the minimum image in x",
-        "src/forcechains/rdf.py",
+        "src/forcechains/analyse/rdf.py",
         "d = np.hypot(minimum_image(x - x[k], Lx), y - y[k])",
         "d = np.hypot(x - x[k], y - y[k])",
         T_HEX,
@@ -411,35 +411,35 @@ MUTATIONS = [
     ),
     kernel(
         "g(r) normalised by the density of the whole slab (not the reference band)",
-        "src/forcechains/rdf.py",
+        "src/forcechains/analyse/rdf.py",
         "density = np.count_nonzero(ref) / band_area",
         "density = x.size / (Lx * H)",
         T_BAND,
     ),
     kernel(
         "psi_4 instead of psi_6",
-        "src/forcechains/order.py",
+        "src/forcechains/analyse/order.py",
         "np.exp(6j * theta).mean(axis=1)",
         "np.exp(4j * theta).mean(axis=1)",
         T_PSI6,
     ),
     kernel(
         "|psi_6| over the 5 nearest neighbours (not 6)",
-        "src/forcechains/order.py",
+        "src/forcechains/analyse/order.py",
         "nn = np.argpartition(d2, 6, axis=1)[:, :6]",
         "nn = np.argpartition(d2, 5, axis=1)[:, :5]",
         T_PSI6_ONE,
     ),
     kernel(
         "|psi_6| over the boundary rows too",
-        "src/forcechains/order.py",
+        "src/forcechains/analyse/order.py",
         "inner = np.flatnonzero((y > margin) & (y < H - margin))",
         "inner = np.arange(y.size)",
         T_PSI6,
     ),
     kernel(
         "|psi_6| without the minimum image in x",
-        "src/forcechains/order.py",
+        "src/forcechains/analyse/order.py",
         "dx = minimum_image(x[None, :] - x[rows, None], Lx)",
         "dx = x[None, :] - x[rows, None]",
         T_PSI6,
@@ -454,14 +454,14 @@ MUTATIONS = [
     ),
     kernel(
         "the prototype's node percentile at 50 instead of 60",
-        "src/forcechains/chains.py",
+        "src/forcechains/analyse/chains.py",
         "NODE_PERCENTILE = 60.0\n",
         "NODE_PERCENTILE = 50.0\n",
         "tests/test_chain_readings.py",
     ),
     kernel(
         "the prototype's every pair row read as the nonzero ones",
-        "src/forcechains/chains.py",
+        "src/forcechains/analyse/chains.py",
         "        keep = np.ones_like(keep)\n",
         "        keep = keep\n",
         "tests/test_chain_readings.py",
@@ -491,21 +491,21 @@ MUTATIONS = [
     # ---- the perfect-lattice short-circuit (tests/test_shortcut.py, statics by hand)
     kernel(
         "the short-circuit's bottom row not pressed into the wall (y_0 = R)",
-        "src/forcechains/shortcut.py",
+        "src/forcechains/simulate/shortcut.py",
         "    y0 = R - F / K\n",
         "    y0 = R\n",
         "tests/test_shortcut.py",
     ),
     kernel(
         "the short-circuit's column load P L_x instead of P a",
-        "src/forcechains/shortcut.py",
+        "src/forcechains/simulate/shortcut.py",
         "    F = physics.pressure * a\n",
         "    F = physics.pressure * packing.Lx\n",
         "tests/test_shortcut.py",
     ),
     kernel(
         "the short-circuit's plate not pressed into the top row (at R above it)",
-        "src/forcechains/shortcut.py",
+        "src/forcechains/simulate/shortcut.py",
         "y_top + R - F / K",
         "y_top + R",
         "tests/test_shortcut.py",
@@ -513,7 +513,7 @@ MUTATIONS = [
     ),
     kernel(
         "the short-circuit's row spacing without the bond angle (2 f = F)",
-        "src/forcechains/shortcut.py",
+        "src/forcechains/simulate/shortcut.py",
         "return 2.0 * K_rep * (a - d) * h / d - F",
         "return 2.0 * K_rep * (a - d) - F",
         "tests/test_shortcut.py",
@@ -521,7 +521,7 @@ MUTATIONS = [
     # ---- the run record (tests/test_readers.py)
     kernel(
         "a failed run's record read as a success (failed forced to 0)",
-        "src/forcechains/record.py",
+        "src/forcechains/simulate/record.py",
         '        data.setdefault("failed", 0)\n',
         '        data["failed"] = 0\n',
         T_READERS,
@@ -529,7 +529,7 @@ MUTATIONS = [
     # ---- LAMMPS: the load, the stop, the plate (the full suite)
     Mutation(
         "the load P a (one column's) instead of P L_x",
-        "src/forcechains/lammps_input.py",
+        "src/forcechains/simulate/lammps_input.py",
         "            load=physics.pressure * packing.Lx,\n",
         "            load=physics.pressure * packing.a,\n",
     ),
@@ -564,7 +564,7 @@ MUTATIONS = [
     ),
     Mutation(
         "the plate's contacts left out of LAMMPS' stress/atom",
-        "src/forcechains/templates/interactions.lmp.j2",
+        "src/forcechains/simulate/templates/interactions.lmp.j2",
         "fix_modify      plateA virial yes\nfix_modify      plateB virial yes\n",
         "",
     ),

@@ -1,11 +1,11 @@
-"""Sweep axes (forcechains.axes): the product, the case names, validation, the figures."""
+"""Sweep axes (forcechains.config.axes): the product, the case names, validation, the figures."""
 
 import pytest
 
-from forcechains import axes
-from forcechains.build import SCHEMA, default_config, packing_params, simulate_params
-from forcechains.config import ConfigError, cases, read_yaml
-from forcechains.figure_table import figure_table
+from forcechains.config import axes
+from forcechains.config.build import SCHEMA, default_config, packing_params, simulate_params
+from forcechains.config.validate import ConfigError, cases, read_yaml
+from forcechains.study.figure_table import figure_table
 
 PRESSURE = {"pressure": {"D_size": [1.0], "D_cohesion": [0.0], "physics.pressure": [1.0, 4.0, 16.0]}}
 

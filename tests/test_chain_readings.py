@@ -5,7 +5,7 @@ of the edge mean, on hand-built cases whose answers differ between readings."""
 import numpy as np
 import pytest
 
-from forcechains.chains import NODE_THRESHOLDS, PAIR_ROWS, force_chains
+from forcechains.analyse.chains import NODE_THRESHOLDS, PAIR_ROWS, force_chains
 
 
 def ladder():

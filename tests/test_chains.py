@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from forcechains.chains import force_chains, normalized_stress
+from forcechains.analyse.chains import force_chains, normalized_stress
 
 
 def chain_system():

@@ -7,8 +7,8 @@ import pytest
 import xarray as xr
 from scipy import stats
 
-from forcechains.claims import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, _Sweep, check, to_markdown
-from forcechains.stats import paired
+from forcechains.infra.stats import paired
+from forcechains.study.claims import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, _Sweep, check, to_markdown
 
 #: The amorphous reference at D_size 1: (mean, sd over its seeds) of each order measure.
 REF = {"psi6": (0.64, 0.01), "psi6_global": (0.06, 0.01), "g_first_min": (0.36, 0.015)}
@@ -114,7 +114,7 @@ def test_order_is_judged_against_the_amorphous_reference_and_the_lattice_only():
     """No Poisson gas anywhere: the order rows name the amorphous reference's local and
     global |psi6| (and g(r) first minimum) with their seed spread, the lattice's exact
     values, the cases' values and where they lie; the header states the rule."""
-    import forcechains.claims as claims
+    import forcechains.study.claims as claims
 
     assert not hasattr(claims, "psi6_random") and not hasattr(claims, "order_thresholds")
     ds = dataset(**PAPER)
@@ -136,7 +136,7 @@ def test_the_order_verdict_is_a_welch_test_of_where_the_cases_lie():
     midpoint (scipy.stats.ttest_ind, unequal variances). Global |<psi6>| 0.48 ± 0.037 against
     the reference's 0.06 ± 0.01 (45 % of the way): p = 0.07, not resolved; 0.75 ± 0.01 (73 %)
     significantly beyond: does not hold (at alpha / 3); 0.2: holds."""
-    from forcechains.stats import between
+    from forcechains.infra.stats import between
 
     def disorder(global_at_1, sd):
         ds = dataset(**PAPER)
@@ -261,7 +261,7 @@ def test_the_plateau_row_reports_its_equivalence_bound():
     """The plateau's bound is the largest over its pairs of |mean| + t(0.95, n-1) se, rounded
     up to the next 0.001; the table shows "constant within ±bound: holds", and declaring
     the bound as the margin makes the claim hold."""
-    from forcechains.claims import shown
+    from forcechains.study.claims import shown
 
     shifted = dict(PAPER)
     shifted["nf_dis"] = {**PAPER["nf_dis"], 0.05: 0.43}
@@ -286,7 +286,7 @@ def test_the_default_margin_says_where_it_comes_from():
     import pandas as pd
     import yaml
 
-    from forcechains.claims import DEFAULT_MARGIN, MARGIN_SOURCE, header
+    from forcechains.study.claims import DEFAULT_MARGIN, MARGIN_SOURCE, header
     from tests.conftest import ROOT, SCHEMA
 
     spec = yaml.safe_load(SCHEMA.read_text())["properties"]["analysis"]["properties"]["claim_margin"]
@@ -315,7 +315,7 @@ def test_figures_mark_unconverged_and_failed_cases():
     triangle at N_F = 0; neither enters the mean line."""
     import matplotlib
 
-    from forcechains.figures import nf_vs_disorder
+    from forcechains.study.figures import nf_vs_disorder
 
     matplotlib.use("Agg")
     ds = dataset(**PAPER)

@@ -8,8 +8,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from forcechains.chains import force_chains
-from forcechains.stress import stress_balance_residual, virial_stress
+from forcechains.analyse.chains import force_chains
+from forcechains.analyse.stress import stress_balance_residual, virial_stress
 
 
 def chains(sigma, pairs, **kw):

@@ -5,8 +5,8 @@ import pathlib
 
 import pytest
 
-from forcechains.build import case_physics
-from forcechains.config import ConfigError, cases, validate
+from forcechains.config.build import case_physics
+from forcechains.config.validate import ConfigError, cases, validate
 from tests.conftest import SCHEMA
 
 
@@ -93,11 +93,18 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
     fingerprints of the steps that depend on it."""
     import shutil
 
-    import forcechains.provenance as pv
+    import forcechains.infra.provenance as pv
 
-    assert {"runner", "lammps_input", "engine", "shortcut", "lattice", "contact", "protocol", "readers"} <= (
-        pv.imports("runner")
-    )
+    assert {
+        "simulate.runner",
+        "simulate.lammps_input",
+        "simulate.engine",
+        "simulate.shortcut",
+        "model.lattice",
+        "model.contact",
+        "model.protocol",
+        "simulate.readers",
+    } <= pv.imports("simulate.runner")
     fake = tmp_path / "forcechains"
     shutil.copytree(pv.PACKAGE, fake, ignore=shutil.ignore_patterns("__pycache__"))
     monkeypatch.setattr(pv, "PACKAGE", fake)
@@ -112,21 +119,21 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
         path.write_bytes(old)
         return out
 
-    assert changed_by("templates/compress.lmp.j2") == {"simulate"}
-    assert changed_by("chains.py") == {"chains"}
-    assert changed_by("order.py") == {"rdf"}
-    assert changed_by("stress.py") == {"extract"}
+    assert changed_by("simulate/templates/compress.lmp.j2") == {"simulate"}
+    assert changed_by("analyse/chains.py") == {"chains"}
+    assert changed_by("analyse/order.py") == {"rdf"}
+    assert changed_by("analyse/stress.py") == {"extract"}
     assert changed_by("steps.py") == {"extract", "chains", "rdf"}
-    assert changed_by("lattice.py") == {"packing", "simulate", "extract"}
-    assert changed_by("figures.py") == set()
+    assert changed_by("model/lattice.py") == {"packing", "simulate", "extract"}
+    assert changed_by("study/figures.py") == set()
 
 
 def test_protocol_preset_is_one_value(default_config):
     """`protocol: paper` is the paper's protocol as the project reads it (dt 1e-4, the
     authors' damping time 1, KE < 1e-9), expanded before validation so every default is
     filled as for a mapping; `{preset: fast, ...}` overrides single settings of a preset."""
-    from forcechains.build import protocol
-    from forcechains.presets import PRESETS
+    from forcechains.config.build import protocol
+    from forcechains.model.presets import PRESETS
 
     cfg = copy.deepcopy(default_config)
     cfg["protocol"] = "paper"
@@ -165,9 +172,9 @@ def test_defaults_live_in_the_schema_only():
 
     import yaml
 
-    from forcechains.params import Physics, System
-    from forcechains.presets import PRESETS
-    from forcechains.protocol import Execution, Protocol
+    from forcechains.model.params import Physics, System
+    from forcechains.model.presets import PRESETS
+    from forcechains.model.protocol import Execution, Protocol
 
     for cls in (Protocol, Physics, System, Execution):
         own = [f.name for f in dataclasses.fields(cls) if f.default is not dataclasses.MISSING]
@@ -185,7 +192,7 @@ def test_default_config_runs_the_fast_preset():
     reference's damping time, on the plate, edges by magnitude."""
     import yaml
 
-    from forcechains.presets import PRESETS
+    from forcechains.model.presets import PRESETS
 
     cfg = yaml.safe_load((pathlib.Path(SCHEMA).parents[2] / "config" / "config.yaml").read_text())
     assert cfg["protocol"] == "fast"
@@ -213,7 +220,7 @@ def benchmark_config(default_config, **bench):
 def test_benchmark_reference_must_be_a_variant(default_config):
     """benchmark.reference, .twin and .viscous_reference name variants (the message lists
     them); the twin is not the reference itself; a variant may name a preset."""
-    from forcechains.config import variant_configs
+    from forcechains.config.validate import variant_configs
 
     for key in ("reference", "twin", "viscous_reference"):
         cfg = benchmark_config(default_config, **{key: "paper"})
@@ -260,7 +267,7 @@ def test_benchmark_needs_a_twin(default_config):
 def test_benchmark_seed_sets_are_disjoint_subsets_of_the_seeds(default_config, bench, fragments):
     """choose_seeds and confirm_seeds must be subsets of seeds and disjoint (absent
     choose_seeds: all of seeds); the message names the key, the value and what is allowed."""
-    from forcechains.config import variant_configs
+    from forcechains.config.validate import variant_configs
 
     cfg = validate(benchmark_config(default_config, **bench), SCHEMA)
     with pytest.raises(ConfigError) as err:
@@ -272,7 +279,7 @@ def test_benchmark_seed_sets_are_disjoint_subsets_of_the_seeds(default_config, b
 def test_benchmark_seed_sets_default_to_all_seeds_without_confirmation(default_config):
     """Without choose_seeds every seed is a choose seed; an empty or absent confirm_seeds
     means no confirmation set."""
-    from forcechains.config import benchmark_seed_sets
+    from forcechains.config.validate import benchmark_seed_sets
 
     assert benchmark_seed_sets(benchmark_config(default_config)) == {"choose": [1, 2, 3, 4, 5, 6]}
     cfg = benchmark_config(default_config, choose_seeds=[1, 2], confirm_seeds=[])
@@ -287,7 +294,7 @@ def test_benchmark_config_pairs_its_twin_with_the_paper_reference():
     benchmark test checks it), its twin differs from the reference in the skin only; the
     choose and confirm seeds split the seeds."""
 
-    from forcechains.config import benchmark_seed_sets, layered, read_yaml, variant_configs
+    from forcechains.config.validate import benchmark_seed_sets, layered, read_yaml, variant_configs
 
     config_dir = pathlib.Path(SCHEMA).parents[2] / "config"
     cfg = layered(read_yaml(config_dir / "config.yaml"), read_yaml(config_dir / "benchmark.yaml"))
@@ -304,7 +311,7 @@ def test_benchmark_config_pairs_its_twin_with_the_paper_reference():
 
 
 def test_variants_merge_validate_and_name_the_variant(default_config):
-    from forcechains.config import variant_configs
+    from forcechains.config.validate import variant_configs
 
     cfg = copy.deepcopy(default_config)
     assert list(variant_configs(cfg, SCHEMA)) == [""]
@@ -331,7 +338,7 @@ def test_variants_merge_validate_and_name_the_variant(default_config):
 def test_shipped_configs_are_valid():
     import yaml
 
-    from forcechains.config import layered, read_yaml, variant_configs
+    from forcechains.config.validate import layered, read_yaml, variant_configs
     from tests.conftest import ROOT
 
     for name in ("config.yaml", "paper.yaml", "size.yaml", "sensitivity.yaml"):
@@ -378,7 +385,7 @@ def test_the_stable_step_is_that_of_the_hex_lattices_highest_mode():
     (2.6e-3, the bound check_fire_step applies) is that within 1 %."""
     import numpy as np
 
-    from forcechains.config import STABLE_STEP_AT_1E5
+    from forcechains.config.validate import STABLE_STEP_AT_1E5
 
     K = 1.0e5
     angles = np.arange(6) * np.pi / 3
@@ -395,11 +402,11 @@ def test_the_stable_step_is_that_of_the_hex_lattices_highest_mode():
 
 
 def test_config_reference_is_generated_from_the_schema():
-    """config/README.md is what `python -m forcechains.schema_doc` makes of the schema now
+    """config/README.md is what `python -m forcechains.config.schema_doc` makes of the schema now
     (regenerate it after editing the schema), and names every key the schema allows."""
     import yaml
 
-    from forcechains.schema_doc import render
+    from forcechains.config.schema_doc import render
 
     text = (pathlib.Path(SCHEMA).parents[2] / "config" / "README.md").read_text()
     assert text == render(SCHEMA)
@@ -413,7 +420,7 @@ def test_a_study_config_is_layered_on_the_default_section_by_section():
     """config.layered: a study's nested sections override the default key by key, while its
     protocol, sweeps, seeds and variants replace the default's whole (merging sweeps would add
     the default's cases to the study)."""
-    from forcechains.config import layered
+    from forcechains.config.validate import layered
 
     base = {
         "system": {"sites_per_row": 40, "rows": 40, "indenter": "plate"},
@@ -451,8 +458,8 @@ def test_shipped_study_configs_state_only_what_they_change():
     layered on it (config.layered) still validates."""
     import yaml
 
-    from forcechains.build import load
-    from forcechains.config import REPLACED_WHOLE
+    from forcechains.config.build import load
+    from forcechains.config.validate import REPLACED_WHOLE
 
     config_dir = pathlib.Path(SCHEMA).parents[2] / "config"
     default = _leaves(
@@ -478,8 +485,8 @@ def test_the_order_reference_is_the_sweep_from_random_positions():
     the reference's D_size without cohesion, its seeds (absent: the sweep's); the system,
     physics, protocol and analysis are the sweep's; it has no reference of its own. An empty
     D_size list turns it off; each variant of a study gets its own under its directory."""
-    from forcechains.build import SCHEMA, default_config
-    from forcechains.config import cases, reference_config, reference_configs, variant_configs
+    from forcechains.config.build import SCHEMA, default_config
+    from forcechains.config.validate import cases, reference_config, reference_configs, variant_configs
 
     c = default_config()
     assert c["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
@@ -508,8 +515,8 @@ def test_shipped_configs_choose_their_order_reference():
     choice) build the amorphous reference at D_size 1 (the paper study on 3 of its 5 seeds: each
     case costs about 1 M steps at 10,000 discs); the studies of N_F alone and the benchmarks of
     protocols and wall time build none."""
-    from forcechains.build import SCHEMA, load
-    from forcechains.config import reference_config
+    from forcechains.config.build import SCHEMA, load
+    from forcechains.config.validate import reference_config
 
     config_dir = pathlib.Path(SCHEMA).parents[2] / "config"
     assert load(config_dir / "config.yaml")["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from forcechains.build import physics_of
-from forcechains.contact import distances, energy, force, force_from_ramps, ramps
-from forcechains.lammps_input import pair_coefficients
+from forcechains.config.build import physics_of
+from forcechains.model.contact import distances, energy, force, force_from_ramps, ramps
+from forcechains.simulate.lammps_input import pair_coefficients
 
 K = 1.0e5
 

@@ -1,4 +1,4 @@
-"""The expected-cost model that orders a sweep's jobs (forcechains.cost), against the steps
+"""The expected-cost model that orders a sweep's jobs (forcechains.bench.cost), against the steps
 real LAMMPS runs measured (the committed default run at 40 x 40 and paper study at 100 x 100)."""
 
 from pathlib import Path
@@ -7,7 +7,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from forcechains import build, cost
+from forcechains.bench import cost
+from forcechains.config import build
 
 ROOT = Path(__file__).resolve().parents[1]
 #: The committed runs, with the protocol settings they ran under where those differ from the

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from forcechains.dataset import SCALARS, AggregationError, assemble
+from forcechains.study.dataset import SCALARS, AggregationError, assemble
 
 
 def record(ds, dc, seed, nf, converged=1, K=1e5):
@@ -60,7 +60,7 @@ def test_state_missing_a_variable_is_named(fixture_state_file, tmp_path):
     the variable and writes nothing."""
     import xarray as xr
 
-    from forcechains.readers import ReadError
+    from forcechains.simulate.readers import ReadError
     from forcechains.steps import chains
 
     with xr.open_dataset(fixture_state_file) as ds:
@@ -92,7 +92,7 @@ def test_the_amorphous_reference_enters_as_ref_variables_and_leaves_the_sweep_al
     over (ref_D_size, ref_seed[, r]) with their units and a description naming the reference;
     every variable of the sweep stays as it was; a reference with other g(r) bins or with
     cohesion is refused."""
-    from forcechains.dataset import REFERENCE_VARIABLES, attach_reference
+    from forcechains.study.dataset import REFERENCE_VARIABLES, attach_reference
 
     sweep = assemble([record(0.0, 0.0, 1, 0.0), record(1.0, 0.0, 1, 0.4), record(1.0, 0.0, 2, 0.41)])
     refs = [record(1.0, 0.0, s, 0.39) for s in (1, 2, 3)]
@@ -123,9 +123,9 @@ def test_the_rdf_step_records_local_and_global_order_and_the_first_minimum(fixtu
     them in its record."""
     import xarray as xr
 
-    from forcechains.order import order_parameters
-    from forcechains.rdf import first_minimum
-    from forcechains.state import open_state
+    from forcechains.analyse.order import order_parameters
+    from forcechains.analyse.rdf import first_minimum
+    from forcechains.analyse.state import open_state
     from forcechains.steps import radial_distribution
 
     radial_distribution(fixture_state_file, tmp_path / "rdf.nc", r_max=2.0, dr=0.05)
@@ -137,11 +137,11 @@ def test_the_rdf_step_records_local_and_global_order_and_the_first_minimum(fixtu
 
 
 def test_an_extra_axis_is_a_dimension_with_its_units_and_the_claims_read_its_default():
-    """A pressure sweep (forcechains.axes): a `pressure` dimension between D_cohesion and seed
+    """A pressure sweep (forcechains.config.axes): a `pressure` dimension between D_cohesion and seed
     with the axis' units, config key and default; the cases may differ in pressure, which is
     then no dataset attribute; at_default selects the default (or the nearest value)."""
-    from forcechains.axes import at_default, extra_dims
-    from forcechains.claims import check
+    from forcechains.config.axes import at_default, extra_dims
+    from forcechains.study.claims import check
 
     axis = {"name": "pressure", "config_key": "physics.pressure", "units": "force / d", "description": "load"}
     recs = []
@@ -166,7 +166,7 @@ def test_an_extra_axis_is_a_dimension_with_its_units_and_the_claims_read_its_def
 
 
 def test_the_nf_against_an_axis_figure_names_the_axis_and_its_units():
-    from forcechains.axis_figures import nf_vs_axis
+    from forcechains.study.axis_figures import nf_vs_axis
 
     axis = {"name": "pressure", "config_key": "physics.pressure", "units": "force / d", "description": "load"}
     recs = [
@@ -188,7 +188,7 @@ def test_the_nf_against_an_axis_figure_names_the_axis_and_its_units():
 
 
 def test_the_axis_summary_table_has_a_row_per_value_and_names_its_command():
-    from forcechains.axis_summary import summary
+    from forcechains.study.axis_summary import summary
 
     axis = {"name": "pressure", "config_key": "physics.pressure", "units": "force / d", "description": "load"}
     recs = [

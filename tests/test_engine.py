@@ -6,13 +6,13 @@ import shutil
 import numpy as np
 import pytest
 
-from forcechains import engine
-from forcechains.build import physics_of, system_of
-from forcechains.chains import force_chains
-from forcechains.engine import SimulationError
-from forcechains.params import Case
-from forcechains.readers import read_summary
-from forcechains.runner import simulate_in
+from forcechains.analyse.chains import force_chains
+from forcechains.config.build import physics_of, system_of
+from forcechains.model.params import Case
+from forcechains.simulate import engine
+from forcechains.simulate.engine import SimulationError
+from forcechains.simulate.readers import read_summary
+from forcechains.simulate.runner import simulate_in
 from forcechains.steps import extract
 from tests.conftest import protocol
 
@@ -134,7 +134,7 @@ def test_the_default_protocol_converges_a_small_cohesive_case(tmp_path):
     """The default protocol (`fast`: dt 1e-3, damping time 1, viscous, contact-force stop
     1e-2 P a) through LAMMPS: the run stops with every grain's contact residual below
     force_tol x P a and both balances within balance_tol, and the state is converged."""
-    from forcechains.build import protocol_of
+    from forcechains.config.build import protocol_of
 
     proto = protocol_of("fast")
     run = simulate_in(tmp_path, SMALL, physics_of(), proto, Case(1.0, 0.5, 1))
@@ -210,8 +210,8 @@ def test_a_bare_run_runs_every_step_of_its_budget_and_writes_no_state(tmp_path):
     a bare run of another method is refused."""
     import re
 
-    from forcechains.lammps_input import render
-    from forcechains.lattice import build_packing, write_data_file
+    from forcechains.model.lattice import build_packing, write_data_file
+    from forcechains.simulate.lammps_input import render
 
     case = Case(1.0, 0.5, 1)
     checked = simulate_in(tmp_path / "checked", SMALL, physics_of(), protocol(**FAST), case)

@@ -13,12 +13,12 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from forcechains.build import physics_of, system_of
-from forcechains.dataset import assemble, load_case
-from forcechains.params import Case
-from forcechains.protocol import Execution
-from forcechains.runner import simulate_in
+from forcechains.config.build import physics_of, system_of
+from forcechains.model.params import Case
+from forcechains.model.protocol import Execution
+from forcechains.simulate.runner import simulate_in
 from forcechains.steps import chains, extract, radial_distribution
+from forcechains.study.dataset import assemble, load_case
 from tests.conftest import protocol
 
 pytestmark = pytest.mark.lammps
@@ -123,8 +123,8 @@ KILL_SCRIPT = """
 import sys
 from pathlib import Path
 from tests.test_faults import run
-from forcechains.params import Case
-from forcechains.build import system_of
+from forcechains.model.params import Case
+from forcechains.config.build import system_of
 run(Path(sys.argv[1]), Case(1.0, 0.0, 2), checkpoint_every=2_000, system=system_of(20, 20))
 """
 
@@ -195,7 +195,7 @@ def test_atomic_writer_leaves_no_partial_file_and_the_usual_mode(tmp_path):
     file mode (0666 less the umask), not mkstemp's private 0600."""
     import os
 
-    from forcechains.atomic import replacing, write_text_atomic
+    from forcechains.infra.atomic import replacing, write_text_atomic
 
     target = tmp_path / "out.txt"
     with pytest.raises(RuntimeError), replacing(target) as tmp:

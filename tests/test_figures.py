@@ -7,7 +7,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from forcechains.maps import discs, stress_map  # noqa: E402
+from forcechains.study.maps import discs, stress_map  # noqa: E402
 
 
 def state(sigma):
@@ -52,7 +52,7 @@ def test_stress_colour_scale_has_zero_at_white():
 def test_chain_size_distribution_is_the_fraction_of_chains_at_least_n():
     """P(size >= n) over the pooled chains: sizes 4, 4, 10, 100 give 1, 1/2, 1/4 at n = 4, 10,
     100 (constant on (4, 10] and (10, 100]), one panel per D_size, one curve per D_cohesion."""
-    from forcechains.figures import chain_sizes
+    from forcechains.study.figures import chain_sizes
 
     fig = chain_sizes({1.0: {0.0: [100, 4, 10, 4], 0.5: [5, 6]}, 0.1: {0.0: [7]}}, "t")
     assert len(fig.axes) == 2
@@ -67,7 +67,7 @@ def test_order_figures_show_the_amorphous_reference():
     stars); the g(r) panel at the reference's D_size draws its mean g(r) dashed."""
     import xarray as xr
 
-    from forcechains.figures import nf_vs_order, rdf_panels
+    from forcechains.study.figures import nf_vs_order, rdf_panels
 
     r = np.arange(0.01, 3.0, 0.02)
     dims = ("D_size", "D_cohesion", "seed")

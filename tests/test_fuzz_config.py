@@ -8,7 +8,7 @@ import re
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from forcechains.config import ConfigError, validate
+from forcechains.config.validate import ConfigError, validate
 from tests.conftest import SCHEMA
 
 BASE = {

@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from forcechains.build import system_of
-from forcechains.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, assign_types, build_packing, hex_lattice
-from forcechains.params import System, radii
+from forcechains.config.build import system_of
+from forcechains.model.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, assign_types, build_packing, hex_lattice
+from forcechains.model.params import System, radii
 
 
 def min_periodic_distance(x, y, Lx):
@@ -94,7 +94,7 @@ def test_amorphous_start_has_the_lattice_grains_without_overlap_inside_the_box(D
     box width, indenter and mass; random positions that overlap nowhere (every gap > 0, minimum
     image in x), inside the slab above the wall, filling AMORPHOUS_FILL of it; the plate touches
     the highest grain."""
-    from forcechains.lattice import AMORPHOUS_FILL
+    from forcechains.model.lattice import AMORPHOUS_FILL
 
     lat = build_packing(system_of(20, 20), D_size, seed=5)
     p = build_packing(amorphous(), D_size, seed=5)
@@ -134,9 +134,9 @@ def test_amorphous_start_is_reproducible_by_seed_and_differs_across_seeds():
 def test_amorphous_start_is_not_a_lattice_and_gets_no_shortcut():
     """A monodisperse amorphous start lacks the lattice's symmetry: the perfect-lattice
     short-circuit (equilibrium by symmetry) refuses it."""
-    from forcechains.build import physics_of
-    from forcechains.order import mean_hexatic
-    from forcechains.shortcut import lattice_equilibrium
+    from forcechains.analyse.order import mean_hexatic
+    from forcechains.config.build import physics_of
+    from forcechains.simulate.shortcut import lattice_equilibrium
 
     p = build_packing(amorphous(), 0.0, seed=1)
     assert lattice_equilibrium(p, physics_of()) is None
@@ -147,8 +147,8 @@ def test_amorphous_start_is_not_a_lattice_and_gets_no_shortcut():
 
 def test_amorphous_packing_files_round_trip(tmp_path):
     """make_packing / read_packing keep the start (packing.json) and the positions."""
-    from forcechains.lattice import make_packing, read_packing
-    from forcechains.params import Case
+    from forcechains.model.lattice import make_packing, read_packing
+    from forcechains.model.params import Case
 
     make_packing(amorphous(10), Case(1.0, 0.0, 3), tmp_path / "in.data", tmp_path / "packing.json")
     back = read_packing(tmp_path / "in.data", tmp_path / "packing.json")
@@ -160,7 +160,7 @@ def test_amorphous_packing_files_round_trip(tmp_path):
 
 def test_random_sequential_addition_refuses_an_overfull_slab():
     """Beyond RSA's saturation the placement stops with a message, not an endless loop."""
-    from forcechains.lattice import random_sequential_addition
+    from forcechains.model.lattice import random_sequential_addition
 
     radius = np.full(200, 0.5)
     H = 200 * np.pi * 0.25 / (0.7 * 10.0)  # fill 0.7 > RSA saturation 0.547
@@ -179,10 +179,10 @@ def test_an_amorphous_start_converges_under_the_default_protocol(tmp_path):
     (fast): the plate compacts the half-filled slab to a jammed packing and the run stops on
     its criterion (both balances, contact forces), with every grain between wall and plate,
     overlaps small, the packing far denser than its start and locally disordered."""
-    from forcechains.build import default_config, physics, protocol, system
-    from forcechains.params import Case
-    from forcechains.runner import simulate_in
-    from forcechains.state import open_state
+    from forcechains.analyse.state import open_state
+    from forcechains.config.build import default_config, physics, protocol, system
+    from forcechains.model.params import Case
+    from forcechains.simulate.runner import simulate_in
     from forcechains.steps import extract
 
     cfg = default_config(system={"sites_per_row": 10, "rows": 10, "start": "amorphous"})

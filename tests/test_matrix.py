@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from forcechains.matrix import boundary_rows, label, nf_under, readings, to_markdown
+from forcechains.study.matrix import boundary_rows, label, nf_under, readings, to_markdown
 
 
 def test_readings_are_every_combination_the_model_first():
@@ -94,7 +94,7 @@ def test_a_study_gives_the_claims_of_each_variant():
     rises with cohesion makes that claim fail there and only there."""
     import xarray as xr
 
-    from forcechains.matrix import variant_matrix
+    from forcechains.study.matrix import variant_matrix
     from tests.test_claims import PAPER, dataset
 
     rising = {**PAPER, "nf_coh": {0.1: [0.4, 0.45, 0.5], 1.0: [0.25, 0.3, 0.35]}}

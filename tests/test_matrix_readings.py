@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from forcechains.chains import force_chains
-from forcechains.matrix import (
+from forcechains.analyse.chains import force_chains
+from forcechains.analyse.stress import resplit_sigma_yy
+from forcechains.study.matrix import (
     MORE_READINGS,
     PROTOTYPE_MIN_SIZE,
     all_readings,
@@ -16,7 +17,6 @@ from forcechains.matrix import (
     prototype_rows,
     readings,
 )
-from forcechains.stress import resplit_sigma_yy
 
 KW = dict(min_size=4, tie_tol=1e-3)
 

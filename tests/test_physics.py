@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from forcechains.contact import distances, force
-from forcechains.params import Physics, radii
-from forcechains.probe import run_probe
+from forcechains.model.contact import distances, force
+from forcechains.model.params import Physics, radii
+from forcechains.simulate.probe import run_probe
 
 pytestmark = pytest.mark.lammps
 K = 1.0e5
@@ -148,12 +148,12 @@ def test_energy_conserved_in_cohesive_contacts():
 
 import math  # noqa: E402
 
-from forcechains.build import physics_of, system_of  # noqa: E402
-from forcechains.engine import SimulationError  # noqa: E402
-from forcechains.lattice import TYPE_INDENTER, Packing  # noqa: E402
-from forcechains.params import Case, System  # noqa: E402
-from forcechains.readers import read_thermo  # noqa: E402
-from forcechains.runner import simulate_in  # noqa: E402
+from forcechains.config.build import physics_of, system_of  # noqa: E402
+from forcechains.model.lattice import TYPE_INDENTER, Packing  # noqa: E402
+from forcechains.model.params import Case, System  # noqa: E402
+from forcechains.simulate.engine import SimulationError  # noqa: E402
+from forcechains.simulate.readers import read_thermo  # noqa: E402
+from forcechains.simulate.runner import simulate_in  # noqa: E402
 from forcechains.steps import extract  # noqa: E402
 from tests.conftest import protocol  # noqa: E402
 from tests.test_engine import run_case  # noqa: E402

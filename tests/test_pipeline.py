@@ -221,7 +221,7 @@ def simulate_ranks(output: str) -> dict:
 
 
 def test_a_long_tail_runs_last_on_both_cores_unless_switched_off(tmp_path):
-    """Wall time on 2 cores (forcechains.cost.wide_tail): with execution.wide_tail,
+    """Wall time on 2 cores (forcechains.bench.cost.wide_tail): with execution.wide_tail,
     config/tail.yaml (one creeping 100 x 100 case beside a short one) runs both on 2 MPI
     ranks (threads 2) at a priority below every other compression's (they start last);
     without it (the default), or with --cores 1, each keeps one rank at its expected-cost
@@ -249,7 +249,7 @@ def test_a_long_tail_runs_last_on_both_cores_unless_switched_off(tmp_path):
 def test_a_sweep_of_its_own_plans_only_the_figures_its_cases_can_draw(tmp_path):
     """A sweep named neither disorder nor cohesion (config/tail.yaml: one sweep, two cases,
     D_size varied at D_cohesion 0) plans the figures of the axes it varies, whatever its
-    name (forcechains.figure_table): N_F against D_size and g(r) per D_size, and no N_F
+    name (forcechains.study.figure_table): N_F against D_size and g(r) per D_size, and no N_F
     against cohesion (fig. 4.3: no sweep varies D_cohesion), instead of a figure job that
     fails on an empty panel list."""
     wd = copy_workflow(tmp_path / "wf", config=ROOT / "config" / "tail.yaml")
@@ -340,7 +340,7 @@ def test_speed_vs_error_benchmark_runs_from_its_config(tmp_path):
     the Pareto figure are written."""
     import pandas as pd
 
-    from forcechains.speed import METRICS
+    from forcechains.bench.speed import METRICS
 
     wd = copy_workflow(tmp_path / "wf", ROOT / "tests" / "configs" / "tiny_benchmark.yaml")
     smk(wd, "--configfile", "tiny.yaml")
@@ -511,7 +511,7 @@ def test_the_amorphous_reference_runs_as_cases_of_the_dag_and_judges_order(tmp_p
 
 
 def test_a_pressure_sweep_runs_from_its_config_alone(tmp_path):
-    """An extra axis by config alone (forcechains.axes): physics.pressure at 1, 4 and 16 on
+    """An extra axis by config alone (forcechains.config.axes): physics.pressure at 1, 4 and 16 on
     10 x 10 discs, one seed. The case at the default pressure 4 is the plain case, the
     others carry the suffix; the dataset has a `pressure` dimension with its units, N_F is
     finite and converged at each value, and the N_F-against-pressure figure is drawn."""

@@ -7,13 +7,13 @@ import math
 import numpy as np
 import pytest
 
-from forcechains.build import physics_of, system_of
-from forcechains.chains import force_chains
-from forcechains.lattice import TYPE_INDENTER, Packing, read_packing
-from forcechains.params import Case, Physics, System
-from forcechains.probe import run_probe
-from forcechains.readers import read_thermo
-from forcechains.runner import simulate_in
+from forcechains.analyse.chains import force_chains
+from forcechains.config.build import physics_of, system_of
+from forcechains.model.lattice import TYPE_INDENTER, Packing, read_packing
+from forcechains.model.params import Case, Physics, System
+from forcechains.simulate.probe import run_probe
+from forcechains.simulate.readers import read_thermo
+from forcechains.simulate.runner import simulate_in
 from forcechains.steps import extract
 from tests.conftest import fast, protocol
 

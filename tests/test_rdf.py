@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from forcechains.lattice import hex_lattice
-from forcechains.rdf import rdf
+from forcechains.analyse.rdf import rdf
+from forcechains.model.lattice import hex_lattice
 
 
 def test_hex_peaks_and_large_r_limit():
@@ -59,7 +59,7 @@ def test_too_thin_slab_is_refused():
 def test_hexatic_order_limits():
     """|psi_6| = 1 on a perfect triangular lattice (any spacing), ~0.4 or less for a
     random gas, and it drops when the lattice is scrambled."""
-    from forcechains.order import mean_hexatic
+    from forcechains.analyse.order import mean_hexatic
 
     for a in (1.0, 1.1):
         x, y = hex_lattice(20, 20, a, 0.5 * a)
@@ -78,7 +78,7 @@ def test_psi6_of_one_grain_by_hand():
     five neighbours at distance 1 and angles 0, 60, ..., 240 deg and a sixth at distance 1.05
     and 300 + 15 deg has |5 + exp(i 90 deg)| / 6 = sqrt(26) / 6 = 0.8498 (the five alone would
     give 1, seven neighbours would take in the grain at distance 2)."""
-    from forcechains.order import hexatic
+    from forcechains.analyse.order import hexatic
 
     angles = np.radians([0, 60, 120, 180, 240, 315])
     dist = np.array([1, 1, 1, 1, 1, 1.05])
@@ -91,7 +91,7 @@ def test_psi6_of_one_grain_by_hand():
 def test_local_and_global_order_of_a_lattice_are_both_one():
     """The perfect triangular lattice (any spacing): local mean |psi_6,i| = global
     |mean psi_6,i| = 1, and the local value is mean_hexatic's, bit for bit."""
-    from forcechains.order import mean_hexatic, order_parameters
+    from forcechains.analyse.order import mean_hexatic, order_parameters
 
     for a in (1.0, 1.1):
         x, y = hex_lattice(20, 20, a, 0.5 * a)
@@ -124,7 +124,7 @@ def test_rotated_crystallites_are_ordered_locally_but_not_globally():
     triangular (local |psi_6| near 1; grains at a patch border lower it), the phases cancel
     (global |<psi_6>| near 0) -- the two readings separate orientational order of the whole
     packing from local order."""
-    from forcechains.order import order_parameters
+    from forcechains.analyse.order import order_parameters
 
     x, y, L = rotated_patches()
     local, glob = order_parameters(x, y, L, L)
@@ -138,7 +138,7 @@ def test_first_minimum_of_g_is_zero_in_every_triangular_lattice_and_not_in_a_squ
     and sqrt(3) a >= 1.73, none in the window); in a square lattice (spacing 1) its
     diagonal sqrt(2) lies in the window: 4 neighbours in one bin of width dr,
     g = 4 / (rho 2 pi r dr) there, averaged over the window's bins."""
-    from forcechains.rdf import FIRST_MIN, first_minimum
+    from forcechains.analyse.rdf import FIRST_MIN, first_minimum
 
     for a in (1.0, 1.05, 1.1):
         x, y = hex_lattice(30, 30, a, 0.5 * a)

@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from forcechains.readers import (
+from forcechains.simulate.readers import (
     ATOM_COLUMNS,
     PAIR_COLUMNS,
     ReadError,
@@ -16,7 +16,7 @@ from forcechains.readers import (
     read_summary,
     read_thermo,
 )
-from forcechains.record import RunRecord
+from forcechains.simulate.record import RunRecord
 
 
 def test_atoms_dump(fixtures):
@@ -130,9 +130,9 @@ def test_run_record_round_trip_and_incomplete_record(fixtures, tmp_path):
 
 def test_packing_read_back_equals_the_packing_written(tmp_path):
     """read_packing inverts make_packing (positions to the last bit, types, radii, mass)."""
-    from forcechains.build import system_of
-    from forcechains.lattice import build_packing, make_packing, read_packing
-    from forcechains.params import Case
+    from forcechains.config.build import system_of
+    from forcechains.model.lattice import build_packing, make_packing, read_packing
+    from forcechains.model.params import Case
 
     for indenter in ("plate", "points"):
         system = system_of(6, 5, indenter=indenter)

@@ -1,15 +1,15 @@
-"""The perfect-lattice short-circuit (forcechains.shortcut) equals the full damped run."""
+"""The perfect-lattice short-circuit (forcechains.simulate.shortcut) equals the full damped run."""
 
 import math
 
 import numpy as np
 import pytest
 
-from forcechains.build import physics_of, system_of
-from forcechains.lattice import TYPE_INDENTER, build_packing
-from forcechains.params import Case
-from forcechains.runner import simulate_in
-from forcechains.shortcut import lattice_equilibrium, row_spacing
+from forcechains.config.build import physics_of, system_of
+from forcechains.model.lattice import TYPE_INDENTER, build_packing
+from forcechains.model.params import Case
+from forcechains.simulate.runner import simulate_in
+from forcechains.simulate.shortcut import lattice_equilibrium, row_spacing
 from forcechains.steps import chains, extract
 from tests.conftest import protocol
 

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from forcechains import speed
-from forcechains.speed import CaseResult, compare, ks_distance, l2_distance
-from forcechains.stats import t_interval, t_ppf
+from forcechains.bench import speed
+from forcechains.bench.speed import CaseResult, compare, ks_distance, l2_distance
+from forcechains.infra.stats import t_interval, t_ppf
 from tests.conftest import ROOT
 
 

@@ -6,11 +6,11 @@ import json
 import numpy as np
 import pytest
 
-from forcechains.build import physics_of, system_of
-from forcechains.lammps_input import hold_checks
-from forcechains.params import Case
-from forcechains.readers import read_thermo
-from forcechains.runner import simulate_in
+from forcechains.config.build import physics_of, system_of
+from forcechains.model.params import Case
+from forcechains.simulate.lammps_input import hold_checks
+from forcechains.simulate.readers import read_thermo
+from forcechains.simulate.runner import simulate_in
 from forcechains.steps import extract
 from tests.conftest import fast
 

@@ -4,9 +4,9 @@ D_size = 1, D_cohesion = 0.5, under the plate, at equilibrium: tests/fixtures/ma
 import numpy as np
 import pytest
 
-from forcechains.contact import force
-from forcechains.record import RunRecord
-from forcechains.state import build_state
+from forcechains.analyse.state import build_state
+from forcechains.model.contact import force
+from forcechains.simulate.record import RunRecord
 
 K = 1.0e5
 
@@ -43,7 +43,7 @@ def test_stress_and_overlap_are_the_dump_s_by_hand(state, fixtures):
     """Each grain's sigma_xx, sigma_yy, sigma_xy is LAMMPS' S of that component (c_st[1],
     c_st[2], c_st[4] of the dump) over the disc's area pi R^2, and max_overlap is the largest
     (R_i + R_j - r) / min(R_i, R_j) over the grain pairs, recomputed here pair by pair."""
-    from forcechains.readers import read_atoms
+    from forcechains.simulate.readers import read_atoms
 
     _, atoms = read_atoms(fixtures / "small_atoms.dump")
     grains = atoms[atoms["type"] != 3].set_index("id").loc[state["id"].values]
@@ -113,8 +113,8 @@ def test_every_grain_in_static_balance(fixtures):
     plate has no pair in the list: it acts on the grains only as a flat wall."""
     import json
 
-    from forcechains.periodic import minimum_image
-    from forcechains.readers import read_atoms, read_pairs
+    from forcechains.analyse.periodic import minimum_image
+    from forcechains.simulate.readers import read_atoms, read_pairs
 
     _, atoms = read_atoms(fixtures / "small_atoms.dump")
     _, pairs = read_pairs(fixtures / "small_pairs.dump")
@@ -162,8 +162,8 @@ def test_stress_from_forces_counts_both_boundaries_in_full(fixtures):
     gives a pair) fails both: the boundary rows' S_yy lose F (R - F / K_rep) / 2 each."""
     import json
 
-    from forcechains.readers import read_atoms, read_pairs
-    from forcechains.stress import stress_balance_residual, virial_stress
+    from forcechains.analyse.stress import stress_balance_residual, virial_stress
+    from forcechains.simulate.readers import read_atoms, read_pairs
 
     _, atoms = read_atoms(fixtures / "small_atoms.dump")
     _, pairs = read_pairs(fixtures / "small_pairs.dump")
@@ -181,7 +181,7 @@ def test_stress_from_forces_counts_both_boundaries_in_full(fixtures):
 
 
 def test_corrupted_pair_dump_is_refused(fixtures, tmp_path):
-    from forcechains.readers import ReadError
+    from forcechains.simulate.readers import ReadError
 
     bad = tmp_path / "pairs.dump"
     bad.write_text((fixtures / "small_pairs.dump").read_text().replace("ENTRIES c_pa[1]", "ENTRIES c_px[1]"))
@@ -210,7 +210,7 @@ def test_nan_pair_force_is_recomputed_from_the_law(fixtures, tmp_path):
     assert ds["force"].values[k] == pytest.approx(original, rel=1e-9, abs=1e-9)
     lines[row] = " ".join(parts[:5] + ["inf"])
     bad.write_text("\n".join(lines) + "\n")
-    from forcechains.readers import ReadError
+    from forcechains.simulate.readers import ReadError
 
     with pytest.raises(ReadError, match="non-finite"):
         build_state(fixtures / "small_atoms.dump", bad, run, attrs)

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from forcechains.stress import SPLITS, branch_shares, resplit_sigma_yy, virial_stress
+from forcechains.analyse.stress import SPLITS, branch_shares, resplit_sigma_yy, virial_stress
 
 K = 1e5
 LX = 6.0

@@ -9,13 +9,13 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .atomic import replacing, write_text_atomic
-from .chains import force_chains
-from .order import order_parameters
-from .provenance import params_hash, project_version, provenance
-from .rdf import bin_centres, first_minimum, rdf
-from .record import RunRecord
-from .state import atomic_write_netcdf, build_state, failed_state, open_state
+from .analyse.chains import force_chains
+from .analyse.order import order_parameters
+from .analyse.rdf import bin_centres, first_minimum, rdf
+from .analyse.state import atomic_write_netcdf, build_state, failed_state, open_state
+from .infra.atomic import replacing, write_text_atomic
+from .infra.provenance import params_hash, project_version, provenance
+from .simulate.record import RunRecord
 
 
 def extract(
@@ -135,7 +135,7 @@ def radial_distribution(state_file: str | Path, out_file: str | Path, *, r_max: 
 def make_figure(name: str, inputs: dict, output_png: str | Path, params: dict) -> list[Path]:
     """Draw figure ``name`` (``figures.FIGURES``) from its input files; write PNG and PDF
     (same stem) with provenance in their metadata."""
-    from . import figures as fg
+    from .study import figures as fg
 
     fig = fg.draw(name, inputs, params)
     prov = {"project_version": project_version(), "figure": name}
@@ -147,7 +147,7 @@ def make_figure(name: str, inputs: dict, output_png: str | Path, params: dict) -
 
 def write_claims(dataset_file: str | Path, out_file: str | Path, alpha: float, margin: float) -> list:
     """results/claims.md from the dataset (tests at level ``alpha``, equivalence ``margin``)."""
-    from .claims import check, to_markdown
+    from .study.claims import check, to_markdown
 
     with xr.open_dataset(dataset_file) as ds:
         ds = ds.load()

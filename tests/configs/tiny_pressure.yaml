@@ -1,4 +1,4 @@
-# Tiny pressure sweep for the integration test, by config alone (forcechains.axes):
+# Tiny pressure sweep for the integration test, by config alone (forcechains.config.axes):
 # 3 cases of 10 x 10 discs at pressure 1, 4 (the default: the plain case) and 16.
 system: {sites_per_row: 10, rows: 10, fraction_A: 0.5}
 physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}

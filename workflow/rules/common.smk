@@ -1,18 +1,18 @@
 # Helpers shared by all rules: config validation, the case list, per-case params.
 import functools
 
-import forcechains.axes as fcaxes
-import forcechains.build as build
-import forcechains.config as fcc
-import forcechains.cost as fccost
-from forcechains.figure_table import figure_table
-from forcechains.provenance import code_fingerprint
+import forcechains.config.axes as fcaxes
+import forcechains.config.build as build
+import forcechains.config.validate as fcc
+import forcechains.bench.cost as fccost
+from forcechains.study.figure_table import figure_table
+from forcechains.infra.provenance import code_fingerprint
 
 # Validate before any job is scheduled: a bad config stops here with one message.
 SCHEMA = workflow.source_path("../schemas/config.schema.yaml")
 try:
     # A study config (--configfile) states only what it changes: it is layered on the
-    # default config (forcechains.config.layered), which the Snakefile then did not load.
+    # default config (forcechains.config.validate.layered), which the Snakefile then did not load.
     if workflow.overwrite_configfiles:
         _study = fcc.layered(
             fcc.read_yaml(workflow.source_path("../../config/config.yaml")), config
@@ -32,7 +32,7 @@ except fcc.ConfigError as err:
 # results/variants/<name>/reference/cases/...): its cases run through the same rules.
 CONFIGS = {**VARIANTS, **REFERENCES}
 CASES = fcc.cases(config)
-# {axes} is "" for a case at every extra axis' default, else its fragments (forcechains.axes)
+# {axes} is "" for a case at every extra axis' default, else its fragments (forcechains.config.axes)
 CASE_DIR = "results/{vdir}cases/Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}{axes}"
 CASE_LOG = "{vdir}Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}{axes}"
 STUDY_NAME = config.get("study", {}).get("name", "study")
@@ -93,7 +93,7 @@ def local_cores():
 
 @functools.cache
 def wide():
-    """The long cases that run last on all cores (execution.wide_tail, forcechains.cost);
+    """The long cases that run last on all cores (execution.wide_tail, forcechains.bench.cost);
     computed on first use, when the jobs are built and the executor is known."""
     return build.wide_cases(CONFIGS, local_cores())
 
@@ -120,7 +120,7 @@ def simulate_omp_threads(wildcards):
 
 
 def case_cost(c, case):
-    """A case's expected LAMMPS particle-steps in millions (forcechains.cost)."""
+    """A case's expected LAMMPS particle-steps in millions (forcechains.bench.cost)."""
     c = fcaxes.case_config(c, case)
     return (
         fccost.expected_cost(
@@ -132,7 +132,7 @@ def case_cost(c, case):
 
 def expected_cost(wildcards):
     """Priority of a case's packing job: its expected LAMMPS particle-steps in millions
-    (forcechains.cost), so that the longest runs start first; 0 for every job with
+    (forcechains.bench.cost), so that the longest runs start first; 0 for every job with
     execution.longest_first false (Snakemake's own order)."""
     c = cfg(wildcards)
     return case_cost(c, case_of(wildcards)) if c["execution"]["longest_first"] else 0
@@ -203,7 +203,7 @@ def variant_case_files(wildcards):
 
 
 def variant_axes(wildcards):
-    """The extra axes of a variant's dataset (forcechains.axes): their coordinates'
+    """The extra axes of a variant's dataset (forcechains.config.axes): their coordinates'
     attributes, and each grid point as (index of its case's files, its axis values); empty
     for a sweep without extra axes."""
     c = cfg(wildcards)
@@ -225,7 +225,7 @@ def variant_hash(wildcards):
     return build.results_hash(cfg(wildcards))
 
 
-# The figures, one row each (forcechains.figure_table: what the figure rule reads, the
+# The figures, one row each (forcechains.study.figure_table: what the figure rule reads, the
 # settings it passes, its report category and labels, the axes it plots); a figure whose
 # axes the sweeps do not vary is left out.
 FIGURE_TABLE = figure_table(config, CASES)

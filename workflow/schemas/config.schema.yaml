@@ -31,7 +31,7 @@ properties:
                        description: cohesive range as a fraction of r_rep (assumption 0.01)}
   protocol:
     description: >-
-      a mapping of these settings; or the name of a preset (forcechains.presets.PRESETS: paper,
+      a mapping of these settings; or the name of a preset (forcechains.model.presets.PRESETS: paper,
       fast); or a mapping with `preset: <name>` and settings that override the preset's
     type: object
     additionalProperties: false
@@ -87,9 +87,9 @@ properties:
       omp_threads: {type: integer, minimum: 1, default: 1,
                     description: "OpenMP threads per MPI rank (LAMMPS -sf omp); 1 = plain styles"}
       longest_first: {type: boolean, default: true,
-                      description: "start the cases of largest expected cost first (the packing and simulate jobs' priority, forcechains.cost); false: every job priority 0, Snakemake's own order"}
+                      description: "start the cases of largest expected cost first (the packing and simulate jobs' priority, forcechains.bench.cost); false: every job priority 0, Snakemake's own order"}
       wide_tail: {type: boolean, default: false,
-                  description: "where a few long cases would be left alone at the end of a local sweep on 2 cores, run them last on both (2 MPI ranks; forcechains.cost.wide_tail) if the model says the sweep ends 5 % sooner; off by default, because 2 ranks change a run's round-off and so which cases are widened would change results with --cores and the case list; needs longest_first, tasks 1 and omp_threads 1 in every variant"}
+                  description: "where a few long cases would be left alone at the end of a local sweep on 2 cores, run them last on both (2 MPI ranks; forcechains.bench.cost.wide_tail) if the model says the sweep ends 5 % sooner; off by default, because 2 ranks change a run's round-off and so which cases are widened would change results with --cores and the case list; needs longest_first, tasks 1 and omp_threads 1 in every variant"}
   analysis:
     description: "how the force chains, g(r) and the checks of a state are computed; editing these re-runs only the analysis steps that read them"
     type: object
@@ -123,7 +123,7 @@ properties:
             an extra axis: a numeric setting of physics, system or protocol by its dotted key,
             with its values (each valid for that key), e.g. physics.pressure: [1.0, 4.0, 16.0];
             a case at the key's own value is the case without the axis, one elsewhere gets
-            the suffix _<setting><value> (forcechains.axes; system.start is refused)
+            the suffix _<setting><value> (forcechains.config.axes; system.start is refused)
           type: array
           minItems: 1
           uniqueItems: true
@@ -186,7 +186,7 @@ properties:
     description: >-
       Optional, with variants: compare every variant (a protocol) with the reference case by
       case, against the round-off floor of its twin, on the chosen and then the held-out seeds
-      (forcechains.speed, speed against error)
+      (forcechains.bench.speed, speed against error)
     type: object
     additionalProperties: false
     required: [reference, twin]

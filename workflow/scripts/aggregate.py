@@ -3,11 +3,11 @@ cases as ref_* variables where the sweep has one)."""
 
 import xarray as xr
 
-from forcechains.dataset import assemble, attach_reference, load_case
-from forcechains.engine import lammps_version
-from forcechains.logs import log_to
-from forcechains.provenance import project_version
-from forcechains.state import atomic_write_netcdf
+from forcechains.analyse.state import atomic_write_netcdf
+from forcechains.infra.logs import log_to
+from forcechains.infra.provenance import project_version
+from forcechains.simulate.engine import lammps_version
+from forcechains.study.dataset import assemble, attach_reference, load_case
 
 log = log_to(snakemake.log[0])
 i = snakemake.input

@@ -1,6 +1,6 @@
 """Snakemake adapter: force chains of one case."""
 
-from forcechains.logs import log_to
+from forcechains.infra.logs import log_to
 from forcechains.steps import chains
 
 log = log_to(snakemake.log[0])

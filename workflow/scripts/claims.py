@@ -1,6 +1,6 @@
 """Snakemake adapter: check the paper's claims against the dataset."""
 
-from forcechains.logs import log_to
+from forcechains.infra.logs import log_to
 from forcechains.steps import write_claims
 
 log = log_to(snakemake.log[0])

@@ -1,6 +1,6 @@
 """Snakemake adapter: dumps → state.nc."""
 
-from forcechains.logs import log_to
+from forcechains.infra.logs import log_to
 from forcechains.steps import extract
 
 log = log_to(snakemake.log[0])

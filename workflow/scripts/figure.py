@@ -1,6 +1,6 @@
 """Snakemake adapter: one figure of the paper (the ``figure`` wildcard) from its inputs."""
 
-from forcechains.logs import log_to
+from forcechains.infra.logs import log_to
 from forcechains.steps import make_figure
 
 log = log_to(snakemake.log[0])

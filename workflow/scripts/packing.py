@@ -1,8 +1,8 @@
 """Snakemake adapter: initial packing of one case."""
 
-from forcechains.lattice import make_packing
-from forcechains.logs import log_to
-from forcechains.params import Case, System
+from forcechains.infra.logs import log_to
+from forcechains.model.lattice import make_packing
+from forcechains.model.params import Case, System
 
 log = log_to(snakemake.log[0])
 p = snakemake.params.packing

@@ -1,6 +1,6 @@
 """Snakemake adapter: g(r) of one case."""
 
-from forcechains.logs import log_to
+from forcechains.infra.logs import log_to
 from forcechains.steps import radial_distribution
 
 log = log_to(snakemake.log[0])

@@ -1,10 +1,10 @@
 """Snakemake adapter: LAMMPS compression of one case."""
 
-from forcechains.build import from_simulate_params
-from forcechains.engine import SimulationError
-from forcechains.logs import log_to
-from forcechains.protocol import Execution
-from forcechains.runner import simulate
+from forcechains.config.build import from_simulate_params
+from forcechains.infra.logs import log_to
+from forcechains.model.protocol import Execution
+from forcechains.simulate.engine import SimulationError
+from forcechains.simulate.runner import simulate
 
 log = log_to(snakemake.log.log)
 system, physics, protocol, case = from_simulate_params(snakemake.params.sim)

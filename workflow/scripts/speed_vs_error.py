@@ -1,8 +1,9 @@
 """Snakemake adapter: compare every protocol of a benchmark config with its reference."""
 
-from forcechains import figures, speed
-from forcechains.atomic import write_text_atomic
-from forcechains.logs import log_to
+from forcechains.bench import speed
+from forcechains.infra.atomic import write_text_atomic
+from forcechains.infra.logs import log_to
+from forcechains.study import figures
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

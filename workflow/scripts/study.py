@@ -1,9 +1,9 @@
 """Snakemake adapter: combine a study's variants and draw the study figure."""
 
-from forcechains import figures
-from forcechains.dataset import combine_variants
-from forcechains.logs import log_to
-from forcechains.state import atomic_write_netcdf
+from forcechains.analyse.state import atomic_write_netcdf
+from forcechains.infra.logs import log_to
+from forcechains.study import figures
+from forcechains.study.dataset import combine_variants
 
 log = log_to(snakemake.log[0])
 p = snakemake.params

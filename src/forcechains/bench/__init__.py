@@ -1,0 +1,1 @@
+"""Speed against error of a protocol, and the cost model of a sweep."""

@@ -1,0 +1,175 @@
+"""The parameter objects of a case, each built from a validated config by one function.
+
+Defaults live in the schema only (``workflow/schemas/config.schema.yaml``): a config is
+validated (which fills them in) before anything here reads it. The Snakemake rules
+(``workflow/rules/common.smk``), the benchmarks and the tests all build their
+``System``/``Physics``/``Protocol``/``Execution`` and the rule params through these
+functions. Each rule param holds only what its step reads, so an edit re-runs exactly
+the steps it affects.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..bench import cost
+from ..model.params import Case, Physics, System
+from ..model.protocol import Execution, Protocol
+from . import validate as fcc
+from .axes import case_config
+
+#: The repository the package is installed from (editable install: ``pip install -e .``).
+ROOT = Path(__file__).resolve().parents[3]
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+DEFAULT_CONFIG = ROOT / "config" / "config.yaml"
+
+#: The analysis keys each per-case analysis step reads; its rule receives only these.
+ANALYSIS_KEYS: dict[str, tuple[str, ...]] = {
+    "extract": ("stress_tol",),
+    "chains": ("min_chain_size", "tie_tol", "edge_mean"),
+    "rdf": ("rdf_r_max", "rdf_dr"),
+    "claims": ("claim_alpha", "claim_margin"),
+}
+
+
+def validated(config: dict) -> dict:
+    """A validated copy of ``config`` with the schema's defaults filled in."""
+    return fcc.validate(fcc.deep_merge({}, config), SCHEMA)
+
+
+def load(path: str | Path) -> dict:
+    """The validated config of a YAML file, layered on the default config as the workflow
+    layers a ``--configfile`` (``config.layered``)."""
+    return validated(fcc.layered(fcc.read_yaml(DEFAULT_CONFIG), fcc.read_yaml(path)))
+
+
+def default_config(**sections: dict | str) -> dict:
+    """The default sweep's config (``config/config.yaml``) with overrides layered on it as a
+    study config is (``config.layered``), validated. For tests, benchmarks and scripts."""
+    return validated(fcc.layered(fcc.read_yaml(DEFAULT_CONFIG), sections))
+
+
+def system_of(sites_per_row: int, rows: int, **settings) -> System:
+    """``System`` of the given size, the rest from the default config and the schema."""
+    return system(default_config(system={"sites_per_row": sites_per_row, "rows": rows, **settings}))
+
+
+def physics_of(**settings) -> Physics:
+    """``Physics`` of the default config with ``settings`` on top (delta_cohesion kept)."""
+    return physics(default_config(physics=settings))
+
+
+def protocol_of(settings: dict | str) -> Protocol:
+    """``Protocol`` of ``settings`` (or a preset's name), the rest from the schema."""
+    return protocol(default_config(protocol=settings))
+
+
+def system(config: dict) -> System:
+    """The lattice and indenter of a validated config."""
+    return System(**config["system"])
+
+
+def case_physics(config: dict, D_cohesion: float) -> dict:
+    """The physics values a case depends on: ``delta_cohesion`` only where D_cohesion > 0
+    (``None`` otherwise), so editing it re-runs only cohesive cases."""
+    phys = dict(config["physics"])
+    if D_cohesion == 0.0:
+        phys["delta_cohesion"] = None
+    return phys
+
+
+def physics(config: dict, D_cohesion: float | None = None) -> Physics:
+    """The physics of one case of a validated config (see ``case_physics``); without a
+    D_cohesion, the config's physics whole (for any case)."""
+    if D_cohesion is None:
+        return Physics(**config["physics"])
+    return Physics(**case_physics(config, D_cohesion))
+
+
+def protocol(config: dict) -> Protocol:
+    """The equilibration protocol of a validated config."""
+    return Protocol(**config["protocol"])
+
+
+def execution(config: dict) -> Execution:
+    """MPI ranks and OpenMP threads of a validated config's LAMMPS runs (the start order,
+    ``execution.longest_first``, is the workflow's: ``common.smk``'s ``expected_cost``)."""
+    e = config["execution"]
+    return Execution(tasks=e["tasks"], omp_threads=e["omp_threads"])
+
+
+def wide_cases(variants: dict[str, dict], cores: int) -> frozenset[tuple[str, str]]:
+    """The cases that run last on all ``cores`` (MPI ranks) instead of one, as
+    ``(results sub-directory, case name)`` pairs (:func:`forcechains.bench.cost.wide_tail`).
+
+    Every case of every variant counts, since they share the cores; a variant's cases are
+    candidates only with ``execution.wide_tail`` true. The model assumes one serial rank per
+    case and the longest-first order, so if any variant sets its own ranks (``tasks`` or
+    ``omp_threads`` above 1) or ``longest_first: false``, nothing is widened. The decision
+    is static: it reads the config's whole case list, not what is still to run.
+    """
+    if any(
+        (e := c["execution"])["tasks"] != 1 or e["omp_threads"] != 1 or not e["longest_first"]
+        for c in variants.values()
+    ):
+        return frozenset()
+    keys, costs, speedups, candidates = [], [], [], []
+    for vdir, c in variants.items():
+        for case in fcc.cases(c):
+            sys_, proto = system(case_config(c, case)), protocol(case_config(c, case))
+            keys.append((vdir, case.name))
+            costs.append(cost.expected_cost(sys_, proto, case.D_size, case.D_cohesion))
+            speedups.append(cost.rank_speedup(sys_.n_grains, cores))
+            candidates.append(c["execution"]["wide_tail"])
+    return frozenset(keys[i] for i in cost.wide_tail(costs, cores, speedups, candidates))
+
+
+def packing_params(config: dict, case: Case) -> dict:
+    """Everything the initial packing depends on (system, D_size, seed)."""
+    return fcc.canonical({"system": config["system"], "D_size": case.D_size, "seed": case.seed})
+
+
+def simulate_params(config: dict, case: Case) -> dict:
+    """Everything a compression run depends on, and nothing else."""
+    return fcc.canonical(
+        {
+            "case": {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed},
+            "system": config["system"],
+            "physics": case_physics(config, case.D_cohesion),
+            "protocol": config["protocol"],
+        }
+    )
+
+
+def from_simulate_params(params: dict) -> tuple[System, Physics, Protocol, Case]:
+    """The objects ``simulate_params`` describes (what the simulate job runs)."""
+    return (
+        System(**params["system"]),
+        Physics(**params["physics"]),
+        Protocol(**params["protocol"]),
+        Case(**params["case"]),
+    )
+
+
+def case_attrs(config: dict, case: Case) -> dict:
+    """Attributes a case's ``state.nc`` records: the case, its physics, protocol and system
+    (the simulate params, flattened; ``delta_cohesion`` absent where it does not apply)."""
+    attrs: dict = {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed}
+    attrs.update({k: v for k, v in case_physics(config, case.D_cohesion).items() if v is not None})
+    # netCDF attributes have no boolean type: a switch is stored as 0 / 1
+    attrs.update(
+        {f"protocol_{k}": int(v) if isinstance(v, bool) else v for k, v in config["protocol"].items()}
+    )
+    attrs.update({f"system_{k}": v for k, v in config["system"].items()})
+    return fcc.canonical(attrs)
+
+
+def analysis_params(config: dict, step: str) -> dict:
+    """The analysis settings ``step`` (extract, chains, rdf, claims) reads, and no others."""
+    return fcc.canonical({k: config["analysis"][k] for k in ANALYSIS_KEYS[step]})
+
+
+def results_hash(config: dict) -> str:
+    """Hash of what a sweep's results depend on: the validated config without its
+    ``execution`` block (ranks and threads change round-off, not the model)."""
+    return fcc.config_hash({k: v for k, v in config.items() if k != "execution"})

@@ -1,0 +1,1 @@
+"""Infrastructure with no science: provenance, atomic writes, logging, statistics."""

@@ -1,0 +1,1 @@
+"""The physics and its parameters: case parameters, protocols and presets, the contact law, the lattice."""

@@ -1,0 +1,65 @@
+"""N_F against an extra axis of a sweep (``forcechains.config.axes``): figure ``fig_nf_vs_<name>``.
+
+One curve per (D_size, D_cohesion) of the dataset, the mean over converged seeds with a
+95 % t-interval (``stats.t_interval``), every other extra axis at its default; the x axis
+is labelled with the axis' config key and units (its coordinate's attributes) and drawn
+logarithmic where its positive values span more than a factor 10.
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import seaborn as sns  # noqa: E402
+import xarray as xr  # noqa: E402
+
+from ..config.axes import at_default, extra_dims  # noqa: E402
+from ..infra.stats import t_interval  # noqa: E402
+
+
+def load_at_default(path) -> xr.Dataset:
+    """A dataset file at each extra axis' default (``axes.at_default``), as the paper's
+    figures read it."""
+    with xr.open_dataset(path) as ds:
+        return at_default(ds.load())
+
+
+def nf_vs_axis(ds: xr.Dataset, axis: str) -> plt.Figure:
+    """N_F against the extra axis ``axis`` (a dimension of ``ds``)."""
+    if axis not in extra_dims(ds):
+        raise ValueError(f"figure N_F against {axis!r}: the dataset's extra axes are {extra_dims(ds)}")
+    coord = ds[axis]
+    # the other extra axes at their defaults (as the claims read them)
+    sub = at_default(ds[["N_F", "converged"]], keep=(axis,))
+    df = sub.to_dataframe().reset_index()
+    df = df[df["converged"] >= 0]
+    good = df[df["converged"] == 1].copy()
+    good["group"] = [
+        f"D_size {a:g}, D_coh {b:g}" for a, b in zip(good["D_size"], good["D_cohesion"], strict=True)
+    ]
+    fig, ax = plt.subplots(figsize=(5.6, 3.8))
+    sns.lineplot(data=good, x=axis, y="N_F", hue="group", marker="o", errorbar=t_interval, ax=ax)
+    bad = df[df["converged"] == 0]
+    if len(bad):
+        ax.scatter(
+            bad[axis], bad["N_F"], marker="x", color="red", s=40, zorder=5, label="not converged (excluded)"
+        )
+    positive = coord.values[coord.values > 0].astype(float)
+    if positive.size and positive.max() / positive.min() > 10:
+        ax.set_xscale("log")
+    ax.set_xticks(coord.values, [f"{v:g}" for v in coord.values])
+    ax.minorticks_off()
+    units = coord.attrs.get("units", "")
+    ax.set_xlabel(f"{coord.attrs.get('config_key', axis)} [{units}]" if units else axis)
+    ax.set_ylabel(r"$N_F$ (fraction of grains in force chains)")
+    n = ds.sizes["seed"]
+    note = f"{n} seed{'s' if n > 1 else ''}" + (": mean and 95 % t-interval" if n > 1 else "")
+    default = coord.attrs.get("default")
+    extra = f"; default {default:g}" if isinstance(default, (int, float, np.floating)) else ""
+    ax.set_title(f"N_F against {axis} ({note}{extra})", fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
