@@ -4,7 +4,8 @@ import pytest
 
 from forcechains.config import axes
 from forcechains.config.build import SCHEMA, default_config, packing_params, simulate_params
-from forcechains.config.validate import ConfigError, cases, read_yaml
+from forcechains.config.validate import ConfigError
+from forcechains.config.variants import cases, read_yaml
 from forcechains.study.figure_table import figure_table
 
 PRESSURE = {"pressure": {"D_size": [1.0], "D_cohesion": [0.0], "physics.pressure": [1.0, 4.0, 16.0]}}

@@ -6,7 +6,8 @@ import pathlib
 import pytest
 
 from forcechains.config.build import case_physics
-from forcechains.config.validate import ConfigError, cases, validate
+from forcechains.config.validate import ConfigError, validate
+from forcechains.config.variants import cases
 from tests.conftest import SCHEMA
 
 
@@ -220,7 +221,7 @@ def benchmark_config(default_config, **bench):
 def test_benchmark_reference_must_be_a_variant(default_config):
     """benchmark.reference, .twin and .viscous_reference name variants (the message lists
     them); the twin is not the reference itself; a variant may name a preset."""
-    from forcechains.config.validate import variant_configs
+    from forcechains.config.variants import variant_configs
 
     for key in ("reference", "twin", "viscous_reference"):
         cfg = benchmark_config(default_config, **{key: "paper"})
@@ -267,7 +268,7 @@ def test_benchmark_needs_a_twin(default_config):
 def test_benchmark_seed_sets_are_disjoint_subsets_of_the_seeds(default_config, bench, fragments):
     """choose_seeds and confirm_seeds must be subsets of seeds and disjoint (absent
     choose_seeds: all of seeds); the message names the key, the value and what is allowed."""
-    from forcechains.config.validate import variant_configs
+    from forcechains.config.variants import variant_configs
 
     cfg = validate(benchmark_config(default_config, **bench), SCHEMA)
     with pytest.raises(ConfigError) as err:
@@ -279,7 +280,7 @@ def test_benchmark_seed_sets_are_disjoint_subsets_of_the_seeds(default_config, b
 def test_benchmark_seed_sets_default_to_all_seeds_without_confirmation(default_config):
     """Without choose_seeds every seed is a choose seed; an empty or absent confirm_seeds
     means no confirmation set."""
-    from forcechains.config.validate import benchmark_seed_sets
+    from forcechains.config.variants import benchmark_seed_sets
 
     assert benchmark_seed_sets(benchmark_config(default_config)) == {"choose": [1, 2, 3, 4, 5, 6]}
     cfg = benchmark_config(default_config, choose_seeds=[1, 2], confirm_seeds=[])
@@ -294,7 +295,7 @@ def test_benchmark_config_pairs_its_twin_with_the_paper_reference():
     benchmark test checks it), its twin differs from the reference in the skin only; the
     choose and confirm seeds split the seeds."""
 
-    from forcechains.config.validate import benchmark_seed_sets, layered, read_yaml, variant_configs
+    from forcechains.config.variants import benchmark_seed_sets, layered, read_yaml, variant_configs
 
     config_dir = pathlib.Path(SCHEMA).parents[2] / "config"
     cfg = layered(read_yaml(config_dir / "config.yaml"), read_yaml(config_dir / "benchmark.yaml"))
@@ -311,7 +312,7 @@ def test_benchmark_config_pairs_its_twin_with_the_paper_reference():
 
 
 def test_variants_merge_validate_and_name_the_variant(default_config):
-    from forcechains.config.validate import variant_configs
+    from forcechains.config.variants import variant_configs
 
     cfg = copy.deepcopy(default_config)
     assert list(variant_configs(cfg, SCHEMA)) == [""]
@@ -338,7 +339,7 @@ def test_variants_merge_validate_and_name_the_variant(default_config):
 def test_shipped_configs_are_valid():
     import yaml
 
-    from forcechains.config.validate import layered, read_yaml, variant_configs
+    from forcechains.config.variants import layered, read_yaml, variant_configs
     from tests.conftest import ROOT
 
     for name in ("config.yaml", "paper.yaml", "size.yaml", "sensitivity.yaml"):
@@ -420,7 +421,7 @@ def test_a_study_config_is_layered_on_the_default_section_by_section():
     """config.layered: a study's nested sections override the default key by key, while its
     protocol, sweeps, seeds and variants replace the default's whole (merging sweeps would add
     the default's cases to the study)."""
-    from forcechains.config.validate import layered
+    from forcechains.config.variants import layered
 
     base = {
         "system": {"sites_per_row": 40, "rows": 40, "indenter": "plate"},
@@ -459,7 +460,7 @@ def test_shipped_study_configs_state_only_what_they_change():
     import yaml
 
     from forcechains.config.build import load
-    from forcechains.config.validate import REPLACED_WHOLE
+    from forcechains.config.variants import REPLACED_WHOLE
 
     config_dir = pathlib.Path(SCHEMA).parents[2] / "config"
     default = _leaves(
@@ -486,7 +487,7 @@ def test_the_order_reference_is_the_sweep_from_random_positions():
     physics, protocol and analysis are the sweep's; it has no reference of its own. An empty
     D_size list turns it off; each variant of a study gets its own under its directory."""
     from forcechains.config.build import SCHEMA, default_config
-    from forcechains.config.validate import cases, reference_config, reference_configs, variant_configs
+    from forcechains.config.variants import cases, reference_config, reference_configs, variant_configs
 
     c = default_config()
     assert c["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
@@ -516,7 +517,7 @@ def test_shipped_configs_choose_their_order_reference():
     case costs about 1 M steps at 10,000 discs); the studies of N_F alone and the benchmarks of
     protocols and wall time build none."""
     from forcechains.config.build import SCHEMA, load
-    from forcechains.config.validate import reference_config
+    from forcechains.config.variants import reference_config
 
     config_dir = pathlib.Path(SCHEMA).parents[2] / "config"
     assert load(config_dir / "config.yaml")["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}

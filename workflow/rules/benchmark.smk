@@ -34,6 +34,6 @@ rule speed_vs_error:
         reference=config.get("benchmark", {}).get("reference", ""),
         twin=config.get("benchmark", {}).get("twin", ""),
         viscous_reference=config.get("benchmark", {}).get("viscous_reference"),
-        seed_sets=fcc.benchmark_seed_sets(config) if "benchmark" in config else {},
+        seed_sets=fcv.benchmark_seed_sets(config) if "benchmark" in config else {},
     script:
         "../scripts/speed_vs_error.py"

@@ -4,6 +4,7 @@ import functools
 import forcechains.config.axes as fcaxes
 import forcechains.config.build as build
 import forcechains.config.validate as fcc
+import forcechains.config.variants as fcv
 import forcechains.bench.cost as fccost
 from forcechains.study.figure_table import figure_table
 from forcechains.infra.provenance import code_fingerprint
@@ -12,17 +13,17 @@ from forcechains.infra.provenance import code_fingerprint
 SCHEMA = workflow.source_path("../schemas/config.schema.yaml")
 try:
     # A study config (--configfile) states only what it changes: it is layered on the
-    # default config (forcechains.config.validate.layered), which the Snakefile then did not load.
+    # default config (forcechains.config.variants.layered), which the Snakefile then did not load.
     if workflow.overwrite_configfiles:
-        _study = fcc.layered(
-            fcc.read_yaml(workflow.source_path("../../config/config.yaml")), config
+        _study = fcv.layered(
+            fcv.read_yaml(workflow.source_path("../../config/config.yaml")), config
         )
         config.clear()
         config.update(_study)
     fcc.validate(config, SCHEMA)
-    VARIANTS = fcc.variant_configs(config, SCHEMA)
+    VARIANTS = fcv.variant_configs(config, SCHEMA)
     # each sweep's amorphous reference of the order claims (order_reference)
-    REFERENCES = fcc.reference_configs(VARIANTS, SCHEMA)
+    REFERENCES = fcv.reference_configs(VARIANTS, SCHEMA)
 except fcc.ConfigError as err:
     raise WorkflowError(f"invalid configuration: {err}")
 
@@ -31,7 +32,7 @@ except fcc.ConfigError as err:
 # reference adds "reference/" to its own (results/reference/cases/...,
 # results/variants/<name>/reference/cases/...): its cases run through the same rules.
 CONFIGS = {**VARIANTS, **REFERENCES}
-CASES = fcc.cases(config)
+CASES = fcv.cases(config)
 # {axes} is "" for a case at every extra axis' default, else its fragments (forcechains.config.axes)
 CASE_DIR = "results/{vdir}cases/Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}{axes}"
 CASE_LOG = "{vdir}Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}{axes}"
@@ -143,7 +144,7 @@ def tail_priority():
     """Below every other compression's priority and above the analysis jobs' 0: a case of
     the wide tail starts once the others have started and all cores are free."""
     return 0.5 * min(
-        case_cost(c, case) for c in CONFIGS.values() for case in fcc.cases(c)
+        case_cost(c, case) for c in CONFIGS.values() for case in fcv.cases(c)
     )
 
 
@@ -187,7 +188,7 @@ def claims_analysis(wildcards):
 def variant_case_files(wildcards):
     """Per-case outputs the aggregate of a variant (or reference) needs, and the dataset of
     its amorphous reference where it has one."""
-    names = [c.name for c in fcc.cases(cfg(wildcards))]
+    names = [c.name for c in fcv.cases(cfg(wildcards))]
     files = {
         kind: [f"results/{wildcards.vdir}cases/{n}/{file}" for n in names]
         for kind, file in (
@@ -196,7 +197,7 @@ def variant_case_files(wildcards):
             ("rdfs", "rdf.nc"),
         )
     }
-    ref = f"{wildcards.vdir}{fcc.REFERENCE_DIR}"
+    ref = f"{wildcards.vdir}{fcv.REFERENCE_DIR}"
     if ref in REFERENCES:
         files["reference"] = f"results/{ref}forcechains.nc"
     return files
@@ -207,10 +208,10 @@ def variant_axes(wildcards):
     attributes, and each grid point as (index of its case's files, its axis values); empty
     for a sweep without extra axes."""
     c = cfg(wildcards)
-    found = fcaxes.axes(c, fcc.read_yaml(SCHEMA))
+    found = fcaxes.axes(c, fcv.read_yaml(SCHEMA))
     if not found:
         return {}
-    index = {case: i for i, case in enumerate(fcc.cases(c))}
+    index = {case: i for i, case in enumerate(fcv.cases(c))}
     names = {a.key: a.name for a in found}
     return {
         "axes": [{"name": a.name, **fcaxes.coords_attrs(a)} for a in found],
@@ -257,7 +258,7 @@ def benchmark_case_files(kind):
         f"results/{v}cases/{c.name}/{kind}"
         for v in VARIANTS
         if v
-        for c in fcc.cases(VARIANTS[v])
+        for c in fcv.cases(VARIANTS[v])
     ]
 
 

@@ -16,6 +16,7 @@ from ..bench import cost
 from ..model.params import Case, Physics, System
 from ..model.protocol import Execution, Protocol
 from . import validate as fcc
+from . import variants as fcv
 from .axes import case_config
 
 #: The repository the package is installed from (editable install: ``pip install -e .``).
@@ -34,19 +35,19 @@ ANALYSIS_KEYS: dict[str, tuple[str, ...]] = {
 
 def validated(config: dict) -> dict:
     """A validated copy of ``config`` with the schema's defaults filled in."""
-    return fcc.validate(fcc.deep_merge({}, config), SCHEMA)
+    return fcc.validate(fcv.deep_merge({}, config), SCHEMA)
 
 
 def load(path: str | Path) -> dict:
     """The validated config of a YAML file, layered on the default config as the workflow
     layers a ``--configfile`` (``config.layered``)."""
-    return validated(fcc.layered(fcc.read_yaml(DEFAULT_CONFIG), fcc.read_yaml(path)))
+    return validated(fcv.layered(fcv.read_yaml(DEFAULT_CONFIG), fcv.read_yaml(path)))
 
 
 def default_config(**sections: dict | str) -> dict:
     """The default sweep's config (``config/config.yaml``) with overrides layered on it as a
     study config is (``config.layered``), validated. For tests, benchmarks and scripts."""
-    return validated(fcc.layered(fcc.read_yaml(DEFAULT_CONFIG), sections))
+    return validated(fcv.layered(fcv.read_yaml(DEFAULT_CONFIG), sections))
 
 
 def system_of(sites_per_row: int, rows: int, **settings) -> System:
@@ -115,7 +116,7 @@ def wide_cases(variants: dict[str, dict], cores: int) -> frozenset[tuple[str, st
         return frozenset()
     keys, costs, speedups, candidates = [], [], [], []
     for vdir, c in variants.items():
-        for case in fcc.cases(c):
+        for case in fcv.cases(c):
             sys_, proto = system(case_config(c, case)), protocol(case_config(c, case))
             keys.append((vdir, case.name))
             costs.append(cost.expected_cost(sys_, proto, case.D_size, case.D_cohesion))
@@ -126,12 +127,12 @@ def wide_cases(variants: dict[str, dict], cores: int) -> frozenset[tuple[str, st
 
 def packing_params(config: dict, case: Case) -> dict:
     """Everything the initial packing depends on (system, D_size, seed)."""
-    return fcc.canonical({"system": config["system"], "D_size": case.D_size, "seed": case.seed})
+    return fcv.canonical({"system": config["system"], "D_size": case.D_size, "seed": case.seed})
 
 
 def simulate_params(config: dict, case: Case) -> dict:
     """Everything a compression run depends on, and nothing else."""
-    return fcc.canonical(
+    return fcv.canonical(
         {
             "case": {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed},
             "system": config["system"],
@@ -161,15 +162,15 @@ def case_attrs(config: dict, case: Case) -> dict:
         {f"protocol_{k}": int(v) if isinstance(v, bool) else v for k, v in config["protocol"].items()}
     )
     attrs.update({f"system_{k}": v for k, v in config["system"].items()})
-    return fcc.canonical(attrs)
+    return fcv.canonical(attrs)
 
 
 def analysis_params(config: dict, step: str) -> dict:
     """The analysis settings ``step`` (extract, chains, rdf, claims) reads, and no others."""
-    return fcc.canonical({k: config["analysis"][k] for k in ANALYSIS_KEYS[step]})
+    return fcv.canonical({k: config["analysis"][k] for k in ANALYSIS_KEYS[step]})
 
 
 def results_hash(config: dict) -> str:
     """Hash of what a sweep's results depend on: the validated config without its
     ``execution`` block (ranks and threads change round-off, not the model)."""
-    return fcc.config_hash({k: v for k, v in config.items() if k != "execution"})
+    return fcv.config_hash({k: v for k, v in config.items() if k != "execution"})
