@@ -44,7 +44,7 @@ import numpy as np
 import xarray as xr
 from _bench import write_csv
 
-from forcechains.bench.speed import resumed_run
+from forcechains.bench.distance import resumed_run
 from forcechains.config.build import physics_of, protocol_of, system_of
 from forcechains.model.params import Case, case_name
 from forcechains.simulate.runner import simulate_in

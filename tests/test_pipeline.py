@@ -340,7 +340,7 @@ def test_speed_vs_error_benchmark_runs_from_its_config(tmp_path):
     the Pareto figure are written."""
     import pandas as pd
 
-    from forcechains.bench.speed import METRICS
+    from forcechains.bench.distance import METRICS
 
     wd = copy_workflow(tmp_path / "wf", ROOT / "tests" / "configs" / "tiny_benchmark.yaml")
     smk(wd, "--configfile", "tiny.yaml")

@@ -10,8 +10,9 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from forcechains.bench import speed
-from forcechains.bench.speed import CaseResult, compare, ks_distance, l2_distance
+from forcechains.bench import distance, speed, speed_report
+from forcechains.bench.distance import CaseResult, ks_distance, l2_distance
+from forcechains.bench.speed import compare
 from forcechains.infra.stats import t_interval, t_ppf
 from tests.conftest import ROOT
 
@@ -115,7 +116,7 @@ def test_a_candidate_identical_to_the_reference_has_zero_error_and_is_accepted()
     ref = reference_cases()
     table, summary = run({"same": dict(ref)})
     rows = table[table.protocol == "same"]
-    for m in speed.METRICS:
+    for m in distance.METRICS:
         assert (
             (rows[f"e_{m}"] == 0).all() and (rows[f"ratio_{m}"] == 0).all() and (rows[f"floor_{m}"] > 0).all()
         )
@@ -132,7 +133,7 @@ def test_a_candidate_equal_to_the_twin_is_accepted_with_its_errors_at_the_floor(
     ref = reference_cases()
     table, summary = run({"like_twin": twin_of(ref)})
     rows = table[table.protocol == "like_twin"]
-    for m in speed.METRICS:
+    for m in distance.METRICS:
         assert (rows[f"ratio_{m}"] == 1.0).all()
     assert not rows[["shifted_N_F", "shifted_y_indenter"]].any().any()
     for seed_set in SETS:
@@ -212,13 +213,15 @@ def test_the_chosen_protocol_is_the_cheapest_accepted_and_confirmed_on_the_other
     assert set(summary.loc[summary["chosen"], "protocol"]) == {"mid"}
     assert (summary.loc[summary["chosen"], "confirmed"] == "not confirmed").all()
     assert (summary.loc[~summary["chosen"], "confirmed"] == "").all()
-    assert "on the held-out seeds 4 5 6: not confirmed" in speed.choice_line(summary)
+    assert "on the held-out seeds 4 5 6: not confirmed" in speed_report.choice_line(summary)
     del variants["mid"]
     _, summary = compare(variants, "ref", "twin", SETS)
     assert set(summary.loc[summary["chosen"], "protocol"]) == {"dear"}
     assert (summary.loc[summary["chosen"], "confirmed"] == "confirmed").all()
     _, summary = compare(variants, "ref", "twin", {"choose": SETS["choose"]})
-    assert list(summary["seed_set"].unique()) == ["choose"] and "held-out" not in speed.choice_line(summary)
+    assert list(summary["seed_set"].unique()) == ["choose"] and "held-out" not in speed_report.choice_line(
+        summary
+    )
 
 
 def test_with_nothing_accepted_the_choice_says_whether_the_reference_passes_its_own_rule():
@@ -230,10 +233,10 @@ def test_with_nothing_accepted_the_choice_says_whether_the_reference_passes_its_
     assert not summary["chosen"].any()
     own = (summary["protocol"] == "ref") & (summary["seed_set"] == "choose")
     assert summary.loc[own, "accepted"].all()
-    line = speed.choice_line(summary, "ref")
+    line = speed_report.choice_line(summary, "ref")
     assert line.startswith("No candidate") and "own spread" not in line
     summary.loc[own, "accepted"] = False
-    assert "own spread" in speed.choice_line(summary, "ref")
+    assert "own spread" in speed_report.choice_line(summary, "ref")
 
 
 def test_speedups_over_the_reference_and_its_viscous_counterpart_per_seed_set():
@@ -290,16 +293,16 @@ def test_load_case_reads_a_case_and_leaves_a_resumed_runs_seconds_unknown(tmp_pa
     its last segment); the choice line then says the seconds are unknown."""
     _case_files(tmp_path / "whole", 0)
     _case_files(tmp_path / "resumed", 100_000)
-    whole, resumed = speed.load_case(tmp_path / "whole"), speed.load_case(tmp_path / "resumed")
+    whole, resumed = distance.load_case(tmp_path / "whole"), distance.load_case(tmp_path / "resumed")
     assert whole.N_F == 0.4 and whole.y_indenter == 5.0 and whole.particles == 4 and whole.converged
     assert whole.s == pytest.approx([0.5, 1.0, 1.5]) and whole.wall_seconds == 12.5
-    assert not speed.resumed_run(tmp_path / "whole" / "run.json")
-    assert speed.resumed_run(tmp_path / "resumed" / "run.json") and math.isnan(resumed.wall_seconds)
+    assert not distance.resumed_run(tmp_path / "whole" / "run.json")
+    assert distance.resumed_run(tmp_path / "resumed" / "run.json") and math.isnan(resumed.wall_seconds)
     ref = reference_cases()
     ref[(*GROUPS[0], 1)] = replace(ref[(*GROUPS[0], 1)], wall_seconds=resumed.wall_seconds)
     cand = {k: replace(c, steps=5_000) for k, c in ref.items()}
     _, summary = compare({"ref": ref, "twin": twin_of(ref), "cand": cand}, "ref", "twin", SETS)
-    assert "speed-up 20.0 in steps x particles, seconds unknown" in speed.choice_line(summary)
+    assert "speed-up 20.0 in steps x particles, seconds unknown" in speed_report.choice_line(summary)
 
 
 def test_upper_bound_and_ratio_limits():
@@ -335,7 +338,7 @@ def test_markdown_states_the_rule_and_has_one_row_per_protocol_and_seed_set():
     _, summary = compare(
         {"ref": ref, "twin": twin_of(ref), "biased": shifted(ref, 0.05)}, "ref", "twin", SETS
     )
-    lines = speed.markdown(summary).splitlines()
+    lines = speed_report.markdown(summary).splitlines()
     assert lines[0] == f"Acceptance rule: {speed.ACCEPTANCE_RULE}"
     rows = [line for line in lines if line.startswith("| ") and "---" not in line][1:]
     assert len(rows) == 3 * 2
@@ -354,7 +357,7 @@ def test_per_group_table_shows_where_a_rejected_protocol_errs():
     ref = reference_cases()
     one = {k: (replace(c, N_F=c.N_F + 0.05) if k[:2] == (0.1, 0.0) else c) for k, c in ref.items()}
     table, summary = compare({"ref": ref, "twin": twin_of(ref), "one": one}, "ref", "twin", SETS)
-    text = speed.markdown(summary, table, ("ref", "twin"))
+    text = speed_report.markdown(summary, table, ("ref", "twin"))
     lines = text.split("## Per group")[1].splitlines()
     rows = [r for r in lines if r.startswith("| one |")]
     groups = table[table.protocol == "one"][["D_size", "D_cohesion"]].drop_duplicates()
@@ -390,7 +393,7 @@ def test_pooled_ratio_is_mean_error_over_mean_floor_and_is_the_figures_height():
     biased = summary[summary.protocol == "biased"]
     assert biased["pooled_ratio_N_F"].to_numpy() == pytest.approx([5.0, 5.0])
     assert (biased["pooled_ratio"] >= biased["pooled_ratio_N_F"]).all()
-    fig = speed.pareto_figure(summary, "ref")
+    fig = speed_report.pareto_figure(summary, "ref")
     heights = np.concatenate([c.get_offsets()[:, 1] for c in fig.axes[0].collections if len(c.get_offsets())])
     expected = summary["pooled_ratio"].clip(lower=1e-2).to_numpy()
     assert sorted(np.round(heights, 9)) == sorted(np.round(expected, 9))
@@ -402,6 +405,6 @@ def test_the_figure_draws_every_protocol_and_seed_set():
     ref = reference_cases()
     variants = {"ref": ref, "twin": twin_of(ref), "fast": shifted(ref, 0.0, steps=5_000)}
     _, summary = compare(variants, "ref", "twin", SETS)
-    fig = speed.pareto_figure(summary, "ref")
+    fig = speed_report.pareto_figure(summary, "ref")
     points = sum(len(c.get_offsets()) for c in fig.axes[0].collections)
     assert points == len(summary) + int(summary["chosen"].sum()) == 6 + 2
