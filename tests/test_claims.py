@@ -8,7 +8,9 @@ import xarray as xr
 from scipy import stats
 
 from forcechains.infra.stats import paired
-from forcechains.study.claims import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, _Sweep, check, to_markdown
+from forcechains.study.claims import check
+from forcechains.study.claims_markdown import to_markdown
+from forcechains.study.verdicts import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, _Sweep
 
 #: The amorphous reference at D_size 1: (mean, sd over its seeds) of each order measure.
 REF = {"psi6": (0.64, 0.01), "psi6_global": (0.06, 0.01), "g_first_min": (0.36, 0.015)}
@@ -261,7 +263,7 @@ def test_the_plateau_row_reports_its_equivalence_bound():
     """The plateau's bound is the largest over its pairs of |mean| + t(0.95, n-1) se, rounded
     up to the next 0.001; the table shows "constant within ±bound: holds", and declaring
     the bound as the margin makes the claim hold."""
-    from forcechains.study.claims import shown
+    from forcechains.study.claims_markdown import shown
 
     shifted = dict(PAPER)
     shifted["nf_dis"] = {**PAPER["nf_dis"], 0.05: 0.43}
@@ -286,7 +288,8 @@ def test_the_default_margin_says_where_it_comes_from():
     import pandas as pd
     import yaml
 
-    from forcechains.study.claims import DEFAULT_MARGIN, MARGIN_SOURCE, header
+    from forcechains.study.claims_markdown import header
+    from forcechains.study.verdicts import DEFAULT_MARGIN, MARGIN_SOURCE
     from tests.conftest import ROOT, SCHEMA
 
     spec = yaml.safe_load(SCHEMA.read_text())["properties"]["analysis"]["properties"]["claim_margin"]

@@ -147,7 +147,8 @@ def make_figure(name: str, inputs: dict, output_png: str | Path, params: dict) -
 
 def write_claims(dataset_file: str | Path, out_file: str | Path, alpha: float, margin: float) -> list:
     """results/claims.md from the dataset (tests at level ``alpha``, equivalence ``margin``)."""
-    from .study.claims import check, to_markdown
+    from .study.claims import check
+    from .study.claims_markdown import to_markdown
 
     with xr.open_dataset(dataset_file) as ds:
         ds = ds.load()

@@ -14,8 +14,10 @@ import xarray as xr
 
 from ..analyse.state import open_state
 from ..infra.atomic import write_text_atomic
-from .claims import DEFAULT_MARGIN, check, to_markdown
+from .claims import check
+from .claims_markdown import to_markdown
 from .matrix import nf_under
+from .verdicts import DEFAULT_MARGIN
 
 #: Per-case columns of the case table (dataset variables).
 CASE_COLUMNS = (
