@@ -318,7 +318,7 @@ def test_figures_mark_unconverged_and_failed_cases():
     triangle at N_F = 0; neither enters the mean line."""
     import matplotlib
 
-    from forcechains.study.figures import nf_vs_disorder
+    from forcechains.study.dataset_figures import nf_vs_disorder
 
     matplotlib.use("Agg")
     ds = dataset(**PAPER)

@@ -67,7 +67,7 @@ def test_order_figures_show_the_amorphous_reference():
     stars); the g(r) panel at the reference's D_size draws its mean g(r) dashed."""
     import xarray as xr
 
-    from forcechains.study.figures import nf_vs_order, rdf_panels
+    from forcechains.study.dataset_figures import nf_vs_order, rdf_panels
 
     r = np.arange(0.01, 3.0, 0.02)
     dims = ("D_size", "D_cohesion", "seed")
