@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 import xarray as xr
 
-from forcechains.study.summary import markdown, paired_comparison, size_comparison
+from forcechains.study.summary_tables import markdown, paired_comparison, size_comparison
 
 
 def study(a, b):
@@ -48,7 +48,7 @@ def test_robustness_summary_pairs_every_variant_with_the_model(tmp_path):
     """docs/results/robustness from a study: each variant's N_F minus the model's (its first
     variant) case by case, every case listed with its convergence, an unconverged case
     counted and left out of the pairs, and the study's claims and figure copied."""
-    from forcechains.study.summary import robustness_study
+    from forcechains.study.summary_claims import robustness_study
 
     two = study([0.40, 0.50, 0.30], [0.41, 0.52, 0.33]).assign_coords(variant=["model", "damping_3"])
     third = study([0.40, 0.50, 0.30], [0.40, 0.49, 0.30]).assign_coords(variant=["model", "delta_0.02"])
@@ -82,7 +82,7 @@ def test_recheck_decides_the_claims_from_a_cases_table_and_names_what_it_lacks(t
     N_F claims follow the rules (a rise of 0.4 in every seed holds)."""
     import pandas as pd
 
-    from forcechains.study.summary import recheck
+    from forcechains.study.summary_claims import recheck
 
     rows = [
         {"D_size": s, "D_cohesion": 0.0, "seed": k, "N_F": 0.0 if s == 0 else 0.4 + 0.001 * k, "converged": 1}
