@@ -4,7 +4,7 @@ import pytest
 
 from forcechains.config import axes
 from forcechains.config.build import SCHEMA, default_config, packing_params, simulate_params
-from forcechains.config.validate import ConfigError
+from forcechains.config.errors import ConfigError
 from forcechains.config.variants import cases, read_yaml
 from forcechains.study.figure_table import figure_table
 

@@ -6,7 +6,8 @@ import pathlib
 import pytest
 
 from forcechains.config.build import case_physics
-from forcechains.config.validate import ConfigError, validate
+from forcechains.config.errors import ConfigError
+from forcechains.config.validate import validate
 from forcechains.config.variants import cases
 from tests.conftest import SCHEMA
 

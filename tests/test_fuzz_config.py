@@ -8,7 +8,8 @@ import re
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from forcechains.config.validate import ConfigError, validate
+from forcechains.config.errors import ConfigError
+from forcechains.config.validate import validate
 from tests.conftest import SCHEMA
 
 BASE = {

@@ -3,6 +3,7 @@ import functools
 
 import forcechains.config.axes as fcaxes
 import forcechains.config.build as build
+import forcechains.config.errors as fce
 import forcechains.config.validate as fcc
 import forcechains.config.variants as fcv
 import forcechains.bench.cost as fccost
@@ -24,7 +25,7 @@ try:
     VARIANTS = fcv.variant_configs(config, SCHEMA)
     # each sweep's amorphous reference of the order claims (order_reference)
     REFERENCES = fcv.reference_configs(VARIANTS, SCHEMA)
-except fcc.ConfigError as err:
+except fce.ConfigError as err:
     raise WorkflowError(f"invalid configuration: {err}")
 
 # {vdir} is "" for the sweep itself (results/cases/...) and "variants/<name>/" for a

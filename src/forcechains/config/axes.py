@@ -34,6 +34,7 @@ import jsonschema
 import numpy as np
 
 from ..model.params import Case, fmt
+from .errors import ConfigError, _allowed
 
 #: The sections whose settings may be axes.
 SECTIONS = ("physics", "system", "protocol")
@@ -147,8 +148,6 @@ def check(config: dict, schema: dict) -> None:
     """Refuse an axis the schema does not allow, in the style of config.validate: its key
     must be an allowed key (:func:`allowed_keys`), its name unique, and each value valid for
     that key (the schema's own definition); values are made int or float as the key's type."""
-    from .validate import ConfigError, _allowed
-
     allowed = allowed_keys(schema)
     names: dict[str, str] = {}
     for sweep, grid in config["sweeps"].items():

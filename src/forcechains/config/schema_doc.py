@@ -13,7 +13,7 @@ import yaml
 from ..model.presets import PRESETS
 from .axes import allowed_keys
 from .build import SCHEMA
-from .validate import bounds
+from .errors import bounds
 
 HEADER = """# Configuration reference
 

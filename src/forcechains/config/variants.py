@@ -18,7 +18,8 @@ import yaml
 
 from ..model.params import Case
 from . import axes as fcaxes
-from .validate import ConfigError, validate
+from .errors import ConfigError
+from .validate import validate
 
 
 def cases(config: dict) -> list[Case]:
