@@ -62,7 +62,14 @@ def run_one(work: Path, size: int, settings: dict | str, case: Case) -> dict:
         work / "state.nc",
         attrs,
     )
-    result = chains(work / "state.nc", work / "chains.json", work / "graph.graphml", min_size=4, tie_tol=1e-3)
+    result = chains(
+        work / "state.nc",
+        work / "chains.json",
+        work / "graph.graphml",
+        min_size=4,
+        tie_tol=1e-3,
+        edge_mean="magnitude",
+    )
     return {
         "steps_or_iterations": run.steps,
         "wall_seconds": round(run.wall_seconds, 2),

@@ -44,7 +44,7 @@ def main() -> None:
         extract(d / "atoms.dump", d / "pairs.dump", d / "run.json", d / "packing.json", d / "state.nc", attrs)
         t["extract"] = time.perf_counter() - t0
         t0 = time.perf_counter()
-        chains(d / "state.nc", d / "c.json", d / "g.graphml", min_size=4, tie_tol=1e-3)
+        chains(d / "state.nc", d / "c.json", d / "g.graphml", min_size=4, tie_tol=1e-3, edge_mean="magnitude")
         t["chains"] = time.perf_counter() - t0
         t0 = time.perf_counter()
         radial_distribution(d / "state.nc", d / "rdf.nc", r_max=5.0, dr=0.02)

@@ -111,7 +111,9 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
     shutil.copytree(pv.PACKAGE, fake, ignore=shutil.ignore_patterns("__pycache__"))
     monkeypatch.setattr(pv, "PACKAGE", fake)
     before = {s: pv.code_fingerprint(s) for s in pv.STEP_ENTRIES}
-    assert len(set(before.values())) == len(before)
+    # chains and rdf evaluate the one registry of observables, which imports both kernels
+    assert before["chains"] == before["rdf"]
+    assert len(set(before.values())) == len(before) - 1
 
     def changed_by(name: str) -> set[str]:
         path = fake / name
@@ -122,9 +124,11 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
         return out
 
     assert changed_by("simulate/templates/compress.lmp.j2") == {"simulate"}
-    assert changed_by("analyse/chains.py") == {"chains"}
-    assert changed_by("analyse/order.py") == {"rdf"}
-    assert changed_by("analyse/stress.py") == {"extract"}
+    assert changed_by("analyse/chains.py") == {"chains", "rdf"}
+    assert changed_by("analyse/order.py") == {"chains", "rdf"}
+    assert changed_by("analyse/contacts.py") == {"chains", "rdf"}
+    assert changed_by("analyse/observables.py") == {"chains", "rdf"}
+    assert changed_by("analyse/stress.py") == {"extract", "chains", "rdf"}
     assert changed_by("steps.py") == {"extract", "chains", "rdf"}
     assert changed_by("model/lattice.py") == {"packing", "simulate", "extract"}
     assert changed_by("study/figures.py") == set()

@@ -66,11 +66,25 @@ def test_state_missing_a_variable_is_named(fixture_state_file, tmp_path):
     with xr.open_dataset(fixture_state_file) as ds:
         ds.load().drop_vars("sigma_yy").to_netcdf(tmp_path / "broken.nc")
     with pytest.raises(ReadError, match=r"broken.nc: state lacks variables \['sigma_yy'\]"):
-        chains(tmp_path / "broken.nc", tmp_path / "c.json", tmp_path / "g.graphml", min_size=4, tie_tol=1e-3)
+        chains(
+            tmp_path / "broken.nc",
+            tmp_path / "c.json",
+            tmp_path / "g.graphml",
+            min_size=4,
+            tie_tol=1e-3,
+            edge_mean="magnitude",
+        )
     assert not (tmp_path / "c.json").exists()
     (tmp_path / "garbage.nc").write_text("not netcdf")
     with pytest.raises(ReadError, match="garbage.nc: not a readable netCDF"):
-        chains(tmp_path / "garbage.nc", tmp_path / "c.json", tmp_path / "g.graphml", min_size=4, tie_tol=1e-3)
+        chains(
+            tmp_path / "garbage.nc",
+            tmp_path / "c.json",
+            tmp_path / "g.graphml",
+            min_size=4,
+            tie_tol=1e-3,
+            edge_mean="magnitude",
+        )
 
 
 def test_the_reading_that_produced_N_F_is_recorded_and_never_mixed():

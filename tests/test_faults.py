@@ -43,7 +43,14 @@ def downstream(tmp, case):
         tmp / "state.nc",
         attrs,
     )
-    chains(tmp / "state.nc", tmp / "chains.json", tmp / "chains.graphml", min_size=4, tie_tol=1e-3)
+    chains(
+        tmp / "state.nc",
+        tmp / "chains.json",
+        tmp / "chains.graphml",
+        min_size=4,
+        tie_tol=1e-3,
+        edge_mean="magnitude",
+    )
     radial_distribution(tmp / "state.nc", tmp / "rdf.nc", r_max=3.0, dr=0.05)
     return load_case(tmp / "state.nc", tmp / "chains.json", tmp / "rdf.nc")
 

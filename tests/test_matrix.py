@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from forcechains.study.matrix import boundary_rows, label, nf_under, readings, to_markdown
+from forcechains.analyse.readings import boundary_rows, label, nf_under, readings
+from forcechains.study.matrix import to_markdown
 
 
 def test_readings_are_every_combination_the_model_first():

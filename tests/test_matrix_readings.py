@@ -7,8 +7,7 @@ import pytest
 import xarray as xr
 
 from forcechains.analyse.chains import force_chains
-from forcechains.analyse.stress import resplit_sigma_yy
-from forcechains.study.matrix import (
+from forcechains.analyse.readings import (
     MORE_READINGS,
     PROTOTYPE_MIN_SIZE,
     all_readings,
@@ -17,6 +16,7 @@ from forcechains.study.matrix import (
     prototype_rows,
     readings,
 )
+from forcechains.analyse.stress import resplit_sigma_yy
 
 KW = dict(min_size=4, tie_tol=1e-3)
 

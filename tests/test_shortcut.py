@@ -90,7 +90,14 @@ def run(tmp_path, D_coh, shortcut):
     ds = extract(
         d / "atoms.dump", d / "pairs.dump", d / "run.json", d / "packing.json", d / "state.nc", attrs
     )
-    summary = chains(d / "state.nc", d / "chains.json", d / "graph.graphml", min_size=4, tie_tol=1e-3)
+    summary = chains(
+        d / "state.nc",
+        d / "chains.json",
+        d / "graph.graphml",
+        min_size=4,
+        tie_tol=1e-3,
+        edge_mean="magnitude",
+    )
     return record, ds, summary
 
 

@@ -6,12 +6,10 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import numpy as np
 import xarray as xr
 
-from .analyse.chains import force_chains
-from .analyse.order import order_parameters
-from .analyse.rdf import bin_centres, first_minimum, rdf
+from .analyse.observables import Case, Settings, evaluate
+from .analyse.rdf import bin_centres
 from .analyse.state import atomic_write_netcdf, build_state, failed_state, open_state
 from .infra.atomic import replacing, write_text_atomic
 from .infra.provenance import params_hash, project_version, provenance
@@ -55,51 +53,27 @@ def chains(
     *,
     min_size: int,
     tie_tol: float,
-    edge_mean: str = "magnitude",
+    edge_mean: str,
 ) -> dict:
-    """Force chains of one case → JSON summary and the graph (GraphML, before/after)."""
+    """Force chains of one case → ``chains.json`` (the chains step's observables,
+    ``observables.of_step("chains")``, with the chain sizes and the reading) and the graph
+    (GraphML, before/after pruning)."""
     import networkx as nx
 
     ds = open_state(state_file)
-    if ds.attrs.get("failed", 0):
-        summary = {
-            k: float("nan")
-            for k in ("N_F", "n_chains", "largest_chain", "n_nodes_before_pruning", "fraction_tension")
-        }
-        summary.update(
-            chain_sizes=[], min_chain_size=min_size, tie_tol=tie_tol, edge_mean=edge_mean, failed=1
-        )
-        with replacing(graph_file) as tmp:
-            nx.write_graphml(nx.Graph(), tmp)
-        write_text_atomic(json.dumps(summary, indent=1), out_file)
-        return summary
-    res = force_chains(
-        ds["id"].values,
-        ds["sigma_yy"].values,
-        ds["pair_i"].values,
-        ds["pair_j"].values,
-        ds["force"].values,
-        min_size=min_size,
-        tie_tol=tie_tol,
-        edge_mean=edge_mean,
-    )
-    n_tension = int(np.count_nonzero(res.normalized_stress < 0))
-    n = int(ds.sizes["particle"])
-    summary = {
-        "N_F": res.N_F,
-        "n_chains": res.n_chains,
-        "chain_sizes": res.chain_sizes,
-        "largest_chain": max(res.chain_sizes, default=0),
-        "n_nodes_before_pruning": res.n_nodes_before,
-        "fraction_tension": n_tension / n,
-        "min_chain_size": min_size,
-        "tie_tol": tie_tol,
-        "edge_mean": edge_mean,
-        **provenance(ds.attrs),
-    }
+    case = Case(ds, Settings(min_size=min_size, tie_tol=tie_tol, edge_mean=edge_mean))
+    summary = evaluate("chains", case)
+    reading = {"min_chain_size": min_size, "tie_tol": tie_tol, "edge_mean": edge_mean}
     g = nx.Graph()
-    g.add_nodes_from((n, {**d, "kept": int(n in res.graph)}) for n, d in res.graph_before.nodes(data=True))
-    g.add_edges_from(res.graph_before.edges(data=True))
+    if case.failed:
+        summary.update(chain_sizes=[], n_nodes_before_pruning=float("nan"), **reading)
+    else:
+        res = case.chains
+        summary.update(chain_sizes=res.chain_sizes, n_nodes_before_pruning=res.n_nodes_before, **reading)
+        summary.update(provenance(ds.attrs))
+        nodes = res.graph_before.nodes(data=True)
+        g.add_nodes_from((n, {**d, "kept": int(n in res.graph)}) for n, d in nodes)
+        g.add_edges_from(res.graph_before.edges(data=True))
     with replacing(graph_file) as tmp:
         nx.write_graphml(g, tmp)
     write_text_atomic(json.dumps(summary, indent=1), out_file)
@@ -107,28 +81,16 @@ def chains(
 
 
 def radial_distribution(state_file: str | Path, out_file: str | Path, *, r_max: float, dr: float) -> None:
-    """g(r) of one case → netCDF with coordinate r, and the packing order in its attributes:
-    ``psi6`` (local: mean |psi_6,i|), ``psi6_global`` (|mean psi_6,i|) and ``g_first_min``
-    (g(r) at its first minimum, ``rdf.first_minimum``)."""
+    """g(r) of one case → netCDF with coordinate r, and the rdf step's scalar observables
+    (``observables.of_step("rdf")``: the packing order ``psi6``, ``psi6_global``,
+    ``g_first_min``) in its attributes."""
     ds = open_state(state_file)
-    a = ds.attrs["lattice_spacing"]
-    if ds.attrs.get("failed", 0):
-        r = bin_centres(r_max, dr)
-        g, psi6, psi6_global = np.full(r.size, np.nan), float("nan"), float("nan")
-    else:
-        x, y, Lx, H = ds["x"].values, ds["y"].values, ds.attrs["Lx"], ds.attrs["y_indenter"]
-        r, g = rdf(x, y, Lx, H, r_max=r_max, dr=dr)
-        psi6, psi6_global = order_parameters(x, y, Lx, H)
-    out = xr.Dataset({"g_r": ("r", g)}, coords={"r": r})
+    values = evaluate("rdf", Case(ds, Settings(r_max=r_max, dr=dr)))
+    r = bin_centres(r_max, dr)
+    out = xr.Dataset({"g_r": ("r", values.pop("g_r"))}, coords={"r": r})
     out["r"].attrs.update(units="d", description="centre distance")
     out["g_r"].attrs.update(units="1", description="radial distribution of grain centres (2D)")
-    out.attrs.update(
-        lattice_spacing=a,
-        psi6=psi6,
-        psi6_global=psi6_global,
-        g_first_min=first_minimum(r, g),
-        **provenance(ds.attrs),
-    )
+    out.attrs.update(lattice_spacing=ds.attrs["lattice_spacing"], **values, **provenance(ds.attrs))
     atomic_write_netcdf(out, out_file)
 
 

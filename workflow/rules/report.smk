@@ -19,11 +19,9 @@ rule claims:
 rule claims_matrix:
     """Each claim under every analysis-only reading (edge criterion, boundary rows, node
     stress; stress split, node threshold, component cut, pair rows, the authors' prototype's
-    readings), recomputed from the equilibrium states."""
+    readings), read from the dataset (N_F_reading: the chains step evaluated every reading)."""
     input:
         dataset="results/forcechains.nc",
-        # the cases at every extra axis' default: those the claims read (axes.at_default)
-        states=[f"results/cases/{c.name}/state.nc" for c in CASES if not c.axes],
     output:
         md=report(
             "results/claims_matrix.md",

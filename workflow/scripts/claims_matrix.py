@@ -2,14 +2,13 @@
 
 from pathlib import Path
 
-from forcechains.infra.logs import log_to
-from forcechains.study.matrix import write
+from forcechains.logs import log_to
+from forcechains.matrix import write
 
 log = log_to(snakemake.log[0])
 a = snakemake.params.analysis
 table = write(
     Path(snakemake.input.dataset),
-    [Path(p) for p in snakemake.input.states],
     Path(snakemake.output.md).with_suffix(""),
     alpha=a["claim_alpha"],
     margin=a["claim_margin"],

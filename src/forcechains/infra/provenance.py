@@ -50,8 +50,9 @@ STEP_ENTRIES = {
     "packing": ("model.lattice",),
     "simulate": ("simulate.runner",),
     "extract": ("analyse.state",),
-    "chains": ("analyse.chains",),
-    "rdf": ("analyse.rdf", "analyse.order"),
+    # both analysis steps evaluate the observables' one registry (analyse/observables.py)
+    "chains": ("analyse.observables",),
+    "rdf": ("analyse.observables",),
 }
 WRAPPED = ("extract", "chains", "rdf")
 #: Modules whose content cannot change a result (versions, hashes, logging): not followed.

@@ -63,3 +63,27 @@ def nf_vs_axis(ds: xr.Dataset, axis: str) -> plt.Figure:
     ax.legend(fontsize=7)
     fig.tight_layout()
     return fig
+
+
+def observable_vs_disorder(ds: xr.Dataset, name: str) -> plt.Figure:
+    """A per-case observable (``observables``, one with ``figure`` set) against D_size, one
+    curve per D_cohesion: the mean over converged seeds with a 95 % t-interval."""
+    if name not in ds:
+        raise ValueError(f"figure {name} against D_size: the dataset has no variable {name!r}")
+    df = at_default(ds[[name, "converged"]]).to_dataframe().reset_index()
+    good = df[df["converged"] == 1].copy()
+    good["D_cohesion"] = [f"D_coh {v:g}" for v in good["D_cohesion"]]
+    fig, ax = plt.subplots(figsize=(5.6, 3.8))
+    sns.lineplot(data=good, x="D_size", y=name, hue="D_cohesion", marker="o", errorbar=t_interval, ax=ax)
+    positive = ds["D_size"].values[ds["D_size"].values > 0]
+    if positive.size > 1 and positive.max() / positive.min() > 10:
+        ax.set_xscale("symlog", linthresh=float(positive.min()))
+    units = ds[name].attrs.get("units", "")
+    ax.set_ylabel(f"{name} [{units}]" if units else name)
+    ax.set_xlabel("D_size (size disorder)")
+    n = ds.sizes["seed"]
+    title = str(ds[name].attrs.get("description", name)).split(" (")[0]
+    ax.set_title(f"{title} ({n} seed{'s' if n > 1 else ''})", fontsize=8)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig

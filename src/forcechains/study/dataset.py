@@ -1,5 +1,5 @@
 """All cases of a sweep in one xarray dataset, coords (D_size, D_cohesion, seed, r), and a
-dimension per extra axis of the sweep (``forcechains.config.axes``) between D_cohesion and seed.
+dimension per extra axis of the sweep (``forcechains.axes``) between D_cohesion and seed.
 
 Grid points that were not run are NaN (and ``converged`` is -1 there: "not run"). A sweep
 with an amorphous reference (``order_reference``) also holds the reference's cases as
@@ -15,52 +15,16 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from ..analyse.observables import BY_NAME, OBSERVABLES, reading_labels
+from ..analyse.observables import SCALARS as OBS_SCALARS
 from ..analyse.state import open_state
 
-#: variable -> (description, units), scalar per case
-SCALARS = {
-    "N_F": ("fraction of grains in force chains", "1"),
-    "n_chains": ("number of force chains (components with >= min_chain_size nodes)", "1"),
-    "largest_chain": ("nodes in the largest force chain", "1"),
-    "fraction_tension": ("fraction of grains with normalized sigma_yy < 0 (tension)", "1"),
-    "steps": ("LAMMPS steps run", "1"),
-    "settle_steps": ("steps of the unloaded stage before the load (included in steps)", "1"),
-    "wall_seconds": ("wall time of the LAMMPS run", "s"),
-    "ke_per_particle": ("final kinetic energy per particle", "K_rep d^2"),
-    "wall_residual": ("|wall reaction - P Lx| / (P Lx) at the end", "1"),
-    "indenter_residual": ("|grain reaction on indenter - P Lx| / (P Lx) at the end", "1"),
-    "contact_force_residual": ("largest contact-force residual on a grain (before the drag) / (P a)", "1"),
-    "max_grain_speed": ("largest grain speed at the end", "d per time unit"),
-    "y_indenter": ("final indenter height above the wall", "d"),
-    "mean_sigma_yy": ("mean per-particle sigma_yy (tension positive)", "K_rep"),
-    "stress_balance_residual": ("|sum S_yy / (Lx h) + P| / P over grains and indenter (virial theorem)", "1"),
-    "stress_recompute_residual": ("max relative difference of sigma from the pair list vs LAMMPS", "1"),
-    "indenter_x_drift": ("largest x displacement of an indenter particle", "d"),
-    "indenter_tilt": ("spread of indenter particle heights", "d"),
-    "grains_outside": ("grains above the indenter or below the wall at the end", "1"),
-    "max_overlap": ("largest pair overlap / smaller radius", "1"),
-    "failed": ("1 = the simulation failed (no state), 0 = it ran", "1"),
-    "psi6": ("mean hexatic order |psi_6| of interior grains (1 = triangular lattice)", "1"),
-    "psi6_global": (
-        "global hexatic order |<psi_6>|: modulus of the mean psi_6,i of interior grains "
-        "(1 = triangular lattice, ~0 without a common orientation)",
-        "1",
-    ),
-    "g_first_min": (
-        "g(r) at its first minimum: mean g over 1.2 <= r <= 1.45 d (0 in any triangular lattice)",
-        "1",
-    ),
-}
-
-
-#: SCALARS read from chains.json, and those load_case derives; the rest are state attributes.
-CHAIN_SCALARS = ("N_F", "n_chains", "largest_chain", "fraction_tension")
-DERIVED_SCALARS = ("mean_sigma_yy", "psi6", "psi6_global", "g_first_min", "grains_outside", "failed")
+#: variable -> (description, units), scalar per case (``observables``, their one home)
+SCALARS = {n: (BY_NAME[n].description, BY_NAME[n].units) for n in OBS_SCALARS}
 #: The analysis reading that produced N_F (chains.json), recorded in forcechains.nc.
 CHAIN_READING = ("edge_mean", "tie_tol", "min_chain_size")
-STATE_SCALARS = tuple(k for k in SCALARS if k not in CHAIN_SCALARS + DERIVED_SCALARS)
-#: State attributes that states written before they existed lack (NaN in the dataset).
-OPTIONAL_STATE_SCALARS = ("settle_steps",)
+#: Observables that files written before they existed lack (NaN in the dataset).
+OPTIONAL = ("settle_steps", "N_F_reading", "contact_number", "rattler_fraction")
 NAN = float("nan")
 
 
@@ -80,7 +44,7 @@ def assemble(
     Each record is a dict with keys ``D_size, D_cohesion, seed, converged``, the
     SCALARS, ``r`` and ``g_r`` (arrays), and ``attrs`` (the case's state attributes).
     Cases must agree on every ``physics_keys`` attribute, except the settings of the
-    sweep's extra ``axes`` (``forcechains.config.axes``: each a dict of the coordinate's ``name``,
+    sweep's extra ``axes`` (``forcechains.axes``: each a dict of the coordinate's ``name``,
     ``config_key``, ``units``, ``description``, ``default``): each is a dimension between
     D_cohesion and seed, and each record gives its values as ``record["axes"][name]``.
     """
@@ -101,6 +65,7 @@ def assemble(
     for c in cases:
         if not np.array_equal(np.asarray(c["r"]), r):
             raise AggregationError(f"case {c['name']}: g(r) bins differ from the first case's")
+    labels = reading_labels()
     ds_vals = sorted({c["D_size"] for c in cases})
     dc_vals = sorted({c["D_cohesion"] for c in cases})
     seeds = sorted({c["seed"] for c in cases})
@@ -110,6 +75,7 @@ def assemble(
     data = {k: np.full(shape, np.nan) for k in SCALARS}
     converged = np.full(shape, -1, dtype=np.int8)
     g_r = np.full((*shape, r.size), np.nan)
+    nf_reading = np.full((*shape, len(labels)), np.nan)
     reasons = np.full(shape, "", dtype=object)
     for c in cases:
         at = tuple(v.index(c["axes"][n]) for n, v in zip(names, axis_vals, strict=True))
@@ -118,6 +84,8 @@ def assemble(
             data[k][idx] = c[k]
         converged[idx] = int(c["converged"])
         g_r[idx] = c["g_r"]
+        by_reading = c.get("N_F_reading")
+        nf_reading[idx] = [by_reading[k] for k in labels] if by_reading else np.nan
         reasons[idx] = c.get("reason", "")
     dims = ("D_size", "D_cohesion", *names, "seed")
     extra = dict(zip(names, axis_vals, strict=True))
@@ -125,6 +93,12 @@ def assemble(
         {k: (dims, v) for k, v in data.items()},
         coords={"D_size": ds_vals, "D_cohesion": dc_vals, **extra, "seed": seeds, "r": r},
     )
+    if any(c.get("N_F_reading") for c in cases):
+        out = out.assign_coords(reading=labels)
+        out["N_F_reading"] = ((*dims, "reading"), nf_reading)
+        o = BY_NAME["N_F_reading"]
+        out["N_F_reading"].attrs.update(description=o.description, units=o.units)
+        out["reading"].attrs.update(description="an analysis-only reading of N_F (readings.label)")
     for a in axes:
         out[a["name"]].attrs.update({k: v for k, v in a.items() if k != "name"})
     for k, (desc, units) in SCALARS.items():
@@ -135,7 +109,7 @@ def assemble(
     )
     out["not_converged_reason"] = (dims, reasons.astype(str))
     out["g_r"] = ((*dims, "r"), g_r)
-    out["g_r"].attrs.update(description="radial distribution function of grain centres", units="1")
+    out["g_r"].attrs.update(description=BY_NAME["g_r"].description, units=BY_NAME["g_r"].units)
     out["r"].attrs.update(description="centre distance", units="d")
     out["D_size"].attrs.update(description="size disorder: R_A,B = 0.5 (1 +- 0.1 D_size)", units="1")
     out["D_cohesion"].attrs.update(description="cohesion factor K_att / K_rep", units="1")
@@ -153,6 +127,8 @@ def assemble(
     if "edge_mean" in out.attrs:
         out["N_F"].attrs["edge_mean"] = out.attrs["edge_mean"]
     out.attrs["indenter"] = str(first.get("indenter", "points"))
+    # the protocol every case shares (assemble refused cases that differ), axes aside
+    out.attrs.update({k: first[k] for k in sorted(keys - varied) if k.startswith("protocol_") and k in first})
     out.attrs.update(attrs or {})
     return out
 
@@ -164,11 +140,14 @@ def _attr_name(key: str) -> str:
 
 
 def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | Path) -> dict:
-    """Read one case's outputs into the record ``assemble`` takes."""
-    chains = json.loads(Path(chains_file).read_text())
+    """Read one case's outputs into the record ``assemble`` takes: every observable from the
+    file of the step that writes it (``observables``), the case's state attributes beside."""
+    files = {"chains": json.loads(Path(chains_file).read_text())}
     st = open_state(state_file)
     with xr.open_dataset(rdf_file) as rd:
         a = dict(st.attrs)
+        files["extract"] = a
+        files["rdf"] = {**rd.attrs, "g_r": rd["g_r"].values}
         rec = {
             "name": Path(state_file).parent.name,
             "D_size": float(a["D_size"]),
@@ -177,19 +156,17 @@ def load_case(state_file: str | Path, chains_file: str | Path, rdf_file: str | P
             "converged": int(a["converged"]),
             "reason": a.get("not_converged_reason", ""),
             "r": rd["r"].values,
-            "g_r": rd["g_r"].values,
-            "mean_sigma_yy": float(st["sigma_yy"].mean()),
-            "psi6": float(rd.attrs["psi6"]),
-            "psi6_global": float(rd.attrs["psi6_global"]),
-            "g_first_min": float(rd.attrs["g_first_min"]),
             "attrs": a,
         }
-    for k in STATE_SCALARS:
-        rec[k] = float(a[k]) if k in a or k not in OPTIONAL_STATE_SCALARS else NAN
-    rec["grains_outside"] = float(a["grains_above_indenter"] + a["grains_below_wall"])
-    rec["failed"] = float(a.get("failed", 0))
-    for k in CHAIN_SCALARS:
-        rec[k] = float(chains[k])
+    for o in OBSERVABLES:
+        source = files[o.step]
+        if o.name not in source and o.name in OPTIONAL:
+            rec[o.name] = None if o.dims else NAN
+        elif o.dims:
+            rec[o.name] = source[o.name]
+        else:
+            rec[o.name] = float(source[o.name])
+    chains = files["chains"]
     rec["reading"] = {k: chains[k] for k in CHAIN_READING if k in chains}
     return rec
 

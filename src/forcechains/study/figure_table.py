@@ -10,6 +10,8 @@ plots, whatever the sweeps are called:
   D_cohesion 0; N_F against D_cohesion and the stress and chain-size distributions: the
   D_size values with two D_cohesion or more;
 - N_F against an extra axis (``fig_nf_vs_<name>``): two values or more of it;
+- each observable declared with ``figure`` (``observables``) against D_size
+  (``fig_<name>_vs_disorder``): two D_size or more at D_cohesion 0;
 - the per-case pictures (figs. 2.2-2.4, N_F against order): cohesionless cases at every
   extra axis' default, the first seed.
 
@@ -20,6 +22,7 @@ The dataset figures read the dataset at each extra axis' default (``axes.at_defa
 
 from __future__ import annotations
 
+from ..analyse.observables import OBSERVABLES
 from ..config import axes as fcaxes
 from ..model.params import case_name
 
@@ -79,6 +82,15 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
         table["fig4_3_nf_vs_cohesion"] = _dataset_row(
             "Fig. 4.3", "N_F against D_cohesion", ("D_cohesion", "D_size"), {"D_sizes": cohesion_sizes}
         )
+    for o in OBSERVABLES:
+        if o.figure and disorder_sizes:
+            table[f"fig_{o.name}_vs_disorder"] = _dataset_row(
+                "beyond the paper",
+                f"{o.name} against D_size",
+                ("D_size", "D_cohesion"),
+                {"observable": o.name},
+                category="Observables",
+            )
     points = fcaxes.points(config)
     for key in fcaxes.keys(config):
         if len({at[key] for _, at in points}) > 1:

@@ -14,7 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from .axis_figures import load_at_default, nf_vs_axis  # noqa: E402
+from .axis_figures import load_at_default, nf_vs_axis, observable_vs_disorder  # noqa: E402
 from .dataset_figures import contact_law, nf_vs_cohesion, nf_vs_disorder, nf_vs_order, rdf_panels
 
 
@@ -140,6 +140,8 @@ def draw(name: str, inputs: dict, params: dict) -> plt.Figure:
     """Figure ``name`` (a key of ``FIGURES``) from its input files and settings."""
     if name.startswith("fig_nf_vs_") and "axis" in params:  # an extra axis (figure_table)
         return nf_vs_axis(_load(inputs["dataset"][0]), params["axis"])
+    if "observable" in params:  # an observable's own figure (figure_table)
+        return observable_vs_disorder(_load(inputs["dataset"][0]), params["observable"])
     if name not in FIGURES:
         raise ValueError(f"figure {name!r}: unknown; allowed are {sorted(FIGURES)}")
     return FIGURES[name](inputs, params)

@@ -24,7 +24,8 @@ would repeat the same few contrasts):
   prototype's script as far as these states allow (that, with its node stress, the virial,
   and its pair rows; the states keep the plate, boundary contacts in full, the ½–½ split).
 
-For each reading N_F is recomputed for every converged case and the claims are checked
+For each reading N_F of every converged case is read from the dataset (``N_F_reading``, which
+the chains step evaluates per case: ``readings``, ``observables``) and the claims are checked
 (``claims.check``) on the dataset with that N_F. Choices that need other simulations
 (damping, delta_cohesion, indenter) enter through study configs, not here.
 
@@ -34,169 +35,32 @@ For each reading N_F is recomputed for every converged case and the claims are c
 from __future__ import annotations
 
 import argparse
-import itertools
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 import xarray as xr
 
-from ..analyse.chains import EDGE_MEANS, force_chains
-from ..analyse.periodic import minimum_image
-from ..analyse.state import open_state
-from ..analyse.stress import resplit_sigma_yy
+from ..analyse.readings import MODEL, all_readings, label
 from ..infra.atomic import write_text_atomic
 from .claims import check
 
-BOUNDARY = ("included", "excluded")
-STRESS = ("sigma", "virial")
-#: PAIR_ROWS: the pair rows of the edge population; the first is the model's.
-PAIR_ROWS = ("nonzero", "prototype")
-#: The prototype's component cut (components of <= 25 nodes removed).
-PROTOTYPE_MIN_SIZE = 26
-#: The prototype's pair table ends at 1.1 r_rep; its pair dump lists every pair within it.
-PROTOTYPE_CUTOFF = 1.1
-#: The model's values of the choices beyond the first three (min_size None: the sweep's own
-#: ``analysis.min_chain_size``, 4 by default).
-MODEL = {"split": "half", "node_threshold": "mean", "min_size": None, "pair_rows": "nonzero"}
-_PROTOTYPE_CHAINS = {"node_threshold": "percentile60", "min_size": PROTOTYPE_MIN_SIZE}
-#: More readings, each on the model's reading (module docstring).
-MORE_READINGS = (
-    {"split": "branch"},
-    {"node_threshold": "percentile60"},
-    {"min_size": PROTOTYPE_MIN_SIZE},
-    {"pair_rows": "prototype"},
-    _PROTOTYPE_CHAINS,
-    {"stress": "virial", **_PROTOTYPE_CHAINS, "pair_rows": "prototype"},
-)
+
+def under_reading(dataset: xr.Dataset, reading: dict) -> xr.DataArray:
+    """N_F of every case under ``reading``, read from the dataset's ``N_F_reading`` (the
+    chains step evaluated every reading per case, ``observables``); a case that did not
+    converge keeps its N_F (the claims leave it out)."""
+    if "N_F_reading" not in dataset:
+        raise KeyError("the dataset has no N_F_reading (made before the chains step evaluated every reading)")
+    nf = dataset["N_F_reading"].sel(reading=label(reading), drop=True)
+    return nf.where(dataset["converged"] == 1, dataset["N_F"])
 
 
-def boundary_rows(state: xr.Dataset) -> np.ndarray:
-    """Ids of the grains touching the bottom wall or the indenter (y < R or y_I - y < R)."""
-    y, R = state["y"].values, state["radius"].values
-    touching = (y < R) | (float(state.attrs["y_indenter"]) - y < R)
-    return state["id"].values[touching]
-
-
-def readings() -> list[dict]:
-    """Every combination of the first three analysis-only choices (edge criterion, boundary
-    rows, node stress), the model's reading first."""
-    return [
-        {"edge_mean": e, "boundary_rows": b, "stress": s}
-        for e, b, s in itertools.product(EDGE_MEANS, BOUNDARY, STRESS)
-    ]
-
-
-def all_readings() -> list[dict]:
-    """The readings of the matrix: ``readings`` (the model's first), then MORE_READINGS, each
-    on the model's reading."""
-    first = readings()
-    return first + [first[0] | more for more in MORE_READINGS]
-
-
-def label(reading: dict) -> str:
-    text = f"{reading['edge_mean']}, boundary {reading['boundary_rows']}, {reading['stress']}"
-    more = []
-    if reading.get("split", "half") != "half":
-        more.append(f"{reading['split']} split")
-    if reading.get("node_threshold", "mean") != "mean":
-        more.append("nodes at or above the 60th percentile")
-    if reading.get("min_size") is not None:
-        more.append(f"components of <= {reading['min_size'] - 1} removed")
-    if reading.get("pair_rows", "nonzero") != "nonzero":
-        more.append(f"pair rows within {PROTOTYPE_CUTOFF:g} r_rep")
-    return ", ".join([text, *more])
-
-
-def pairs_within(x: np.ndarray, y: np.ndarray, radius: np.ndarray, Lx: float, factor: float):
-    """Row indices (a, b), each pair once, of the grains whose centre distance (minimum image
-    in x) is below factor (R_a + R_b)."""
-    x, y, radius = (np.asarray(v, dtype=float) for v in (x, y, radius))
-    order = np.argsort(y, kind="stable")
-    ys = y[order]
-    n = len(ys)
-    reach = factor * 2 * (radius.max() if n else 0.0)
-    counts = np.searchsorted(ys, ys + reach, side="right") - np.arange(1, n + 1)
-    first = np.repeat(np.arange(n), counts)
-    start = np.repeat(np.cumsum(counts) - counts, counts)
-    a, b = order[first], order[first + 1 + np.arange(counts.sum()) - start]
-    r = np.hypot(minimum_image(x[a] - x[b], Lx), y[a] - y[b])
-    close = r < factor * (radius[a] + radius[b])
-    return a[close], b[close]
-
-
-def prototype_rows(state: xr.Dataset, cutoff: float = PROTOTYPE_CUTOFF):
-    """(pair_i, pair_j, force): the state's pairs, then every other grain pair within
-    ``cutoff`` r_rep with force 0, the rows of the prototype's pair dump (its table reaches
-    1.1 r_rep and ``compute pair/local`` lists every pair within a style's cutoff)."""
-    ids = state["id"].values
-    pi, pj, force = (state[v].values for v in ("pair_i", "pair_j", "force"))
-    a, b = pairs_within(
-        state["x"].values, state["y"].values, state["radius"].values, float(state.attrs["Lx"]), cutoff
-    )
-    base = int(ids.max()) + 1 if ids.size else 1
-
-    def key(p, q):
-        return np.minimum(p, q).astype(np.int64) * base + np.maximum(p, q)
-
-    new = ~np.isin(key(ids[a], ids[b]), key(pi, pj))
-    zeros = np.zeros(int(new.sum()))
-    return np.r_[pi, ids[a][new]], np.r_[pj, ids[b][new]], np.r_[force, zeros]
-
-
-def nf_under(state: xr.Dataset, reading: dict, *, min_size: int, tie_tol: float) -> float:
-    """N_F of one equilibrium state under ``reading`` (choices it does not name: MODEL's;
-    ``min_size`` unless the reading names its own)."""
-    r = MODEL | reading
-    stress = state["sigma_yy"].values
-    if r["split"] != "half":
-        stress = resplit_sigma_yy(
-            *(state[v].values for v in ("id", "radius", "x", "y", "sigma_yy", "pair_i", "pair_j", "force")),
-            float(state.attrs["Lx"]),
-            r["split"],
-        )
-    if reading["stress"] == "virial":
-        stress = stress * np.pi * state["radius"].values ** 2
-    exclude = boundary_rows(state) if reading["boundary_rows"] == "excluded" else None
-    if r["pair_rows"] == "prototype":
-        pair_i, pair_j, force = prototype_rows(state)
-    else:
-        pair_i, pair_j, force = (state[v].values for v in ("pair_i", "pair_j", "force"))
-    return force_chains(
-        state["id"].values,
-        stress,
-        pair_i,
-        pair_j,
-        force,
-        min_size=min_size if r["min_size"] is None else r["min_size"],
-        tie_tol=tie_tol,
-        edge_mean=reading["edge_mean"],
-        exclude=exclude,
-        node_threshold=r["node_threshold"],
-        pair_rows="all" if r["pair_rows"] == "prototype" else "nonzero",
-    ).N_F
-
-
-def matrix(
-    dataset: xr.Dataset,
-    state_files: list[Path],
-    *,
-    alpha: float,
-    margin: float,
-    min_size: int,
-    tie_tol: float,
-) -> pd.DataFrame:
+def matrix(dataset: xr.Dataset, *, alpha: float, margin: float, min_size: int) -> pd.DataFrame:
     """One row per (claim, reading): verdict and numbers."""
-    states = [open_state(p) for p in state_files]
-    states = [s for s in states if s.attrs.get("converged") == 1]
     rows = []
     for reading in all_readings():
         ds = dataset.copy(deep=True)
-        nf = ds["N_F"].where(ds["converged"] != 1)  # the converged values are all recomputed
-        for st in states:
-            where = dict(D_size=st.attrs["D_size"], D_cohesion=st.attrs["D_cohesion"], seed=st.attrs["seed"])
-            nf.loc[where] = nf_under(st, reading, min_size=min_size, tie_tol=tie_tol)
-        ds["N_F"] = nf
+        ds["N_F"] = under_reading(dataset, reading).transpose(*dataset["N_F"].dims)
         for c in check(ds, alpha, margin):
             rows.append(
                 {"claim": c.name, "statement": c.statement, "reading": label(reading)}
@@ -224,7 +88,8 @@ def variant_matrix(study: xr.Dataset, *, alpha: float, margin: float) -> pd.Data
 
 
 INTRO = (
-    "Same equilibrium states, N_F recomputed per reading; claims tested as in `claims.md`. A reading: "
+    "Same equilibrium states, N_F under each reading (evaluated per case by the chains step); "
+    "claims tested as in `claims.md`. A reading: "
     "the edge criterion (magnitude = the model, signed, repulsive), the boundary rows in the node set "
     "or excluded, the node stress sigma_yy (virial / pi R^2, the model) or the per-atom virial; then, "
     "each on the model's reading, the branch-vector stress split R_i / (R_i + R_j) instead of ½–½, "
@@ -258,8 +123,7 @@ def to_markdown(
         f"# {title}",
         "",
         f"Generated by `python -m forcechains.study.matrix` from `{source}`. {intro} "
-        f"(alpha {alpha:g}, margin "
-        f"±{margin:g}); the numbers of every cell are in the CSV of the same name.",
+        f"(alpha {alpha:g}, margin ±{margin:g}); the numbers of every cell are in the CSV of the same name.",
         "",
         "Claims: " + "; ".join(f"**{c}**: {statements[c]}".replace("|", "\\|") for c in claims) + ".",
         "",
@@ -288,36 +152,22 @@ def main(argv: list[str] | None = None) -> None:
     if args.study:
         write_study(args.study, args.out, alpha=args.alpha, margin=args.margin)
         return
-    write(
-        args.results / "forcechains.nc",
-        sorted((args.results / "cases").glob("*/state.nc")),
-        args.out,
-        alpha=args.alpha,
-        margin=args.margin,
-    )
+    write(args.results / "forcechains.nc", args.out, alpha=args.alpha, margin=args.margin)
 
 
-def sweep_matrix(dataset_file: Path, state_files: list[Path], *, alpha: float, margin: float) -> pd.DataFrame:
-    """:func:`matrix` of a sweep's dataset file and states, its chain settings from the dataset."""
+def sweep_matrix(dataset_file: Path, *, alpha: float, margin: float) -> pd.DataFrame:
+    """:func:`matrix` of a sweep's dataset file at every extra axis' default, its chain
+    settings from the dataset."""
     from ..config.axes import at_default
 
     with xr.open_dataset(dataset_file) as ds:
-        ds = at_default(ds.load())  # the states are those at every default (report.smk)
-    return matrix(
-        ds,
-        state_files,
-        alpha=alpha,
-        margin=margin,
-        min_size=int(ds.attrs.get("min_chain_size", 4)),
-        tie_tol=float(ds.attrs.get("tie_tol", 1e-3)),
-    )
+        ds = at_default(ds.load())
+    return matrix(ds, alpha=alpha, margin=margin, min_size=int(ds.attrs["min_chain_size"]))
 
 
-def write(
-    dataset_file: Path, state_files: list[Path], out_stem: Path, *, alpha: float, margin: float
-) -> pd.DataFrame:
-    """claims_matrix.md and .csv beside ``out_stem`` from a sweep's dataset and states."""
-    table = sweep_matrix(dataset_file, state_files, alpha=alpha, margin=margin)
+def write(dataset_file: Path, out_stem: Path, *, alpha: float, margin: float) -> pd.DataFrame:
+    """claims_matrix.md and .csv beside ``out_stem`` from a sweep's dataset."""
+    table = sweep_matrix(dataset_file, alpha=alpha, margin=margin)
     out_stem = Path(out_stem)
     write_text_atomic(to_markdown(table, alpha, margin, str(dataset_file)), out_stem.with_suffix(".md"))
     write_text_atomic(table.to_csv(index=False), out_stem.with_suffix(".csv"))

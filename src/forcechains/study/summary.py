@@ -11,7 +11,6 @@ from pathlib import Path
 import pandas as pd
 import xarray as xr
 
-from ..analyse.state import open_state
 from .summary_claims import recheck, robustness_study
 from .summary_tables import (
     _write,
@@ -33,18 +32,11 @@ def default_run(results: Path, out: Path, run_time: Path | None, stem: str = "de
         ds = ds.load()
     cases = case_table(ds)
     groups = group_table(cases)
-    states = sorted((results / "cases").glob("*/state.nc"))
-    first = open_state(states[0]).attrs
     reading = {k: ds.attrs.get(k) for k in ("edge_mean", "tie_tol", "min_chain_size")}
-    effect = reading_effect(
-        states,
-        edge_mean=str(reading["edge_mean"]),
-        tie_tol=float(reading["tie_tol"]),
-        min_size=int(reading["min_chain_size"]),
-    )
+    effect = reading_effect(ds)
     effect_groups = effect.groupby(["D_size", "D_cohesion"]).mean().drop(columns="seed").reset_index()
     timing = json.loads(run_time.read_text()) if run_time and run_time.exists() else None
-    protocol = {k.removeprefix("protocol_"): v for k, v in first.items() if k.startswith("protocol_")}
+    protocol = {k.removeprefix("protocol_"): v for k, v in ds.attrs.items() if k.startswith("protocol_")}
     lines = [
         f"# {stem.replace('_', ' ').capitalize()}: what it measured",
         "",

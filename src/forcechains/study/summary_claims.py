@@ -99,8 +99,7 @@ def whole_matrix(model: Path, study: xr.Dataset, base: str, out_stem: Path) -> p
 
     levels = default_config()["analysis"]  # the schema's (and the default config's) levels
     alpha, margin = levels["claim_alpha"], levels["claim_margin"]
-    states = sorted((model / "cases").glob("*/state.nc"))
-    analysis = mx.sweep_matrix(model / "forcechains.nc", states, alpha=alpha, margin=margin)
+    analysis = mx.sweep_matrix(model / "forcechains.nc", alpha=alpha, margin=margin)
     variants = mx.variant_matrix(study, alpha=alpha, margin=margin)
     table = pd.concat([analysis, variants[variants["reading"] != base]], ignore_index=True)
     intro = (

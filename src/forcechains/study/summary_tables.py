@@ -11,9 +11,8 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from ..analyse.state import open_state
+from ..analyse.readings import label
 from ..infra.atomic import write_text_atomic
-from .matrix import nf_under
 
 #: Per-case columns of the case table (dataset variables).
 CASE_COLUMNS = (
@@ -64,30 +63,24 @@ def group_table(cases: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def reading_effect(state_files: list[Path], *, edge_mean: str, tie_tol: float, min_size: int) -> pd.DataFrame:
+def reading_effect(ds: xr.Dataset) -> pd.DataFrame:
     """N_F of every converged case under the run's reading, with the boundary rows left out
     of the node set (they still count in the mean stress and the number of grains), and
-    under each edge reading of ``chains.EDGE_MEANS`` (analysis only, from the states)."""
+    under each edge reading of ``chains.EDGE_MEANS``: read from the dataset's N_F_reading
+    (the chains step evaluated them, ``analyse.observables``), at each extra axis' default."""
     from ..analyse.chains import EDGE_MEANS
+    from ..config.axes import at_default
 
-    model = {"edge_mean": edge_mean, "boundary_rows": "included", "stress": "sigma"}
-    kw = dict(tie_tol=tie_tol, min_size=min_size)
-    rows = []
-    for path in state_files:
-        st = open_state(path)
-        if st.attrs.get("converged") != 1:
-            continue
-        row = {
-            "D_size": float(st.attrs["D_size"]),
-            "D_cohesion": float(st.attrs["D_cohesion"]),
-            "seed": int(st.attrs["seed"]),
-            "N_F": nf_under(st, model, **kw),
-            "N_F_without_boundary_rows": nf_under(st, {**model, "boundary_rows": "excluded"}, **kw),
-        }
-        for reading in EDGE_MEANS:
-            row[f"N_F_{reading}"] = nf_under(st, {**model, "edge_mean": reading}, **kw)
-        rows.append(row)
-    return pd.DataFrame(rows)
+    ds = at_default(ds)
+    model = {"edge_mean": str(ds.attrs["edge_mean"]), "boundary_rows": "included", "stress": "sigma"}
+    columns = {"N_F": model, "N_F_without_boundary_rows": {**model, "boundary_rows": "excluded"}}
+    columns |= {f"N_F_{e}": {**model, "edge_mean": e} for e in EDGE_MEANS}
+    table = xr.Dataset(
+        {name: ds["N_F_reading"].sel(reading=label(r), drop=True) for name, r in columns.items()}
+    )
+    df = table.where(ds["converged"] == 1).to_dataframe().reset_index().dropna(subset=["N_F"])
+    df["seed"] = df["seed"].astype(int)
+    return df[["D_size", "D_cohesion", "seed", *columns]].reset_index(drop=True)
 
 
 def paired_comparison(study: xr.Dataset, a: str, b: str, var: str = "N_F") -> pd.DataFrame:

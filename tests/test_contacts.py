@@ -1,0 +1,87 @@
+"""The contact number of the non-rattler grains (``contacts``): contacts are pairs with a
+nonzero force and boundary touches; rattlers (fewer than d + 1 = 3 contacts in 2D) are
+removed iteratively; on a packing real LAMMPS held at equilibrium the count obeys Maxwell's
+bound for a rigid frictionless network, C_gg + C_b >= 2 N (2 degrees of freedom per grain)."""
+
+import numpy as np
+import pytest
+
+from forcechains.analyse.contacts import MIN_CONTACTS, contact_number, contacts
+
+H = 100.0  # the plate far above every grain unless a test puts one under it
+
+
+def state(pairs, forces, y=None, radius=None, n=None, y_indenter=H):
+    """Ids 1..n; grains at y = 10 (no boundary) unless given."""
+    n = n or max(max(p) for p in pairs)
+    y = np.full(n, 10.0) if y is None else np.asarray(y, dtype=float)
+    radius = np.full(n, 0.5) if radius is None else np.asarray(radius, dtype=float)
+    pi, pj = (np.array(v) for v in zip(*pairs, strict=True))
+    return np.arange(1, n + 1), radius, y, y_indenter, pi, pj, np.asarray(forces, dtype=float)
+
+
+def test_rattlers_are_removed_until_none_is_left():
+    """A rigid core (grains 1, 2, 3, 6, every pair touching: 3 contacts each) with a tail
+    3-4-5-7; grains 5 and 7 touch the wall. Pass 1: grain 4 (z = 2) and grain 7 (its bond
+    to 5 and the wall: z = 2) go; grain 5 has 3 (4, 7, the wall) and stays. Pass 2: grain
+    5 is left with the wall alone and goes. The core stays: Z = 3, rattler fraction 3/7.
+    Counting once without recounting would keep grain 5 and count grain 3's bond to 4:
+    Z = 16/5."""
+    core = [(1, 2), (1, 3), (1, 6), (2, 3), (2, 6), (3, 6)]
+    y = [10, 10, 10, 10, 0.4, 10, 0.4]
+    args = state([*core, (3, 4), (4, 5), (5, 7)], [1.0] * 9, y=y)
+    assert contacts(*args)[2].tolist() == [0, 0, 0, 0, 1, 0, 1]
+    Z, rattlers = contact_number(*args)
+    assert MIN_CONTACTS == 3
+    assert Z == 3.0 and rattlers == pytest.approx(3 / 7)
+
+
+def test_boundary_contacts_count_one_each_and_only_when_touching():
+    """Grain 1 has two grain contacts and touches the wall (y = 0.49 < R = 0.5): z = 3, it
+    stays; at y = R exactly it does not touch, has z = 2 and goes, and with it the rest of
+    the triangle. The plate counts the same way (y_I - y < R)."""
+    tri = [(1, 2), (1, 3), (2, 3)]
+    on_wall = state(tri, [1.0] * 3, y=[0.49, 0.49, 0.49])
+    assert contact_number(*on_wall) == (3.0, 0.0)
+    assert contacts(*on_wall)[2].tolist() == [1, 1, 1]
+    at_r = state(tri, [1.0] * 3, y=[0.5, 0.5, 0.5])
+    Z, rattlers = contact_number(*at_r)
+    assert np.isnan(Z) and rattlers == 1.0
+    under_plate = state(tri, [1.0] * 3, y=[10, 10, 10], y_indenter=10.49)
+    assert contacts(*under_plate)[2].tolist() == [1, 1, 1]
+    both = state(tri, [1.0] * 3, y=[0.3, 0.3, 0.3], y_indenter=0.6)
+    assert contacts(*both)[2].tolist() == [2, 2, 2]
+    assert contact_number(*both) == (4.0, 0.0)
+
+
+def test_attractive_pairs_are_contacts_and_round_off_forces_are_not():
+    """The pair population of the chains: a pair held by cohesion (F = -5) is a contact,
+    a force of 1e-12 of the largest is round-off (the lattice's horizontal pairs at
+    r = r_rep) and is not. K4 with one bond attractive: every grain keeps z = 3; with that
+    bond at round-off two grains fall to z = 2 and the rest follow."""
+    k4 = [(1, 2), (1, 3), (1, 4), (2, 3), (2, 4), (3, 4)]
+    assert contact_number(*state(k4, [1, 1, 1, 1, 1, -5.0])) == (3.0, 0.0)
+    Z, rattlers = contact_number(*state(k4, [1, 1, 1, 1, 1, 1e-12]))
+    assert np.isnan(Z) and rattlers == 1.0
+
+
+def test_a_packing_lammps_held_obeys_maxwell_counting(fixture_state):
+    """Maxwell: a rigid network of frictionless discs has at least as many contacts as
+    degrees of freedom, C_gg + C_b >= 2 N_left, i.e. Z >= 4 - C_b / N_left, on the fixture
+    (6 x 6, D_size 1, cohesive, equilibrium to 1e-6 of the load). A contact count that
+    lost a pair or a boundary touch, or kept a rattler, would fall below it; Z is also at
+    most the kissing number of discs of radius ratio 1.22 (7), and an isolated count
+    per grain never exceeds the grains it can touch."""
+    st = fixture_state
+    args = (
+        *(st[v].values for v in ("id", "radius", "y")),
+        float(st.attrs["y_indenter"]),
+        *(st[v].values for v in ("pair_i", "pair_j", "force")),
+    )
+    Z, rattlers = contact_number(*args)
+    n = st.sizes["particle"]
+    left = round(n * (1 - rattlers))
+    assert 0 < left <= n
+    boundary = contacts(*args)[2]
+    assert Z >= 4 - boundary.sum() / left - 1e-12
+    assert Z <= 7

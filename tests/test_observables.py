@@ -1,0 +1,106 @@
+"""One home per observable (``observables``): each per-case observable is declared once,
+written by one step, and read (never recomputed) by the dataset and the claims matrix."""
+
+import json
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from forcechains.analyse import observables
+from forcechains.analyse.observables import OBSERVABLES, STEPS, Case, Settings, evaluate, of_step
+from forcechains.analyse.readings import all_readings, label, nf_under
+from forcechains.steps import chains, radial_distribution
+from forcechains.study import dataset
+from forcechains.study.matrix import under_reading
+
+KW = dict(min_size=4, tie_tol=1e-3, edge_mean="magnitude")
+
+
+def test_each_observable_is_declared_once_with_units_and_one_step():
+    names = [o.name for o in OBSERVABLES]
+    assert len(names) == len(set(names))
+    assert all(o.units and o.description and o.step in STEPS for o in OBSERVABLES)
+    # the dataset's per-case variables are exactly the registry's scalars, described by it
+    assert dict(dataset.SCALARS) == {o.name: (o.description, o.units) for o in OBSERVABLES if not o.dims}
+    assert {o.name: o.dims for o in OBSERVABLES if o.dims} == {"g_r": ("r",), "N_F_reading": ("reading",)}
+    assert all(o.compute is None for o in of_step("extract"))
+    assert all(o.compute is not None for o in of_step("chains") + of_step("rdf"))
+
+
+def _write_steps(state_file, tmp_path):
+    c, g, r = tmp_path / "chains.json", tmp_path / "chains.graphml", tmp_path / "rdf.nc"
+    chains(state_file, c, g, **KW)
+    radial_distribution(state_file, r, r_max=2.0, dr=0.05)
+    return c, r
+
+
+def test_each_step_writes_its_observables_and_the_dataset_reads_them_from_there(fixture_state_file, tmp_path):
+    """chains.json holds every chains observable, rdf.nc every rdf one; load_case takes each
+    from its step's file: a value changed in the file is the value in the record."""
+    c, r = _write_steps(fixture_state_file, tmp_path)
+    written = json.loads(c.read_text())
+    assert {o.name for o in of_step("chains")} <= set(written)
+    with xr.open_dataset(r) as rd:
+        assert {o.name for o in of_step("rdf") if not o.dims} <= set(rd.attrs)
+        psi6 = float(rd.attrs["psi6"])
+    rec = dataset.load_case(fixture_state_file, c, r)
+    assert rec["contact_number"] == written["contact_number"] and rec["psi6"] == psi6
+    assert rec["N_F_reading"] == written["N_F_reading"]
+    written["contact_number"] = 123.0
+    written["N_F"] = 0.5
+    c.write_text(json.dumps(written))
+    with xr.open_dataset(r) as rd:
+        tampered = rd.load()
+    tampered.attrs["psi6"] = 0.25
+    tampered.to_netcdf(tmp_path / "rdf2.nc")
+    rec = dataset.load_case(fixture_state_file, c, tmp_path / "rdf2.nc")
+    assert (rec["contact_number"], rec["N_F"], rec["psi6"]) == (123.0, 0.5, 0.25)
+
+
+def test_n_f_under_each_reading_is_the_reading_kernel_on_the_state(
+    fixture_state_file, fixture_state, tmp_path
+):
+    """The chains step's N_F_reading is nf_under for every reading (labels in order, the
+    model's first, equal to N_F); the matrix takes a converged case's N_F from it."""
+    c, _ = _write_steps(fixture_state_file, tmp_path)
+    by_reading = json.loads(c.read_text())["N_F_reading"]
+    assert list(by_reading) == [label(x) for x in all_readings()]
+    for x in all_readings():
+        assert by_reading[label(x)] == nf_under(fixture_state, x, min_size=4, tie_tol=1e-3)
+    assert by_reading[label(all_readings()[0])] == json.loads(c.read_text())["N_F"]
+
+
+def test_the_matrix_reads_n_f_per_reading_from_the_dataset():
+    """under_reading: a converged case's N_F under a reading is the dataset's N_F_reading
+    there; a case that did not converge keeps its N_F; a dataset without N_F_reading is
+    refused rather than recomputed."""
+    labels = observables.reading_labels()
+    nf_r = np.array([[0.1 + 0.01 * k for k in range(len(labels))], [0.9] * len(labels)])
+    ds = xr.Dataset(
+        {
+            "N_F": ("seed", [0.3, 0.4]),
+            "converged": ("seed", [1, 0]),
+            "N_F_reading": (("seed", "reading"), nf_r),
+        },
+        coords={"seed": [1, 2], "reading": labels},
+    )
+    second = all_readings()[1]
+    assert under_reading(ds, second).values.tolist() == [pytest.approx(0.11), 0.4]
+    with pytest.raises(KeyError, match="N_F_reading"):
+        under_reading(ds.drop_vars("N_F_reading"), second)
+
+
+def test_a_failed_case_is_nan_except_what_it_still_has(fixture_state):
+    """A failed state: every observable NaN (arrays NaN-filled), except ``failed`` = 1 and
+    the grains outside, which the failed run still counts."""
+    st = fixture_state.isel(particle=slice(0, 0), pair=slice(0, 0))
+    st.attrs.update(failed=1, grains_above_indenter=0, grains_below_wall=0)
+    case = Case(
+        st, Settings(r_max=3.0, dr=0.05, **{"min_size": 4, "tie_tol": 1e-3, "edge_mean": "magnitude"})
+    )
+    values = {**evaluate("chains", case), **evaluate("rdf", case)}
+    assert values.pop("failed") == 1.0 and values.pop("grains_outside") == 0.0
+    assert np.isnan(values.pop("g_r")).all()
+    assert all(np.isnan(v) for v in values.pop("N_F_reading").values())
+    assert all(np.isnan(v) for v in values.values()), values
