@@ -2,8 +2,8 @@
 
 from pathlib import Path
 
-from forcechains.logs import log_to
-from forcechains.matrix import write
+from forcechains.infra.logs import log_to
+from forcechains.study.matrix import write
 
 log = log_to(snakemake.log[0])
 a = snakemake.params.analysis
