@@ -23,6 +23,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/study.smk"
 include: "workflow/rules/benchmark.smk"
+include: "workflow/rules/docs.smk"
 
 
 rule all:

@@ -12,3 +12,5 @@ variants:
   points: {system: {indenter: points, indenter_spacing: 0.1}}
 # N_F under the two indenters: no order reference
 order_reference: {D_size: []}
+# its summary: results/docs/indenter/ (`make docs` copies it to docs/results/)
+docs: {summary: indenter, stem: indenter}

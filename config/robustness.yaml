@@ -16,3 +16,6 @@ variants:
   delta_0.005: {physics: {delta_cohesion: 0.005}}
   delta_0.02: {physics: {delta_cohesion: 0.02}}
   indenter_points: {system: {indenter: points, indenter_spacing: 0.1}}
+# its summary: results/docs/robustness/ (`make docs` copies it to docs/results/robustness/), with the
+# wall time of the committed run
+docs: {summary: robustness, stem: robustness, run_time: docs/results/robustness/run_time.json}

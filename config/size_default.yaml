@@ -12,3 +12,5 @@ variants:
   n2500: {system: {sites_per_row: 50, rows: 50}}
 # N_F's finite-size shift: no order reference
 order_reference: {D_size: []}
+# its summary: results/docs/size_default/ (`make docs` copies it to docs/results/)
+docs: {summary: size, stem: size_default}

@@ -3,7 +3,7 @@
 # the model (unloaded stage, stop held over one damping time), the load at t = 0 with the held
 # stop, and the load at t = 0 with the snapshot stop (the model as it was before both; its
 # dataset equals that run's, checked with forcechains.study.same_dataset). Then
-#   .venv/bin/python -m forcechains.study.summary stages   writes docs/results/stages/.
+#   make stages   runs it and writes docs/results/stages/ (the docs target, then a copy).
 study: {name: stages, x: variant}
 variants:
   model: {}
@@ -11,3 +11,5 @@ variants:
   snapshot_stop: {protocol: {preset: fast, settle: false, hold: 0.0}}
 # The stage's and the stop's effect on the default sweep: no order reference
 order_reference: {D_size: []}
+# its summary: results/docs/stages/ (`snakemake ... docs`; `make stages` copies it to docs/results/stages/)
+docs: {summary: stages, stem: stages}

@@ -64,7 +64,16 @@ def test_robustness_summary_pairs_every_variant_with_the_model(tmp_path):
     for f in ("study/robustness_claims.md", "study/robustness_claims.csv", "figures/study_robustness.png"):
         (tmp_path / f).write_text("x")
     out = tmp_path / "out"
-    robustness_study(tmp_path, None, out, readings=False)  # no states here to re-read
+    inputs = {
+        "study": tmp_path / "study" / "robustness.nc",
+        "claims": tmp_path / "study" / "robustness_claims.md",
+        "claims_csv": tmp_path / "study" / "robustness_claims.csv",
+        "figure": tmp_path / "figures" / "study_robustness.png",
+    }
+    names = {"md": "robustness.md", "cases": "cases.csv", "paired": "paired.csv", "claims": "claims.md",
+             "claims_csv": "claims.csv", "figure": "figures/study_robustness.png"}  # fmt: skip
+    out.mkdir()
+    robustness_study(inputs, {k: out / v for k, v in names.items()}, readings=False)  # no model dataset
     cases = pd.read_csv(out / "cases.csv")
     assert len(cases) == 9 and int(cases["converged"].sum()) == 8
     paired = pd.read_csv(out / "paired.csv").set_index("variant")

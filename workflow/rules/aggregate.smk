@@ -4,7 +4,7 @@ rule aggregate:
     input:
         unpack(variant_case_files),
     output:
-        dataset="results/{vdir}forcechains.nc",
+        dataset=layout.dataset("{vdir}"),
     log:
         "logs/{vdir}aggregate.log",
     conda:

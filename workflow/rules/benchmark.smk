@@ -14,16 +14,13 @@ rule speed_vs_error:
         packings=benchmark_case_files("packing.json"),
         runs=benchmark_case_files("run.json"),
     output:
-        cases="results/benchmarks/speed_vs_error_cases.csv",
-        table="results/benchmarks/speed_vs_error.csv",
-        summary="results/benchmarks/speed_vs_error_summary.csv",
-        markdown="results/benchmarks/speed_vs_error_summary.md",
+        **BENCHMARK_FILES,
         png=report(
-            "results/figures/speed_vs_error.png",
+            layout.figure("speed_vs_error"),
             caption="../report/speed_vs_error.rst",
             category="Benchmarks",
         ),
-        pdf="results/figures/speed_vs_error.pdf",
+        pdf=layout.figure("speed_vs_error", "pdf"),
     log:
         "logs/speed_vs_error.log",
     conda:

@@ -1,9 +1,11 @@
 # Helpers shared by all rules: config validation, the case list, per-case params.
 import functools
+import os
 
 import forcechains.config.axes as fcaxes
 import forcechains.config.build as build
 import forcechains.config.errors as fce
+import forcechains.config.layout as layout
 import forcechains.config.validate as fcc
 import forcechains.config.variants as fcv
 import forcechains.bench.cost as fccost
@@ -28,6 +30,7 @@ try:
 except fce.ConfigError as err:
     raise WorkflowError(f"invalid configuration: {err}")
 
+# Every path comes from forcechains.config.layout, the one owner of the results layout.
 # {vdir} is "" for the sweep itself (results/cases/...) and "variants/<name>/" for a
 # variant of a study config (results/variants/<name>/cases/...); a sweep's amorphous
 # reference adds "reference/" to its own (results/reference/cases/...,
@@ -35,8 +38,8 @@ except fce.ConfigError as err:
 CONFIGS = {**VARIANTS, **REFERENCES}
 CASES = fcv.cases(config)
 # {axes} is "" for a case at every extra axis' default, else its fragments (forcechains.config.axes)
-CASE_DIR = "results/{vdir}cases/Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}{axes}"
-CASE_LOG = "{vdir}Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}{axes}"
+CASE_DIR = layout.case_dir("{vdir}", layout.CASE_NAME)
+CASE_LOG = "{vdir}" + layout.CASE_NAME
 STUDY_NAME = config.get("study", {}).get("name", "study")
 
 
@@ -158,7 +161,7 @@ def simulate_priority(wildcards):
 def checkpoint_dir(wildcards):
     """Where a case's LAMMPS restart files live (not an output: they survive a failed or
     killed job, and are removed once the case converged)."""
-    return f"results/{wildcards.vdir}checkpoints/{case_of(wildcards).name}"
+    return layout.checkpoints(wildcards.vdir, case_of(wildcards).name)
 
 
 def case_attrs(wildcards):
@@ -191,7 +194,7 @@ def variant_case_files(wildcards):
     its amorphous reference where it has one."""
     names = [c.name for c in fcv.cases(cfg(wildcards))]
     files = {
-        kind: [f"results/{wildcards.vdir}cases/{n}/{file}" for n in names]
+        kind: [layout.case_file(wildcards.vdir, n, file) for n in names]
         for kind, file in (
             ("states", "state.nc"),
             ("chains", "chains.json"),
@@ -200,7 +203,7 @@ def variant_case_files(wildcards):
     }
     ref = f"{wildcards.vdir}{fcv.REFERENCE_DIR}"
     if ref in REFERENCES:
-        files["reference"] = f"results/{ref}forcechains.nc"
+        files["reference"] = layout.dataset(ref)
     return files
 
 
@@ -231,9 +234,9 @@ def variant_hash(wildcards):
 # settings it passes, its report category and labels, the axes it plots); a figure whose
 # axes the sweeps do not vary is left out.
 FIGURE_TABLE = figure_table(config, CASES)
-FIGURES = expand(
-    "results/figures/{stem}.{ext}", stem=sorted(FIGURE_TABLE), ext=["png", "pdf"]
-)
+FIGURES = [
+    layout.figure(s, ext) for s in sorted(FIGURE_TABLE) for ext in ("png", "pdf")
+]
 
 
 def figure_inputs(wildcards):
@@ -256,7 +259,7 @@ def figure_labels(wildcards):
 def benchmark_case_files(kind):
     """One per-case file of every variant's every case."""
     return [
-        f"results/{v}cases/{c.name}/{kind}"
+        layout.case_file(v, c.name, kind)
         for v in VARIANTS
         if v
         for c in fcv.cases(VARIANTS[v])
@@ -269,25 +272,46 @@ def variant_name(vdir):
     return vdir.split("/")[1]
 
 
-BENCHMARK_CASE_DIRS = {variant_name(v): f"results/{v}cases" for v in VARIANTS if v}
+BENCHMARK_CASE_DIRS = {variant_name(v): layout.cases_dir(v) for v in VARIANTS if v}
+BENCHMARK_FILES = {
+    "cases": layout.benchmark("speed_vs_error_cases.csv"),
+    "table": layout.benchmark("speed_vs_error.csv"),
+    "summary": layout.benchmark("speed_vs_error_summary.csv"),
+    "markdown": layout.benchmark("speed_vs_error_summary.md"),
+}
 
 if len(VARIANTS) > 1 or "" not in VARIANTS:
     ALL_TARGETS = [
-        f"results/study/{STUDY_NAME}.nc",
-        f"results/study/{STUDY_NAME}_claims.md",
-        f"results/figures/study_{STUDY_NAME}.png",
+        layout.study_dataset(STUDY_NAME),
+        layout.study_claims(STUDY_NAME, "md"),
+        layout.study_figure(STUDY_NAME),
     ]
     if "benchmark" in config:
         ALL_TARGETS += [
-            "results/benchmarks/speed_vs_error_cases.csv",
-            "results/benchmarks/speed_vs_error.csv",
-            "results/benchmarks/speed_vs_error_summary.csv",
-            "results/figures/speed_vs_error.png",
+            BENCHMARK_FILES["cases"],
+            BENCHMARK_FILES["table"],
+            BENCHMARK_FILES["summary"],
+            layout.figure("speed_vs_error"),
         ]
 else:
     ALL_TARGETS = [
-        "results/forcechains.nc",
-        "results/claims.md",
-        "results/claims_matrix.md",
+        layout.dataset(),
+        layout.claims(),
+        layout.claims_matrix("md"),
         *FIGURES,
     ]
+
+# The summary this config makes (config key docs, forcechains.config.layout; the docs target,
+# docs.smk): the files it reads and writes. docs.run_time is relative to the repository.
+DOCS_KIND = layout.summary_kind(config)
+DOCS_FIGURES = sorted(FIGURE_TABLE) if DOCS_KIND == "sweep" else []
+DOCS_INPUTS = layout.summary_inputs(
+    config,
+    DOCS_FIGURES,
+    (
+        os.path.join(workflow.basedir, config["docs"]["run_time"])
+        if "run_time" in config["docs"]
+        else None
+    ),
+)
+DOCS_OUTPUTS = layout.summary_outputs(config, DOCS_FIGURES)

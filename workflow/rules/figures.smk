@@ -12,12 +12,12 @@ rule figure:
         unpack(figure_inputs),
     output:
         png=report(
-            "results/figures/{figure}.png",
+            layout.figure("{figure}"),
             caption="../report/figure.rst",
             category=figure_category,
             labels=figure_labels,
         ),
-        pdf="results/figures/{figure}.pdf",
+        pdf=layout.figure("{figure}", "pdf"),
     log:
         "logs/figures/{figure}.log",
     conda:

@@ -1,10 +1,10 @@
 rule claims:
     """Which of the paper's qualitative claims hold in this run, with the seed spread."""
     input:
-        dataset="results/forcechains.nc",
+        dataset=layout.dataset(),
     output:
         claims=report(
-            "results/claims.md", caption="../report/claims.rst", category="Claims"
+            layout.claims(), caption="../report/claims.rst", category="Claims"
         ),
     log:
         "logs/claims.log",
@@ -19,16 +19,17 @@ rule claims:
 rule claims_matrix:
     """Each claim under every analysis-only reading (edge criterion, boundary rows, node
     stress; stress split, node threshold, component cut, pair rows, the authors' prototype's
-    readings), read from the dataset (N_F_reading: the chains step evaluated every reading)."""
+    readings), read from the dataset (N_F_reading: the chains step evaluated every reading).
+    """
     input:
-        dataset="results/forcechains.nc",
+        dataset=layout.dataset(),
     output:
         md=report(
-            "results/claims_matrix.md",
+            layout.claims_matrix("md"),
             caption="../report/claims_matrix.rst",
             category="Claims",
         ),
-        csv="results/claims_matrix.csv",
+        csv=layout.claims_matrix("csv"),
     log:
         "logs/claims_matrix.log",
     conda:

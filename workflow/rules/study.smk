@@ -5,21 +5,21 @@
 rule study:
     """Every variant's dataset stacked along `variant`, and the study figure."""
     input:
-        datasets=[f"results/{v}forcechains.nc" for v in VARIANTS if v],
+        datasets=[layout.dataset(v) for v in VARIANTS if v],
     output:
-        dataset=f"results/study/{STUDY_NAME}.nc",
+        dataset=layout.study_dataset(STUDY_NAME),
         png=report(
-            f"results/figures/study_{STUDY_NAME}.png",
+            layout.study_figure(STUDY_NAME),
             caption="../report/study.rst",
             category="Studies",
         ),
-        pdf=f"results/figures/study_{STUDY_NAME}.pdf",
+        pdf=layout.study_figure(STUDY_NAME, "pdf"),
     log:
         f"logs/study_{STUDY_NAME}.log",
     conda:
         "../envs/analysis.yaml"
     params:
-        names=[v.split("/")[1] for v in VARIANTS if v],
+        names=[variant_name(v) for v in VARIANTS if v],
         n_grains=[
             c["system"]["sites_per_row"] * c["system"]["rows"]
             for v, c in VARIANTS.items()
@@ -34,10 +34,10 @@ rule study:
 rule study_claims:
     """The paper's claims checked in every variant of the study (results/study/<name>_claims.md)."""
     input:
-        dataset=f"results/study/{STUDY_NAME}.nc",
+        dataset=layout.study_dataset(STUDY_NAME),
     output:
-        md=f"results/study/{STUDY_NAME}_claims.md",
-        csv=f"results/study/{STUDY_NAME}_claims.csv",
+        md=layout.study_claims(STUDY_NAME, "md"),
+        csv=layout.study_claims(STUDY_NAME, "csv"),
     log:
         f"logs/study_{STUDY_NAME}_claims.log",
     conda:

@@ -216,3 +216,24 @@ properties:
     properties:
       name: {type: string, pattern: "^[A-Za-z0-9_-]+$", description: output name of the study}
       x: {enum: [variant, n_grains], description: "x axis of the study figure"}
+  docs:
+    description: >-
+      The summary of this config's results that the docs target writes (snakemake ... docs,
+      workflow/rules/docs.smk) under results/docs/<stem>/ and make docs copies into docs/results:
+      its tables, and copies of the claims and figures it quotes
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      summary:
+        enum: [auto, sweep, indenter, size, stages, robustness, none]
+        default: auto
+        description: "which summary: auto (sweep for a config without variants, none for one with variants), sweep (a config without variants: cases, N_F per group, the readings' effect, claims, claims matrix, figures), indenter (variants plate and points, paired), size (the first variant against the second, unpaired: two sizes), stages (variants model, load_at_t0 and snapshot_stop, paired), robustness (every variant's claims and N_F against the first's, the whole claims matrix), none (a study config without a summary)"
+      stem:
+        type: string
+        pattern: "^[A-Za-z0-9_-]+$"
+        default: default_run
+        description: "name of the summary's directory (results/docs/<stem>/) and main file (<stem>.md)"
+      run_time:
+        type: string
+        description: "optional (sweep, robustness): the wall-time record of the run (benchmarks/timed_run.py, JSON), relative to the repository, quoted in the summary"

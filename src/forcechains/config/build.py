@@ -172,5 +172,6 @@ def analysis_params(config: dict, step: str) -> dict:
 
 def results_hash(config: dict) -> str:
     """Hash of what a sweep's results depend on: the validated config without its
-    ``execution`` block (ranks and threads change round-off, not the model)."""
-    return fcv.config_hash({k: v for k, v in config.items() if k != "execution"})
+    ``execution`` block (ranks and threads change round-off, not the model) and its ``docs``
+    block (which summary of the results the docs target writes)."""
+    return fcv.config_hash({k: v for k, v in config.items() if k not in ("execution", "docs")})

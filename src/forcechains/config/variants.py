@@ -19,6 +19,7 @@ import yaml
 from ..model.params import Case
 from . import axes as fcaxes
 from .errors import ConfigError
+from .layout import check_docs
 from .validate import validate
 
 
@@ -126,12 +127,13 @@ def variant_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
     """
     variants = config.get("variants")
     check_benchmark(config)
+    check_docs(config)
     if not variants:
         return {"": config}
     if "study" not in config:
         raise ConfigError("config key study is missing: it is required when variants are given")
     out = {}
-    base = {k: v for k, v in config.items() if k not in ("variants", "study", "benchmark")}
+    base = {k: v for k, v in config.items() if k not in ("variants", "study", "benchmark", "docs")}
     for name, overrides in variants.items():
         overrides = dict(overrides or {})
         proto = overrides.get("protocol")
@@ -157,11 +159,11 @@ def reference_config(config: dict, schema_path: str | Path) -> dict | None:
     none: the sweep's validated config with ``system.start: amorphous``, one sweep of the
     reference's D_size at D_cohesion 0 and the reference's seeds; everything else (system
     size, physics, protocol, execution, analysis) is the sweep's. It has no reference,
-    variants, study or benchmark of its own."""
+    variants, study, benchmark or docs of its own."""
     ref = config.get("order_reference", {})
     if not ref.get("D_size"):
         return None
-    out = {k: v for k, v in config.items() if k not in ("variants", "study", "benchmark")}
+    out = {k: v for k, v in config.items() if k not in ("variants", "study", "benchmark", "docs")}
     out = deep_merge(out, {"system": {"start": "amorphous"}})
     out["sweeps"] = {"order_reference": {"D_size": list(ref["D_size"]), "D_cohesion": [0.0]}}
     out["seeds"] = list(ref["seeds"])

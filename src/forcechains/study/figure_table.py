@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from ..analyse.observables import OBSERVABLES
 from ..config import axes as fcaxes
+from ..config import layout
 from ..model.params import case_name
 
 
@@ -33,8 +34,8 @@ def nearest(values, target):
 
 
 def case_file(D_size: float, D_cohesion: float, seed: int, file: str) -> str:
-    """A file of a case at every extra axis' default (the plain case)."""
-    return f"results/cases/{case_name(D_size, D_cohesion, seed)}/{file}"
+    """A file of a case at every extra axis' default (the plain case), in ``config.layout``."""
+    return layout.case_file("", case_name(D_size, D_cohesion, seed), file)
 
 
 def _dataset_row(label: str, shows: str, axes: tuple, params: dict, **extra) -> dict:
@@ -42,7 +43,7 @@ def _dataset_row(label: str, shows: str, axes: tuple, params: dict, **extra) -> 
         label=label,
         shows=shows,
         axes=axes,
-        inputs={"dataset": "results/forcechains.nc"},
+        inputs={"dataset": layout.dataset()},
         params=params,
         **extra,
     )

@@ -5,6 +5,7 @@ Markdown, and the wall time of a run.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
@@ -155,8 +156,24 @@ def markdown(df: pd.DataFrame, digits: int = 4) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _write(path: Path, text: str) -> None:
-    write_text_atomic(text, path)
+def _write(path: Path | str, text: str) -> None:
+    write_text_atomic(text, Path(path))
+
+
+def paths(value) -> list[Path]:
+    """A named input or output of a summary (one path or a list) as a list of paths."""
+    return [Path(p) for p in (value if isinstance(value, list | tuple) else [value])]
+
+
+def require(inputs: Mapping, what: str) -> None:
+    """Refuse to write the ``what`` summary unless every one of its ``inputs`` exists,
+    naming each missing file (the docs target, ``snakemake ... docs``, makes them)."""
+    missing = [str(p) for v in inputs.values() for p in paths(v) if not p.exists()]
+    if missing:
+        raise FileNotFoundError(
+            f"the {what} summary reads files that are missing: {', '.join(missing)} "
+            "(the config's own run writes them: snakemake --configfile <config> docs)"
+        )
 
 
 def wall_time(timing: dict) -> str:
