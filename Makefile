@@ -47,8 +47,9 @@ hold-check: $(STAMP)
 
 # the unloaded stage and the held stop, paired on the default sweep (config/stages.yaml)
 stages: $(STAMP)
-	$(BIN)/snakemake --cores 2 --configfile config/stages.yaml
-	$(BIN)/python -m forcechains.study.summary stages
+	$(BIN)/snakemake --cores 2 all docs --configfile config/stages.yaml
+	mkdir -p docs/results/stages
+	cp -r results/docs/stages/. docs/results/stages/
 
 # the claims under the choices that need their own simulations (config/robustness.yaml:
 # damping time, delta_cohesion, the point row; wall time in docs/results/robustness/robustness.md)
@@ -66,14 +67,26 @@ makespan: $(STAMP)
 indenter: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/indenter.yaml
 
-# docs/results from what the runs wrote: `make run`, `make indenter`, `make robustness` and
-# `snakemake --cores 2 --configfile config/size_default.yaml` first
+# docs/results from the runs' summaries: each config's docs target (config key docs,
+# workflow/rules/docs.smk) writes results/docs/<stem>/ from exactly the files it reads, then a
+# plain copy of it into docs/results. Run the sweeps first (`make run`, `make indenter`,
+# `make robustness`, `make paper`, `snakemake --cores 2 --configfile config/size_default.yaml`):
+# the docs target runs whatever of its inputs is missing or stale; the paper's and the
+# robustness summaries are skipped while their datasets are absent.
+SUMMARY := $(BIN)/snakemake --cores 2
 docs: $(STAMP)
-	$(BIN)/python -m forcechains.study.summary default
-	if [ -f runs/paper/results/forcechains.nc ]; then $(BIN)/python -m forcechains.study.summary paper; fi
-	$(BIN)/python -m forcechains.study.summary indenter
-	if [ -f results/study/robustness.nc ]; then $(BIN)/python -m forcechains.study.summary robustness; fi
-	$(BIN)/python -m forcechains.study.summary size
+	$(SUMMARY) docs
+	cp -r results/docs/default_run/. docs/results/
+	if [ -f runs/paper/results/forcechains.nc ]; then \
+		$(SUMMARY) docs --configfile config/paper.yaml --directory runs/paper && \
+		cp -r runs/paper/results/docs/paper_run/. docs/results/paper/; fi
+	$(SUMMARY) docs --configfile config/indenter.yaml
+	cp -r results/docs/indenter/. docs/results/
+	if [ -f results/study/robustness.nc ]; then \
+		$(SUMMARY) docs --configfile config/robustness.yaml && \
+		cp -r results/docs/robustness/. docs/results/robustness/; fi
+	$(SUMMARY) docs --configfile config/size_default.yaml
+	cp -r results/docs/size_default/. docs/results/
 
 # the references generated from the code: config keys from the schema, the test table from
 # the tests' docstrings (tests check both are current)
@@ -99,6 +112,8 @@ lint: $(STAMP)
 	$(BIN)/snakefmt --check Snakefile workflow/rules
 	$(BIN)/snakemake --lint
 	$(BIN)/snakemake -n --cores 2 -q
+	$(BIN)/snakemake -n --cores 2 -q docs
+	$(BIN)/snakemake -n --cores 2 -q docs --configfile config/paper.yaml --directory runs/paper
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/paper.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmark.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/paper_check.yaml --directory runs/paper_check

@@ -17,8 +17,8 @@ about 1.5 h per run) can be measured one order at a time (``--values``). A round
 given only once both of its values are measured. ``--fresh`` drops the committed rows;
 ``--rounds 0`` only rewrites the table from the CSV. While one setting is measured the other
 is pinned (``PINNED``), and each run records how many of its cases ran on 2 ranks and how
-many converged (the pipeline's verdict; for a row measured before that column, read from its
-run directory if it is still there).
+many converged (the pipeline's verdict, the ``converged`` variable of the run's datasets; for
+a row measured before that column, read from its run directory if it is still there).
 
     .venv/bin/python benchmarks/start_order.py --rounds 2 --fresh --out docs/benchmarks/start_order.md
     .venv/bin/python benchmarks/start_order.py --configfile config/paper.yaml --values true \
@@ -68,19 +68,46 @@ def run_dir(configfile: Path, setting: str, value: str, round_: int) -> Path:
     return ROOT / "runs" / "start_order" / f"{configfile.stem}_{setting}_{value}_{round_}"
 
 
-def converged(workdir: Path) -> str:
+def sweeps(configfile: Path) -> dict[str, dict]:
+    """The sweeps a run of ``configfile`` makes (its variants, or itself, and their amorphous
+    references) by results sub-directory, as the workflow builds them (common.smk)."""
+    from forcechains.config import build
+    from forcechains.config import variants as fcv
+
+    variants = fcv.variant_configs(build.load(configfile), build.SCHEMA)
+    return {**variants, **fcv.reference_configs(variants, build.SCHEMA)}
+
+
+def converged(workdir: Path, configfile: Path) -> str:
     """The pipeline's own verdict over a finished run's cases, "k/n" (the ``converged``
-    attribute of every case's state.nc); "" if the run's directory is gone."""
+    variable of every dataset of the run: 1 or 0 on a case, -1 where the grid has none);
+    "" if the run's directory (or a dataset) is gone."""
     import xarray as xr
 
-    states = sorted(workdir.glob("results/**/cases/*/state.nc"))
-    if not states:
+    from forcechains.config import layout
+
+    files = [workdir / layout.dataset(vdir) for vdir in sweeps(configfile)]
+    if not all(f.exists() for f in files):
         return ""
-    done = 0
-    for path in states:
-        with xr.open_dataset(path) as st:
-            done += int(st.attrs.get("converged", 0)) == 1
-    return f"{done}/{len(states)}"
+    done = cases = 0
+    for path in files:
+        with xr.open_dataset(path) as ds:
+            done += int((ds["converged"] == 1).sum())
+            cases += int((ds["converged"] >= 0).sum())
+    return f"{done}/{cases}"
+
+
+def case_runs(workdir: Path, configfile: Path) -> list[dict]:
+    """The run.json of every case of the run (``config.layout``; none globbed)."""
+    from forcechains.config import layout
+    from forcechains.config.variants import cases
+
+    files = [
+        workdir / layout.case_file(v, c.name, "run.json")
+        for v, cfg in sweeps(configfile).items()
+        for c in cases(cfg)
+    ]
+    return [json.loads(p.read_text()) for p in files if p.exists()]
 
 
 def timed_sweep(configfile: Path, setting: str, value: str, workdir: Path) -> dict:
@@ -100,10 +127,10 @@ def timed_sweep(configfile: Path, setting: str, value: str, workdir: Path) -> di
         raise SystemExit(f"start_order: snakemake failed in {workdir}:\n{proc.stderr[-2000:]}")
     own = (c1.children_user - c0.children_user) + (c1.children_system - c0.children_system)
     measured = bool(j0 and j1)
-    runs = [json.loads(p.read_text()) for p in workdir.glob("results/**/run.json")]
+    runs = case_runs(workdir, configfile)
     return {
         "wide_cases": sum(r.get("tasks", 1) > 1 for r in runs),
-        "converged": converged(workdir),
+        "converged": converged(workdir, configfile),
         "seconds": seconds,
         "steal": steal_fraction(j0, j1) if measured else math.nan,
         "other_load": other_load(j0, j1, own, seconds) if measured else math.nan,
@@ -203,7 +230,7 @@ def main() -> None:
     first = args.first_round or max((x["round"] for x in rows), default=0) + 1
     for x in rows:  # a run measured before the column: its directory may still say
         if not x["converged"]:
-            x["converged"] = converged(run_dir(configfile, x["setting"], x["value"], x["round"]))
+            x["converged"] = converged(run_dir(configfile, x["setting"], x["value"], x["round"]), configfile)
     for r in range(first, first + args.rounds):
         names = args.values if r % 2 == 1 else args.values[::-1]
         for value in names:

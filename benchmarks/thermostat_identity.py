@@ -5,11 +5,12 @@ amplitude is proportional to sqrt(T), i.e. zero; ``fix viscous 1/damp`` adds -v 
 With unit masses the two are the same force, so the runs must agree bit for bit. This
 script compares the final dumps (atoms.dump, pairs.dump) of every case that a sweep ran
 both ways, and their steps and wall seconds (run side by side in the same sweep), and writes
-a Markdown table. Exit status 1 if any pair of dumps differs.
+a Markdown table. Exit status 1 if any pair of dumps differs. The cases are those of the
+Langevin variant's dataset (its grid points that were run), their files where
+``forcechains.config.layout`` puts them; nothing is globbed.
 
-    .venv/bin/python benchmarks/thermostat_identity.py \
-        --langevin RESULTS/variants/reference_langevin --viscous RESULTS/variants/reference \
-        --out docs/benchmarks/thermostat_identity.md
+    .venv/bin/python benchmarks/thermostat_identity.py --directory RUN \
+        --langevin reference_langevin --viscous reference --out docs/benchmarks/thermostat_identity.md
 """
 
 from __future__ import annotations
@@ -19,14 +20,32 @@ import json
 import sys
 from pathlib import Path
 
+from forcechains.config import layout
+from forcechains.model.params import case_name
+
 DUMPS = ("atoms.dump", "pairs.dump")
 
 
-def compare(langevin: Path, viscous: Path) -> list[dict]:
-    """One row per case present and finished (run.json with done = 1) under both."""
+def run_cases(dataset: Path) -> list[str]:
+    """The names of the cases a variant's dataset holds (converged 1 or 0; -1 where its grid
+    has no case), at every extra axis' default."""
+    import xarray as xr
+
+    from forcechains.config.axes import at_default
+
+    with xr.open_dataset(dataset) as ds:
+        run = at_default(ds)["converged"].to_dataframe().reset_index()
+    run = run[run["converged"] >= 0]
+    return sorted(case_name(r.D_size, r.D_cohesion, r.seed) for r in run.itertuples())
+
+
+def compare(directory: Path, langevin: str, viscous: str) -> list[dict]:
+    """One row per case of the Langevin variant's dataset finished (run.json with done = 1)
+    under both variants of the run in ``directory``."""
     rows = []
-    for case in sorted(p.name for p in (langevin / "cases").iterdir()):
-        a, b = langevin / "cases" / case, viscous / "cases" / case
+    dirs = [layout.variant_dir(v) for v in (langevin, viscous)]
+    for case in run_cases(directory / layout.dataset(dirs[0])):
+        a, b = (directory / layout.case_dir(d, case) for d in dirs)
         runs = [d / "run.json" for d in (a, b)]
         if not all(r.exists() for r in runs):
             continue
@@ -46,12 +65,12 @@ def compare(langevin: Path, viscous: Path) -> list[dict]:
     return rows
 
 
-def markdown(rows: list[dict], langevin: Path, viscous: Path) -> str:
+def markdown(rows: list[dict], langevin: str, viscous: str) -> str:
     """The table and one summary line."""
     lines = [
         "# Langevin at T = 0 against viscous drag (`benchmarks/thermostat_identity.py`)",
         "",
-        f"Cases run both ways: `{langevin.name}` (Langevin) and `{viscous.name}` (viscous), "
+        f"Cases run both ways: `{langevin}` (Langevin) and `{viscous}` (viscous), "
         "same lattice, seed and every other setting; final atoms.dump and pairs.dump compared "
         "byte for byte. Seconds: both runs in the same sweep on a shared 2-core machine.",
         "",
@@ -77,11 +96,12 @@ def markdown(rows: list[dict], langevin: Path, viscous: Path) -> str:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--langevin", type=Path, required=True, help="a variant directory run with Langevin")
-    ap.add_argument("--viscous", type=Path, required=True, help="the same variant with viscous drag")
+    ap.add_argument("--directory", type=Path, default=Path("."), help="the run's working directory")
+    ap.add_argument("--langevin", required=True, help="the name of a variant run with Langevin")
+    ap.add_argument("--viscous", required=True, help="the name of the same variant with viscous drag")
     ap.add_argument("--out", type=Path, default=Path("docs/benchmarks/thermostat_identity.md"))
     args = ap.parse_args()
-    rows = compare(args.langevin, args.viscous)
+    rows = compare(args.directory, args.langevin, args.viscous)
     text = markdown(rows, args.langevin, args.viscous)
     args.out.write_text(text)
     print(text, end="")
