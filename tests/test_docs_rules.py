@@ -125,6 +125,28 @@ def test_a_summary_names_only_the_file_that_is_missing(tmp_path):
         write("sweep", ins, outs, stem="x", name="s")
 
 
+def test_a_summary_writes_every_output_the_layout_declares(tmp_path):
+    """The indenter summary from a two-variant study dataset writes exactly the files
+    config.layout declares as the docs rule's outputs (its table in Markdown and CSV)."""
+    import numpy as np
+    import xarray as xr
+
+    from forcechains.study.summary import write
+
+    ins, outs = summary_files(tmp_path, "indenter")
+    dims = ("variant", "D_size", "D_cohesion", "seed")
+    nf = np.array([[0.41, 0.52, 0.33], [0.40, 0.50, 0.30]])[:, None, None, :]
+    st = xr.Dataset(
+        {"N_F": (dims, nf), "converged": (dims, np.ones(nf.shape, int))},
+        coords={"variant": ["plate", "points"], "D_size": [0.1], "D_cohesion": [0.0], "seed": [1, 2, 3]},
+    )
+    ins["study"].parent.mkdir(parents=True)
+    st.to_netcdf(ins["study"])
+    write("indenter", ins, outs, stem="indenter", name="s")
+    assert all(Path(p).exists() for p in flat(outs)) and set(outs) == {"md", "csv"}
+    assert "| 0.1 | 0 | 3 |" in Path(outs["md"]).read_text()
+
+
 def test_docs_summary_must_fit_the_config():
     """docs.summary auto is the sweep's summary without variants and none with; a sweep
     summary of a study config, or a study summary without the variants it compares, is a

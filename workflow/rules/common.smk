@@ -39,7 +39,7 @@ CONFIGS = {**VARIANTS, **REFERENCES}
 CASES = fcv.cases(config)
 # {axes} is "" for a case at every extra axis' default, else its fragments (forcechains.config.axes)
 CASE_DIR = layout.case_dir("{vdir}", layout.CASE_NAME)
-CASE_LOG = "{vdir}" + layout.CASE_NAME
+CASE_LOG = f"{{vdir}}{layout.CASE_NAME}"
 STUDY_NAME = config.get("study", {}).get("name", "study")
 
 
