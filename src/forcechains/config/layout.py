@@ -106,7 +106,10 @@ def summary_kind(config: dict) -> str:
 
 def check_docs(config: dict) -> None:
     """A config's ``docs.summary`` fits what it runs: ``sweep`` a config without variants,
-    a study summary a config with the variants it compares."""
+    a study summary a config with the variants it compares. A config not yet validated (no
+    ``docs`` block, the schema fills it) declares none: nothing to check."""
+    if "docs" not in config:
+        return
     kind, variants = summary_kind(config), list(config.get("variants") or {})
     if kind == "sweep" and variants:
         raise ConfigError(
