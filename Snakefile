@@ -21,8 +21,17 @@ include: "workflow/rules/rdf.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
-include: "workflow/rules/study.smk"
-include: "workflow/rules/benchmark.smk"
+
+
+# a study (variants, with the `study` key they require) and its benchmark (key `benchmark`)
+if "study" in config:
+
+    include: "workflow/rules/study.smk"
+
+
+if "benchmark" in config:
+
+    include: "workflow/rules/benchmark.smk"
 
 
 rule all:

@@ -73,6 +73,7 @@ def main() -> None:
                     timestep=protocol.timestep,
                     nve_steps=STEPS,
                     thermo_every=STEPS,
+                    skin=protocol.skin,
                     indenter=packing.indenter,
                     indenter_id=packing.n_grains + 1,
                 ),

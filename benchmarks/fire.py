@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 from _bench import write_csv
 
-from forcechains.config.build import physics_of, protocol_of, system_of
+from forcechains.config.build import default_config, physics_of, protocol_of, system_of
 from forcechains.model.params import Case
 from forcechains.simulate.runner import simulate_in
 from forcechains.steps import chains, extract
@@ -61,14 +61,15 @@ def run_one(work: Path, size: int, settings: dict | str, case: Case) -> dict:
         work / "packing.json",
         work / "state.nc",
         attrs,
+        stress_tol=default_config()["analysis"]["stress_tol"],
     )
     result = chains(
         work / "state.nc",
         work / "chains.json",
         work / "graph.graphml",
-        min_size=4,
-        tie_tol=1e-3,
-        edge_mean="magnitude",
+        min_size=default_config()["analysis"]["min_chain_size"],
+        tie_tol=default_config()["analysis"]["tie_tol"],
+        edge_mean=default_config()["analysis"]["edge_mean"],
     )
     return {
         "steps_or_iterations": run.steps,

@@ -12,7 +12,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from forcechains.config.build import physics_of, protocol_of, system_of
+from forcechains.config.build import default_config, physics_of, protocol_of, system_of
 from forcechains.model.lattice import make_packing
 from forcechains.model.params import Case
 from forcechains.simulate.runner import simulate_in
@@ -41,13 +41,29 @@ def main() -> None:
         run = simulate_in(d, system, physics_of(), protocol, case)
         t["LAMMPS"] = run.wall_seconds
         t0 = time.perf_counter()
-        extract(d / "atoms.dump", d / "pairs.dump", d / "run.json", d / "packing.json", d / "state.nc", attrs)
+        extract(
+            d / "atoms.dump",
+            d / "pairs.dump",
+            d / "run.json",
+            d / "packing.json",
+            d / "state.nc",
+            attrs,
+            stress_tol=default_config()["analysis"]["stress_tol"],
+        )
         t["extract"] = time.perf_counter() - t0
         t0 = time.perf_counter()
-        chains(d / "state.nc", d / "c.json", d / "g.graphml", min_size=4, tie_tol=1e-3, edge_mean="magnitude")
+        a = default_config()["analysis"]
+        chains(
+            d / "state.nc",
+            d / "c.json",
+            d / "g.graphml",
+            min_size=a["min_chain_size"],
+            tie_tol=a["tie_tol"],
+            edge_mean=a["edge_mean"],
+        )
         t["chains"] = time.perf_counter() - t0
         t0 = time.perf_counter()
-        radial_distribution(d / "state.nc", d / "rdf.nc", r_max=5.0, dr=0.02)
+        radial_distribution(d / "state.nc", d / "rdf.nc", r_max=a["rdf_r_max"], dr=a["rdf_dr"])
         t["rdf + order"] = time.perf_counter() - t0
     total = sum(t.values())
     print(f"{case.name}, 10,000 discs, {run.steps} steps, converged criterion {run.done}:")

@@ -66,7 +66,7 @@ def fixture_state_file(fixtures, tmp_path) -> Path:
 
     out = tmp_path / "state.nc"
     names = ("small_atoms.dump", "small_pairs.dump", "small_run.json", "small_packing.json")
-    extract(*(fixtures / n for n in names), out, dict(FIXTURE_ATTRS))
+    extract(*(fixtures / n for n in names), out, dict(FIXTURE_ATTRS), stress_tol=analysis()["stress_tol"])
     return out
 
 
@@ -77,3 +77,19 @@ def fixture_state(fixture_state_file):
 
     with xr.open_dataset(fixture_state_file) as ds:
         return ds.load()
+
+
+def analysis() -> dict:
+    """The default config's analysis settings (the schema's defaults)."""
+    from forcechains.config.build import default_config
+
+    return default_config()["analysis"]
+
+
+def model_chains(*args, **kw):
+    """``force_chains`` under the default config's chain settings, ``kw`` on top."""
+    from forcechains.analyse.chains import force_chains
+
+    a = analysis()
+    model = {"min_size": a["min_chain_size"], "tie_tol": a["tie_tol"], "edge_mean": a["edge_mean"]}
+    return force_chains(*args, **{**model, **kw})

@@ -5,7 +5,8 @@ of the edge mean, on hand-built cases whose answers differ between readings."""
 import numpy as np
 import pytest
 
-from forcechains.analyse.chains import NODE_THRESHOLDS, PAIR_ROWS, force_chains
+from forcechains.analyse.chains import NODE_THRESHOLDS, PAIR_ROWS
+from tests.conftest import model_chains
 
 
 def ladder():
@@ -24,12 +25,12 @@ def ladder():
 
 def test_percentile_nodes_differ_from_mean_nodes_and_read_compression():
     ids, sigma, pi, pj, f = ladder()
-    model = force_chains(ids, sigma, pi, pj, f)
-    proto = force_chains(ids, sigma, pi, pj, f, node_threshold="percentile60")
+    model = model_chains(ids, sigma, pi, pj, f)
+    proto = model_chains(ids, sigma, pi, pj, f, node_threshold="percentile60")
     assert sorted(model.graph.nodes) == [6, 7, 8, 9, 10] and model.N_F == pytest.approx(0.5)
     assert sorted(proto.graph.nodes) == [7, 8, 9, 10] and proto.N_F == pytest.approx(0.4)
     # sign-free: the same stresses compression-positive give the same nodes
-    again = force_chains(ids, -sigma, pi, pj, f, node_threshold="percentile60")
+    again = model_chains(ids, -sigma, pi, pj, f, node_threshold="percentile60")
     assert sorted(again.graph.nodes) == [7, 8, 9, 10]
     assert NODE_THRESHOLDS[0] == "mean"
 
@@ -43,10 +44,10 @@ def test_percentile_is_at_or_above_and_a_tie_counts_as_at():
     sigma = -(1.0 + 1e-9 * rng.standard_normal(10))
     pi, pj = ids[:-1], ids[1:]
     f = np.full(9, 10.0)
-    proto = force_chains(ids, sigma, pi, pj, f, node_threshold="percentile60")
+    proto = model_chains(ids, sigma, pi, pj, f, node_threshold="percentile60")
     assert proto.n_nodes_before == 10
-    assert force_chains(ids, sigma, pi, pj, f).n_nodes_before == 0
-    literal = force_chains(ids, sigma, pi, pj, f, node_threshold="percentile60", tie_tol=0.0)
+    assert model_chains(ids, sigma, pi, pj, f).n_nodes_before == 0
+    literal = model_chains(ids, sigma, pi, pj, f, node_threshold="percentile60", tie_tol=0.0)
     assert 4 <= literal.n_nodes_before < 10
 
 
@@ -70,8 +71,8 @@ def test_prototype_cut_removes_components_of_up_to_25_nodes():
     min_size 4 (the paper's < 4, the prototype notebook's <= 3) keeps 4, 25 and 26 and
     drops 3."""
     ids, sigma, pi, pj, f = paths(3, 4, 25, 26)
-    proto = force_chains(ids, sigma, pi, pj, f, min_size=26)
-    model = force_chains(ids, sigma, pi, pj, f)
+    proto = model_chains(ids, sigma, pi, pj, f, min_size=26)
+    model = model_chains(ids, sigma, pi, pj, f)
     assert proto.chain_sizes == [26] and proto.N_F == pytest.approx(26 / ids.size)
     assert model.chain_sizes == [26, 25, 4]
 
@@ -89,8 +90,8 @@ def test_every_pair_row_lowers_the_mean_and_makes_the_ties_edges():
     pj = np.array([p[1] for p in contact + gaps])
     f = np.r_[np.full(5, 10.0), np.zeros(3)]
     kw = dict(node_threshold="percentile60")
-    assert force_chains(ids, sigma, pi, pj, f, **kw).N_F == 0.0
-    every = force_chains(ids, sigma, pi, pj, f, pair_rows="all", **kw)
+    assert model_chains(ids, sigma, pi, pj, f, **kw).N_F == 0.0
+    every = model_chains(ids, sigma, pi, pj, f, pair_rows="all", **kw)
     assert every.N_F == 1.0 and every.graph.number_of_edges() == 5
     assert PAIR_ROWS == ("nonzero", "all")
 
@@ -98,6 +99,6 @@ def test_every_pair_row_lowers_the_mean_and_makes_the_ties_edges():
 def test_unknown_readings_are_refused():
     ids, sigma, pi, pj, f = ladder()
     with pytest.raises(ValueError, match="node_threshold"):
-        force_chains(ids, sigma, pi, pj, f, node_threshold="median")
+        model_chains(ids, sigma, pi, pj, f, node_threshold="median")
     with pytest.raises(ValueError, match="pair_rows"):
-        force_chains(ids, sigma, pi, pj, f, pair_rows="some")
+        model_chains(ids, sigma, pi, pj, f, pair_rows="some")

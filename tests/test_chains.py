@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from forcechains.analyse.chains import force_chains, normalized_stress
+from forcechains.analyse.chains import normalized_stress
+from tests.conftest import model_chains
 
 
 def chain_system():
@@ -18,7 +19,7 @@ def chain_system():
 
 
 def test_counted_by_hand():
-    res = force_chains(*chain_system())
+    res = model_chains(*chain_system())
     # mean |F| = (5 x 10 + 0.1 + 2 x 1) / 8 = 52.1 / 8 = 6.51: the five pairs with F = 10 are
     # edges (6-7 among them, a component of 2: removed); 5-6 (0.1) is not.
     assert res.n_nodes_before == 7
@@ -28,9 +29,9 @@ def test_counted_by_hand():
 
 def test_fewer_than_four_nodes_removed():
     ids, sigma, pi, pj, f = chain_system()
-    res = force_chains(ids, sigma, pi[1:], pj[1:], f[1:])  # drop edge 1-2: path 2-3-4-5 of 4 stays
+    res = model_chains(ids, sigma, pi[1:], pj[1:], f[1:])  # drop edge 1-2: path 2-3-4-5 of 4 stays
     assert res.chain_sizes == [4]
-    res = force_chains(ids, sigma, pi[2:], pj[2:], f[2:])  # path 3-4-5 of 3 nodes: removed
+    res = model_chains(ids, sigma, pi[2:], pj[2:], f[2:])  # path 3-4-5 of 3 nodes: removed
     assert res.N_F == 0.0 and res.n_chains == 0
 
 
@@ -41,11 +42,11 @@ def test_signed_reading_attractive_pairs_lower_the_mean_and_never_form_edges():
     pi = np.array([1, 2, 3, 1])
     pj = np.array([2, 3, 4, 4])
     f = np.array([1.0, 1.0, 1.0, -9.0])  # mean = -1.5: every repulsive pair passes
-    res = force_chains(ids, sigma, pi, pj, f, edge_mean="signed")
+    res = model_chains(ids, sigma, pi, pj, f, edge_mean="signed")
     assert res.chain_sizes == [4]
     assert not res.graph.has_edge(1, 4)
     # with the attractive pair omitted the mean is 1.0 and no edge passes (ties)
-    res2 = force_chains(ids, sigma, pi[:3], pj[:3], f[:3], edge_mean="signed")
+    res2 = model_chains(ids, sigma, pi[:3], pj[:3], f[:3], edge_mean="signed")
     assert res2.N_F == 0.0
 
 
@@ -58,10 +59,10 @@ def test_magnitude_reading_is_the_default_and_weighs_attraction_by_its_size():
     sigma = -np.array([2.0, 2.0, 2.0, 2.0, 0.0])
     pi, pj = np.array([1, 2, 3, 1]), np.array([2, 3, 4, 4])
     f = np.array([1.0, 1.0, 1.0, -9.0])
-    res = force_chains(ids, sigma, pi, pj, f)
+    res = model_chains(ids, sigma, pi, pj, f)
     assert res.graph_before.number_of_edges() == 1 and res.graph_before.has_edge(1, 4)
     assert res.N_F == 0.0
-    assert force_chains(ids, sigma, pi, pj, f, edge_mean="signed").N_F == pytest.approx(0.8)
+    assert model_chains(ids, sigma, pi, pj, f, edge_mean="signed").N_F == pytest.approx(0.8)
 
 
 def test_zero_force_pairs_are_not_in_the_population():
@@ -81,9 +82,9 @@ def test_zero_force_pairs_are_not_in_the_population():
     f = np.array([10.0, 10.0, 4.0, 1.0, 1.0])
     zi, zj, zeros = np.array([5, 6, 5]), np.array([7, 8, 8]), np.array([0.0, 3e-13, -2e-13])
     for reading in ("magnitude", "signed", "repulsive"):
-        base = force_chains(ids, sigma, pi, pj, f, edge_mean=reading)
+        base = model_chains(ids, sigma, pi, pj, f, edge_mean=reading)
         assert base.n_nodes_before == 4 and base.N_F == 0.0, reading
-        more = force_chains(
+        more = model_chains(
             ids,
             sigma,
             np.concatenate([pi, zi]),
@@ -105,8 +106,8 @@ def test_uniform_lattice_has_no_chains():
     pj = np.concatenate([grid[:, 1:].ravel(), grid[1:, :].ravel()])
     sigma = -1.0 * (1 + 1e-9 * rng.standard_normal(ids.size))
     f = 2.3 * (1 + 1e-9 * rng.standard_normal(pi.size))
-    assert force_chains(ids, sigma, pi, pj, f).N_F == 0.0
-    assert force_chains(ids, sigma, pi, pj, f, tie_tol=0.0).N_F > 0.0
+    assert model_chains(ids, sigma, pi, pj, f).N_F == 0.0
+    assert model_chains(ids, sigma, pi, pj, f, tie_tol=0.0).N_F > 0.0
 
 
 def test_tension_gives_negative_normalized_stress():
@@ -127,7 +128,7 @@ def test_edge_mean_repulsive_ignores_attractive_pairs():
     sigma = -np.array([2.0, 2.0, 2.0, 2.0, 0.0])
     pi, pj = np.array([1, 2, 3, 1]), np.array([2, 3, 4, 4])
     f = np.array([1.0, 1.0, 1.0, -9.0])
-    assert force_chains(ids, sigma, pi, pj, f, edge_mean="signed").N_F == pytest.approx(0.8)
-    assert force_chains(ids, sigma, pi, pj, f, edge_mean="repulsive").N_F == 0.0  # 1.0 is not above 1.0
+    assert model_chains(ids, sigma, pi, pj, f, edge_mean="signed").N_F == pytest.approx(0.8)
+    assert model_chains(ids, sigma, pi, pj, f, edge_mean="repulsive").N_F == 0.0  # 1.0 is not above 1.0
     with pytest.raises(ValueError, match="edge_mean"):
-        force_chains(ids, sigma, pi, pj, f, edge_mean="median")
+        model_chains(ids, sigma, pi, pj, f, edge_mean="median")

@@ -8,9 +8,24 @@ import xarray as xr
 from scipy import stats
 
 from forcechains.infra.stats import paired
-from forcechains.study.claims import check
-from forcechains.study.claims_markdown import to_markdown
+from forcechains.study import claims, claims_markdown
 from forcechains.study.verdicts import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, _Sweep
+from tests.conftest import analysis
+
+
+def levels(**kw) -> dict:
+    """The claims' test level and margin of the default config, ``kw`` on top."""
+    a = analysis()
+    return {"alpha": a["claim_alpha"], "margin": a["claim_margin"], **kw}
+
+
+def check(ds, **kw):
+    return claims.check(ds, **levels(**kw))
+
+
+def to_markdown(found, ds, **kw):
+    return claims_markdown.to_markdown(found, ds, **levels(**kw))
+
 
 #: The amorphous reference at D_size 1: (mean, sd over its seeds) of each order measure.
 REF = {"psi6": (0.64, 0.01), "psi6_global": (0.06, 0.01), "g_first_min": (0.36, 0.015)}
@@ -289,11 +304,12 @@ def test_the_default_margin_says_where_it_comes_from():
     import yaml
 
     from forcechains.study.claims_markdown import header
-    from forcechains.study.verdicts import DEFAULT_MARGIN, MARGIN_SOURCE
+    from forcechains.study.verdicts import MARGIN_SOURCE
     from tests.conftest import ROOT, SCHEMA
 
     spec = yaml.safe_load(SCHEMA.read_text())["properties"]["analysis"]["properties"]["claim_margin"]
-    assert spec["default"] == DEFAULT_MARGIN
+    margin = analysis()["claim_margin"]
+    assert spec["default"] == margin
     source = "docs/benchmarks/speed_vs_error/speed_vs_error.csv"
     assert source in spec["description"] and source in MARGIN_SOURCE
     table = pd.read_csv(ROOT / source)
@@ -301,7 +317,8 @@ def test_the_default_margin_says_where_it_comes_from():
     assert len(e) == 18
     assert f"{e.min():.2g}-{e.max():.2g}" == "0.0015-0.023"
     assert "0.0015-0.023" in MARGIN_SOURCE and "0.0015-0.023" in spec["description"]
-    assert MARGIN_SOURCE in " ".join(header(dataset(**PAPER), 0.05, DEFAULT_MARGIN))
+    text = " ".join(header(dataset(**PAPER), 0.05, margin))
+    assert MARGIN_SOURCE in text and f"its default {margin:g} is" in text
 
 
 def test_missing_cases_are_unchecked_and_markdown_lists_all():

@@ -8,8 +8,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from forcechains.analyse.chains import force_chains
 from forcechains.analyse.stress import stress_balance_residual, virial_stress
+from tests.conftest import model_chains
 
 
 def chains(sigma, pairs, **kw):
@@ -17,7 +17,7 @@ def chains(sigma, pairs, **kw):
     (i, j, F), F signed, repulsion positive."""
     ids = np.arange(1, len(sigma) + 1)
     pi, pj, f = (np.array(c) for c in zip(*pairs, strict=True))
-    return force_chains(ids, -np.asarray(sigma, float), pi, pj, f.astype(float), **kw)
+    return model_chains(ids, -np.asarray(sigma, float), pi, pj, f.astype(float), **kw)
 
 
 #: Weak pairs between the non-nodes 5-6 and 7-8 of the eight-grain cases below.

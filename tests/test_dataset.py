@@ -17,7 +17,7 @@ def record(ds, dc, seed, nf, converged=1, K=1e5):
         converged=converged,
         r=np.array([0.5, 1.5]),
         g_r=np.array([0.0, 1.0]),
-        attrs={"K_rep": K, "pressure": 4.0},
+        attrs={"K_rep": K, "pressure": 4.0, "indenter": "plate"},
     )
     return rec
 
@@ -155,14 +155,14 @@ def test_an_extra_axis_is_a_dimension_with_its_units_and_the_claims_read_its_def
     with the axis' units, config key and default; the cases may differ in pressure, which is
     then no dataset attribute; at_default selects the default (or the nearest value)."""
     from forcechains.config.axes import at_default, extra_dims
-    from forcechains.study.claims import check
+    from tests.test_claims import check
 
     axis = {"name": "pressure", "config_key": "physics.pressure", "units": "force / d", "description": "load"}
     recs = []
     for p, nf in ((1.0, 0.2), (4.0, 0.3), (16.0, 0.4)):
         for seed in (1, 2):
             r = record(1.0, 0.0, seed, nf + 0.01 * seed)
-            r["attrs"] = {"K_rep": 1e5, "pressure": p}
+            r["attrs"] = {"K_rep": 1e5, "pressure": p, "indenter": "plate"}
             recs.append({**r, "axes": {"pressure": p}})
     out = assemble(recs, axes=[{**axis, "default": 4.0}])
     assert out["N_F"].dims == ("D_size", "D_cohesion", "pressure", "seed")
@@ -186,7 +186,7 @@ def test_the_nf_against_an_axis_figure_names_the_axis_and_its_units():
     recs = [
         {
             **record(d, 0.0, s, 0.1 * p + 0.01 * s),
-            "attrs": {"K_rep": 1e5, "pressure": p},
+            "attrs": {"K_rep": 1e5, "pressure": p, "indenter": "plate"},
             "axes": {"pressure": p},
         }
         for d in (0.1, 1.0)
@@ -208,7 +208,7 @@ def test_the_axis_summary_table_has_a_row_per_value_and_names_its_command():
     recs = [
         {
             **record(1.0, 0.0, s, 0.1 * p + 0.01 * s),
-            "attrs": {"K_rep": 1e5, "pressure": p},
+            "attrs": {"K_rep": 1e5, "pressure": p, "indenter": "plate"},
             "axes": {"pressure": p},
         }
         for p in (1.0, 4.0, 16.0)

@@ -6,7 +6,6 @@ import shutil
 import numpy as np
 import pytest
 
-from forcechains.analyse.chains import force_chains
 from forcechains.config.build import physics_of, system_of
 from forcechains.model.params import Case
 from forcechains.simulate import engine
@@ -14,7 +13,7 @@ from forcechains.simulate.engine import SimulationError
 from forcechains.simulate.readers import read_summary
 from forcechains.simulate.runner import simulate_in
 from forcechains.steps import extract
-from tests.conftest import protocol
+from tests.conftest import analysis, model_chains, protocol
 
 pytestmark = pytest.mark.lammps
 
@@ -42,6 +41,7 @@ def run_case(tmp_path, case, system=SMALL, **settings):
         tmp_path / "packing.json",
         tmp_path / "state.nc",
         attrs,
+        stress_tol=analysis()["stress_tol"],
     )
     return run, ds
 
@@ -62,7 +62,7 @@ def test_perfect_lattice_analytic_limit(tmp_path):
     bulk = (y > 1.0) & (y < ds.attrs["y_indenter"] - 1.0)
     s = ds["sigma_yy"].values[bulk]
     assert np.ptp(s) / abs(s.mean()) < 1e-4
-    res = force_chains(ds["id"].values, ds["sigma_yy"].values, ds["pair_i"].values, ds["pair_j"].values, f)
+    res = model_chains(ds["id"].values, ds["sigma_yy"].values, ds["pair_i"].values, ds["pair_j"].values, f)
     assert res.N_F == 0.0
 
 

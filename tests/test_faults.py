@@ -19,7 +19,7 @@ from forcechains.model.protocol import Execution
 from forcechains.simulate.runner import simulate_in
 from forcechains.steps import chains, extract, radial_distribution
 from forcechains.study.dataset import assemble, load_case
-from tests.conftest import protocol
+from tests.conftest import analysis, protocol
 
 pytestmark = pytest.mark.lammps
 SYSTEM = system_of(12, 12)
@@ -42,6 +42,7 @@ def downstream(tmp, case):
         tmp / "packing.json",
         tmp / "state.nc",
         attrs,
+        stress_tol=analysis()["stress_tol"],
     )
     chains(
         tmp / "state.nc",

@@ -8,6 +8,7 @@ import pytest
 from forcechains.config.build import system_of
 from forcechains.model.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, assign_types, build_packing, hex_lattice
 from forcechains.model.params import System, radii
+from tests.conftest import analysis
 
 
 def min_periodic_distance(x, y, Lx):
@@ -196,6 +197,7 @@ def test_an_amorphous_start_converges_under_the_default_protocol(tmp_path):
         tmp_path / "packing.json",
         tmp_path / "state.nc",
         {"D_size": 1.0, "D_cohesion": 0.0, "seed": 1, "K_rep": 1e5, "pressure": 4.0},
+        stress_tol=analysis()["stress_tol"],
     )
     st = open_state(tmp_path / "state.nc")
     assert st.attrs["converged"] == 1

@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from forcechains.analyse.chains import force_chains
 from forcechains.analyse.readings import (
     MORE_READINGS,
     PROTOTYPE_MIN_SIZE,
@@ -17,6 +16,7 @@ from forcechains.analyse.readings import (
     readings,
 )
 from forcechains.analyse.stress import resplit_sigma_yy
+from tests.conftest import model_chains
 
 KW = dict(min_size=4, tie_tol=1e-3)
 
@@ -46,13 +46,13 @@ def test_each_more_reading_is_the_kernel_with_that_choice(fixture_state):
     where = (st[v].values for v in ("radius", "x", "y"))
     branch = resplit_sigma_yy(ids, *where, sigma, *pairs, float(st.attrs["Lx"]), "branch")
     assert not np.allclose(branch, sigma)  # D_size 1: unequal radii
-    assert nf_under(st, model | {"split": "branch"}, **KW) == force_chains(ids, branch, *pairs, **KW).N_F
-    p60 = force_chains(ids, sigma, *pairs, node_threshold="percentile60", **KW)
+    assert nf_under(st, model | {"split": "branch"}, **KW) == model_chains(ids, branch, *pairs, **KW).N_F
+    p60 = model_chains(ids, sigma, *pairs, node_threshold="percentile60", **KW)
     assert nf_under(st, model | {"node_threshold": "percentile60"}, **KW) == p60.N_F
-    cut = force_chains(ids, sigma, *pairs, min_size=26, tie_tol=1e-3).N_F
+    cut = model_chains(ids, sigma, *pairs, min_size=26, tie_tol=1e-3).N_F
     assert nf_under(st, model | {"min_size": 26}, **KW) == cut
     rows = prototype_rows(st)
-    every = force_chains(ids, sigma, *rows, pair_rows="all", **KW).N_F
+    every = model_chains(ids, sigma, *rows, pair_rows="all", **KW).N_F
     assert nf_under(st, model | {"pair_rows": "prototype"}, **KW) == every
 
 

@@ -35,6 +35,10 @@ def probe_columns(x, y, t, columns: int, D_coh: float):
         R_B=R_B,
         physics=Physics(K, 4.0, DELTA),
         D_cohesion=D_coh,
+        timestep=1e-4,
+        thermo_every=100,
+        skin=0.3,
+        indenter="points",
     )
     return atoms
 
@@ -127,6 +131,8 @@ def cohesive_nve(dt, steps):
         velocities=vel,
         timestep=dt,
         thermo_every=max(1, steps // 200),
+        skin=0.3,
+        indenter="points",
     )
     e = thermo["TotEng"].to_numpy()
     assert thermo["PotEng"].max() < 0  # every bond stayed engaged in its well
@@ -155,7 +161,7 @@ from forcechains.simulate.engine import SimulationError  # noqa: E402
 from forcechains.simulate.readers import read_thermo  # noqa: E402
 from forcechains.simulate.runner import simulate_in  # noqa: E402
 from forcechains.steps import extract  # noqa: E402
-from tests.conftest import protocol  # noqa: E402
+from tests.conftest import analysis, protocol  # noqa: E402
 from tests.test_engine import run_case  # noqa: E402
 
 
@@ -197,6 +203,8 @@ def column_packing(rows: int, Lx: float = 2.0) -> Packing:
         a=1.0,
         R_A=R,
         R_B=R,
+        indenter="points",
+        start="lattice",
     )
 
 
@@ -222,7 +230,13 @@ def test_single_column_carries_its_share_exactly(tmp_path):
     attrs = {"D_size": 0.0, "D_cohesion": 0.0, "seed": 1, "K_rep": K, "pressure": 4.0}
     t_ = tmp_path
     ds = extract(
-        t_ / "atoms.dump", t_ / "pairs.dump", t_ / "run.json", t_ / "packing.json", t_ / "state.nc", attrs
+        t_ / "atoms.dump",
+        t_ / "pairs.dump",
+        t_ / "run.json",
+        t_ / "packing.json",
+        t_ / "state.nc",
+        attrs,
+        stress_tol=analysis()["stress_tol"],
     )
     F = 4.0 * packing.Lx
     assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]

@@ -7,7 +7,6 @@ import math
 import numpy as np
 import pytest
 
-from forcechains.analyse.chains import force_chains
 from forcechains.config.build import physics_of, system_of
 from forcechains.model.lattice import TYPE_INDENTER, Packing, read_packing
 from forcechains.model.params import Case, Physics, System
@@ -15,7 +14,7 @@ from forcechains.simulate.probe import run_probe
 from forcechains.simulate.readers import read_thermo
 from forcechains.simulate.runner import simulate_in
 from forcechains.steps import extract
-from tests.conftest import fast, protocol
+from tests.conftest import analysis, fast, model_chains, protocol
 
 pytestmark = pytest.mark.lammps
 K, P = 1.0e5, 4.0
@@ -33,7 +32,13 @@ def extract_in(d, case, **extra):
         **extra,
     }
     return extract(
-        d / "atoms.dump", d / "pairs.dump", d / "run.json", d / "packing.json", d / "state.nc", attrs
+        d / "atoms.dump",
+        d / "pairs.dump",
+        d / "run.json",
+        d / "packing.json",
+        d / "state.nc",
+        attrs,
+        stress_tol=analysis()["stress_tol"],
     )
 
 
@@ -68,6 +73,7 @@ def hand_packing(xg, yg, Lx, y_plate, R=0.5, types=None, y_box_hi=None) -> Packi
         R_A=R,
         R_B=R,
         indenter="plate",
+        start="lattice",
         indenter_mass=Lx / (2 * R),
     )
 
@@ -118,6 +124,9 @@ def test_plate_pushes_straight_down_and_only_repels(D_coh):
         R_B=0.45,
         physics=Physics(K, P, 0.01),
         D_cohesion=D_coh,
+        timestep=1e-4,
+        thermo_every=100,
+        skin=0.3,
         indenter="plate",
     )
     grains = atoms["type"].to_numpy() != 3
@@ -198,7 +207,7 @@ def test_perfect_lattice_boundary_rows_at_the_hand_derived_stress(tmp_path, shor
     s_bulk, s_boundary = lattice_s_by_hand(12)
     assert np.abs(s[~boundary] - s_bulk).max() < 1e-4
     assert np.abs(s[boundary] - s_boundary).max() < 1e-4
-    res = force_chains(
+    res = model_chains(
         ds["id"].values, ds["sigma_yy"].values, ds["pair_i"].values, ds["pair_j"].values, ds["force"].values
     )
     assert res.n_nodes_before == 24 and res.N_F == 0.0
@@ -306,11 +315,11 @@ def test_magnitude_and_signed_edge_readings_count_by_hand(tmp_path):
     F = ds["force"].values
     assert sorted(np.round(F, 6)) == pytest.approx([-500.0] * 3 + [1.0] * 4 + [300.0] * 4, abs=1e-3)
     args = (ds["id"].values, ds["sigma_yy"].values, ds["pair_i"].values, ds["pair_j"].values, F)
-    magnitude = force_chains(*args, edge_mean="magnitude")
+    magnitude = model_chains(*args, edge_mean="magnitude")
     assert magnitude.n_nodes_before == 6
     assert magnitude.chain_sizes == [6] and magnitude.N_F == pytest.approx(6 / 14)
-    assert force_chains(*args, edge_mean="signed").N_F == 0.0
-    assert force_chains(*args, edge_mean="repulsive").N_F == 0.0
+    assert model_chains(*args, edge_mean="signed").N_F == 0.0
+    assert model_chains(*args, edge_mean="repulsive").N_F == 0.0
 
 
 def test_default_timestep_quenches_a_case_that_locks_at_a_larger_one(tmp_path):

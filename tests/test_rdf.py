@@ -53,7 +53,7 @@ def test_random_gas_is_flat():
 
 def test_too_thin_slab_is_refused():
     with pytest.raises(ValueError, match="r_max"):
-        rdf(np.zeros(3), np.array([0.5, 1.0, 1.5]), 10.0, 2.0, r_max=3.0)
+        rdf(np.zeros(3), np.array([0.5, 1.0, 1.5]), 10.0, 2.0, r_max=3.0, dr=0.02)
 
 
 def test_hexatic_order_limits():
@@ -142,7 +142,7 @@ def test_first_minimum_of_g_is_zero_in_every_triangular_lattice_and_not_in_a_squ
 
     for a in (1.0, 1.05, 1.1):
         x, y = hex_lattice(30, 30, a, 0.5 * a)
-        r, g = rdf(x, y, 30 * a, y.max() + 0.5 * a)
+        r, g = rdf(x, y, 30 * a, y.max() + 0.5 * a, r_max=5.0, dr=0.02)
         assert first_minimum(r, g) == 0.0
     i, j = np.meshgrid(np.arange(30), np.arange(30))
     x, y = i.ravel() + 0.5, j.ravel() + 0.5

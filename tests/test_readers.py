@@ -114,6 +114,7 @@ def test_run_record_round_trip_and_incomplete_record(fixtures, tmp_path):
         wall_seconds=2.5,
         max_steps=1000,
         tasks=2,
+        omp_threads=1,
         lammps_version="22 Jul 2025",
         project_version="abc",
         indenter="plate",

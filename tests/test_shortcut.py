@@ -11,7 +11,7 @@ from forcechains.model.params import Case
 from forcechains.simulate.runner import simulate_in
 from forcechains.simulate.shortcut import lattice_equilibrium, row_spacing
 from forcechains.steps import chains, extract
-from tests.conftest import protocol
+from tests.conftest import analysis, protocol
 
 K, P = 1.0e5, 4.0
 
@@ -88,7 +88,13 @@ def run(tmp_path, D_coh, shortcut):
     record = simulate_in(d, system_of(12, 12), physics_of(), proto, case, lattice_shortcut=shortcut)
     attrs = {"D_size": 0.0, "D_cohesion": D_coh, "seed": 1, "K_rep": K, "pressure": P}
     ds = extract(
-        d / "atoms.dump", d / "pairs.dump", d / "run.json", d / "packing.json", d / "state.nc", attrs
+        d / "atoms.dump",
+        d / "pairs.dump",
+        d / "run.json",
+        d / "packing.json",
+        d / "state.nc",
+        attrs,
+        stress_tol=analysis()["stress_tol"],
     )
     summary = chains(
         d / "state.nc",

@@ -12,7 +12,7 @@ from forcechains.simulate.lammps_input import hold_checks
 from forcechains.simulate.readers import read_thermo
 from forcechains.simulate.runner import simulate_in
 from forcechains.steps import extract
-from tests.conftest import fast
+from tests.conftest import analysis, fast
 
 pytestmark = pytest.mark.lammps
 
@@ -48,7 +48,7 @@ def test_an_unloaded_stage_that_does_not_settle_is_flagged(tmp_path):
     assert run.settled == 0 and run.settle_steps == 2_000 and run.done == 0
     attrs = {"D_size": 0.05, "D_cohesion": 0.1, "seed": 1, "K_rep": 1e5, "pressure": 4.0}
     files = [tmp_path / n for n in ("atoms.dump", "pairs.dump", "run.json", "packing.json", "state.nc")]
-    ds = extract(*files, attrs)
+    ds = extract(*files, attrs, stress_tol=analysis()["stress_tol"])
     assert ds.attrs["converged"] == 0
     assert "the unloaded stage did not settle in 2000 steps" in ds.attrs["not_converged_reason"]
 

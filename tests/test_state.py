@@ -7,6 +7,7 @@ import pytest
 from forcechains.analyse.state import build_state
 from forcechains.model.contact import force
 from forcechains.simulate.record import RunRecord
+from tests.conftest import analysis
 
 K = 1.0e5
 
@@ -72,7 +73,9 @@ def test_overlap_is_relative_to_the_smaller_disc(fixtures, tmp_path):
     bad = tmp_path / "pairs.dump"
     bad.write_text("\n".join(lines) + "\n")
     run = RunRecord.read(fixtures / "small_run.json")
-    ds = build_state(fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures))
+    ds = build_state(
+        fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures), stress_tol=analysis()["stress_tol"]
+    )
     assert ds.attrs["max_overlap"] == pytest.approx(0.01 / 0.45, rel=1e-9)
 
 
@@ -86,7 +89,9 @@ def test_the_pair_list_is_grain_pairs_only(fixtures, tmp_path):
     bad = tmp_path / "pairs.dump"
     bad.write_text("\n".join(lines) + "\n")
     run = RunRecord.read(fixtures / "small_run.json")
-    ds = build_state(fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures))
+    ds = build_state(
+        fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures), stress_tol=analysis()["stress_tol"]
+    )
     assert ds.sizes["pair"] == n
     assert 37 not in set(ds["pair_i"].values) | set(ds["pair_j"].values)
 
@@ -187,7 +192,7 @@ def test_corrupted_pair_dump_is_refused(fixtures, tmp_path):
     bad.write_text((fixtures / "small_pairs.dump").read_text().replace("ENTRIES c_pa[1]", "ENTRIES c_px[1]"))
     run = RunRecord.read(fixtures / "small_run.json")
     with pytest.raises(ReadError, match="missing columns"):
-        build_state(fixtures / "small_atoms.dump", bad, run, {})
+        build_state(fixtures / "small_atoms.dump", bad, run, {}, stress_tol=analysis()["stress_tol"])
 
 
 def test_nan_pair_force_is_recomputed_from_the_law(fixtures, tmp_path):
@@ -203,7 +208,7 @@ def test_nan_pair_force_is_recomputed_from_the_law(fixtures, tmp_path):
     bad.write_text("\n".join(lines) + "\n")
     run = RunRecord.read(fixtures / "small_run.json")
     attrs = {"K_rep": K, "D_cohesion": 0.5, "delta_cohesion": 0.01}
-    ds = build_state(fixtures / "small_atoms.dump", bad, run, attrs)
+    ds = build_state(fixtures / "small_atoms.dump", bad, run, attrs, stress_tol=analysis()["stress_tol"])
     assert ds.attrs["pair_forces_from_law"] == 1
     same = (ds["pair_i"] == int(parts[0])).values & (ds["pair_j"] == int(parts[1])).values
     k = int(np.flatnonzero(same)[0])
@@ -213,7 +218,7 @@ def test_nan_pair_force_is_recomputed_from_the_law(fixtures, tmp_path):
     from forcechains.simulate.readers import ReadError
 
     with pytest.raises(ReadError, match="non-finite"):
-        build_state(fixtures / "small_atoms.dump", bad, run, attrs)
+        build_state(fixtures / "small_atoms.dump", bad, run, attrs, stress_tol=analysis()["stress_tol"])
 
 
 def fixture_attrs(fixtures) -> dict:
@@ -232,9 +237,11 @@ def test_a_state_off_the_stress_balance_is_not_converged(fixtures):
     and says why; read at P = 4 it converges."""
     run = RunRecord.read(fixtures / "small_run.json")
     dumps = (fixtures / "small_atoms.dump", fixtures / "small_pairs.dump")
-    ok = build_state(*dumps, run, fixture_attrs(fixtures))
+    ok = build_state(*dumps, run, fixture_attrs(fixtures), stress_tol=analysis()["stress_tol"])
     assert ok.attrs["converged"] == 1 and ok.attrs["stress_balance_residual"] < 1e-5
-    off = build_state(*dumps, run, {**fixture_attrs(fixtures), "pressure": 4.2})
+    off = build_state(
+        *dumps, run, {**fixture_attrs(fixtures), "pressure": 4.2}, stress_tol=analysis()["stress_tol"]
+    )
     assert off.attrs["stress_balance_residual"] == pytest.approx(0.2 / 4.2, rel=1e-4)
     assert off.attrs["converged"] == 0
     assert off.attrs["not_converged_reason"].startswith("stress balance residual 0.0476")
@@ -255,7 +262,9 @@ def test_a_state_whose_forces_do_not_give_its_stress_is_not_converged(fixtures, 
     bad = tmp_path / "pairs.dump"
     bad.write_text("\n".join(lines) + "\n")
     run = RunRecord.read(fixtures / "small_run.json")
-    ds = build_state(fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures))
+    ds = build_state(
+        fixtures / "small_atoms.dump", bad, run, fixture_attrs(fixtures), stress_tol=analysis()["stress_tol"]
+    )
     assert 2e-8 < ds.attrs["stress_recompute_residual"] < 1e-7
     assert ds.attrs["stress_balance_residual"] < 1e-5
     assert ds.attrs["converged"] == 0

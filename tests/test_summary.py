@@ -64,7 +64,7 @@ def test_robustness_summary_pairs_every_variant_with_the_model(tmp_path):
     for f in ("study/robustness_claims.md", "study/robustness_claims.csv", "figures/study_robustness.png"):
         (tmp_path / f).write_text("x")
     out = tmp_path / "out"
-    robustness_study(tmp_path, None, out, readings=False)  # no states here to re-read
+    robustness_study(tmp_path, None, out, name="robustness", readings=False)  # no states here to re-read
     cases = pd.read_csv(out / "cases.csv")
     assert len(cases) == 9 and int(cases["converged"].sum()) == 8
     paired = pd.read_csv(out / "paired.csv").set_index("variant")

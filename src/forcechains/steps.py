@@ -23,9 +23,11 @@ def extract(
     meta_file: str | Path,
     state_file: str | Path,
     attrs: dict,
-    stress_tol: float = 1e-3,
+    *,
+    stress_tol: float,
 ) -> xr.Dataset:
-    """Dumps + run record → ``state.nc``."""
+    """Dumps + run record → ``state.nc`` (``stress_tol``: the config's
+    ``analysis.stress_tol``, the tolerance of the stress-balance check)."""
     run = RunRecord.read(run_file)
     meta = json.loads(Path(meta_file).read_text())
     attrs = {

@@ -31,9 +31,9 @@ rule speed_vs_error:
     params:
         variants=BENCHMARK_CASE_DIRS,
         cases=[[c.D_size, c.D_cohesion, c.seed] for c in CASES],
-        reference=config.get("benchmark", {}).get("reference", ""),
-        twin=config.get("benchmark", {}).get("twin", ""),
-        viscous_reference=config.get("benchmark", {}).get("viscous_reference"),
-        seed_sets=fcv.benchmark_seed_sets(config) if "benchmark" in config else {},
+        reference=config["benchmark"]["reference"],
+        twin=config["benchmark"]["twin"],
+        viscous_reference=config["benchmark"].get("viscous_reference"),
+        seed_sets=fcv.benchmark_seed_sets(config),
     script:
         "../scripts/speed_vs_error.py"

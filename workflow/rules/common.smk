@@ -37,7 +37,8 @@ CASES = fcv.cases(config)
 # {axes} is "" for a case at every extra axis' default, else its fragments (forcechains.config.axes)
 CASE_DIR = "results/{vdir}cases/Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}{axes}"
 CASE_LOG = "{vdir}Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}{axes}"
-STUDY_NAME = config.get("study", {}).get("name", "study")
+# a study's output name (the key is required with variants: forcechains.config.variants)
+STUDY_NAME = config["study"]["name"] if "study" in config else None
 
 
 wildcard_constraints:

@@ -25,7 +25,7 @@ rule study:
             for v, c in VARIANTS.items()
             if v
         ],
-        x=config.get("study", {}).get("x", "variant"),
+        x=config["study"]["x"],
         title=STUDY_NAME,
     script:
         "../scripts/study.py"

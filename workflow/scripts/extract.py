@@ -12,7 +12,7 @@ ds = extract(
     i.meta,
     snakemake.output.state,
     dict(snakemake.params.attrs),
-    snakemake.params.analysis["stress_tol"],
+    stress_tol=snakemake.params.analysis["stress_tol"],
 )
 log.info(
     "%s: %d grains, %d pairs, converged=%d",

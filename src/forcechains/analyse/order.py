@@ -12,7 +12,7 @@ angle of the bond i -> j (minimum image in x). Two readings (docs/model.md, "Pac
   1/sqrt(grains) from the finite sample alone), even where each neighbourhood is triangular.
 
 Both measure positional (bond-angle) order and ignore size disorder that keeps the lattice:
-the paper's size- vs positional-disorder distinction. Grains within ``margin`` of the wall
+the paper's size- vs positional-disorder distinction. Grains within ``wall_gap`` of the wall
 or the indenter (fewer than 6 neighbours below/above) are excluded.
 """
 
@@ -23,11 +23,11 @@ import numpy as np
 from .periodic import minimum_image
 
 
-def bond_order(x: np.ndarray, y: np.ndarray, Lx: float, H: float, margin: float = 1.5) -> np.ndarray:
-    """Complex psi_6,i of every grain at least ``margin`` from the wall and the indenter."""
+def bond_order(x: np.ndarray, y: np.ndarray, Lx: float, H: float, wall_gap: float = 1.5) -> np.ndarray:
+    """Complex psi_6,i of every grain at least ``wall_gap`` from the wall and the indenter."""
     x = np.asarray(x, float)
     y = np.asarray(y, float)
-    inner = np.flatnonzero((y > margin) & (y < H - margin))
+    inner = np.flatnonzero((y > wall_gap) & (y < H - wall_gap))
     out = np.empty(inner.size, complex)
     for start in range(0, inner.size, 512):
         rows = inner[start : start + 512]
@@ -41,9 +41,9 @@ def bond_order(x: np.ndarray, y: np.ndarray, Lx: float, H: float, margin: float 
     return out
 
 
-def hexatic(x: np.ndarray, y: np.ndarray, Lx: float, H: float, margin: float = 1.5) -> np.ndarray:
-    """|psi_6,i| of every grain at least ``margin`` from the wall and the indenter."""
-    return np.abs(bond_order(x, y, Lx, H, margin))
+def hexatic(x: np.ndarray, y: np.ndarray, Lx: float, H: float, wall_gap: float = 1.5) -> np.ndarray:
+    """|psi_6,i| of every grain at least ``wall_gap`` from the wall and the indenter."""
+    return np.abs(bond_order(x, y, Lx, H, wall_gap))
 
 
 def mean_hexatic(x: np.ndarray, y: np.ndarray, Lx: float, H: float) -> float:

@@ -37,7 +37,7 @@ def bin_centres(r_max: float, dr: float) -> np.ndarray:
 
 
 def rdf(
-    x: np.ndarray, y: np.ndarray, Lx: float, H: float, r_max: float = 5.0, dr: float = 0.02
+    x: np.ndarray, y: np.ndarray, Lx: float, H: float, *, r_max: float, dr: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """g(r) at bin centres r = dr/2, 3dr/2, ... < r_max.
 

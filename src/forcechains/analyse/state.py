@@ -158,7 +158,7 @@ MAX_OVERLAP = 0.05
 
 
 def build_state(
-    atoms_dump: str | Path, pairs_dump: str | Path, run: RunRecord, attrs: dict, stress_tol: float = 1e-3
+    atoms_dump: str | Path, pairs_dump: str | Path, run: RunRecord, attrs: dict, *, stress_tol: float
 ) -> xr.Dataset:
     """Assemble the per-case dataset.
 

@@ -57,11 +57,12 @@ class Packing:
     R_A: float
     R_B: float
     #: "plate" (one atom carries the plate's height) or "points" (a row of point particles)
-    indenter: str = "points"
+    indenter: str
+    #: "lattice" (the paper's start) or "amorphous" (random positions, the order reference);
+    #: None for a hand-built geometry that is neither (a probe's)
+    start: str | None
     #: mass of each indenter atom: the plate's is the number of sites per row (docs/model.md)
     indenter_mass: float = 1.0
-    #: "lattice" (the paper's start) or "amorphous" (random positions, the order reference)
-    start: str = "lattice"
 
     @property
     def n_grains(self) -> int:
@@ -258,7 +259,7 @@ def read_packing(data_file: str | Path, meta_file: str | Path) -> Packing:
         R_B=meta["R_B"],
         indenter=meta["indenter"],
         indenter_mass=float(masses[2].split()[1]),
-        start=meta.get("start", "lattice"),
+        start=meta["start"],
     )
 
 

@@ -60,7 +60,7 @@ def interaction_context(
     physics: Physics,
     D_cohesion: float,
     skin: float,
-    indenter: str = "points",
+    indenter: str,
     indenter_id: int = 0,
 ) -> dict:
     """Template variables of ``interactions.lmp.j2`` (pair law, neighbour list, walls).
@@ -171,12 +171,12 @@ def render_probe(
     *,
     data_file: str,
     forces_dump: str,
-    timestep: float = 1e-4,
+    timestep: float,
     nve_steps: int = 0,
     velocities: list[str] | None = None,
-    thermo_every: int = 100,
-    skin: float = 0.3,
-    indenter: str = "points",
+    thermo_every: int,
+    skin: float,
+    indenter: str,
     indenter_id: int = 0,
 ) -> str:
     """Input that evaluates the production interactions on a given configuration:

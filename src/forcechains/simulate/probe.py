@@ -34,6 +34,7 @@ def _packing(x, y, types, Lx: float, y_hi: float, R_A: float, R_B: float, indent
         R_A=R_A,
         R_B=R_B,
         indenter=indenter,
+        start=None,
     )
 
 
@@ -50,9 +51,10 @@ def run_probe(
     D_cohesion: float,
     nve_steps: int = 0,
     velocities: list[str] | None = None,
-    timestep: float = 1e-4,
-    thermo_every: int = 100,
-    indenter: str = "points",
+    timestep: float,
+    thermo_every: int,
+    skin: float,
+    indenter: str,
 ) -> tuple[pd.DataFrame, pd.DataFrame | None]:
     """Per-atom table (id, type, x, y, vx, vy, fx, fy) at the end, and the thermo
     trace (step, ke, pe, etotal; totals, not per atom) when ``nve_steps`` > 0.
@@ -79,6 +81,7 @@ def run_probe(
             nve_steps=nve_steps,
             velocities=velocities,
             thermo_every=thermo_every,
+            skin=skin,
         )
         (work / "probe.lmp").write_text(text)
         engine.run("probe.lmp", "log.lammps", cwd=work, label="probe")

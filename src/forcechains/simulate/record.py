@@ -37,11 +37,11 @@ class RunRecord:
     tasks: int
     lammps_version: str
     project_version: str
-    omp_threads: int = 1
+    omp_threads: int
+    #: the indenter model of the run (system.indenter)
+    indenter: str
     resumed_from_step: int = 0
     shortcut: int = 0
-    #: records written before the plate existed are of the point-row indenter
-    indenter: str = "points"
     ke_per_particle: float = NAN
     wall_reaction: float = NAN
     indenter_reaction: float = NAN

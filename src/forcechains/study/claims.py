@@ -16,10 +16,10 @@ Rules (also written in the table's header):
   also gives the **equivalence bound**, the smallest margin the data establish at ``alpha``:
   per pair |mean| + t(1 - alpha, n - 1) se (TOST passes for any margin above it), the
   largest over the pairs, rounded up to the next 0.001: "constant within ±bound" holds.
-- The default margin 0.02 (``DEFAULT_MARGIN``) is the N_F error of the default protocol: at
-  50 x 50 ``fast`` differs from the paper's protocol by 0.0015-0.023 in mean absolute N_F
-  difference per group (``MARGIN_SOURCE``), so N_F differences below about 0.02 are within
-  the protocol's error.
+- The default margin 0.02 (the schema's ``analysis.claim_margin``) is the N_F error of the
+  default protocol: at 50 x 50 ``fast`` differs from the paper's protocol by 0.0015-0.023
+  in mean absolute N_F difference per group (``MARGIN_SOURCE``), so N_F differences below
+  about 0.02 are within the protocol's error.
 - A claim "at every D_size" or "for every pair" holds only if each of its tests does
   (an intersection-union test: level alpha without correction); "does not hold" from any one
   of m tests uses alpha / m (Bonferroni) for each of its one-sided tests. Each row says how
@@ -50,7 +50,6 @@ from ..config.axes import at_default
 from ..infra.stats import paired
 from .order_claims import _order_claims
 from .verdicts import (
-    DEFAULT_MARGIN,
     FAILS,
     HOLDS,
     UNCHECKED,
@@ -64,7 +63,7 @@ from .verdicts import (
 )
 
 
-def check(ds: xr.Dataset, alpha: float = 0.05, margin: float = DEFAULT_MARGIN) -> list[Claim]:
+def check(ds: xr.Dataset, alpha: float, margin: float) -> list[Claim]:
     """All claims, in the paper's order, under the rules of the module docstring; on a
     dataset with extra axes (``forcechains.config.axes``), at each one's default."""
     ds = at_default(ds)

@@ -9,7 +9,18 @@ import xarray as xr
 
 from ..config.axes import at_default
 from .order_claims import DISORDERED_FRACTION, ORDER_MEASURES, ORDERED_FRACTION, _Reference, _spread
-from .verdicts import DEFAULT_MARGIN, MARGIN_SOURCE, Claim
+from .verdicts import MARGIN_SOURCE, Claim
+
+
+def _schema_margin() -> float:
+    """The schema's default of ``analysis.claim_margin`` (the one source of defaults)."""
+    import yaml
+
+    from ..config.build import SCHEMA
+
+    return yaml.safe_load(SCHEMA.read_text())["properties"]["analysis"]["properties"]["claim_margin"][
+        "default"
+    ]
 
 
 def header(ds: xr.Dataset, alpha: float, margin: float) -> list[str]:
@@ -29,7 +40,7 @@ def header(ds: xr.Dataset, alpha: float, margin: float) -> list[str]:
         "resolved (a significant difference inside the margin is no failure); its row also gives the "
         "equivalence bound, the smallest margin the data establish at alpha (per pair |mean| + "
         f"t({1 - alpha:g}, n-1) se, the largest over pairs, rounded up). The margin is "
-        f"`analysis.claim_margin`, declared before the run; its default {DEFAULT_MARGIN:g} is "
+        f"`analysis.claim_margin`, declared before the run; its default {_schema_margin():g} is "
         f"{MARGIN_SOURCE}. A claim over several D_size or pairs holds only if every test does "
         "(intersection-union, no correction needed), its 'does not hold' from any of m tests uses "
         "alpha/m; one seed gives no comparative verdict. Packing order is judged between the perfect "
@@ -92,9 +103,7 @@ def order_table(ds: xr.Dataset) -> list[str]:
     return lines
 
 
-def to_markdown(
-    claims: list[Claim], ds: xr.Dataset, alpha: float = 0.05, margin: float = DEFAULT_MARGIN
-) -> str:
+def to_markdown(claims: list[Claim], ds: xr.Dataset, alpha: float, margin: float) -> str:
     ds = at_default(ds)
     lines = header(ds, alpha, margin)
     if "axes_selected" in ds.attrs:  # below the title, above the rules and the table

@@ -126,7 +126,7 @@ def assemble(
             out.attrs[key] = next(c["reading"][key] for c in cases if "reading" in c)
     if "edge_mean" in out.attrs:
         out["N_F"].attrs["edge_mean"] = out.attrs["edge_mean"]
-    out.attrs["indenter"] = str(first.get("indenter", "points"))
+    out.attrs["indenter"] = str(first["indenter"])
     # the protocol every case shares (assemble refused cases that differ), axes aside
     out.attrs.update({k: first[k] for k in sorted(keys - varied) if k.startswith("protocol_") and k in first})
     out.attrs.update(attrs or {})

@@ -58,8 +58,9 @@ def _seeds_note(ds: xr.Dataset) -> str:
     return f"{n} seed{'s' if n > 1 else ''}" + (": mean and 95 % t-interval" if n > 1 else "")
 
 
-def nf_vs_disorder(ds: xr.Dataset, D_cohesion: float = 0.0) -> plt.Figure:
-    """Paper fig. 4.1: N_F against D_size, cohesionless."""
+def nf_vs_disorder(ds: xr.Dataset) -> plt.Figure:
+    """Paper fig. 4.1: N_F against D_size, cohesionless (the cases at D_cohesion 0)."""
+    D_cohesion = 0.0
     fig, ax = plt.subplots(figsize=(5, 3.6))
     df = _table(ds.sel(D_cohesion=D_cohesion), "N_F")
     good = df[df["converged"] == 1]
@@ -95,8 +96,10 @@ def nf_vs_cohesion(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
     return fig
 
 
-def rdf_panels(ds: xr.Dataset, D_sizes: list[float], D_cohesion: float = 0.0) -> plt.Figure:
-    """Paper fig. 4.2: g(r) per D_size against r/a, hex-lattice peaks marked."""
+def rdf_panels(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
+    """Paper fig. 4.2: g(r) per D_size against r/a, hex-lattice peaks marked; cohesionless
+    (the cases at D_cohesion 0)."""
+    D_cohesion = 0.0
     n = len(D_sizes)
     cols = 2 if n > 1 else 1
     rows = math.ceil(n / cols)

@@ -145,10 +145,15 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument(
         "--out", type=Path, default=Path("results/claims_matrix"), help="stem of the .md and .csv"
     )
-    ap.add_argument("--alpha", type=float, default=0.05)
-    ap.add_argument("--margin", type=float, default=0.02)
+    ap.add_argument("--alpha", type=float, help="test level (default: the schema's analysis.claim_alpha)")
+    ap.add_argument("--margin", type=float, help="equivalence margin (default: analysis.claim_margin's)")
     ap.add_argument("--study", type=Path, help="a study dataset: the claims per variant instead")
     args = ap.parse_args(argv)
+    from ..config.build import default_config
+
+    levels = default_config()["analysis"]
+    args.alpha = levels["claim_alpha"] if args.alpha is None else args.alpha
+    args.margin = levels["claim_margin"] if args.margin is None else args.margin
     if args.study:
         write_study(args.study, args.out, alpha=args.alpha, margin=args.margin)
         return

@@ -22,7 +22,6 @@ from .summary_tables import (
     size_comparison,
     wall_time,
 )
-from .verdicts import DEFAULT_MARGIN
 
 
 def default_run(results: Path, out: Path, run_time: Path | None, stem: str = "default_run") -> None:
@@ -126,8 +125,9 @@ def size_study(small: Path, large: Path, out: Path) -> None:
     _write(out / "size_default.csv", table.to_csv(index=False))
 
 
-def stages_study(results: Path, out: Path, name: str = "stages") -> None:
-    """docs/results/stages/: what the unloaded stage and the held stop change (config/stages.yaml),
+def stages_study(results: Path, out: Path, *, name: str) -> None:
+    """docs/results/stages/: what the unloaded stage and the held stop change (config/<name>.yaml,
+    the study ``name``: stages),
     each paired on the same lattices and seeds: the unloaded stage (model against load_at_t0)
     and the held stop (load_at_t0 against snapshot_stop), in N_F, steps and plate height."""
     study_file = results / "study" / f"{name}.nc"
@@ -222,13 +222,16 @@ def main(argv: list[str] | None = None) -> None:
     if args.what in ("default", "paper"):
         default_run(args.results, args.out, args.time, stem=f"{args.what}_run")
     elif args.what == "recheck":
-        recheck(args.cases, args.out, alpha=0.05, margin=DEFAULT_MARGIN)
+        from ..config.build import default_config
+
+        a = default_config()["analysis"]  # the schema's levels
+        recheck(args.cases, args.out, alpha=a["claim_alpha"], margin=a["claim_margin"])
     elif args.what == "stages":
-        stages_study(args.results, args.out)
+        stages_study(args.results, args.out, name=args.what)
     elif args.what == "indenter":
         indenter_study(args.study, args.out)
     elif args.what == "robustness":
-        robustness_study(args.results, args.time, args.out)
+        robustness_study(args.results, args.time, args.out, name=args.what)
     else:
         size_study(args.small, args.large, args.out)
 

@@ -19,9 +19,10 @@ from .summary_tables import _write, case_table, markdown, paired_comparison, wal
 
 
 def robustness_study(
-    results: Path, run_time: Path | None, out: Path, name: str = "robustness", readings: bool = True
+    results: Path, run_time: Path | None, out: Path, *, name: str, readings: bool = True
 ) -> None:
-    """docs/results/robustness/: the claims in every variant of config/robustness.yaml (the
+    """docs/results/robustness/: the claims in every variant of config/<name>.yaml (the study
+    ``name``: robustness; the
     choices that need their own simulations), each variant's N_F against the model's on the
     same cases, every case with its convergence, the run's wall time and the study figure;
     with ``readings``, also every claim under every reading (:func:`whole_matrix`, which

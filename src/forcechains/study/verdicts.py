@@ -22,8 +22,8 @@ HOLDS, FAILS, UNRESOLVED, UNCHECKED, MEASURED = (
 )
 ONE_SEED = "not testable (1 seed)"
 
-#: The default equivalence margin in N_F (``analysis.claim_margin``) and where it comes from.
-DEFAULT_MARGIN = 0.02
+#: Where the default equivalence margin in N_F (the schema's ``analysis.claim_margin``)
+#: comes from.
 MARGIN_SOURCE = (
     "the default protocol's N_F error: at 50 x 50 `fast` differs from the paper's protocol by "
     "0.0015-0.023 in mean absolute N_F difference per group (D_size 0.05, 0.1, 1 x D_cohesion 0, "
