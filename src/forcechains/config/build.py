@@ -10,11 +10,12 @@ the steps it affects.
 
 from __future__ import annotations
 
+from dataclasses import fields
 from pathlib import Path
 
 from ..bench import cost
 from ..model.params import Case, Physics, System
-from ..model.protocol import Execution, Protocol
+from ..model.protocol import Execution, Protocol, read_keys
 from . import validate as fcc
 from . import variants as fcv
 from .axes import case_config
@@ -130,6 +131,14 @@ def packing_params(config: dict, case: Case) -> dict:
     return fcv.canonical({"system": config["system"], "D_size": case.D_size, "seed": case.seed})
 
 
+def case_protocol(config: dict) -> dict:
+    """The protocol values a compression reads: the keys of its method and stop
+    (``protocol.read_keys``), so editing another (e.g. a FIRE setting under damped
+    dynamics) re-runs nothing."""
+    p = config["protocol"]
+    return {k: p[k] for k in read_keys(p["method"], p["stop"])}
+
+
 def simulate_params(config: dict, case: Case) -> dict:
     """Everything a compression run depends on, and nothing else."""
     return fcv.canonical(
@@ -137,29 +146,32 @@ def simulate_params(config: dict, case: Case) -> dict:
             "case": {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed},
             "system": config["system"],
             "physics": case_physics(config, case.D_cohesion),
-            "protocol": config["protocol"],
+            "protocol": case_protocol(config),
         }
     )
 
 
 def from_simulate_params(params: dict) -> tuple[System, Physics, Protocol, Case]:
-    """The objects ``simulate_params`` describes (what the simulate job runs)."""
+    """The objects ``simulate_params`` describes (what the simulate job runs); a protocol
+    key the method does not read is absent there and ``None`` here."""
+    proto = params["protocol"]
     return (
         System(**params["system"]),
         Physics(**params["physics"]),
-        Protocol(**params["protocol"]),
+        Protocol(**{f.name: proto.get(f.name) for f in fields(Protocol)}),
         Case(**params["case"]),
     )
 
 
 def case_attrs(config: dict, case: Case) -> dict:
     """Attributes a case's ``state.nc`` records: the case, its physics, protocol and system
-    (the simulate params, flattened; ``delta_cohesion`` absent where it does not apply)."""
+    (the simulate params, flattened; ``delta_cohesion`` absent where it does not apply, and
+    the protocol keys its method does not read)."""
     attrs: dict = {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed}
     attrs.update({k: v for k, v in case_physics(config, case.D_cohesion).items() if v is not None})
     # netCDF attributes have no boolean type: a switch is stored as 0 / 1
     attrs.update(
-        {f"protocol_{k}": int(v) if isinstance(v, bool) else v for k, v in config["protocol"].items()}
+        {f"protocol_{k}": int(v) if isinstance(v, bool) else v for k, v in case_protocol(config).items()}
     )
     attrs.update({f"system_{k}": v for k, v in config["system"].items()})
     return fcv.canonical(attrs)

@@ -28,6 +28,10 @@ class Protocol:
     times over which a damped stop criterion must hold at consecutive checks (0: the first
     check that meets it stops). No defaults here: the schema holds them, ``build.protocol``
     makes this from a validated config.
+
+    A key the case's method and stop do not read (``read_keys``: e.g. fire_* in damped
+    dynamics) may be ``None``: the simulate job receives only the keys it reads
+    (``build.simulate_params``), so editing another re-runs nothing.
     """
 
     timestep: float
@@ -38,32 +42,36 @@ class Protocol:
     balance_tol: float
     thermostat: str
     thermo_every: int
-    checkpoint_every: int
+    checkpoint_every: int | None
     method: str
     stop: str
-    force_tol: float
-    velocity_tol: float
-    hybrid_switch: float
-    fire_tmax: float
-    fire_integrator: str
-    fire_norm: str
-    fire_halfstepback: bool
-    fire_abc: bool
-    fire_vdfmax: int
+    force_tol: float | None
+    velocity_tol: float | None
+    hybrid_switch: float | None
+    fire_tmax: float | None
+    fire_integrator: str | None
+    fire_norm: str | None
+    fire_halfstepback: bool | None
+    fire_abc: bool | None
+    fire_vdfmax: int | None
     skin: float
     settle: bool
     hold: float
 
     def __post_init__(self) -> None:
         allowed = {
-            "method": ("damped", "fire", "hybrid", "fire_damped"),
+            "method": METHODS,
             "stop": ("ke", "force", "velocity"),
             "fire_integrator": ("eulerimplicit", "verlet", "leapfrog", "eulerexplicit"),
             "fire_norm": ("max", "two", "inf"),
         }
         for key, values in allowed.items():
-            if getattr(self, key) not in values:
-                raise ValueError(f"protocol.{key} = {getattr(self, key)!r}: allowed are {list(values)}")
+            value = getattr(self, key)
+            if value not in values and not (value is None and key not in ("method", "stop")):
+                raise ValueError(f"protocol.{key} = {value!r}: allowed are {list(values)}")
+        missing = [k for k in read_keys(self.method, self.stop) if getattr(self, k) is None]
+        if missing:
+            raise ValueError(f"protocol.{missing[0]} is None, but method {self.method} reads it")
         if self.thermostat not in ("langevin", "viscous"):
             raise ValueError(
                 f"protocol.thermostat = {self.thermostat!r}: allowed are ['langevin', 'viscous']"
@@ -72,6 +80,54 @@ class Protocol:
 
 #: Methods with a FIRE stage.
 FIRE_METHODS = ("fire", "hybrid", "fire_damped")
+METHODS = ("damped", *FIRE_METHODS)
+
+#: The protocol keys a compression reads, by method (templates/compress.lmp.j2 and
+#: simulate/runner.py): its simulate job receives these and no others
+#: (``build.simulate_params``). Every method: the step and the damping fix (also set, then
+#: removed, before FIRE), the unloaded stage (settle: ke_threshold, check_every, hold),
+#: checks and output cadence, the neighbour skin, and the stop (a monodisperse lattice
+#: skips to its equilibrium and evaluates it as damped dynamics, by ``stop``). Damped
+#: dynamics alone resumes from checkpoints (checkpoint_every); a FIRE stage reads fire_* and
+#: force_tol (its force test); hybrid its hand-over kinetic energy.
+COMMON_KEYS = (
+    "timestep",
+    "damping",
+    "thermostat",
+    "ke_threshold",
+    "max_steps",
+    "balance_tol",
+    "check_every",
+    "thermo_every",
+    "skin",
+    "settle",
+    "hold",
+    "method",
+    "stop",
+)
+FIRE_KEYS = (
+    "force_tol",
+    "fire_tmax",
+    "fire_integrator",
+    "fire_norm",
+    "fire_halfstepback",
+    "fire_abc",
+    "fire_vdfmax",
+)
+METHOD_KEYS: dict[str, tuple[str, ...]] = {
+    "damped": (*COMMON_KEYS, "checkpoint_every"),
+    "fire": (*COMMON_KEYS, *FIRE_KEYS),
+    "hybrid": (*COMMON_KEYS, "hybrid_switch", *FIRE_KEYS),
+    "fire_damped": (*COMMON_KEYS, *FIRE_KEYS),
+}
+#: The keys each stop criterion adds (ke_threshold is read by every method: the unloaded stage).
+STOP_KEYS: dict[str, tuple[str, ...]] = {"ke": (), "force": ("force_tol",), "velocity": ("velocity_tol",)}
+
+
+def read_keys(method: str, stop: str) -> tuple[str, ...]:
+    """The protocol keys a compression of ``method`` with stop criterion ``stop`` reads."""
+    keys = METHOD_KEYS[method] + STOP_KEYS[stop]
+    return tuple(dict.fromkeys(keys))
 
 
 @dataclass(frozen=True)

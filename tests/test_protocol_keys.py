@@ -1,0 +1,118 @@
+"""Each simulate job receives only the protocol keys its method reads (model/protocol.py,
+``METHOD_KEYS`` and ``STOP_KEYS``): editing a FIRE-only key leaves a damped case's params
+(and state attributes) as they were and changes a FIRE case's; and every key the table omits
+for a method is unused by it: the LAMMPS input the job renders is the same text for two
+values of each omitted key, and for ``None`` (what the job gets), for every method, stop,
+unloaded stage and hold, on a bidisperse case and on the perfect lattice (its shortcut)."""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import fields, replace
+
+import pytest
+
+from forcechains.config import build
+from forcechains.model.lattice import build_packing
+from forcechains.model.params import Case
+from forcechains.model.protocol import FIRE_KEYS, METHOD_KEYS, Protocol, read_keys
+from forcechains.simulate.lammps_input import render
+from forcechains.simulate.shortcut import lattice_equilibrium
+
+#: Another valid value of each key (enum keys: another choice; switches: flipped).
+OTHER = {
+    "checkpoint_every": 12_345,
+    "force_tol": 7.5e-3,
+    "velocity_tol": 3.3e-5,
+    "hybrid_switch": 4.4e-7,
+    "fire_tmax": 7.0,
+    "fire_integrator": "verlet",
+    "fire_norm": "two",
+    "fire_vdfmax": 77,
+}
+
+
+def other(key: str, value):
+    return (not value) if isinstance(value, bool) else OTHER[key]
+
+
+def job_input(config: dict, case: Case):
+    """The LAMMPS input the simulate job renders for ``case``, as a function of protocol
+    values set on the job's Protocol (runner.simulate's path: params -> objects, the lattice
+    shortcut, checkpoints for damped dynamics)."""
+    system, physics, job_proto, case = build.from_simulate_params(build.simulate_params(config, case))
+    packing = build_packing(system, case.D_size, case.seed)
+    equilibrium = lattice_equilibrium(packing, physics)
+
+    def text(**protocol) -> str:
+        proto = replace(job_proto, **protocol)
+        if equilibrium is not None:
+            proto = replace(proto, max_steps=0, method="damped", checkpoint_every=0)
+        resumable = proto.method == "damped" and proto.checkpoint_every
+        return render(
+            case,
+            equilibrium or packing,
+            physics,
+            proto,
+            data_file="in.data",
+            atoms_dump="atoms.dump",
+            pairs_dump="pairs.dump",
+            summary_file="summary.json",
+            checkpoint_pattern="ckpt/ckpt.*" if resumable else None,
+        )
+
+    return text
+
+
+def small(**protocol) -> dict:
+    return build.default_config(
+        system={"sites_per_row": 8, "rows": 8}, protocol={"preset": "fast", **protocol}
+    )
+
+
+def test_the_table_covers_every_protocol_field_and_none_is_refused_where_read():
+    names = {f.name for f in fields(Protocol)}
+    assert set().union(*METHOD_KEYS.values(), FIRE_KEYS, read_keys("damped", "velocity")) == names
+    assert set(METHOD_KEYS) == {"damped", "fire", "hybrid", "fire_damped"}
+    proto = build.protocol(small(method="fire"))
+    with pytest.raises(ValueError, match="fire_tmax is None"):
+        replace(proto, fire_tmax=None)
+    replace(proto, checkpoint_every=None, hybrid_switch=None)  # not read by fire
+
+
+def test_a_fire_only_key_reruns_only_the_cases_that_read_it():
+    case = Case(0.1, 0.0, 1)
+    for method, reads in (("damped", False), ("fire", True), ("hybrid", True), ("fire_damped", True)):
+        a, b = small(method=method), small(method=method, fire_tmax=2.0)
+        same = build.simulate_params(a, case) == build.simulate_params(b, case)
+        assert same != reads, method
+        assert (build.case_attrs(a, case) == build.case_attrs(b, case)) != reads, method
+    a, b = small(), small(hybrid_switch=1e-5)  # hybrid only
+    assert build.simulate_params(a, case) == build.simulate_params(b, case)
+    a, b = small(stop="force"), small(stop="force", velocity_tol=1e-3)  # stop velocity only
+    assert build.simulate_params(a, case) == build.simulate_params(b, case)
+    a, b = small(stop="velocity"), small(stop="velocity", velocity_tol=1e-3)
+    assert build.simulate_params(a, case) != build.simulate_params(b, case)
+
+
+@pytest.mark.parametrize(
+    "method, stop",
+    list(itertools.product(["damped", "fire", "hybrid", "fire_damped"], ["ke", "force", "velocity"])),
+)
+def test_every_key_the_table_omits_is_unused_by_the_method(method, stop):
+    omitted = sorted({f.name for f in fields(Protocol)} - set(read_keys(method, stop)))
+    for settle, hold, D_size in itertools.product([True, False], [0.0, 1.0], [0.1, 0.0]):
+        config = small(method=method, stop=stop, settle=settle, hold=hold)
+        case = Case(D_size, 0.01, 2)
+        rendered = job_input(config, case)
+        text = rendered()
+        full = build.protocol(config)  # every key at the config's value
+        for values in (
+            {k: getattr(full, k) for k in omitted},
+            {k: other(k, getattr(full, k)) for k in omitted},
+        ):
+            if rendered(**values) != text:  # name the key
+                used = [k for k, v in values.items() if rendered(**{k: v}) != text]
+                pytest.fail(
+                    f"{method}, stop {stop}, settle {settle}, hold {hold}, D_size {D_size}: reads {used}"
+                )
