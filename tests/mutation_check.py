@@ -62,6 +62,8 @@ CHAINS = "src/forcechains/analyse/chains.py"
 STRESS = "src/forcechains/analyse/stress.py"
 STATE = "src/forcechains/analyse/state.py"
 MATRIX = "src/forcechains/study/matrix.py"
+#: The schema: the one source of the defaults (tests/test_defaults.py)
+SCHEMA = "workflow/schemas/config.schema.yaml"
 COMPRESS = "src/forcechains/simulate/templates/compress.lmp.j2"
 T_CHAINS, T_CLAUSES, T_MATRIX = "tests/test_chains.py", "tests/test_clauses.py", "tests/test_matrix.py"
 T_STATE, T_READERS = "tests/test_state.py", "tests/test_readers.py"
@@ -111,9 +113,9 @@ MUTATIONS = [
     ),
     kernel(
         "the default minimum chain size 5",
-        CHAINS,
-        "    min_size: int = 4,\n",
-        "    min_size: int = 5,\n",
+        SCHEMA,
+        "min_chain_size: {type: integer, minimum: 1, default: 4,",
+        "min_chain_size: {type: integer, minimum: 1, default: 5,",
         T_CLAUSES,
     ),
     kernel(
@@ -168,17 +170,17 @@ MUTATIONS = [
     ),
     kernel(
         "the default tie margin 0",
-        CHAINS,
-        "    tie_tol: float = 1e-3,\n",
-        "    tie_tol: float = 0.0,\n",
+        SCHEMA,
+        "tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 1.0e-3,",
+        "tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 0.0,",
         T_CLAUSES,
         T_CHAINS,
     ),
     kernel(
         "the default tie margin loosened to 1e-2",
-        CHAINS,
-        "    tie_tol: float = 1e-3,\n",
-        "    tie_tol: float = 1e-2,\n",
+        SCHEMA,
+        "tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 1.0e-3,",
+        "tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 1.0e-2,",
         T_CLAUSES,
     ),
     kernel(
@@ -433,7 +435,7 @@ MUTATIONS = [
     kernel(
         "|psi_6| over the boundary rows too",
         "src/forcechains/analyse/order.py",
-        "inner = np.flatnonzero((y > margin) & (y < H - margin))",
+        "inner = np.flatnonzero((y > wall_gap) & (y < H - wall_gap))",
         "inner = np.arange(y.size)",
         T_PSI6,
     ),
