@@ -62,6 +62,7 @@ CHAINS = "src/forcechains/analyse/chains.py"
 STRESS = "src/forcechains/analyse/stress.py"
 STATE = "src/forcechains/analyse/state.py"
 MATRIX = "src/forcechains/study/matrix.py"
+READINGS = "src/forcechains/analyse/readings.py"
 #: The schema: the one source of the defaults (tests/test_defaults.py)
 SCHEMA = "workflow/schemas/config.schema.yaml"
 COMPRESS = "src/forcechains/simulate/templates/compress.lmp.j2"
@@ -361,35 +362,35 @@ MUTATIONS = [
     # ---- the robustness matrix (tests/test_matrix.py, counted by hand)
     kernel(
         "the matrix's boundary rows without the wall's",
-        MATRIX,
+        READINGS,
         'touching = (y < R) | (float(state.attrs["y_indenter"]) - y < R)',
         'touching = float(state.attrs["y_indenter"]) - y < R',
         T_MATRIX,
     ),
     kernel(
         "the matrix's boundary rows within a diameter of the wall (not a radius)",
-        MATRIX,
+        READINGS,
         'touching = (y < R) | (float(state.attrs["y_indenter"]) - y < R)',
         'touching = (y < 2 * R) | (float(state.attrs["y_indenter"]) - y < R)',
         T_MATRIX,
     ),
     kernel(
         "the matrix's virial reading judged by sigma (S = sigma pi R^2 dropped)",
-        MATRIX,
+        READINGS,
         '        stress = stress * np.pi * state["radius"].values ** 2\n',
         "        stress = stress * np.pi\n",
         T_MATRIX,
     ),
     kernel(
         "the matrix's edge reading ignored (always magnitude)",
-        MATRIX,
+        READINGS,
         '        edge_mean=reading["edge_mean"],\n',
         '        edge_mean="magnitude",\n',
         T_MATRIX,
     ),
     kernel(
         "the matrix's boundary rows never excluded",
-        MATRIX,
+        READINGS,
         'exclude = boundary_rows(state) if reading["boundary_rows"] == "excluded" else None',
         "exclude = None",
         T_MATRIX,
