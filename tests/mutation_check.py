@@ -62,6 +62,9 @@ CHAINS = "src/forcechains/analyse/chains.py"
 STRESS = "src/forcechains/analyse/stress.py"
 STATE = "src/forcechains/analyse/state.py"
 MATRIX = "src/forcechains/study/matrix.py"
+READINGS = "src/forcechains/analyse/readings.py"
+#: The schema: the one source of the defaults (tests/test_defaults.py)
+SCHEMA = "workflow/schemas/config.schema.yaml"
 COMPRESS = "src/forcechains/simulate/templates/compress.lmp.j2"
 T_CHAINS, T_CLAUSES, T_MATRIX = "tests/test_chains.py", "tests/test_clauses.py", "tests/test_matrix.py"
 T_STATE, T_READERS = "tests/test_state.py", "tests/test_readers.py"
@@ -111,9 +114,9 @@ MUTATIONS = [
     ),
     kernel(
         "the default minimum chain size 5",
-        CHAINS,
-        "    min_size: int = 4,\n",
-        "    min_size: int = 5,\n",
+        SCHEMA,
+        "min_chain_size: {type: integer, minimum: 1, default: 4,",
+        "min_chain_size: {type: integer, minimum: 1, default: 5,",
         T_CLAUSES,
     ),
     kernel(
@@ -168,17 +171,17 @@ MUTATIONS = [
     ),
     kernel(
         "the default tie margin 0",
-        CHAINS,
-        "    tie_tol: float = 1e-3,\n",
-        "    tie_tol: float = 0.0,\n",
+        SCHEMA,
+        "tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 1.0e-3,",
+        "tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 0.0,",
         T_CLAUSES,
         T_CHAINS,
     ),
     kernel(
         "the default tie margin loosened to 1e-2",
-        CHAINS,
-        "    tie_tol: float = 1e-3,\n",
-        "    tie_tol: float = 1e-2,\n",
+        SCHEMA,
+        "tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 1.0e-3,",
+        "tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 1.0e-2,",
         T_CLAUSES,
     ),
     kernel(
@@ -359,35 +362,35 @@ MUTATIONS = [
     # ---- the robustness matrix (tests/test_matrix.py, counted by hand)
     kernel(
         "the matrix's boundary rows without the wall's",
-        MATRIX,
+        READINGS,
         'touching = (y < R) | (float(state.attrs["y_indenter"]) - y < R)',
         'touching = float(state.attrs["y_indenter"]) - y < R',
         T_MATRIX,
     ),
     kernel(
         "the matrix's boundary rows within a diameter of the wall (not a radius)",
-        MATRIX,
+        READINGS,
         'touching = (y < R) | (float(state.attrs["y_indenter"]) - y < R)',
         'touching = (y < 2 * R) | (float(state.attrs["y_indenter"]) - y < R)',
         T_MATRIX,
     ),
     kernel(
         "the matrix's virial reading judged by sigma (S = sigma pi R^2 dropped)",
-        MATRIX,
+        READINGS,
         '        stress = stress * np.pi * state["radius"].values ** 2\n',
         "        stress = stress * np.pi\n",
         T_MATRIX,
     ),
     kernel(
         "the matrix's edge reading ignored (always magnitude)",
-        MATRIX,
+        READINGS,
         '        edge_mean=reading["edge_mean"],\n',
         '        edge_mean="magnitude",\n',
         T_MATRIX,
     ),
     kernel(
         "the matrix's boundary rows never excluded",
-        MATRIX,
+        READINGS,
         'exclude = boundary_rows(state) if reading["boundary_rows"] == "excluded" else None',
         "exclude = None",
         T_MATRIX,
@@ -433,7 +436,7 @@ MUTATIONS = [
     kernel(
         "|psi_6| over the boundary rows too",
         "src/forcechains/analyse/order.py",
-        "inner = np.flatnonzero((y > margin) & (y < H - margin))",
+        "inner = np.flatnonzero((y > wall_gap) & (y < H - wall_gap))",
         "inner = np.arange(y.size)",
         T_PSI6,
     ),

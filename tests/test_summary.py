@@ -73,7 +73,9 @@ def test_robustness_summary_pairs_every_variant_with_the_model(tmp_path):
     names = {"md": "robustness.md", "cases": "cases.csv", "paired": "paired.csv", "claims": "claims.md",
              "claims_csv": "claims.csv", "figure": "figures/study_robustness.png"}  # fmt: skip
     out.mkdir()
-    robustness_study(inputs, {k: out / v for k, v in names.items()}, readings=False)  # no model dataset
+    robustness_study(
+        inputs, {k: out / v for k, v in names.items()}, name="robustness", readings=False
+    )  # no model dataset
     cases = pd.read_csv(out / "cases.csv")
     assert len(cases) == 9 and int(cases["converged"].sum()) == 8
     paired = pd.read_csv(out / "paired.csv").set_index("variant")

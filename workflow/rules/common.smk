@@ -40,7 +40,8 @@ CASES = fcv.cases(config)
 # {axes} is "" for a case at every extra axis' default, else its fragments (forcechains.config.axes)
 CASE_DIR = layout.case_dir("{vdir}", layout.CASE_NAME)
 CASE_LOG = f"{{vdir}}{layout.CASE_NAME}"
-STUDY_NAME = config.get("study", {}).get("name", "study")
+# a study's output name (the key is required with variants: forcechains.config.variants)
+STUDY_NAME = config["study"]["name"] if "study" in config else None
 
 
 wildcard_constraints:

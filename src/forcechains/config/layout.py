@@ -130,7 +130,7 @@ def summary_inputs(config: dict, figures: list[str], run_time: str | None = None
     figures the sweep draws (``study.figure_table``); ``run_time`` a wall-time record
     (``docs.run_time``, as the caller resolves it)."""
     kind = summary_kind(config)
-    name = config.get("study", {}).get("name", "study")
+    name = study_name(config)
     variants = [variant_dir(v) for v in config.get("variants") or {}]
     if kind == "sweep":
         files = {
@@ -159,10 +159,15 @@ def summary_inputs(config: dict, figures: list[str], run_time: str | None = None
     return files
 
 
+def study_name(config: dict) -> str | None:
+    """The name of a config's study (``study.name``, required with variants), None without."""
+    return config["study"]["name"] if "study" in config else None
+
+
 def summary_outputs(config: dict, figures: list[str]) -> dict:
     """The files the summary of ``config`` writes, by name, under :func:`docs_dir`."""
     kind, stem = summary_kind(config), config["docs"]["stem"]
-    name = config.get("study", {}).get("name", "study")
+    name = study_name(config)
     names = {
         "sweep": {
             "md": f"{stem}.md",

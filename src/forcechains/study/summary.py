@@ -28,10 +28,9 @@ from .summary_tables import (
     size_comparison,
     wall_time,
 )
-from .verdicts import DEFAULT_MARGIN
 
 
-def default_run(inputs: Mapping, outputs: Mapping, stem: str = "default_run") -> None:
+def default_run(inputs: Mapping, outputs: Mapping, stem: str) -> None:
     """A sweep's summary (``docs.summary: sweep``): <stem>.md and <stem>_cases.csv, copies of
     its claims (with their robustness matrix) and of its figures. ``inputs``: dataset, claims,
     matrix_md, matrix_csv, figures (a list), run_time (optional); ``outputs``: md, cases,
@@ -147,7 +146,7 @@ def size_study(inputs: Mapping, outputs: Mapping) -> None:
     _write(outputs["csv"], table.to_csv(index=False))
 
 
-def stages_study(inputs: Mapping, outputs: Mapping, name: str = "stages") -> None:
+def stages_study(inputs: Mapping, outputs: Mapping, *, name: str) -> None:
     """stages.md and paired.csv (``outputs`` md, paired): what the unloaded stage and the held
     stop change (config/stages.yaml, its study dataset ``inputs`` study), each paired on the
     same lattices and seeds: the unloaded stage (model against load_at_t0) and the held stop
@@ -191,8 +190,8 @@ SUMMARIES = {
     "sweep": lambda i, o, stem, name: default_run(i, o, stem),
     "indenter": lambda i, o, stem, name: indenter_study(i, o),
     "size": lambda i, o, stem, name: size_study(i, o),
-    "stages": lambda i, o, stem, name: stages_study(i, o, name),
-    "robustness": lambda i, o, stem, name: robustness_study(i, o, name),
+    "stages": lambda i, o, stem, name: stages_study(i, o, name=name),
+    "robustness": lambda i, o, stem, name: robustness_study(i, o, name=name),
 }
 
 
@@ -226,7 +225,7 @@ def from_config(configfile: Path, directory: Path, out: Path | None) -> Path:
     if run_time:
         inputs["run_time"] = Path(run_time)
     outputs = {k: _moved(v, Path(root), target) for k, v in outputs.items()}
-    study = config.get("study", {}).get("name", "study")
+    study = layout.study_name(config)
     write(layout.summary_kind(config), inputs, outputs, stem=config["docs"]["stem"], name=study)
     return target
 
@@ -254,7 +253,10 @@ def main(argv: list[str] | None = None) -> None:
     rc.add_argument("--out", type=Path, default=Path("docs/results/paper/claims_recheck.md"))
     args = ap.parse_args(argv)
     if args.what == "recheck":
-        recheck(args.cases, args.out, alpha=0.05, margin=DEFAULT_MARGIN)
+        from ..config.build import default_config
+
+        a = default_config()["analysis"]  # the schema's levels
+        recheck(args.cases, args.out, alpha=a["claim_alpha"], margin=a["claim_margin"])
     else:
         print(from_config(args.configfile, args.directory, args.out))
 

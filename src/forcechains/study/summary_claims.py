@@ -19,9 +19,7 @@ from .claims_markdown import to_markdown
 from .summary_tables import _write, case_table, markdown, paired_comparison, require, wall_time
 
 
-def robustness_study(
-    inputs: Mapping, outputs: Mapping, name: str = "robustness", readings: bool = True
-) -> None:
+def robustness_study(inputs: Mapping, outputs: Mapping, *, name: str, readings: bool = True) -> None:
     """A study's claims (config/robustness.yaml: the choices that need their own simulations):
     each variant's N_F against the first's (the model) on the same cases, every case with its
     convergence, the run's wall time, copies of the study's claims and figure; with
