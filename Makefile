@@ -112,8 +112,8 @@ lint: $(STAMP)
 	$(BIN)/snakefmt --check Snakefile workflow/rules
 	$(BIN)/snakemake --lint
 	$(BIN)/snakemake -n --cores 2 -q
-	$(BIN)/snakemake -n --cores 2 -q docs
-	$(BIN)/snakemake -n --cores 2 -q docs --configfile config/paper.yaml --directory runs/paper
+	$(BIN)/snakemake docs -n --cores 2 -q
+	$(BIN)/snakemake docs -n --cores 2 -q --configfile config/paper.yaml --directory runs/paper
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/paper.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmark.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/paper_check.yaml --directory runs/paper_check
