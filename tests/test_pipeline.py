@@ -65,7 +65,8 @@ def workdir(tmp_path_factory):
 def test_dataset(workdir):
     """The tiny sweep end to end: the dataset has the grid with NaN and converged = -1 where
     no case ran, N_F = 0 for the perfect lattice and in (0, 1) otherwise, every variable
-    described, LAMMPS' version; every figure as PNG and PDF with provenance; per-case
+    described, LAMMPS' version; the contact number of the perfect lattice (4 - 2 / rows); N_F
+    under the model's reading is N_F; every figure as PNG and PDF with provenance; per-case
     provenance attributes; the claims table; the LAMMPS log kept."""
     with xr.open_dataset(workdir / "results" / "forcechains.nc") as ds:
         assert set(ds["D_size"].values) == {0.0, 1.0}
@@ -81,6 +82,14 @@ def test_dataset(workdir):
         for v in ("N_F", "n_chains", "g_r", "converged", "steps", "wall_seconds"):
             assert v in ds and "description" in ds[v].attrs
         assert ds.attrs["lammps_version"].startswith("22 Jul 2025")
+        # the contact number (analyse.observables): the loaded perfect lattice's horizontal
+        # pairs carry no force, so each grain has its 4 inclined contacts, the bottom and top
+        # rows 2 of them and the wall or the plate: Z = 4 - 2 / rows, and no rattler
+        lattice = ds.sel(D_size=0.0, D_cohesion=0.0, seed=1)
+        assert float(lattice["contact_number"]) == pytest.approx(4 - 2 / 12, abs=1e-12)
+        assert float(lattice["rattler_fraction"]) == 0.0
+        assert "description" in ds["contact_number"].attrs
+        np.testing.assert_array_equal(ds["N_F_reading"].isel(reading=0).values, ds["N_F"].values)
     stems = [
         "fig2_1_contact_law",
         "fig2_2_initial_packings",
@@ -92,6 +101,7 @@ def test_dataset(workdir):
         "fig4_4_stress_cdf",
         "fig_nf_vs_order",
         "fig_chain_sizes",
+        "fig_contact_number_vs_disorder",
     ]
     for stem in stems:
         for ext in ("png", "pdf"):
