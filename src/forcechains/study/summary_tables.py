@@ -29,6 +29,8 @@ CASE_COLUMNS = (
     "psi6",
     "psi6_global",
     "g_first_min",
+    "contact_number",
+    "rattler_fraction",
 )
 
 
