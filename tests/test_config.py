@@ -124,13 +124,16 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
         return out
 
     assert changed_by("simulate/templates/compress.lmp.j2") == {"simulate"}
-    assert changed_by("analyse/chains.py") == {"chains", "rdf"}
-    assert changed_by("analyse/order.py") == {"chains", "rdf"}
-    assert changed_by("analyse/contacts.py") == {"chains", "rdf"}
-    assert changed_by("analyse/observables.py") == {"chains", "rdf"}
-    assert changed_by("analyse/stress.py") == {"extract", "chains", "rdf"}
+    # the docs summary reads datasets through study.dataset, which imports the registry
+    assert changed_by("analyse/chains.py") == {"chains", "rdf", "summary"}
+    assert changed_by("analyse/order.py") == {"chains", "rdf", "summary"}
+    assert changed_by("analyse/contacts.py") == {"chains", "rdf", "summary"}
+    assert changed_by("analyse/observables.py") == {"chains", "rdf", "summary"}
+    assert changed_by("analyse/stress.py") == {"extract", "chains", "rdf", "summary"}
+    assert changed_by("study/summary.py") == {"summary"}
+    assert changed_by("study/claims.py") == {"summary"}
     assert changed_by("steps.py") == {"extract", "chains", "rdf"}
-    assert changed_by("model/lattice.py") == {"packing", "simulate", "extract"}
+    assert changed_by("model/lattice.py") == {"packing", "simulate", "extract", "summary"}
     assert changed_by("study/figures.py") == set()
 
 

@@ -25,6 +25,7 @@ if DOCS_KIND != "none":
         conda:
             "../envs/analysis.yaml"
         params:
+            code=code_fingerprint("summary"),
             kind=DOCS_KIND,
             stem=config["docs"]["stem"],
             name=STUDY_NAME,

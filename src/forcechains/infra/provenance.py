@@ -53,6 +53,8 @@ STEP_ENTRIES = {
     # both analysis steps evaluate the observables' one registry (analyse/observables.py)
     "chains": ("analyse.observables",),
     "rdf": ("analyse.observables",),
+    # the docs summary (workflow/rules/docs.smk): editing its code re-writes the summary
+    "summary": ("study.summary",),
 }
 WRAPPED = ("extract", "chains", "rdf")
 #: Modules whose content cannot change a result (versions, hashes, logging): not followed.
