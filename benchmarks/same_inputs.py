@@ -1,0 +1,83 @@
+"""Whether the code on the path would run the same simulations as a finished run: for every
+case of a config (and its amorphous reference) that the run simulated, render the LAMMPS input
+with this code and compare it line by line with the ``in.lmp`` the run wrote, comment lines
+aside (the templates name their own path in a comment). Exit status 1 if any input differs.
+
+Used to show that a run made at an earlier commit is a run of the landed simulate code, e.g.
+the paper study (run at dc9feca, before the package moved into stage folders):
+
+    .venv/bin/python benchmarks/same_inputs.py config/paper.yaml runs/paper
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+import sys
+from pathlib import Path
+
+from forcechains.config import layout
+from forcechains.config.build import SCHEMA, from_simulate_params, load, simulate_params
+from forcechains.config.variants import cases, reference_config
+from forcechains.model.lattice import read_packing
+from forcechains.simulate.lammps_input import render
+
+
+def rendered(config: dict, case, case_dir: Path, written: str) -> str:
+    """The input this code renders for ``case``, with the run's own checkpoint and settle paths."""
+    system, physics, protocol, c = from_simulate_params(simulate_params(config, case))
+    packing = read_packing(case_dir / "initial.data", case_dir / "packing.json")
+    ckpt = re.search(r"restart\s+\d+\s+(\S+)", written)
+    settle = re.search(r"(\S*settle\.json)", written)
+    return render(
+        c,
+        packing,
+        physics,
+        protocol,
+        data_file="in.data",
+        atoms_dump="atoms.dump",
+        pairs_dump="pairs.dump",
+        summary_file="summary.json",
+        checkpoint_pattern=ckpt.group(1) if ckpt else None,
+        settle_file=settle.group(1) if settle else "settle.json",
+    )
+
+
+def compare(config_file: str, run_dir: Path) -> tuple[int, list[str]]:
+    """(inputs identical, names of the cases whose input differs, with the first lines of the diff)."""
+    config = load(config_file)
+    groups = [("", config)]
+    ref = reference_config(config, SCHEMA)
+    if ref is not None:
+        groups.append(("reference/", ref))
+    same, different = 0, []
+    for vdir, cfg in groups:
+        for case in cases(cfg):
+            d = run_dir / layout.case_dir(vdir, case.name)
+            if not (d / "in.lmp").exists():
+                continue
+            written = (d / "in.lmp").read_text()
+
+            def body(text: str) -> list[str]:
+                return [line for line in text.splitlines() if not line.lstrip().startswith("#")]
+
+            a, b = body(written), body(rendered(cfg, case, d, written))
+            if a == b:
+                same += 1
+            else:
+                diff = list(difflib.unified_diff(a, b, lineterm=""))[:10]
+                different.append(f"{vdir}{case.name}:\n" + "\n".join(diff))
+    return same, different
+
+
+def main() -> None:
+    config_file, run_dir = sys.argv[1], Path(sys.argv[2])
+    same, different = compare(config_file, run_dir)
+    print(f"{same} inputs identical, {len(different)} different")
+    for d in different:
+        print(d)
+    sys.exit(1 if different or not same else 0)
+
+
+if __name__ == "__main__":
+    main()
