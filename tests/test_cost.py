@@ -12,14 +12,10 @@ from forcechains.config import build
 
 ROOT = Path(__file__).resolve().parents[1]
 #: The committed runs, with the protocol settings they ran under where those differ from the
-#: config's now: the paper study ran at b04bd15, loaded at t = 0 with the snapshot stop.
+#: config's now (none: both ran on the final model, with the unloaded stage and the held stop).
 RUNS = [
     (ROOT / "docs/results/default_run_cases.csv", ROOT / "config/config.yaml", {}),
-    (
-        ROOT / "docs/results/paper/paper_run_cases.csv",
-        ROOT / "config/paper.yaml",
-        {"settle": False, "hold": 0.0},
-    ),
+    (ROOT / "docs/results/paper/paper_run_cases.csv", ROOT / "config/paper.yaml", {}),
 ]
 
 
