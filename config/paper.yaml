@@ -19,4 +19,4 @@ order_reference: {seeds: [1, 2, 3]}
 # (extrapolated from 20 x 20 to 60 x 60), past fast's budget of 1 M
 protocol: {preset: fast, max_steps: 2000000}
 # its summary: results/docs/paper_run/ (`make docs` copies it to docs/results/paper/)
-docs: {summary: sweep, stem: paper_run}
+docs: {summary: sweep, stem: paper_run, run_time: docs/results/paper/paper_run_time.json}
