@@ -14,7 +14,6 @@ from __future__ import annotations
 import difflib
 import re
 import sys
-from dataclasses import replace
 from pathlib import Path
 
 from forcechains.config import layout
@@ -22,19 +21,15 @@ from forcechains.config.build import SCHEMA, from_simulate_params, load, simulat
 from forcechains.config.variants import cases, reference_config
 from forcechains.model.lattice import read_packing
 from forcechains.simulate.lammps_input import render
-from forcechains.simulate.shortcut import lattice_equilibrium
+from forcechains.simulate.runner import starting_point
 
 
 def rendered(config: dict, case, case_dir: Path, written: str) -> str:
     """The input this code renders for ``case``, with the run's own checkpoint and settle paths."""
     system, physics, protocol, c = from_simulate_params(simulate_params(config, case))
     packing = read_packing(case_dir / "initial.data", case_dir / "packing.json")
-    # the perfect lattice starts at its equilibrium by symmetry and runs no dynamics, as the
-    # simulate job runs it (simulate.runner, lattice_shortcut)
-    equilibrium = lattice_equilibrium(packing, physics)
-    if equilibrium is not None:
-        packing = equilibrium
-        protocol = replace(protocol, max_steps=0, method="damped", checkpoint_every=0)
+    # the start the simulate job takes (the perfect lattice at its equilibrium, run 0)
+    packing, protocol, _ = starting_point(packing, physics, protocol, lattice_shortcut=True)
     ckpt = re.search(r"restart\s+\d+\s+(\S+)", written)
     settle = re.search(r"(\S*settle\.json)", written)
     return render(

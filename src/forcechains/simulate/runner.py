@@ -59,6 +59,19 @@ def _checkpoints(directory: Path, key: str) -> list[Path]:
     return sorted(files, key=lambda f: int(f.suffix[1:]), reverse=True)
 
 
+def starting_point(
+    packing: Packing, physics: Physics, protocol: Protocol, lattice_shortcut: bool
+) -> tuple[Packing, Protocol, Packing | None]:
+    """(packing, protocol, equilibrium) a compression starts from. With ``lattice_shortcut``
+    the perfect lattice starts at its equilibrium by symmetry (``forcechains.simulate.shortcut``)
+    and LAMMPS only evaluates forces and stresses there (run 0, damped, no checkpoints);
+    ``equilibrium`` is that packing, None for any other case (which starts as given)."""
+    equilibrium = lattice_equilibrium(packing, physics) if lattice_shortcut else None
+    if equilibrium is None:
+        return packing, protocol, None
+    return equilibrium, replace(protocol, max_steps=0, method="damped", checkpoint_every=0), equilibrium
+
+
 def simulate(
     system: System,
     physics: Physics,
@@ -93,12 +106,7 @@ def simulate(
     runs no dynamics (``forcechains.simulate.shortcut``; the run record says ``shortcut = 1``).
     """
     packing = packing or build_packing(system, case.D_size, case.seed)
-    # The perfect lattice: start at its equilibrium by symmetry (forcechains.simulate.shortcut) and
-    # let LAMMPS only evaluate forces and stresses there (run 0).
-    equilibrium = lattice_equilibrium(packing, physics) if lattice_shortcut else None
-    if equilibrium is not None:
-        packing = equilibrium
-        protocol = replace(protocol, max_steps=0, method="damped", checkpoint_every=0)
+    packing, protocol, equilibrium = starting_point(packing, physics, protocol, lattice_shortcut)
     out_dir = Path(run_file).parent
     out_dir.mkdir(parents=True, exist_ok=True)
     for stale in out_dir.glob(".simulate-*"):  # scratch of a killed run: never a result
