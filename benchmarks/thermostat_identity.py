@@ -31,7 +31,7 @@ def run_cases(dataset: Path) -> list[str]:
     has no case), at every extra axis' default."""
     import xarray as xr
 
-    from forcechains.config.axes import at_default
+    from forcechains.study.axis_select import at_default
 
     with xr.open_dataset(dataset) as ds:
         run = at_default(ds)["converged"].to_dataframe().reset_index()

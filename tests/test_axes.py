@@ -2,7 +2,7 @@
 
 import pytest
 
-from forcechains.config import axes
+from forcechains.config import axes, axes_schema
 from forcechains.config.build import SCHEMA, default_config, packing_params, simulate_params
 from forcechains.config.errors import ConfigError
 from forcechains.config.variants import cases, read_yaml
@@ -85,7 +85,13 @@ def test_delta_cohesion_does_not_enter_a_cohesionless_case():
             [1],
             ["sweeps.s.system.start is not an axis", "amorphous reference", "physics.pressure"],
         ),
-        ("system.indenter", ["points"], ["system.indenter is not an axis", "variants"]),
+        ("system.indenter", ["wedge"], ["system.indenter[0] = 'wedge'", "one of ['plate', 'points']"]),
+        ("protocol.settle", [1], ["protocol.settle[0] = 1", "type boolean"]),
+        ("variant", {"v": {"analysis": {"tie_tol": 0.0}}}, ["sweeps.s.variant.v.analysis", "physics"]),
+        ("variant", {"v": {"protocol": "slow"}}, ["variant.v.protocol = 'slow'", "['fast', 'paper']"]),
+        ("variant", {"v": {"system.start": "amorphous"}}, ["variant.v.system.start is not an axis"]),
+        ("variant", {"v": {"physics.pressure": -2.0}}, ["variant.v.physics.pressure = -2.0", "> 0"]),
+        ("variant", {"v": {"physics": {"pressure": 1e6}}}, ["variant = 'v'", "small-overlap"]),
         (
             "physics.pressure",
             [1.0e6],
@@ -102,11 +108,19 @@ def test_a_bad_axis_gives_one_message_naming_key_value_and_what_is_allowed(axis,
         assert f in str(err.value), str(err.value)
 
 
-def test_axis_keys_are_the_schemas_numeric_settings():
-    keys = axes.allowed_keys(read_yaml(SCHEMA))
-    assert {"physics.pressure", "physics.delta_cohesion", "system.rows", "protocol.damping"} <= set(keys)
-    assert not {"system.start", "system.indenter", "protocol.method", "protocol.settle"} & set(keys)
-    found = axes.axes(default_config(sweeps=PRESSURE), read_yaml(SCHEMA))
+def test_axis_keys_are_the_schemas_settings_but_the_start():
+    schema = read_yaml(SCHEMA)
+    keys = axes_schema.allowed_keys(schema)
+    assert {
+        "physics.pressure",
+        "system.rows",
+        "system.indenter",
+        "protocol.method",
+        "protocol.settle",
+    } <= set(keys)
+    assert "system.start" not in keys
+    assert len(keys) == sum(len(schema["properties"][s]["properties"]) for s in axes.SECTIONS) - 1
+    found = axes_schema.axes(default_config(sweeps=PRESSURE), schema)
     assert [(a.name, a.key, a.default, a.units) for a in found] == [
         ("pressure", "physics.pressure", 4.0, "force / d")
     ]
@@ -129,3 +143,110 @@ def test_the_figures_follow_the_axes_a_sweep_varies_not_its_name():
     assert t["fig_nf_vs_pressure"]["axes"][0] == "pressure"
     assert "fig4_3_nf_vs_cohesion" not in t and "fig4_1_nf_vs_disorder" not in t
     assert t["fig2_3_stress_maps"]["inputs"]["states"] == ["results/cases/Dsize1.0_Dcoh0.0_seed1/state.nc"]
+
+
+NAMED = {
+    "s": {
+        "D_size": [0.1],
+        "D_cohesion": [0.0, 0.1],
+        "system.indenter": ["plate", "points"],
+        "variant": {
+            "model": {},
+            "damping_3": {"protocol": {"preset": "fast", "damping": 3.0}},
+            "wide": {"physics.delta_cohesion": 0.02},
+        },
+    }
+}
+
+
+def test_named_values_are_values_of_an_axis_each_a_set_of_settings():
+    """A choice (system.indenter) and a named set (variant) are axes like a number: the
+    product of their values, the value at the config's own settings is the plain case, the
+    suffix parses back, and a value's settings are those its case runs."""
+    c = default_config(sweeps=NAMED, seeds=[1])
+    got = cases(c)
+    names = [k.name for k in got]
+    assert names == [
+        "Dsize0.1_Dcoh0.0_seed1",
+        "Dsize0.1_Dcoh0.0_seed1_indenterpoints",
+        "Dsize0.1_Dcoh0.0_seed1_indenterpoints_variantdamping_3",
+        "Dsize0.1_Dcoh0.0_seed1_variantdamping_3",
+        "Dsize0.1_Dcoh0.1_seed1",
+        "Dsize0.1_Dcoh0.1_seed1_indenterpoints",
+        "Dsize0.1_Dcoh0.1_seed1_indenterpoints_variantdamping_3",
+        "Dsize0.1_Dcoh0.1_seed1_indenterpoints_variantwide",
+        "Dsize0.1_Dcoh0.1_seed1_variantdamping_3",
+        "Dsize0.1_Dcoh0.1_seed1_variantwide",
+    ]  # "wide" sets only delta, which no cohesionless case reads
+    assert len(axes.points(c)) == 2 * 2 * 3
+    for k in got:
+        assert axes.parse(c, k.name.split("seed1", 1)[1]) == k.axes
+        run = simulate_params(axes.case_config(c, k), k)
+        assert run["system"]["indenter"] == k.values.get("system.indenter", "plate")
+        assert run["protocol"]["damping"] == (3.0 if k.values.get("variant") == "damping_3" else 1.0)
+        if k.D_cohesion > 0:
+            assert run["physics"]["delta_cohesion"] == (0.02 if k.values.get("variant") == "wide" else 0.01)
+    assert c["sweeps"]["s"]["variant"]["wide"] == {"physics.delta_cohesion": 0.02}  # stored dotted
+    assert axes.default_value(c, "variant") == "model"
+    named = {a.name: a for a in axes_schema.axes(c, read_yaml(SCHEMA))}
+    assert named["variant"].values == ("model", "damping_3", "wide")
+    assert named["variant"].sets == ("physics.delta_cohesion", "protocol.damping")
+    assert "damping_3: protocol.damping = 3.0" in named["variant"].description
+    assert (named["indenter"].default, named["indenter"].numeric) == ("plate", False)
+
+
+def test_a_variant_in_a_sweep_runs_what_the_same_top_level_variant_runs():
+    """One concept: each variant of config/robustness.yaml, given as a value of the in-sweep
+    axis, makes every case's packing and simulation params exactly those of the same case
+    of the whole-sweep variant (results/variants/<name>/)."""
+    from forcechains.config.build import DEFAULT_CONFIG, validated
+    from forcechains.config.variants import layered, variant_configs
+
+    study = layered(read_yaml(DEFAULT_CONFIG), read_yaml(SCHEMA.parents[2] / "config" / "robustness.yaml"))
+    whole = variant_configs(validated(study), SCHEMA)
+    inline = {k: v for k, v in study.items() if k not in ("variants", "study", "docs")}
+    inline["sweeps"] = {n: {**g, "variant": study["variants"]} for n, g in study["sweeps"].items()}
+    inline = validated(inline)
+    checked = 0
+    for k in cases(inline):
+        name = k.values.get("variant", axes.default_value(inline, "variant"))
+        plain = axes.SweepCase(k.D_size, k.D_cohesion, k.seed)
+        ref = whole[f"variants/{name}/"]
+        mine = axes.case_config(inline, k)
+        assert simulate_params(mine, k) == simulate_params(ref, plain), k.name
+        assert packing_params(mine, k) == packing_params(ref, plain), k.name
+        checked += 1
+    model = cases(whole["variants/model/"])
+    # every case of every variant, less the two delta variants' cohesionless ones (the plain cases)
+    assert checked == len(model) * len(study["variants"]) - 2 * sum(k.D_cohesion == 0 for k in model)
+
+
+def test_a_named_value_means_one_set_and_does_not_set_an_axis_of_its_sweep():
+    with pytest.raises(ConfigError, match="sweeps.b.variant.v: allowed is the same settings in every sweep"):
+        default_config(
+            sweeps={
+                "a": {"D_size": [1.0], "D_cohesion": [0.0], "variant": {"v": {"physics.pressure": 2.0}}},
+                "b": {"D_size": [1.0], "D_cohesion": [0.0], "variant": {"v": {"physics.pressure": 3.0}}},
+            }
+        )
+    with pytest.raises(ConfigError, match="variant.v sets physics.pressure, an axis of the sweep"):
+        default_config(
+            sweeps={
+                "a": {
+                    "D_size": [1.0],
+                    "D_cohesion": [0.0],
+                    "physics.pressure": [1.0],
+                    "variant": {"v": {"physics": {"pressure": 2.0}}},
+                }
+            }
+        )
+    # a sweep without the axis sits at its default, named BASE where no value is the config's own
+    c = default_config(
+        sweeps={
+            "a": {"D_size": [1.0], "D_cohesion": [0.0], "variant": {"soft": {"physics.K_rep": 5.0e4}}},
+            "b": {"D_size": [0.5], "D_cohesion": [0.0]},
+        },
+        seeds=[1],
+    )
+    assert axes.listed(c, "variant") == [axes.BASE, "soft"]
+    assert [k.name for k in cases(c)] == ["Dsize0.5_Dcoh0.0_seed1", "Dsize1.0_Dcoh0.0_seed1_variantsoft"]

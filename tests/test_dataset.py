@@ -154,7 +154,7 @@ def test_an_extra_axis_is_a_dimension_with_its_units_and_the_claims_read_its_def
     """A pressure sweep (forcechains.config.axes): a `pressure` dimension between D_cohesion and seed
     with the axis' units, config key and default; the cases may differ in pressure, which is
     then no dataset attribute; at_default selects the default (or the nearest value)."""
-    from forcechains.config.axes import at_default, extra_dims
+    from forcechains.study.axis_select import at_default, extra_dims
     from tests.test_claims import check
 
     axis = {"name": "pressure", "config_key": "physics.pressure", "units": "force / d", "description": "load"}
@@ -218,3 +218,68 @@ def test_the_axis_summary_table_has_a_row_per_value_and_names_its_command():
     rows = [ln for ln in text.splitlines() if ln.startswith("| 1 |")]
     assert len(rows) == 3 and "| 16 | 3/3 | 1.620 ± 0.010 |" in rows[2], rows
     assert "Made by `snakemake --cores 2`" in text and "physics.pressure" in text
+
+
+def test_a_named_axis_is_a_text_dimension_in_its_listed_order_and_the_claims_read_its_default(tmp_path):
+    """A choice (indenter) and a named set (variant) are dimensions whose coordinates are the
+    values' names, in the order the config lists them (not sorted); the settings they vary are
+    no dataset attribute; the netCDF file keeps them; at_default reads the default, or the
+    first value where the default was not run; the N_F figure puts them on a categorical x."""
+    import matplotlib.pyplot as plt
+    import xarray as xr
+
+    from forcechains.study.axis_figures import nf_vs_axis
+    from forcechains.study.axis_select import at_default
+
+    ind = {
+        "name": "indenter",
+        "config_key": "system.indenter",
+        "units": "",
+        "description": "indenter",
+        "default": "plate",
+        "sets": "system.indenter",
+        "values": ["plate", "points"],
+    }
+    var = {
+        "name": "variant",
+        "config_key": "variant",
+        "units": "",
+        "description": "named sets",
+        "default": "model",
+        "sets": "protocol.damping",
+        "values": ["model", "damping_3", "damping_0.1"],
+    }
+    recs = []
+    for i, indenter in enumerate(("points", "plate")):
+        for j, (v, damping) in enumerate((("damping_3", 3.0), ("model", 1.0), ("damping_0.1", 0.1))):
+            for seed in (1, 2):
+                r = record(1.0, 0.0, seed, 0.1 * i + 0.01 * j + 0.001 * seed)
+                r["attrs"] = {"K_rep": 1e5, "pressure": 4.0, "indenter": indenter,
+                              "system_indenter": indenter, "protocol_damping": damping}  # fmt: skip
+                recs.append({**r, "axes": {"indenter": indenter, "variant": v}})
+    out = assemble(recs, axes=[ind, var])
+    assert out["N_F"].dims == ("D_size", "D_cohesion", "indenter", "variant", "seed")
+    assert list(out["variant"].values) == ["model", "damping_3", "damping_0.1"]
+    assert list(out["indenter"].values) == ["plate", "points"]
+    assert "indenter" not in out.attrs and "protocol_damping" not in out.attrs
+    assert "values" not in out["variant"].attrs and out["variant"].attrs["sets"] == "protocol.damping"
+    path = tmp_path / "named.nc"
+    out.to_netcdf(path)
+    with xr.open_dataset(path) as back:
+        assert list(back["variant"].values) == ["model", "damping_3", "damping_0.1"]
+        sel = at_default(back.load())
+    assert sel.attrs["axes_selected"] == "indenter = plate (the default); variant = model (the default)"
+    assert float(sel["N_F"].sel(D_size=1.0, D_cohesion=0.0, seed=2)) == pytest.approx(0.1 + 0.01 + 0.002)
+    no_model = out.sel(variant=["damping_3", "damping_0.1"])
+    assert (
+        "variant = damping_3 (the first; the default model was not run)"
+        in at_default(no_model).attrs["axes_selected"]
+    )
+    fig = nf_vs_axis(out, "variant")
+    ax = fig.axes[0]
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["model", "damping_3", "damping_0.1"]
+    assert "variant" in ax.get_xlabel() and "default model" in ax.get_title()
+    # at the default indenter (plate), the curve's points are N_F's seed means in listed order
+    y = ax.get_lines()[0].get_ydata()
+    assert y == pytest.approx([0.1 + 0.01 + 0.0015, 0.1 + 0.0015, 0.1 + 0.02 + 0.0015])
+    plt.close(fig)

@@ -547,3 +547,37 @@ def test_a_pressure_sweep_runs_from_its_config_alone(tmp_path):
         assert (wd / "results" / "figures" / f"fig_nf_vs_pressure.{ext}").stat().st_size > 1000
     assert "pressure = 4 (the default)" in (wd / "results" / "claims.md").read_text()
     assert "nothing to be done" in smk(wd, "-n", "--configfile", "tiny.yaml").stdout.lower()
+
+
+def test_named_values_sweep_from_their_config_alone(tmp_path):
+    """Axes of named values by config alone (forcechains.config.axes): the choice
+    system.indenter (plate, points) and the named set variant (model, stiff: K_rep doubled)
+    on 10 x 10 discs. Each value reaches its run (the indenter the state records, K_rep its
+    attribute); a value that does not enter the packing leaves it unchanged (K_rep: the same
+    initial.data); the dataset has text dimensions in the listed order, the claims read the
+    defaults, and the N_F figure of each axis is drawn."""
+    wd = copy_workflow(tmp_path / "wf", ROOT / "tests" / "configs" / "tiny_named.yaml")
+    smk(wd, "--configfile", "tiny.yaml")
+    base = "Dsize1.0_Dcoh0.0_seed1"
+    names = [base, f"{base}_indenterpoints", f"{base}_indenterpoints_variantstiff", f"{base}_variantstiff"]
+    assert sorted(p.name for p in (wd / "results" / "cases").iterdir()) == names
+    for name in names:
+        with xr.open_dataset(wd / "results" / "cases" / name / "state.nc") as st:
+            assert st.attrs["system_indenter"] == ("points" if "indenterpoints" in name else "plate")
+            assert st.attrs["K_rep"] == (2.0e5 if "stiff" in name else 1.0e5)
+    same = {(wd / "results" / "cases" / n / "initial.data").read_bytes() for n in (base, names[3])}
+    assert len(same) == 1
+    with xr.open_dataset(wd / "results" / "forcechains.nc") as ds:
+        assert ds["N_F"].dims == ("D_size", "D_cohesion", "indenter", "variant", "seed")
+        assert list(ds["indenter"].values) == ["plate", "points"]
+        assert list(ds["variant"].values) == ["model", "stiff"]
+        assert ds["variant"].attrs["sets"] == "physics.K_rep"
+        assert (ds["converged"] == 1).all()
+        nf = ds["N_F"].values
+        assert np.isfinite(nf).all() and ((nf > 0) & (nf < 1)).all(), nf
+        assert "K_rep" not in ds.attrs and "indenter" not in ds.attrs
+    for fig in ("fig_nf_vs_indenter", "fig_nf_vs_variant"):
+        assert (wd / "results" / "figures" / f"{fig}.png").stat().st_size > 1000
+    claims = (wd / "results" / "claims.md").read_text()
+    assert "indenter = plate (the default); variant = model (the default)" in claims
+    assert "nothing to be done" in smk(wd, "-n", "--configfile", "tiny.yaml").stdout.lower()

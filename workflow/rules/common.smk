@@ -3,6 +3,7 @@ import functools
 import os
 
 import forcechains.config.axes as fcaxes
+import forcechains.config.axes_schema as fcaxes_schema
 import forcechains.config.build as build
 import forcechains.config.errors as fce
 import forcechains.config.layout as layout
@@ -49,7 +50,7 @@ wildcard_constraints:
     D_size=r"[0-9.e+-]+",
     D_cohesion=r"[0-9.e+-]+",
     seed=r"\d+",
-    axes=r"(_[A-Za-z_]+[0-9.e+-]+)*",
+    axes=r"(_[A-Za-z][A-Za-z0-9_.+-]*)?",
 
 
 def case_of(wildcards):
@@ -213,15 +214,26 @@ def variant_axes(wildcards):
     attributes, and each grid point as (index of its case's files, its axis values); empty
     for a sweep without extra axes."""
     c = cfg(wildcards)
-    found = fcaxes.axes(c, fcv.read_yaml(SCHEMA))
+    found = fcaxes_schema.axes(c, fcv.read_yaml(SCHEMA))
     if not found:
         return {}
     index = {case: i for i, case in enumerate(fcv.cases(c))}
-    names = {a.key: a.name for a in found}
+    by_key = {a.key: a for a in found}
+
+    def coord(key, value):  # a named value's coordinate is its text
+        return value if by_key[key].numeric else fcaxes.text(value)
+
     return {
-        "axes": [{"name": a.name, **fcaxes.coords_attrs(a)} for a in found],
+        "axes": [
+            {
+                "name": a.name,
+                "values": [coord(a.key, v) for v in a.values],
+                **fcaxes_schema.coords_attrs(a),
+            }
+            for a in found
+        ],
         "points": [
-            [index[case], {names[k]: v for k, v in at.items()}]
+            [index[case], {by_key[k].name: coord(k, v) for k, v in at.items()}]
             for case, at in fcaxes.points(c)
         ],
     }

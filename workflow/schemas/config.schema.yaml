@@ -110,7 +110,7 @@ properties:
       claim_margin: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.02,
                      description: "equivalence margin in N_F, declared before the run: 'N_F constant' holds when every pair of plateau points is shown within it (TOST), does not hold when one lies significantly outside it. Default 0.02: the default protocol's N_F error, `fast` against the paper's protocol at 50 x 50 differing by 0.0015-0.023 in mean absolute N_F difference per group (docs/benchmarks/speed_vs_error/speed_vs_error.csv, column e_N_F)"}
   sweeps:
-    description: "named grids of (D_size, D_cohesion[, dotted keys of physics, system, protocol]); D_size in [0, 1] (paper eq. 2.2), D_cohesion = K_att / K_rep in [0, 1]"
+    description: "named grids of (D_size, D_cohesion[, extra axes: dotted keys of physics, system, protocol, and variant]); D_size in [0, 1] (paper eq. 2.2), D_cohesion = K_att / K_rep in [0, 1]"
     type: object
     minProperties: 1
     additionalProperties:
@@ -120,14 +120,28 @@ properties:
       patternProperties:
         "^(physics|system|protocol)[.][A-Za-z_]+$":
           description: >-
-            an extra axis: a numeric setting of physics, system or protocol by its dotted key,
-            with its values (each valid for that key), e.g. physics.pressure: [1.0, 4.0, 16.0];
-            a case at the key's own value is the case without the axis, one elsewhere gets
-            the suffix _<setting><value> (forcechains.config.axes; system.start is refused)
+            an extra axis: a setting of physics, system or protocol by its dotted key, with its
+            values (each valid for that key), e.g. physics.pressure: [1.0, 4.0, 16.0] or
+            system.indenter: [plate, points]; a case at the key's own value is the case without
+            the axis, one elsewhere gets the suffix _<setting><value> (forcechains.config.axes;
+            system.start is refused)
           type: array
           minItems: 1
           uniqueItems: true
       properties:
+        variant:
+          description: >-
+            an extra axis of named values, each a set of settings of physics, system or
+            protocol, nested or dotted ({damping_3: {protocol: {preset: fast, damping: 3.0}},
+            points: {system.indenter: points}}); a value setting nothing away from the config's
+            own is the default (the plain case), one elsewhere gets the suffix _variant<name>;
+            the top-level variants key is the same axis, each value a whole sweep in its folder
+          type: object
+          minProperties: 1
+          propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_.-]*$"}
+          additionalProperties:
+            type: object
+            description: "settings of physics, system or protocol, nested or dotted (checked by forcechains.config.axes_schema)"
         D_size:
           type: array
           minItems: 1
@@ -168,8 +182,11 @@ properties:
         description: "seeds of the reference packings (A/B assignment and positions); absent: the sweep's seeds. One seed gives no order verdict"
   variants:
     description: >-
-      Optional: named sets of overrides (system/physics/protocol/analysis); each variant is a
-      whole sweep under results/variants/<name>/, combined by the study rule.
+      Optional: the axis variant (as sweeps.<name>.variant) given to every sweep, its values
+      named sets of overrides (system/physics/protocol, and here also execution/analysis);
+      each value runs as a whole sweep under results/variants/<name>/, combined by the study
+      rule: the spelling for a value that changes what the whole sweep shares (its size,
+      execution, analysis, the amorphous reference, a benchmark's protocols).
     type: object
     minProperties: 1
     propertyNames: {pattern: "^[A-Za-z0-9_.-]+$"}

@@ -11,7 +11,7 @@ from pathlib import Path
 import yaml
 
 from ..model.presets import PRESETS
-from .axes import allowed_keys
+from .axes_schema import allowed_keys
 from .build import SCHEMA
 from .errors import bounds
 
@@ -84,14 +84,18 @@ def render(schema_path: str | Path = SCHEMA) -> str:
                 "Each sweep is a grid `D_size × D_cohesion` (× any extra axes); the cases are the union "
                 "over sweeps × seeds.",
                 "",
-                "An extra axis is a numeric setting of `physics`, `system` or `protocol` by its dotted key, "
-                "with its values, e.g. `sweeps: {pressure: {D_size: [1.0], D_cohesion: [0.0], "
-                "physics.pressure: [1.0, 4.0, 16.0]}}`; each value is validated as that key is. A case "
-                "at the key's own value is the case without the axis; elsewhere its directory gets the "
-                "suffix `_<setting><value>` (`Dsize1.0_Dcoh0.0_seed1_pressure16.0`), and the dataset a "
-                "dimension `<setting>`. Allowed keys: "
+                "An extra axis is a name and a list of values, each value a named set of settings of "
+                "`physics`, `system` or `protocol` (forcechains.config.axes). A dotted key with its values "
+                "is the shorthand where a value names itself: `physics.pressure: [1.0, 4.0, 16.0]`, "
+                "`system.indenter: [plate, points]`; each value is validated as that key is. "
+                "`variant: {name: settings}` names them by hand: `variant: {damping_3: {protocol: "
+                "{preset: fast, damping: 3.0}}, points: {system.indenter: points}}`. A case at the config's "
+                "own settings is the case without the axis; elsewhere its directory gets the suffix "
+                "`_<name><value>` (`Dsize1.0_Dcoh0.0_seed1_pressure16.0`, `..._variantdamping_3`), and "
+                "the dataset a dimension `<name>`. The top-level `variants` is the same axis `variant` "
+                "given to every sweep, each value run as a whole sweep in its own folder. Allowed keys: "
                 + ", ".join(f"`{k}`" for k in allowed_keys(schema))
-                + " (`system.start` and the named choices are not axes: compare them as `variants`).",
+                + " (`system.start` is refused: the amorphous reference is built from it).",
                 "",
             ]
     return "\n".join(out).rstrip("\n") + "\n"

@@ -18,6 +18,7 @@ from ..model.params import radii
 from ..model.presets import PRESETS
 from ..model.protocol import FIRE_METHODS
 from . import axes as fcaxes
+from . import axes_schema
 from .errors import ConfigError, _allowed
 
 
@@ -136,9 +137,9 @@ def validate(config: dict, schema_path: str | Path) -> dict:
 
 
 def check_axes(config: dict, schema: dict) -> None:
-    """Refuse a sweep's extra axis the schema does not allow (``axes.check``), and a point
+    """Refuse a sweep's extra axis the schema does not allow (``axes_schema.check``), and a point
     of the axes whose settings the model refuses (check_physics, check_fire_step)."""
-    fcaxes.check(config, schema)
+    axes_schema.check(config, schema)
     combos = {tuple(sorted(at.items())) for _, at in fcaxes.points(config)}
     for combo in sorted(combos):
         applied = fcaxes.apply(config, dict(combo))

@@ -16,8 +16,8 @@ import numpy as np  # noqa: E402
 import seaborn as sns  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from ..config.axes import at_default, extra_dims  # noqa: E402
 from ..infra.stats import t_interval  # noqa: E402
+from .axis_select import at_default, extra_dims, is_numeric  # noqa: E402
 
 
 def load_at_default(path) -> xr.Dataset:
@@ -40,17 +40,23 @@ def nf_vs_axis(ds: xr.Dataset, axis: str) -> plt.Figure:
     good["group"] = [
         f"D_size {a:g}, D_coh {b:g}" for a, b in zip(good["D_size"], good["D_cohesion"], strict=True)
     ]
+    numeric = is_numeric(coord)
+    # a named value (a choice, a variant) sits at its position in the listed order
+    where = (lambda v: v) if numeric else {str(v): i for i, v in enumerate(coord.values)}.get
+    for frame in (df, good):
+        frame["x"] = [where(v) for v in frame[axis]]
     fig, ax = plt.subplots(figsize=(5.6, 3.8))
-    sns.lineplot(data=good, x=axis, y="N_F", hue="group", marker="o", errorbar=t_interval, ax=ax)
+    sns.lineplot(data=good, x="x", y="N_F", hue="group", marker="o", errorbar=t_interval, ax=ax)
     bad = df[df["converged"] == 0]
     if len(bad):
         ax.scatter(
-            bad[axis], bad["N_F"], marker="x", color="red", s=40, zorder=5, label="not converged (excluded)"
+            bad["x"], bad["N_F"], marker="x", color="red", s=40, zorder=5, label="not converged (excluded)"
         )
-    positive = coord.values[coord.values > 0].astype(float)
+    positive = coord.values[coord.values > 0].astype(float) if numeric else np.array([])
     if positive.size and positive.max() / positive.min() > 10:
         ax.set_xscale("log")
-    ax.set_xticks(coord.values, [f"{v:g}" for v in coord.values])
+    ticks = coord.values if numeric else range(coord.size)
+    ax.set_xticks(list(ticks), [f"{v:g}" if numeric else str(v) for v in coord.values])
     ax.minorticks_off()
     units = coord.attrs.get("units", "")
     ax.set_xlabel(f"{coord.attrs.get('config_key', axis)} [{units}]" if units else axis)
@@ -58,7 +64,7 @@ def nf_vs_axis(ds: xr.Dataset, axis: str) -> plt.Figure:
     n = ds.sizes["seed"]
     note = f"{n} seed{'s' if n > 1 else ''}" + (": mean and 95 % t-interval" if n > 1 else "")
     default = coord.attrs.get("default")
-    extra = f"; default {default:g}" if isinstance(default, (int, float, np.floating)) else ""
+    extra = f"; default {default:g}" if numeric else f"; default {default}"
     ax.set_title(f"N_F against {axis} ({note}{extra})", fontsize=9)
     ax.legend(fontsize=7)
     fig.tight_layout()

@@ -14,7 +14,12 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from ..config.axes import at_default, extra_dims
+from .axis_select import at_default, extra_dims
+
+
+def _show(value) -> str:
+    """A value of an axis: a number short, a named value as it is."""
+    return f"{value:g}" if isinstance(value, (int, float, np.number)) else str(value)
 
 
 def _stat(values: np.ndarray, fmt: str) -> str:
@@ -31,10 +36,10 @@ def summary(ds: xr.Dataset, axis: str, command: str = "", source: str = "") -> s
     sub = at_default(ds, keep=(axis,))
     coord = ds[axis]
     lines = [
-        f"# N_F against {axis} ({coord.attrs['config_key']}, units {coord.attrs['units']})",
+        f"# N_F against {axis} ({coord.attrs['config_key']}, units {coord.attrs['units'] or 'none'})",
         "",
         f"{ds.sizes['seed']} seeds; mean ± standard deviation over the converged seeds; the config's "
-        f"own value (the default, plain case directories) is {coord.attrs['default']:g}."
+        f"own value (the default, plain case directories) is {_show(coord.attrs['default'])}."
         + (f" Other extra axes: {sub.attrs['axes_selected']}." if "axes_selected" in sub.attrs else ""),
     ]
     if command:
@@ -56,7 +61,7 @@ def summary(ds: xr.Dataset, axis: str, command: str = "", source: str = "") -> s
                     return _stat(np.where(ok, at[var].values.astype(float), np.nan), fmt)
 
                 lines.append(
-                    f"| {d:g} | {c:g} | {a:g} | {int(ok.sum())}/{int((at['converged'] >= 0).sum())} "
+                    f"| {d:g} | {c:g} | {_show(a)} | {int(ok.sum())}/{int((at['converged'] >= 0).sum())} "
                     f"| {col('N_F', '.3f')} | {col('n_chains', '.1f')} | {col('steps', '.0f')} "
                     f"| {col('y_indenter', '.4f')} |"
                 )

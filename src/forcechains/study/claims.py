@@ -46,8 +46,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ..config.axes import at_default
 from ..infra.stats import paired
+from .axis_select import at_default
 from .order_claims import _order_claims
 from .verdicts import (
     FAILS,

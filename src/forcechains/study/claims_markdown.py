@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import xarray as xr
 
-from ..config.axes import at_default
+from .axis_select import at_default
 from .order_claims import DISORDERED_FRACTION, ORDER_MEASURES, ORDERED_FRACTION, _Reference, _spread
 from .verdicts import MARGIN_SOURCE, Claim
 

@@ -44,13 +44,14 @@ def assemble(
     Each record is a dict with keys ``D_size, D_cohesion, seed, converged``, the
     SCALARS, ``r`` and ``g_r`` (arrays), and ``attrs`` (the case's state attributes).
     Cases must agree on every ``physics_keys`` attribute, except the settings of the
-    sweep's extra ``axes`` (``forcechains.axes``: each a dict of the coordinate's ``name``,
-    ``config_key``, ``units``, ``description``, ``default``): each is a dimension between
+    sweep's extra ``axes`` (``forcechains.config.axes``: each a dict of the coordinate's
+    ``name``, ``config_key``, ``units``, ``description``, ``default``, the keys its values
+    ``sets`` and optionally the ``values`` in their listed order): each is a dimension between
     D_cohesion and seed, and each record gives its values as ``record["axes"][name]``.
     """
     if not cases:
         raise AggregationError("no cases to aggregate")
-    varied = {_attr_name(a["config_key"]) for a in axes}
+    varied = {_attr_name(k) for a in axes for k in a.get("sets", a["config_key"]).split(", ") if k}
     keys = set(physics_keys) | {
         k for c in cases for k in c["attrs"] if k.startswith(("protocol_", "system_"))
     }
@@ -70,7 +71,7 @@ def assemble(
     dc_vals = sorted({c["D_cohesion"] for c in cases})
     seeds = sorted({c["seed"] for c in cases})
     names = [a["name"] for a in axes]
-    axis_vals = [sorted({c["axes"][n] for c in cases}) for n in names]
+    axis_vals = [_axis_values(a, [c["axes"][a["name"]] for c in cases]) for a in axes]
     shape = (len(ds_vals), len(dc_vals), *map(len, axis_vals), len(seeds))
     data = {k: np.full(shape, np.nan) for k in SCALARS}
     converged = np.full(shape, -1, dtype=np.int8)
@@ -100,7 +101,7 @@ def assemble(
         out["N_F_reading"].attrs.update(description=o.description, units=o.units)
         out["reading"].attrs.update(description="an analysis-only reading of N_F (readings.label)")
     for a in axes:
-        out[a["name"]].attrs.update({k: v for k, v in a.items() if k != "name"})
+        out[a["name"]].attrs.update({k: v for k, v in a.items() if k not in ("name", "values")})
     for k, (desc, units) in SCALARS.items():
         out[k].attrs.update(description=desc, units=units)
     out["converged"] = (dims, converged)
@@ -126,11 +127,19 @@ def assemble(
             out.attrs[key] = next(c["reading"][key] for c in cases if "reading" in c)
     if "edge_mean" in out.attrs:
         out["N_F"].attrs["edge_mean"] = out.attrs["edge_mean"]
-    out.attrs["indenter"] = str(first["indenter"])
+    if "system_indenter" not in varied:
+        out.attrs["indenter"] = str(first["indenter"])
     # the protocol every case shares (assemble refused cases that differ), axes aside
     out.attrs.update({k: first[k] for k in sorted(keys - varied) if k.startswith("protocol_") and k in first})
     out.attrs.update(attrs or {})
     return out
+
+
+def _axis_values(axis: dict, values: list) -> list:
+    """An axis' coordinate: its numbers sorted, or its named values in their listed order."""
+    if "values" not in axis or all(isinstance(v, (int, float)) for v in values):
+        return sorted(set(values))
+    return [v for v in axis["values"] if v in set(values)]
 
 
 def _attr_name(key: str) -> str:

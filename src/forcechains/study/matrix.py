@@ -163,7 +163,7 @@ def main(argv: list[str] | None = None) -> None:
 def sweep_matrix(dataset_file: Path, *, alpha: float, margin: float) -> pd.DataFrame:
     """:func:`matrix` of a sweep's dataset file at every extra axis' default, its chain
     settings from the dataset."""
-    from ..config.axes import at_default
+    from .axis_select import at_default
 
     with xr.open_dataset(dataset_file) as ds:
         ds = at_default(ds.load())

@@ -72,7 +72,7 @@ def reading_effect(ds: xr.Dataset) -> pd.DataFrame:
     under each edge reading of ``chains.EDGE_MEANS``: read from the dataset's N_F_reading
     (the chains step evaluated them, ``analyse.observables``), at each extra axis' default."""
     from ..analyse.chains import EDGE_MEANS
-    from ..config.axes import at_default
+    from .axis_select import at_default
 
     ds = at_default(ds)
     model = {"edge_mean": str(ds.attrs["edge_mean"]), "boundary_rows": "included", "stress": "sigma"}
