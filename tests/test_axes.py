@@ -216,6 +216,20 @@ def test_a_variant_in_a_sweep_runs_what_the_same_top_level_variant_runs():
         assert simulate_params(mine, k) == simulate_params(ref, plain), k.name
         assert packing_params(mine, k) == packing_params(ref, plain), k.name
         checked += 1
+    # the study dataset's variant coordinate describes the same axis as the in-sweep one
+    from forcechains.config.variants import variant_axis
+
+    top = variant_axis(validated(study), whole)
+    (mine,) = [a for a in axes_schema.axes(inline, read_yaml(SCHEMA)) if a.key == axes.VARIANT]
+    inline_attrs = axes_schema.coords_attrs(mine)
+    assert (
+        (top["default"], top["sets"])
+        == (inline_attrs["default"], inline_attrs["sets"])
+        == (
+            "model",
+            "physics.delta_cohesion, protocol.damping, system.indenter",
+        )
+    )
     model = cases(whole["variants/model/"])
     # every case of every variant, less the two delta variants' cohesionless ones (the plain cases)
     assert checked == len(model) * len(study["variants"]) - 2 * sum(k.D_cohesion == 0 for k in model)

@@ -331,6 +331,10 @@ def test_a_study_config_runs_its_variants(workdir):
     with xr.open_dataset(workdir / "results" / "study" / "tinysize.nc") as ds:
         assert list(ds["variant"].values) == ["n100", "n144"]
         assert list(ds["n_grains"].values) == [100, 144]
+        # the axis `variant` (forcechains.config.axes): n144 sets nothing, the default
+        attrs = ds["variant"].attrs
+        assert (attrs["config_key"], attrs["default"]) == ("variants", "n144")
+        assert attrs["sets"] == "system.rows, system.sites_per_row"
         assert int((ds["converged"] == 1).sum()) == 4
     assert (
         workdir / "results" / "variants" / "n100" / "cases" / "Dsize1.0_Dcoh0.0_seed2" / "state.nc"

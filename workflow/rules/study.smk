@@ -25,6 +25,8 @@ rule study:
             for v, c in VARIANTS.items()
             if v
         ],
+        # the attributes of the variant coordinate: the axis `variant` (forcechains.config.axes)
+        axis=fcv.variant_axis(config, VARIANTS),
         x=config["study"]["x"],
         title=STUDY_NAME,
     script:

@@ -150,6 +150,38 @@ def variant_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
     return out
 
 
+#: The sections a top-level variant may set that make its results differ (execution does not).
+VARIED_SECTIONS = ("system", "physics", "protocol", "analysis")
+
+
+def variant_axis(config: dict, variants: dict[str, dict]) -> dict:
+    """The top-level ``variants`` as the axis ``variant`` (``config.axes``): the attributes of
+    the study dataset's ``variant`` coordinate, as an in-sweep axis' (``axes_schema.coords_attrs``):
+    each value's settings away from the config's own, the first value setting none as the
+    default (``axes.BASE`` where none does), and the keys the values set."""
+
+    def leaves(c: dict) -> dict:
+        return {f"{s}.{k}": v for s in VARIED_SECTIONS for k, v in c[s].items()}
+
+    base = leaves(config)
+    away = {
+        vdir.split("/")[1]: {k: v for k, v in leaves(c).items() if base.get(k) != v}
+        for vdir, c in variants.items()
+        if vdir
+    }
+    shown = "; ".join(
+        f"{n}: " + (", ".join(f"{k} = {fcaxes.text(v)}" for k, v in a.items()) or "the config's own")
+        for n, a in away.items()
+    )
+    return {
+        "description": f"named sets of settings (variants), away from the config's: {shown}",
+        "units": "",
+        "config_key": "variants",
+        "default": next((n for n, a in away.items() if not a), fcaxes.BASE),
+        "sets": ", ".join(sorted({k for a in away.values() for k in a})),
+    }
+
+
 #: Results sub-directory of a sweep's amorphous reference, below the sweep's own.
 REFERENCE_DIR = "reference/"
 

@@ -210,10 +210,15 @@ def attach_reference(ds: xr.Dataset, reference: xr.Dataset) -> xr.Dataset:
 
 
 def combine_variants(
-    paths: Sequence[str | Path], names: Sequence[str], n_grains: Sequence[int]
+    paths: Sequence[str | Path],
+    names: Sequence[str],
+    n_grains: Sequence[int],
+    axis: dict | None = None,
 ) -> xr.Dataset:
     """Stack variant datasets along a ``variant`` dimension (coordinate ``n_grains``
-    per variant). Variants may differ in any setting; attributes that differ are dropped."""
+    per variant), its coordinate's attributes ``axis`` (``config.variants.variant_axis``: the
+    axis ``variant`` as an in-sweep one's). Variants may differ in any setting; attributes
+    that differ are dropped."""
     parts = []
     for p in paths:
         with xr.open_dataset(p) as ds:
@@ -223,4 +228,5 @@ def combine_variants(
     )
     out = out.assign_coords(variant=list(names), n_grains=("variant", list(n_grains)))
     out["n_grains"].attrs.update(description="grains per case in this variant", units="1")
+    out["variant"].attrs.update(axis or {})
     return out
