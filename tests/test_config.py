@@ -111,9 +111,7 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
     shutil.copytree(pv.PACKAGE, fake, ignore=shutil.ignore_patterns("__pycache__"))
     monkeypatch.setattr(pv, "PACKAGE", fake)
     before = {s: pv.code_fingerprint(s) for s in pv.STEP_ENTRIES}
-    # chains and rdf evaluate the one registry of observables, which imports both kernels
-    assert before["chains"] == before["rdf"]
-    assert len(set(before.values())) == len(before) - 1
+    assert len(set(before.values())) == len(before)
 
     def changed_by(name: str) -> set[str]:
         path = fake / name
@@ -125,15 +123,15 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
 
     assert changed_by("simulate/templates/compress.lmp.j2") == {"simulate"}
     # the docs summary reads datasets through study.dataset, which imports the registry
-    assert changed_by("analyse/chains.py") == {"chains", "rdf", "summary"}
-    assert changed_by("analyse/order.py") == {"chains", "rdf", "summary"}
-    assert changed_by("analyse/contacts.py") == {"chains", "rdf", "summary"}
-    assert changed_by("analyse/observables.py") == {"chains", "rdf", "summary"}
-    assert changed_by("analyse/stress.py") == {"extract", "chains", "rdf", "summary"}
+    assert changed_by("analyse/chains.py") == {"analyse", "summary"}
+    assert changed_by("analyse/order.py") == {"analyse", "summary"}
+    assert changed_by("analyse/contacts.py") == {"analyse", "summary"}
+    assert changed_by("analyse/observables.py") == {"analyse", "summary"}
+    assert changed_by("analyse/stress.py") == {"analyse", "summary"}
     assert changed_by("study/summary.py") == {"summary"}
     assert changed_by("study/claims.py") == {"summary"}
-    assert changed_by("steps.py") == {"extract", "chains", "rdf"}
-    assert changed_by("model/lattice.py") == {"packing", "simulate", "extract", "summary"}
+    assert changed_by("steps.py") == {"analyse"}
+    assert changed_by("model/lattice.py") == {"packing", "simulate", "analyse", "summary"}
     assert changed_by("study/figures.py") == set()
 
 

@@ -104,3 +104,53 @@ def test_a_failed_case_is_nan_except_what_it_still_has(fixture_state):
     assert np.isnan(values.pop("g_r")).all()
     assert all(np.isnan(v) for v in values.pop("N_F_reading").values())
     assert all(np.isnan(v) for v in values.values()), values
+
+
+def test_one_analysis_job_writes_what_the_three_steps_write(fixtures, tmp_path):
+    """The analyse rule's one job (steps.analyse) on the fixture dumps real LAMMPS wrote:
+    state.nc, chains.json and rdf.nc hold exactly what extract, then chains and g(r) of
+    that state, write as three steps (every variable, attribute and observable equal)."""
+    from forcechains.steps import analyse, extract
+    from tests.conftest import FIXTURE_ATTRS, analysis
+
+    a = analysis()
+    dumps = [
+        fixtures / n for n in ("small_atoms.dump", "small_pairs.dump", "small_run.json", "small_packing.json")
+    ]
+    one, three = tmp_path / "one", tmp_path / "three"
+    one.mkdir(), three.mkdir()
+    files = {
+        d: [d / n for n in ("state.nc", "chains.json", "chains.graphml", "rdf.nc")] for d in (one, three)
+    }
+    ds, summary = analyse(
+        *dumps,
+        *files[one],
+        dict(FIXTURE_ATTRS),
+        stress_tol=a["stress_tol"],
+        min_size=a["min_chain_size"],
+        tie_tol=a["tie_tol"],
+        edge_mean=a["edge_mean"],
+        r_max=2.0,
+        dr=0.05,
+    )  # fmt: skip (the fixture's box is 6.6 wide: g(r) below half of it)
+    state, chains_file, graph, rdf_file = files[three]
+    extract(*dumps, state, dict(FIXTURE_ATTRS), stress_tol=a["stress_tol"])
+    chains(
+        state,
+        chains_file,
+        graph,
+        min_size=a["min_chain_size"],
+        tie_tol=a["tie_tol"],
+        edge_mean=a["edge_mean"],
+    )
+    radial_distribution(state, rdf_file, r_max=2.0, dr=0.05)
+    assert (
+        json.loads(files[one][1].read_text())
+        == json.loads(chains_file.read_text())
+        == json.loads(json.dumps(summary))
+    )
+    assert files[one][2].read_text() == graph.read_text()
+    for k in (0, 3):
+        with xr.open_dataset(files[one][k]) as x, xr.open_dataset(files[three][k]) as y:
+            xr.testing.assert_identical(x.load(), y.load())
+    assert ds.sizes["particle"] > 0 and 0 < summary["N_F"] < 1

@@ -154,28 +154,30 @@ def test_editing_delta_cohesion_reruns_only_cohesive_cases(workdir):
 
 
 @pytest.mark.parametrize(
-    "key, value, steps",
+    "key, value, per_case",
     [
-        ("edge_mean", "signed", {"chains"}),
-        ("min_chain_size", 3, {"chains"}),
-        ("tie_tol", 2.0e-3, {"chains"}),
-        ("rdf_dr", 0.05, {"rdf"}),
-        ("rdf_r_max", 2.5, {"rdf"}),
-        ("stress_tol", 2.0e-3, {"extract", "chains", "rdf"}),  # chains and rdf read its output
+        ("edge_mean", "signed", 3),
+        ("min_chain_size", 3, 3),
+        ("tie_tol", 2.0e-3, 3),
+        ("rdf_dr", 0.05, 3),
+        ("rdf_r_max", 2.5, 3),
+        ("stress_tol", 2.0e-3, 3),
+        ("claim_alpha", 0.1, 0),  # read by the claims only
     ],
 )
-def test_an_analysis_edit_reruns_only_the_steps_that_read_it(workdir, key, value, steps):
+def test_an_analysis_edit_reruns_only_the_analysis_that_reads_it(workdir, key, value, per_case):
     """Each rule receives only the config keys it uses: an analysis-only edit schedules no
-    packing or LAMMPS job, and of the per-case steps exactly those that read the key (or
-    the file of one that does), for every case."""
+    packing or LAMMPS job; a key a case's analysis reads re-runs that one job (rule analyse:
+    extract, force chains, g(r)) for every case, a key only the claims read none of them
+    (the aggregate re-runs for any edit: the dataset records the config's hash)."""
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
     cfg.setdefault("analysis", {})[key] = value
     (workdir / f"analysis_{key}.yaml").write_text(yaml.safe_dump(cfg))
     counts = job_counts(smk(workdir, "-n", "--configfile", f"analysis_{key}.yaml").stdout)
     assert counts.get("packing", 0) == 0 and counts.get("simulate", 0) == 0, counts
-    for step in ("extract", "chains", "rdf"):
-        assert counts.get(step, 0) == (3 if step in steps else 0), (key, step, counts)
-    assert counts["aggregate"] == 1
+    assert counts.get("analyse", 0) == per_case, (key, counts)
+    # the dataset records the config's hash, and the claims read the dataset
+    assert counts["aggregate"] == 1 and counts["claims"] == 1, (key, counts)
 
 
 def test_an_execution_edit_reruns_nothing(workdir):

@@ -1,5 +1,6 @@
-"""The file-in/file-out analysis steps of one case (dumps -> state.nc -> chains, g(r))
-and of a sweep (figures, claims). Snakemake scripts, tests and benchmarks call these."""
+"""The file-in/file-out analysis steps of one case (dumps -> state.nc -> chains, g(r); all
+three in one job: :func:`analyse`) and of a sweep (figures, claims). Snakemake scripts, tests
+and benchmarks call these."""
 
 from __future__ import annotations
 
@@ -94,6 +95,35 @@ def radial_distribution(state_file: str | Path, out_file: str | Path, *, r_max: 
     out["g_r"].attrs.update(units="1", description="radial distribution of grain centres (2D)")
     out.attrs.update(lattice_spacing=ds.attrs["lattice_spacing"], **values, **provenance(ds.attrs))
     atomic_write_netcdf(out, out_file)
+
+
+def analyse(
+    atoms_dump: str | Path,
+    pairs_dump: str | Path,
+    run_file: str | Path,
+    meta_file: str | Path,
+    state_file: str | Path,
+    chains_file: str | Path,
+    graph_file: str | Path,
+    rdf_file: str | Path,
+    attrs: dict,
+    *,
+    stress_tol: float,
+    min_size: int,
+    tie_tol: float,
+    edge_mean: str,
+    r_max: float,
+    dr: float,
+) -> tuple[xr.Dataset, dict]:
+    """One case's whole analysis (the analyse rule, one job): :func:`extract`, then
+    :func:`chains` and :func:`radial_distribution` of the state it wrote, each with the
+    config's analysis settings of the same names. Returns the state and the chains' summary."""
+    ds = extract(atoms_dump, pairs_dump, run_file, meta_file, state_file, attrs, stress_tol=stress_tol)
+    summary = chains(
+        state_file, chains_file, graph_file, min_size=min_size, tie_tol=tie_tol, edge_mean=edge_mean
+    )
+    radial_distribution(state_file, rdf_file, r_max=r_max, dr=dr)
+    return ds, summary
 
 
 def make_figure(name: str, inputs: dict, output_png: str | Path, params: dict) -> list[Path]:

@@ -1,4 +1,4 @@
-# Analysis rules (extract, chains, rdf, aggregate, figures) for `snakemake --sdm conda`.
+# Analysis rules (analyse, aggregate, figures) for `snakemake --sdm conda`.
 channels: [conda-forge, nodefaults]
 dependencies:
   - python=3.11

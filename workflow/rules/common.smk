@@ -171,19 +171,9 @@ def case_attrs(wildcards):
     return build.case_attrs(case_cfg(wildcards), case_of(wildcards))
 
 
-def extract_analysis(wildcards):
-    """The analysis settings extract reads (stress_tol)."""
-    return build.analysis_params(cfg(wildcards), "extract")
-
-
-def chains_analysis(wildcards):
-    """The analysis settings the force-chain step reads."""
-    return build.analysis_params(cfg(wildcards), "chains")
-
-
-def rdf_analysis(wildcards):
-    """The analysis settings g(r) reads."""
-    return build.analysis_params(cfg(wildcards), "rdf")
+def analyse_analysis(wildcards):
+    """The analysis settings a case's analysis reads (stress_tol, the chains', g(r)'s)."""
+    return build.analysis_params(cfg(wildcards), "analyse")
 
 
 def claims_analysis(wildcards):

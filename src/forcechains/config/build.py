@@ -27,9 +27,7 @@ DEFAULT_CONFIG = ROOT / "config" / "config.yaml"
 
 #: The analysis keys each per-case analysis step reads; its rule receives only these.
 ANALYSIS_KEYS: dict[str, tuple[str, ...]] = {
-    "extract": ("stress_tol",),
-    "chains": ("min_chain_size", "tie_tol", "edge_mean"),
-    "rdf": ("rdf_r_max", "rdf_dr"),
+    "analyse": ("stress_tol", "min_chain_size", "tie_tol", "edge_mean", "rdf_r_max", "rdf_dr"),
     "claims": ("claim_alpha", "claim_margin"),
 }
 
@@ -178,7 +176,7 @@ def case_attrs(config: dict, case: Case) -> dict:
 
 
 def analysis_params(config: dict, step: str) -> dict:
-    """The analysis settings ``step`` (extract, chains, rdf, claims) reads, and no others."""
+    """The analysis settings ``step`` (analyse, claims) reads, and no others."""
     return fcv.canonical({k: config["analysis"][k] for k in ANALYSIS_KEYS[step]})
 
 

@@ -49,14 +49,13 @@ def params_hash(params: dict) -> str:
 STEP_ENTRIES = {
     "packing": ("model.lattice",),
     "simulate": ("simulate.runner",),
-    "extract": ("analyse.state",),
-    # both analysis steps evaluate the observables' one registry (analyse/observables.py)
-    "chains": ("analyse.observables",),
-    "rdf": ("analyse.observables",),
+    # one job per case: the state (extract), then the observables' one registry
+    # (analyse/observables.py) for the force chains and g(r)
+    "analyse": ("analyse.state", "analyse.observables"),
     # the docs summary (workflow/rules/docs.smk): editing its code re-writes the summary
     "summary": ("study.summary",),
 }
-WRAPPED = ("extract", "chains", "rdf")
+WRAPPED = ("analyse",)
 #: Modules whose content cannot change a result (versions, hashes, logging): not followed.
 NEUTRAL = ("infra.provenance", "infra.logs")
 #: The templates simulate.lammps_input renders for a compression.

@@ -14,8 +14,4 @@ default-resources:
   slurm_partition: local
   runtime: 30
   mem_mb: 1000
-# The light per-case rules run as one SLURM job per case (extract -> chains + rdf).
-groups:
-  extract: per_case
-  chains: per_case
-  rdf: per_case
+# A case's analysis is one job of its own (rule analyse: extract, force chains, g(r)).
