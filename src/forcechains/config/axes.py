@@ -76,10 +76,6 @@ class Axis:
     def numeric(self) -> bool:
         return all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in self.values)
 
-    def fragment(self, value: Value) -> str:
-        """The case-name fragment of a value away from the default."""
-        return f"_{self.name}{text(value)}"
-
 
 @dataclass(frozen=True)
 class SweepCase(Case):
