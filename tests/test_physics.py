@@ -306,3 +306,30 @@ def test_criterion_is_not_fooled_by_start_or_turning_points(tmp_path):
     # ... the balances refused every one: it ran its whole budget and ends unbalanced
     assert run2.done == 0 and run2.steps == settings["max_steps"]
     assert max(run2.wall_residual, run2.indenter_residual) > 1e-4
+
+
+def test_damped_motion_stays_in_the_plane_without_enforce2d(tmp_path):
+    """Damped dynamics needs no enforce2d: no force has a z component (pairs of atoms at
+    z = 0, walls and plate in y, drag on v_z = 0), so after 3,000 steps of a cohesive,
+    disordered compression every atom's z, v_z and f_z is exactly 0. The input really has
+    no enforce2d, and LAMMPS' spatial sort is off (the data file's order by type holds)."""
+    from dataclasses import replace
+
+    from forcechains.model.lattice import build_packing, write_data_file
+    from forcechains.simulate import engine
+    from forcechains.simulate.lammps_input import render
+
+    case = Case(1.0, 1.0, 2)
+    packing = build_packing(system_of(10, 10), case.D_size, case.seed)
+    write_data_file(packing, tmp_path / "in.data")
+    proto = replace(protocol(timestep=1e-3, damping=1.0, thermostat="viscous"), max_steps=3000)
+    names = dict(data_file="in.data", atoms_dump="a.dump", pairs_dump="p.dump", summary_file="s.json")
+    text = render(case, packing, physics_of(), proto, checks=False, **names)
+    assert "enforce2d" not in text and "atom_modify     sort 0 0.0" in text
+    text += "write_dump all custom z.dump id z vz fz vx vy modify sort id format float %.17g\n"
+    (tmp_path / "in.lmp").write_text(text)
+    engine.run("in.lmp", "log.lammps", cwd=tmp_path, label="plane")
+    z = np.loadtxt(tmp_path / "z.dump", skiprows=9)
+    assert z.shape == (packing.x.size, 6)
+    assert np.all(z[:, 1:4] == 0.0), np.abs(z[:, 1:4]).max()
+    assert np.abs(z[:, 4:]).max() > 1e-6  # the grains do move, in the plane

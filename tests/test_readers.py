@@ -144,3 +144,24 @@ def test_packing_read_back_equals_the_packing_written(tmp_path):
             assert np.array_equal(getattr(back, f), getattr(ref, f)), f
         for f in ("Lx", "y_indenter", "y_box_hi", "a", "R_A", "R_B", "indenter", "indenter_mass"):
             assert getattr(back, f) == getattr(ref, f), f
+
+
+def test_data_file_lists_atoms_by_type_each_with_its_packing_id(tmp_path):
+    """The data file lists the grains of class A, then B, then the indenter (so that a fix
+    on one class loops over a contiguous run of LAMMPS' atoms), and atom id k + 1 is
+    packing index k (position and type), so dumps read by id stay the packing's."""
+    from forcechains.config.build import system_of
+    from forcechains.model.lattice import build_packing, write_data_file
+
+    p = build_packing(system_of(7, 6), 1.0, 5)
+    write_data_file(p, tmp_path / "p.data")
+    lines = (tmp_path / "p.data").read_text().splitlines()
+    body = [ln.split() for ln in lines[lines.index("Atoms # atomic") + 2 :] if ln.strip()]
+    ids = np.array([int(b[0]) for b in body])
+    kinds = np.array([int(b[1]) for b in body])
+    xy = np.array([[float(b[2]), float(b[3])] for b in body])
+    assert not np.all(np.diff(p.type) >= 0), "the packing's classes are mixed"
+    assert np.all(np.diff(kinds) >= 0), "types not in order"
+    assert sorted(ids) == list(range(1, p.x.size + 1))
+    assert np.array_equal(kinds, p.type[ids - 1])
+    assert np.array_equal(xy[:, 0], p.x[ids - 1]) and np.array_equal(xy[:, 1], p.y[ids - 1])

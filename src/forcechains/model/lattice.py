@@ -208,7 +208,12 @@ def write_data_file(packing: Packing, path: str | Path) -> None:
     """Write a LAMMPS ``atom_style atomic`` data file (2D, unit grain masses; the
     indenter atoms' mass is ``packing.indenter_mass``).
 
-    Positions are written with 17 significant digits so that the lattice is exact.
+    Positions are written with 17 significant digits so that the lattice is exact. The
+    atoms are listed by type (A, B, indenter; by id within a type), each with its id
+    (``k + 1`` for ``packing`` index ``k``): LAMMPS keeps this order (the compression turns
+    its spatial sort off), so a fix that acts on one grain class loops over a contiguous
+    run of atoms instead of branching at random (issue 26: 0.67x the cohesionless loop
+    time at 10,000 discs, docs/benchmarks/atom_order.md).
     """
     n = packing.x.size
     lines = [
@@ -230,7 +235,8 @@ def write_data_file(packing: Packing, path: str | Path) -> None:
         "Atoms # atomic",
         "",
     ]
-    lines += [f"{k + 1} {packing.type[k]} {packing.x[k]:.17g} {packing.y[k]:.17g} 0.0" for k in range(n)]
+    order = np.argsort(packing.type, kind="stable")
+    lines += [f"{k + 1} {packing.type[k]} {packing.x[k]:.17g} {packing.y[k]:.17g} 0.0" for k in order]
     write_text_atomic("\n".join(lines) + "\n", path)
 
 
@@ -243,6 +249,7 @@ def read_packing(data_file: str | Path, meta_file: str | Path) -> Packing:
     masses = lines[lines.index("Masses") + 2 : lines.index("Masses") + 5]
     body = lines[lines.index("Atoms # atomic") + 2 :]
     rows = np.array([ln.split() for ln in body if ln.strip()], dtype=float)
+    rows = rows[np.argsort(rows[:, 0], kind="stable")]  # by id: the file lists them by type
     kind = rows[:, 1].astype(int)
     y_box_hi = float(next(ln for ln in lines if ln.endswith("ylo yhi")).split()[1])
     radius = np.select([kind == TYPE_A, kind == TYPE_B], [meta["R_A"], meta["R_B"]], 0.0)

@@ -152,6 +152,9 @@ def render(
             settle_file=settle_file,
             use_hold=protocol.hold > 0 and dynamics,
             hold_checks=hold_checks(protocol),
+            # a minimiser stage needs the load's energy term and enforce2d (its line search
+            # and z); damped dynamics needs neither: no force has a z component
+            fire=protocol.method != "damped",
         )
     )
 
