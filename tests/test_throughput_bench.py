@@ -39,9 +39,10 @@ def commands(text: str) -> list[str]:
 
 
 def test_fix_ids_lists_the_bare_inputs_fixes_in_order():
-    """The bare input's fixes: walls, plate walls, integrator, indenter, contact store, drag, 2d."""
+    """The bare input's fixes: walls, plate walls, integrator, indenter, contact store, drag
+    (damped dynamics has no enforce2d: no force has a z component)."""
     assert tp.fix_ids(bare_input()) == [
-        "wallA", "wallB", "plateA", "plateB", "nve", "ind_x", "ind_y", "contact", "damp", "2d",
+        "wallA", "wallB", "plateA", "plateB", "nve", "ind_x", "ind_y", "contact", "damp",
     ]  # fmt: skip
 
 
