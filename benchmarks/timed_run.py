@@ -57,8 +57,8 @@ def main() -> None:
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
     before = planned_jobs(args.configfile)
-    packings = before.get("packing", 0)
-    if not packings or before.get("simulate", 0) != packings:
+    cases = before.get("simulate", 0)
+    if not cases or before.get("analyse", 0) != cases:
         sys.exit(f"timed_run: results of this config exist already ({before}); start from empty results")
     extra = ["--configfile", args.configfile] if args.configfile else []
     j0 = cpu_jiffies()
@@ -76,7 +76,7 @@ def main() -> None:
         "configfile": args.configfile or "config/config.yaml",
         "wall_seconds": round(seconds, 1),
         "jobs": sum(before.values()),
-        "cases": packings,
+        "cases": cases,
         "date": date.today().isoformat(),
         "project_version": describe,
     }

@@ -131,7 +131,7 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
     assert changed_by("study/summary.py") == {"summary"}
     assert changed_by("study/claims.py") == {"summary"}
     assert changed_by("steps.py") == {"analyse"}
-    assert changed_by("model/lattice.py") == {"packing", "simulate", "analyse", "summary"}
+    assert changed_by("model/lattice.py") == {"simulate", "analyse", "summary"}
     assert changed_by("study/figures.py") == set()
 
 

@@ -132,17 +132,18 @@ def test_nothing_to_do_after_a_run(workdir):
 
 
 def test_adding_a_value_runs_only_new_cases(workdir):
-    """A D_size added to a sweep schedules exactly its own packing and compression."""
+    """A D_size added to a sweep schedules exactly its own compression (which writes its
+    packing) and nothing else of the cases'."""
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
     cfg["sweeps"]["disorder"]["D_size"].append(0.1)
     (workdir / "more.yaml").write_text(yaml.safe_dump(cfg))
     counts = job_counts(smk(workdir, "-n", "--configfile", "more.yaml").stdout)
-    assert counts["simulate"] == 1 and counts["packing"] == 1
+    assert counts["simulate"] == 1 and counts["analyse"] == 1, counts
 
 
 def test_editing_delta_cohesion_reruns_only_cohesive_cases(workdir):
     """delta_cohesion is a parameter of cohesive cases only: editing it re-runs exactly
-    the one cohesive case, no packing."""
+    the one cohesive case."""
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
     cfg["physics"]["delta_cohesion"] = 0.02
     (workdir / "delta.yaml").write_text(yaml.safe_dump(cfg))
@@ -150,7 +151,6 @@ def test_editing_delta_cohesion_reruns_only_cohesive_cases(workdir):
     counts = job_counts(out)
     assert counts["simulate"] == 1  # only the D_cohesion = 0.5 case
     assert "Dsize1.0_Dcoh0.5_seed1/atoms.dump" in out
-    assert counts.get("packing", 0) == 0
 
 
 @pytest.mark.parametrize(
@@ -167,14 +167,14 @@ def test_editing_delta_cohesion_reruns_only_cohesive_cases(workdir):
 )
 def test_an_analysis_edit_reruns_only_the_analysis_that_reads_it(workdir, key, value, per_case):
     """Each rule receives only the config keys it uses: an analysis-only edit schedules no
-    packing or LAMMPS job; a key a case's analysis reads re-runs that one job (rule analyse:
+    LAMMPS job; a key a case's analysis reads re-runs that one job (rule analyse:
     extract, force chains, g(r)) for every case, a key only the claims read none of them
     (the aggregate re-runs for any edit: the dataset records the config's hash)."""
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
     cfg.setdefault("analysis", {})[key] = value
     (workdir / f"analysis_{key}.yaml").write_text(yaml.safe_dump(cfg))
     counts = job_counts(smk(workdir, "-n", "--configfile", f"analysis_{key}.yaml").stdout)
-    assert counts.get("packing", 0) == 0 and counts.get("simulate", 0) == 0, counts
+    assert counts.get("simulate", 0) == 0, counts
     assert counts.get("analyse", 0) == per_case, (key, counts)
     # the dataset records the config's hash, and the claims read the dataset
     assert counts["aggregate"] == 1 and counts["claims"] == 1, (key, counts)
@@ -271,12 +271,12 @@ def test_a_sweep_of_its_own_plans_only_the_figures_its_cases_can_draw(tmp_path):
 
 
 def test_editing_the_timestep_reruns_every_case(workdir):
-    """A protocol edit re-runs every compression, never a packing."""
+    """A protocol edit re-runs every compression."""
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
     cfg["protocol"]["timestep"] = 4.0e-4
     (workdir / "dt.yaml").write_text(yaml.safe_dump(cfg))
     counts = job_counts(smk(workdir, "-n", "--configfile", "dt.yaml").stdout)
-    assert counts["simulate"] == 3 and counts.get("packing", 0) == 0
+    assert counts["simulate"] == 3
 
 
 @pytest.mark.parametrize(
@@ -507,7 +507,7 @@ def test_the_amorphous_reference_runs_as_cases_of_the_dag_and_judges_order(tmp_p
     (wd / "ref.yaml").write_text(yaml.safe_dump(cfg))
     dry = smk(wd, "-n", "--configfile", "ref.yaml").stdout
     counts = job_counts(dry)
-    assert counts["simulate"] == 4 + 2 and counts["packing"] == 4 + 2 and counts["aggregate"] == 2, counts
+    assert counts["simulate"] == 4 + 2 and counts["aggregate"] == 2, counts
     for seed in (1, 2):
         assert f"results/reference/cases/Dsize1.0_Dcoh0.0_seed{seed}/run.json" in dry
     smk(wd, "--configfile", "ref.yaml")

@@ -74,11 +74,6 @@ def case_cfg(wildcards):
     return fcaxes.case_config(cfg(wildcards), case_of(wildcards))
 
 
-def packing_params(wildcards):
-    """Everything the initial packing depends on (system, D_size, seed)."""
-    return build.packing_params(case_cfg(wildcards), case_of(wildcards))
-
-
 def simulate_params(wildcards):
     """Everything a compression run depends on, and nothing else: delta_cohesion only
     for cohesive cases, so editing it re-runs exactly those."""
@@ -138,7 +133,7 @@ def case_cost(c, case):
 
 
 def expected_cost(wildcards):
-    """Priority of a case's packing job: its expected LAMMPS particle-steps in millions
+    """A case's expected LAMMPS particle-steps in millions
     (forcechains.bench.cost), so that the longest runs start first; 0 for every job with
     execution.longest_first false (Snakemake's own order)."""
     c = cfg(wildcards)
@@ -155,7 +150,7 @@ def tail_priority():
 
 
 def simulate_priority(wildcards):
-    """Priority of a compression: its expected cost (as the packing's), or tail_priority
+    """Priority of a compression: its expected cost, or tail_priority
     for a case of the wide tail."""
     return tail_priority() if is_wide(wildcards) else expected_cost(wildcards)
 

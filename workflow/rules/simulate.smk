@@ -1,8 +1,11 @@
 rule simulate:
-    """Constant-pressure compression in LAMMPS until the checked equilibrium (docs/model.md)."""
-    input:
-        data=f"{CASE_DIR}/initial.data",
+    """The initial packing (hex lattice of docs/model.md, A/B from the seed; a LAMMPS data
+    file), then its constant-pressure compression in LAMMPS until the checked equilibrium
+    (docs/model.md). One job: the packing depends on nothing the compression does not.
+    """
     output:
+        data=f"{CASE_DIR}/initial.data",
+        meta=f"{CASE_DIR}/packing.json",
         atoms=f"{CASE_DIR}/atoms.dump",
         pairs=f"{CASE_DIR}/pairs.dump",
         run=f"{CASE_DIR}/run.json",

@@ -1,13 +1,16 @@
-"""Snakemake adapter: LAMMPS compression of one case."""
+"""Snakemake adapter: the initial packing and the LAMMPS compression of one case."""
 
 from forcechains.config.build import from_simulate_params
 from forcechains.infra.logs import log_to
+from forcechains.model.lattice import make_packing
 from forcechains.model.protocol import Execution
 from forcechains.simulate.engine import SimulationError
 from forcechains.simulate.runner import simulate
 
 log = log_to(snakemake.log.log)
 system, physics, protocol, case = from_simulate_params(snakemake.params.sim)
+make_packing(system, case, snakemake.output.data, snakemake.output.meta)
+log.info("packing for D_size=%s seed=%s written to %s", case.D_size, case.seed, snakemake.output.data)
 execution = Execution(tasks=snakemake.resources.tasks, omp_threads=snakemake.resources.omp_threads)
 try:
     run = simulate(
@@ -15,7 +18,7 @@ try:
         physics,
         protocol,
         case,
-        snakemake.input.data,
+        snakemake.output.data,
         atoms_dump=snakemake.output.atoms,
         pairs_dump=snakemake.output.pairs,
         run_file=snakemake.output.run,

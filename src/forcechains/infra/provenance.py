@@ -47,7 +47,6 @@ def params_hash(params: dict) -> str:
 #: the analysis steps as a file, without following its imports, so that editing one kernel
 #: re-runs only its own step.
 STEP_ENTRIES = {
-    "packing": ("model.lattice",),
     "simulate": ("simulate.runner",),
     # one job per case: the state (extract), then the observables' one registry
     # (analyse/observables.py) for the force chains and g(r)
