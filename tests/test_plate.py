@@ -327,7 +327,8 @@ def test_default_timestep_quenches_a_case_that_locks_at_a_larger_one(tmp_path):
     discs, damping time 1. At dt 1.5e-3 (the schema's largest) one cohesive pair locks into
     an oscillation of period 10 steps across a kink of the law that the drag never removes:
     KE < 1e-9 per particle and both balances within 1e-4 (the paper's test and the balances
-    would accept it), but the contact residual stays > 1e-2 P a, so the stop refuses it. At
+    would accept it), but the contact residual keeps returning above 1e-2 P a, so the held
+    stop refuses it. At
     the default dt 1e-3 the same case converges. The lock is on the path loaded at t = 0
     (settle off): after the unloaded stage this case reaches another packing, which converges
     at dt 1.5e-3 too (26,700 steps, measured), so the lock is a property of a path, not of
@@ -336,7 +337,11 @@ def test_default_timestep_quenches_a_case_that_locks_at_a_larger_one(tmp_path):
     locked = fast(**{"timestep": 1.5e-3, "max_steps": 30_000, "settle": False})
     run = simulate_in(tmp_path / "locked", system, physics_of(), locked, case)
     assert run.done == 0
-    assert run.ke_per_particle < 1e-9 and max(run.wall_residual, run.indenter_residual) < 1e-4
-    assert run.fmax_rel > locked.force_tol
+    # the last 10,000 steps: KE and balances would pass at every thermo line, yet the
+    # residual keeps coming back above the tolerance (the oscillation, aliased by thermo)
+    tail = read_thermo(tmp_path / "locked" / "log.lammps").tail(11)
+    assert (tail["v_ke_pp"] < 1e-9).all()
+    assert (tail[["v_wall_res", "v_ind_res"]].max(axis=1) < 1e-4).all()
+    assert (tail["v_fmax_rel"] > locked.force_tol).sum() >= 3, tail["v_fmax_rel"].tolist()
     ok = simulate_in(tmp_path / "default", system, physics_of(), DEFAULT, case)
     assert DEFAULT.timestep == 1e-3 and ok.done == 1 and ok.fmax_rel < DEFAULT.force_tol
