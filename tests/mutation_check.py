@@ -582,9 +582,8 @@ MUTATIONS = [
     Mutation(
         "the plate free in x (its setforce dropped)",
         COMPRESS,
-        "variable        plate_energy atom {{ load }}*y\n"
-        "fix             ind_x indenter setforce 0.0 NULL 0.0\n",
-        "variable        plate_energy atom {{ load }}*y\n",
+        "{% endif -%}\nfix             ind_x indenter setforce 0.0 NULL 0.0\n",
+        "{% endif -%}\n",
         equivalent="the plate atom has no pair interactions (all excluded) and its walls act in y "
         "only, so its x force is exactly 0 with or without the fix: the grains see the same plate",
     ),
