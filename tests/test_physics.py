@@ -169,10 +169,13 @@ def test_equilibrium_balances_and_stress_from_forces(tmp_path):
     """D_size = 1, D_cohesion = 1 at equilibrium: indenter load, wall reaction and grain
     reaction all equal P Lx to balance_tol (1e-4); the virial sum equals -P Lx h to the
     stress tolerance (1e-3); sigma recomputed from the pair list and wall contacts equals
-    LAMMPS' stress/atom to 1e-8; the indenter is flat, did not move in x; no grain escaped."""
+    LAMMPS' stress/atom to 1e-8; the indenter is flat, did not move in x; no grain escaped.
+    The phases partition the run: the unloaded stage, the compaction until the wall carries
+    the load (front_steps), the approach to the stop."""
     run, ds = run_case(tmp_path, Case(1.0, 1.0, 3))
     a = ds.attrs
     assert a["converged"] == 1, a["not_converged_reason"]
+    assert run.settle_steps < a["front_steps"] <= a["steps"], (run.settle_steps, a["front_steps"])
     load = 4.0 * a["Lx"]
     assert a["indenter_load"] == pytest.approx(load, rel=1e-12)
     assert a["wall_reaction"] == pytest.approx(load, rel=1e-4)

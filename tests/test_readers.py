@@ -165,3 +165,23 @@ def test_data_file_lists_atoms_by_type_each_with_its_packing_id(tmp_path):
     assert sorted(ids) == list(range(1, p.x.size + 1))
     assert np.array_equal(kinds, p.type[ids - 1])
     assert np.array_equal(xy[:, 0], p.x[ids - 1]) and np.array_equal(xy[:, 1], p.y[ids - 1])
+
+
+def test_front_step_is_the_first_loaded_thermo_line_with_the_wall_carrying_the_load():
+    """The compaction front's arrival in the fixture's log (unloaded stage 2,100 steps): the
+    first thermo step past the stage with |wall - P Lx| / P Lx < 1 %. Before the stage's end
+    nothing counts; a log that never has it gives NaN, and so does a resumed log that has
+    it at its first line (the arrival predates the log)."""
+    import math
+    from pathlib import Path
+
+    from forcechains.simulate.readers import FRONT_TOL, front_step, read_thermo
+
+    t = read_thermo(Path(__file__).parent / "fixtures" / "small_log.lammps")
+    step = front_step(t, after=2100)
+    before = t[(t.Step > 2100) & (t.Step < step)]
+    assert len(before) > 0 and (before.v_wall_res >= FRONT_TOL).all()
+    assert t.loc[t.Step == step, "v_wall_res"].item() < FRONT_TOL
+    assert math.isnan(front_step(t.assign(v_wall_res=1.0), after=2100))
+    assert front_step(t, after=step) > step
+    assert math.isnan(front_step(t[t.Step >= step], after=0, resumed_from=int(step)))

@@ -144,6 +144,12 @@ OBSERVABLES = (
     ),
     _attr("steps", "LAMMPS steps run", "1"),
     _attr("settle_steps", "steps of the unloaded stage before the load (included in steps)", "1"),
+    _attr(
+        "front_steps",
+        "step at which the bottom wall first carries the load within 1 %: the compaction front's"
+        " arrival (thermo resolution; NaN if never); steps - front_steps is the approach to the stop",
+        "1",
+    ),
     _attr("wall_seconds", "wall time of the LAMMPS run", "s"),
     _attr("ke_per_particle", "final kinetic energy per particle", "K_rep d^2"),
     _attr("wall_residual", "|wall reaction - P Lx| / (P Lx) at the end", "1"),

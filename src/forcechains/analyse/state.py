@@ -112,7 +112,7 @@ def failed_state(run: RunRecord, attrs: dict) -> xr.Dataset:
     )
     ds.attrs.update(attrs)
     nan = float("nan")
-    ds.attrs.update({k: nan for k in ("steps", "settle_steps", *RUN_ATTRS, *CHECK_ATTRS)})
+    ds.attrs.update({k: nan for k in ("steps", "settle_steps", "front_steps", *RUN_ATTRS, *CHECK_ATTRS)})
     ds.attrs.update(
         wall_seconds=float(run.wall_seconds),
         converged=0,
@@ -273,6 +273,7 @@ def build_state(
         force_sign="repulsion positive",
         steps=int(run.steps),
         settle_steps=int(run.settle_steps),
+        front_steps=float(run.front_steps),
         **{k: float(getattr(run, k)) for k in RUN_ATTRS},
         **checks,
         indenter=run.indenter,

@@ -148,6 +148,23 @@ def read_summary(path: str | Path) -> dict:
     return summary
 
 
+#: The bottom wall carries the load "within" this (|wall - P Lx| / P Lx) when the compaction
+#: front has arrived: the end of the compaction phase (issue 26).
+FRONT_TOL = 0.01
+
+
+def front_step(thermo: pd.DataFrame, after: int = 0, resumed_from: int = 0) -> float:
+    """The compaction front's arrival: the first thermo step past ``after`` (the unloaded
+    stage's steps) at which the bottom wall carries the load within ``FRONT_TOL``, to the
+    thermo resolution. NaN when it never did, or when a run resumed from step
+    ``resumed_from`` > 0 had it already at its first line (the arrival predates the log)."""
+    loaded = thermo[thermo["Step"] > after]
+    hit = loaded[loaded["v_wall_res"] < FRONT_TOL]
+    if hit.empty or (resumed_from > 0 and hit.index[0] == loaded.index[0]):
+        return float("nan")
+    return float(hit["Step"].iloc[0])
+
+
 def read_thermo(path: str | Path) -> pd.DataFrame:
     """All thermo blocks of a LAMMPS log, concatenated (duplicate steps dropped)."""
     path = Path(path)

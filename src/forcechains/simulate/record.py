@@ -57,6 +57,9 @@ class RunRecord:
     #: without the stage (or recorded before it existed) has 0 steps and nothing unsettled
     settle_steps: int = 0
     settled: int = 1
+    #: the step at which the bottom wall first carried the load within 1 % (the compaction
+    #: front's arrival, readers.front_step; thermo resolution); NaN if never or unknown
+    front_steps: float = NAN
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), indent=1)

@@ -17,7 +17,7 @@ from ..model.params import Case, Physics, System
 from ..model.protocol import SERIAL, Execution, Protocol
 from . import engine
 from .lammps_input import render
-from .readers import read_summary
+from .readers import front_step, read_summary, read_thermo
 from .record import RunRecord
 from .shortcut import lattice_equilibrium
 
@@ -184,7 +184,17 @@ def simulate(
                 (work / name).write_text(FAILED_DUMP)
         else:
             settle = json.loads(settle_file.read_text()) if settle_file.exists() else {}
-            run = RunRecord(failed=0, reason="", **read_summary(work / "summary.json"), **settle, **meta)
+            front = front_step(
+                read_thermo(work / "log.lammps"), settle.get("settle_steps", 0), meta["resumed_from_step"]
+            )
+            run = RunRecord(
+                failed=0,
+                reason="",
+                **read_summary(work / "summary.json"),
+                **settle,
+                **meta,
+                front_steps=front,
+            )
             if ckpt and run.done:
                 shutil.rmtree(ckpt, ignore_errors=True)
         for src, dst in (("in.lmp", input_file), ("atoms.dump", atoms_dump), ("pairs.dump", pairs_dump)):

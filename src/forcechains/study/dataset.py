@@ -24,7 +24,7 @@ SCALARS = {n: (BY_NAME[n].description, BY_NAME[n].units) for n in OBS_SCALARS}
 #: The analysis reading that produced N_F (chains.json), recorded in forcechains.nc.
 CHAIN_READING = ("edge_mean", "tie_tol", "min_chain_size")
 #: Observables that files written before they existed lack (NaN in the dataset).
-OPTIONAL = ("settle_steps", "N_F_reading", "contact_number", "rattler_fraction")
+OPTIONAL = ("settle_steps", "front_steps", "N_F_reading", "contact_number", "rattler_fraction")
 NAN = float("nan")
 
 

@@ -20,6 +20,8 @@ CASE_COLUMNS = (
     "N_F",
     "converged",
     "steps",
+    "settle_steps",
+    "front_steps",
     "wall_seconds",
     "contact_force_residual",
     "max_grain_speed",
@@ -47,7 +49,9 @@ def case_table(ds: xr.Dataset) -> pd.DataFrame:
 
 def group_table(cases: pd.DataFrame) -> pd.DataFrame:
     """Per (D_size, D_cohesion): cases run and converged, N_F mean and seed standard
-    deviation over converged cases, LAMMPS steps (median, max)."""
+    deviation over converged cases, LAMMPS steps (median, max) and their phases' medians: the
+    unloaded stage, the compaction until the front reaches the wall (``front_steps`` less the
+    unloaded stage) and the approach to the stop (``steps - front_steps``)."""
     rows = []
     for (ds_, dc), g in cases.groupby(["D_size", "D_cohesion"]):
         ok = g[g["converged"] == 1]
@@ -61,9 +65,22 @@ def group_table(cases: pd.DataFrame) -> pd.DataFrame:
                 "N_F_std": ok["N_F"].std(ddof=1) if len(ok) > 1 else np.nan,
                 "steps_median": g["steps"].median(),
                 "steps_max": g["steps"].max(),
+                **_phases(g),
             }
         )
     return pd.DataFrame(rows)
+
+
+def _phases(g: pd.DataFrame) -> dict[str, float]:
+    """Median steps of each phase of a group's runs (NaN where the dataset has no phases)."""
+    if "front_steps" not in g or "settle_steps" not in g:
+        return {}
+    settle = g["settle_steps"].fillna(0)
+    return {
+        "settle_median": settle.median(),
+        "front_median": (g["front_steps"] - settle).median(),
+        "approach_median": (g["steps"] - g["front_steps"]).median(),
+    }
 
 
 def reading_effect(ds: xr.Dataset) -> pd.DataFrame:
