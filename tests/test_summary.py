@@ -106,3 +106,26 @@ def test_recheck_decides_the_claims_from_a_cases_table_and_names_what_it_lacks(t
     assert "| **not checked** | — | no fraction_tension in the dataset |" in text
     assert "sharp rise of N_F at small D_size (0 -> 0.005, to at least half the peak) | **holds**" in text
     assert "All cases converged." in text
+
+
+def test_group_table_splits_the_steps_into_their_phases():
+    """Per group, the medians of the unloaded stage (settle_steps), the compaction (front_steps
+    less the stage) and the approach (steps - front_steps): three seeds whose phases are
+    (1100, 9000, 20000), (1100, 10000, 30000), (1100, 40000, 10000) give 1100, 10000, 20000;
+    a dataset without the phases gives no phase columns."""
+    from forcechains.study.summary_tables import group_table
+
+    cases = pd.DataFrame(
+        {
+            "D_size": [1.0] * 3,
+            "D_cohesion": [0.0] * 3,
+            "N_F": [0.4, 0.41, 0.42],
+            "converged": [1, 1, 1],
+            "settle_steps": [1100, 1100, 1100],
+            "front_steps": [10100, 11100, 41100],
+            "steps": [30100, 41100, 51100],
+        }
+    )
+    row = group_table(cases).iloc[0]
+    assert (row["settle_median"], row["front_median"], row["approach_median"]) == (1100, 10000, 20000)
+    assert "front_median" not in group_table(cases.drop(columns=["front_steps"])).columns
