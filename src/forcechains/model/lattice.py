@@ -212,7 +212,7 @@ def write_data_file(packing: Packing, path: str | Path) -> None:
     atoms are listed by type (A, B, indenter; by id within a type), each with its id
     (``k + 1`` for ``packing`` index ``k``): LAMMPS keeps this order (the compression turns
     its spatial sort off), so a fix that acts on one grain class loops over a contiguous
-    run of atoms instead of branching at random (issue 26: 0.67x the cohesionless loop
+    run of atoms instead of branching at random (issue 26: 0.64-0.69x the cohesionless loop
     time at 10,000 discs, docs/benchmarks/atom_order.md).
     """
     n = packing.x.size
