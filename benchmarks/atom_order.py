@@ -28,11 +28,9 @@ from __future__ import annotations
 import argparse
 import math
 import os
-import re
 import shlex
 import sys
 import tempfile
-import time
 from dataclasses import replace
 from datetime import date
 from pathlib import Path
@@ -49,7 +47,6 @@ from throughput import (
     med,
     med_pct,
     probe_forces,
-    row,
     table,
     timed,
     with_table,
@@ -218,9 +215,7 @@ class Bench:
                 ("type order, sort off", self.bare[c]),
             ):
                 inputs = {"bare": base} | {k: with_idle_fixes(base, k, 4, K) for k in kinds}
-                logs, failed = timed(
-                    self.work[c], inputs, self.R, f"2 idle ({order})", c, n, self.N, self.rows
-                )
+                logs, _ = timed(self.work[c], inputs, self.R, f"2 idle ({order})", c, n, self.N, self.rows)
                 b = med(logs["bare"])
                 for k in kinds:
                     extra = (med(logs[k]) - b) / 4 / self.N
@@ -261,7 +256,7 @@ class Bench:
                 "table": with_table(self.bare[c], nt, "law.table"),
             }
             walls: dict[str, list[float]] = {k: [] for k in inputs}
-            logs, failed = timed_wall(w, inputs, self.R, c, n, self.N, self.rows, walls)
+            logs, _ = timed(w, inputs, self.R, "3 pair style", c, n, self.N, self.rows, walls)
             h = med(logs["hybrid/overlay"])
             for k in inputs:
                 body.append(
@@ -293,31 +288,6 @@ def _pair_block(text: str) -> str:
     return "".join(
         ln for ln in text.splitlines(keepends=True) if ln.split()[:1] in (["pair_style"], ["pair_coeff"])
     )
-
-
-def timed_wall(work, inputs, repeats, case, n, steps, rows, walls):
-    """``inputs`` in alternation as ``throughput.timed`` runs them, keeping each run's wall
-    seconds (the whole process, start-up and reading included) in ``walls``."""
-    from _bench import alternating
-    from throughput import run_text
-
-    logs: dict[str, list[dict]] = {k: [] for k in inputs}
-    failed: dict[str, str] = {}
-
-    def one(name: str) -> float:
-        t0 = time.perf_counter()
-        try:
-            lg = run_text(work, inputs[name], re.sub(r"\W", "_", name))
-        except engine.SimulationError as err:
-            failed[name] = str(err)
-            return math.nan
-        walls[name].append(time.perf_counter() - t0)
-        logs[name].append(lg)
-        rows.append(row("3 pair style", case.name, name, len(logs[name]), n, steps, lg))
-        return lg["loop"]
-
-    alternating(list(inputs), repeats, one)
-    return logs, failed
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -31,6 +31,7 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import replace
 from datetime import date
@@ -229,9 +230,13 @@ def row(section, case, variant, rnd, n_grains, steps_wanted, log=None, status="o
     return r
 
 
-def timed(work: Path, inputs: dict[str, str], repeats: int, section: str, case, n_grains, steps, rows):
+def timed(
+    work: Path, inputs: dict[str, str], repeats: int, section: str, case, n_grains, steps, rows, walls=None
+):
     """All ``inputs`` in alternation, ``repeats`` rounds; a variant that fails is not run
-    again. Appends rows; returns {name: [parsed logs]} and {name: error of a failure}."""
+    again. Appends rows; returns {name: [parsed logs]} and {name: error of a failure}.
+    ``walls`` ({name: []}): also each run's wall seconds (the whole process, start-up and
+    reading included)."""
     logs: dict[str, list[dict]] = {k: [] for k in inputs}
     failed: dict[str, str] = {}
     rnd = {"n": 0}
@@ -241,12 +246,15 @@ def timed(work: Path, inputs: dict[str, str], repeats: int, section: str, case, 
             rnd["n"] += 1
         if name in failed:
             return math.nan
+        t0 = time.perf_counter()
         try:
             log = run_text(work, inputs[name], re.sub(r"\W", "_", name))
         except engine.SimulationError as err:
             failed[name] = str(err).split(": ", 1)[-1]
             rows.append(row(section, case.name, name, rnd["n"], n_grains, steps, status=failed[name]))
             return math.nan
+        if walls is not None:
+            walls[name].append(time.perf_counter() - t0)
         logs[name].append(log)
         rows.append(row(section, case.name, name, rnd["n"], n_grains, steps, log))
         return log["loop"]
