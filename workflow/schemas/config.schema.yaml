@@ -77,6 +77,8 @@ properties:
                description: "the paper's unloaded stage before the load: damped dynamics with the indenter held and not pushing, until the kinetic energy per particle is below ke_threshold at consecutive checks spanning `hold` damping times (the paper, Simulation Setup)"}
       hold: {type: number, minimum: 0, maximum: 100, default: 1.0,
              description: "damping times over which a damped stop criterion (and the unloaded stage's) must hold at consecutive checks before the run stops; 0: the first check that meets it stops (a snapshot)"}
+      compaction_damping: {type: [number, "null"], exclusiveMinimum: 0, maximum: 100, default: null,
+                           description: "null: the damping fix throughout (the paper). A number c (1/time, as 1/damping): while the compaction front travels down, from the end of the unloaded stage until the bottom wall carries the load within 1 %, the damping fix is replaced by a drag on relative normal velocities, -c (v_ij . n) n at contact (LAMMPS dpd/tstat at T = 0, reaching 1.1 x the contact distance), which leaves a rigid translation undamped; then the damping fix. Damped dynamics only; at most 100, a pair's relative motion damped at 2c, well inside the step's stability at dt 1e-3 (docs/benchmarks/compaction.md)"}
   execution:
     description: "how a LAMMPS run uses the cores (read per variant); changing it re-runs nothing"
     type: object

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ..bench import cost
 from ..model.params import Case, Physics, System
-from ..model.protocol import Execution, Protocol, read_keys
+from ..model.protocol import OPTIONAL_KEYS, Execution, Protocol, read_keys
 from . import validate as fcc
 from . import variants as fcv
 from .axes import case_config
@@ -132,9 +132,10 @@ def packing_params(config: dict, case: Case) -> dict:
 def case_protocol(config: dict) -> dict:
     """The protocol values a compression reads: the keys of its method and stop
     (``protocol.read_keys``), so editing another (e.g. a FIRE setting under damped
-    dynamics) re-runs nothing."""
+    dynamics) re-runs nothing; an optional key (``protocol.OPTIONAL_KEYS``) only when set."""
     p = config["protocol"]
-    return {k: p[k] for k in read_keys(p["method"], p["stop"])}
+    keys = read_keys(p["method"], p["stop"])
+    return {k: p[k] for k in keys if not (k in OPTIONAL_KEYS and p.get(k) is None)}
 
 
 def simulate_params(config: dict, case: Case) -> dict:

@@ -26,7 +26,11 @@ class Protocol:
     skin: neighbour-list skin (d). settle: the paper's unloaded stage first (damped dynamics,
     indenter held, until kinetic energy per particle < ke_threshold holds). hold: damping
     times over which a damped stop criterion must hold at consecutive checks (0: the first
-    check that meets it stops). No defaults here: the schema holds them, ``build.protocol``
+    check that meets it stops). compaction_damping: ``None`` (the damping fix throughout, the
+    paper) or the rate c (1/time, per unit mass, as 1/damping) of a drag on relative normal
+    velocities that replaces the damping fix while the compaction front travels down: from
+    the end of the unloaded stage until the bottom wall carries the load within
+    ``readers.FRONT_TOL`` (damped dynamics only; ``RELATIVE_DRAG_CUTOFF``). No defaults here: the schema holds them, ``build.protocol``
     makes this from a validated config.
 
     A key the case's method and stop do not read (``read_keys``: e.g. fire_* in damped
@@ -57,6 +61,7 @@ class Protocol:
     skin: float
     settle: bool
     hold: float
+    compaction_damping: float | None = None
 
     def __post_init__(self) -> None:
         allowed = {
@@ -69,9 +74,19 @@ class Protocol:
             value = getattr(self, key)
             if value not in values and not (value is None and key not in ("method", "stop")):
                 raise ValueError(f"protocol.{key} = {value!r}: allowed are {list(values)}")
-        missing = [k for k in read_keys(self.method, self.stop) if getattr(self, k) is None]
+        missing = [
+            k
+            for k in read_keys(self.method, self.stop)
+            if getattr(self, k) is None and k not in OPTIONAL_KEYS
+        ]
         if missing:
             raise ValueError(f"protocol.{missing[0]} is None, but method {self.method} reads it")
+        if self.compaction_damping is not None and self.method != "damped":
+            raise ValueError(
+                f"protocol.compaction_damping = {self.compaction_damping!r} with method "
+                f"{self.method!r}: the relative-drag compaction is a stage of damped dynamics "
+                "(method damped), or set it null"
+            )
         if self.thermostat not in ("langevin", "viscous"):
             raise ValueError(
                 f"protocol.thermostat = {self.thermostat!r}: allowed are ['langevin', 'viscous']"
@@ -114,8 +129,15 @@ FIRE_KEYS = (
     "fire_abc",
     "fire_vdfmax",
 )
+#: Keys a method reads that may be null, where null means "not used" (no stage): a
+#: compression receives them only when set (``build.case_protocol``), so a config without
+#: them runs, and records, exactly what it did before they existed.
+OPTIONAL_KEYS = ("compaction_damping",)
+#: The relative drag's reach: pairs within this factor of their contact distance
+#: R_i + R_j (LAMMPS ``dpd/tstat`` at T = 0, whose weight (1 - r / r_c)^2 vanishes at r_c).
+RELATIVE_DRAG_CUTOFF = 1.1
 METHOD_KEYS: dict[str, tuple[str, ...]] = {
-    "damped": (*COMMON_KEYS, "checkpoint_every"),
+    "damped": (*COMMON_KEYS, "checkpoint_every", "compaction_damping"),
     "fire": (*COMMON_KEYS, *FIRE_KEYS),
     "hybrid": (*COMMON_KEYS, "hybrid_switch", *FIRE_KEYS),
     "fire_damped": (*COMMON_KEYS, *FIRE_KEYS),

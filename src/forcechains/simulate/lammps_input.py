@@ -10,7 +10,8 @@ import jinja2
 from ..model.contact import ramps
 from ..model.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing
 from ..model.params import Case, Physics
-from ..model.protocol import Protocol
+from ..model.protocol import RELATIVE_DRAG_CUTOFF, Protocol
+from .readers import FRONT_TOL
 
 TEMPLATES = Path(__file__).with_name("templates")
 
@@ -52,6 +53,37 @@ def pair_coefficients(R_A: float, R_B: float, physics: Physics, D_cohesion: floa
     # still required so that every type pair has coefficients.
     lines.append(f"{TYPE_INDENTER} {TYPE_INDENTER} {sub(1)}0.0 0.0")
     return n_terms, lines
+
+
+def law_lines(n_terms: int, pair_coeffs: list[str]) -> list[str]:
+    """The contact law as LAMMPS lines (``pair_style`` then its ``pair_coeff`` lines), as
+    ``interactions.lmp.j2`` writes them: what the compaction stage restores."""
+    style = "harmonic/cut" if n_terms == 1 else "hybrid/overlay" + " harmonic/cut" * n_terms
+    return [f"pair_style      {style}", *(f"pair_coeff      {line}" for line in pair_coeffs)]
+
+
+def relative_drag_lines(R_A: float, R_B: float, n_terms: int, pair_coeffs: list[str], c: float) -> list[str]:
+    """The contact law overlaid with a drag on relative normal velocities (``dpd/tstat``
+    at T = 0, no random force): F_ij = -gamma w(r)^2 (n . v_ij) n with w = 1 - r / r_c,
+    r_c = ``RELATIVE_DRAG_CUTOFF`` (R_i + R_j) per grain pair, and gamma such that the
+    drag at contact (r = R_i + R_j) is -c (n . v_ij) n, c in 1/time per unit mass (m = 1).
+    A pair moving rigidly feels none of it: the drag depends on v_ij only."""
+    w = 1.0 - 1.0 / RELATIVE_DRAG_CUTOFF
+    gamma = c / w**2
+    radius = {TYPE_A: R_A, TYPE_B: R_B}
+    cut = {
+        (i, j): RELATIVE_DRAG_CUTOFF * (radius[i] + radius[j])
+        for i, j in ((TYPE_A, TYPE_A), (TYPE_A, TYPE_B), (TYPE_B, TYPE_B))
+    }
+    law = pair_coeffs if n_terms > 1 else [
+        f"{i} {j} harmonic/cut {rest}" for i, j, rest in (line.split(" ", 2) for line in pair_coeffs)
+    ]
+    subs = " harmonic/cut" * n_terms
+    return [
+        f"pair_style      hybrid/overlay{subs} dpd/tstat 0.0 0.0 {max(cut.values())!r} 1",
+        *(f"pair_coeff      {line}" for line in law),
+        *(f"pair_coeff      {i} {j} dpd/tstat {gamma!r} {rc!r}" for (i, j), rc in cut.items()),
+    ]
 
 
 def interaction_context(
@@ -117,10 +149,19 @@ def render(
     benchmarks: ``protocol.max_steps`` steps of the same dynamics without the stop and
     blow-up checks, without thermo output and without the final state (damped only).
     ``settle_file``: where the unloaded stage (``protocol.settle``) writes its step count
-    and whether it settled (JSON)."""
+    and whether it settled (JSON). With ``protocol.compaction_damping`` set, the relative-drag
+    compaction stage follows the unloaded stage (not in a bare run, nor when resuming: the
+    checkpoints are written after it)."""
     if not checks and protocol.method != "damped":
         raise ValueError(f"a bare run (checks = False) is of method damped, not {protocol.method!r}")
     dynamics = protocol.max_steps > 0  # 0: the lattice shortcut, one evaluation of its equilibrium
+    compaction = None
+    if protocol.compaction_damping is not None and dynamics and checks and restart_file is None:
+        n_terms, coeffs = pair_coefficients(packing.R_A, packing.R_B, physics, case.D_cohesion)
+        compaction = dict(
+            drag=relative_drag_lines(packing.R_A, packing.R_B, n_terms, coeffs, protocol.compaction_damping),
+            law=law_lines(n_terms, coeffs),
+        )
     return (
         _environment()
         .get_template("compress.lmp.j2")
@@ -155,6 +196,8 @@ def render(
             # a minimiser stage needs the load's energy term and enforce2d (its line search
             # and z); damped dynamics needs neither: no force has a z component
             fire=protocol.method != "damped",
+            compaction=compaction,
+            front_tol=FRONT_TOL,
         )
     )
 
