@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper paper-check hold-check stages benchmark robustness makespan indenter docs reference mutations mutations-fast test lint dry-run clean
+.PHONY: setup run paper paper-check hold-check compaction-check stages benchmark robustness makespan indenter docs reference mutations mutations-fast test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -37,6 +37,13 @@ paper-check: $(STAMP)
 	mkdir -p docs/benchmarks/paper_check
 	cp runs/paper_check/results/benchmarks/speed_vs_error* runs/paper_check/results/figures/speed_vs_error.png \
 		docs/benchmarks/paper_check/
+
+# the relative-drag compaction against the default, by the paired rule (config/compaction_check.yaml)
+compaction-check: $(STAMP)
+	$(BIN)/snakemake --cores 2 --configfile config/compaction_check.yaml --directory runs/compaction_check
+	mkdir -p docs/benchmarks/compaction_check
+	cp runs/compaction_check/results/benchmarks/speed_vs_error* runs/compaction_check/results/figures/speed_vs_error.png \
+		docs/benchmarks/compaction_check/
 
 # the stop that holds against the snapshot stop, by the paired rule (config/hold_check.yaml)
 hold-check: $(STAMP)

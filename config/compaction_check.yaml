@@ -12,7 +12,6 @@
 # tried; 10 took the fewest steps at D_size 1).
 #   .venv/bin/snakemake --cores 2 --configfile config/compaction_check.yaml --directory runs/compaction_check
 system: {sites_per_row: 100, rows: 100}
-protocol: fast
 sweeps:
   compaction: {D_size: [0.1, 1.0], D_cohesion: [0.0, 0.01]}
 seeds: [41, 42, 43, 44]

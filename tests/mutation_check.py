@@ -491,6 +491,35 @@ MUTATIONS = [
         "fix             settle_hold indenter setforce 0.0 NULL 0.0\n",
         first=("tests/test_stages.py",),
     ),
+    # ---- the relative-drag compaction stage (tests/test_compaction.py, real LAMMPS)
+    Mutation(
+        "the relative drag's strength gamma = c, not scaled to c at contact",
+        "src/forcechains/simulate/lammps_input.py",
+        "    gamma = c / (1.0 - RELATIVE_DRAG_CUTOFF**-8)\n",
+        "    gamma = c\n",
+        first=("tests/test_compaction.py",),
+    ),
+    Mutation(
+        "the relative drag reaching 1.2 x the contact distance, not 1.1",
+        "src/forcechains/model/protocol.py",
+        "RELATIVE_DRAG_CUTOFF = 1.1\n",
+        "RELATIVE_DRAG_CUTOFF = 1.2\n",
+        first=("tests/test_compaction.py",),
+    ),
+    Mutation(
+        "the damping fix left on during the compaction stage",
+        COMPRESS,
+        "unfix           damp\ncomm_modify     vel yes\n",
+        "comm_modify     vel yes\n",
+        first=("tests/test_compaction.py",),
+    ),
+    Mutation(
+        "the compaction stage ends on the plate's balance instead of the wall's",
+        COMPRESS,
+        "variable        front equal v_wall_res<",
+        "variable        front equal v_ind_res<",
+        first=("tests/test_compaction.py",),
+    ),
     # ---- the perfect-lattice short-circuit (tests/test_shortcut.py, statics by hand)
     kernel(
         "the short-circuit's bottom row not pressed into the wall (y_0 = R)",

@@ -29,6 +29,7 @@ OTHER = {
     "fire_integrator": "verlet",
     "fire_norm": "two",
     "fire_vdfmax": 77,
+    "compaction_damping": 5.0,
 }
 
 
@@ -95,12 +96,33 @@ def test_a_fire_only_key_reruns_only_the_cases_that_read_it():
     assert build.simulate_params(a, case) != build.simulate_params(b, case)
 
 
+def test_an_optional_key_reaches_the_job_only_when_set():
+    """compaction_damping (protocol.OPTIONAL_KEYS): null is absent from the simulate params
+    and the state attributes, so a config without it runs and records what it did before
+    the key existed; a value is there, and another value re-runs the case."""
+    case = Case(1.0, 0.0, 1)
+    plain, relative, other_rate = small(), small(compaction_damping=10.0), small(compaction_damping=5.0)
+    assert "compaction_damping" not in build.simulate_params(plain, case)["protocol"]
+    assert "protocol_compaction_damping" not in build.case_attrs(plain, case)
+    assert build.simulate_params(relative, case)["protocol"]["compaction_damping"] == 10.0
+    assert build.case_attrs(relative, case)["protocol_compaction_damping"] == 10.0
+    assert build.simulate_params(relative, case) != build.simulate_params(other_rate, case)
+    _, _, proto, _ = build.from_simulate_params(build.simulate_params(plain, case))
+    assert proto.compaction_damping is None
+
+
 @pytest.mark.parametrize(
     "method, stop",
     list(itertools.product(["damped", "fire", "hybrid", "fire_damped"], ["ke", "force", "velocity"])),
 )
 def test_every_key_the_table_omits_is_unused_by_the_method(method, stop):
     omitted = sorted({f.name for f in fields(Protocol)} - set(read_keys(method, stop)))
+    if "compaction_damping" in omitted:
+        # a stage of damped dynamics: a FIRE method refuses it rather than ignore it
+        proto = build.protocol(small(method=method, stop=stop))
+        with pytest.raises(ValueError, match=r"protocol.compaction_damping = 5.0 with method"):
+            replace(proto, compaction_damping=5.0)
+        omitted.remove("compaction_damping")
     for settle, hold, D_size in itertools.product([True, False], [0.0, 1.0], [0.1, 0.0]):
         config = small(method=method, stop=stop, settle=settle, hold=hold)
         case = Case(D_size, 0.01, 2)

@@ -61,7 +61,7 @@ class Protocol:
     skin: float
     settle: bool
     hold: float
-    compaction_damping: float | None = None
+    compaction_damping: float | None
 
     def __post_init__(self) -> None:
         allowed = {
@@ -134,7 +134,8 @@ FIRE_KEYS = (
 #: them runs, and records, exactly what it did before they existed.
 OPTIONAL_KEYS = ("compaction_damping",)
 #: The relative drag's reach: pairs within this factor of their contact distance
-#: R_i + R_j (LAMMPS ``dpd/tstat`` at T = 0, whose weight (1 - r / r_c)^2 vanishes at r_c).
+#: R_i + R_j (LAMMPS ``bpm/spring`` without its spring, whose weight 1 - (r / r_c)^8
+#: vanishes at r_c).
 RELATIVE_DRAG_CUTOFF = 1.1
 METHOD_KEYS: dict[str, tuple[str, ...]] = {
     "damped": (*COMMON_KEYS, "checkpoint_every", "compaction_damping"),

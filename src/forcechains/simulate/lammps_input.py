@@ -63,13 +63,14 @@ def law_lines(n_terms: int, pair_coeffs: list[str]) -> list[str]:
 
 
 def relative_drag_lines(R_A: float, R_B: float, n_terms: int, pair_coeffs: list[str], c: float) -> list[str]:
-    """The contact law overlaid with a drag on relative normal velocities (``dpd/tstat``
-    at T = 0, no random force): F_ij = -gamma w(r)^2 (n . v_ij) n with w = 1 - r / r_c,
-    r_c = ``RELATIVE_DRAG_CUTOFF`` (R_i + R_j) per grain pair, and gamma such that the
-    drag at contact (r = R_i + R_j) is -c (n . v_ij) n, c in 1/time per unit mass (m = 1).
-    A pair moving rigidly feels none of it: the drag depends on v_ij only."""
-    w = 1.0 - 1.0 / RELATIVE_DRAG_CUTOFF
-    gamma = c / w**2
+    """The contact law overlaid with a drag on relative normal velocities: LAMMPS
+    ``bpm/spring`` with no spring (k = 0), F_ij = -gamma s(r) (n . v_ij) n with
+    s = 1 - (r / r_c)^8 for r < r_c = ``RELATIVE_DRAG_CUTOFF`` (R_i + R_j) per grain pair,
+    and gamma such that the drag at contact (r = R_i + R_j) is -c (n . v_ij) n, c in 1/time
+    per unit mass (m = 1). No random numbers (``dpd/tstat`` at T = 0 draws one per pair
+    and step, and took 1.8x bpm/spring's loop time in the stage). A pair moving rigidly
+    feels none of it: the drag depends on v_ij only."""
+    gamma = c / (1.0 - RELATIVE_DRAG_CUTOFF**-8)
     radius = {TYPE_A: R_A, TYPE_B: R_B}
     cut = {
         (i, j): RELATIVE_DRAG_CUTOFF * (radius[i] + radius[j])
@@ -80,9 +81,9 @@ def relative_drag_lines(R_A: float, R_B: float, n_terms: int, pair_coeffs: list[
     ]
     subs = " harmonic/cut" * n_terms
     return [
-        f"pair_style      hybrid/overlay{subs} dpd/tstat 0.0 0.0 {max(cut.values())!r} 1",
+        f"pair_style      hybrid/overlay{subs} bpm/spring",
         *(f"pair_coeff      {line}" for line in law),
-        *(f"pair_coeff      {i} {j} dpd/tstat {gamma!r} {rc!r}" for (i, j), rc in cut.items()),
+        *(f"pair_coeff      {i} {j} bpm/spring 0.0 {rc!r} {gamma!r}" for (i, j), rc in cut.items()),
     ]
 
 
