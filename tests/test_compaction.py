@@ -86,7 +86,11 @@ def test_a_rigid_translation_feels_no_drag(tmp_path):
     """Galilean invariance, what sets the relative drag apart from the damping fix: adding
     one velocity to every atom leaves every force as it was (to round-off), cohesive law
     included, so the compacted block moves under the load undamped as a whole."""
-    rows = [(1, 2, R_A + R_B, (0.3, -0.1)), (1, 1, 0.999 * 2 * R_A, (-0.2, 0.05)), (2, 2, 2 * R_B * 1.004, (0.1, 0.1))]
+    rows = [
+        (1, 2, R_A + R_B, (0.3, -0.1)),
+        (1, 1, 0.999 * 2 * R_A, (-0.2, 0.05)),
+        (2, 2, 2 * R_B * 1.004, (0.1, 0.1)),
+    ]
     (tmp_path / "a").mkdir()
     (tmp_path / "b").mkdir()
     still = drag_forces(tmp_path / "a", rows, D_coh=0.01)

@@ -30,8 +30,8 @@ class Protocol:
     paper) or the rate c (1/time, per unit mass, as 1/damping) of a drag on relative normal
     velocities that replaces the damping fix while the compaction front travels down: from
     the end of the unloaded stage until the bottom wall carries the load within
-    ``readers.FRONT_TOL`` (damped dynamics only; ``RELATIVE_DRAG_CUTOFF``). No defaults here: the schema holds them, ``build.protocol``
-    makes this from a validated config.
+    ``readers.FRONT_TOL`` (damped dynamics only; ``RELATIVE_DRAG_CUTOFF``). No defaults
+    here: the schema holds them, ``build.protocol`` makes this from a validated config.
 
     A key the case's method and stop do not read (``read_keys``: e.g. fire_* in damped
     dynamics) may be ``None``: the simulate job receives only the keys it reads

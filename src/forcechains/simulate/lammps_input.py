@@ -76,9 +76,11 @@ def relative_drag_lines(R_A: float, R_B: float, n_terms: int, pair_coeffs: list[
         (i, j): RELATIVE_DRAG_CUTOFF * (radius[i] + radius[j])
         for i, j in ((TYPE_A, TYPE_A), (TYPE_A, TYPE_B), (TYPE_B, TYPE_B))
     }
-    law = pair_coeffs if n_terms > 1 else [
-        f"{i} {j} harmonic/cut {rest}" for i, j, rest in (line.split(" ", 2) for line in pair_coeffs)
-    ]
+    law = (
+        pair_coeffs
+        if n_terms > 1
+        else [f"{i} {j} harmonic/cut {rest}" for i, j, rest in (line.split(" ", 2) for line in pair_coeffs)]
+    )
     subs = " harmonic/cut" * n_terms
     return [
         f"pair_style      hybrid/overlay{subs} bpm/spring",
