@@ -68,8 +68,8 @@ def relative_drag_lines(R_A: float, R_B: float, n_terms: int, pair_coeffs: list[
     s = 1 - (r / r_c)^8 for r < r_c = ``RELATIVE_DRAG_CUTOFF`` (R_i + R_j) per grain pair,
     and gamma such that the drag at contact (r = R_i + R_j) is -c (n . v_ij) n, c in 1/time
     per unit mass (m = 1). No random numbers (``dpd/tstat`` at T = 0 draws one per pair
-    and step, and took 1.8x bpm/spring's loop time in the stage). A pair moving rigidly
-    feels none of it: the drag depends on v_ij only."""
+    and step: docs/benchmarks/compaction_stage.md times both). A pair moving rigidly feels
+    none of it: the drag depends on v_ij only."""
     gamma = c / (1.0 - RELATIVE_DRAG_CUTOFF**-8)
     radius = {TYPE_A: R_A, TYPE_B: R_B}
     cut = {
