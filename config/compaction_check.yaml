@@ -8,7 +8,8 @@
 # protocol with another neighbour-list skin, i.e. another force summation order. The
 # candidate `fast_relative10`: from the end of the unloaded stage until the bottom wall
 # carries the load within 1 %, a drag on relative normal velocities of rate 10 at contact
-# instead of the damping fix (chosen by a screen at 30 x 30 discs, seeds 51-52, D_size 1;
+# instead of the damping fix (chosen by a screen at 30 x 30 discs, seeds 51-52, D_size 1,
+# with the drag's first form, dpd/tstat; the screen of the committed form, bpm/spring:
 # benchmarks/compaction_stage.py, docs/benchmarks/compaction_stage.md).
 #   .venv/bin/snakemake --cores 2 --configfile config/compaction_check.yaml --directory runs/compaction_check
 system: {sites_per_row: 100, rows: 100}
