@@ -44,7 +44,7 @@ compaction-check: $(STAMP)
 	mkdir -p docs/benchmarks/compaction_check
 	cp runs/compaction_check/results/benchmarks/speed_vs_error* runs/compaction_check/results/figures/speed_vs_error.png \
 		docs/benchmarks/compaction_check/
-	$(BIN)/python benchmarks/phases.py runs/compaction_check --out docs/benchmarks/compaction_check/phases.md
+	$(BIN)/python benchmarks/phases.py config/compaction_check.yaml runs/compaction_check --out docs/benchmarks/compaction_check/phases.md
 
 # the stop that holds against the snapshot stop, by the paired rule (config/hold_check.yaml)
 hold-check: $(STAMP)

@@ -1,9 +1,10 @@
 """Where a paired check's steps went: per protocol and case group, the median steps of the
 unloaded stage, the compaction (to the first thermo line with the bottom wall loaded within
 1 %, ``readers.front_step``), the approach to the stop, and in all; and the mean indenter
-height, from the run records (``run.json``) of a finished run of a benchmark config.
+height, from the run records (``run.json``) of a finished run of a benchmark config, at the
+paths ``config.layout`` gives its variants' cases (none globbed).
 
-    .venv/bin/python benchmarks/phases.py runs/compaction_check \
+    .venv/bin/python benchmarks/phases.py config/compaction_check.yaml runs/compaction_check \
         --out docs/benchmarks/compaction_check/phases.md
 """
 
@@ -11,37 +12,39 @@ from __future__ import annotations
 
 import argparse
 import math
-import re
 import statistics
 from pathlib import Path
 
+from forcechains.config import build, layout
+from forcechains.config import variants as fcv
 from forcechains.simulate.record import RunRecord
 
-CASE = re.compile(r"Dsize(?P<D_size>[0-9.]+)_Dcoh(?P<D_cohesion>[0-9.]+)_seed(?P<seed>\d+)$")
 
-
-def phase_rows(run_dir: Path) -> list[dict]:
-    """One row per case of every variant under ``run_dir/results/variants``: its phases' steps."""
+def phase_rows(configfile: Path, run_dir: Path) -> list[dict]:
+    """One row per case of every variant of ``configfile`` whose run record is under
+    ``run_dir``: its phases' steps (a case not yet run is left out)."""
     rows = []
-    for path in sorted(run_dir.glob("results/variants/*/cases/*/run.json")):
-        m = CASE.match(path.parent.name)
-        if not m:
-            continue
-        r = RunRecord.read(path)
-        rows.append(
-            dict(
-                protocol=path.parents[2].name,
-                D_size=float(m["D_size"]),
-                D_cohesion=float(m["D_cohesion"]),
-                seed=int(m["seed"]),
-                steps=r.steps,
-                settle=r.settle_steps,
-                compaction=r.front_steps - r.settle_steps,
-                approach=r.steps - r.front_steps,
-                y_indenter=r.y_indenter,
-                done=r.done,
+    variants = fcv.variant_configs(build.load(configfile), build.SCHEMA)
+    for vdir, cfg in variants.items():
+        for case in fcv.cases(cfg):
+            path = run_dir / layout.case_file(vdir, case.name, "run.json")
+            if not path.exists():
+                continue
+            r = RunRecord.read(path)
+            rows.append(
+                dict(
+                    protocol=vdir.removeprefix("variants/").rstrip("/") or "sweep",
+                    D_size=case.D_size,
+                    D_cohesion=case.D_cohesion,
+                    seed=case.seed,
+                    steps=r.steps,
+                    settle=r.settle_steps,
+                    compaction=r.front_steps - r.settle_steps,
+                    approach=r.steps - r.front_steps,
+                    y_indenter=r.y_indenter,
+                    done=r.done,
+                )
             )
-        )
     return rows
 
 
@@ -68,16 +71,17 @@ def table(rows: list[dict]) -> list[str]:
 
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("run_dir", type=Path)
+    ap.add_argument("configfile", type=Path, help="the benchmark config that was run")
+    ap.add_argument("run_dir", type=Path, help="the directory it ran in")
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
-    rows = phase_rows(args.run_dir)
+    rows = phase_rows(args.configfile, args.run_dir)
     if not rows:
-        raise SystemExit(f"phases: no run records under {args.run_dir}/results/variants/*/cases/")
+        raise SystemExit(f"phases: no run record of a case of {args.configfile} under {args.run_dir}")
     text = [
         "# Steps by phase",
         "",
-        f"Made by `benchmarks/phases.py {args.run_dir} --out {args.out}` from the run records of the",
+        f"Made by `benchmarks/phases.py {args.configfile} {args.run_dir} --out {args.out}` from the run records of the",
         "paired check: per protocol and case group, medians over the seeds of the steps of the",
         "unloaded stage, of the compaction (to the first thermo line, every 1,000 steps, with the",
         "bottom wall loaded within 1 %) and of the approach to the stop; the mean indenter height.",

@@ -12,6 +12,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 import phases  # noqa: E402
 
+from forcechains.config import build, layout  # noqa: E402
+from forcechains.config import variants as fcv  # noqa: E402
 from forcechains.simulate.record import RunRecord  # noqa: E402
 
 
@@ -22,23 +24,32 @@ def record(steps: int, settle: int, front: float, y: float) -> RunRecord:
 
 
 def test_phases_add_up_to_the_steps_and_group_by_protocol(tmp_path):
-    cases = {
-        ("fast", "Dsize1.0_Dcoh0.0_seed1"): record(300, 10, 110.0, 2.0),
-        ("fast", "Dsize1.0_Dcoh0.0_seed2"): record(500, 10, 210.0, 4.0),
-        ("fast", "Dsize1.0_Dcoh0.0_seed3"): record(400, 10, 160.0, 3.0),
-        ("cand", "Dsize1.0_Dcoh0.0_seed1"): record(100, 10, 40.0, 1.0),
+    """The three phases add up to a case's steps; medians per protocol and group; the records
+    are read at the paths config.layout gives the config's cases, a stray directory is not."""
+    configfile = ROOT / "config" / "compaction_check.yaml"
+    variants = fcv.variant_configs(build.load(configfile), build.SCHEMA)
+    by_name = {(v, c.D_size, c.D_cohesion, c.seed): (v, c) for v in variants for c in fcv.cases(variants[v])}
+    records = {
+        ("variants/fast/", 1.0, 0.0, 41): record(300, 10, 110.0, 2.0),
+        ("variants/fast/", 1.0, 0.0, 42): record(500, 10, 210.0, 4.0),
+        ("variants/fast/", 1.0, 0.0, 43): record(400, 10, 160.0, 3.0),
+        ("variants/fast_relative10/", 1.0, 0.0, 41): record(100, 10, 40.0, 1.0),
     }
-    for (variant, name), r in cases.items():
-        d = tmp_path / "results" / "variants" / variant / "cases" / name
-        d.mkdir(parents=True)
-        (d / "run.json").write_text(r.to_json())
-    (tmp_path / "results" / "variants" / "fast" / "cases" / "not_a_case").mkdir()
-    rows = phases.phase_rows(tmp_path)
+    for key, r in records.items():
+        vdir, case = by_name[key]
+        path = tmp_path / layout.case_file(vdir, case.name, "run.json")
+        path.parent.mkdir(parents=True)
+        path.write_text(r.to_json())
+    stray = tmp_path / layout.case_file("variants/fast/", "Dsize1.0_Dcoh0.0_seed99", "run.json")
+    stray.parent.mkdir(parents=True)
+    stray.write_text(record(9, 1, 5.0, 9.0).to_json())
+    rows = phases.phase_rows(configfile, tmp_path)
     assert len(rows) == 4
+    assert {r["protocol"] for r in rows} == {"fast", "fast_relative10"}
     for r in rows:
         assert r["settle"] + r["compaction"] + r["approach"] == r["steps"]
     fast = next(line for line in phases.table(rows) if line.startswith("| fast |"))
-    # medians over seeds 1-3: steps 400, stage 10, compaction 150, approach 240; mean y 3
+    # medians over seeds 41-43: steps 400, stage 10, compaction 150, approach 240; mean y 3
     assert fast == "| fast | 1 | 0 | 3 | 400 | 10 | 150 | 240 | 3.0000 |"
-    with pytest.raises(SystemExit, match="no run records"):
-        phases.main([str(tmp_path / "empty"), "--out", str(tmp_path / "p.md")])
+    with pytest.raises(SystemExit, match="no run record"):
+        phases.main([str(configfile), str(tmp_path / "empty"), "--out", str(tmp_path / "p.md")])
