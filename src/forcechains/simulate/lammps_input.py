@@ -56,8 +56,8 @@ def pair_coefficients(R_A: float, R_B: float, physics: Physics, D_cohesion: floa
 
 
 def law_lines(n_terms: int, pair_coeffs: list[str]) -> list[str]:
-    """The contact law as LAMMPS lines (``pair_style`` then its ``pair_coeff`` lines), as
-    ``interactions.lmp.j2`` writes them: what the compaction stage restores."""
+    """The contact law as LAMMPS lines (``pair_style`` then its ``pair_coeff`` lines): what
+    ``interactions.lmp.j2`` writes, and what the compaction stage restores."""
     style = "harmonic/cut" if n_terms == 1 else "hybrid/overlay" + " harmonic/cut" * n_terms
     return [f"pair_style      {style}", *(f"pair_coeff      {line}" for line in pair_coeffs)]
 
@@ -104,8 +104,7 @@ def interaction_context(
     the grain-indenter pair coefficients are then unused (those pairs are excluded)."""
     n_terms, lines = pair_coefficients(R_A, R_B, physics, D_cohesion)
     return dict(
-        n_terms=n_terms,
-        pair_coeffs=lines,
+        law=law_lines(n_terms, lines),
         skin=skin,
         K_rep=physics.K_rep,
         R_A=R_A,
