@@ -1,11 +1,14 @@
-"""Where a paired check's steps went: per protocol and case group, the median steps of the
-unloaded stage, the compaction (to the first thermo line with the bottom wall loaded within
-1 %, ``readers.front_step``), the approach to the stop, and in all; and the mean indenter
-height, from the run records (``run.json``) of a finished run of a benchmark config, at the
-paths ``config.layout`` gives its variants' cases (none globbed).
+"""Where a run's steps went: per sweep (a paired check's protocols, a study's amorphous
+references) and case group, the median steps of the unloaded stage, the compaction (to the
+first thermo line with the bottom wall loaded within 1 %, ``readers.front_step``), the
+approach to the stop, and in all; the mean indenter height and the group's LAMMPS seconds.
+From the run records (``run.json``) of a finished run of a config, at the paths
+``config.layout`` gives its sweeps' cases (none globbed).
 
     .venv/bin/python benchmarks/phases.py config/compaction_check.yaml runs/compaction_check \
         --out docs/benchmarks/compaction_check/phases.md
+    .venv/bin/python benchmarks/phases.py config/paper.yaml runs/paper \
+        --out docs/benchmarks/paper_study_phases.md
 """
 
 from __future__ import annotations
@@ -20,12 +23,21 @@ from forcechains.config import variants as fcv
 from forcechains.simulate.record import RunRecord
 
 
+def sweep_name(vdir: str) -> str:
+    """A results sub-directory as a table's name: ``sweep``, ``reference``, ``<variant>`` or
+    ``<variant> reference``."""
+    name = vdir.removeprefix("variants/").rstrip("/").replace("/reference", " reference")
+    return name or "sweep"
+
+
 def phase_rows(configfile: Path, run_dir: Path) -> list[dict]:
-    """One row per case of every variant of ``configfile`` whose run record is under
-    ``run_dir``: its phases' steps (a case not yet run is left out)."""
+    """One row per case of every sweep of ``configfile`` (its variants, or itself, and their
+    amorphous references) whose run record is under ``run_dir``: its phases' steps and its
+    LAMMPS seconds (a case not yet run is left out)."""
     rows = []
     variants = fcv.variant_configs(build.load(configfile), build.SCHEMA)
-    for vdir, cfg in variants.items():
+    sweeps = {**variants, **fcv.reference_configs(variants, build.SCHEMA)}
+    for vdir, cfg in sweeps.items():
         for case in fcv.cases(cfg):
             path = run_dir / layout.case_file(vdir, case.name, "run.json")
             if not path.exists():
@@ -33,7 +45,7 @@ def phase_rows(configfile: Path, run_dir: Path) -> list[dict]:
             r = RunRecord.read(path)
             rows.append(
                 dict(
-                    protocol=vdir.removeprefix("variants/").rstrip("/") or "sweep",
+                    protocol=sweep_name(vdir),
                     D_size=case.D_size,
                     D_cohesion=case.D_cohesion,
                     seed=case.seed,
@@ -42,6 +54,7 @@ def phase_rows(configfile: Path, run_dir: Path) -> list[dict]:
                     compaction=r.front_steps - r.settle_steps,
                     approach=r.steps - r.front_steps,
                     y_indenter=r.y_indenter,
+                    seconds=r.wall_seconds,
                     done=r.done,
                 )
             )
@@ -53,20 +66,27 @@ def median(values: list[float]) -> float:
     return statistics.median(finite) if finite else math.nan
 
 
+def steps(x: float) -> str:
+    """A step count with thousands separators, "–" where it is undefined (NaN: no front)."""
+    return "–" if math.isnan(x) else f"{x:,.0f}"
+
+
 def table(rows: list[dict]) -> list[str]:
     names = ["protocol", "D_size", "D_cohesion", "cases", "steps", "unloaded stage", "compaction"]
-    names += ["approach", "mean y_indenter"]
+    names += ["approach", "mean y_indenter", "LAMMPS s (sum)"]
     out = ["| " + " | ".join(names) + " |", "|" + "---|" * len(names)]
     groups = sorted({(r["protocol"], r["D_size"], r["D_cohesion"]) for r in rows})
     for p, D, c in groups:
         g = [r for r in rows if (r["protocol"], r["D_size"], r["D_cohesion"]) == (p, D, c)]
         med = {k: median([r[k] for r in g]) for k in ("steps", "settle", "compaction", "approach")}
         y = statistics.fmean(r["y_indenter"] for r in g)
+        seconds = sum(r["seconds"] for r in g)
         out.append(
             f"| {p} | {D:g} | {c:g} | {len(g)} | {med['steps']:,.0f} | {med['settle']:,.0f} | "
-            f"{med['compaction']:,.0f} | {med['approach']:,.0f} | {y:.4f} |"
+            f"{steps(med['compaction'])} | {steps(med['approach'])} | {y:.4f} | {seconds:,.0f} |"
         )
-    return out
+    total = sum(r["seconds"] for r in rows)
+    return [*out, "", f"LAMMPS seconds in all: {total:,.0f} over {len(rows)} cases."]
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -81,10 +101,12 @@ def main(argv: list[str] | None = None) -> None:
     text = [
         "# Steps by phase",
         "",
-        f"Made by `benchmarks/phases.py {args.configfile} {args.run_dir} --out {args.out}` from the run records of the",
-        "paired check: per protocol and case group, medians over the seeds of the steps of the",
-        "unloaded stage, of the compaction (to the first thermo line, every 1,000 steps, with the",
-        "bottom wall loaded within 1 %) and of the approach to the stop; the mean indenter height.",
+        f"Made by `benchmarks/phases.py {args.configfile} {args.run_dir} --out {args.out}`",
+        "from the run records of the run: per sweep (protocol, or amorphous reference) and case",
+        "group, medians over the seeds of the steps of the unloaded stage, of the compaction (to the",
+        "first thermo line, every 1,000 steps, with the bottom wall loaded within 1 %) and of the",
+        "approach to the stop (– where no step was taken); the mean indenter height; the LAMMPS",
+        "seconds of the group's cases (one core each) summed.",
         "",
         *table(rows),
     ]

@@ -46,10 +46,15 @@ def test_phases_add_up_to_the_steps_and_group_by_protocol(tmp_path):
     rows = phases.phase_rows(configfile, tmp_path)
     assert len(rows) == 4
     assert {r["protocol"] for r in rows} == {"fast", "fast_relative10"}
+    assert [phases.sweep_name(v) for v in ("", "reference/", "variants/a/", "variants/a/reference/")] == [
+        "sweep", "reference", "a", "a reference"
+    ]  # fmt: skip
     for r in rows:
         assert r["settle"] + r["compaction"] + r["approach"] == r["steps"]
     fast = next(line for line in phases.table(rows) if line.startswith("| fast |"))
-    # medians over seeds 41-43: steps 400, stage 10, compaction 150, approach 240; mean y 3
-    assert fast == "| fast | 1 | 0 | 3 | 400 | 10 | 150 | 240 | 3.0000 |"
+    # medians over seeds 41-43: steps 400, stage 10, compaction 150, approach 240; mean y 3;
+    # 1 LAMMPS second per case, 3 in the group and 4 in all
+    assert fast == "| fast | 1 | 0 | 3 | 400 | 10 | 150 | 240 | 3.0000 | 3 |"
+    assert phases.table(rows)[-1] == "LAMMPS seconds in all: 4 over 4 cases."
     with pytest.raises(SystemExit, match="no run record"):
         phases.main([str(configfile), str(tmp_path / "empty"), "--out", str(tmp_path / "p.md")])
