@@ -35,9 +35,7 @@ def phase_rows(configfile: Path, run_dir: Path) -> list[dict]:
     amorphous references) whose run record is under ``run_dir``: its phases' steps and its
     LAMMPS seconds (a case not yet run is left out)."""
     rows = []
-    variants = fcv.variant_configs(build.load(configfile), build.SCHEMA)
-    sweeps = {**variants, **fcv.reference_configs(variants, build.SCHEMA)}
-    for vdir, cfg in sweeps.items():
+    for vdir, cfg in fcv.sweep_configs(build.load(configfile), build.SCHEMA).items():
         for case in fcv.cases(cfg):
             path = run_dir / layout.case_file(vdir, case.name, "run.json")
             if not path.exists():

@@ -74,8 +74,7 @@ def sweeps(configfile: Path) -> dict[str, dict]:
     from forcechains.config import build
     from forcechains.config import variants as fcv
 
-    variants = fcv.variant_configs(build.load(configfile), build.SCHEMA)
-    return {**variants, **fcv.reference_configs(variants, build.SCHEMA)}
+    return fcv.sweep_configs(build.load(configfile), build.SCHEMA)
 
 
 def converged(workdir: Path, configfile: Path) -> str:

@@ -493,7 +493,13 @@ def test_the_order_reference_is_the_sweep_from_random_positions():
     physics, protocol and analysis are the sweep's; it has no reference of its own. An empty
     D_size list turns it off; each variant of a study gets its own under its directory."""
     from forcechains.config.build import SCHEMA, default_config
-    from forcechains.config.variants import cases, reference_config, reference_configs, variant_configs
+    from forcechains.config.variants import (
+        cases,
+        reference_config,
+        reference_configs,
+        sweep_configs,
+        variant_configs,
+    )
 
     c = default_config()
     assert c["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
@@ -515,6 +521,15 @@ def test_the_order_reference_is_the_sweep_from_random_positions():
     refs = reference_configs(variant_configs(study, SCHEMA), SCHEMA)
     assert sorted(refs) == ["variants/a/reference/", "variants/b/reference/"]
     assert refs["variants/b/reference/"]["system"]["rows"] == 20
+    # every sweep a run makes: the variants, then their references, each at its own folder
+    sweeps = sweep_configs(study, SCHEMA)
+    assert list(sweeps) == ["variants/a/", "variants/b/", "variants/a/reference/", "variants/b/reference/"]
+    assert sweeps["variants/b/reference/"]["system"] == {
+        **sweeps["variants/b/"]["system"],
+        "start": "amorphous",
+    }
+    assert list(sweep_configs(default_config(), SCHEMA)) == ["", "reference/"]
+    assert list(sweep_configs(default_config(order_reference={"D_size": []}), SCHEMA)) == [""]
 
 
 def test_shipped_configs_choose_their_order_reference():

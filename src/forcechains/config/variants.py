@@ -216,3 +216,11 @@ def reference_configs(variants: dict[str, dict], schema_path: str | Path) -> dic
         if ref is not None:
             out[f"{vdir}{REFERENCE_DIR}"] = ref
     return out
+
+
+def sweep_configs(config: dict, schema_path: str | Path) -> dict[str, dict]:
+    """Every sweep a run of ``config`` makes, keyed by its results sub-directory, as the
+    workflow builds them (common.smk's ``CONFIGS``): its variants (or itself) and their
+    amorphous references."""
+    variants = variant_configs(config, schema_path)
+    return {**variants, **reference_configs(variants, schema_path)}
