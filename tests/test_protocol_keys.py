@@ -30,6 +30,7 @@ OTHER = {
     "fire_norm": "two",
     "fire_vdfmax": 77,
     "compaction_damping": 5.0,
+    "approach_damping": 3.0,
 }
 
 
@@ -111,6 +112,27 @@ def test_an_optional_key_reaches_the_job_only_when_set():
     assert proto.compaction_damping is None
 
 
+def test_the_approach_damping_reaches_only_cohesionless_cases():
+    """approach_damping (protocol.approach_stage): absent from the simulate params and the
+    state attributes of a cohesive case, which therefore runs, records and re-runs exactly
+    as without it; present in a cohesionless one, where another value re-runs the case and
+    the input swaps the damping fix for one of that damping time after the front's arrival.
+    Unset, no case has it."""
+    dry, wet = Case(1.0, 0.0, 1), Case(1.0, 0.01, 1)
+    plain, slow, slower = small(), small(approach_damping=3.0), small(approach_damping=5.0)
+    assert build.simulate_params(slow, wet) == build.simulate_params(plain, wet)
+    assert build.case_attrs(slow, wet) == build.case_attrs(plain, wet)
+    assert job_input(slow, wet)() == job_input(plain, wet)()
+    assert "approach_damping" not in build.simulate_params(plain, dry)["protocol"]
+    assert build.simulate_params(slow, dry)["protocol"]["approach_damping"] == 3.0
+    assert build.case_attrs(slow, dry)["protocol_approach_damping"] == 3.0
+    assert build.simulate_params(slow, dry) != build.simulate_params(slower, dry)
+    text = job_input(slow, dry)()
+    swap = text.index("fix             damp grains viscous 0.3333333333333333")
+    assert text.index("approach stage from step") < swap < text.index("fix             stop")
+    assert text.count("fix             damp grains viscous 1.0") == 1  # the paper's drag, before
+
+
 @pytest.mark.parametrize(
     "method, stop",
     list(itertools.product(["damped", "fire", "hybrid", "fire_damped"], ["ke", "force", "velocity"])),
@@ -123,6 +145,11 @@ def test_every_key_the_table_omits_is_unused_by_the_method(method, stop):
         with pytest.raises(ValueError, match=r"protocol.compaction_damping = 5.0 with method"):
             replace(proto, compaction_damping=5.0)
         omitted.remove("compaction_damping")
+    if "approach_damping" in omitted:
+        proto = build.protocol(small(method=method, stop=stop))
+        with pytest.raises(ValueError, match=r"protocol.approach_damping = 3.0 with method"):
+            replace(proto, approach_damping=3.0)
+        omitted.remove("approach_damping")
     for settle, hold, D_size in itertools.product([True, False], [0.0, 1.0], [0.1, 0.0]):
         config = small(method=method, stop=stop, settle=settle, hold=hold)
         case = Case(D_size, 0.01, 2)

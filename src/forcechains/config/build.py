@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ..bench import cost
 from ..model.params import Case, Physics, System
-from ..model.protocol import OPTIONAL_KEYS, Execution, Protocol, read_keys
+from ..model.protocol import OPTIONAL_KEYS, Execution, Protocol, approach_stage, read_keys
 from . import validate as fcc
 from . import variants as fcv
 from .axes import case_config
@@ -129,13 +129,18 @@ def packing_params(config: dict, case: Case) -> dict:
     return fcv.canonical({"system": config["system"], "D_size": case.D_size, "seed": case.seed})
 
 
-def case_protocol(config: dict) -> dict:
+def case_protocol(config: dict, case: Case) -> dict:
     """The protocol values a compression reads: the keys of its method and stop
     (``protocol.read_keys``), so editing another (e.g. a FIRE setting under damped
-    dynamics) re-runs nothing; an optional key (``protocol.OPTIONAL_KEYS``) only when set."""
+    dynamics) re-runs nothing; an optional key (``protocol.OPTIONAL_KEYS``) only when set,
+    and ``approach_damping`` only where the case has the approach stage (cohesionless:
+    ``protocol.approach_stage``)."""
     p = config["protocol"]
     keys = read_keys(p["method"], p["stop"])
-    return {k: p[k] for k in keys if not (k in OPTIONAL_KEYS and p.get(k) is None)}
+    out = {k: p[k] for k in keys if not (k in OPTIONAL_KEYS and p.get(k) is None)}
+    if "approach_damping" in out and not approach_stage(out["approach_damping"], case.D_cohesion):
+        del out["approach_damping"]
+    return out
 
 
 def simulate_params(config: dict, case: Case) -> dict:
@@ -145,7 +150,7 @@ def simulate_params(config: dict, case: Case) -> dict:
             "case": {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed},
             "system": config["system"],
             "physics": case_physics(config, case.D_cohesion),
-            "protocol": case_protocol(config),
+            "protocol": case_protocol(config, case),
         }
     )
 
@@ -169,9 +174,8 @@ def case_attrs(config: dict, case: Case) -> dict:
     attrs: dict = {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed}
     attrs.update({k: v for k, v in case_physics(config, case.D_cohesion).items() if v is not None})
     # netCDF attributes have no boolean type: a switch is stored as 0 / 1
-    attrs.update(
-        {f"protocol_{k}": int(v) if isinstance(v, bool) else v for k, v in case_protocol(config).items()}
-    )
+    proto = case_protocol(config, case)
+    attrs.update({f"protocol_{k}": int(v) if isinstance(v, bool) else v for k, v in proto.items()})
     attrs.update({f"system_{k}": v for k, v in config["system"].items()})
     return fcv.canonical(attrs)
 

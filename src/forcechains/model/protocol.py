@@ -30,7 +30,12 @@ class Protocol:
     paper) or the rate c (1/time, per unit mass, as 1/damping) of a drag on relative normal
     velocities that replaces the damping fix while the compaction front travels down: from
     the end of the unloaded stage until the bottom wall carries the load within
-    ``readers.FRONT_TOL`` (damped dynamics only; ``RELATIVE_DRAG_CUTOFF``). No defaults
+    ``readers.FRONT_TOL`` (damped dynamics only; ``RELATIVE_DRAG_CUTOFF``).
+    approach_damping: ``None`` (the damping fix throughout, the paper) or the damping time
+    (as ``damping``) of the damping fix from the compaction front's arrival (the bottom wall
+    carries the load within ``readers.FRONT_TOL``) to the stop, in cohesionless cases only
+    (``approach_stage``): the approach to the tolerance, whose slowest mode the paper's drag
+    overdamps there (damped dynamics only; ``hold`` stays in units of ``damping``). No defaults
     here: the schema holds them, ``build.protocol`` makes this from a validated config.
 
     A key the case's method and stop do not read (``read_keys``: e.g. fire_* in damped
@@ -62,6 +67,7 @@ class Protocol:
     settle: bool
     hold: float
     compaction_damping: float | None
+    approach_damping: float | None
 
     def __post_init__(self) -> None:
         allowed = {
@@ -85,6 +91,12 @@ class Protocol:
             raise ValueError(
                 f"protocol.compaction_damping = {self.compaction_damping!r} with method "
                 f"{self.method!r}: the relative-drag compaction is a stage of damped dynamics "
+                "(method damped), or set it null"
+            )
+        if self.approach_damping is not None and self.method != "damped":
+            raise ValueError(
+                f"protocol.approach_damping = {self.approach_damping!r} with method "
+                f"{self.method!r}: the approach stage is a stage of damped dynamics "
                 "(method damped), or set it null"
             )
         if self.thermostat not in ("langevin", "viscous"):
@@ -132,13 +144,24 @@ FIRE_KEYS = (
 #: Keys a method reads that may be null, where null means "not used" (no stage): a
 #: compression receives them only when set (``build.case_protocol``), so a config without
 #: them runs, and records, exactly what it did before they existed.
-OPTIONAL_KEYS = ("compaction_damping",)
+OPTIONAL_KEYS = ("compaction_damping", "approach_damping")
+
+
+def approach_stage(approach_damping: float | None, D_cohesion: float) -> bool:
+    """Whether a case's compression has the approach stage (``Protocol.approach_damping``):
+    set, and the case cohesionless. A cohesive packing's approach already decays at the
+    drag's underdamped rate 1 / (2 damping), which a lighter drag would slow
+    (docs/benchmarks/approach_stage.md); its compression, and its simulate params, stay
+    those of the paper's drag."""
+    return approach_damping is not None and D_cohesion == 0.0
+
+
 #: The relative drag's reach: pairs within this factor of their contact distance
 #: R_i + R_j (LAMMPS ``bpm/spring`` without its spring, whose weight 1 - (r / r_c)^8
 #: vanishes at r_c).
 RELATIVE_DRAG_CUTOFF = 1.1
 METHOD_KEYS: dict[str, tuple[str, ...]] = {
-    "damped": (*COMMON_KEYS, "checkpoint_every", "compaction_damping"),
+    "damped": (*COMMON_KEYS, "checkpoint_every", "compaction_damping", "approach_damping"),
     "fire": (*COMMON_KEYS, *FIRE_KEYS),
     "hybrid": (*COMMON_KEYS, "hybrid_switch", *FIRE_KEYS),
     "fire_damped": (*COMMON_KEYS, *FIRE_KEYS),

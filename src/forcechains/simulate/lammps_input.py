@@ -10,7 +10,7 @@ import jinja2
 from ..model.contact import ramps
 from ..model.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing
 from ..model.params import Case, Physics
-from ..model.protocol import RELATIVE_DRAG_CUTOFF, Protocol
+from ..model.protocol import RELATIVE_DRAG_CUTOFF, Protocol, approach_stage
 from .readers import FRONT_TOL
 
 TEMPLATES = Path(__file__).with_name("templates")
@@ -153,7 +153,10 @@ def render(
     ``settle_file``: where the unloaded stage (``protocol.settle``) writes its step count
     and whether it settled (JSON). With ``protocol.compaction_damping`` set, the relative-drag
     compaction stage follows the unloaded stage (not in a bare run, nor when resuming: the
-    checkpoints are written after it)."""
+    checkpoints are written after it). With ``protocol.approach_damping`` set, the run first
+    goes on to the compaction front's arrival, then swaps the damping fix for one of that
+    damping time (not in a bare run; a resumed run swaps at its first check if the front had
+    arrived), in a cohesionless case (``protocol.approach_stage``)."""
     if not checks and protocol.method != "damped":
         raise ValueError(f"a bare run (checks = False) is of method damped, not {protocol.method!r}")
     dynamics = protocol.max_steps > 0  # 0: the lattice shortcut, one evaluation of its equilibrium
@@ -199,6 +202,7 @@ def render(
             # and z); damped dynamics needs neither: no force has a z component
             fire=protocol.method != "damped",
             compaction=compaction,
+            approach=approach_stage(protocol.approach_damping, case.D_cohesion) and dynamics and checks,
             front_tol=FRONT_TOL,
         )
     )
