@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper paper-check hold-check compaction-check stages benchmark robustness makespan indenter docs reference mutations mutations-fast test lint dry-run clean
+.PHONY: setup run paper paper-check hold-check compaction-check approach-check stages benchmark robustness makespan indenter docs reference mutations mutations-fast test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -39,6 +39,13 @@ paper-check: $(STAMP)
 		docs/benchmarks/paper_check/
 
 # the relative-drag compaction against the default, by the paired rule (config/compaction_check.yaml)
+approach-check: $(STAMP)
+	$(BIN)/snakemake --cores 2 --configfile config/approach_check.yaml --directory runs/approach_check
+	mkdir -p docs/benchmarks/approach_check
+	cp runs/approach_check/results/benchmarks/speed_vs_error* runs/approach_check/results/figures/speed_vs_error.png \
+		docs/benchmarks/approach_check/
+	$(BIN)/python benchmarks/phases.py config/approach_check.yaml runs/approach_check --out docs/benchmarks/approach_check/phases.md
+
 compaction-check: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/compaction_check.yaml --directory runs/compaction_check
 	mkdir -p docs/benchmarks/compaction_check

@@ -1,18 +1,22 @@
-"""The approach stage (``protocol.approach_damping``): the screen that chose its damping
-time. Whole compressions under the default protocol ``fast`` with the damping fix's damping
-time changed to each value from the compaction front's arrival on ("off": unchanged), on
-cases of seeds never used by a paired check; per run the steps of the compaction (unloaded
-stage's end to the first thermo line with the bottom wall loaded within 1 %) and of the
-approach to the stop, and the decay rate of the largest contact residual over the approach's
-last two thirds (1/time: the slowest mode's; a viscous drag 1/tau decays an underdamped mode
-at 1/(2 tau) and an overdamped one of frequency w at w^2 tau).
+"""The approach stage (``protocol.approach_damping``): why it is cohesionless only, and
+why its damping time depends on the size. The decay rate of the largest contact residual
+over the last two thirds of the approach (the compaction front's arrival to the stop; 1/time:
+its slowest mode's; a viscous drag 1/tau decays an underdamped mode at 1/(2 tau), an
+overdamped one of frequency w at w^2 tau) is read (1) from the LAMMPS logs of a run of the
+default protocol ``fast`` at the paper's size (``--logs``: a simulate log directory), and (2)
+from a screen of whole compressions at a small size with the stage's damping time set to each
+of ``--times`` ("off": the paper's drag throughout), cohesionless, on seeds no paired check
+uses; per run also the steps of the compaction (the unloaded stage's end to the front's
+arrival) and of the approach.
 
-    .venv/bin/python benchmarks/approach_stage.py --out docs/benchmarks/approach_stage.md
+    .venv/bin/python benchmarks/approach_stage.py \
+        --logs runs/compaction_check/logs/simulate/variants/fast --out docs/benchmarks/approach_stage.md
 """
 
 from __future__ import annotations
 
 import argparse
+import re
 import tempfile
 from pathlib import Path
 
@@ -21,7 +25,7 @@ from throughput import git_describe, table
 
 from forcechains.config.build import physics_of, protocol_of, system_of
 from forcechains.model.params import Case
-from forcechains.simulate.readers import read_thermo
+from forcechains.simulate.readers import front_step, read_thermo
 from forcechains.simulate.runner import simulate_in
 
 
@@ -37,15 +41,36 @@ def decay_rate(log: Path, front: int) -> float:
     return -slope
 
 
+def log_rates(logs: Path) -> list[list]:
+    """Per LAMMPS log ``Dsize<a>_Dcoh<b>_seed<c>.lammps.log`` in ``logs``: the case, the
+    front's arrival (past the unloaded stage's 1,100 steps or more: the first thermo line
+    past the first line with the wall unloaded), the steps, and the approach's decay rate."""
+    rows = []
+    for log in sorted(logs.glob("*.lammps.log")):
+        m = re.fullmatch(r"Dsize([0-9.]+)_Dcoh([0-9.]+)_seed(\d+)\.lammps\.log", log.name)
+        if m is None:
+            continue
+        t = read_thermo(log)
+        unloaded = t[t["v_wall_res"] > 0.5]["Step"]
+        front = front_step(t, after=int(unloaded.iloc[0]) if len(unloaded) else 0)
+        rows.append([f"{float(m[1]):g}", f"{float(m[2]):g}", int(m[3]), int(t["Step"].iloc[-1]),
+                     int(front), f"{decay_rate(log, int(front)):.3f}"])  # fmt: skip
+    return rows
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--times", type=float, nargs="+", default=[2.0, 3.0, 5.0])
     ap.add_argument("--seeds", type=int, nargs="+", default=[61])
     ap.add_argument("--size", type=int, default=30, help="discs per row and rows")
-    ap.add_argument("--groups", nargs="+", default=["1:0", "0.1:0", "1:0.01"], help="D_size:D_cohesion")
+    ap.add_argument("--groups", nargs="+", default=["1:0", "0.1:0"], help="D_size:D_cohesion")
+    ap.add_argument("--logs", type=Path, required=True, help="simulate logs of a run of fast")
     ap.add_argument("--out", default="docs/benchmarks/approach_stage.md")
     args = ap.parse_args(argv)
     physics = physics_of()
+    rates = log_rates(args.logs)
+    if not rates:
+        raise SystemExit(f"--logs {args.logs}: no Dsize*_Dcoh*_seed*.lammps.log there")
     rows = []
     with tempfile.TemporaryDirectory(prefix="approach-") as tmp:
         for group in args.groups:
@@ -63,14 +88,26 @@ def main(argv: list[str] | None = None) -> None:
                                  f"{r.y_indenter:.4f}"])  # fmt: skip
                     print(rows[-1], flush=True)
     md = [
-        "# The approach stage: the screen of its damping time",
+        "# The approach stage: its decay rates",
         "",
-        f"Made by `python benchmarks/approach_stage.py --size {args.size}`",
-        f"(`git describe` {git_describe()}):",
-        f"{args.size} x {args.size} discs, the default protocol `fast` (damping time 1) with",
-        "`approach_damping` set (off: the paper's damping throughout). Steps of the whole",
-        "compression, of the compaction, of the approach; the largest contact residual's decay",
-        "rate over the approach's last two thirds (1/time); whether it converged; the plate's height.",
+        f"Made by `python benchmarks/approach_stage.py --logs {args.logs} --size {args.size}`",
+        f"(`git describe` {git_describe()}). The decay rate: of the largest contact residual over",
+        "the last two thirds of the approach to the stop (1/time), by least squares on its logarithm.",
+        "A viscous drag of damping time tau decays an underdamped mode at 1/(2 tau) (0.5 for",
+        "`fast`'s tau = 1) and an overdamped one of frequency w at w^2 tau.",
+        "",
+        "## Under the paper's drag, at the size of the logs",
+        "",
+        "Front: the step of the compaction front's arrival (the bottom wall loaded within 1 %).",
+        "",
+        *table(["D_size", "D_cohesion", "seed", "steps", "front", "decay rate"], rates),
+        "",
+        f"## The screen at {args.size} x {args.size} discs",
+        "",
+        "The default protocol `fast` (damping time 1) with `approach_damping` set (off: the paper's",
+        "drag throughout). Steps of the whole compression, of the compaction (to the front's arrival,",
+        "at the thermo lines, every 1,000 steps, without the stage; at the stage's own check, every",
+        "100 steps, with it), of the approach; the decay rate; whether it converged; the plate's height.",
         "",
         *table(
             [

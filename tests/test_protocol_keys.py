@@ -31,6 +31,7 @@ OTHER = {
     "fire_vdfmax": 77,
     "compaction_damping": 5.0,
     "approach_damping": 3.0,
+    "compaction_load": 4.0,
 }
 
 
@@ -113,7 +114,7 @@ def test_an_optional_key_reaches_the_job_only_when_set():
 
 
 def test_the_approach_damping_reaches_only_cohesionless_cases():
-    """approach_damping (protocol.approach_stage): absent from the simulate params and the
+    """approach_damping (protocol.cohesionless_stage): absent from the simulate params and the
     state attributes of a cohesive case, which therefore runs, records and re-runs exactly
     as without it; present in a cohesionless one, where another value re-runs the case and
     the input swaps the damping fix for one of that damping time after the front's arrival.
@@ -139,17 +140,13 @@ def test_the_approach_damping_reaches_only_cohesionless_cases():
 )
 def test_every_key_the_table_omits_is_unused_by_the_method(method, stop):
     omitted = sorted({f.name for f in fields(Protocol)} - set(read_keys(method, stop)))
-    if "compaction_damping" in omitted:
-        # a stage of damped dynamics: a FIRE method refuses it rather than ignore it
-        proto = build.protocol(small(method=method, stop=stop))
-        with pytest.raises(ValueError, match=r"protocol.compaction_damping = 5.0 with method"):
-            replace(proto, compaction_damping=5.0)
-        omitted.remove("compaction_damping")
-    if "approach_damping" in omitted:
-        proto = build.protocol(small(method=method, stop=stop))
-        with pytest.raises(ValueError, match=r"protocol.approach_damping = 3.0 with method"):
-            replace(proto, approach_damping=3.0)
-        omitted.remove("approach_damping")
+    for key in ("compaction_damping", "approach_damping", "compaction_load"):
+        if key in omitted:
+            # a stage of damped dynamics: a FIRE method refuses it rather than ignore it
+            proto = build.protocol(small(method=method, stop=stop))
+            with pytest.raises(ValueError, match=rf"protocol.{key} = {OTHER[key]} with method"):
+                replace(proto, **{key: OTHER[key]})
+            omitted.remove(key)
     for settle, hold, D_size in itertools.product([True, False], [0.0, 1.0], [0.1, 0.0]):
         config = small(method=method, stop=stop, settle=settle, hold=hold)
         case = Case(D_size, 0.01, 2)

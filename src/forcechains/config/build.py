@@ -15,7 +15,14 @@ from pathlib import Path
 
 from ..bench import cost
 from ..model.params import Case, Physics, System
-from ..model.protocol import OPTIONAL_KEYS, Execution, Protocol, approach_stage, read_keys
+from ..model.protocol import (
+    COHESIONLESS_KEYS,
+    OPTIONAL_KEYS,
+    Execution,
+    Protocol,
+    cohesionless_stage,
+    read_keys,
+)
 from . import validate as fcc
 from . import variants as fcv
 from .axes import case_config
@@ -133,13 +140,14 @@ def case_protocol(config: dict, case: Case) -> dict:
     """The protocol values a compression reads: the keys of its method and stop
     (``protocol.read_keys``), so editing another (e.g. a FIRE setting under damped
     dynamics) re-runs nothing; an optional key (``protocol.OPTIONAL_KEYS``) only when set,
-    and ``approach_damping`` only where the case has the approach stage (cohesionless:
-    ``protocol.approach_stage``)."""
+    and a key of ``protocol.COHESIONLESS_KEYS`` only where the case has its stage
+    (``protocol.cohesionless_stage``)."""
     p = config["protocol"]
     keys = read_keys(p["method"], p["stop"])
     out = {k: p[k] for k in keys if not (k in OPTIONAL_KEYS and p.get(k) is None)}
-    if "approach_damping" in out and not approach_stage(out["approach_damping"], case.D_cohesion):
-        del out["approach_damping"]
+    for k in COHESIONLESS_KEYS:
+        if k in out and not cohesionless_stage(out[k], case.D_cohesion):
+            del out[k]
     return out
 
 

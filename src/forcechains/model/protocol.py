@@ -34,8 +34,12 @@ class Protocol:
     approach_damping: ``None`` (the damping fix throughout, the paper) or the damping time
     (as ``damping``) of the damping fix from the compaction front's arrival (the bottom wall
     carries the load within ``readers.FRONT_TOL``) to the stop, in cohesionless cases only
-    (``approach_stage``): the approach to the tolerance, whose slowest mode the paper's drag
-    overdamps there (damped dynamics only; ``hold`` stays in units of ``damping``). No defaults
+    (``cohesionless_stage``): the approach to the tolerance, whose slowest mode the paper's drag
+    overdamps there (damped dynamics only; ``hold`` stays in units of ``damping``).
+    compaction_load: ``None`` (the load P from the end of the unloaded stage, the paper) or a
+    factor lam > 1: the indenter pushes with lam P L_x until the bottom wall carries that
+    within ``readers.FRONT_TOL``, then with P L_x (a staged load; cohesionless cases only,
+    damped dynamics only, not with compaction_damping). No defaults
     here: the schema holds them, ``build.protocol`` makes this from a validated config.
 
     A key the case's method and stop do not read (``read_keys``: e.g. fire_* in damped
@@ -68,6 +72,7 @@ class Protocol:
     hold: float
     compaction_damping: float | None
     approach_damping: float | None
+    compaction_load: float | None
 
     def __post_init__(self) -> None:
         allowed = {
@@ -98,6 +103,17 @@ class Protocol:
                 f"protocol.approach_damping = {self.approach_damping!r} with method "
                 f"{self.method!r}: the approach stage is a stage of damped dynamics "
                 "(method damped), or set it null"
+            )
+        if self.compaction_load is not None and self.method != "damped":
+            raise ValueError(
+                f"protocol.compaction_load = {self.compaction_load!r} with method "
+                f"{self.method!r}: the staged load is a stage of damped dynamics "
+                "(method damped), or set it null"
+            )
+        if self.compaction_load is not None and self.compaction_damping is not None:
+            raise ValueError(
+                f"protocol.compaction_load = {self.compaction_load!r} with compaction_damping = "
+                f"{self.compaction_damping!r}: both replace the compaction; set one of them null"
             )
         if self.thermostat not in ("langevin", "viscous"):
             raise ValueError(
@@ -144,16 +160,22 @@ FIRE_KEYS = (
 #: Keys a method reads that may be null, where null means "not used" (no stage): a
 #: compression receives them only when set (``build.case_protocol``), so a config without
 #: them runs, and records, exactly what it did before they existed.
-OPTIONAL_KEYS = ("compaction_damping", "approach_damping")
+OPTIONAL_KEYS = ("compaction_damping", "approach_damping", "compaction_load")
 
 
-def approach_stage(approach_damping: float | None, D_cohesion: float) -> bool:
-    """Whether a case's compression has the approach stage (``Protocol.approach_damping``):
-    set, and the case cohesionless. A cohesive packing's approach already decays at the
-    drag's underdamped rate 1 / (2 damping), which a lighter drag would slow
-    (docs/benchmarks/approach_stage.md); its compression, and its simulate params, stay
-    those of the paper's drag."""
-    return approach_damping is not None and D_cohesion == 0.0
+#: The stages a cohesive case does not have (``cohesionless_stage``): their keys reach only
+#: cohesionless cases' compressions and simulate params.
+COHESIONLESS_KEYS = ("approach_damping", "compaction_load")
+
+
+def cohesionless_stage(value: float | None, D_cohesion: float) -> bool:
+    """Whether a case's compression has the stage of a ``COHESIONLESS_KEYS`` key set to
+    ``value``: set, and the case cohesionless. A cohesive packing's approach already decays
+    at the drag's underdamped rate 1 / (2 damping), which a lighter drag would slow
+    (docs/benchmarks/approach_stage.md), and its bonds keep the denser state a larger load
+    made (docs/benchmarks/staged_load.md); its compression, and its simulate params, stay
+    the paper's."""
+    return value is not None and D_cohesion == 0.0
 
 
 #: The relative drag's reach: pairs within this factor of their contact distance
@@ -161,7 +183,7 @@ def approach_stage(approach_damping: float | None, D_cohesion: float) -> bool:
 #: vanishes at r_c).
 RELATIVE_DRAG_CUTOFF = 1.1
 METHOD_KEYS: dict[str, tuple[str, ...]] = {
-    "damped": (*COMMON_KEYS, "checkpoint_every", "compaction_damping", "approach_damping"),
+    "damped": (*COMMON_KEYS, "checkpoint_every", "compaction_damping", "approach_damping", "compaction_load"),
     "fire": (*COMMON_KEYS, *FIRE_KEYS),
     "hybrid": (*COMMON_KEYS, "hybrid_switch", *FIRE_KEYS),
     "fire_damped": (*COMMON_KEYS, *FIRE_KEYS),

@@ -10,7 +10,7 @@ import jinja2
 from ..model.contact import ramps
 from ..model.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing
 from ..model.params import Case, Physics
-from ..model.protocol import RELATIVE_DRAG_CUTOFF, Protocol, approach_stage
+from ..model.protocol import RELATIVE_DRAG_CUTOFF, Protocol, cohesionless_stage
 from .readers import FRONT_TOL
 
 TEMPLATES = Path(__file__).with_name("templates")
@@ -156,7 +156,10 @@ def render(
     checkpoints are written after it). With ``protocol.approach_damping`` set, the run first
     goes on to the compaction front's arrival, then swaps the damping fix for one of that
     damping time (not in a bare run; a resumed run swaps at its first check if the front had
-    arrived), in a cohesionless case (``protocol.approach_stage``)."""
+    arrived), in a cohesionless case (``protocol.cohesionless_stage``). With
+    ``protocol.compaction_load`` set, a cohesionless case's load is that factor larger from
+    the end of the unloaded stage until the bottom wall carries it (not in a bare run, nor
+    when resuming)."""
     if not checks and protocol.method != "damped":
         raise ValueError(f"a bare run (checks = False) is of method damped, not {protocol.method!r}")
     dynamics = protocol.max_steps > 0  # 0: the lattice shortcut, one evaluation of its equilibrium
@@ -167,6 +170,14 @@ def render(
             drag=relative_drag_lines(packing.R_A, packing.R_B, n_terms, coeffs, protocol.compaction_damping),
             law=law_lines(n_terms, coeffs),
         )
+    staged = (
+        cohesionless_stage(protocol.compaction_load, case.D_cohesion)
+        and dynamics
+        and checks
+        and restart_file is None
+    )
+    load = physics.pressure * packing.Lx
+    stage_factor = protocol.compaction_load or 1.0
     return (
         _environment()
         .get_template("compress.lmp.j2")
@@ -186,11 +197,13 @@ def render(
             atoms_dump=atoms_dump,
             pairs_dump=pairs_dump,
             summary_file=summary_file,
-            load=physics.pressure * packing.Lx,
+            load=load,
+            stage_load=stage_factor * load if staged else None,
             n_indenter=packing.n_indenter,
             protocol=protocol,
             column_load=physics.pressure * packing.a,
-            ke_blowup=ke_blowup_bound(packing, physics, case.D_cohesion),
+            # a staged load supplies up to compaction_load times the load's work
+            ke_blowup=ke_blowup_bound(packing, physics, case.D_cohesion) * (stage_factor if staged else 1.0),
             restart_file=restart_file,
             checkpoint_pattern=checkpoint_pattern,
             checks=checks,
@@ -202,7 +215,8 @@ def render(
             # and z); damped dynamics needs neither: no force has a z component
             fire=protocol.method != "damped",
             compaction=compaction,
-            approach=approach_stage(protocol.approach_damping, case.D_cohesion) and dynamics and checks,
+            approach=cohesionless_stage(protocol.approach_damping, case.D_cohesion) and dynamics and checks,
+            staged=staged,
             front_tol=FRONT_TOL,
         )
     )
