@@ -41,6 +41,15 @@ def decay_rate(log: Path, front: int) -> float:
     return -slope
 
 
+def largest_rebound(log: Path, front: int) -> float:
+    """The approach's largest rebound: the most the largest contact residual rose above its
+    lowest value so far (a ratio, 1 for a residual that only falls), from step ``front`` on.
+    A linear mode's decay has none; a rearrangement (a burst of creep) makes one."""
+    t = read_thermo(log)
+    f = t[t["Step"] >= front]["v_fmax_rel"].to_numpy()
+    return float(np.max(f / np.minimum.accumulate(f))) if f.size else float("nan")
+
+
 def log_rates(logs: Path) -> list[list]:
     """Per LAMMPS log ``Dsize<a>_Dcoh<b>_seed<c>.lammps.log`` in ``logs``: the case, the
     front's arrival (past the unloaded stage's 1,100 steps or more: the first thermo line
@@ -54,7 +63,8 @@ def log_rates(logs: Path) -> list[list]:
         unloaded = t[t["v_wall_res"] > 0.5]["Step"]
         front = front_step(t, after=int(unloaded.iloc[0]) if len(unloaded) else 0)
         rows.append([f"{float(m[1]):g}", f"{float(m[2]):g}", int(m[3]), int(t["Step"].iloc[-1]),
-                     int(front), f"{decay_rate(log, int(front)):.3f}"])  # fmt: skip
+                     int(front), f"{decay_rate(log, int(front)):.3f}",
+                     f"{largest_rebound(log, int(front)):.1f}"])  # fmt: skip
     return rows
 
 
@@ -99,8 +109,10 @@ def main(argv: list[str] | None = None) -> None:
         "## Under the paper's drag, at the size of the logs",
         "",
         "Front: the step of the compaction front's arrival (the bottom wall loaded within 1 %).",
+        "Largest rebound: the most the largest contact residual rose above its lowest value so far",
+        "in the approach (1: it only fell; a linear mode's decay has none, a rearrangement makes one).",
         "",
-        *table(["D_size", "D_cohesion", "seed", "steps", "front", "decay rate"], rates),
+        *table(["D_size", "D_cohesion", "seed", "steps", "front", "decay rate", "largest rebound"], rates),
         "",
         f"## The screen at {args.size} x {args.size} discs",
         "",
