@@ -514,11 +514,42 @@ MUTATIONS = [
         first=("tests/test_compaction.py",),
     ),
     Mutation(
-        "the compaction stage ends on the plate's balance instead of the wall's",
+        "the compaction stages end on the plate's balance instead of the wall's",
         COMPRESS,
         "variable        front equal v_wall_res<",
         "variable        front equal v_ind_res<",
-        first=("tests/test_compaction.py",),
+        count=3,  # the relative drag's, the approach's and the staged load's
+        first=("tests/test_compaction.py", "tests/test_cohesionless_stages.py"),
+    ),
+    # ---- the stages of cohesionless cases (tests/test_cohesionless_stages.py, real LAMMPS;
+    # tests/test_protocol_keys.py, the rendered input)
+    kernel(
+        "the approach stage keeps the paper's damping time",
+        COMPRESS,
+        "{{ damp_fix(protocol.approach_damping) }}",
+        "{{ damp_fix() }}",
+        "tests/test_protocol_keys.py::test_the_approach_damping_reaches_only_cohesionless_cases",
+    ),
+    kernel(
+        "a cohesive case gets the cohesionless stages",
+        "src/forcechains/model/protocol.py",
+        "    return value is not None and D_cohesion == 0.0\n",
+        "    return value is not None\n",
+        "tests/test_protocol_keys.py::test_the_approach_damping_reaches_only_cohesionless_cases",
+    ),
+    Mutation(
+        "the staged load pushes with P L_x, not lam P L_x",
+        "src/forcechains/simulate/lammps_input.py",
+        "stage_load=stage_factor * total_load if staged else None,",
+        "stage_load=total_load if staged else None,",
+        first=("tests/test_cohesionless_stages.py",),
+    ),
+    Mutation(
+        "the staged load is never released",
+        COMPRESS,
+        "unfix           blowup\nvariable        load equal {{ load }}\n",
+        "unfix           blowup\n",
+        first=("tests/test_cohesionless_stages.py",),
     ),
     # ---- the perfect-lattice short-circuit (tests/test_shortcut.py, statics by hand)
     kernel(
@@ -562,8 +593,8 @@ MUTATIONS = [
     Mutation(
         "the load P a (one column's) instead of P L_x",
         "src/forcechains/simulate/lammps_input.py",
-        "            load=physics.pressure * packing.Lx,\n",
-        "            load=physics.pressure * packing.a,\n",
+        "    total_load = physics.pressure * packing.Lx  # P L_x",
+        "    total_load = physics.pressure * packing.a  # P L_x",
     ),
     Mutation(
         "the balance clause dropped from the stop",

@@ -176,7 +176,7 @@ def render(
         and checks
         and restart_file is None
     )
-    load = physics.pressure * packing.Lx
+    total_load = physics.pressure * packing.Lx  # P L_x: the indenter's load
     stage_factor = protocol.compaction_load or 1.0
     return (
         _environment()
@@ -197,8 +197,8 @@ def render(
             atoms_dump=atoms_dump,
             pairs_dump=pairs_dump,
             summary_file=summary_file,
-            load=load,
-            stage_load=stage_factor * load if staged else None,
+            load=total_load,
+            stage_load=stage_factor * total_load if staged else None,
             n_indenter=packing.n_indenter,
             protocol=protocol,
             column_load=physics.pressure * packing.a,
