@@ -1,16 +1,20 @@
-# The approach to the stop under a lighter drag (protocol.approach_damping; issue 26, item 2)
-# against the default protocol `fast`, by the paired rule of config/benchmark.yaml
+# The cohesionless stages (issue 26, item 2): the approach to the stop under a lighter drag
+# (protocol.approach_damping) and a staged load (protocol.compaction_load) against the default
+# protocol `fast`, by the paired rule of config/benchmark.yaml
 # (forcechains.bench.speed: each protocol's paired distances to the reference against the
 # reference's round-off twin, rule (a)-(c) there), at the paper's size, 100 x 100 discs, on
 # seeds never used before (45-48: choose 45-46, confirm 47-48), D_size 0.1 and 1 without
-# cohesion. Cohesionless cases only: a cohesive case does not have the stage
-# (protocol.approach_stage), its compression is the reference's byte for byte
-# (tests/test_protocol_keys.py), so its errors would be zero and would only dilute the
-# pooled rule. The candidates: from the compaction front's arrival (the bottom wall loaded
+# cohesion. Cohesionless cases only: a cohesive case has neither stage
+# (protocol.cohesionless_stage), its compression is the reference's byte for byte
+# (tests/test_protocol_keys.py, tests/test_cohesionless_stages.py), so its errors would be
+# zero and would only dilute the pooled rule. The candidates: from the compaction front's arrival (the bottom wall loaded
 # within 1 %) to the stop, the damping fix with damping time 2 or 4 instead of 1: the
 # approach's slowest mode at D_size 1 decays at 0.012-0.022 per time unit under the paper's
 # drag (overdamped: rate w^2 tau, w ~ 0.13), the underdamped ones at 1 / (2 tau)
-# (docs/benchmarks/approach_stage.md).
+# (docs/benchmarks/approach_stage.md). The staged load: 4 P L_x until the bottom wall carries
+# it, then P L_x: the front, drag-limited, crosses the packing 4x sooner; chosen by the screen
+# at 30 x 30 discs, seeds 61-63 (docs/benchmarks/staged_load.md), which also showed that a
+# cohesive packing keeps the denser state (its plate 0.14 d lower), hence cohesionless only.
 #   .venv/bin/snakemake --cores 2 --configfile config/approach_check.yaml --directory runs/approach_check
 system: {sites_per_row: 100, rows: 100}
 sweeps:
@@ -27,5 +31,6 @@ variants:
   fast_skin0.6: {protocol: {preset: fast, skin: 0.6}}
   fast_approach2: {protocol: {preset: fast, approach_damping: 2.0}}
   fast_approach4: {protocol: {preset: fast, approach_damping: 4.0}}
+  fast_load4: {protocol: {preset: fast, compaction_load: 4.0}}
 # A check of a protocol by the benchmark's paired rule: no order reference
 order_reference: {D_size: []}
