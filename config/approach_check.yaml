@@ -3,7 +3,7 @@
 # protocol `fast`, by the paired rule of config/benchmark.yaml
 # (forcechains.bench.speed: each protocol's paired distances to the reference against the
 # reference's round-off twin, rule (a)-(c) there), at the paper's size, 100 x 100 discs, on
-# seeds never used before (45-48: choose 45-46, confirm 47-48), D_size 0.1 and 1 without
+# seeds never used before (choose 45-48, confirm 49, 50, 53, 54), D_size 0.1 and 1 without
 # cohesion. Cohesionless cases only: a cohesive case has neither stage
 # (protocol.cohesionless_stage), its compression is the reference's byte for byte
 # (tests/test_protocol_keys.py, tests/test_cohesionless_stages.py), so its errors would be
@@ -19,13 +19,15 @@
 system: {sites_per_row: 100, rows: 100}
 sweeps:
   approach: {D_size: [0.1, 1.0], D_cohesion: [0.0]}
-seeds: [45, 46, 47, 48]
+# 8 seeds: on 2 seeds per set (4 cases) the floor's own spread kept even the reference, with
+# zero error, from rule (b) (a first run of this check, seeds 45-48)
+seeds: [45, 46, 47, 48, 49, 50, 53, 54]
 study: {name: approach_check, x: variant}
 benchmark:
   reference: fast
   twin: fast_skin0.6
-  choose_seeds: [45, 46]
-  confirm_seeds: [47, 48]
+  choose_seeds: [45, 46, 47, 48]
+  confirm_seeds: [49, 50, 53, 54]
 variants:
   fast: {protocol: fast}
   fast_skin0.6: {protocol: {preset: fast, skin: 0.6}}
