@@ -18,7 +18,7 @@ from pathlib import Path
 
 from forcechains.config import layout
 from forcechains.config.build import SCHEMA, from_simulate_params, load, simulate_params
-from forcechains.config.variants import cases, reference_config
+from forcechains.config.variants import cases, sweep_configs
 from forcechains.model.lattice import read_packing
 from forcechains.simulate.lammps_input import render
 from forcechains.simulate.runner import starting_point
@@ -49,12 +49,8 @@ def rendered(config: dict, case, case_dir: Path, written: str) -> str:
 def compare(config_file: str, run_dir: Path) -> tuple[int, list[str]]:
     """(inputs identical, names of the cases whose input differs, with the first lines of the diff)."""
     config = load(config_file)
-    groups = [("", config)]
-    ref = reference_config(config, SCHEMA)
-    if ref is not None:
-        groups.append(("reference/", ref))
     same, different = 0, []
-    for vdir, cfg in groups:
+    for vdir, cfg in sweep_configs(config, SCHEMA).items():  # variants and references
         for case in cases(cfg):
             d = run_dir / layout.case_dir(vdir, case.name)
             if not (d / "in.lmp").exists():

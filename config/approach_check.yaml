@@ -11,10 +11,12 @@
 # within 1 %) to the stop, the damping fix with damping time 2 or 4 instead of 1: the
 # approach's slowest mode at D_size 1 decays at 0.012-0.022 per time unit under the paper's
 # drag (overdamped: rate w^2 tau, w ~ 0.13), the underdamped ones at 1 / (2 tau)
-# (docs/benchmarks/approach_stage.md). The staged load: 4 P L_x until the bottom wall carries
+# (docs/benchmarks/approach_stage.md; the same logs show the approach is creep, not one mode:
+# its residual rebounds up to 554x). The staged load: 4 P L_x until the bottom wall carries
 # it, then P L_x: the front, drag-limited, crosses the packing 4x sooner; chosen by the screen
 # at 30 x 30 discs, seeds 61-63 (docs/benchmarks/staged_load.md), which also showed that a
 # cohesive packing keeps the denser state (its plate 0.14 d lower), hence cohesionless only.
+# Verdict (docs/benchmarks/README.md, "The stages of cohesionless cases"): all three rejected.
 #   .venv/bin/snakemake --cores 2 --configfile config/approach_check.yaml --directory runs/approach_check
 system: {sites_per_row: 100, rows: 100}
 sweeps:
