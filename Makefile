@@ -38,20 +38,15 @@ paper-check: $(STAMP)
 	cp runs/paper_check/results/benchmarks/speed_vs_error* runs/paper_check/results/figures/speed_vs_error.png \
 		docs/benchmarks/paper_check/
 
-# the relative-drag compaction against the default, by the paired rule (config/compaction_check.yaml)
-approach-check: $(STAMP)
-	$(BIN)/snakemake --cores 2 --configfile config/approach_check.yaml --directory runs/approach_check
-	mkdir -p docs/benchmarks/approach_check
-	cp runs/approach_check/results/benchmarks/speed_vs_error* runs/approach_check/results/figures/speed_vs_error.png \
-		docs/benchmarks/approach_check/
-	$(BIN)/python benchmarks/phases.py config/approach_check.yaml runs/approach_check --out docs/benchmarks/approach_check/phases.md
-
-compaction-check: $(STAMP)
-	$(BIN)/snakemake --cores 2 --configfile config/compaction_check.yaml --directory runs/compaction_check
-	mkdir -p docs/benchmarks/compaction_check
-	cp runs/compaction_check/results/benchmarks/speed_vs_error* runs/compaction_check/results/figures/speed_vs_error.png \
-		docs/benchmarks/compaction_check/
-	$(BIN)/python benchmarks/phases.py config/compaction_check.yaml runs/compaction_check --out docs/benchmarks/compaction_check/phases.md
+# candidate protocols against the default, by the paired rule, with each one's steps by phase:
+# the relative-drag compaction (config/compaction_check.yaml) and the stages of cohesionless
+# cases (config/approach_check.yaml)
+approach-check compaction-check: %-check: $(STAMP)
+	$(BIN)/snakemake --cores 2 --configfile config/$*_check.yaml --directory runs/$*_check
+	mkdir -p docs/benchmarks/$*_check
+	cp runs/$*_check/results/benchmarks/speed_vs_error* runs/$*_check/results/figures/speed_vs_error.png \
+		docs/benchmarks/$*_check/
+	$(BIN)/python benchmarks/phases.py config/$*_check.yaml runs/$*_check --out docs/benchmarks/$*_check/phases.md
 
 # the stop that holds against the snapshot stop, by the paired rule (config/hold_check.yaml)
 hold-check: $(STAMP)
