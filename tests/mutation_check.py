@@ -518,7 +518,7 @@ MUTATIONS = [
         COMPRESS,
         "variable        front equal v_wall_res<",
         "variable        front equal v_ind_res<",
-        count=3,  # the relative drag's, the approach's and the staged load's
+        # one macro (run_to_front) ends the relative drag's, the approach's and the staged load's
         first=("tests/test_compaction.py", "tests/test_cohesionless_stages.py"),
     ),
     # ---- the stages of cohesionless cases (tests/test_cohesionless_stages.py, real LAMMPS;
@@ -547,8 +547,8 @@ MUTATIONS = [
     Mutation(
         "the staged load is never released",
         COMPRESS,
-        "unfix           blowup\nvariable        load equal {{ load }}\n",
-        "unfix           blowup\n",
+        'wall force $(v_wall:%.10g)") }}variable        load equal {{ load }}\n',
+        'wall force $(v_wall:%.10g)") }}',
         first=("tests/test_cohesionless_stages.py",),
     ),
     # ---- the perfect-lattice short-circuit (tests/test_shortcut.py, statics by hand)

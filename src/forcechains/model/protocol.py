@@ -34,8 +34,8 @@ class Protocol:
     approach_damping: ``None`` (the damping fix throughout, the paper) or the damping time
     (as ``damping``) of the damping fix from the compaction front's arrival (the bottom wall
     carries the load within ``readers.FRONT_TOL``) to the stop, in cohesionless cases only
-    (``cohesionless_stage``): the approach to the tolerance, whose slowest mode the paper's drag
-    overdamps there (damped dynamics only; ``hold`` stays in units of ``damping``).
+    (``cohesionless_stage``): the approach to the tolerance (damped dynamics only; ``hold``
+    stays in units of ``damping``).
     compaction_load: ``None`` (the load P from the end of the unloaded stage, the paper) or a
     factor lam > 1: the indenter pushes with lam P L_x until the bottom wall carries that
     within ``readers.FRONT_TOL``, then with P L_x (a staged load; cohesionless cases only,
@@ -92,24 +92,12 @@ class Protocol:
         ]
         if missing:
             raise ValueError(f"protocol.{missing[0]} is None, but method {self.method} reads it")
-        if self.compaction_damping is not None and self.method != "damped":
-            raise ValueError(
-                f"protocol.compaction_damping = {self.compaction_damping!r} with method "
-                f"{self.method!r}: the relative-drag compaction is a stage of damped dynamics "
-                "(method damped), or set it null"
-            )
-        if self.approach_damping is not None and self.method != "damped":
-            raise ValueError(
-                f"protocol.approach_damping = {self.approach_damping!r} with method "
-                f"{self.method!r}: the approach stage is a stage of damped dynamics "
-                "(method damped), or set it null"
-            )
-        if self.compaction_load is not None and self.method != "damped":
-            raise ValueError(
-                f"protocol.compaction_load = {self.compaction_load!r} with method "
-                f"{self.method!r}: the staged load is a stage of damped dynamics "
-                "(method damped), or set it null"
-            )
+        for key, stage in DAMPED_STAGES.items():
+            if getattr(self, key) is not None and self.method != "damped":
+                raise ValueError(
+                    f"protocol.{key} = {getattr(self, key)!r} with method {self.method!r}: "
+                    f"{stage} is a stage of damped dynamics (method damped), or set it null"
+                )
         if self.compaction_load is not None and self.compaction_damping is not None:
             raise ValueError(
                 f"protocol.compaction_load = {self.compaction_load!r} with compaction_damping = "
@@ -121,6 +109,12 @@ class Protocol:
             )
 
 
+#: The optional stages of damped dynamics, by key: a FIRE method refuses them.
+DAMPED_STAGES = {
+    "compaction_damping": "the relative-drag compaction",
+    "approach_damping": "the approach stage",
+    "compaction_load": "the staged load",
+}
 #: Methods with a FIRE stage.
 FIRE_METHODS = ("fire", "hybrid", "fire_damped")
 METHODS = ("damped", *FIRE_METHODS)
@@ -160,7 +154,7 @@ FIRE_KEYS = (
 #: Keys a method reads that may be null, where null means "not used" (no stage): a
 #: compression receives them only when set (``build.case_protocol``), so a config without
 #: them runs, and records, exactly what it did before they existed.
-OPTIONAL_KEYS = ("compaction_damping", "approach_damping", "compaction_load")
+OPTIONAL_KEYS = tuple(DAMPED_STAGES)  # every one a damped stage
 
 
 #: The stages a cohesive case does not have (``cohesionless_stage``): their keys reach only
