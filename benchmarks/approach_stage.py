@@ -21,6 +21,7 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 from throughput import git_describe, table
 
 from forcechains.config.build import physics_of, protocol_of, system_of
@@ -29,11 +30,10 @@ from forcechains.simulate.readers import front_step, read_thermo
 from forcechains.simulate.runner import simulate_in
 
 
-def decay_rate(log: Path, front: int) -> float:
+def decay_rate(thermo: pd.DataFrame, front: int) -> float:
     """Decay rate (1/time) of the largest contact residual over the last two thirds of the
     thermo lines from step ``front`` on: minus the slope of its logarithm, least squares."""
-    t = read_thermo(log)
-    t = t[t["Step"] >= front]
+    t = thermo[thermo["Step"] >= front]
     t = t.iloc[len(t) // 3 :]
     if len(t) < 3:
         return float("nan")
@@ -41,12 +41,11 @@ def decay_rate(log: Path, front: int) -> float:
     return -slope
 
 
-def largest_rebound(log: Path, front: int) -> float:
+def largest_rebound(thermo: pd.DataFrame, front: int) -> float:
     """The approach's largest rebound: the most the largest contact residual rose above its
     lowest value so far (a ratio, 1 for a residual that only falls), from step ``front`` on.
     A linear mode's decay has none; a rearrangement (a burst of creep) makes one."""
-    t = read_thermo(log)
-    f = t[t["Step"] >= front]["v_fmax_rel"].to_numpy()
+    f = thermo[thermo["Step"] >= front]["v_fmax_rel"].to_numpy()
     return float(np.max(f / np.minimum.accumulate(f))) if f.size else float("nan")
 
 
@@ -63,8 +62,8 @@ def log_rates(logs: Path) -> list[list]:
         unloaded = t[t["v_wall_res"] > 0.5]["Step"]
         front = front_step(t, after=int(unloaded.iloc[0]) if len(unloaded) else 0)
         rows.append([f"{float(m[1]):g}", f"{float(m[2]):g}", int(m[3]), int(t["Step"].iloc[-1]),
-                     int(front), f"{decay_rate(log, int(front)):.3f}",
-                     f"{largest_rebound(log, int(front)):.1f}"])  # fmt: skip
+                     int(front), f"{decay_rate(t, int(front)):.3f}",
+                     f"{largest_rebound(t, int(front)):.1f}"])  # fmt: skip
     return rows
 
 
@@ -94,7 +93,7 @@ def main(argv: list[str] | None = None) -> None:
                     r = simulate_in(work, system, physics, proto, Case(D_size, D_coh, seed))
                     rows.append([f"{D_size:g}", f"{D_coh:g}", seed, "off" if tau is None else f"{tau:g}",
                                  r.steps, r.front_steps - r.settle_steps, r.steps - r.front_steps,
-                                 f"{decay_rate(work / 'log.lammps', r.front_steps):.3f}", r.done,
+                                 f"{decay_rate(read_thermo(work / 'log.lammps'), r.front_steps):.3f}", r.done,
                                  f"{r.y_indenter:.4f}"])  # fmt: skip
                     print(rows[-1], flush=True)
     md = [
