@@ -73,6 +73,8 @@ def test_state_missing_a_variable_is_named(fixture_state_file, tmp_path):
             min_size=4,
             tie_tol=1e-3,
             edge_mean="magnitude",
+            peters_tolerance=45.0,
+            peters_min_length=3,
         )
     assert not (tmp_path / "c.json").exists()
     (tmp_path / "garbage.nc").write_text("not netcdf")
@@ -84,21 +86,37 @@ def test_state_missing_a_variable_is_named(fixture_state_file, tmp_path):
             min_size=4,
             tie_tol=1e-3,
             edge_mean="magnitude",
+            peters_tolerance=45.0,
+            peters_min_length=3,
         )
 
 
 def test_the_reading_that_produced_N_F_is_recorded_and_never_mixed():
     """forcechains.nc says which edge reading (and tie margin, chain size) produced N_F,
     on the dataset and on N_F itself; cases of different readings are refused."""
-    reading = {"edge_mean": "magnitude", "tie_tol": 1e-3, "min_chain_size": 4}
+    reading = {
+        "edge_mean": "magnitude",
+        "tie_tol": 1e-3,
+        "min_chain_size": 4,
+        "peters_tolerance": 45.0,
+        "peters_min_length": 3,
+    }
     a, b = record(0.0, 0.0, 1, 0.0), record(1.0, 0.0, 1, 0.4)
     a["reading"], b["reading"] = dict(reading), dict(reading)
     out = assemble([a, b])
     assert out.attrs["edge_mean"] == "magnitude" and out["N_F"].attrs["edge_mean"] == "magnitude"
     assert out.attrs["tie_tol"] == 1e-3 and out.attrs["min_chain_size"] == 4
+    assert out.attrs["peters_tolerance"] == 45.0 and out.attrs["peters_min_length"] == 3
+    b["reading"]["peters_tolerance"] = 30.0
+    with pytest.raises(AggregationError, match=r"peters_tolerance: \['30.0', '45.0'\]"):
+        assemble([a, b])
+    b["reading"]["peters_tolerance"] = 45.0
     b["reading"]["edge_mean"] = "signed"
     with pytest.raises(AggregationError, match=r"edge_mean: \['magnitude', 'signed'\]"):
         assemble([a, b])
+    del a["reading"]["peters_tolerance"], b["reading"]["peters_tolerance"]
+    b["reading"]["edge_mean"] = "magnitude"
+    assert "peters_tolerance" not in assemble([a, b]).attrs  # files made before the key: not recorded
 
 
 def test_the_amorphous_reference_enters_as_ref_variables_and_leaves_the_sweep_alone():

@@ -27,6 +27,8 @@ ALIASES = {
     "margin": "claim_margin",
     "r_max": "rdf_r_max",
     "dr": "rdf_dr",
+    "tolerance": "peters_tolerance",
+    "min_length": "peters_min_length",
 }
 #: Explicit exceptions, (module path under src/forcechains, function or class, name): none.
 EXCEPTIONS: set[tuple[str, str, str]] = set()

@@ -51,6 +51,8 @@ def downstream(tmp, case):
         min_size=4,
         tie_tol=1e-3,
         edge_mean="magnitude",
+        peters_tolerance=45.0,
+        peters_min_length=3,
     )
     radial_distribution(tmp / "state.nc", tmp / "rdf.nc", r_max=3.0, dr=0.05)
     return load_case(tmp / "state.nc", tmp / "chains.json", tmp / "rdf.nc")

@@ -22,6 +22,7 @@ FLOORS = {
     "config": 3,
     "study": 4,
     "steps": 5,
+    "cli": 5,
 }
 
 

@@ -72,7 +72,9 @@ def test_each_reading_counted_by_hand(reading, expected):
     hand on a hand-built state (hand_state), not the kernel the matrix calls."""
     state = hand_state()
     assert list(boundary_rows(state)) == [1, 17]
-    assert nf_under(state, reading, min_size=4, tie_tol=1e-3) == pytest.approx(expected, rel=1e-15)
+    assert nf_under(state, reading, min_size=4, tie_tol=1e-3, min_length=3) == pytest.approx(
+        expected, rel=1e-15
+    )
 
 
 def test_markdown_marks_a_claim_that_changes_with_the_reading():

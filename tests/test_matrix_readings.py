@@ -46,14 +46,17 @@ def test_each_more_reading_is_the_kernel_with_that_choice(fixture_state):
     where = (st[v].values for v in ("radius", "x", "y"))
     branch = resplit_sigma_yy(ids, *where, sigma, *pairs, float(st.attrs["Lx"]), "branch")
     assert not np.allclose(branch, sigma)  # D_size 1: unequal radii
-    assert nf_under(st, model | {"split": "branch"}, **KW) == model_chains(ids, branch, *pairs, **KW).N_F
+    assert (
+        nf_under(st, model | {"split": "branch"}, **KW, min_length=3)
+        == model_chains(ids, branch, *pairs, **KW).N_F
+    )
     p60 = model_chains(ids, sigma, *pairs, node_threshold="percentile60", **KW)
-    assert nf_under(st, model | {"node_threshold": "percentile60"}, **KW) == p60.N_F
+    assert nf_under(st, model | {"node_threshold": "percentile60"}, **KW, min_length=3) == p60.N_F
     cut = model_chains(ids, sigma, *pairs, min_size=26, tie_tol=1e-3).N_F
-    assert nf_under(st, model | {"min_size": 26}, **KW) == cut
+    assert nf_under(st, model | {"min_size": 26}, **KW, min_length=3) == cut
     rows = prototype_rows(st)
     every = model_chains(ids, sigma, *rows, pair_rows="all", **KW).N_F
-    assert nf_under(st, model | {"pair_rows": "prototype"}, **KW) == every
+    assert nf_under(st, model | {"pair_rows": "prototype"}, **KW, min_length=3) == every
 
 
 def grid_state(gap):

@@ -8,13 +8,14 @@ import pytest
 import xarray as xr
 
 from forcechains.analyse import observables
-from forcechains.analyse.observables import OBSERVABLES, STEPS, Case, Settings, evaluate, of_step
+from forcechains.analyse.case import Case, Settings
+from forcechains.analyse.observables import OBSERVABLES, STEPS, evaluate, of_step
 from forcechains.analyse.readings import all_readings, label, nf_under
 from forcechains.steps import chains, radial_distribution
 from forcechains.study import dataset
 from forcechains.study.matrix import under_reading
 
-KW = dict(min_size=4, tie_tol=1e-3, edge_mean="magnitude")
+KW = dict(min_size=4, tie_tol=1e-3, edge_mean="magnitude", peters_tolerance=45.0, peters_min_length=3)
 
 
 def test_each_observable_is_declared_once_with_units_and_one_step():
@@ -67,7 +68,7 @@ def test_n_f_under_each_reading_is_the_reading_kernel_on_the_state(
     by_reading = json.loads(c.read_text())["N_F_reading"]
     assert list(by_reading) == [label(x) for x in all_readings()]
     for x in all_readings():
-        assert by_reading[label(x)] == nf_under(fixture_state, x, min_size=4, tie_tol=1e-3)
+        assert by_reading[label(x)] == nf_under(fixture_state, x, min_size=4, tie_tol=1e-3, min_length=3)
     assert by_reading[label(all_readings()[0])] == json.loads(c.read_text())["N_F"]
 
 
@@ -130,6 +131,8 @@ def test_one_analysis_job_writes_what_the_three_steps_write(fixtures, tmp_path):
         min_size=a["min_chain_size"],
         tie_tol=a["tie_tol"],
         edge_mean=a["edge_mean"],
+        peters_tolerance=a["peters_tolerance"],
+        peters_min_length=a["peters_min_length"],
         r_max=2.0,
         dr=0.05,
     )  # fmt: skip (the fixture's box is 6.6 wide: g(r) below half of it)
@@ -142,6 +145,8 @@ def test_one_analysis_job_writes_what_the_three_steps_write(fixtures, tmp_path):
         min_size=a["min_chain_size"],
         tie_tol=a["tie_tol"],
         edge_mean=a["edge_mean"],
+        peters_tolerance=a["peters_tolerance"],
+        peters_min_length=a["peters_min_length"],
     )
     radial_distribution(state, rdf_file, r_max=2.0, dr=0.05)
     assert (

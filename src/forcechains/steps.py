@@ -9,7 +9,8 @@ from pathlib import Path
 
 import xarray as xr
 
-from .analyse.observables import Case, Settings, evaluate
+from .analyse.case import Case, Settings
+from .analyse.observables import evaluate
 from .analyse.rdf import bin_centres
 from .analyse.state import atomic_write_netcdf, build_state, failed_state, open_state
 from .infra.atomic import replacing, write_text_atomic
@@ -57,6 +58,8 @@ def chains(
     min_size: int,
     tie_tol: float,
     edge_mean: str,
+    peters_tolerance: float,
+    peters_min_length: int,
 ) -> dict:
     """Force chains of one case → ``chains.json`` (the chains step's observables,
     ``observables.of_step("chains")``, with the chain sizes and the reading) and the graph
@@ -64,15 +67,29 @@ def chains(
     import networkx as nx
 
     ds = open_state(state_file)
-    case = Case(ds, Settings(min_size=min_size, tie_tol=tie_tol, edge_mean=edge_mean))
+    settings = Settings(
+        min_size=min_size,
+        tie_tol=tie_tol,
+        edge_mean=edge_mean,
+        peters_tolerance=peters_tolerance,
+        peters_min_length=peters_min_length,
+    )
+    case = Case(ds, settings)
     summary = evaluate("chains", case)
-    reading = {"min_chain_size": min_size, "tie_tol": tie_tol, "edge_mean": edge_mean}
+    reading = {
+        "min_chain_size": min_size,
+        "tie_tol": tie_tol,
+        "edge_mean": edge_mean,
+        "peters_tolerance": peters_tolerance,
+        "peters_min_length": peters_min_length,
+    }
     g = nx.Graph()
     if case.failed:
-        summary.update(chain_sizes=[], n_nodes_before_pruning=float("nan"), **reading)
+        summary.update(chain_sizes=[], peters_chain_sizes=[], n_nodes_before_pruning=float("nan"), **reading)
     else:
         res = case.chains
         summary.update(chain_sizes=res.chain_sizes, n_nodes_before_pruning=res.n_nodes_before, **reading)
+        summary.update(peters_chain_sizes=case.peters.chain_sizes)
         summary.update(provenance(ds.attrs))
         nodes = res.graph_before.nodes(data=True)
         g.add_nodes_from((n, {**d, "kept": int(n in res.graph)}) for n, d in nodes)
@@ -114,13 +131,22 @@ def analyse(
     edge_mean: str,
     r_max: float,
     dr: float,
+    peters_tolerance: float,
+    peters_min_length: int,
 ) -> tuple[xr.Dataset, dict]:
     """One case's whole analysis (the analyse rule, one job): :func:`extract`, then
     :func:`chains` and :func:`radial_distribution` of the state it wrote, each with the
     config's analysis settings of the same names. Returns the state and the chains' summary."""
     ds = extract(atoms_dump, pairs_dump, run_file, meta_file, state_file, attrs, stress_tol=stress_tol)
     summary = chains(
-        state_file, chains_file, graph_file, min_size=min_size, tie_tol=tie_tol, edge_mean=edge_mean
+        state_file,
+        chains_file,
+        graph_file,
+        min_size=min_size,
+        tie_tol=tie_tol,
+        edge_mean=edge_mean,
+        peters_tolerance=peters_tolerance,
+        peters_min_length=peters_min_length,
     )
     radial_distribution(state_file, rdf_file, r_max=r_max, dr=dr)
     return ds, summary

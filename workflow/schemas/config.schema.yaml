@@ -109,6 +109,10 @@ properties:
                    description: "tolerance on the virial stress balance |sum S_yy/(Lx h) + P|/P"}
       edge_mean: {enum: [magnitude, signed, repulsive], default: magnitude,
                   description: "edge criterion over the pairs with nonzero force: |F| > mean |F| (magnitude, the model), F > signed mean (signed), F > mean of repulsive pairs (repulsive)"}
+      peters_tolerance: {type: number, minimum: 0, maximum: 90, default: 45.0,
+                         description: "Peters et al. (2005) chains: largest angle (degrees) between a grain's most compressive principal axis and the branch vector to a chain neighbour"}
+      peters_min_length: {type: integer, minimum: 1, default: 3,
+                          description: "Peters et al. (2005) chains: fewest grains in a chain"}
       rdf_r_max: {type: number, exclusiveMinimum: 0, default: 5.0, description: largest r of g(r)}
       rdf_dr: {type: number, exclusiveMinimum: 0, default: 0.02, description: bin width of g(r)}
       claim_alpha: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.05,

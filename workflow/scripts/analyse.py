@@ -19,6 +19,8 @@ ds, summary = analyse(
     min_size=a["min_chain_size"],
     tie_tol=a["tie_tol"],
     edge_mean=a["edge_mean"],
+    peters_tolerance=a["peters_tolerance"],
+    peters_min_length=a["peters_min_length"],
     r_max=a["rdf_r_max"],
     dr=a["rdf_dr"],
 )

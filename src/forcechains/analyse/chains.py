@@ -74,7 +74,9 @@ def normalized_stress(sigma_yy: np.ndarray) -> np.ndarray:
     sigma_yy = np.asarray(sigma_yy, dtype=float)
     mean = sigma_yy.mean()
     if not np.isfinite(mean) or mean == 0.0:
-        raise ValueError(f"mean sigma_yy = {mean!r}: cannot normalize stresses (is the packing loaded?)")
+        raise ValueError(
+            f"mean sigma_yy = {float(mean)!r}: cannot normalize stresses (is the packing loaded?)"
+        )
     return sigma_yy / mean
 
 

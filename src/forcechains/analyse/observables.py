@@ -20,74 +20,17 @@ observable with ``figure`` set gets a figure against D_size (``figure_table``).
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
-from functools import cached_property
+from dataclasses import dataclass
 
 import numpy as np
-import xarray as xr
 
-from .chains import ChainResult, force_chains
-from .contacts import contact_number
-from .order import order_parameters
-from .rdf import bin_centres, first_minimum, rdf
+from .case import Case
+from .rdf import bin_centres, first_minimum
 from .readings import all_readings, label, nf_under
 
 #: The steps that write observables, in the order a case runs them.
 STEPS = ("extract", "chains", "rdf")
 NAN = float("nan")
-
-
-@dataclass(frozen=True)
-class Settings:
-    """The analysis settings of the chains and rdf steps (config ``analysis``)."""
-
-    min_size: int | None = None
-    tie_tol: float | None = None
-    edge_mean: str | None = None
-    r_max: float | None = None
-    dr: float | None = None
-
-
-@dataclass
-class Case:
-    """One case's equilibrium state and analysis settings, with the work several
-    observables share computed once."""
-
-    state: xr.Dataset
-    settings: Settings = field(default_factory=Settings)
-
-    @property
-    def failed(self) -> bool:
-        return bool(self.state.attrs.get("failed", 0))
-
-    def values(self, *names: str) -> list[np.ndarray]:
-        return [self.state[n].values for n in names]
-
-    @cached_property
-    def chains(self) -> ChainResult:
-        s = self.settings
-        return force_chains(
-            *self.values("id", "sigma_yy", "pair_i", "pair_j", "force"),
-            min_size=s.min_size,
-            tie_tol=s.tie_tol,
-            edge_mean=s.edge_mean,
-        )
-
-    @cached_property
-    def contacts(self) -> tuple[float, float]:
-        ids, radius, y, pi, pj, f = self.values("id", "radius", "y", "pair_i", "pair_j", "force")
-        return contact_number(ids, radius, y, float(self.state.attrs["y_indenter"]), pi, pj, f)
-
-    @cached_property
-    def rdf(self) -> tuple[np.ndarray, np.ndarray]:
-        x, y = self.values("x", "y")
-        a = self.state.attrs
-        return rdf(x, y, a["Lx"], a["y_indenter"], r_max=self.settings.r_max, dr=self.settings.dr)
-
-    @cached_property
-    def order(self) -> tuple[float, float]:
-        x, y = self.values("x", "y")
-        return order_parameters(x, y, self.state.attrs["Lx"], self.state.attrs["y_indenter"])
 
 
 @dataclass(frozen=True)
@@ -111,7 +54,16 @@ def _attr(name: str, description: str, units: str) -> Observable:
 
 def _readings(case: Case) -> dict[str, float]:
     s = case.settings
-    return {label(r): nf_under(case.state, r, min_size=s.min_size, tie_tol=s.tie_tol) for r in all_readings()}
+    return {
+        label(r): nf_under(
+            case.state, r, min_size=s.min_size, tie_tol=s.tie_tol, min_length=s.peters_min_length
+        )
+        for r in all_readings()
+    }
+
+
+def _mean(values: list) -> float:
+    return float(np.mean(values)) if values else NAN
 
 
 def reading_labels() -> list[str]:
@@ -141,6 +93,35 @@ OBSERVABLES = (
         "1",
         "chains",
         lambda c: int(np.count_nonzero(c.chains.normalized_stress < 0)) / int(c.state.sizes["particle"]),
+    ),
+    Observable(
+        "N_F_peters",
+        "fraction of grains in Peters et al. (2005) chains (analysis.peters_tolerance, peters_min_length)",
+        "1",
+        "chains",
+        lambda c: c.peters.N_F,
+    ),
+    Observable("n_chains_peters", "number of Peters chains", "1", "chains", lambda c: c.peters.n_chains),
+    Observable(
+        "chain_length_peters",
+        "mean number of grains in a Peters chain (NaN without chains)",
+        "1",
+        "chains",
+        lambda c: _mean(c.peters.chain_sizes),
+    ),
+    Observable(
+        "largest_chain_peters",
+        "grains in the largest Peters chain",
+        "1",
+        "chains",
+        lambda c: max(c.peters.chain_sizes, default=0),
+    ),
+    Observable(
+        "chain_angle_peters",
+        "mean angle between a Peters chain's long axis and the load axis y (NaN without chains)",
+        "deg",
+        "chains",
+        lambda c: _mean(c.peters.orientations),
     ),
     _attr("steps", "LAMMPS steps run", "1"),
     _attr("settle_steps", "steps of the unloaded stage before the load (included in steps)", "1"),

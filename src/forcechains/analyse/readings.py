@@ -12,8 +12,9 @@ import itertools
 import numpy as np
 import xarray as xr
 
-from .chains import EDGE_MEANS, force_chains
+from .chains import EDGE_MEANS, ChainResult, force_chains
 from .periodic import minimum_image
+from .peters import PetersResult, peters_chains
 from .stress import resplit_sigma_yy
 
 BOUNDARY = ("included", "excluded")
@@ -24,19 +25,49 @@ PAIR_ROWS = ("nonzero", "prototype")
 PROTOTYPE_MIN_SIZE = 26
 #: The prototype's pair table ends at 1.1 r_rep; its pair dump lists every pair within it.
 PROTOTYPE_CUTOFF = 1.1
-#: The model's values of the choices beyond the first three (min_size None: the sweep's own
-#: ``analysis.min_chain_size``, 4 by default).
-MODEL = {"split": "half", "node_threshold": "mean", "min_size": None, "pair_rows": "nonzero"}
-_PROTOTYPE_CHAINS = {"node_threshold": "percentile60", "min_size": PROTOTYPE_MIN_SIZE}
+#: The model's value of every choice (min_size None: the sweep's own ``analysis.min_chain_size``,
+#: 4 by default; tolerance: only the Peters chains have one).
+MODEL = {
+    "edge_mean": "magnitude",
+    "boundary_rows": "included",
+    "stress": "sigma",
+    "split": "half",
+    "node_threshold": "mean",
+    "min_size": None,
+    "pair_rows": "nonzero",
+    "definition": "paper",
+    "tolerance": None,
+}
+#: The authors' prototype reading of the chains: its node threshold and its component cut.
+PROTOTYPE_CHAINS = {"node_threshold": "percentile60", "min_size": PROTOTYPE_MIN_SIZE}
+#: The Peters et al. chains (``peters``) at their tolerance angle, 45 degrees, and two others.
+PETERS_TOLERANCES = (30.0, 45.0, 60.0)
 #: More readings, each on the model's reading (module docstring).
 MORE_READINGS = (
     {"split": "branch"},
     {"node_threshold": "percentile60"},
     {"min_size": PROTOTYPE_MIN_SIZE},
     {"pair_rows": "prototype"},
-    _PROTOTYPE_CHAINS,
-    {"stress": "virial", **_PROTOTYPE_CHAINS, "pair_rows": "prototype"},
+    PROTOTYPE_CHAINS,
+    {"stress": "virial", **PROTOTYPE_CHAINS, "pair_rows": "prototype"},
+    *({"definition": "peters", "tolerance": t} for t in PETERS_TOLERANCES),
 )
+#: The chain definitions a user chooses between (``forcechains chains --definition``), each
+#: as a reading on the model's: the paper's stated one, the authors' prototype, Peters et al.
+DEFINITIONS = {
+    "paper": {},
+    "prototype": PROTOTYPE_CHAINS,
+    "peters": {"definition": "peters"},
+}
+
+
+def compared_definitions() -> dict[str, dict]:
+    """Name -> reading of each chain definition the results compare: the paper's stated
+    reading (the model's), the authors' prototype, Peters et al. at each of PETERS_TOLERANCES."""
+    out = {"paper (stated reading)": dict(MODEL), "authors' prototype": MODEL | DEFINITIONS["prototype"]}
+    for t in PETERS_TOLERANCES:
+        out[f"Peters et al., {t:g} deg"] = MODEL | {"definition": "peters", "tolerance": t}
+    return out
 
 
 def boundary_rows(state: xr.Dataset) -> np.ndarray:
@@ -63,6 +94,9 @@ def all_readings() -> list[dict]:
 
 
 def label(reading: dict) -> str:
+    """The reading's name in the dataset and the claims matrix."""
+    if reading.get("definition", "paper") == "peters":
+        return f"Peters et al. (2005) chains, tolerance {reading['tolerance']:g} deg"
     text = f"{reading['edge_mean']}, boundary {reading['boundary_rows']}, {reading['stress']}"
     more = []
     if reading.get("split", "half") != "half":
@@ -112,10 +146,27 @@ def prototype_rows(state: xr.Dataset, cutoff: float = PROTOTYPE_CUTOFF):
     return np.r_[pi, ids[a][new]], np.r_[pj, ids[b][new]], np.r_[force, zeros]
 
 
-def nf_under(state: xr.Dataset, reading: dict, *, min_size: int, tie_tol: float) -> float:
-    """N_F of one equilibrium state under ``reading`` (choices it does not name: MODEL's;
-    ``min_size`` unless the reading names its own)."""
+def peters_of(state: xr.Dataset, *, tolerance: float, min_length: int, tie_tol: float) -> PetersResult:
+    """The Peters et al. chains of one equilibrium state (``peters.peters_chains``)."""
+    return peters_chains(
+        *(state[v].values for v in ("id", "x", "y", "sigma_xx", "sigma_yy", "sigma_xy")),
+        *(state[v].values for v in ("pair_i", "pair_j", "force")),
+        float(state.attrs["Lx"]),
+        Ly=state.attrs.get("Ly"),
+        tolerance=tolerance,
+        min_length=min_length,
+        tie_tol=tie_tol,
+    )
+
+
+def chains_under(
+    state: xr.Dataset, reading: dict, *, min_size: int, tie_tol: float, min_length: int
+) -> ChainResult | PetersResult:
+    """The force chains of one equilibrium state under ``reading`` (choices it does not name:
+    MODEL's; ``min_size`` unless the reading names its own; ``min_length`` for Peters')."""
     r = MODEL | reading
+    if r["definition"] == "peters":
+        return peters_of(state, tolerance=r["tolerance"], min_length=min_length, tie_tol=tie_tol)
     stress = state["sigma_yy"].values
     if r["split"] != "half":
         stress = resplit_sigma_yy(
@@ -142,4 +193,9 @@ def nf_under(state: xr.Dataset, reading: dict, *, min_size: int, tie_tol: float)
         exclude=exclude,
         node_threshold=r["node_threshold"],
         pair_rows="all" if r["pair_rows"] == "prototype" else "nonzero",
-    ).N_F
+    )
+
+
+def nf_under(state: xr.Dataset, reading: dict, *, min_size: int, tie_tol: float, min_length: int) -> float:
+    """N_F of one equilibrium state under ``reading`` (:func:`chains_under`)."""
+    return chains_under(state, reading, min_size=min_size, tie_tol=tie_tol, min_length=min_length).N_F

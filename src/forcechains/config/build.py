@@ -34,7 +34,16 @@ DEFAULT_CONFIG = ROOT / "config" / "config.yaml"
 
 #: The analysis keys each per-case analysis step reads; its rule receives only these.
 ANALYSIS_KEYS: dict[str, tuple[str, ...]] = {
-    "analyse": ("stress_tol", "min_chain_size", "tie_tol", "edge_mean", "rdf_r_max", "rdf_dr"),
+    "analyse": (
+        "stress_tol",
+        "min_chain_size",
+        "tie_tol",
+        "edge_mean",
+        "peters_tolerance",
+        "peters_min_length",
+        "rdf_r_max",
+        "rdf_dr",
+    ),
     "claims": ("claim_alpha", "claim_margin"),
 }
 

@@ -61,9 +61,32 @@ def _read_dump(
     return step, numeric
 
 
+def read_atoms_table(path: str | Path) -> tuple[int, pd.DataFrame]:
+    """Per-atom dump → (timestep, table with the dump's columns in its order, all floats)."""
+    return _read_dump(path, "NUMBER OF ATOMS", "ATOMS")
+
+
+def read_box(path: str | Path) -> tuple[list[str], np.ndarray]:
+    """A dump's box: its boundary flags per dimension (``pp`` = periodic) and its bounds,
+    shape (dims, 2), lo and hi (an orthogonal box; a triclinic one is refused)."""
+    path = Path(path)
+    lines = path.read_text().splitlines() if path.exists() else []
+    head = next((k for k, ln in enumerate(lines) if ln.startswith("ITEM: BOX BOUNDS")), None)
+    if head is None:
+        raise ReadError(f"{path}: no 'ITEM: BOX BOUNDS' (not a LAMMPS dump?)")
+    flags = lines[head].split()[3:]
+    if any(f in ("xy", "xz", "yz") for f in flags):
+        raise ReadError(f"{path}: a triclinic box ({lines[head]}); only orthogonal boxes are read")
+    try:
+        bounds = np.array([[float(v) for v in lines[head + 1 + k].split()[:2]] for k in range(len(flags))])
+    except (ValueError, IndexError) as err:
+        raise ReadError(f"{path}: unreadable box bounds after {lines[head]!r} ({err})") from err
+    return flags, bounds
+
+
 def read_atoms_dump(path: str | Path) -> tuple[int, pd.DataFrame]:
     """Per-atom dump → (timestep, table with the dump's columns, sorted by id)."""
-    step, table = _read_dump(path, "NUMBER OF ATOMS", "ATOMS")
+    step, table = read_atoms_table(path)
     if "id" not in table:
         raise ReadError(f"{path}: no 'id' column")
     table["id"] = table["id"].astype(np.int64)

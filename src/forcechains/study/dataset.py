@@ -22,7 +22,7 @@ from ..analyse.state import open_state
 #: variable -> (description, units), scalar per case (``observables``, their one home)
 SCALARS = {n: (BY_NAME[n].description, BY_NAME[n].units) for n in OBS_SCALARS}
 #: The analysis reading that produced N_F (chains.json), recorded in forcechains.nc.
-CHAIN_READING = ("edge_mean", "tie_tol", "min_chain_size")
+CHAIN_READING = ("edge_mean", "tie_tol", "min_chain_size", "peters_tolerance", "peters_min_length")
 #: Observables that files written before they existed lack (NaN in the dataset).
 OPTIONAL = ("settle_steps", "front_steps", "N_F_reading", "contact_number", "rattler_fraction")
 NAN = float("nan")
@@ -123,8 +123,9 @@ def assemble(
         values = {str(c["reading"].get(key)) for c in cases if "reading" in c}
         if len(values) > 1:
             raise AggregationError(f"cases disagree on the chain reading {key}: {sorted(values)}")
-        if values:
-            out.attrs[key] = next(c["reading"][key] for c in cases if "reading" in c)
+        found = [c["reading"][key] for c in cases if key in c.get("reading", {})]
+        if found:
+            out.attrs[key] = found[0]
     if "edge_mean" in out.attrs:
         out["N_F"].attrs["edge_mean"] = out.attrs["edge_mean"]
     if "system_indenter" not in varied:

@@ -75,6 +75,13 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
     }
     if disorder_sizes:
         table["fig4_1_nf_vs_disorder"] = _dataset_row("Fig. 4.1", "N_F against D_size", ("D_size",), {})
+        table["fig_nf_by_definition"] = _dataset_row(
+            "beyond the paper",
+            "N_F against D_size under each chain definition",
+            ("D_size", "D_cohesion"),
+            {},
+            category="Force chains",
+        )
     if rdf_sizes:
         table["fig4_2_rdf"] = _dataset_row(
             "Fig. 4.2", "g(r) per D_size", ("r", "D_size"), {"D_sizes": rdf_sizes}
@@ -133,6 +140,17 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
                 "graph": [case_file(network, 0.0, first, "chains.graphml")],
             },
             params={},
+        )
+        table["fig_chains_by_definition"] = dict(
+            label="beyond the paper",
+            shows="one packing's chains under the paper's and Peters' definitions",
+            axes=(),
+            category="Force chains",
+            inputs={
+                "states": [case_file(network, 0.0, first, "state.nc")],
+                "graph": [case_file(network, 0.0, first, "chains.graphml")],
+            },
+            params={k: config["analysis"][k] for k in ("peters_tolerance", "peters_min_length", "tie_tol")},
         )
         table["fig_nf_vs_order"] = _dataset_row(
             "beyond the paper", "N_F against packing order", ("psi6", "D_size"), {}, category="Packing order"

@@ -65,6 +65,21 @@ def _network(inputs: dict, params: dict) -> plt.Figure:
     return network(_load(inputs["states"][0]), nx.read_graphml(inputs["graph"][0], node_type=int))
 
 
+def _chains_by_definition(inputs: dict, params: dict) -> plt.Figure:
+    import networkx as nx
+
+    from .definition_figures import chains_by_definition
+
+    graph = nx.read_graphml(inputs["graph"][0], node_type=int)
+    return chains_by_definition(_load(inputs["states"][0]), graph, params)
+
+
+def _nf_by_definition(ds: xr.Dataset) -> plt.Figure:
+    from .definition_figures import nf_by_definition
+
+    return nf_by_definition(ds)
+
+
 def _initial_packings(inputs: dict, params: dict) -> plt.Figure:
     from ..model.lattice import read_packing
     from .maps import initial_packings
@@ -133,6 +148,8 @@ FIGURES = {
     "fig4_4_stress_cdf": _stress_cdf,
     "fig_nf_vs_order": lambda i, p: nf_vs_order(load_at_default(i["dataset"][0])),
     "fig_chain_sizes": _chain_sizes,
+    "fig_chains_by_definition": _chains_by_definition,
+    "fig_nf_by_definition": lambda i, p: _nf_by_definition(load_at_default(i["dataset"][0])),
 }
 
 

@@ -22,7 +22,11 @@ would repeat the same few contrasts):
   ``prototype_rows``);
 - the prototype's chain reading (its node threshold and its cut together), and the
   prototype's script as far as these states allow (that, with its node stress, the virial,
-  and its pair rows; the states keep the plate, boundary contacts in full, the ½–½ split).
+  and its pair rows; the states keep the plate, boundary contacts in full, the ½–½ split);
+- another definition of the chains: Peters et al. (2005), principal stresses and their
+  alignment with branch vectors (``analyse.peters``), at three tolerance angles
+  (``readings.PETERS_TOLERANCES``). The markdown ends with the verdicts under each definition
+  (:func:`definitions_section`).
 
 For each reading N_F of every converged case is read from the dataset (``N_F_reading``, which
 the chains step evaluates per case: ``readings``, ``observables``) and the claims are checked
@@ -40,7 +44,7 @@ from pathlib import Path
 import pandas as pd
 import xarray as xr
 
-from ..analyse.readings import MODEL, all_readings, label
+from ..analyse.readings import MODEL, PETERS_TOLERANCES, all_readings, compared_definitions, label
 from ..infra.atomic import write_text_atomic
 from .claims import check
 
@@ -96,8 +100,9 @@ INTRO = (
     "nodes at or above the 60th percentile of compressive stress instead of s > 1, components of "
     "<= 25 nodes removed instead of < 4, the edge mean over every pair within 1.1 r_rep (zero forces "
     "included) instead of the nonzero forces, the prototype's node threshold and cut together, and "
-    "the prototype's script (those two, the virial, its pair rows). The first row is the model's "
-    "reading"
+    "the prototype's script (those two, the virial, its pair rows); last, the chains of Peters et al. "
+    f"(2005) at tolerance angles of {', '.join(f'{t:g}' for t in PETERS_TOLERANCES)} degrees. "
+    "The first row is the model's reading"
 )
 VARIANT_INTRO = (
     "Each row is a variant of the study config, simulated on the same lattices and seeds; claims "
@@ -134,7 +139,30 @@ def to_markdown(
         lines.append(f"| {r} | " + " | ".join(str(wide.loc[r, c]) for c in claims) + " |")
     same = ["yes" if wide[c].nunique() == 1 else "**no**" for c in claims]
     lines.append("| *same verdict under every reading* | " + " | ".join(same) + " |")
+    lines += definitions_section(wide, claims)
     return "\n".join(lines) + "\n"
+
+
+def definitions_section(wide: pd.DataFrame, claims: list[str]) -> list[str]:
+    """The verdicts under each chain definition (``readings.compared_definitions``) present
+    among ``wide``'s readings, as lines of a markdown section; none if fewer than two are."""
+    names = {name: label(r) for name, r in compared_definitions().items() if label(r) in wide.index}
+    if len(names) < 2:
+        return []
+    lines = [
+        "",
+        "## Under each force-chain definition",
+        "",
+        "The rows above for the paper's stated reading, the authors' prototype (nodes at or above the "
+        "60th percentile, components of <= 25 nodes removed) and the chains of Peters et al. (2005) "
+        'at three tolerance angles (docs/model.md, "Peters chains").',
+        "",
+        "| definition | " + " | ".join(claims) + " |",
+        "|---|" + "---|" * len(claims),
+    ]
+    for name, lab in names.items():
+        lines.append(f"| {name} | " + " | ".join(str(wide.loc[lab, c]) for c in claims) + " |")
+    return lines
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -1,0 +1,235 @@
+"""``forcechains chains``: the force chains of any packing from its LAMMPS dumps. On the
+pipeline's own dumps it gives exactly the dataset's N_F under every definition; on dumps of
+a plain LAMMPS input (tests/lammps/user_packing.lmp, other column names and order) it gives
+what the kernels give on the same numbers; bad input gets one line and exit status 2, and
+no file is written or overwritten."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import networkx as nx
+import numpy as np
+import pytest
+
+from forcechains.analyse.chains import force_chains
+from forcechains.analyse.peters import peters_chains
+from forcechains.analyse.readings import DEFINITIONS, MODEL, label
+from forcechains.cli import main
+from tests.conftest import ROOT, analysis
+
+USER_INPUT = ROOT / "tests" / "lammps" / "user_packing.lmp"
+#: The user's dump columns (tests/lammps/user_packing.lmp) as options of the command.
+USER_COLUMNS = [
+    "--radius", "radius", "--sxx", "c_s[1]", "--syy", "c_s[2]", "--sxy", "c_s[4]",
+    "--pair-i", "c_pids[1]", "--pair-j", "c_pids[2]", "--force", "c_pf[2]",
+]  # fmt: skip
+EVERY_OPTION = (
+    "--atoms --pairs --definition --id --type --x --y --radius --sxx --syy --sxy --pair-i --pair-j "
+    "--force --exclude-types --stress --min-size --edge-mean --tie-tol --tolerance --min-length "
+    "--json --graphml --png"
+).split()
+
+
+def chains_json(capsys, *args: str) -> dict:
+    """Run the command with ``args``; its JSON result from stdout (exit 0 required)."""
+    assert main(["chains", *map(str, args)]) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def test_help_lists_every_option_and_the_command_is_installed():
+    """The console script is installed beside the interpreter and its help names every option."""
+    exe = Path(sys.executable).with_name("forcechains")
+    out = subprocess.run([str(exe), "chains", "--help"], capture_output=True, text=True, check=True).stdout
+    for option in EVERY_OPTION:
+        assert option in out, option
+    for definition in DEFINITIONS:
+        assert definition in out
+
+
+def test_pipeline_dumps_give_the_datasets_N_F_under_every_definition(fixtures, fixture_state_file, capsys):
+    """On the fixture dumps real LAMMPS wrote (the plate, type 3, excluded), N_F and the chain
+    counts equal the dataset's exactly: N_F (paper), the prototype's N_F_reading, N_F_peters."""
+    from forcechains.steps import chains
+    from forcechains.study.dataset import assemble, load_case
+
+    a = analysis()
+    case_dir = fixture_state_file.parent
+    chains(
+        fixture_state_file,
+        case_dir / "chains.json",
+        case_dir / "chains.graphml",
+        min_size=a["min_chain_size"],
+        tie_tol=a["tie_tol"],
+        edge_mean=a["edge_mean"],
+        peters_tolerance=a["peters_tolerance"],
+        peters_min_length=a["peters_min_length"],
+    )
+    from forcechains.steps import radial_distribution
+
+    radial_distribution(fixture_state_file, case_dir / "rdf.nc", r_max=2.0, dr=0.05)
+    ds = assemble([load_case(fixture_state_file, case_dir / "chains.json", case_dir / "rdf.nc")])
+    one = {"D_size": 1.0, "D_cohesion": 0.5, "seed": 7}
+    expected = {
+        "paper": (ds["N_F"].sel(one).item(), ds["n_chains"].sel(one).item()),
+        "prototype": (
+            ds["N_F_reading"].sel(one | {"reading": label(MODEL | DEFINITIONS["prototype"])}).item(),
+            None,
+        ),
+        "peters": (ds["N_F_peters"].sel(one).item(), ds["n_chains_peters"].sel(one).item()),
+    }
+    dumps = ["--atoms", fixtures / "small_atoms.dump", "--pairs", fixtures / "small_pairs.dump"]
+    for definition, (nf, n_chains) in expected.items():
+        got = chains_json(capsys, *dumps, "--exclude-types", "3", "--definition", definition)
+        assert got["N_F"] == nf, definition
+        assert n_chains is None or got["n_chains"] == n_chains
+        assert got["n_grains"] == ds.sizes.get("particle", 36) == 36
+    assert 0.0 < expected["peters"][0] < 1.0
+
+
+def _user_arrays(atoms: Path, pairs: Path) -> dict:
+    """The user's dumps parsed by column position (their header order), independently of the
+    command: id x y c_s[2] type radius c_s[1] c_s[4], and c_pids[1] c_pids[2] c_pf[2] c_pf[1]."""
+    a = np.loadtxt(atoms, skiprows=9)
+    p = np.loadtxt(pairs, skiprows=9)
+    area = np.pi * a[:, 5] ** 2
+    box = np.loadtxt(atoms, skiprows=5, max_rows=2)
+    return {
+        "ids": a[:, 0].astype(int),
+        "x": a[:, 1],
+        "y": a[:, 2],
+        "sxx": a[:, 6] / area,
+        "syy": a[:, 3] / area,
+        "sxy": a[:, 7] / area,
+        "pi": p[:, 0].astype(int),
+        "pj": p[:, 1].astype(int),
+        "f": p[:, 2],
+        "Lx": box[0, 1] - box[0, 0],
+        "Ly": box[1, 1] - box[1, 0],
+    }
+
+
+@pytest.mark.lammps
+def test_user_dumps_of_a_plain_lammps_input(tmp_path, capsys):
+    """A packing that a plain LAMMPS input made (atom_style sphere, periodic in x and y, the
+    user's column names in another order): the command's N_F under each definition is the
+    kernels' on the same numbers; the periods come from the box; a compressed packing has
+    chains; a larger tolerance never loses a Peters chain grain (links only added)."""
+    from forcechains.simulate import engine
+
+    (tmp_path / "in.lmp").write_text(USER_INPUT.read_text())
+    engine.run("in.lmp", "log.lammps", cwd=tmp_path, label="user packing")
+    atoms, pairs = tmp_path / "user_atoms.dump", tmp_path / "user_pairs.dump"
+    u = _user_arrays(atoms, pairs)
+    a = analysis()
+    dumps = ["--atoms", atoms, "--pairs", pairs, *USER_COLUMNS]
+    paper = chains_json(capsys, *dumps)
+    kernel = force_chains(
+        u["ids"], u["syy"], u["pi"], u["pj"], u["f"],
+        min_size=a["min_chain_size"], tie_tol=a["tie_tol"], edge_mean=a["edge_mean"],
+    )  # fmt: skip
+    assert paper["N_F"] == kernel.N_F and paper["chain_sizes"] == kernel.chain_sizes
+    assert paper["n_grains"] == u["ids"].size and paper["Lx"] == u["Lx"]
+    assert np.mean(u["syy"]) < 0 and 0.0 < paper["N_F"] < 1.0
+    nf = {}
+    for tolerance in (30.0, 45.0, 60.0, 90.0):
+        got = chains_json(capsys, *dumps, "--definition", "peters", "--tolerance", tolerance)
+        ref = peters_chains(
+            u["ids"], u["x"], u["y"], u["sxx"], u["syy"], u["sxy"], u["pi"], u["pj"], u["f"], u["Lx"],
+            Ly=u["Ly"], tolerance=tolerance, min_length=a["peters_min_length"], tie_tol=a["tie_tol"],
+        )  # fmt: skip
+        assert got["N_F"] == ref.N_F and got["chain_sizes"] == ref.chain_sizes
+        assert got["orientations_deg"] == pytest.approx(ref.orientations)
+        nf[tolerance] = got["N_F"]
+    assert 0.0 < nf[45.0]
+    assert nf[30.0] <= nf[45.0] <= nf[60.0] <= nf[90.0]
+    proto = chains_json(capsys, *dumps, "--definition", "prototype")
+    assert proto["parameters"]["node_threshold"] == "percentile60" and proto["parameters"]["min_size"] == 26
+
+
+def test_outputs_json_graphml_png(fixtures, tmp_path, capsys):
+    """--json, --graphml and --png write the result, the network (its nodes the chain grains,
+    with their centres) and a PNG picture; the JSON names every parameter used."""
+    out = {k: tmp_path / f"out.{k}" for k in ("json", "graphml", "png")}
+    args = [
+        "chains",
+        "--atoms",
+        str(fixtures / "small_atoms.dump"),
+        "--pairs",
+        str(fixtures / "small_pairs.dump"),
+    ]
+    args += ["--exclude-types", "3", "--definition", "peters"]
+    args += [x for k, p in out.items() for x in (f"--{k}", str(p))]
+    assert main(args) == 0 and capsys.readouterr().out == ""
+    result = json.loads(out["json"].read_text())
+    assert result["parameters"] == {"tolerance": 45.0, "min_length": 3, "tie_tol": 1e-3}
+    g = nx.read_graphml(out["graphml"], node_type=int)
+    assert g.number_of_nodes() == result["grains_in_chains"] == round(result["N_F"] * result["n_grains"])
+    assert all({"x", "y", "c"} <= set(d) for _, d in g.nodes(data=True))
+    assert out["png"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def _bad(fixtures: Path, tmp_path: Path) -> dict[str, tuple[list[str], str]]:
+    """Bad inputs: the arguments and the fragment their one line must hold."""
+    atoms, pairs = fixtures / "small_atoms.dump", fixtures / "small_pairs.dump"
+    lines = pairs.read_text().splitlines()
+    lines[9] = "999 " + lines[9].split(" ", 1)[1]
+    stray = tmp_path / "stray_pairs.dump"
+    stray.write_text("\n".join(lines) + "\n")
+    head = atoms.read_text().splitlines()
+    body = [" ".join(r.split()[:5] + ["0", "0", "0"]) for r in head[9:]]
+    unloaded = tmp_path / "unloaded_atoms.dump"
+    unloaded.write_text("\n".join(head[:9] + body) + "\n")
+    both = ["--atoms", str(atoms), "--pairs", str(pairs)]
+    return {
+        "missing column": (
+            [*both, "--sxx", "sigma_xx"],
+            "no column 'sigma_xx' (--sxx); the columns found: ['id', 'type', 'v_radius', 'x', 'y'",
+        ),
+        "pair id absent": (
+            ["--atoms", str(atoms), "--pairs", str(stray)],
+            "stray_pairs.dump: pair row 1 names atom id 999, which is not in",
+        ),
+        "unloaded (paper)": (
+            ["--atoms", str(unloaded), "--pairs", str(pairs), "--exclude-types", "3"],
+            "mean sigma_yy = 0.0: cannot normalize stresses (is the packing loaded?)",
+        ),
+        "unloaded (peters)": (
+            [
+                "--atoms",
+                str(unloaded),
+                "--pairs",
+                str(pairs),
+                "--definition",
+                "peters",
+                "--exclude-types",
+                "3",
+            ],
+            "mean compressive principal stress = 0.0: no grain is compressed (is the packing loaded?)",
+        ),
+        "the plate counted as a grain": (
+            both,
+            "small_atoms.dump: atom id 37 has radius 0, not a grain: exclude its type (--exclude-types",
+        ),
+        "tolerance out of range": ([*both, "--tolerance", "95"], "--tolerance = 95.0: allowed is"),
+        "length below 1": ([*both, "--min-length", "0"], "--min-length = 0: allowed is"),
+        "missing file": (["--atoms", str(tmp_path / "none.dump"), "--pairs", str(pairs)], "none.dump"),
+    }
+
+
+def test_bad_input_gets_one_line_exit_2_and_writes_nothing(fixtures, tmp_path, capsys):
+    """Each bad input: exit status 2, one line on stderr that names what is wrong, no output
+    file made, and an existing one left as it was."""
+    old = tmp_path / "old.json"
+    for name, (args, fragment) in _bad(fixtures, tmp_path).items():
+        old.write_text("kept")
+        png = tmp_path / "new.png"
+        code = main(["chains", *args, "--json", str(old), "--png", str(png)])
+        err = capsys.readouterr().err
+        assert code == 2, name
+        assert err.count("\n") == 1 and err.startswith("forcechains chains: error: "), (name, err)
+        assert fragment in err, (name, err)
+        assert old.read_text() == "kept" and not png.exists(), name

@@ -1,0 +1,248 @@
+"""The Peters et al. (2005) chains (``analyse.peters``) on hand-built packings: each test
+states the rule of the definition it checks (principal stress, the mean-compression
+threshold, the alignment of principal axes with branch vectors, the fewest grains)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from forcechains.analyse.peters import (
+    chain_orientation,
+    highly_stressed,
+    peters_chains,
+    principal_compression,
+)
+
+LX = 100.0
+TIE = 1e-3
+#: Peters et al.'s values, the schema's defaults (test_defaults_are_peters_values).
+PETERS_TOLERANCE, PETERS_MIN_LENGTH = 45.0, 3
+
+
+def uniaxial(p: float, angle_deg: float, lateral: float = 0.0) -> tuple[float, float, float]:
+    """(sxx, syy, sxy), tension positive, of a compression p along the axis at ``angle_deg``
+    from x, and ``lateral`` (compression) normal to it."""
+    t = np.radians(angle_deg)
+    u, v = np.array([np.cos(t), np.sin(t)]), np.array([-np.sin(t), np.cos(t)])
+    s = -p * np.outer(u, u) - lateral * np.outer(v, v)
+    return s[0, 0], s[1, 1], s[0, 1]
+
+
+class Packing:
+    """Grains added one by one, with their stress and the contacts between them."""
+
+    def __init__(self, Lx: float = LX):
+        self.Lx = Lx
+        self.xy, self.stress, self.pairs = [], [], []
+
+    def grain(self, x: float, y: float, stress) -> int:
+        self.xy.append((x, y))
+        self.stress.append(stress)
+        return len(self.xy)  # ids from 1
+
+    def contact(self, i: int, j: int, force: float = 10.0) -> None:
+        self.pairs.append((i, j, force))
+
+    def background(self, n: int = 10) -> None:
+        """Isolated, weakly and isotropically compressed grains far away: they pull the mean down."""
+        for k in range(n):
+            self.grain(50.0 + 2.0 * k, 50.0, (-1.0, -1.0, 0.0))
+
+    def chains(self, **kw):
+        xy, s = np.array(self.xy), np.array(self.stress)
+        pi, pj, f = (np.array(c) for c in zip(*self.pairs, strict=True)) if self.pairs else ([], [], [])
+        ids = np.arange(1, len(xy) + 1)
+        kw = {"tie_tol": TIE, "tolerance": PETERS_TOLERANCE, "min_length": PETERS_MIN_LENGTH} | kw
+        return peters_chains(ids, xy[:, 0], xy[:, 1], s[:, 0], s[:, 1], s[:, 2], pi, pj, f, self.Lx, **kw)
+
+
+VERTICAL = uniaxial(10.0, 90.0, 1.0)
+
+
+def column(pk: Packing, n: int, x0: float = 0.0, stress=VERTICAL) -> list[int]:
+    ids = [pk.grain(x0, float(k), stress) for k in range(n)]
+    for a, b in zip(ids, ids[1:], strict=False):
+        pk.contact(a, b)
+    return ids
+
+
+def test_principal_compression_of_a_rotated_uniaxial_load():
+    """The most compressive principal stress of R diag(-p, -q) R^T is p along the rotated
+    axis, for every angle (the eigen-decomposition of a symmetric tensor)."""
+    for angle in (0.0, 17.0, 45.0, 90.0, 133.0):
+        sxx, syy, sxy = uniaxial(7.0, angle, 2.0)
+        c, n, iso = principal_compression([sxx], [syy], [sxy], TIE)
+        t = np.radians(angle)
+        assert c[0] == pytest.approx(7.0, rel=1e-12)
+        assert abs(n[0] @ [np.cos(t), np.sin(t)]) == pytest.approx(1.0, abs=1e-12)
+        assert not iso[0]
+
+
+def test_a_grain_in_tension_has_no_compression_and_an_isotropic_one_no_axis():
+    """c = max(-lambda_min, 0): 0 for a grain in pure tension; equal principal stresses make
+    the tensor isotropic (every direction principal)."""
+    c, _, iso = principal_compression([1.0, -3.0, 2.0], [5.0, -3.0, -1.0], [0.0, 0.0, 0.0], TIE)
+    assert c.tolist() == [0.0, 3.0, 1.0]
+    assert iso.tolist() == [False, True, False]
+
+
+def test_straight_column_is_one_vertical_chain():
+    """Highly stressed grains in contact along their common principal axis form one chain;
+    its long axis is the load axis (0 degrees)."""
+    pk = Packing()
+    col = column(pk, 5)
+    pk.background()
+    res = pk.chains()
+    assert res.n_chains == 1
+    assert res.chain_sizes == [5]
+    assert sorted(res.graph.nodes) == col
+    assert res.N_F == pytest.approx(5 / 15)
+    assert res.orientations[0] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_bend_beyond_the_tolerance_splits_the_chain():
+    """At a 90 degree bend the corner grain's axis is normal to the branch on: two chains of
+    3 (vertical and horizontal); at a tolerance of 90 degrees every branch aligns: one."""
+    pk = Packing()
+    a, b, c = column(pk, 3)
+    horizontal = uniaxial(10.0, 0.0, 1.0)
+    d, e, f = (pk.grain(float(k), 2.0, horizontal) for k in (1, 2, 3))
+    for p, q in ((c, d), (d, e), (e, f)):
+        pk.contact(p, q)
+    pk.background()
+    res = pk.chains()
+    assert res.chain_sizes == [3, 3]
+    assert sorted(res.orientations) == pytest.approx([0.0, 90.0], abs=1e-9)
+    assert not res.graph.has_edge(c, d)
+    assert pk.chains(tolerance=90.0).chain_sizes == [6]
+
+
+def test_bend_within_the_tolerance_keeps_one_chain_and_min_length_counts_grains():
+    """A 30 degree turn is inside 45 degrees (one chain of 3) and outside 20 (a pair is left,
+    below the fewest grains); min_length 4 drops the chain of 3."""
+    pk = Packing()
+    a, b = column(pk, 2)
+    turn = uniaxial(10.0, 60.0, 1.0)  # its axis points along the turned branch
+    c = pk.grain(np.cos(np.radians(60.0)), 1.0 + np.sin(np.radians(60.0)), turn)
+    pk.contact(b, c)
+    pk.background()
+    assert pk.chains().chain_sizes == [3]
+    assert pk.chains(tolerance=20.0).chain_sizes == []
+    assert pk.chains(min_length=4).n_chains == 0
+    assert pk.chains(min_length=2, tolerance=20.0).chain_sizes == [2]
+
+
+def test_a_branch_is_one_chain():
+    """A stem that forks at +-30 degrees: every link aligned within 45 degrees, the
+    branched component is one chain of all 7 grains."""
+    pk = Packing()
+    stem = column(pk, 3)
+    top = stem[-1]
+    for side in (-1.0, 1.0):
+        angle = 90.0 - side * 30.0
+        u = np.array([np.cos(np.radians(angle)), np.sin(np.radians(angle))])
+        prev = top
+        for k in (1, 2):
+            x, y = np.array([0.0, 2.0]) + k * u
+            g = pk.grain(float(x), float(y), uniaxial(10.0, angle, 1.0))
+            pk.contact(prev, g)
+            prev = g
+    pk.background()
+    res = pk.chains()
+    assert res.chain_sizes == [7]
+    assert res.graph.degree(top) == 3
+
+
+def test_uniform_lattice_under_uniaxial_load_has_no_chain():
+    """Every grain of a loaded triangular lattice carries the same stress: all tie with the
+    mean, none exceeds it by the tie margin, N_F = 0."""
+    rows, sites = 6, 8
+    pk = Packing(Lx=float(sites))
+    index = {}
+    for r in range(rows):
+        for s in range(sites):
+            x = (s + 0.5 * (r % 2)) % sites
+            index[r, s] = pk.grain(x, r * np.sqrt(3) / 2, uniaxial(2.0, 90.0, 1.0))
+    for r in range(rows):
+        for s in range(sites):
+            pk.contact(index[r, s], index[r, (s + 1) % sites], 1.0)
+            if r + 1 < rows:
+                pk.contact(index[r, s], index[r + 1, s], 2.0)
+                pk.contact(index[r, s], index[r + 1, (s + (1 if r % 2 else -1)) % sites], 2.0)
+    res = pk.chains()
+    assert res.N_F == 0.0 and res.n_chains == 0
+
+
+def test_a_grain_in_tension_is_never_a_node():
+    """A tensile grain in the middle of a loaded column (c = 0) cuts it into two chains."""
+    pk = Packing()
+    col = column(pk, 7)
+    pk.stress[col[3] - 1] = (1.0, 5.0, 0.0)
+    pk.background()
+    res = pk.chains()
+    assert col[3] not in res.graph
+    assert res.chain_sizes == [3, 3]
+
+
+def test_a_cohesive_bond_is_not_a_contact():
+    """Grains held only by cohesion (attractive force) do not touch: the link is not a
+    contact, so an aligned column joined by one breaks there."""
+    pk = Packing()
+    col = column(pk, 6)
+    pk.pairs[2] = (col[2], col[3], -3.0)
+    pk.background()
+    assert pk.chains().chain_sizes == [3, 3]
+
+
+def test_chain_across_the_periodic_boundary_is_the_same_chain():
+    """Translation invariance in x: a column tilted across x = Lx is found and oriented as
+    the same column away from the boundary (minimum image of branches, unwrapped centres)."""
+
+    def tilted(x0: float):
+        pk = Packing()
+        stress = uniaxial(10.0, 80.0, 1.0)
+        u = np.array([np.cos(np.radians(80.0)), np.sin(np.radians(80.0))])
+        ids = [pk.grain(float((x0 + k * u[0]) % LX), float(k * u[1]), stress) for k in range(6)]
+        for a, b in zip(ids, ids[1:], strict=False):
+            pk.contact(a, b)
+        pk.background()
+        return pk.chains()
+
+    inside, across = tilted(10.0), tilted(LX - 0.3)
+    assert inside.chain_sizes == across.chain_sizes == [6]
+    assert inside.orientations == pytest.approx(across.orientations, abs=1e-9)
+    assert inside.orientations[0] == pytest.approx(10.0, abs=1e-9)
+
+
+def test_chain_orientation_of_a_horizontal_run():
+    """The long axis of centres on a horizontal line is 90 degrees from the load axis."""
+    import networkx as nx
+
+    g = nx.path_graph([1, 2, 3])
+    xy = {1: (0.0, 1.0), 2: (1.0, 1.0), 3: (2.0, 1.0)}
+    assert chain_orientation(g, {1, 2, 3}, xy, LX) == pytest.approx(90.0)
+
+
+def test_unloaded_packing_and_bad_parameters_are_refused_by_name():
+    """No compressed grain: no mean to exceed; a tolerance outside 0-90 degrees and a length
+    below 1 are refused, each message naming the parameter, its value and what is allowed."""
+    with pytest.raises(ValueError, match=r"mean compressive principal stress = 0\.0: no grain is compressed"):
+        highly_stressed(np.zeros(4), TIE)
+    pk = Packing()
+    column(pk, 3)
+    with pytest.raises(ValueError, match=r"tolerance = 95\.0: allowed is an angle in degrees from 0 to 90"):
+        pk.chains(tolerance=95.0)
+    with pytest.raises(ValueError, match=r"min_length = 0: allowed is an integer >= 1"):
+        pk.chains(min_length=0)
+
+
+def test_defaults_are_peters_values():
+    """The config's defaults are Peters et al.'s: a tolerance of 45 degrees and chains of at
+    least 3 grains."""
+    from tests.conftest import analysis
+
+    a = analysis()
+    assert (
+        (a["peters_tolerance"], a["peters_min_length"]) == (PETERS_TOLERANCE, PETERS_MIN_LENGTH) == (45.0, 3)
+    )
