@@ -102,3 +102,49 @@ def test_order_figures_show_the_amorphous_reference():
         "amorphous reference (3 seeds)"
     ]
     assert not [ln for ln in panels[0].lines if ln.get_label().startswith("amorphous")]
+
+
+def test_definition_figures_draw_one_curve_per_definition_and_both_networks():
+    """N_F by definition: one line per definition on each panel (D_size, and D_cohesion where
+    the sweep has cohesion); the packing picture: one panel per definition, the paper's the
+    kept nodes of its graph, Peters' computed from the state."""
+    import networkx as nx
+
+    from forcechains.analyse.readings import compared_definitions, label
+    from forcechains.study.definition_figures import chains_by_definition, nf_by_definition
+
+    names = [label(r) for r in compared_definitions().values()]
+    dims = ("D_size", "D_cohesion", "seed", "reading")
+    nf = np.random.default_rng(1).uniform(0.3, 0.4, (2, 2, 2, len(names)))
+    ds = xr.Dataset(
+        {"N_F_reading": (dims, nf), "converged": (dims[:3], np.ones((2, 2, 2), int))},
+        coords={"D_size": [0.1, 1.0], "D_cohesion": [0.0, 0.5], "seed": [1, 2], "reading": names},
+    )
+    fig = nf_by_definition(ds)
+    assert len(fig.axes) == 2
+    assert [t.get_text() for t in fig.axes[0].get_legend().get_texts()] == list(compared_definitions())
+    for ax in fig.axes:
+        assert len([ln for ln in ax.get_lines() if len(ln.get_xdata()) == 2]) == len(names)
+    plt.close(fig)
+    n = 5
+    st = xr.Dataset(
+        {
+            "id": ("particle", np.arange(1, n + 1)),
+            "x": ("particle", np.zeros(n)),
+            "y": ("particle", np.arange(n, dtype=float)),
+            "radius": ("particle", np.full(n, 0.5)),
+            "sigma_xx": ("particle", [-1.0, -1.0, -1.0, -0.1, -0.1]),
+            "sigma_yy": ("particle", [-10.0, -10.0, -10.0, -0.1, -0.1]),
+            "sigma_xy": ("particle", np.zeros(n)),
+            "pair_i": ("pair", [1, 2, 3, 4]),
+            "pair_j": ("pair", [2, 3, 4, 5]),
+            "force": ("pair", [5.0, 5.0, 5.0, 5.0]),
+        },
+        attrs={"Lx": 10.0, "D_size": 1.0, "D_cohesion": 0.0, "seed": 1},
+    )
+    graph = nx.Graph([(1, 2), (2, 3)])
+    nx.set_node_attributes(graph, {1: 1, 2: 1, 3: 0}, "kept")
+    fig = chains_by_definition(st, graph, {"peters_tolerance": 45.0, "peters_min_length": 3, "tie_tol": 1e-3})
+    titles = [ax.get_title() for ax in fig.axes]
+    assert titles == ["paper: N_F = 0.400", "Peters et al., 45 deg: N_F = 0.600"]
+    plt.close(fig)

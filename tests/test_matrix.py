@@ -107,3 +107,30 @@ def test_a_study_gives_the_claims_of_each_variant():
     table = variant_matrix(study, alpha=0.05, margin=0.02).set_index(["reading", "claim"])["verdict"]
     assert table["model", "cohesion"] == "holds" and table["rising", "cohesion"] == "does not hold"
     assert table["model", "decrease"] == table["rising", "decrease"] == "holds"
+
+
+def test_the_definitions_section_lists_each_definitions_verdicts_on_the_N_F_claims():
+    """The markdown ends with one row per chain definition (the paper's stated reading, the
+    prototype, Peters at each tolerance), the verdicts of the claims about N_F only, read
+    from the matrix rows of those readings."""
+    import pandas as pd
+
+    from forcechains.analyse.readings import compared_definitions
+    from forcechains.study.matrix import N_F_CLAIMS
+
+    definitions = compared_definitions()
+    rows = []
+    for k, reading in enumerate([*definitions.values(), {"edge_mean": "signed"} | dict(readings()[4])]):
+        for claim in (*N_F_CLAIMS, "order"):
+            verdict = "holds" if (k + len(claim)) % 2 else "does not hold"
+            rows.append({"claim": claim, "statement": claim, "reading": label(reading), "verdict": verdict})
+    md = to_markdown(pd.DataFrame(rows), 0.05, 0.02, "f.nc")
+    section = md.split("## Under each force-chain definition")[1].strip().splitlines()
+    table = [ln for ln in section if ln.startswith("| ")]
+    assert table[0] == "| definition | " + " | ".join(N_F_CLAIMS) + " |"
+    assert [ln.split(" | ")[0][2:] for ln in table[1:]] == list(definitions)
+    for k, ln in enumerate(table[1:]):
+        expected = ["holds" if (k + len(c)) % 2 else "does not hold" for c in N_F_CLAIMS]
+        assert ln.split(" | ")[1:] == [*expected[:-1], expected[-1] + " |"]
+    only_two = pd.DataFrame([r for r in rows if r["reading"] == label(definitions["paper (stated reading)"])])
+    assert "## Under each" not in to_markdown(only_two, 0.05, 0.02, "f.nc")

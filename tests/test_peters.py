@@ -246,3 +246,34 @@ def test_defaults_are_peters_values():
     assert (
         (a["peters_tolerance"], a["peters_min_length"]) == (PETERS_TOLERANCE, PETERS_MIN_LENGTH) == (45.0, 3)
     )
+
+
+def test_an_isotropic_grain_aligns_with_every_branch():
+    """Equal principal stresses make every direction principal: a corner grain under
+    isotropic compression links both arms of a 90 degree bend into one chain."""
+    pk = Packing()
+    a, b, c = column(pk, 3)
+    pk.stress[c - 1] = (-10.0, -10.0, 0.0)
+    d, e = (pk.grain(float(k), 2.0, uniaxial(10.0, 0.0, 1.0)) for k in (1, 2))
+    pk.contact(c, d)
+    pk.contact(d, e)
+    pk.background()
+    assert pk.chains().chain_sizes == [5]
+
+
+def test_a_larger_tolerance_never_loses_a_chain_grain():
+    """Links at tolerance t are links at any t' > t, so the grains in chains only grow with
+    the tolerance (random packings: random stresses and contacts)."""
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        pk = Packing(Lx=10.0)
+        n = 40
+        for _ in range(n):
+            pk.grain(
+                *rng.uniform(0, 10, 2), uniaxial(rng.uniform(0, 10), rng.uniform(0, 180), rng.uniform(0, 2))
+            )
+        for _ in range(80):
+            i, j = rng.choice(np.arange(1, n + 1), 2, replace=False)
+            pk.contact(int(i), int(j), float(rng.uniform(-1, 5)))
+        nodes = [set(pk.chains(tolerance=t).graph.nodes) for t in (0.0, 20.0, 45.0, 70.0, 90.0)]
+        assert all(lo <= hi for lo, hi in zip(nodes, nodes[1:], strict=False))

@@ -19,7 +19,8 @@ rule claims:
 rule claims_matrix:
     """Each claim under every analysis-only reading (edge criterion, boundary rows, node
     stress; stress split, node threshold, component cut, pair rows, the authors' prototype's
-    readings), read from the dataset (N_F_reading: the chains step evaluated every reading).
+    readings; the Peters et al. chains), read from the dataset (N_F_reading: the chains step
+    evaluated every reading), with the verdicts under each chain definition at its end.
     """
     input:
         dataset=layout.dataset(),

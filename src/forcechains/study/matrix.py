@@ -143,10 +143,16 @@ def to_markdown(
     return "\n".join(lines) + "\n"
 
 
+#: The claims about N_F: the ones a definition of the chains can change.
+N_F_CLAIMS = ("zero", "rise", "plateau", "decrease", "cohesion")
+
+
 def definitions_section(wide: pd.DataFrame, claims: list[str]) -> list[str]:
-    """The verdicts under each chain definition (``readings.compared_definitions``) present
-    among ``wide``'s readings, as lines of a markdown section; none if fewer than two are."""
+    """The verdicts of the N_F claims under each chain definition
+    (``readings.compared_definitions``) present among ``wide``'s readings, as lines of a
+    markdown section; none if fewer than two are."""
     names = {name: label(r) for name, r in compared_definitions().items() if label(r) in wide.index}
+    claims = [c for c in claims if c in N_F_CLAIMS]
     if len(names) < 2:
         return []
     lines = [
@@ -155,7 +161,7 @@ def definitions_section(wide: pd.DataFrame, claims: list[str]) -> list[str]:
         "",
         "The rows above for the paper's stated reading, the authors' prototype (nodes at or above the "
         "60th percentile, components of <= 25 nodes removed) and the chains of Peters et al. (2005) "
-        'at three tolerance angles (docs/model.md, "Peters chains").',
+        'at three tolerance angles (docs/model.md, "Peters chains"): the claims about N_F.',
         "",
         "| definition | " + " | ".join(claims) + " |",
         "|---|" + "---|" * len(claims),
