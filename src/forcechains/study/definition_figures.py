@@ -39,6 +39,7 @@ def nf_by_definition(ds: xr.Dataset) -> plt.Figure:
         data=left, x="D_size", y="N_F", hue="definition", marker="o", errorbar=t_interval, ax=axes[0, 0]
     )
     axes[0, 0].set_xscale("symlog", linthresh=0.01)
+    axes[0, 0].set_xlim(left=-0.001)
     axes[0, 0].set_xlabel(r"$D_\mathrm{size}$ (symlog axis); $D_\mathrm{cohesion} = 0$")
     axes[0, 0].set_ylabel(r"$N_F$ (fraction of grains in force chains)")
     axes[0, 0].legend(fontsize=7)
@@ -51,6 +52,7 @@ def nf_by_definition(ds: xr.Dataset) -> plt.Figure:
         positive = sorted(v for v in right["D_cohesion"].unique() if v > 0)
         if positive:
             ax.set_xscale("symlog", linthresh=positive[0], linscale=0.5)
+            ax.set_xlim(left=0.0, right=positive[-1] * 1.3)
         ax.set_xlabel(rf"$D_\mathrm{{cohesion}}$ at $D_\mathrm{{size}} = {sizes[-1]:g}$")
         ax.set_ylabel(r"$N_F$")
         ax.get_legend().remove()
