@@ -233,3 +233,37 @@ def test_bad_input_gets_one_line_exit_2_and_writes_nothing(fixtures, tmp_path, c
         assert err.count("\n") == 1 and err.startswith("forcechains chains: error: "), (name, err)
         assert fragment in err, (name, err)
         assert old.read_text() == "kept" and not png.exists(), name
+
+
+def test_dump_box_and_ids_as_read(fixtures, tmp_path):
+    """The periods come from the box flags (pp: periodic, Lx = xhi - xlo; otherwise no image);
+    a box periodic in y gives Ly; repeated atom ids and a triclinic box are refused by name."""
+    from forcechains.analyse.dumps import NON_PERIODIC, packing_from_dumps
+    from forcechains.simulate.readers import ReadError
+
+    atoms, pairs = fixtures / "small_atoms.dump", fixtures / "small_pairs.dump"
+    st = packing_from_dumps(atoms, pairs, exclude_types=(3,))
+    assert st.attrs["Lx"] == 6.6000000000000005 and st.attrs["periodic_x"] == 1 and "Ly" not in st.attrs
+    text = atoms.read_text()
+    variants = {
+        "fixed_x": text.replace("ITEM: BOX BOUNDS pp ff pp", "ITEM: BOX BOUNDS ff ff pp"),
+        "periodic_y": text.replace("ITEM: BOX BOUNDS pp ff pp", "ITEM: BOX BOUNDS pp pp pp"),
+        "triclinic": text.replace("ITEM: BOX BOUNDS pp ff pp", "ITEM: BOX BOUNDS xy xz yz pp ff pp"),
+    }
+    paths = {}
+    for name, body in variants.items():
+        paths[name] = tmp_path / f"{name}.dump"
+        paths[name].write_text(body)
+    fixed = packing_from_dumps(paths["fixed_x"], pairs, exclude_types=(3,))
+    assert fixed.attrs["Lx"] == NON_PERIODIC and fixed.attrs["periodic_x"] == 0
+    assert (
+        packing_from_dumps(paths["periodic_y"], pairs, exclude_types=(3,)).attrs["Ly"] == 11.726279441628824
+    )
+    with pytest.raises(ReadError, match="a triclinic box"):
+        packing_from_dumps(paths["triclinic"], pairs, exclude_types=(3,))
+    lines = text.splitlines()
+    lines[10] = "1" + lines[10][lines[10].index(" ") :]
+    twice = tmp_path / "twice.dump"
+    twice.write_text("\n".join(lines) + "\n")
+    with pytest.raises(ReadError, match="atom ids repeat"):
+        packing_from_dumps(twice, pairs, exclude_types=(3,))
