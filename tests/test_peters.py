@@ -155,15 +155,17 @@ def test_a_branch_is_one_chain():
 
 
 def test_uniform_lattice_under_uniaxial_load_has_no_chain():
-    """Every grain of a loaded triangular lattice carries the same stress: all tie with the
-    mean, none exceeds it by the tie margin, N_F = 0."""
+    """Every grain of a loaded triangular lattice carries the same stress, to the precision of
+    an equilibrium (1e-6 here): all tie with the mean, none exceeds it by the tie margin,
+    N_F = 0; without the margin that round-off alone makes chains."""
     rows, sites = 6, 8
     pk = Packing(Lx=float(sites))
     index = {}
+    noise = iter(np.random.default_rng(3).uniform(-1e-6, 1e-6, rows * sites))
     for r in range(rows):
         for s in range(sites):
             x = (s + 0.5 * (r % 2)) % sites
-            index[r, s] = pk.grain(x, r * np.sqrt(3) / 2, uniaxial(2.0, 90.0, 1.0))
+            index[r, s] = pk.grain(x, r * np.sqrt(3) / 2, uniaxial(2.0 * (1 + next(noise)), 90.0, 1.0))
     for r in range(rows):
         for s in range(sites):
             pk.contact(index[r, s], index[r, (s + 1) % sites], 1.0)
@@ -172,6 +174,7 @@ def test_uniform_lattice_under_uniaxial_load_has_no_chain():
                 pk.contact(index[r, s], index[r + 1, (s + (1 if r % 2 else -1)) % sites], 2.0)
     res = pk.chains()
     assert res.N_F == 0.0 and res.n_chains == 0
+    assert pk.chains(tie_tol=0.0).N_F > 0.0
 
 
 def test_a_grain_in_tension_is_never_a_node():
