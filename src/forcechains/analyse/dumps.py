@@ -64,6 +64,46 @@ def _columns(path: Path, table, options: dict[str, str], columns: dict[str, str]
     return out
 
 
+def _read(atoms: Path, pairs: Path, columns: dict[str, str]) -> tuple[int, dict, dict, list, np.ndarray]:
+    """(timestep, atom columns, pair columns, box flags, box bounds) of the two dumps."""
+    step, table = read_atoms_table(atoms)
+    a = _columns(atoms, table, ATOM_OPTIONS, columns)
+    flags, bounds = read_box(atoms)
+    step_p, ptable = read_local_dump(pairs)
+    if step_p != step:
+        raise ReadError(f"{pairs}: timestep {step_p} differs from {atoms} ({step})")
+    return step, a, _columns(pairs, ptable, PAIR_OPTIONS, columns), flags, bounds
+
+
+def _check_ids(atoms: Path, pairs: Path, ids: np.ndarray, pi: np.ndarray, pj: np.ndarray) -> None:
+    """Refuse repeated atom ids and a pair naming an id the atoms dump lacks."""
+    if np.unique(ids).size != ids.size:
+        raise ReadError(f"{atoms}: atom ids repeat (more than one snapshot in the file?)")
+    unknown = ~np.isin(pi, ids) | ~np.isin(pj, ids)
+    if unknown.any():
+        row = int(np.flatnonzero(unknown)[0])
+        missing = pi[row] if not np.isin(pi[row], ids) else pj[row]
+        raise ReadError(f"{pairs}: pair row {row + 1} names atom id {missing}, which is not in {atoms}")
+
+
+def _grain_rows(
+    atoms: Path, ids: np.ndarray, types: np.ndarray, radius: np.ndarray, exclude: tuple
+) -> np.ndarray:
+    """Rows of the grains (types not in ``exclude``) in the order of their ids; refuses none
+    left and a grain without a positive radius (a wall or indenter atom not excluded)."""
+    rows = np.flatnonzero(~np.isin(types, exclude))
+    if not rows.size:
+        raise ReadError(f"{atoms}: no grain left once types {list(exclude)} are excluded")
+    rows = rows[np.argsort(ids[rows], kind="stable")]
+    if not (radius[rows] > 0).all():
+        bad = rows[np.flatnonzero(~(radius[rows] > 0))[0]]
+        raise ReadError(
+            f"{atoms}: atom id {ids[bad]} has radius {radius[bad]:g}, not a grain: exclude its type "
+            "(--exclude-types; the pipeline's indenter is type 3)"
+        )
+    return rows
+
+
 def packing_from_dumps(
     atoms: str | Path,
     pairs: str | Path,
@@ -87,51 +127,25 @@ def packing_from_dumps(
     """
     if stress not in STRESS_KINDS:
         raise ValueError(f"stress = {stress!r}: allowed are {list(STRESS_KINDS)}")
-    columns = columns or {}
     atoms, pairs = Path(atoms), Path(pairs)
-    step, table = read_atoms_table(atoms)
-    a = _columns(atoms, table, ATOM_OPTIONS, columns)
-    flags, bounds = read_box(atoms)
-    step_p, ptable = read_local_dump(pairs)
-    if step_p != step:
-        raise ReadError(f"{pairs}: timestep {step_p} differs from {atoms} ({step})")
-    p = _columns(pairs, ptable, PAIR_OPTIONS, columns)
+    step, a, p, flags, bounds = _read(atoms, pairs, columns or {})
     ids, types = a["id"].astype(np.int64), a["type"].astype(np.int64)
-    if np.unique(ids).size != ids.size:
-        raise ReadError(f"{atoms}: atom ids repeat (more than one snapshot in the file?)")
     pi, pj = p["pair_i"].astype(np.int64), p["pair_j"].astype(np.int64)
-    unknown = ~np.isin(pi, ids) | ~np.isin(pj, ids)
-    if unknown.any():
-        row = int(np.flatnonzero(unknown)[0])
-        missing = pi[row] if not np.isin(pi[row], ids) else pj[row]
-        raise ReadError(f"{pairs}: pair row {row + 1} names atom id {missing}, which is not in {atoms}")
-    grain = ~np.isin(types, exclude_types)
-    if not grain.any():
-        raise ReadError(f"{atoms}: no grain left once types {list(exclude_types)} are excluded")
-    grain_ids = ids[grain]
-    keep = np.isin(pi, grain_ids) & np.isin(pj, grain_ids)
-    order = np.argsort(ids[grain], kind="stable")
-    radius = a["radius"][grain][order]
-    if not (radius > 0).all():
-        bad = grain_ids[order][np.flatnonzero(~(radius > 0))[0]]
-        raise ReadError(
-            f"{atoms}: atom id {bad} has radius {radius[~(radius > 0)][0]:g}, not a grain: exclude its type "
-            "(--exclude-types; the pipeline's indenter is type 3)"
-        )
+    _check_ids(atoms, pairs, ids, pi, pj)
+    g = _grain_rows(atoms, ids, types, a["radius"], tuple(exclude_types))
+    keep = np.isin(pi, ids[g]) & np.isin(pj, ids[g])
+    radius = a["radius"][g]
     area = np.pi * radius**2 if stress == "virial" else np.ones_like(radius)
-    sigma = {k: a[k][grain][order] / area for k in ("sxx", "syy", "sxy")}
     periodic = flags[0] == "pp"
     period_y = {"Ly": float(bounds[1, 1] - bounds[1, 0])} if flags[1] == "pp" else {}
     ds = xr.Dataset(
         {
-            "id": ("particle", grain_ids[order]),
-            "type": ("particle", types[grain][order].astype(np.int32)),
+            "id": ("particle", ids[g]),
+            "type": ("particle", types[g].astype(np.int32)),
             "radius": ("particle", radius),
-            "x": ("particle", a["x"][grain][order]),
-            "y": ("particle", a["y"][grain][order]),
-            "sigma_xx": ("particle", sigma["sxx"]),
-            "sigma_yy": ("particle", sigma["syy"]),
-            "sigma_xy": ("particle", sigma["sxy"]),
+            "x": ("particle", a["x"][g]),
+            "y": ("particle", a["y"][g]),
+            **{f"sigma_{k[1:]}": ("particle", a[k][g] / area) for k in ("sxx", "syy", "sxy")},
             "pair_i": ("pair", pi[keep]),
             "pair_j": ("pair", pj[keep]),
             "force": ("pair", p["force"][keep]),
