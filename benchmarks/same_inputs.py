@@ -7,26 +7,40 @@ Used to show that a run made at an earlier commit is a run of the landed simulat
 the paper study (run at dc9feca, before the package moved into stage folders):
 
     .venv/bin/python benchmarks/same_inputs.py config/paper.yaml runs/paper
+
+With ``--render OUT`` it runs nothing and needs no run: it writes the inputs this code renders
+for every case of each config given (its variants and amorphous references, each case's
+packing built as the simulate job builds it), into ``OUT/<config stem>/<case dir>/``: the
+fresh input as the pipeline renders it (``in.lmp``, checkpointed where the protocol writes
+checkpoints), the input that resumes it from a checkpoint (``resume.lmp``, where it writes
+them), its bare run for benchmarks (``bare.lmp``), and the case's simulate params and state
+attributes (``params.json``). Two such folders, rendered by two commits, compare with
+``diff -r``: how a change of the simulate code shows that every input stays byte-identical,
+
+    .venv/bin/python benchmarks/same_inputs.py --render /tmp/inputs_before config/*.yaml
 """
 
 from __future__ import annotations
 
+import argparse
 import difflib
+import json
 import re
 import sys
 from pathlib import Path
 
 from forcechains.config import layout
-from forcechains.config.build import SCHEMA, from_simulate_params, load, simulate_params
+from forcechains.config.axes import case_config
+from forcechains.config.build import SCHEMA, case_attrs, from_simulate_params, load, simulate_params
 from forcechains.config.variants import cases, sweep_configs
-from forcechains.model.lattice import read_packing
+from forcechains.model.lattice import build_packing, read_packing
 from forcechains.simulate.lammps_input import render
 from forcechains.simulate.runner import starting_point
 
 
 def rendered(config: dict, case, case_dir: Path, written: str) -> str:
     """The input this code renders for ``case``, with the run's own checkpoint and settle paths."""
-    system, physics, protocol, c = from_simulate_params(simulate_params(config, case))
+    system, physics, protocol, c = from_simulate_params(simulate_params(case_config(config, case), case))
     packing = read_packing(case_dir / "initial.data", case_dir / "packing.json")
     # the start the simulate job takes (the perfect lattice at its equilibrium, run 0)
     packing, protocol, _ = starting_point(packing, physics, protocol, lattice_shortcut=True)
@@ -69,7 +83,50 @@ def compare(config_file: str, run_dir: Path) -> tuple[int, list[str]]:
     return same, different
 
 
+#: The checkpoint files of a rendered input (a run's are absolute paths under its ckpt/ folder).
+CKPT, RESTART, SETTLE = "ckpt/ckpt.*", "ckpt/ckpt.100000", "ckpt/settle.json"
+FILES = dict(
+    data_file="in.data", atoms_dump="atoms.dump", pairs_dump="pairs.dump", summary_file="summary.json"
+)
+
+
+def render_all(config_file: str, out: Path) -> int:
+    """Write every input of ``config_file``'s cases under ``out`` (``--render``); the count."""
+    config, n = load(config_file), 0
+    for vdir, cfg in sweep_configs(config, SCHEMA).items():  # variants and references
+        for case in cases(cfg):
+            params = simulate_params(case_config(cfg, case), case)  # as common.smk's
+            system, physics, protocol, c = from_simulate_params(params)
+            built = build_packing(system, c.D_size, c.seed)
+            packing, proto, _ = starting_point(built, physics, protocol, lattice_shortcut=True)
+            resumable = proto.method == "damped" and proto.checkpoint_every  # as runner.simulate
+            d = out / layout.case_dir(vdir, case.name)
+            d.mkdir(parents=True, exist_ok=True)
+            ckpt = dict(checkpoint_pattern=CKPT, settle_file=SETTLE) if resumable else {}
+            inputs = {"in.lmp": render(c, packing, physics, proto, **FILES, **ckpt)}
+            if resumable:
+                inputs["resume.lmp"] = render(
+                    c, packing, physics, proto, **FILES, **ckpt, restart_file=RESTART
+                )
+            if proto.method == "damped":
+                inputs["bare.lmp"] = render(c, built, physics, protocol, **FILES, checks=False)
+            for name, text in inputs.items():
+                (d / name).write_text(text)
+            attrs = case_attrs(case_config(cfg, case), case)
+            (d / "params.json").write_text(json.dumps({"simulate": params, "attrs": attrs}, indent=1) + "\n")
+            n += len(inputs)
+    return n
+
+
 def main() -> None:
+    if sys.argv[1:2] == ["--render"]:
+        ap = argparse.ArgumentParser(description="render every case's inputs of the configs")
+        ap.add_argument("--render", type=Path, required=True, metavar="OUT")
+        ap.add_argument("configs", nargs="+")
+        args = ap.parse_args()
+        for f in args.configs:
+            print(f"{f}: {render_all(f, args.render / Path(f).stem)} inputs")
+        return
     config_file, run_dir = sys.argv[1], Path(sys.argv[2])
     same, different = compare(config_file, run_dir)
     print(f"{same} inputs identical, {len(different)} different")
