@@ -3,10 +3,9 @@ failure looks like past it.
 
 A timestep is stable when ``steps`` steps of the compression (20 x 20 grains) end without
 LAMMPS failing: no lost atoms, kinetic energy within the energy bound of
-``lammps_input.ke_blowup_bound`` (damped dynamics; FIRE has no such check and fails by
-losing atoms). For FIRE and hybrid the bisected value is the initial step ``timestep``;
-FIRE may grow it to ``fire_tmax`` x timestep, and that largest step is what is reported.
-Writes results/benchmarks/stable_timestep.csv.
+``lammps_input.ke_blowup_bound``. Writes results/benchmarks/stable_timestep.csv. The
+committed table (docs/benchmarks/previous-model/stable_timestep.csv) also has FIRE and
+hybrid rows, from this script before those methods were retired (36508d1 holds it).
 
     .venv/bin/python benchmarks/stable_timestep.py
 """
@@ -35,14 +34,9 @@ CASES = [
 ]
 
 PROTOCOLS = {
-    # name: protocol settings besides timestep; "largest step" factor
-    "damped, viscous, damping 1": (dict(thermostat="viscous", damping=1.0), 1.0),
-    "damped, Langevin T=0, damping 0.1 (paper)": (dict(thermostat="langevin", damping=0.1), 1.0),
-    "fire, tmax 2": (dict(method="fire", fire_tmax=2.0, force_tol=1e-3), 2.0),
-    "hybrid, damping 1, tmax 2": (
-        dict(method="hybrid", thermostat="viscous", damping=1.0, fire_tmax=2.0, force_tol=1e-3),
-        1.0,  # its damped stage at `timestep` is what fails first
-    ),
+    # name: protocol settings besides timestep
+    "damped, viscous, damping 1": dict(thermostat="viscous", damping=1.0),
+    "damped, Langevin T=0, damping 0.1 (paper)": dict(thermostat="langevin", damping=0.1),
 }
 
 
@@ -83,7 +77,7 @@ def largest_stable(case, settings, lo=2.5e-4, hi=2e-2, steps=20_000, rel=0.02):
 def main() -> None:
     single_contact = 2 / math.sqrt(2 * 1e5)  # Verlet limit of one contact, reduced mass 1/2
     rows = []
-    for name, (settings, factor) in PROTOCOLS.items():
+    for name, settings in PROTOCOLS.items():
         for case in CASES:
             lo, hi, failure = largest_stable(case, settings)
             rows.append(
@@ -94,7 +88,7 @@ def main() -> None:
                     "D_cohesion": case[2],
                     "delta_cohesion": case[3],
                     "largest_stable_timestep": f"{lo:.3e}",
-                    "largest_stable_step": f"{lo * factor:.3e}",
+                    "largest_stable_step": f"{lo:.3e}",  # damped dynamics: the timestep
                     "first_unstable_timestep": f"{hi:.3e}",
                     "single_contact_limit": f"{single_contact:.3e}",
                     "failure": failure.split(" (exit")[0].replace("LAMMPS failed for case ", ""),

@@ -642,8 +642,8 @@ MUTATIONS = [
     Mutation(
         "the plate free in x (its setforce dropped)",
         COMPRESS,
-        "{% endif -%}\nfix             ind_x indenter setforce 0.0 NULL 0.0\n",
-        "{% endif -%}\n",
+        "fix             ind_x indenter setforce 0.0 NULL 0.0\nfix             ind_y indenter addforce",
+        "fix             ind_y indenter addforce",
         equivalent="the plate atom has no pair interactions (all excluded) and its walls act in y "
         "only, so its x force is exactly 0 with or without the fix: the grains see the same plate",
     ),

@@ -37,7 +37,7 @@ def test_default_configs_are_valid(default_config):
         (("system", "rows"), 10.5, ["system.rows", "10.5", "integer"]),
         (("protocol", "thermostat"), "nose-hoover", ["protocol.thermostat", "langevin", "viscous"]),
         (("seeds",), [1, 1], ["seeds", "duplicate"]),
-        (("protocol", "method"), "verlet", ["protocol.method", "'verlet'", "damped", "fire", "hybrid"]),
+        (("protocol", "method"), "fire", ["protocol.method", "'fire'", "['damped']"]),
         (("protocol", "stop"), "energy", ["protocol.stop", "ke", "force", "velocity"]),
         (("protocol", "force_tol"), 0.5, ["protocol.force_tol", "0.5", "<= 0.1"]),
         (("execution", "omp_threads"), 0, ["execution.omp_threads", ">= 1"]),
@@ -364,48 +364,6 @@ def test_pressure_outside_the_small_overlap_model_is_refused(default_config):
     check(cfg, "physics.pressure = 4000.0", "overlap", "allowed is pressure <=")
     cfg["physics"]["pressure"] = 400.0  # 0.25 % of R_B: accepted
     validate(cfg, SCHEMA)
-
-
-def test_fire_step_beyond_the_stable_step_is_refused(default_config):
-    """FIRE's largest step fire_tmax x timestep must stay below the hex lattice's stable
-    step 2.6e-3 sqrt(1e5 / K_rep): tmax 10 at dt 1e-3 is refused with both keys and the
-    largest allowed tmax (2.6); tmax 2.5 passes; at K_rep 4e5 the limit halves (1.3e-3);
-    damped dynamics never reads fire_tmax and is not checked."""
-    cfg = copy.deepcopy(default_config)
-    cfg["protocol"] = {"preset": "fast", "method": "fire", "fire_tmax": 10.0}
-    check(copy.deepcopy(cfg), "protocol.fire_tmax = 10.0", "protocol.timestep = 0.001", "fire_tmax <= 2.6")
-    cfg["protocol"]["fire_tmax"] = 2.5
-    validate(copy.deepcopy(cfg), SCHEMA)
-    stiff = copy.deepcopy(cfg)
-    stiff["physics"]["K_rep"], stiff["physics"]["pressure"] = 4.0e5, 4.0
-    check(stiff, "protocol.fire_tmax = 2.5", "stable step 0.0013", "fire_tmax <= 1.3")
-    cfg["protocol"] = {"preset": "fast", "fire_tmax": 10.0}
-    validate(cfg, SCHEMA)
-
-
-def test_the_stable_step_is_that_of_the_hex_lattices_highest_mode():
-    """Velocity Verlet is stable for dt < 2 / omega_max. The hexagonal lattice with
-    nearest-neighbour springs K_rep (the contact law's repulsive stiffness) and unit masses has
-    the dynamical matrix D(q) = K sum_delta (1 - cos q.delta) delta delta^T over its six
-    neighbours; its largest eigenvalue over the Brillouin zone is 6 K / m (at the zone's M
-    points), so dt_stable = 2 / sqrt(6 K / m) = 2.58e-3 at K = 1e5: STABLE_STEP_AT_1E5
-    (2.6e-3, the bound check_fire_step applies) is that within 1 %."""
-    import numpy as np
-
-    from forcechains.config.validate import STABLE_STEP_AT_1E5
-
-    K = 1.0e5
-    angles = np.arange(6) * np.pi / 3
-    delta = np.stack([np.cos(angles), np.sin(angles)], axis=1)  # unit bonds, spacing 1
-    outer = np.einsum("ni,nj->nij", delta, delta)
-    b1, b2 = 2 * np.pi * np.array([1.0, -1.0 / np.sqrt(3)]), 2 * np.pi * np.array([0.0, 2.0 / np.sqrt(3)])
-    u = np.arange(60) / 60  # includes the M point (u, v) = (1/2, 0)
-    q = (u[:, None, None] * b1 + u[None, :, None] * b2).reshape(-1, 2)
-    weights = 1.0 - np.cos(q @ delta.T)  # (q, neighbour)
-    D = K * np.einsum("qn,nij->qij", weights, outer)
-    omega2_max = float(np.linalg.eigvalsh(D).max())
-    assert omega2_max == pytest.approx(6 * K, rel=1e-12)
-    assert STABLE_STEP_AT_1E5 == pytest.approx(2 / np.sqrt(omega2_max), rel=0.01)
 
 
 def test_config_reference_is_generated_from_the_schema():

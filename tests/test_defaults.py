@@ -147,7 +147,7 @@ def smk_defaults(text: str, names: set[str]) -> list[str]:
 def test_leaf_keys_are_the_schemas_settings():
     keys = leaf_keys()
     assert {"tie_tol", "min_chain_size", "edge_mean", "indenter", "stress_tol", "claim_alpha"} <= keys
-    assert {"claim_margin", "damping", "timestep", "pressure", "fire_tmax", "start", "x"} <= keys
+    assert {"claim_margin", "damping", "timestep", "pressure", "hold", "start", "x"} <= keys
     assert not {"system", "protocol", "analysis", "execution", "study"} & keys
 
 

@@ -146,22 +146,15 @@ def test_the_default_protocol_converges_a_small_cohesive_case(tmp_path):
 @pytest.mark.parametrize(
     "settings, criterion",
     [
-        ({"method": "damped", "stop": "ke"}, "ke"),
-        ({"method": "damped", "stop": "force", "force_tol": 1e-3}, "force"),
-        ({"method": "damped", "stop": "velocity", "velocity_tol": 1e-5}, "velocity"),
-        ({"method": "fire", "force_tol": 1e-5, "fire_tmax": 2.0}, "force"),
-        ({"method": "hybrid", "force_tol": 1e-5, "fire_tmax": 2.0, "hybrid_switch": 1e-6}, "force"),
-        ({"method": "fire_damped", "force_tol": 1e-2, "fire_tmax": 2.0}, "force"),
+        ({"stop": "ke"}, "ke"),
+        ({"stop": "force", "force_tol": 1e-3}, "force"),
+        ({"stop": "velocity", "velocity_tol": 1e-5}, "velocity"),
     ],
 )
-def test_every_method_and_stop_branch_ends_on_its_own_criterion(tmp_path, settings, criterion):
-    """Each branch of the LAMMPS input (damped with each stop, FIRE, damped then FIRE, FIRE
-    then damped) runs and ends where its criterion says: KE per particle, the largest
-    contact residual / (P a) or the indenter speed below its tolerance, with both balances
-    within balance_tol. FIRE stops on the largest force on any atom, the plate's included:
-    a plate residual below force_tol x P a is a balance residual below force_tol / sites per
-    row, so FIRE's force_tol is set tight enough (1e-5) for the 1e-4 balances; at 1e-3 the
-    run ends with the balance off and is flagged not converged, as it should be."""
+def test_every_stop_branch_ends_on_its_own_criterion(tmp_path, settings, criterion):
+    """Each stop branch of the LAMMPS input runs and ends where its criterion says: KE per
+    particle, the largest contact residual / (P a) or the indenter speed below its
+    tolerance, with both balances within balance_tol."""
     run, ds = run_case(tmp_path, Case(1.0, 0.5, 1), **settings)
     proto = protocol(**{**FAST, "max_steps": 300_000, **settings})
     assert run.done == 1, run
@@ -172,24 +165,6 @@ def test_every_method_and_stop_branch_ends_on_its_own_criterion(tmp_path, settin
     }[criterion]
     assert value < tol
     assert max(run.wall_residual, run.indenter_residual) < proto.balance_tol
-    assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
-
-
-def test_fire_2_0_settings_reach_lammps_and_abc_fire_converges(tmp_path):
-    """FIRE 2.0 as the protocol sets it: LAMMPS' own report of its FIRE parameters shows the
-    integrator, tmax, half step back and ABC-FIRE of the protocol; ABC-FIRE with the global
-    two-norm force test (stricter than the per-atom one) ends with every grain's contact
-    residual below force_tol x P a and both balances within balance_tol."""
-    settings = dict(method="fire", force_tol=1e-5, fire_tmax=2.0, fire_abc=True, fire_norm="two")
-    run, ds = run_case(tmp_path, Case(1.0, 0.5, 1), **settings)
-    log = (tmp_path / "log.lammps").read_text().splitlines()
-    header = next(i for i, line in enumerate(log) if "Parameters for fire" in line)
-    names, values = log[header + 1].split(), log[header + 2].split()
-    reported = dict(zip(names, values, strict=True))
-    assert reported["integrator"] == "eulerimplicit" and float(reported["tmax"]) == 2.0
-    assert reported["halfstepback"] == "yes" and reported["abcfire"] == "yes"
-    assert run.done == 1 and run.fmax_rel < 1e-5
-    assert max(run.wall_residual, run.indenter_residual) < 1e-4
     assert ds.attrs["converged"] == 1, ds.attrs["not_converged_reason"]
 
 
@@ -206,8 +181,7 @@ def test_the_point_row_stays_pinned_in_x(tmp_path):
 def test_a_bare_run_runs_every_step_of_its_budget_and_writes_no_state(tmp_path):
     """The benchmarks' bare run (``render(checks=False)``): the same dynamics with no stop
     or blow-up check, so it runs all max_steps steps even past the point where the checked
-    run stops converged, and writes no final dumps (equal work for every timed setting);
-    a bare run of another method is refused."""
+    run stops converged, and writes no final dumps (equal work for every timed setting)."""
     import re
 
     from forcechains.model.lattice import build_packing, write_data_file
@@ -231,5 +205,3 @@ def test_a_bare_run_runs_every_step_of_its_budget_and_writes_no_state(tmp_path):
     loops = [int(n) for n in re.findall(r"Loop time of \S+ on \d+ procs for (\d+) steps", log)]
     assert max(loops) == budget
     assert not any((work / f).exists() for f in ("atoms.dump", "pairs.dump", "s.json"))
-    with pytest.raises(ValueError, match="method damped, not 'fire'"):
-        render(case, packing, physics_of(), protocol(**{**FAST, "method": "fire"}), checks=False, **names)

@@ -61,13 +61,6 @@ OPTIONAL = [
         "stop",
         "force_tol",
         "velocity_tol",
-        "hybrid_switch",
-        "fire_tmax",
-        "fire_integrator",
-        "fire_norm",
-        "fire_halfstepback",
-        "fire_abc",
-        "fire_vdfmax",
         "skin",
     )
 ] + [
@@ -148,29 +141,14 @@ def oracle(c) -> bool:
         return False
     if "thermostat" in q and q["thermostat"] not in ("langevin", "viscous"):
         return False
-    if "method" in q and q["method"] not in ("damped", "fire", "hybrid", "fire_damped"):
+    if "method" in q and q["method"] != "damped":
         return False
     if "stop" in q and q["stop"] not in ("ke", "force", "velocity"):
         return False
-    bounds = {"force_tol": (0, 0.1), "velocity_tol": (0, None), "hybrid_switch": (0, None), "skin": (0, 2)}
+    bounds = {"force_tol": (0, 0.1), "velocity_tol": (0, None), "skin": (0, 2)}
     for k, (lo, hi) in bounds.items():
         if k in q and not in_range(q[k], lo, hi, lo_open=True):
             return False
-    if "fire_tmax" in q and not in_range(q["fire_tmax"], 1, 50):
-        return False
-    if "fire_integrator" in q and q["fire_integrator"] not in (
-        "eulerimplicit",
-        "verlet",
-        "leapfrog",
-        "eulerexplicit",
-    ):
-        return False
-    if "fire_norm" in q and q["fire_norm"] not in ("max", "two", "inf"):
-        return False
-    if any(k in q and not isinstance(q[k], bool) for k in ("fire_halfstepback", "fire_abc")):
-        return False
-    if "fire_vdfmax" in q and not (integer(q["fire_vdfmax"]) and in_range(q["fire_vdfmax"], 1)):
-        return False
     e = c.get("execution", {})  # MPI ranks and OpenMP threads: positive integers
     if not isinstance(e, dict) or set(e) - {"tasks", "omp_threads"}:
         return False
@@ -202,10 +180,6 @@ def oracle(c) -> bool:
         return False
     if len({num(x) for x in seeds}) != len(seeds):
         return False
-    # FIRE's largest step tmax x dt within the hex lattice's stable step 2.6e-3 sqrt(1e5 / K)
-    if q.get("method") in ("fire", "hybrid", "fire_damped"):
-        if num(q.get("fire_tmax", 2.5)) * num(q["timestep"]) > 2.6e-3 * math.sqrt(1e5 / num(p["K_rep"])):
-            return False
     # small-overlap model: mean lattice overlap P a / (sqrt(3) K) <= 1 % of the small radius
     P, K = num(p["pressure"]), num(p["K_rep"])
     for sweep in sw.values():
@@ -252,16 +226,10 @@ VALUES = st.one_of(
             "signed",
             "repulsive",
             "damped",
-            "fire",
-            "hybrid",
-            "fire_damped",
+            "fire",  # a retired method: refused
             "ke",
             "force",
             "velocity",
-            "eulerimplicit",
-            "verlet",
-            "two",
-            "max",
             False,
             2.6,
             5.0,

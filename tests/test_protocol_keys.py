@@ -1,9 +1,9 @@
-"""Each simulate job receives only the protocol keys its method reads (model/protocol.py,
-``METHOD_KEYS`` and ``STOP_KEYS``): editing a FIRE-only key leaves a damped case's params
-(and state attributes) as they were and changes a FIRE case's; and every key the table omits
-for a method is unused by it: the LAMMPS input the job renders is the same text for two
-values of each omitted key, and for ``None`` (what the job gets), for every method, stop,
-unloaded stage and hold, on a bidisperse case and on the perfect lattice (its shortcut)."""
+"""Each simulate job receives only the protocol keys its stop reads (model/protocol.py,
+``COMMON_KEYS`` and ``STOP_KEYS``): editing another stop's tolerance leaves a case's params
+(and state attributes) as they were and changes those of a case with that stop; and every
+key the table omits for a stop is unused by it: the LAMMPS input the job renders is the same
+text for two values of each omitted key, and for ``None`` (what the job gets), for every
+stop, unloaded stage and hold, on a bidisperse case and on the perfect lattice (its shortcut)."""
 
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ import pytest
 from forcechains.config import build
 from forcechains.model.lattice import build_packing
 from forcechains.model.params import Case
-from forcechains.model.protocol import FIRE_KEYS, METHOD_KEYS, Protocol, read_keys
+from forcechains.model.protocol import STOP_KEYS, Protocol, read_keys
 from forcechains.simulate.lammps_input import render
 from forcechains.simulate.shortcut import lattice_equilibrium
 
@@ -24,11 +24,6 @@ OTHER = {
     "checkpoint_every": 12_345,
     "force_tol": 7.5e-3,
     "velocity_tol": 3.3e-5,
-    "hybrid_switch": 4.4e-7,
-    "fire_tmax": 7.0,
-    "fire_integrator": "verlet",
-    "fire_norm": "two",
-    "fire_vdfmax": 77,
     "compaction_damping": 5.0,
     "approach_damping": 3.0,
     "compaction_load": 4.0,
@@ -50,8 +45,7 @@ def job_input(config: dict, case: Case):
     def text(**protocol) -> str:
         proto = replace(job_proto, **protocol)
         if equilibrium is not None:
-            proto = replace(proto, max_steps=0, method="damped", checkpoint_every=0)
-        resumable = proto.method == "damped" and proto.checkpoint_every
+            proto = replace(proto, max_steps=0, checkpoint_every=0)
         return render(
             case,
             equilibrium or packing,
@@ -61,7 +55,7 @@ def job_input(config: dict, case: Case):
             atoms_dump="atoms.dump",
             pairs_dump="pairs.dump",
             summary_file="summary.json",
-            checkpoint_pattern="ckpt/ckpt.*" if resumable else None,
+            checkpoint_pattern="ckpt/ckpt.*" if proto.checkpoint_every else None,
         )
 
     return text
@@ -75,27 +69,26 @@ def small(**protocol) -> dict:
 
 def test_the_table_covers_every_protocol_field_and_none_is_refused_where_read():
     names = {f.name for f in fields(Protocol)}
-    assert set().union(*METHOD_KEYS.values(), FIRE_KEYS, read_keys("damped", "velocity")) == names
-    assert set(METHOD_KEYS) == {"damped", "fire", "hybrid", "fire_damped"}
-    proto = build.protocol(small(method="fire"))
-    with pytest.raises(ValueError, match="fire_tmax is None"):
-        replace(proto, fire_tmax=None)
-    replace(proto, checkpoint_every=None, hybrid_switch=None)  # not read by fire
+    assert set().union(*(read_keys(stop) for stop in STOP_KEYS)) == names
+    proto = build.protocol(small(stop="force"))
+    with pytest.raises(ValueError, match="force_tol is None"):
+        replace(proto, force_tol=None)
+    with pytest.raises(ValueError, match="checkpoint_every is None"):
+        replace(proto, checkpoint_every=None)
+    replace(proto, velocity_tol=None)  # not read by the force stop
+    with pytest.raises(ValueError, match=r"protocol.method = 'fire': allowed are \['damped'\]"):
+        replace(proto, method="fire")  # a retired method (docs/model.md, "Rejected methods")
 
 
-def test_a_fire_only_key_reruns_only_the_cases_that_read_it():
+def test_a_stop_only_key_reruns_only_the_cases_that_read_it():
     case = Case(0.1, 0.0, 1)
-    for method, reads in (("damped", False), ("fire", True), ("hybrid", True), ("fire_damped", True)):
-        a, b = small(method=method), small(method=method, fire_tmax=2.0)
+    for stop, reads in (("force", False), ("ke", False), ("velocity", True)):
+        a, b = small(stop=stop), small(stop=stop, velocity_tol=1e-3)
         same = build.simulate_params(a, case) == build.simulate_params(b, case)
-        assert same != reads, method
-        assert (build.case_attrs(a, case) == build.case_attrs(b, case)) != reads, method
-    a, b = small(), small(hybrid_switch=1e-5)  # hybrid only
+        assert same != reads, stop
+        assert (build.case_attrs(a, case) == build.case_attrs(b, case)) != reads, stop
+    a, b = small(stop="ke"), small(stop="ke", force_tol=3e-2)  # stop force only
     assert build.simulate_params(a, case) == build.simulate_params(b, case)
-    a, b = small(stop="force"), small(stop="force", velocity_tol=1e-3)  # stop velocity only
-    assert build.simulate_params(a, case) == build.simulate_params(b, case)
-    a, b = small(stop="velocity"), small(stop="velocity", velocity_tol=1e-3)
-    assert build.simulate_params(a, case) != build.simulate_params(b, case)
 
 
 def test_an_optional_key_reaches_the_job_only_when_set():
@@ -134,21 +127,11 @@ def test_the_approach_damping_reaches_only_cohesionless_cases():
     assert text.count("fix             damp grains viscous 1.0") == 1  # the paper's drag, before
 
 
-@pytest.mark.parametrize(
-    "method, stop",
-    list(itertools.product(["damped", "fire", "hybrid", "fire_damped"], ["ke", "force", "velocity"])),
-)
-def test_every_key_the_table_omits_is_unused_by_the_method(method, stop):
-    omitted = sorted({f.name for f in fields(Protocol)} - set(read_keys(method, stop)))
-    for key in ("compaction_damping", "approach_damping", "compaction_load"):
-        if key in omitted:
-            # a stage of damped dynamics: a FIRE method refuses it rather than ignore it
-            proto = build.protocol(small(method=method, stop=stop))
-            with pytest.raises(ValueError, match=rf"protocol.{key} = {OTHER[key]} with method"):
-                replace(proto, **{key: OTHER[key]})
-            omitted.remove(key)
+@pytest.mark.parametrize("stop", ["ke", "force", "velocity"])
+def test_every_key_the_table_omits_is_unused_by_the_stop(stop):
+    omitted = sorted({f.name for f in fields(Protocol)} - set(read_keys(stop)))
     for settle, hold, D_size in itertools.product([True, False], [0.0, 1.0], [0.1, 0.0]):
-        config = small(method=method, stop=stop, settle=settle, hold=hold)
+        config = small(stop=stop, settle=settle, hold=hold)
         case = Case(D_size, 0.01, 2)
         rendered = job_input(config, case)
         text = rendered()
@@ -159,6 +142,4 @@ def test_every_key_the_table_omits_is_unused_by_the_method(method, stop):
         ):
             if rendered(**values) != text:  # name the key
                 used = [k for k, v in values.items() if rendered(**{k: v}) != text]
-                pytest.fail(
-                    f"{method}, stop {stop}, settle {settle}, hold {hold}, D_size {D_size}: reads {used}"
-                )
+                pytest.fail(f"stop {stop}, settle {settle}, hold {hold}, D_size {D_size}: reads {used}")

@@ -38,7 +38,7 @@ properties:
     required: [timestep, damping, ke_threshold, max_steps]
     properties:
       timestep: {type: number, exclusiveMinimum: 0, maximum: 0.0015,
-                 description: "MD timestep (FIRE's initial step); at most 1.5e-3, below the lowest blow-up limit measured (docs/benchmarks/previous-model); the default 1e-3 also avoids a numerical limit cycle of cohesive packings (docs/model.md)"}
+                 description: "MD timestep; at most 1.5e-3, below the lowest blow-up limit measured (docs/benchmarks/previous-model); the default 1e-3 also avoids a numerical limit cycle of cohesive packings (docs/model.md)"}
       damping: {type: number, exclusiveMinimum: 0, description: "Langevin damping time (assumption 1: the authors' deck)"}
       ke_threshold: {type: number, exclusiveMinimum: 0, description: kinetic energy per particle at equilibrium}
       max_steps: {type: integer, minimum: 1, description: steps after which a case is flagged not converged}
@@ -50,28 +50,14 @@ properties:
                    description: "langevin at T = 0, or viscous: the same drag m/damping without random numbers"}
       checkpoint_every: {type: integer, minimum: 0, default: 100000,
                          description: "steps between LAMMPS restart files (0 = none); a rerun resumes from the last"}
-      method: {enum: [damped, fire, hybrid, fire_damped], default: damped,
-               description: "damped dynamics (paper), FIRE minimisation, damped dynamics then FIRE, or FIRE then damped dynamics"}
+      method: {enum: [damped], default: damped,
+               description: "damped dynamics (the paper), the one method (FIRE, damped dynamics then FIRE, and FIRE then damped dynamics were rejected: docs/model.md, Rejected methods)"}
       stop: {enum: [ke, force, velocity], default: ke,
              description: "what ends damped dynamics besides force balance: kinetic energy, largest net force, indenter speed"}
       force_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-3,
-                  description: "largest contact-force residual on a grain, before the drag, / (P a) at equilibrium (stop force, FIRE)"}
+                  description: "largest contact-force residual on a grain, before the drag, / (P a) at equilibrium (stop force)"}
       velocity_tol: {type: number, exclusiveMinimum: 0, default: 1.0e-6,
                      description: "indenter speed at equilibrium (stop velocity), d per time unit"}
-      hybrid_switch: {type: number, exclusiveMinimum: 0, default: 1.0e-6,
-                      description: "kinetic energy per particle at which hybrid hands over to FIRE"}
-      fire_tmax: {type: number, minimum: 1, maximum: 50, default: 2.5,
-                  description: "FIRE's largest step as a multiple of timestep (LAMMPS min_modify tmax); fire_tmax x timestep must stay below the stable step 2.6e-3 sqrt(1e5 / K_rep) of the hex lattice's highest mode (checked)"}
-      fire_integrator: {enum: [eulerimplicit, verlet, leapfrog, eulerexplicit], default: eulerimplicit,
-                        description: "FIRE's integrator (min_modify integrator; FIRE 2.0: eulerimplicit, LAMMPS' default)"}
-      fire_norm: {enum: [max, two, inf], default: max,
-                  description: "FIRE's force test (min_modify norm): the largest per-atom force (max), the length of the global force vector (two: stricter by up to sqrt(atoms)), or the largest component (inf)"}
-      fire_halfstepback: {type: boolean, default: true,
-                          description: "FIRE 2.0: move back half a step after an uphill step (min_modify halfstepback)"}
-      fire_abc: {type: boolean, default: false,
-                 description: "ABC-FIRE: bias-corrected velocity mixing (min_modify abcfire)"}
-      fire_vdfmax: {type: integer, minimum: 1, default: 2000,
-                    description: "FIRE stops after this many consecutive uphill steps (min_modify vdfmax)"}
       skin: {type: number, exclusiveMinimum: 0, maximum: 2, default: 0.3, description: neighbour-list skin (d)}
       settle: {type: boolean, default: true,
                description: "the paper's unloaded stage before the load: damped dynamics with the indenter held and not pushing, until the kinetic energy per particle is below ke_threshold at consecutive checks spanning `hold` damping times (the paper, Simulation Setup)"}

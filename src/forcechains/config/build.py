@@ -137,13 +137,13 @@ def packing_params(config: dict, case: Case) -> dict:
 
 
 def case_protocol(config: dict, case: Case) -> dict:
-    """The protocol values a compression reads: the keys of its method and stop
-    (``protocol.read_keys``), so editing another (e.g. a FIRE setting under damped
-    dynamics) re-runs nothing; an optional key (``protocol.OPTIONAL_KEYS``) only when set,
+    """The protocol values a compression reads: the keys of its stop
+    (``protocol.read_keys``), so editing another (e.g. velocity_tol under the force stop)
+    re-runs nothing; an optional key (``protocol.OPTIONAL_KEYS``) only when set,
     and a key of ``protocol.COHESIONLESS_KEYS`` only where the case has its stage
     (``protocol.cohesionless_stage``)."""
     p = config["protocol"]
-    keys = read_keys(p["method"], p["stop"])
+    keys = read_keys(p["stop"])
     out = {k: p[k] for k in keys if not (k in OPTIONAL_KEYS and p.get(k) is None)}
     for k in COHESIONLESS_KEYS:
         if k in out and not cohesionless_stage(out[k], case.D_cohesion):
@@ -165,7 +165,7 @@ def simulate_params(config: dict, case: Case) -> dict:
 
 def from_simulate_params(params: dict) -> tuple[System, Physics, Protocol, Case]:
     """The objects ``simulate_params`` describes (what the simulate job runs); a protocol
-    key the method does not read is absent there and ``None`` here."""
+    key the stop does not read is absent there and ``None`` here."""
     proto = params["protocol"]
     return (
         System(**params["system"]),
@@ -178,7 +178,7 @@ def from_simulate_params(params: dict) -> tuple[System, Physics, Protocol, Case]
 def case_attrs(config: dict, case: Case) -> dict:
     """Attributes a case's ``state.nc`` records: the case, its physics, protocol and system
     (the simulate params, flattened; ``delta_cohesion`` absent where it does not apply, and
-    the protocol keys its method does not read)."""
+    the protocol keys its stop does not read)."""
     attrs: dict = {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed}
     attrs.update({k: v for k, v in case_physics(config, case.D_cohesion).items() if v is not None})
     # netCDF attributes have no boolean type: a switch is stored as 0 / 1

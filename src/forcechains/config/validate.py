@@ -1,6 +1,6 @@
 """Sweep configuration: validation against the JSON schema, with one message naming the key,
 the value and what is allowed, and the checks the schema cannot state (the small-overlap load,
-FIRE's stable step, every point of a sweep's extra axes, ``forcechains.config.axes``).
+every point of a sweep's extra axes, ``forcechains.config.axes``).
 """
 
 from __future__ import annotations
@@ -16,7 +16,6 @@ import yaml
 
 from ..model.params import radii
 from ..model.presets import PRESETS
-from ..model.protocol import FIRE_METHODS
 from . import axes as fcaxes
 from . import axes_schema
 from .errors import ConfigError, _allowed
@@ -131,21 +130,19 @@ def validate(config: dict, schema_path: str | Path) -> dict:
     config["order_reference"].setdefault("seeds", list(config["seeds"]))
     _integers_as_int(config, schema)
     check_physics(config)
-    check_fire_step(config)
     check_axes(config, schema)
     return config
 
 
 def check_axes(config: dict, schema: dict) -> None:
     """Refuse a sweep's extra axis the schema does not allow (``axes_schema.check``), and a point
-    of the axes whose settings the model refuses (check_physics, check_fire_step)."""
+    of the axes whose settings the model refuses (check_physics)."""
     axes_schema.check(config, schema)
     combos = {tuple(sorted(at.items())) for _, at in fcaxes.points(config)}
     for combo in sorted(combos):
         applied = fcaxes.apply(config, dict(combo))
         try:
             check_physics(applied)
-            check_fire_step(applied)
         except ConfigError as err:
             where = ", ".join(f"{k} = {v!r}" for k, v in combo)
             raise ConfigError(f"at the sweep point {where}: {err}") from err
@@ -175,24 +172,3 @@ def check_physics(config: dict) -> None:
                 f"the smallest radius {R_B:g}, outside the small-overlap contact model; "
                 f"allowed is pressure <= {limit:.4g}"
             )
-
-
-#: The stable Verlet step of the hex lattice's highest mode at K_rep = 1e5 and unit mass:
-#: 2 / sqrt(6 K_rep / m) = 2.58e-3 (omega^2 = 6 K_rep / m at the Brillouin zone's M points,
-#: nearest-neighbour springs K_rep; tested), rounded; it scales as sqrt(m / K_rep).
-STABLE_STEP_AT_1E5 = 2.6e-3
-
-
-def check_fire_step(config: dict) -> None:
-    """Refuse a FIRE stage whose largest step fire_tmax x timestep exceeds the stable step
-    2.6e-3 sqrt(1e5 / K_rep): FIRE would spend its steps on blow-ups and step-backs."""
-    q, K = config["protocol"], config["physics"]["K_rep"]
-    if q.get("method") not in FIRE_METHODS:
-        return
-    limit = STABLE_STEP_AT_1E5 * math.sqrt(1.0e5 / K)
-    if q["fire_tmax"] * q["timestep"] > limit:
-        raise ConfigError(
-            f"config key protocol.fire_tmax = {q['fire_tmax']!r} with protocol.timestep = {q['timestep']!r}: "
-            f"FIRE's largest step fire_tmax x timestep = {q['fire_tmax'] * q['timestep']:.3g} exceeds the "
-            f"stable step {limit:.3g} at K_rep = {K!r}; allowed is fire_tmax <= {limit / q['timestep']:.4g}"
-        )

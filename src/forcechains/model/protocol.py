@@ -13,16 +13,13 @@ class Protocol:
     ke_threshold is kinetic energy per particle (LAMMPS ``thermo ke``, LJ norm);
     balance_tol is the relative tolerance on indenter and wall force balance.
 
-    method: ``damped`` (damped dynamics, the paper), ``fire`` (LAMMPS ``min_style fire``
-    from the start, ``timestep`` its initial step) or ``hybrid`` (damped dynamics until the
-    kinetic energy per particle is below ``hybrid_switch``, then FIRE) or ``fire_damped``
-    (FIRE down to force_tol, then damped dynamics from rest to the stop criterion).
+    method: ``damped``, damped dynamics (the paper), the one method left (FIRE, damped dynamics
+    then FIRE and FIRE then damped dynamics were rejected and retired: docs/model.md,
+    "Rejected methods").
     stop: what, besides both force balances, ends damped dynamics: ``ke`` (kinetic energy
     per particle < ke_threshold), ``force`` (largest net force on a particle
     < force_tol x P a, the load per lattice column) or ``velocity`` (indenter speed
-    < velocity_tol, d per time unit). FIRE always stops on the force criterion.
-    fire_*: LAMMPS' FIRE 2.0 settings (``min_modify``): largest step fire_tmax x timestep,
-    integrator, force norm of the stop test, half step back, ABC-FIRE, uphill-step limit.
+    < velocity_tol, d per time unit).
     skin: neighbour-list skin (d). settle: the paper's unloaded stage first (damped dynamics,
     indenter held, until kinetic energy per particle < ke_threshold holds). hold: damping
     times over which a damped stop criterion must hold at consecutive checks (0: the first
@@ -30,20 +27,20 @@ class Protocol:
     paper) or the rate c (1/time, per unit mass, as 1/damping) of a drag on relative normal
     velocities that replaces the damping fix while the compaction front travels down: from
     the end of the unloaded stage until the bottom wall carries the load within
-    ``readers.FRONT_TOL`` (damped dynamics only; ``RELATIVE_DRAG_CUTOFF``).
+    ``readers.FRONT_TOL`` (``RELATIVE_DRAG_CUTOFF``).
     approach_damping: ``None`` (the damping fix throughout, the paper) or the damping time
     (as ``damping``) of the damping fix from the compaction front's arrival (the bottom wall
     carries the load within ``readers.FRONT_TOL``) to the stop, in cohesionless cases only
-    (``cohesionless_stage``): the approach to the tolerance (damped dynamics only; ``hold``
-    stays in units of ``damping``).
+    (``cohesionless_stage``): the approach to the tolerance (``hold`` stays in units of
+    ``damping``).
     compaction_load: ``None`` (the load P from the end of the unloaded stage, the paper) or a
     factor lam > 1: the indenter pushes with lam P L_x until the bottom wall carries that
     within ``readers.FRONT_TOL``, then with P L_x (a staged load; cohesionless cases only,
-    damped dynamics only, not with compaction_damping). No defaults
+    not with compaction_damping). No defaults
     here: the schema holds them, ``build.protocol`` makes this from a validated config.
 
-    A key the case's method and stop do not read (``read_keys``: e.g. fire_* in damped
-    dynamics) may be ``None``: the simulate job receives only the keys it reads
+    A key the case's stop does not read (``read_keys``: e.g. velocity_tol under the force
+    stop) may be ``None``: the simulate job receives only the keys it reads
     (``build.simulate_params``), so editing another re-runs nothing.
     """
 
@@ -55,18 +52,11 @@ class Protocol:
     balance_tol: float
     thermostat: str
     thermo_every: int
-    checkpoint_every: int | None
+    checkpoint_every: int
     method: str
     stop: str
     force_tol: float | None
     velocity_tol: float | None
-    hybrid_switch: float | None
-    fire_tmax: float | None
-    fire_integrator: str | None
-    fire_norm: str | None
-    fire_halfstepback: bool | None
-    fire_abc: bool | None
-    fire_vdfmax: int | None
     skin: float
     settle: bool
     hold: float
@@ -78,26 +68,14 @@ class Protocol:
         allowed = {
             "method": METHODS,
             "stop": ("ke", "force", "velocity"),
-            "fire_integrator": ("eulerimplicit", "verlet", "leapfrog", "eulerexplicit"),
-            "fire_norm": ("max", "two", "inf"),
         }
         for key, values in allowed.items():
             value = getattr(self, key)
-            if value not in values and not (value is None and key not in ("method", "stop")):
+            if value not in values:
                 raise ValueError(f"protocol.{key} = {value!r}: allowed are {list(values)}")
-        missing = [
-            k
-            for k in read_keys(self.method, self.stop)
-            if getattr(self, k) is None and k not in OPTIONAL_KEYS
-        ]
+        missing = [k for k in read_keys(self.stop) if getattr(self, k) is None and k not in OPTIONAL_KEYS]
         if missing:
-            raise ValueError(f"protocol.{missing[0]} is None, but method {self.method} reads it")
-        for key, stage in DAMPED_STAGES.items():
-            if getattr(self, key) is not None and self.method != "damped":
-                raise ValueError(
-                    f"protocol.{key} = {getattr(self, key)!r} with method {self.method!r}: "
-                    f"{stage} is a stage of damped dynamics (method damped), or set it null"
-                )
+            raise ValueError(f"protocol.{missing[0]} is None, but stop {self.stop} reads it")
         if self.compaction_load is not None and self.compaction_damping is not None:
             raise ValueError(
                 f"protocol.compaction_load = {self.compaction_load!r} with compaction_damping = "
@@ -109,24 +87,21 @@ class Protocol:
             )
 
 
-#: The optional stages of damped dynamics, by key: a FIRE method refuses them.
+#: The optional stages of damped dynamics, by key.
 DAMPED_STAGES = {
     "compaction_damping": "the relative-drag compaction",
     "approach_damping": "the approach stage",
     "compaction_load": "the staged load",
 }
-#: Methods with a FIRE stage.
-FIRE_METHODS = ("fire", "hybrid", "fire_damped")
-METHODS = ("damped", *FIRE_METHODS)
+#: The one method (``protocol.method``): damped dynamics.
+METHODS = ("damped",)
 
-#: The protocol keys a compression reads, by method (templates/compress.lmp.j2 and
-#: simulate/runner.py): its simulate job receives these and no others
-#: (``build.simulate_params``). Every method: the step and the damping fix (also set, then
-#: removed, before FIRE), the unloaded stage (settle: ke_threshold, check_every, hold),
-#: checks and output cadence, the neighbour skin, and the stop (a monodisperse lattice
-#: skips to its equilibrium and evaluates it as damped dynamics, by ``stop``). Damped
-#: dynamics alone resumes from checkpoints (checkpoint_every); a FIRE stage reads fire_* and
-#: force_tol (its force test); hybrid its hand-over kinetic energy.
+#: The protocol keys every compression reads (templates/compress.lmp.j2 and
+#: simulate/runner.py), besides its stop's (``STOP_KEYS``): its simulate job receives these
+#: and no others (``build.simulate_params``). The step and the damping fix, the unloaded
+#: stage (settle: ke_threshold, check_every, hold), checks and output cadence, the
+#: neighbour skin, the stop, the checkpoints (a monodisperse lattice skips to its
+#: equilibrium and evaluates it as damped dynamics, by ``stop``), and the optional stages.
 COMMON_KEYS = (
     "timestep",
     "damping",
@@ -141,17 +116,10 @@ COMMON_KEYS = (
     "hold",
     "method",
     "stop",
+    "checkpoint_every",
+    *DAMPED_STAGES,
 )
-FIRE_KEYS = (
-    "force_tol",
-    "fire_tmax",
-    "fire_integrator",
-    "fire_norm",
-    "fire_halfstepback",
-    "fire_abc",
-    "fire_vdfmax",
-)
-#: Keys a method reads that may be null, where null means "not used" (no stage): a
+#: Keys a compression reads that may be null, where null means "not used" (no stage): a
 #: compression receives them only when set (``build.case_protocol``), so a config without
 #: them runs, and records, exactly what it did before they existed.
 OPTIONAL_KEYS = tuple(DAMPED_STAGES)  # every one a damped stage
@@ -176,20 +144,13 @@ def cohesionless_stage(value: float | None, D_cohesion: float) -> bool:
 #: R_i + R_j (LAMMPS ``bpm/spring`` without its spring, whose weight 1 - (r / r_c)^8
 #: vanishes at r_c).
 RELATIVE_DRAG_CUTOFF = 1.1
-METHOD_KEYS: dict[str, tuple[str, ...]] = {
-    "damped": (*COMMON_KEYS, "checkpoint_every", "compaction_damping", "approach_damping", "compaction_load"),
-    "fire": (*COMMON_KEYS, *FIRE_KEYS),
-    "hybrid": (*COMMON_KEYS, "hybrid_switch", *FIRE_KEYS),
-    "fire_damped": (*COMMON_KEYS, *FIRE_KEYS),
-}
-#: The keys each stop criterion adds (ke_threshold is read by every method: the unloaded stage).
+#: The keys each stop criterion adds (ke_threshold is read by every stop: the unloaded stage).
 STOP_KEYS: dict[str, tuple[str, ...]] = {"ke": (), "force": ("force_tol",), "velocity": ("velocity_tol",)}
 
 
-def read_keys(method: str, stop: str) -> tuple[str, ...]:
-    """The protocol keys a compression of ``method`` with stop criterion ``stop`` reads."""
-    keys = METHOD_KEYS[method] + STOP_KEYS[stop]
-    return tuple(dict.fromkeys(keys))
+def read_keys(stop: str) -> tuple[str, ...]:
+    """The protocol keys a compression with stop criterion ``stop`` reads."""
+    return COMMON_KEYS + STOP_KEYS[stop]
 
 
 @dataclass(frozen=True)

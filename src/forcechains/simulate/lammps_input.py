@@ -149,7 +149,7 @@ def render(
     checkpoint, ``checkpoint_pattern`` (``dir/ckpt.*``) writes them every
     ``protocol.checkpoint_every`` steps. ``checks = False`` renders a bare run for
     benchmarks: ``protocol.max_steps`` steps of the same dynamics without the stop and
-    blow-up checks, without thermo output and without the final state (damped only).
+    blow-up checks, without thermo output and without the final state.
     ``settle_file``: where the unloaded stage (``protocol.settle``) writes its step count
     and whether it settled (JSON). With ``protocol.compaction_damping`` set, the relative-drag
     compaction stage follows the unloaded stage (not in a bare run, nor when resuming: the
@@ -160,8 +160,6 @@ def render(
     ``protocol.compaction_load`` set, a cohesionless case's load is that factor larger from
     the end of the unloaded stage until the bottom wall carries it (not in a bare run, nor
     when resuming)."""
-    if not checks and protocol.method != "damped":
-        raise ValueError(f"a bare run (checks = False) is of method damped, not {protocol.method!r}")
     dynamics = protocol.max_steps > 0  # 0: the lattice shortcut, one evaluation of its equilibrium
     compaction = None
     if protocol.compaction_damping is not None and dynamics and checks and restart_file is None:
@@ -211,9 +209,6 @@ def render(
             settle_file=settle_file,
             use_hold=protocol.hold > 0 and dynamics,
             hold_checks=hold_checks(protocol),
-            # a minimiser stage needs the load's energy term and enforce2d (its line search
-            # and z); damped dynamics needs neither: no force has a z component
-            fire=protocol.method != "damped",
             compaction=compaction,
             approach=cohesionless_stage(protocol.approach_damping, case.D_cohesion) and dynamics and checks,
             staged=staged,

@@ -18,7 +18,7 @@ class RunRecord:
     """One compression's outcome.
 
     failed: 1 if LAMMPS failed (``reason`` says why; no state). done: 1 if the stop
-    criterion was met. steps: MD steps (or FIRE iterations) run, -1 if failed.
+    criterion was met. steps: MD steps run, -1 if failed.
     The LAMMPS summary (``templates/compress.lmp.j2``, NaN where a failed run has none):
     kinetic energy per particle; wall and indenter reactions (magnitudes, each equal to the
     load at balance), the load P Lx and the reactions' relative residuals;

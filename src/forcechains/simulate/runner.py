@@ -69,7 +69,7 @@ def starting_point(
     equilibrium = lattice_equilibrium(packing, physics) if lattice_shortcut else None
     if equilibrium is None:
         return packing, protocol, None
-    return equilibrium, replace(protocol, max_steps=0, method="damped", checkpoint_every=0), equilibrium
+    return equilibrium, replace(protocol, max_steps=0, checkpoint_every=0), equilibrium
 
 
 def simulate(
@@ -111,10 +111,7 @@ def simulate(
     out_dir.mkdir(parents=True, exist_ok=True)
     for stale in out_dir.glob(".simulate-*"):  # scratch of a killed run: never a result
         shutil.rmtree(stale, ignore_errors=True)
-    # Restart files resume damped dynamics; a FIRE stage restarts its own step-size state,
-    # so runs with a FIRE stage are not checkpointed.
-    resumable = protocol.method == "damped" and protocol.checkpoint_every
-    ckpt = Path(checkpoint_dir).resolve() if checkpoint_dir and resumable else None
+    ckpt = Path(checkpoint_dir).resolve() if checkpoint_dir and protocol.checkpoint_every else None
     key = _checkpoint_key(system, physics, protocol, case, execution)
     candidates = _checkpoints(ckpt, key) if ckpt else []
     if ckpt:
