@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper paper-check hold-check compaction-check approach-check stages benchmark robustness makespan indenter docs reference mutations mutations-fast test lint dry-run clean
+.PHONY: setup run paper paper-check hold-check stages benchmark robustness makespan indenter docs reference mutations mutations-fast test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -37,16 +37,6 @@ paper-check: $(STAMP)
 	mkdir -p docs/benchmarks/paper_check
 	cp runs/paper_check/results/benchmarks/speed_vs_error* runs/paper_check/results/figures/speed_vs_error.png \
 		docs/benchmarks/paper_check/
-
-# candidate protocols against the default, by the paired rule, with each one's steps by phase:
-# the relative-drag compaction (config/compaction_check.yaml) and the stages of cohesionless
-# cases (config/approach_check.yaml)
-approach-check compaction-check: %-check: $(STAMP)
-	$(BIN)/snakemake --cores 2 --configfile config/$*_check.yaml --directory runs/$*_check
-	mkdir -p docs/benchmarks/$*_check
-	cp runs/$*_check/results/benchmarks/speed_vs_error* runs/$*_check/results/figures/speed_vs_error.png \
-		docs/benchmarks/$*_check/
-	$(BIN)/python benchmarks/phases.py config/$*_check.yaml runs/$*_check --out docs/benchmarks/$*_check/phases.md
 
 # the stop that holds against the snapshot stop, by the paired rule (config/hold_check.yaml)
 hold-check: $(STAMP)

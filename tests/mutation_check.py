@@ -491,66 +491,6 @@ MUTATIONS = [
         "fix             settle_hold indenter setforce 0.0 NULL 0.0\n",
         first=("tests/test_stages.py",),
     ),
-    # ---- the relative-drag compaction stage (tests/test_compaction.py, real LAMMPS)
-    Mutation(
-        "the relative drag's strength gamma = c, not scaled to c at contact",
-        "src/forcechains/simulate/lammps_input.py",
-        "    gamma = c / (1.0 - RELATIVE_DRAG_CUTOFF**-8)\n",
-        "    gamma = c\n",
-        first=("tests/test_compaction.py",),
-    ),
-    Mutation(
-        "the relative drag reaching 1.2 x the contact distance, not 1.1",
-        "src/forcechains/model/protocol.py",
-        "RELATIVE_DRAG_CUTOFF = 1.1\n",
-        "RELATIVE_DRAG_CUTOFF = 1.2\n",
-        first=("tests/test_compaction.py",),
-    ),
-    Mutation(
-        "the damping fix left on during the compaction stage",
-        COMPRESS,
-        "unfix           damp\ncomm_modify     vel yes\n",
-        "comm_modify     vel yes\n",
-        first=("tests/test_compaction.py",),
-    ),
-    Mutation(
-        "the compaction stages end on the plate's balance instead of the wall's",
-        COMPRESS,
-        "variable        front equal v_wall_res<",
-        "variable        front equal v_ind_res<",
-        # one macro (run_to_front) ends the relative drag's, the approach's and the staged load's
-        first=("tests/test_compaction.py", "tests/test_cohesionless_stages.py"),
-    ),
-    # ---- the stages of cohesionless cases (tests/test_cohesionless_stages.py, real LAMMPS;
-    # tests/test_protocol_keys.py, the rendered input)
-    kernel(
-        "the approach stage keeps the paper's damping time",
-        COMPRESS,
-        "{{ damp_fix(protocol.approach_damping) }}",
-        "{{ damp_fix() }}",
-        "tests/test_protocol_keys.py::test_the_approach_damping_reaches_only_cohesionless_cases",
-    ),
-    kernel(
-        "a cohesive case gets the cohesionless stages",
-        "src/forcechains/model/protocol.py",
-        "    return value is not None and D_cohesion == 0.0\n",
-        "    return value is not None\n",
-        "tests/test_protocol_keys.py::test_the_approach_damping_reaches_only_cohesionless_cases",
-    ),
-    Mutation(
-        "the staged load pushes with P L_x, not lam P L_x",
-        "src/forcechains/simulate/lammps_input.py",
-        "stage_load=stage_factor * total_load if staged else None,",
-        "stage_load=total_load if staged else None,",
-        first=("tests/test_cohesionless_stages.py",),
-    ),
-    Mutation(
-        "the staged load is never released",
-        COMPRESS,
-        'wall force $(v_wall:%.10g)") }}variable        load equal {{ load }}\n',
-        'wall force $(v_wall:%.10g)") }}',
-        first=("tests/test_cohesionless_stages.py",),
-    ),
     # ---- the perfect-lattice short-circuit (tests/test_shortcut.py, statics by hand)
     kernel(
         "the short-circuit's bottom row not pressed into the wall (y_0 = R)",

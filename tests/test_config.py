@@ -503,6 +503,6 @@ def test_shipped_configs_choose_their_order_reference():
     assert load(config_dir / "paper.yaml")["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
     assert load(config_dir / "robustness.yaml")["order_reference"]["D_size"] == [1.0]
     off = ("benchmark", "paper_check", "hold_check", "stages", "tail", "size", "sensitivity", "indenter")
-    off += ("size_default", "compaction_check", "approach_check")
+    off += ("size_default",)
     for name in off:
         assert reference_config(load(config_dir / f"{name}.yaml"), SCHEMA) is None, name

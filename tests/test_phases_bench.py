@@ -26,14 +26,14 @@ def record(steps: int, settle: int, front: float, y: float) -> RunRecord:
 def test_phases_add_up_to_the_steps_and_group_by_protocol(tmp_path):
     """The three phases add up to a case's steps; medians per protocol and group; the records
     are read at the paths config.layout gives the config's cases, a stray directory is not."""
-    configfile = ROOT / "config" / "compaction_check.yaml"
+    configfile = ROOT / "config" / "hold_check.yaml"
     variants = fcv.variant_configs(build.load(configfile), build.SCHEMA)
     by_name = {(v, c.D_size, c.D_cohesion, c.seed): (v, c) for v in variants for c in fcv.cases(variants[v])}
     records = {
-        ("variants/fast/", 1.0, 0.0, 41): record(300, 10, 110.0, 2.0),
-        ("variants/fast/", 1.0, 0.0, 42): record(500, 10, 210.0, 4.0),
-        ("variants/fast/", 1.0, 0.0, 43): record(400, 10, 160.0, 3.0),
-        ("variants/fast_relative10/", 1.0, 0.0, 41): record(100, 10, 40.0, 1.0),
+        ("variants/fast/", 1.0, 0.0, 11): record(300, 10, 110.0, 2.0),
+        ("variants/fast/", 1.0, 0.0, 12): record(500, 10, 210.0, 4.0),
+        ("variants/fast/", 1.0, 0.0, 13): record(400, 10, 160.0, 3.0),
+        ("variants/fast_snapshot/", 1.0, 0.0, 11): record(100, 10, 40.0, 1.0),
     }
     for key, r in records.items():
         vdir, case = by_name[key]
@@ -45,14 +45,14 @@ def test_phases_add_up_to_the_steps_and_group_by_protocol(tmp_path):
     stray.write_text(record(9, 1, 5.0, 9.0).to_json())
     rows = phases.phase_rows(configfile, tmp_path)
     assert len(rows) == 4
-    assert {r["protocol"] for r in rows} == {"fast", "fast_relative10"}
+    assert {r["protocol"] for r in rows} == {"fast", "fast_snapshot"}
     assert [phases.sweep_name(v) for v in ("", "reference/", "variants/a/", "variants/a/reference/")] == [
         "sweep", "reference", "a", "a reference"
     ]  # fmt: skip
     for r in rows:
         assert r["settle"] + r["compaction"] + r["approach"] == r["steps"]
     fast = next(line for line in phases.table(rows) if line.startswith("| fast |"))
-    # medians over seeds 41-43: steps 400, stage 10, compaction 150, approach 240; mean y 3;
+    # medians over seeds 11-13: steps 400, stage 10, compaction 150, approach 240; mean y 3;
     # 1 LAMMPS second per case, 3 in the group and 4 in all
     assert fast == "| fast | 1 | 0 | 3 | 400 | 10 | 150 | 240 | 3.0000 | 3 |"
     assert phases.table(rows)[-1] == "LAMMPS seconds in all: 4 over 4 cases."

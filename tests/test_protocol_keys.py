@@ -24,9 +24,6 @@ OTHER = {
     "checkpoint_every": 12_345,
     "force_tol": 7.5e-3,
     "velocity_tol": 3.3e-5,
-    "compaction_damping": 5.0,
-    "approach_damping": 3.0,
-    "compaction_load": 4.0,
 }
 
 
@@ -89,42 +86,6 @@ def test_a_stop_only_key_reruns_only_the_cases_that_read_it():
         assert (build.case_attrs(a, case) == build.case_attrs(b, case)) != reads, stop
     a, b = small(stop="ke"), small(stop="ke", force_tol=3e-2)  # stop force only
     assert build.simulate_params(a, case) == build.simulate_params(b, case)
-
-
-def test_an_optional_key_reaches_the_job_only_when_set():
-    """compaction_damping (protocol.OPTIONAL_KEYS): null is absent from the simulate params
-    and the state attributes, so a config without it runs and records what it did before
-    the key existed; a value is there, and another value re-runs the case."""
-    case = Case(1.0, 0.0, 1)
-    plain, relative, other_rate = small(), small(compaction_damping=10.0), small(compaction_damping=5.0)
-    assert "compaction_damping" not in build.simulate_params(plain, case)["protocol"]
-    assert "protocol_compaction_damping" not in build.case_attrs(plain, case)
-    assert build.simulate_params(relative, case)["protocol"]["compaction_damping"] == 10.0
-    assert build.case_attrs(relative, case)["protocol_compaction_damping"] == 10.0
-    assert build.simulate_params(relative, case) != build.simulate_params(other_rate, case)
-    _, _, proto, _ = build.from_simulate_params(build.simulate_params(plain, case))
-    assert proto.compaction_damping is None
-
-
-def test_the_approach_damping_reaches_only_cohesionless_cases():
-    """approach_damping (protocol.cohesionless_stage): absent from the simulate params and the
-    state attributes of a cohesive case, which therefore runs, records and re-runs exactly
-    as without it; present in a cohesionless one, where another value re-runs the case and
-    the input swaps the damping fix for one of that damping time after the front's arrival.
-    Unset, no case has it."""
-    dry, wet = Case(1.0, 0.0, 1), Case(1.0, 0.01, 1)
-    plain, slow, slower = small(), small(approach_damping=3.0), small(approach_damping=5.0)
-    assert build.simulate_params(slow, wet) == build.simulate_params(plain, wet)
-    assert build.case_attrs(slow, wet) == build.case_attrs(plain, wet)
-    assert job_input(slow, wet)() == job_input(plain, wet)()
-    assert "approach_damping" not in build.simulate_params(plain, dry)["protocol"]
-    assert build.simulate_params(slow, dry)["protocol"]["approach_damping"] == 3.0
-    assert build.case_attrs(slow, dry)["protocol_approach_damping"] == 3.0
-    assert build.simulate_params(slow, dry) != build.simulate_params(slower, dry)
-    text = job_input(slow, dry)()
-    swap = text.index("fix             damp grains viscous 0.3333333333333333")
-    assert text.index("approach stage from step") < swap < text.index("fix             stop")
-    assert text.count("fix             damp grains viscous 1.0") == 1  # the paper's drag, before
 
 
 @pytest.mark.parametrize("stop", ["ke", "force", "velocity"])

@@ -15,14 +15,7 @@ from pathlib import Path
 
 from ..bench import cost
 from ..model.params import Case, Physics, System
-from ..model.protocol import (
-    COHESIONLESS_KEYS,
-    OPTIONAL_KEYS,
-    Execution,
-    Protocol,
-    cohesionless_stage,
-    read_keys,
-)
+from ..model.protocol import Execution, Protocol, read_keys
 from . import validate as fcc
 from . import variants as fcv
 from .axes import case_config
@@ -136,19 +129,12 @@ def packing_params(config: dict, case: Case) -> dict:
     return fcv.canonical({"system": config["system"], "D_size": case.D_size, "seed": case.seed})
 
 
-def case_protocol(config: dict, case: Case) -> dict:
+def case_protocol(config: dict) -> dict:
     """The protocol values a compression reads: the keys of its stop
     (``protocol.read_keys``), so editing another (e.g. velocity_tol under the force stop)
-    re-runs nothing; an optional key (``protocol.OPTIONAL_KEYS``) only when set,
-    and a key of ``protocol.COHESIONLESS_KEYS`` only where the case has its stage
-    (``protocol.cohesionless_stage``)."""
+    re-runs nothing."""
     p = config["protocol"]
-    keys = read_keys(p["stop"])
-    out = {k: p[k] for k in keys if not (k in OPTIONAL_KEYS and p.get(k) is None)}
-    for k in COHESIONLESS_KEYS:
-        if k in out and not cohesionless_stage(out[k], case.D_cohesion):
-            del out[k]
-    return out
+    return {k: p[k] for k in read_keys(p["stop"])}
 
 
 def simulate_params(config: dict, case: Case) -> dict:
@@ -158,7 +144,7 @@ def simulate_params(config: dict, case: Case) -> dict:
             "case": {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed},
             "system": config["system"],
             "physics": case_physics(config, case.D_cohesion),
-            "protocol": case_protocol(config, case),
+            "protocol": case_protocol(config),
         }
     )
 
@@ -182,7 +168,7 @@ def case_attrs(config: dict, case: Case) -> dict:
     attrs: dict = {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed}
     attrs.update({k: v for k, v in case_physics(config, case.D_cohesion).items() if v is not None})
     # netCDF attributes have no boolean type: a switch is stored as 0 / 1
-    proto = case_protocol(config, case)
+    proto = case_protocol(config)
     attrs.update({f"protocol_{k}": int(v) if isinstance(v, bool) else v for k, v in proto.items()})
     attrs.update({f"system_{k}": v for k, v in config["system"].items()})
     return fcv.canonical(attrs)

@@ -10,8 +10,7 @@ import jinja2
 from ..model.contact import ramps
 from ..model.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing
 from ..model.params import Case, Physics
-from ..model.protocol import RELATIVE_DRAG_CUTOFF, Protocol, cohesionless_stage
-from .readers import FRONT_TOL
+from ..model.protocol import Protocol
 
 TEMPLATES = Path(__file__).with_name("templates")
 
@@ -57,36 +56,9 @@ def pair_coefficients(R_A: float, R_B: float, physics: Physics, D_cohesion: floa
 
 def law_lines(n_terms: int, pair_coeffs: list[str]) -> list[str]:
     """The contact law as LAMMPS lines (``pair_style`` then its ``pair_coeff`` lines): what
-    ``interactions.lmp.j2`` writes, and what the compaction stage restores."""
+    ``interactions.lmp.j2`` writes."""
     style = "harmonic/cut" if n_terms == 1 else "hybrid/overlay" + " harmonic/cut" * n_terms
     return [f"pair_style      {style}", *(f"pair_coeff      {line}" for line in pair_coeffs)]
-
-
-def relative_drag_lines(R_A: float, R_B: float, n_terms: int, pair_coeffs: list[str], c: float) -> list[str]:
-    """The contact law overlaid with a drag on relative normal velocities: LAMMPS
-    ``bpm/spring`` with no spring (k = 0), F_ij = -gamma s(r) (n . v_ij) n with
-    s = 1 - (r / r_c)^8 for r < r_c = ``RELATIVE_DRAG_CUTOFF`` (R_i + R_j) per grain pair,
-    and gamma such that the drag at contact (r = R_i + R_j) is -c (n . v_ij) n, c in 1/time
-    per unit mass (m = 1). No random numbers (``dpd/tstat`` at T = 0 draws one per pair
-    and step: docs/benchmarks/compaction_stage.md times both). A pair moving rigidly feels
-    none of it: the drag depends on v_ij only."""
-    gamma = c / (1.0 - RELATIVE_DRAG_CUTOFF**-8)
-    radius = {TYPE_A: R_A, TYPE_B: R_B}
-    cut = {
-        (i, j): RELATIVE_DRAG_CUTOFF * (radius[i] + radius[j])
-        for i, j in ((TYPE_A, TYPE_A), (TYPE_A, TYPE_B), (TYPE_B, TYPE_B))
-    }
-    law = (
-        pair_coeffs
-        if n_terms > 1
-        else [f"{i} {j} harmonic/cut {rest}" for i, j, rest in (line.split(" ", 2) for line in pair_coeffs)]
-    )
-    subs = " harmonic/cut" * n_terms
-    return [
-        f"pair_style      hybrid/overlay{subs} bpm/spring",
-        *(f"pair_coeff      {line}" for line in law),
-        *(f"pair_coeff      {i} {j} bpm/spring 0.0 {rc!r} {gamma!r}" for (i, j), rc in cut.items()),
-    ]
 
 
 def interaction_context(
@@ -151,31 +123,9 @@ def render(
     benchmarks: ``protocol.max_steps`` steps of the same dynamics without the stop and
     blow-up checks, without thermo output and without the final state.
     ``settle_file``: where the unloaded stage (``protocol.settle``) writes its step count
-    and whether it settled (JSON). With ``protocol.compaction_damping`` set, the relative-drag
-    compaction stage follows the unloaded stage (not in a bare run, nor when resuming: the
-    checkpoints are written after it). With ``protocol.approach_damping`` set, the run first
-    goes on to the compaction front's arrival, then swaps the damping fix for one of that
-    damping time (not in a bare run; a resumed run swaps at its first check if the front had
-    arrived), in a cohesionless case (``protocol.cohesionless_stage``). With
-    ``protocol.compaction_load`` set, a cohesionless case's load is that factor larger from
-    the end of the unloaded stage until the bottom wall carries it (not in a bare run, nor
-    when resuming)."""
+    and whether it settled (JSON)."""
     dynamics = protocol.max_steps > 0  # 0: the lattice shortcut, one evaluation of its equilibrium
-    compaction = None
-    if protocol.compaction_damping is not None and dynamics and checks and restart_file is None:
-        n_terms, coeffs = pair_coefficients(packing.R_A, packing.R_B, physics, case.D_cohesion)
-        compaction = dict(
-            drag=relative_drag_lines(packing.R_A, packing.R_B, n_terms, coeffs, protocol.compaction_damping),
-            law=law_lines(n_terms, coeffs),
-        )
-    staged = (
-        cohesionless_stage(protocol.compaction_load, case.D_cohesion)
-        and dynamics
-        and checks
-        and restart_file is None
-    )
     total_load = physics.pressure * packing.Lx  # P L_x: the indenter's load
-    stage_factor = protocol.compaction_load or 1.0
     return (
         _environment()
         .get_template("compress.lmp.j2")
@@ -196,12 +146,10 @@ def render(
             pairs_dump=pairs_dump,
             summary_file=summary_file,
             load=total_load,
-            stage_load=stage_factor * total_load if staged else None,
             n_indenter=packing.n_indenter,
             protocol=protocol,
             column_load=physics.pressure * packing.a,
-            # a staged load supplies up to compaction_load times the load's work
-            ke_blowup=ke_blowup_bound(packing, physics, case.D_cohesion) * (stage_factor if staged else 1.0),
+            ke_blowup=ke_blowup_bound(packing, physics, case.D_cohesion),
             restart_file=restart_file,
             checkpoint_pattern=checkpoint_pattern,
             checks=checks,
@@ -209,10 +157,6 @@ def render(
             settle_file=settle_file,
             use_hold=protocol.hold > 0 and dynamics,
             hold_checks=hold_checks(protocol),
-            compaction=compaction,
-            approach=cohesionless_stage(protocol.approach_damping, case.D_cohesion) and dynamics and checks,
-            staged=staged,
-            front_tol=FRONT_TOL,
         )
     )
 
