@@ -8,10 +8,10 @@ case times:
   knows nothing of their cost; modelled as a random order (mean and worst of 1,000);
 - ``expected cost``: the rules' priority (forcechains.bench.cost), longest expected first;
 - ``measured``: the measured seconds, longest first (the best a ranking can do);
-- ``wide tail``: the rules' priority with ``execution.wide_tail`` (forcechains.bench.cost.wide_tail):
-  the cases it widens run last on all cores, each in its seconds over the measured 2-rank
-  speed-up (forcechains.bench.cost.rank_speedup);
 - the lower bound max(total / cores, longest case).
+
+(The retired ``execution.wide_tail`` had a row here too, widening no case of either run:
+36508d1 holds it.)
 
     .venv/bin/python benchmarks/makespan.py docs/results/default_run_cases.csv config/config.yaml
     .venv/bin/python benchmarks/makespan.py docs/results/paper/paper_run_cases.csv config/paper.yaml
@@ -47,9 +47,6 @@ def main() -> None:
     by_cost = cost.longest_first(expected)
     by_expected = cost.list_makespan(list(t[by_cost]), args.cores)
     by_measured = cost.list_makespan(sorted(t, reverse=True), args.cores)
-    speedups = [cost.rank_speedup(system.n_grains, args.cores)] * len(t)
-    wide = cost.wide_tail(expected, args.cores, speedups)
-    wide_tail = cost.tail_makespan(t, by_cost, wide, speedups, args.cores)
     bound = max(t.sum() / args.cores, t.max())
     head = f"{len(t)} cases from {args.cases}, {args.cores} cores"
     print(f"{head}; sum {t.sum():.0f} s, longest {t.max():.0f} s\n")
@@ -60,7 +57,6 @@ def main() -> None:
         ("arbitrary (worst of 1,000)", arbitrary.max()),
         ("expected cost first (the rules' priority)", by_expected),
         ("measured seconds first", by_measured),
-        (f"expected cost first, wide tail ({len(wide)} cases on {args.cores} cores)", wide_tail),
         ("lower bound max(sum / cores, longest)", bound),
     ):
         print(f"| {name} | {value:.0f} | {value / bound:.3f} |")

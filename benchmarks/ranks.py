@@ -1,5 +1,5 @@
 """Speed-up of one whole compression on 2 MPI ranks over 1 rank, against the number of
-discs: the input of ``execution.wide_tail`` (forcechains.bench.cost.TWO_RANKS).
+discs: the input of the retired ``execution.wide_tail`` (its ``cost.TWO_RANKS``: 36508d1).
 
 Each size runs the same creeping case (D_size 1, D_cohesion 0, seed 1, the default
 protocol, checks and output included, as the pipeline runs it) on 1 and on 2 ranks, in

@@ -2,29 +2,26 @@
 from nothing under ``snakemake --cores 2``, once with ``execution.<setting>: true`` (the
 default) and once with ``false``, in alternation (A B, then B A in the next round, so that a slow spell of the
 shared machine hits both alike), each in its own directory under ``runs/start_order/``.
-The settings (``--setting``): ``longest_first``, the start order (the rules' priority
-from the expected cost against every job at priority 0), and ``wide_tail``, the long cases
-left at a sweep's end run on both cores (forcechains.bench.cost.wide_tail). Reports the seconds of
-each run, the host's CPU steal meanwhile, the share of the machine's
-CPU time that processes other than the sweep used meanwhile ("other load": anything else
-running on the machine), and per round the ratio without / with (> 1: the setting makes the
-sweep faster). The simulated counterpart from the committed case times is ``makespan.md``
-(`make makespan`).
+The setting (``--setting``): ``longest_first``, the start order (the rules' priority from
+the expected cost against every job at priority 0); the script at 36508d1 also measured the
+retired ``execution.wide_tail`` (docs/benchmarks/wide_tail.md). Reports the seconds of each
+run, the host's CPU steal meanwhile, the share of the machine's CPU time that processes
+other than the sweep used meanwhile ("other load": anything else running on the machine),
+and per round the ratio without / with (> 1: the setting makes the sweep faster). The
+simulated counterpart from the committed case times is ``makespan.md`` (`make makespan`).
 
 Rows are kept in a CSV beside the table (``--out`` with ``.csv``): a call appends its runs
 to the rows already there, so that a study too long for one sitting (the paper study takes
 about 1.5 h per run) can be measured one order at a time (``--values``). A round's ratio is
 given only once both of its values are measured. ``--fresh`` drops the committed rows;
-``--rounds 0`` only rewrites the table from the CSV. While one setting is measured the other
-is pinned (``PINNED``), and each run records how many of its cases ran on 2 ranks and how
-many converged (the pipeline's verdict, the ``converged`` variable of the run's datasets; for
-a row measured before that column, read from its run directory if it is still there).
+``--rounds 0`` only rewrites the table from the CSV. Each run records how many of its cases
+ran on 2 ranks and how many converged (the pipeline's verdict, the ``converged`` variable of
+the run's datasets; for a row measured before that column, read from its run directory if it
+is still there).
 
     .venv/bin/python benchmarks/start_order.py --rounds 2 --fresh --out docs/benchmarks/start_order.md
     .venv/bin/python benchmarks/start_order.py --configfile config/paper.yaml --values true \
         --out docs/benchmarks/start_order_paper.md
-    .venv/bin/python benchmarks/start_order.py --configfile config/tail.yaml --setting wide_tail \
-        --rounds 2 --out docs/benchmarks/wide_tail.md
 
 Refuses to reuse a run directory (nothing computed is deleted: remove runs/start_order/
 yourself). Run it with nothing else on the machine.
@@ -47,11 +44,7 @@ from timed_run import ROOT, SNAKEMAKE, cpu_jiffies, steal_fraction
 #: setting -> {value: label}
 SETTINGS = {
     "longest_first": {"true": "longest first", "false": "Snakemake's own (priority 0)"},
-    "wide_tail": {"true": "long tail on both cores", "false": "every case on one core"},
 }
-#: what the other setting is held at while one is measured: the wide tail needs the
-#: longest-first order; the start order is measured without the wide tail
-PINNED = {"longest_first": "wide_tail: false", "wide_tail": "longest_first: true"}
 FIELDS = ("round", "setting", "value", "seconds", "steal", "other_load", "wide_cases", "converged", "date")
 
 
@@ -116,7 +109,7 @@ def timed_sweep(configfile: Path, setting: str, value: str, workdir: Path) -> di
         raise SystemExit(f"start_order: {workdir} exists; remove it to measure from nothing")
     workdir.mkdir(parents=True)
     override = workdir / "order.yaml"
-    override.write_text(f"execution: {{{setting}: {value}, {PINNED[setting]}}}\n")
+    override.write_text(f"execution: {{{setting}: {value}}}\n")
     cmd = [SNAKEMAKE, "--cores", "2", "--configfile", str(configfile), str(override)]
     cmd += ["--directory", str(workdir)]
     c0, j0, t0 = os.times(), cpu_jiffies(), time.perf_counter()
@@ -173,7 +166,7 @@ def pct(share: float) -> str:
 def table(rows: list[dict], command: str) -> list[str]:
     """The markdown table of all rows, with per round the ratio without / with."""
     setting = rows[0]["setting"]
-    title = {"longest_first": "its start order", "wide_tail": "its long tail on both cores"}[setting]
+    title = {"longest_first": "its start order"}[setting]
     lines = [
         f"# A sweep's wall time against {title}, measured",
         "",

@@ -152,7 +152,6 @@ def test_protocol_preset_is_one_value(default_config):
         "tasks": 1,
         "omp_threads": 1,
         "longest_first": True,
-        "wide_tail": False,
     }  # schema defaults
     for name, values in PRESETS.items():
         cfg = copy.deepcopy(default_config)
@@ -502,7 +501,7 @@ def test_shipped_configs_choose_their_order_reference():
     assert load(config_dir / "config.yaml")["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
     assert load(config_dir / "paper.yaml")["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
     assert load(config_dir / "robustness.yaml")["order_reference"]["D_size"] == [1.0]
-    off = ("benchmark", "paper_check", "hold_check", "stages", "tail", "size", "sensitivity", "indenter")
+    off = ("benchmark", "paper_check", "hold_check", "stages", "size", "sensitivity", "indenter")
     off += ("size_default",)
     for name in off:
         assert reference_config(load(config_dir / f"{name}.yaml"), SCHEMA) is None, name

@@ -71,69 +71,6 @@ def test_list_makespan_of_equal_jobs_is_the_number_of_rounds():
     assert cost.list_makespan([10.0, 1.0, 1.0, 1.0], 2) == 10.0
 
 
-def test_a_sweep_of_many_similar_cases_widens_nothing():
-    """Law: where list scheduling already keeps every core busy to the end (many similar
-    cases), a case on all cores costs more core-seconds than it saves (speed-up < cores):
-    the model widens nothing; nor with one core, a speed-up <= 1, or no candidate."""
-    many = list(np.linspace(1.0, 3.0, 40))
-    assert cost.wide_tail(many, 2, [1.9] * 40) == frozenset()
-    assert cost.wide_tail([10.0, 1.0], 1, [1.9, 1.9]) == frozenset()
-    assert cost.wide_tail([10.0, 1.0], 2, [0.9, 0.9]) == frozenset()
-    assert cost.wide_tail([10.0, 1.0], 2, [1.9, 1.9], candidates=[False, False]) == frozenset()
-
-
-def modelled_times(costs, speedups, cores=2):
-    """Brute force of the model: the wall time with the k longest cases widened, every k."""
-    order = sorted(range(len(costs)), key=lambda i: (-costs[i], i))
-    out = []
-    for k in range(len(costs) + 1):
-        rest = cost.list_makespan([costs[i] for i in order[k:]], cores)
-        out.append(rest + sum(costs[i] / speedups[i] for i in order[:k]))
-    return order, out
-
-
-def test_a_tail_bound_sweep_runs_its_longest_case_on_all_cores():
-    """Law: one case longer than the rest of the sweep on the other cores sets the wall
-    time; run on both cores at speed-up s after the rest it ends at about rest / 2 + L / s
-    instead of L. The model widens exactly that case (the short ones stay on one core). On
-    random sweeps, against a brute force over k: something is widened exactly when some k
-    beats widening none by more than 5 %, and then the choice is the fewest cases within 5 %
-    (of the time with none widened) of the best."""
-    assert cost.wide_tail([100.0, 1.0, 1.0, 1.0], 2, [1.6] * 4) == frozenset({0})
-    # three long cases and a few short ones: widening the first long one only
-    assert cost.wide_tail([100.0, 100.0, 100.0] + [1.0] * 10, 2, [1.6] * 13) == frozenset({0})
-    rng = np.random.default_rng(7)
-    for _ in range(300):
-        c = list(rng.lognormal(0.0, 1.5, rng.integers(1, 8)))
-        s = [float(rng.uniform(1.2, 2.0))] * len(c)
-        order, times = modelled_times(c, s)
-        worth = [k for k in range(1, len(times)) if times[k] < 0.95 * times[0]]
-        wide = cost.wide_tail(c, 2, s)
-        if not worth:
-            assert wide == frozenset(), (c, s, times)
-            continue
-        best = min(times[k] for k in worth)
-        k = len(wide)
-        assert wide == frozenset(order[:k]) and k in worth, (c, s, times, wide)
-        assert times[k] <= best + 0.05 * times[0]
-        assert all(times[j] > best + 0.05 * times[0] for j in worth if j < k)
-
-
-def test_rank_speedup_is_the_measured_ratio_between_and_beyond_the_measured_sizes():
-    """Law: one rank is no speed-up, nor are the rank counts not measured (above 2); at a
-    measured size the model gives the measured 2-rank ratio, between sizes a value between
-    theirs, beyond them the nearest one."""
-    sizes = sorted(cost.TWO_RANKS)
-    assert cost.rank_speedup(1e4, 1) == 1.0 and cost.rank_speedup(1e4, 4) == 1.0
-    for n in sizes:
-        assert cost.rank_speedup(n, 2) == pytest.approx(cost.TWO_RANKS[n])
-    for a, b in zip(sizes, sizes[1:], strict=False):
-        mid = cost.rank_speedup((a * b) ** 0.5, 2)
-        assert min(cost.TWO_RANKS[a], cost.TWO_RANKS[b]) <= mid <= max(cost.TWO_RANKS[a], cost.TWO_RANKS[b])
-    assert cost.rank_speedup(sizes[0] / 10, 2) == pytest.approx(cost.TWO_RANKS[sizes[0]])
-    assert cost.rank_speedup(sizes[-1] * 10, 2) == pytest.approx(cost.TWO_RANKS[sizes[-1]])
-
-
 #: Steps of amorphous starts at D_size 1 under the default protocol (unloaded stage and held
 #: stop; seeds 1-3, 60 x 60 seed 1), measured for the order reference (docs/model.md, "Packing
 #: order").

@@ -181,10 +181,9 @@ def test_an_analysis_edit_reruns_only_the_analysis_that_reads_it(workdir, key, v
 
 
 def test_an_execution_edit_reruns_nothing(workdir):
-    """MPI ranks, threads, the start order and the wide tail are resources, not parameters
-    of a result."""
+    """MPI ranks, threads and the start order are resources, not parameters of a result."""
     cfg = yaml.safe_load((workdir / "tiny.yaml").read_text())
-    cfg["execution"] = {"tasks": 2, "omp_threads": 1, "longest_first": False, "wide_tail": False}
+    cfg["execution"] = {"tasks": 2, "omp_threads": 1, "longest_first": False}
     (workdir / "ranks.yaml").write_text(yaml.safe_dump(cfg))
     assert "Nothing to be done" in smk(workdir, "-n", "--configfile", "ranks.yaml").stdout
 
@@ -221,50 +220,13 @@ def test_the_costliest_cases_start_first_unless_switched_off(tmp_path):
     assert off == dict.fromkeys(on, 0.0), off
 
 
-def simulate_ranks(output: str) -> dict:
-    """``{(D_size, D_cohesion): (threads, MPI ranks)}`` of the simulate jobs of a dry run."""
-    return {
-        k: (
-            int(b.split("threads: ")[1].split()[0]) if "threads: " in b else 1,
-            int(b.split(" tasks=")[1].split(",")[0]),
-        )
-        for k, b in simulate_blocks(output).items()
-    }
-
-
-def test_a_long_tail_runs_last_on_both_cores_unless_switched_off(tmp_path):
-    """Wall time on 2 cores (forcechains.bench.cost.wide_tail): with execution.wide_tail,
-    config/tail.yaml (one creeping 100 x 100 case beside a short one) runs both on 2 MPI
-    ranks (threads 2) at a priority below every other compression's (they start last);
-    without it (the default), or with --cores 1, each keeps one rank at its expected-cost
-    priority; the tiny sweep (3 cases of 144 discs) widens nothing."""
-    wd = copy_workflow(tmp_path / "wf", config=ROOT / "config" / "tail.yaml")
-    (wd / "wide.yaml").write_text("execution: {wide_tail: true}\n")
-    out = smk(wd, "-n", "--configfile", "tiny.yaml", "wide.yaml").stdout
-    assert simulate_ranks(out) == {(0.1, 0.0): (2, 2), (1.0, 0.0): (2, 2)}, out
-    off = smk(wd, "-n", "--configfile", "tiny.yaml").stdout
-    assert simulate_ranks(off) == {(0.1, 0.0): (1, 1), (1.0, 0.0): (1, 1)}
-    assert max(simulate_priorities(out).values()) < min(simulate_priorities(off).values())
-    one = subprocess.run(
-        [SNAKEMAKE, "--cores", "1", "-n", "--configfile", "tiny.yaml", "wide.yaml"],
-        cwd=wd,
-        capture_output=True,
-        text=True,
-    )
-    assert set(simulate_ranks(one.stdout).values()) == {(1, 1)}, one.stdout
-    tiny = copy_workflow(tmp_path / "tiny")
-    (tiny / "wide.yaml").write_text("execution: {wide_tail: true}\n")
-    tiny_out = smk(tiny, "-n", "--configfile", "tiny.yaml", "wide.yaml").stdout
-    assert set(simulate_ranks(tiny_out).values()) == {(1, 1)}
-
-
 def test_a_sweep_of_its_own_plans_only_the_figures_its_cases_can_draw(tmp_path):
-    """A sweep named neither disorder nor cohesion (config/tail.yaml: one sweep, two cases,
+    """A sweep named neither disorder nor cohesion (tests/configs/own_sweep.yaml: one sweep, two cases,
     D_size varied at D_cohesion 0) plans the figures of the axes it varies, whatever its
     name (forcechains.study.figure_table): N_F against D_size and g(r) per D_size, and no N_F
     against cohesion (fig. 4.3: no sweep varies D_cohesion), instead of a figure job that
     fails on an empty panel list."""
-    wd = copy_workflow(tmp_path / "wf", config=ROOT / "config" / "tail.yaml")
+    wd = copy_workflow(tmp_path / "wf", config=ROOT / "tests" / "configs" / "own_sweep.yaml")
     figures = set(re.findall(r"figure=(\w+)", smk(wd, "-n", "--configfile", "tiny.yaml").stdout))
     assert {"fig4_1_nf_vs_disorder", "fig4_2_rdf"} <= figures, figures
     assert "fig4_3_nf_vs_cohesion" not in figures, figures

@@ -1,5 +1,4 @@
 # Helpers shared by all rules: config validation, the case list, per-case params.
-import functools
 import os
 
 import forcechains.config.axes as fcaxes
@@ -80,35 +79,9 @@ def simulate_params(wildcards):
     return build.simulate_params(case_cfg(wildcards), case_of(wildcards))
 
 
-def local_cores():
-    """--cores of a local run, read when the jobs are built (1 where not given, or where a
-    cluster runs the jobs: each job there gets cores of its own)."""
-    if not workflow.local_exec or workflow.remote_exec:
-        return 1
-    try:
-        cores = int(workflow.cores)
-    except (WorkflowError, TypeError, ValueError):
-        return 1
-    # --max-threads caps a job's threads: the wide tail's ranks follow
-    return min(cores, workflow.resource_settings.max_threads or cores)
-
-
-@functools.cache
-def wide():
-    """The long cases that run last on all cores (execution.wide_tail, forcechains.bench.cost);
-    computed on first use, when the jobs are built and the executor is known."""
-    return build.wide_cases(CONFIGS, local_cores())
-
-
-def is_wide(wildcards):
-    return local_cores() > 1 and (wildcards.vdir, case_of(wildcards).name) in wide()
-
-
 def simulate_tasks(wildcards):
-    """MPI ranks of one LAMMPS run: the variant's, or all cores for a case of the wide tail."""
-    return (
-        local_cores() if is_wide(wildcards) else build.execution(cfg(wildcards)).tasks
-    )
+    """MPI ranks of one LAMMPS run: the variant's."""
+    return build.execution(cfg(wildcards)).tasks
 
 
 def simulate_cores(wildcards):
@@ -138,21 +111,6 @@ def expected_cost(wildcards):
     execution.longest_first false (Snakemake's own order)."""
     c = cfg(wildcards)
     return case_cost(c, case_of(wildcards)) if c["execution"]["longest_first"] else 0
-
-
-@functools.cache
-def tail_priority():
-    """Below every other compression's priority and above the analysis jobs' 0: a case of
-    the wide tail starts once the others have started and all cores are free."""
-    return 0.5 * min(
-        case_cost(c, case) for c in CONFIGS.values() for case in fcv.cases(c)
-    )
-
-
-def simulate_priority(wildcards):
-    """Priority of a compression: its expected cost, or tail_priority
-    for a case of the wide tail."""
-    return tail_priority() if is_wide(wildcards) else expected_cost(wildcards)
 
 
 def checkpoint_dir(wildcards):

@@ -13,7 +13,7 @@ rule simulate:
     log:
         lammps=f"logs/simulate/{CASE_LOG}.lammps.log",
         log=f"logs/simulate/{CASE_LOG}.log",
-    priority: simulate_priority
+    priority: expected_cost
     conda:
         "../envs/lammps.yaml"
     threads: simulate_cores

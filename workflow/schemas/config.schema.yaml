@@ -74,8 +74,6 @@ properties:
                     description: "OpenMP threads per MPI rank (LAMMPS -sf omp); 1 = plain styles"}
       longest_first: {type: boolean, default: true,
                       description: "start the cases of largest expected cost first (the packing and simulate jobs' priority, forcechains.bench.cost); false: every job priority 0, Snakemake's own order"}
-      wide_tail: {type: boolean, default: false,
-                  description: "where a few long cases would be left alone at the end of a local sweep on 2 cores, run them last on both (2 MPI ranks; forcechains.bench.cost.wide_tail) if the model says the sweep ends 5 % sooner; off by default, because 2 ranks change a run's round-off and so which cases are widened would change results with --cores and the case list; needs longest_first, tasks 1 and omp_threads 1 in every variant"}
   analysis:
     description: "how the force chains, g(r) and the checks of a state are computed; editing these re-runs only the analysis steps that read them"
     type: object

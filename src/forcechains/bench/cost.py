@@ -22,18 +22,12 @@ unloaded stage and held stop included: 54,600-78,600 steps at 20 x 20, 168,800-1
 40 x 40, 299,200 at 60 x 60, against 62,000, 176,000 and 351,000 modelled; the wall carries
 no load for the first ~100,000 steps at 40 x 40).
 Expected cost = T / timestep x particles, in LAMMPS particle-steps.
-
-Where a few long cases would remain alone at the end of a sweep, :func:`wide_tail` picks
-the longest ones to run last on all cores (MPI ranks), once every single-core case is done.
 """
 
 from __future__ import annotations
 
 import heapq
-import math
 from collections.abc import Sequence
-
-import numpy as np
 
 from ..model.params import System
 from ..model.protocol import Protocol
@@ -67,25 +61,6 @@ def expected_cost(system: System, protocol: Protocol, D_size: float, D_cohesion:
     return steps * (system.n_grains + indenter)
 
 
-#: Speed-up of one compression on 2 MPI ranks over 1 rank, measured: discs -> ratio of the
-#: seconds per step (D_size 1, the default protocol, checks and output included;
-#: docs/benchmarks/ranks.md, ``benchmarks/ranks.py``).
-TWO_RANKS: dict[int, float] = {400: 0.916, 2500: 1.627, 10000: 2.031}
-
-
-def rank_speedup(discs: float, ranks: int) -> float:
-    """Modelled speed-up of a run of ``discs`` grains on ``ranks`` MPI ranks over one rank.
-
-    Two ranks: the measured ratio (:data:`TWO_RANKS`), interpolated linearly in log(discs)
-    and held constant beyond the measured sizes. Other rank counts are not measured here
-    (2 cores) and are modelled as no speed-up (1), so nothing is widened for them.
-    """
-    if ranks != 2:
-        return 1.0
-    sizes = sorted(TWO_RANKS)
-    return float(np.interp(math.log(discs), np.log(sizes), [TWO_RANKS[n] for n in sizes]))
-
-
 def list_makespan(costs: Sequence[float], cores: int) -> float:
     """Wall time of running ``costs`` in this order on ``cores`` identical cores, each core
     taking the next job as soon as it is free (list scheduling; the unit is the costs')."""
@@ -98,72 +73,3 @@ def list_makespan(costs: Sequence[float], cores: int) -> float:
 def longest_first(costs: Sequence[float]) -> list[int]:
     """Indices of ``costs``, largest first (ties by index): the rules' start order."""
     return sorted(range(len(costs)), key=lambda i: (-costs[i], i))
-
-
-def tail_makespan(
-    times: Sequence[float],
-    order: Sequence[int],
-    wide: set[int] | frozenset[int],
-    speedups: Sequence[float],
-    cores: int,
-) -> float:
-    """Wall time when the cases not in ``wide`` run in ``order`` on ``cores`` cores (list
-    scheduling) and the ``wide`` ones after them, one at a time, each in its time over its
-    speed-up (the model of :func:`wide_tail`)."""
-    rest = list_makespan([times[i] for i in order if i not in wide], cores)
-    return rest + sum(times[i] / speedups[i] for i in wide)
-
-
-def wide_tail(
-    costs: Sequence[float],
-    cores: int,
-    speedups: Sequence[float],
-    candidates: Sequence[bool] | None = None,
-    gain: float = 0.05,
-) -> frozenset[int]:
-    """Which cases to run last on all ``cores`` instead of one, to shorten a sweep's wall time.
-
-    Model (what Snakemake does with the rules' priorities): the single-core cases run
-    longest first on ``cores`` cores (list scheduling); a widened case has a priority below
-    theirs and needs every core, so it starts once all of them are free, and widened cases
-    run one after another, each in ``costs[i] / speedups[i]``. Widening the ``k`` longest
-    candidates is tried for every ``k``. Among the ``k`` whose modelled wall time is shorter
-    than widening none by more than the fraction ``gain`` (the costs are rankings, good to
-    about a third), the smallest within ``gain`` of the best is chosen; if there is none,
-    nothing is widened. Widening pays only where the list schedule would leave cores idle at
-    the end: a case on all cores costs more core-seconds than on one (speed-up < cores), so a
-    sweep of many similar cases widens nothing.
-
-    Parameters
-    ----------
-    costs
-        Expected cost of each case, proportional to its seconds on one core.
-    cores
-        Cores of the sweep (Snakemake's ``--cores``).
-    speedups
-        Each case's speed-up on ``cores`` MPI ranks over one rank.
-    candidates
-        Which cases may be widened (default all).
-    gain
-        Smallest relative gain in modelled wall time worth widening for.
-
-    Returns
-    -------
-    The indices of the cases to widen.
-    """
-    n = len(costs)
-    if candidates is None:
-        candidates = [True] * n
-    if not (len(speedups) == len(candidates) == n):
-        raise ValueError(f"wide_tail: {n} costs, {len(speedups)} speedups, {len(candidates)} candidates")
-    if cores < 2:
-        return frozenset()
-    order = longest_first(costs)
-    pool = [i for i in order if candidates[i] and speedups[i] > 1.0]
-    times = [tail_makespan(costs, order, set(pool[:k]), speedups, cores) for k in range(len(pool) + 1)]
-    worth = [k for k, t in enumerate(times) if k and t < (1.0 - gain) * times[0]]
-    if not worth:
-        return frozenset()
-    best = min(times[k] for k in worth)
-    # the fewest widened cases within gain of the best: no case widened for a crumb
-    return frozenset(pool[: next(k for k in worth if times[k] <= best + gain * times[0])])

@@ -13,12 +13,10 @@ from __future__ import annotations
 from dataclasses import fields
 from pathlib import Path
 
-from ..bench import cost
 from ..model.params import Case, Physics, System
 from ..model.protocol import Execution, Protocol, read_keys
 from . import validate as fcc
 from . import variants as fcv
-from .axes import case_config
 
 #: The repository the package is installed from (editable install: ``pip install -e .``).
 ROOT = Path(__file__).resolve().parents[3]
@@ -96,32 +94,6 @@ def execution(config: dict) -> Execution:
     ``execution.longest_first``, is the workflow's: ``common.smk``'s ``expected_cost``)."""
     e = config["execution"]
     return Execution(tasks=e["tasks"], omp_threads=e["omp_threads"])
-
-
-def wide_cases(variants: dict[str, dict], cores: int) -> frozenset[tuple[str, str]]:
-    """The cases that run last on all ``cores`` (MPI ranks) instead of one, as
-    ``(results sub-directory, case name)`` pairs (:func:`forcechains.bench.cost.wide_tail`).
-
-    Every case of every variant counts, since they share the cores; a variant's cases are
-    candidates only with ``execution.wide_tail`` true. The model assumes one serial rank per
-    case and the longest-first order, so if any variant sets its own ranks (``tasks`` or
-    ``omp_threads`` above 1) or ``longest_first: false``, nothing is widened. The decision
-    is static: it reads the config's whole case list, not what is still to run.
-    """
-    if any(
-        (e := c["execution"])["tasks"] != 1 or e["omp_threads"] != 1 or not e["longest_first"]
-        for c in variants.values()
-    ):
-        return frozenset()
-    keys, costs, speedups, candidates = [], [], [], []
-    for vdir, c in variants.items():
-        for case in fcv.cases(c):
-            sys_, proto = system(case_config(c, case)), protocol(case_config(c, case))
-            keys.append((vdir, case.name))
-            costs.append(cost.expected_cost(sys_, proto, case.D_size, case.D_cohesion))
-            speedups.append(cost.rank_speedup(sys_.n_grains, cores))
-            candidates.append(c["execution"]["wide_tail"])
-    return frozenset(keys[i] for i in cost.wide_tail(costs, cores, speedups, candidates))
 
 
 def packing_params(config: dict, case: Case) -> dict:
