@@ -8,7 +8,7 @@ Two ranks follow another round-off trajectory, so the runs are compared per step
 speed-up = median seconds per step on 1 rank / on 2 ranks. Writes a CSV (every run) and a
 Markdown table (per size). The first steps of a compression are not its average: capped at
 60,000 steps the 2-rank speed-up at 10,000 discs came out well above that of whole runs
-(``ranks_60k.md``), so ``TWO_RANKS`` takes the whole runs (``ranks.md``).
+(``ranks_60k.md``), so ``TWO_RANKS`` took the whole runs (``ranks.md``).
 
     .venv/bin/python benchmarks/ranks.py --repeats 1 --out docs/benchmarks/ranks.md
     .venv/bin/python benchmarks/ranks.py --max-steps 60000 --out docs/benchmarks/ranks_60k.md
