@@ -1,5 +1,5 @@
 """Speed-up of one whole compression on 2 MPI ranks over 1 rank, against the number of
-discs: the input of ``execution.wide_tail`` (forcechains.bench.cost.TWO_RANKS).
+discs: the input of the retired ``execution.wide_tail`` (its ``cost.TWO_RANKS``: 36508d1).
 
 Each size runs the same creeping case (D_size 1, D_cohesion 0, seed 1, the default
 protocol, checks and output included, as the pipeline runs it) on 1 and on 2 ranks, in
@@ -8,7 +8,7 @@ Two ranks follow another round-off trajectory, so the runs are compared per step
 speed-up = median seconds per step on 1 rank / on 2 ranks. Writes a CSV (every run) and a
 Markdown table (per size). The first steps of a compression are not its average: capped at
 60,000 steps the 2-rank speed-up at 10,000 discs came out well above that of whole runs
-(``ranks_60k.md``), so ``TWO_RANKS`` takes the whole runs (``ranks.md``).
+(``ranks_60k.md``), so ``TWO_RANKS`` took the whole runs (``ranks.md``).
 
     .venv/bin/python benchmarks/ranks.py --repeats 1 --out docs/benchmarks/ranks.md
     .venv/bin/python benchmarks/ranks.py --max-steps 60000 --out docs/benchmarks/ranks_60k.md

@@ -38,7 +38,7 @@ properties:
     required: [timestep, damping, ke_threshold, max_steps]
     properties:
       timestep: {type: number, exclusiveMinimum: 0, maximum: 0.0015,
-                 description: "MD timestep (FIRE's initial step); at most 1.5e-3, below the lowest blow-up limit measured (docs/benchmarks/previous-model); the default 1e-3 also avoids a numerical limit cycle of cohesive packings (docs/model.md)"}
+                 description: "MD timestep; at most 1.5e-3, below the lowest blow-up limit measured (docs/benchmarks/previous-model); the default 1e-3 also avoids a numerical limit cycle of cohesive packings (docs/model.md)"}
       damping: {type: number, exclusiveMinimum: 0, description: "Langevin damping time (assumption 1: the authors' deck)"}
       ke_threshold: {type: number, exclusiveMinimum: 0, description: kinetic energy per particle at equilibrium}
       max_steps: {type: integer, minimum: 1, description: steps after which a case is flagged not converged}
@@ -50,39 +50,19 @@ properties:
                    description: "langevin at T = 0, or viscous: the same drag m/damping without random numbers"}
       checkpoint_every: {type: integer, minimum: 0, default: 100000,
                          description: "steps between LAMMPS restart files (0 = none); a rerun resumes from the last"}
-      method: {enum: [damped, fire, hybrid, fire_damped], default: damped,
-               description: "damped dynamics (paper), FIRE minimisation, damped dynamics then FIRE, or FIRE then damped dynamics"}
+      method: {enum: [damped], default: damped,
+               description: "damped dynamics (the paper), the one method (FIRE, damped dynamics then FIRE, and FIRE then damped dynamics were rejected: docs/model.md, Rejected methods)"}
       stop: {enum: [ke, force, velocity], default: ke,
              description: "what ends damped dynamics besides force balance: kinetic energy, largest net force, indenter speed"}
       force_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-3,
-                  description: "largest contact-force residual on a grain, before the drag, / (P a) at equilibrium (stop force, FIRE)"}
+                  description: "largest contact-force residual on a grain, before the drag, / (P a) at equilibrium (stop force)"}
       velocity_tol: {type: number, exclusiveMinimum: 0, default: 1.0e-6,
                      description: "indenter speed at equilibrium (stop velocity), d per time unit"}
-      hybrid_switch: {type: number, exclusiveMinimum: 0, default: 1.0e-6,
-                      description: "kinetic energy per particle at which hybrid hands over to FIRE"}
-      fire_tmax: {type: number, minimum: 1, maximum: 50, default: 2.5,
-                  description: "FIRE's largest step as a multiple of timestep (LAMMPS min_modify tmax); fire_tmax x timestep must stay below the stable step 2.6e-3 sqrt(1e5 / K_rep) of the hex lattice's highest mode (checked)"}
-      fire_integrator: {enum: [eulerimplicit, verlet, leapfrog, eulerexplicit], default: eulerimplicit,
-                        description: "FIRE's integrator (min_modify integrator; FIRE 2.0: eulerimplicit, LAMMPS' default)"}
-      fire_norm: {enum: [max, two, inf], default: max,
-                  description: "FIRE's force test (min_modify norm): the largest per-atom force (max), the length of the global force vector (two: stricter by up to sqrt(atoms)), or the largest component (inf)"}
-      fire_halfstepback: {type: boolean, default: true,
-                          description: "FIRE 2.0: move back half a step after an uphill step (min_modify halfstepback)"}
-      fire_abc: {type: boolean, default: false,
-                 description: "ABC-FIRE: bias-corrected velocity mixing (min_modify abcfire)"}
-      fire_vdfmax: {type: integer, minimum: 1, default: 2000,
-                    description: "FIRE stops after this many consecutive uphill steps (min_modify vdfmax)"}
       skin: {type: number, exclusiveMinimum: 0, maximum: 2, default: 0.3, description: neighbour-list skin (d)}
       settle: {type: boolean, default: true,
                description: "the paper's unloaded stage before the load: damped dynamics with the indenter held and not pushing, until the kinetic energy per particle is below ke_threshold at consecutive checks spanning `hold` damping times (the paper, Simulation Setup)"}
       hold: {type: number, minimum: 0, maximum: 100, default: 1.0,
              description: "damping times over which a damped stop criterion (and the unloaded stage's) must hold at consecutive checks before the run stops; 0: the first check that meets it stops (a snapshot)"}
-      compaction_damping: {type: [number, "null"], exclusiveMinimum: 0, maximum: 100, default: null,
-                           description: "null: the damping fix throughout (the paper). A number c (1/time, as 1/damping): while the compaction front travels down, from the end of the unloaded stage until the bottom wall carries the load within 1 %, the damping fix is replaced by a drag on relative normal velocities, -c (v_ij . n) n at contact (LAMMPS bpm/spring without its spring, weight 1 - (r / r_c)^8, reaching r_c = 1.1 x the contact distance), which leaves a rigid translation undamped; then the damping fix. Damped dynamics only; at most 100 (stable at dt 1e-3 on the hard cases of tests/test_compaction.py). Paired against the default: docs/benchmarks/compaction_check/"}
-      approach_damping: {type: [number, "null"], exclusiveMinimum: 0, maximum: 100, default: null,
-                         description: "null: the damping fix throughout (the paper). A number (a damping time, as `damping`), in cohesionless cases (D_cohesion 0) only: from the compaction front's arrival, the first check at which the bottom wall carries the load within 1 %, to the stop, the damping fix has this damping time instead of `damping`: a lighter drag on the approach to the stop tolerance, whose slowest modes the paper's drag overdamps. `hold` stays in units of `damping`. A cohesive case keeps `damping` throughout (its approach already decays at the drag's underdamped rate 1 / (2 damping), which a lighter drag slows: docs/benchmarks/approach_stage.md), and its simulate params, so setting this re-runs only cohesionless cases. Damped dynamics only. Paired against the default: docs/benchmarks/approach_check/"}
-      compaction_load: {type: [number, "null"], exclusiveMinimum: 1, maximum: 10, default: null,
-                        description: "null: the load P from the end of the unloaded stage on (the paper). A factor lam > 1, in cohesionless cases (D_cohesion 0) only: a staged load, the indenter pushing with lam P L_x until the bottom wall carries that within 1 % (the compaction front's arrival under it), then with P L_x. A cohesive case keeps the paper's load (its bonds keep the denser state a larger load makes: docs/benchmarks/staged_load.md), and its simulate params. Damped dynamics only; not with compaction_damping. Paired against the default: docs/benchmarks/approach_check/"}
   execution:
     description: "how a LAMMPS run uses the cores (read per variant); changing it re-runs nothing"
     type: object
@@ -94,8 +74,6 @@ properties:
                     description: "OpenMP threads per MPI rank (LAMMPS -sf omp); 1 = plain styles"}
       longest_first: {type: boolean, default: true,
                       description: "start the cases of largest expected cost first (the packing and simulate jobs' priority, forcechains.bench.cost); false: every job priority 0, Snakemake's own order"}
-      wide_tail: {type: boolean, default: false,
-                  description: "where a few long cases would be left alone at the end of a local sweep on 2 cores, run them last on both (2 MPI ranks; forcechains.bench.cost.wide_tail) if the model says the sweep ends 5 % sooner; off by default, because 2 ranks change a run's round-off and so which cases are widened would change results with --cores and the case list; needs longest_first, tasks 1 and omp_threads 1 in every variant"}
   analysis:
     description: "how the force chains, g(r) and the checks of a state are computed; editing these re-runs only the analysis steps that read them"
     type: object

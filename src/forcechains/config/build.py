@@ -13,19 +13,10 @@ from __future__ import annotations
 from dataclasses import fields
 from pathlib import Path
 
-from ..bench import cost
 from ..model.params import Case, Physics, System
-from ..model.protocol import (
-    COHESIONLESS_KEYS,
-    OPTIONAL_KEYS,
-    Execution,
-    Protocol,
-    cohesionless_stage,
-    read_keys,
-)
+from ..model.protocol import Execution, Protocol, read_keys
 from . import validate as fcc
 from . import variants as fcv
-from .axes import case_config
 
 #: The repository the package is installed from (editable install: ``pip install -e .``).
 ROOT = Path(__file__).resolve().parents[3]
@@ -114,50 +105,17 @@ def execution(config: dict) -> Execution:
     return Execution(tasks=e["tasks"], omp_threads=e["omp_threads"])
 
 
-def wide_cases(variants: dict[str, dict], cores: int) -> frozenset[tuple[str, str]]:
-    """The cases that run last on all ``cores`` (MPI ranks) instead of one, as
-    ``(results sub-directory, case name)`` pairs (:func:`forcechains.bench.cost.wide_tail`).
-
-    Every case of every variant counts, since they share the cores; a variant's cases are
-    candidates only with ``execution.wide_tail`` true. The model assumes one serial rank per
-    case and the longest-first order, so if any variant sets its own ranks (``tasks`` or
-    ``omp_threads`` above 1) or ``longest_first: false``, nothing is widened. The decision
-    is static: it reads the config's whole case list, not what is still to run.
-    """
-    if any(
-        (e := c["execution"])["tasks"] != 1 or e["omp_threads"] != 1 or not e["longest_first"]
-        for c in variants.values()
-    ):
-        return frozenset()
-    keys, costs, speedups, candidates = [], [], [], []
-    for vdir, c in variants.items():
-        for case in fcv.cases(c):
-            sys_, proto = system(case_config(c, case)), protocol(case_config(c, case))
-            keys.append((vdir, case.name))
-            costs.append(cost.expected_cost(sys_, proto, case.D_size, case.D_cohesion))
-            speedups.append(cost.rank_speedup(sys_.n_grains, cores))
-            candidates.append(c["execution"]["wide_tail"])
-    return frozenset(keys[i] for i in cost.wide_tail(costs, cores, speedups, candidates))
-
-
 def packing_params(config: dict, case: Case) -> dict:
     """Everything the initial packing depends on (system, D_size, seed)."""
     return fcv.canonical({"system": config["system"], "D_size": case.D_size, "seed": case.seed})
 
 
-def case_protocol(config: dict, case: Case) -> dict:
-    """The protocol values a compression reads: the keys of its method and stop
-    (``protocol.read_keys``), so editing another (e.g. a FIRE setting under damped
-    dynamics) re-runs nothing; an optional key (``protocol.OPTIONAL_KEYS``) only when set,
-    and a key of ``protocol.COHESIONLESS_KEYS`` only where the case has its stage
-    (``protocol.cohesionless_stage``)."""
+def case_protocol(config: dict) -> dict:
+    """The protocol values a compression reads: the keys of its stop
+    (``protocol.read_keys``), so editing another (e.g. velocity_tol under the force stop)
+    re-runs nothing."""
     p = config["protocol"]
-    keys = read_keys(p["method"], p["stop"])
-    out = {k: p[k] for k in keys if not (k in OPTIONAL_KEYS and p.get(k) is None)}
-    for k in COHESIONLESS_KEYS:
-        if k in out and not cohesionless_stage(out[k], case.D_cohesion):
-            del out[k]
-    return out
+    return {k: p[k] for k in read_keys(p["stop"])}
 
 
 def simulate_params(config: dict, case: Case) -> dict:
@@ -167,14 +125,14 @@ def simulate_params(config: dict, case: Case) -> dict:
             "case": {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed},
             "system": config["system"],
             "physics": case_physics(config, case.D_cohesion),
-            "protocol": case_protocol(config, case),
+            "protocol": case_protocol(config),
         }
     )
 
 
 def from_simulate_params(params: dict) -> tuple[System, Physics, Protocol, Case]:
     """The objects ``simulate_params`` describes (what the simulate job runs); a protocol
-    key the method does not read is absent there and ``None`` here."""
+    key the stop does not read is absent there and ``None`` here."""
     proto = params["protocol"]
     return (
         System(**params["system"]),
@@ -187,11 +145,11 @@ def from_simulate_params(params: dict) -> tuple[System, Physics, Protocol, Case]
 def case_attrs(config: dict, case: Case) -> dict:
     """Attributes a case's ``state.nc`` records: the case, its physics, protocol and system
     (the simulate params, flattened; ``delta_cohesion`` absent where it does not apply, and
-    the protocol keys its method does not read)."""
+    the protocol keys its stop does not read)."""
     attrs: dict = {"D_size": case.D_size, "D_cohesion": case.D_cohesion, "seed": case.seed}
     attrs.update({k: v for k, v in case_physics(config, case.D_cohesion).items() if v is not None})
     # netCDF attributes have no boolean type: a switch is stored as 0 / 1
-    proto = case_protocol(config, case)
+    proto = case_protocol(config)
     attrs.update({f"protocol_{k}": int(v) if isinstance(v, bool) else v for k, v in proto.items()})
     attrs.update({f"system_{k}": v for k, v in config["system"].items()})
     return fcv.canonical(attrs)
