@@ -82,7 +82,9 @@ def analysis_work(wd: Path, configfile: str | None) -> tuple[float, int]:
             extract(d / "atoms.dump", d / "pairs.dump", d / "run.json", d / "packing.json", o / "state.nc",
                     attrs, stress_tol=a["stress_tol"])  # fmt: skip
             chains(o / "state.nc", o / "chains.json", o / "chains.graphml",
-                   min_size=a["min_chain_size"], tie_tol=a["tie_tol"], edge_mean=a["edge_mean"])  # fmt: skip
+                   min_size=a["min_chain_size"], tie_tol=a["tie_tol"], edge_mean=a["edge_mean"],
+                   peters_tolerance=a["peters_tolerance"],
+                   peters_min_length=a["peters_min_length"])  # fmt: skip
             radial_distribution(o / "state.nc", o / "rdf.nc", r_max=a["rdf_r_max"], dr=a["rdf_dr"])
             cpu += time.process_time() - t0
             n += 1

@@ -60,6 +60,8 @@ def main() -> None:
             min_size=a["min_chain_size"],
             tie_tol=a["tie_tol"],
             edge_mean=a["edge_mean"],
+            peters_tolerance=a["peters_tolerance"],
+            peters_min_length=a["peters_min_length"],
         )
         t["chains"] = time.perf_counter() - t0
         t0 = time.perf_counter()

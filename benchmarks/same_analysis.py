@@ -38,6 +38,7 @@ def main() -> None:
             dumps = [d / n for n in ("atoms.dump", "pairs.dump", "run.json", "packing.json")]
             analyse(*dumps, *files, case_attrs(axes.case_config(c, case), case), stress_tol=a["stress_tol"],
                     min_size=a["min_chain_size"], tie_tol=a["tie_tol"], edge_mean=a["edge_mean"],
+                    peters_tolerance=a["peters_tolerance"], peters_min_length=a["peters_min_length"],
                     r_max=a["rdf_r_max"], dr=a["rdf_dr"])  # fmt: skip
             now.append(load_case(files[0], files[1], files[3]))
         assemble(run).to_netcdf(Path(tmp) / "run.nc")

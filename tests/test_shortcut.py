@@ -103,6 +103,8 @@ def run(tmp_path, D_coh, shortcut):
         min_size=4,
         tie_tol=1e-3,
         edge_mean="magnitude",
+        peters_tolerance=45.0,
+        peters_min_length=3,
     )
     return record, ds, summary
 
