@@ -113,6 +113,28 @@ def chain_orientation(graph: nx.Graph, nodes: set, xy: dict, Lx: float, Ly: floa
     return float(np.degrees(np.arccos(min(abs(long_axis[1]), 1.0))))
 
 
+def check_parameters(tolerance: float, min_length: int) -> None:
+    """Refuse a tolerance outside 0-90 degrees and a length below 1, by name."""
+    if not 0.0 <= tolerance <= 90.0:
+        raise ValueError(f"tolerance = {tolerance!r}: allowed is an angle in degrees from 0 to 90")
+    if min_length < 1:
+        raise ValueError(f"min_length = {min_length!r}: allowed is an integer >= 1")
+
+
+def touching_pairs(
+    ids: np.ndarray, strong: np.ndarray, pair_i: np.ndarray, pair_j: np.ndarray, force: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(rows a, rows b, force) of the pairs in contact (a repulsive force beyond round-off)
+    whose two grains are both highly stressed (``strong``, by row)."""
+    row = {int(i): k for k, i in enumerate(ids)}
+    force = np.asarray(force, dtype=float)
+    touching = force > ZERO_FORCE * (np.abs(force).max() if force.size else 0.0)
+    a = np.array([row[int(i)] for i in np.asarray(pair_i)[touching]], dtype=int)
+    b = np.array([row[int(j)] for j in np.asarray(pair_j)[touching]], dtype=int)
+    both = strong[a] & strong[b]
+    return a[both], b[both], force[touching][both]
+
+
 def peters_chains(
     ids: np.ndarray,
     x: np.ndarray,
@@ -147,21 +169,12 @@ def peters_chains(
     min_length
         Fewest grains in a chain (Peters et al.: 3, ``analysis.peters_min_length``).
     """
-    if not 0.0 <= tolerance <= 90.0:
-        raise ValueError(f"tolerance = {tolerance!r}: allowed is an angle in degrees from 0 to 90")
-    if min_length < 1:
-        raise ValueError(f"min_length = {min_length!r}: allowed is an integer >= 1")
+    check_parameters(tolerance, min_length)
     ids = np.asarray(ids)
     c, n, isotropic = principal_compression(sigma_xx, sigma_yy, sigma_xy, tie_tol)
     strong = highly_stressed(c, tie_tol)
-    row = {int(i): k for k, i in enumerate(ids)}
-    force = np.asarray(force, dtype=float)
-    touching = force > ZERO_FORCE * (np.abs(force).max() if force.size else 0.0)
-    a = np.array([row[int(i)] for i in np.asarray(pair_i)[touching]], dtype=int)
-    b = np.array([row[int(j)] for j in np.asarray(pair_j)[touching]], dtype=int)
-    both = strong[a] & strong[b]
-    a, b = a[both], b[both]
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    a, b, f = touching_pairs(ids, strong, pair_i, pair_j, force)
     branch = branches(x[b] - x[a], y[b] - y[a], Lx, Ly)
     link = (isotropic[a] | aligned(n[a], branch, tolerance)) & (
         isotropic[b] | aligned(n[b], branch, tolerance)
@@ -169,19 +182,13 @@ def peters_chains(
     g = nx.Graph()
     g.add_nodes_from((int(ids[k]), {"c": float(c[k])}) for k in np.flatnonzero(strong))
     g.add_edges_from(
-        (int(ids[p]), int(ids[q]), {"force": float(f)})
-        for p, q, f in zip(a[link], b[link], force[touching][both][link], strict=True)
+        (int(ids[p]), int(ids[q]), {"force": float(fl)})
+        for p, q, fl in zip(a[link], b[link], f[link], strict=True)
     )
     chains = [comp for comp in nx.connected_components(g) if len(comp) >= min_length]
     chains.sort(key=lambda comp: (-len(comp), min(comp)))
     kept = g.subgraph(set().union(*chains)).copy() if chains else nx.Graph()
     xy = {int(i): (x[k], y[k]) for k, i in enumerate(ids)}
-    return PetersResult(
-        N_F=kept.number_of_nodes() / ids.size,
-        n_chains=len(chains),
-        chain_sizes=[len(comp) for comp in chains],
-        orientations=[chain_orientation(kept, comp, xy, Lx, Ly) for comp in chains],
-        graph=kept,
-        compression=c,
-        direction=n,
-    )
+    angles = [chain_orientation(kept, comp, xy, Lx, Ly) for comp in chains]
+    sizes = [len(comp) for comp in chains]
+    return PetersResult(kept.number_of_nodes() / ids.size, len(chains), sizes, angles, kept, c, n)
