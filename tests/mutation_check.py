@@ -566,10 +566,24 @@ MUTATIONS = [
         first=("tests/test_plate.py",),
     ),
     Mutation(
-        "the plate's contacts left out of LAMMPS' stress/atom",
+        "the plate's and the bottom wall's contacts left out of LAMMPS' stress/atom",
         "src/forcechains/simulate/templates/interactions.lmp.j2",
-        "fix_modify      plateA virial yes\nfix_modify      plateB virial yes\n",
-        "",
+        "fix_modify      wallA virial yes\nfix_modify      wallB virial yes\n{% else -%}",
+        "{% else -%}",
+    ),
+    Mutation(
+        "the plate's face of the walls lost (the plate pushes on nothing)",
+        "src/forcechains/simulate/templates/interactions.lmp.j2",
+        "{{ R_A }} yhi v_y_plate {{ K_rep / 2 }} 1.0 {{ R_A }} units box",
+        "{{ R_A }} units box",
+    ),
+    Mutation(
+        "the force stop on the contact force without the drag (LAMMPS' net force)",
+        COMPRESS,
+        "variable        fc_x atom fx+(vx-{{ 0.5 * protocol.timestep }}*fx)*{{ 1.0 / protocol.damping }}\n"
+        "variable        fc_y atom fy+(vy-{{ 0.5 * protocol.timestep }}*fy)*{{ 1.0 / protocol.damping }}\n",
+        "variable        fc_x atom fx\nvariable        fc_y atom fy\n",
+        first=("tests/test_plate.py",),
     ),
     Mutation(
         "the point-row indenter free in x (its setforce dropped)",
@@ -578,14 +592,6 @@ MUTATIONS = [
         "fix             ind_x indenter setforce 0.0 NULL 0.0\n",
         "# plus its share of the load, so the row translates rigidly and stays horizontal.\n",
         first=("tests/test_engine.py::test_the_point_row_stays_pinned_in_x",),
-    ),
-    Mutation(
-        "the plate free in x (its setforce dropped)",
-        COMPRESS,
-        "fix             ind_x indenter setforce 0.0 NULL 0.0\nfix             ind_y indenter addforce",
-        "fix             ind_y indenter addforce",
-        equivalent="the plate atom has no pair interactions (all excluded) and its walls act in y "
-        "only, so its x force is exactly 0 with or without the fix: the grains see the same plate",
     ),
 ]
 

@@ -39,11 +39,10 @@ def commands(text: str) -> list[str]:
 
 
 def test_fix_ids_lists_the_bare_inputs_fixes_in_order():
-    """The bare input's fixes: walls, plate walls, integrator, indenter, contact store, drag
-    (damped dynamics has no enforce2d: no force has a z component)."""
-    assert tp.fix_ids(bare_input()) == [
-        "wallA", "wallB", "plateA", "plateB", "nve", "ind_x", "ind_y", "contact", "damp",
-    ]  # fmt: skip
+    """The bare input's fixes: the walls (each class's carries the bottom and the plate face),
+    integrator, the plate's load, drag (damped dynamics has no enforce2d: no force has a z
+    component; under viscous drag the contact force is computed at the checks, not stored)."""
+    assert tp.fix_ids(bare_input()) == ["wallA", "wallB", "nve", "ind_y", "damp"]
 
 
 @pytest.mark.parametrize("fix", tp.fix_ids(bare_input()))

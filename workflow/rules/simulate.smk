@@ -1,8 +1,28 @@
+rule pair_plugin:
+    """The cohesive law's one-pass pair style (src/forcechains/simulate/plugin/), compiled
+    against the installed LAMMPS wheel; without a C++ compiler its manifest says so and the
+    cohesive cases keep the hybrid/overlay (forcechains.simulate.pair_plugin)."""
+    input:
+        sources=PLUGIN_SOURCES,
+    output:
+        plugin=directory(layout.PAIR_PLUGIN),
+    log:
+        layout.PAIR_PLUGIN_LOG,
+    params:
+        lammps=fcplugin.engine.lammps_version(),
+    conda:
+        "../envs/lammps.yaml"
+    script:
+        "../scripts/pair_plugin.py"
+
+
 rule simulate:
     """The initial packing (hex lattice of docs/model.md, A/B from the seed; a LAMMPS data
     file), then its constant-pressure compression in LAMMPS until the checked equilibrium
     (docs/model.md). One job: the packing depends on nothing the compression does not.
     """
+    input:
+        plugin=plugin_input,
     output:
         data=f"{CASE_DIR}/initial.data",
         meta=f"{CASE_DIR}/packing.json",

@@ -21,6 +21,13 @@ from .errors import ConfigError
 CASE_NAME = "Dsize{D_size}_Dcoh{D_cohesion}_seed{seed}{axes}"
 
 
+#: The built pair style plugin of every sweep of a run (``simulate.pair_plugin``): its
+#: library and manifest, made by the ``pair_plugin`` rule.
+PAIR_PLUGIN = "results/engine/pair_plugin"
+#: Its log.
+PAIR_PLUGIN_LOG = "logs/engine/pair_plugin.log"
+
+
 def variant_dir(name: str) -> str:
     """The results sub-directory of a study's variant ``name``."""
     return f"variants/{name}/"

@@ -25,6 +25,10 @@ class Protocol:
     times over which a damped stop criterion must hold at consecutive checks (0: the first
     check that meets it stops). The relative-drag compaction, the approach under a lighter
     drag and the staged load were rejected and retired (docs/model.md, "Rejected methods").
+    pair_style: how LAMMPS sums a cohesive law: ``plugin``, the one-pass ``linear/cohesive``
+    pair style (``simulate.pair_plugin``; the hybrid where no compiler built it), or
+    ``hybrid``, a hybrid/overlay of ``harmonic/cut`` terms. The same law either way, summed
+    in another order; cohesionless cases run one ``harmonic/cut`` term under both.
     No defaults here: the schema holds them, ``build.protocol`` makes this from a validated
     config.
 
@@ -49,11 +53,13 @@ class Protocol:
     skin: float
     settle: bool
     hold: float
+    pair_style: str
 
     def __post_init__(self) -> None:
         allowed = {
             "method": METHODS,
             "stop": ("ke", "force", "velocity"),
+            "pair_style": PAIR_STYLES,
         }
         for key, values in allowed.items():
             value = getattr(self, key)
@@ -70,12 +76,14 @@ class Protocol:
 
 #: The one method (``protocol.method``): damped dynamics.
 METHODS = ("damped",)
+#: How a cohesive law is summed (``protocol.pair_style``).
+PAIR_STYLES = ("plugin", "hybrid")
 
 #: The protocol keys every compression reads (templates/compress.lmp.j2 and
 #: simulate/runner.py), besides its stop's (``STOP_KEYS``): its simulate job receives these
 #: and no others (``build.simulate_params``). The step and the damping fix, the unloaded
 #: stage (settle: ke_threshold, check_every, hold), checks and output cadence, the
-#: neighbour skin, the stop and the checkpoints (a monodisperse lattice skips to its
+#: neighbour skin and pair style, the stop and the checkpoints (a monodisperse lattice skips to its
 #: equilibrium and evaluates it as damped dynamics, by ``stop``).
 COMMON_KEYS = (
     "timestep",
@@ -92,6 +100,7 @@ COMMON_KEYS = (
     "method",
     "stop",
     "checkpoint_every",
+    "pair_style",
 )
 #: The keys each stop criterion adds (ke_threshold is read by every stop: the unloaded stage).
 STOP_KEYS: dict[str, tuple[str, ...]] = {"ke": (), "force": ("force_tol",), "velocity": ("velocity_tol",)}

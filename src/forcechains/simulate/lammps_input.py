@@ -7,10 +7,11 @@ from pathlib import Path
 
 import jinja2
 
-from ..model.contact import ramps
+from ..model.contact import distances, ramps
 from ..model.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing
 from ..model.params import Case, Physics
 from ..model.protocol import Protocol
+from . import pair_plugin
 
 TEMPLATES = Path(__file__).with_name("templates")
 
@@ -61,6 +62,54 @@ def law_lines(n_terms: int, pair_coeffs: list[str]) -> list[str]:
     return [f"pair_style      {style}", *(f"pair_coeff      {line}" for line in pair_coeffs)]
 
 
+def plugin_law_lines(R_A: float, R_B: float, physics: Physics, D_cohesion: float, library: str) -> list[str]:
+    """The contact law as the one-pass ``linear/cohesive`` pair style (``pair_plugin``):
+    ``plugin load``, ``pair_style``, then ``pair_coeff I J K_rep K_att r_rep r_cut``.
+
+    Grain pairs carry the law of ``contact.force``; grain-indenter pairs repulsion only
+    (r_rep = R_grain, K_att = 0); indenter-indenter pairs (excluded from the neighbour list)
+    zeros, since every type pair needs coefficients. Without cohesion r_cut = r_rep."""
+    K_rep, K_att = physics.K_rep, D_cohesion * physics.K_rep
+    delta = physics.cohesive_range(D_cohesion) if K_att else 0.0
+    radius = {TYPE_A: R_A, TYPE_B: R_B}
+    lines = [f"plugin          load {library}", f"pair_style      {pair_plugin.STYLE}"]
+    for i, j in ((TYPE_A, TYPE_A), (TYPE_A, TYPE_B), (TYPE_B, TYPE_B)):
+        r_rep, _, r_cut = distances(radius[i], radius[j], delta)
+        lines.append(f"pair_coeff      {i} {j} {K_rep!r} {K_att!r} {r_rep!r} {r_cut!r}")
+    for i in (TYPE_A, TYPE_B):
+        lines.append(f"pair_coeff      {i} {TYPE_INDENTER} {K_rep!r} 0.0 {radius[i]!r} {radius[i]!r}")
+    lines.append(f"pair_coeff      {TYPE_INDENTER} {TYPE_INDENTER} 0.0 0.0 0.0 0.0")
+    return lines
+
+
+def uses_plugin(library: str | None, D_cohesion: float) -> bool:
+    """Whether an input states the law as the plugin: a library was built and the case is
+    cohesive (docs/benchmarks/pair_plugin.md: without cohesion the single ``harmonic/cut``
+    pass is as fast, and its inputs stay as they were)."""
+    return library is not None and D_cohesion > 0.0
+
+
+def case_library(protocol: Protocol, library: str | None) -> str | None:
+    """The plugin a case's input may use: ``library`` under ``protocol.pair_style`` plugin,
+    None under hybrid."""
+    return library if protocol.pair_style == "plugin" else None
+
+
+def pair_style_name(protocol: Protocol, library: str | None, D_cohesion: float) -> str:
+    """The pair style a case's input states its law with (the run record's ``pair_style``)."""
+    return pair_plugin.STYLE if uses_plugin(case_library(protocol, library), D_cohesion) else "harmonic/cut"
+
+
+def interaction_law(
+    R_A: float, R_B: float, physics: Physics, D_cohesion: float, pair_library: str | None = None
+) -> list[str]:
+    """The contact law's lines of an input: the plugin's where :func:`uses_plugin` says,
+    else the ``harmonic/cut`` terms."""
+    if uses_plugin(pair_library, D_cohesion):
+        return plugin_law_lines(R_A, R_B, physics, D_cohesion, str(pair_library))
+    return law_lines(*pair_coefficients(R_A, R_B, physics, D_cohesion))
+
+
 def interaction_context(
     R_A: float,
     R_B: float,
@@ -69,14 +118,16 @@ def interaction_context(
     skin: float,
     indenter: str,
     indenter_id: int = 0,
+    pair_library: str | None = None,
 ) -> dict:
     """Template variables of ``interactions.lmp.j2`` (pair law, neighbour list, walls).
 
     ``indenter = "plate"`` adds the plate's walls at the height of atom ``indenter_id``;
-    the grain-indenter pair coefficients are then unused (those pairs are excluded)."""
-    n_terms, lines = pair_coefficients(R_A, R_B, physics, D_cohesion)
+    the grain-indenter pair coefficients are then unused (those pairs are excluded).
+    ``pair_library``: the built ``linear/cohesive`` plugin (``pair_plugin.library``), used
+    where :func:`uses_plugin` says; None states the law as ``harmonic/cut`` terms."""
     return dict(
-        law=law_lines(n_terms, lines),
+        law=interaction_law(R_A, R_B, physics, D_cohesion, pair_library),
         skin=skin,
         K_rep=physics.K_rep,
         R_A=R_A,
@@ -116,6 +167,7 @@ def render(
     checkpoint_pattern: str | None = None,
     checks: bool = True,
     settle_file: str = "settle.json",
+    pair_library: str | None = None,
 ) -> str:
     """The complete LAMMPS input text for one case; ``restart_file`` resumes from a
     checkpoint, ``checkpoint_pattern`` (``dir/ckpt.*``) writes them every
@@ -123,7 +175,8 @@ def render(
     benchmarks: ``protocol.max_steps`` steps of the same dynamics without the stop and
     blow-up checks, without thermo output and without the final state.
     ``settle_file``: where the unloaded stage (``protocol.settle``) writes its step count
-    and whether it settled (JSON)."""
+    and whether it settled (JSON). ``pair_library``: the ``linear/cohesive`` plugin
+    (``interaction_context``)."""
     dynamics = protocol.max_steps > 0  # 0: the lattice shortcut, one evaluation of its equilibrium
     total_load = physics.pressure * packing.Lx  # P L_x: the indenter's load
     return (
@@ -138,6 +191,7 @@ def render(
                 protocol.skin,
                 indenter=packing.indenter,
                 indenter_id=packing.n_grains + 1,
+                pair_library=case_library(protocol, pair_library),
             ),
             indenter_mass=packing.indenter_mass,
             case=case,
@@ -183,6 +237,7 @@ def render_probe(
     skin: float,
     indenter: str,
     indenter_id: int = 0,
+    pair_library: str | None = None,
 ) -> str:
     """Input that evaluates the production interactions on a given configuration:
     ``run 0`` (forces), or ``nve_steps`` of undamped NVE (energy conservation)."""
@@ -190,7 +245,7 @@ def render_probe(
         _environment()
         .get_template("probe.lmp.j2")
         .render(
-            **interaction_context(R_A, R_B, physics, D_cohesion, skin, indenter, indenter_id),
+            **interaction_context(R_A, R_B, physics, D_cohesion, skin, indenter, indenter_id, pair_library),
             data_file=data_file,
             forces_dump=forces_dump,
             timestep=timestep,

@@ -40,6 +40,9 @@ class RunRecord:
     omp_threads: int
     #: the indenter model of the run (system.indenter)
     indenter: str
+    #: the pair style that stated the contact law: "linear/cohesive" (the plugin) or
+    #: "harmonic/cut" (one term, or a hybrid/overlay of them; records before the plugin)
+    pair_style: str = "harmonic/cut"
     resumed_from_step: int = 0
     shortcut: int = 0
     ke_per_particle: float = NAN

@@ -16,7 +16,7 @@ from ..model.lattice import Packing, build_packing, make_packing, write_data_fil
 from ..model.params import Case, Physics, System
 from ..model.protocol import SERIAL, Execution, Protocol
 from . import engine
-from .lammps_input import render
+from .lammps_input import pair_style_name, render
 from .readers import front_step, read_summary, read_thermo
 from .record import RunRecord
 from .shortcut import lattice_equilibrium
@@ -25,10 +25,10 @@ FAILED_DUMP = "# FAILED: this case did not produce a state; see run.json\n"
 
 
 def _checkpoint_key(
-    system: System, physics: Physics, protocol: Protocol, case: Case, execution: Execution
+    system: System, physics: Physics, protocol: Protocol, case: Case, execution: Execution, pair_style: str
 ) -> str:
     """What a checkpoint must share with a run to be resumed by it: everything but the
-    step budget and output cadence (raising max_steps continues a run)."""
+    step budget and output cadence (raising max_steps continues a run), the pair style included."""
     import hashlib
     from dataclasses import asdict
 
@@ -45,6 +45,7 @@ def _checkpoint_key(
             "case": asdict(case),
             "execution": asdict(execution),
             "code": code_fingerprint("simulate"),
+            "pair_style": pair_style,
         },
         sort_keys=True,
     )
@@ -89,6 +90,7 @@ def simulate(
     checkpoint_dir: str | Path | None = None,
     on_failure: str = "raise",
     lattice_shortcut: bool = False,
+    pair_library: str | None = None,
 ) -> RunRecord:
     """Run the LAMMPS compression of one case, then move its outputs into place (the
     run record last, so that it marks a complete run).
@@ -104,6 +106,9 @@ def simulate(
     must be the packing ``data_file`` holds.
     ``lattice_shortcut`` starts a monodisperse lattice at its equilibrium by symmetry and
     runs no dynamics (``forcechains.simulate.shortcut``; the run record says ``shortcut = 1``).
+    ``pair_library``: the built ``linear/cohesive`` plugin (``pair_plugin.library``), which
+    states a cohesive law in one pass under ``protocol.pair_style`` plugin; None (no
+    compiler) keeps the ``harmonic/cut`` terms. The run record names the style used.
     """
     packing = packing or build_packing(system, case.D_size, case.seed)
     packing, protocol, equilibrium = starting_point(packing, physics, protocol, lattice_shortcut)
@@ -112,7 +117,8 @@ def simulate(
     for stale in out_dir.glob(".simulate-*"):  # scratch of a killed run: never a result
         shutil.rmtree(stale, ignore_errors=True)
     ckpt = Path(checkpoint_dir).resolve() if checkpoint_dir and protocol.checkpoint_every else None
-    key = _checkpoint_key(system, physics, protocol, case, execution)
+    pair_style = pair_style_name(protocol, pair_library, case.D_cohesion)
+    key = _checkpoint_key(system, physics, protocol, case, execution, pair_style)
     candidates = _checkpoints(ckpt, key) if ckpt else []
     if ckpt:
         if not candidates and ckpt.exists():
@@ -143,6 +149,7 @@ def simulate(
                 restart_file=str(restart) if restart else None,
                 checkpoint_pattern=str(ckpt / "ckpt.*") if ckpt else None,
                 settle_file=settle_name,
+                pair_library=pair_library,
             )
             (work / "in.lmp").write_text(text)
             try:
@@ -170,6 +177,7 @@ def simulate(
             resumed_from_step=int(restart.suffix[1:]) if restart else 0,
             shortcut=int(equilibrium is not None),
             indenter=packing.indenter,
+            pair_style=pair_style,
         )
         if error is not None:
             if ckpt:
