@@ -128,8 +128,16 @@ def positions(work: Path, text: str, tag: str):
     return atoms
 
 
+def largest_moves(pa, pb, Lx: float) -> tuple[float, float]:
+    """The largest |Δx| (across the period) and |Δy| between two position tables."""
+    dx = pb["x"].to_numpy() - pa["x"].to_numpy()
+    dx -= Lx * np.round(dx / Lx)
+    return float(np.abs(dx).max()), float(np.abs(pb["y"].to_numpy() - pa["y"].to_numpy()).max())
+
+
 def trajectory_section(tmp, cases, packings, physics, protocol, library, steps) -> list[str]:
-    """Section 2: the largest position difference after ``steps`` steps under each law."""
+    """Section 2: the largest position difference after ``steps`` steps under each law, and
+    (cohesive cases) the reference's round-off twin (neighbour skin 0.6) against it."""
     body = []
     proto = replace(protocol, max_steps=steps)
     for c in cases:
@@ -137,28 +145,33 @@ def trajectory_section(tmp, cases, packings, physics, protocol, library, steps) 
         work.mkdir()
         pk = packings[c]
         write_data_file(pk, work / "in.data")
-        (a_name, a), (b_name, b) = inputs_of(c, pk, physics, proto, library).items()
-        pa, pb = positions(work, a, "a"), positions(work, b, "b")
-        dx = pb["x"].to_numpy() - pa["x"].to_numpy()
-        dx -= pk.Lx * np.round(dx / pk.Lx)
-        dy = pb["y"].to_numpy() - pa["y"].to_numpy()
-        moved = np.abs(pa["y"].to_numpy() - pk.y).max()
-        body.append(
-            [
-                c.name,
-                pk.n_grains,
-                steps,
-                f"{b_name} vs {a_name}",
-                f"{np.abs(dx).max():.2e}",
-                f"{np.abs(dy).max():.2e}",
-                f"{moved:.3g}",
-            ]
-        )
+        inputs = inputs_of(c, pk, physics, proto, library)
+        if c.D_cohesion > 0:
+            inputs["twin (skin 0.6)"] = render(
+                c, pk, physics, replace(proto, skin=0.6), checks=False, **FILES
+            )
+        (ref_name, ref_text), *others = inputs.items()
+        ref = positions(work, ref_text, "ref")
+        moved = np.abs(ref["y"].to_numpy() - pk.y).max()
+        for k, (name, text) in enumerate(others):
+            dx, dy = largest_moves(ref, positions(work, text, f"other{k}"), pk.Lx)
+            body.append(
+                [
+                    c.name,
+                    pk.n_grains,
+                    steps,
+                    f"{name} vs {ref_name}",
+                    f"{dx:.2e}",
+                    f"{dy:.2e}",
+                    f"{moved:.3g}",
+                ]
+            )
     return [
         "## 2. Trajectories",
         "",
-        "The bare input (no checks) from the lattice, each law; the largest |Δx|, |Δy| of a grain at",
-        "the end (diameters; x across the period), and how far the grains moved in y (largest).",
+        "The bare input (no checks) from the lattice under each law; the largest |Δx|, |Δy| of a grain",
+        "at the end (diameters; x across the period), and the largest y move of a grain. The twin",
+        "changes only the neighbour skin, i.e. the summation order: its difference is the round-off floor.",
         "",
         *table(["case", "grains", "steps", "laws", "max |Δx|", "max |Δy|", "largest y move"], body),
     ]

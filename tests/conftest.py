@@ -93,3 +93,21 @@ def model_chains(*args, **kw):
     a = analysis()
     model = {"min_size": a["min_chain_size"], "tie_tol": a["tie_tol"], "edge_mean": a["edge_mean"]}
     return force_chains(*args, **{**model, **kw})
+
+
+@pytest.fixture(scope="session")
+def pair_library(tmp_path_factory) -> str:
+    """The ``linear/cohesive`` plugin, built once per session (CI has g++: a machine without
+    a C++ compiler fails here, and ``test_pair_plugin`` shows the fallback on its own)."""
+    from forcechains.simulate import pair_plugin
+
+    made = pair_plugin.build(tmp_path_factory.mktemp("pair-plugin"))
+    assert made.library is not None, made.reason
+    return made.library
+
+
+@pytest.fixture(params=["hybrid", "plugin"])
+def law_library(request) -> str | None:
+    """Each way LAMMPS sums the law: None (the hybrid/overlay of harmonic/cut terms) and the
+    plugin's library."""
+    return request.getfixturevalue("pair_library") if request.param == "plugin" else None

@@ -23,8 +23,9 @@ def branch_separations(Ri, Rj, delta):
     return inner + well + near + outside
 
 
-def probe_columns(x, y, t, columns: int, D_coh: float):
-    """Forces LAMMPS applies to hand-placed atoms in ``columns`` columns 3 d apart."""
+def probe_columns(x, y, t, columns: int, D_coh: float, pair_library=None):
+    """Forces LAMMPS applies to hand-placed atoms in ``columns`` columns 3 d apart (the law
+    as the plugin ``pair_library``, or as harmonic/cut terms)."""
     atoms, _ = run_probe(
         x,
         y,
@@ -39,14 +40,15 @@ def probe_columns(x, y, t, columns: int, D_coh: float):
         thermo_every=100,
         skin=0.3,
         indenter="points",
+        pair_library=pair_library,
     )
     return atoms
 
 
 @pytest.mark.parametrize("D_coh", [0.0, 0.5, 1.0])
-def test_pair_forces_equal_the_law(D_coh):
+def test_pair_forces_equal_the_law(D_coh, law_library):
     """A-A, A-B, B-B pairs at separations across all branches: the force LAMMPS applies
-    equals contact.force to 1e-9 relative (of the largest force)."""
+    equals contact.force to 1e-9 relative (of the largest force), under either pair style."""
     R = {1: R_A, 2: R_B}
     x, y, t, expected = [], [], [], []
     col = 0
@@ -58,7 +60,7 @@ def test_pair_forces_equal_the_law(D_coh):
             t += [ti, tj]
             expected.append(force(r, R[ti], R[tj], K, D_coh * K, DELTA)[()])
             col += 1
-    atoms = probe_columns(x, y, t, col, D_coh)
+    atoms = probe_columns(x, y, t, col, D_coh, law_library)
     fx = atoms["fx"].to_numpy()
     # force on the left atom of a pair is -F (repulsion pushes it to -x); right: +F
     left, right = -fx[0::2], fx[1::2]
@@ -72,7 +74,7 @@ def test_pair_forces_equal_the_law(D_coh):
 
 
 @pytest.mark.parametrize("D_coh", [0.0, 1.0])
-def test_wall_and_indenter_repel_only(D_coh):
+def test_wall_and_indenter_repel_only(D_coh, law_library):
     """Grain-wall (y = 0) and grain-indenter-point forces are K_rep (R - d)_+ at
     distance d, never attractive, also at full cohesion."""
     ds = np.array([0.98, 0.999, 0.99999, 1.0 + 1e-7, 1.005, 1.02])
@@ -94,7 +96,7 @@ def test_wall_and_indenter_repel_only(D_coh):
             kind += ["ind", "point"]
             expected.append(K * max(R - d, 0.0))
             col += 1
-    atoms = probe_columns(x, y, t, col, D_coh)
+    atoms = probe_columns(x, y, t, col, D_coh, law_library)
     fy = atoms["fy"].to_numpy()
     grains = np.array([k in ("wall", "ind") for k in kind])
     # wall pushes up (+y); the indenter point above pushes the grain down (-y)
@@ -104,7 +106,7 @@ def test_wall_and_indenter_repel_only(D_coh):
     assert np.all(got >= 0.0)  # never attractive
 
 
-def cohesive_nve(dt, steps):
+def cohesive_nve(dt, steps, pair_library=None):
     """Undamped NVE, D_cohesion = 1: a bound A-A pair oscillating through contact and
     the cohesive well, and a 7-grain hex patch of A grains with every bond at r_rep (the
     inner edge of its well), kicked with small velocities so it stays bound."""
@@ -133,18 +135,20 @@ def cohesive_nve(dt, steps):
         thermo_every=max(1, steps // 200),
         skin=0.3,
         indenter="points",
+        pair_library=pair_library,
     )
     e = thermo["TotEng"].to_numpy()
     assert thermo["PotEng"].max() < 0  # every bond stayed engaged in its well
     return np.abs(e - e[0]).max() / thermo["KinEng"].max()
 
 
-def test_energy_conserved_in_cohesive_contacts():
+def test_energy_conserved_in_cohesive_contacts(law_library):
     """1e5 steps at the paper's dt = 1e-4: total energy stays within 1e-3 of the largest
     kinetic energy (measured 3.8e-4), and halving dt cuts the error about 4x: velocity
-    Verlet's second order, which a jump in the force law would break (first order)."""
-    err = cohesive_nve(1e-4, 100_000)
-    err_half = cohesive_nve(5e-5, 200_000)
+    Verlet's second order, which a jump in the force law would break (first order). Under
+    either pair style: the plugin's energy is the potential of its force."""
+    err = cohesive_nve(1e-4, 100_000, law_library)
+    err_half = cohesive_nve(5e-5, 200_000, law_library)
     assert err < 1e-3, err
     assert err / err_half > 3.0, (err, err_half)
 

@@ -1,0 +1,25 @@
+# The cohesive law as the one-pass pair style plugin (protocol.pair_style plugin) against the
+# hybrid/overlay of harmonic/cut terms, by the paired rule of config/benchmark.yaml
+# (forcechains.bench.speed: the candidate's paired distances to the reference against the
+# reference's round-off twin, rule (a)-(c) there), at the paper's size (100 x 100 discs) on
+# seeds never used before (51-54), cohesive groups only: without cohesion both run the same
+# single harmonic/cut term, byte for byte. Only the summation order of the pair forces
+# differs, so the plugin must land inside the round-off floor.
+#   .venv/bin/snakemake --cores 2 --configfile config/plugin_check.yaml --directory runs/plugin_check
+system: {sites_per_row: 100, rows: 100}
+protocol: fast
+sweeps:
+  plugin: {D_size: [0.1, 1.0], D_cohesion: [0.01, 0.1]}
+seeds: [51, 52, 53, 54]
+study: {name: plugin_check, x: variant}
+benchmark:
+  reference: reference
+  twin: reference_skin0.6
+  choose_seeds: [51, 52]
+  confirm_seeds: [53, 54]
+variants:
+  reference: {protocol: {preset: fast, pair_style: hybrid}}
+  reference_skin0.6: {protocol: {preset: fast, pair_style: hybrid, skin: 0.6}}
+  plugin: {protocol: {preset: fast, pair_style: plugin}}
+# A check of the pair style by the benchmark's paired rule: no order reference
+order_reference: {D_size: []}
