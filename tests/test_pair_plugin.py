@@ -45,8 +45,12 @@ def test_plugin_forces_and_energies_are_the_law(D_coh, pair_library):
     t = pair_law(pairs, R_A=R_A, R_B=R_B, physics=physics, D_cohesion=D_coh, pair_library=pair_library)
     R = {1: R_A, 2: R_B}
     Ka = D_coh * K
-    F = np.array([contact.force(r, R[i], R[j], K, Ka, DELTA) for i, j, r in zip(t.i, t.j, t.distance)])
-    U = np.array([contact.energy(r, R[i], R[j], K, Ka, DELTA) for i, j, r in zip(t.i, t.j, t.distance)])
+    F = np.array(
+        [contact.force(r, R[i], R[j], K, Ka, DELTA) for i, j, r in zip(t.i, t.j, t.distance, strict=True)]
+    )
+    U = np.array(
+        [contact.energy(r, R[i], R[j], K, Ka, DELTA) for i, j, r in zip(t.i, t.j, t.distance, strict=True)]
+    )
     F0 = 1e-6 * K * 2 * R_B
     assert np.all(np.abs(t["force"] - F) <= 1e-12 * np.maximum(np.abs(F), F0))
     assert np.all(np.abs(t["energy"] - U) <= 1e-12 * np.maximum(np.abs(U), F0 * DELTA))
@@ -54,7 +58,7 @@ def test_plugin_forces_and_energies_are_the_law(D_coh, pair_library):
     beyond = [p for p in pairs if p[2] > contact.distances(R[p[0]], R[p[1]], DELTA)[2]]
     # the three pairs placed exactly at r_cut sit on either side of it by rounding
     assert len(pairs) - len(beyond) - 3 <= len(t) <= len(pairs) - len(beyond)
-    r_cut = np.array([contact.distances(R[i], R[j], DELTA)[2] for i, j in zip(t.i, t.j)])
+    r_cut = np.array([contact.distances(R[i], R[j], DELTA)[2] for i, j in zip(t.i, t.j, strict=True)])
     assert np.all(t["distance"] < r_cut)
     assert (F < 0).sum() >= 30 and (F > 0).sum() >= 20  # both signs of the law were sampled
 

@@ -11,6 +11,7 @@ import forcechains.config.variants as fcv
 import forcechains.bench.cost as fccost
 from forcechains.study.figure_table import figure_table
 from forcechains.infra.provenance import code_fingerprint
+import forcechains.simulate.engine as fcengine
 import forcechains.simulate.pair_plugin as fcplugin
 
 # Validate before any job is scheduled: a bad config stops here with one message.
@@ -277,11 +278,13 @@ DOCS_OUTPUTS = layout.summary_outputs(config, DOCS_FIGURES)
 # the pair style plugin's sources (its rule rebuilds it when one changes) and the LAMMPS it
 # is built for (a new LAMMPS rebuilds it too)
 PLUGIN_SOURCES = [str(fcplugin.SOURCE_DIR / name) for name in fcplugin.SOURCES]
+LAMMPS_VERSION = fcengine.lammps_version()
 
 
 def plugin_input(wildcards):
     """The built plugin, for a case whose input states its law with it (cohesive, under
-    protocol.pair_style plugin); nothing for any other, which a rebuild then leaves alone."""
+    protocol.pair_style plugin); nothing for any other, which a rebuild then leaves alone.
+    """
     cohesive = case_of(wildcards).D_cohesion > 0.0
     plugin = case_cfg(wildcards)["protocol"]["pair_style"] == "plugin"
     return layout.PAIR_PLUGIN if cohesive and plugin else []

@@ -8,10 +8,10 @@ rule pair_plugin:
         plugin=directory(layout.PAIR_PLUGIN),
     log:
         layout.PAIR_PLUGIN_LOG,
-    params:
-        lammps=fcplugin.engine.lammps_version(),
     conda:
         "../envs/lammps.yaml"
+    params:
+        lammps=LAMMPS_VERSION,
     script:
         "../scripts/pair_plugin.py"
 
