@@ -104,7 +104,7 @@ mutations-fast: $(STAMP)
 	$(BIN)/python tests/mutation_check.py --fast
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n 2 --dist loadgroup
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

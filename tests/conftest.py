@@ -111,3 +111,12 @@ def law_library(request) -> str | None:
     """Each way LAMMPS sums the law: None (the hybrid/overlay of harmonic/cut terms) and the
     plugin's library."""
     return request.getfixturevalue("pair_library") if request.param == "plugin" else None
+
+
+def pytest_collection_modifyitems(config, items):
+    """Under pytest-xdist (``make test``: ``-n 2 --dist loadgroup``) the tests that share the
+    pipeline's run of the tiny config (the module fixture ``workdir``, which some of them edit
+    in turn) stay on one worker, in order; every other test goes to whichever is free."""
+    for item in items:
+        if "workdir" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.xdist_group("pipeline-workdir"))
