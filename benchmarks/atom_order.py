@@ -101,11 +101,11 @@ def with_idle_fixes(text: str, kind: str, copies: int, K: float) -> str:
     ``store`` (a store/force on the grains), ``addforce`` (0 on the indenter, through a
     variable of the plate's reactions, as the plate's own fix)."""
     if kind == "addforce":
-        pre = "variable        zero_force equal 0.0*(f_plateA[1]+f_plateB[1])\n"
+        pre = "variable        zero_force equal 0.0*(f_wallA[2]+f_wallB[2])\n"
         pre += "".join(
             f"fix             idle{k} indenter addforce 0.0 v_zero_force 0.0\n" for k in range(copies)
         )
-        anchor = "fix             contact"
+        anchor = "fix             damp"
     else:
         group = {"wallA": "A", "wall_grains": "grains", "store": "grains"}[kind]
         style = "store/force" if kind == "store" else f"wall/harmonic ylo -50.0 {K!r} 1.0 0.5 units box"

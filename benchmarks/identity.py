@@ -60,9 +60,29 @@ def table_of(path: Path, skip: int) -> np.ndarray:
     return np.loadtxt(path, skiprows=skip)
 
 
+#: Run record entries that say how a run went, not what it found.
+RUN_META = ("wall_seconds", "project_version", "lammps_pair_style")
+
+
+def record_difference(a: Path, b: Path) -> float:
+    """The largest relative difference of the two run records' numbers, but for how the run
+    went (:data:`RUN_META`); inf if any other entry differs."""
+    ra, rb = (json.loads((d / "run.json").read_text()) for d in (a, b))
+    worst = 0.0
+    for k in (set(ra) | set(rb)) - set(RUN_META):
+        x, y = ra.get(k), rb.get(k)
+        if isinstance(x, float) and isinstance(y, float) and x != y:
+            worst = max(worst, abs(x - y) / max(abs(x), abs(y)))
+        elif x != y:
+            return float("inf")
+    return worst
+
+
 def compare(a: Path, b: Path) -> dict:
-    """Byte identity of the two states' dumps and their largest differences."""
+    """Byte identity of the two states' dumps, the run records' values, and the largest
+    differences of positions and pair forces."""
     same = {n: (a / n).read_bytes() == (b / n).read_bytes() for n in ("atoms.dump", "pairs.dump")}
+    same["run.json"] = f"{record_difference(a, b):.1e}"
     xa, xb = table_of(a / "atoms.dump", 9), table_of(b / "atoms.dump", 9)
     dpos = float(np.abs(xa[:, 3:5] - xb[:, 3:5]).max()) if xa.shape == xb.shape else float("nan")
     pa, pb = table_of(a / "pairs.dump", 9), table_of(b / "pairs.dump", 9)
@@ -92,7 +112,8 @@ def main(argv: list[str] | None = None) -> None:
             if args.pair_style == "plugin":
                 from forcechains.simulate import pair_plugin
 
-                library = pair_plugin.build(tmp / "plugin").library
+                pair_plugin.build(tmp / "plugin")
+                library = pair_plugin.library(tmp / "plugin")
             for D_size in (0.1, 1.0):
                 for D_coh in (0.0, 0.1):
                     for seed in args.seeds:
@@ -103,7 +124,7 @@ def main(argv: list[str] | None = None) -> None:
                         rb = run_case(ROOT, tmp / "b" / name, case)
                         c = compare(tmp / "a" / name, tmp / "b" / name)
                         rows.append([name, ra["steps"], rb["steps"], c["atoms.dump"], c["pairs.dump"],
-                                     f"{c['dpos']:.2e}", f"{c['dforce']:.2e}"])  # fmt: skip
+                                     c["run.json"], f"{c['dpos']:.2e}", f"{c['dforce']:.2e}"])  # fmt: skip
                         print(rows[-1], flush=True)
         finally:
             subprocess.run(["git", "worktree", "remove", "--force", str(before)], cwd=ROOT, check=False)
@@ -114,8 +135,8 @@ def main(argv: list[str] | None = None) -> None:
         f"protocol `fast`, `protocol.pair_style` {args.pair_style} after; the code of {args.before} before.",
         "",
         "| case | steps before | steps after | atoms.dump identical | pairs.dump identical "
-        "| max |Δ position| | max |Δ pair force| |",
-        "|---|---|---|---|---|---|---|",
+        "| run record's largest relative difference | max |Δ position| | max |Δ pair force| |",
+        "|---|---|---|---|---|---|---|---|",
         *("| " + " | ".join(str(v) for v in r) + " |" for r in rows),
     ]
     Path(args.out).write_text("\n".join(md) + "\n")

@@ -243,6 +243,7 @@ def main(argv: list[str] | None = None) -> None:
         made = pair_plugin.build(tmp / "plugin")
         if made.library is None:
             raise SystemExit(f"no plugin: {made.reason}")
+        library = pair_plugin.library(tmp / "plugin")
         packings = {c: build_packing(system, c.D_size, c.seed) for c in CASES}
         md = [
             "# The pair style plugin against the hybrid/overlay",
@@ -252,13 +253,9 @@ def main(argv: list[str] | None = None) -> None:
             f"seed 101 (no sweep uses it); plugin built by `{' '.join(made.command[:6])} ...`.",
             "",
         ]
-        md += forces_section(system, physics, made.library) + [""]
-        md += trajectory_section(tmp, CASES, packings, physics, protocol, made.library, args.traj_steps) + [
-            ""
-        ]
-        md += speed_section(
-            tmp, CASES, packings, physics, protocol, made.library, args.steps, args.repeats, rows
-        )
+        md += forces_section(system, physics, library) + [""]
+        md += trajectory_section(tmp, CASES, packings, physics, protocol, library, args.traj_steps) + [""]
+        md += speed_section(tmp, CASES, packings, physics, protocol, library, args.steps, args.repeats, rows)
     steal = steal_fraction(j0, cpu_jiffies()) if j0 else math.nan
     md += [
         "",

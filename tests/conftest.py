@@ -101,9 +101,10 @@ def pair_library(tmp_path_factory) -> str:
     a C++ compiler fails here, and ``test_pair_plugin`` shows the fallback on its own)."""
     from forcechains.simulate import pair_plugin
 
-    made = pair_plugin.build(tmp_path_factory.mktemp("pair-plugin"))
+    where = tmp_path_factory.mktemp("pair-plugin")
+    made = pair_plugin.build(where)
     assert made.library is not None, made.reason
-    return made.library
+    return pair_plugin.library(where)
 
 
 @pytest.fixture(params=["hybrid", "plugin"])

@@ -69,7 +69,7 @@ def test_id_ordered_data_lists_the_same_atoms_by_id():
 @pytest.mark.parametrize("kind", ["wallA", "wall_grains", "store", "addforce"])
 def test_idle_fixes_add_copies_that_move_nothing(kind):
     """Four copies of the fix, placed before the integrator (walls, store) or before the
-    contact store (addforce); a wall sits 50 d below the box, an addforce adds 0."""
+    drag (addforce); a wall sits 50 d below the box, an addforce adds 0."""
     text = ao.with_idle_fixes(production(), kind, 4, 5.0e4)
     idle = [ln for ln in commands(text) if re.match(r"fix +idle\d", ln)]
     assert len(idle) == 4
@@ -77,7 +77,7 @@ def test_idle_fixes_add_copies_that_move_nothing(kind):
         assert all("wall/harmonic ylo -50.0" in ln for ln in idle)
     if kind == "addforce":
         assert "variable        zero_force equal 0.0*(" in text
-    anchor = "fix             contact" if kind == "addforce" else "fix             nve"
+    anchor = "fix             damp" if kind == "addforce" else "fix             nve"
     assert text.index(idle[-1]) < text.index(anchor)
 
 

@@ -96,7 +96,10 @@ def test_plugin_trajectory_equals_the_hybrids_to_round_off(tmp_path, pair_librar
         )
         pos[style] = np.loadtxt(tmp_path / style / "atoms.dump", skiprows=9)[:, 3:5]
     assert runs["hybrid"].steps == runs["plugin"].steps == 200
-    assert (runs["hybrid"].pair_style, runs["plugin"].pair_style) == ("harmonic/cut", "linear/cohesive")
+    assert (runs["hybrid"].lammps_pair_style, runs["plugin"].lammps_pair_style) == (
+        "harmonic/cut",
+        "linear/cohesive",
+    )
     assert np.abs(pos["plugin"] - pos["hybrid"]).max() < 1e-10
 
 

@@ -47,7 +47,7 @@ log.info(
     run.wall_seconds,
     run.done,
     run.shortcut,
-    run.pair_style,
+    run.lammps_pair_style,
 )
 if not run.done:
     log.warning("%s did not reach equilibrium in %d steps: flagged not converged", case.name, run.steps)

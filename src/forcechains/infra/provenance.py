@@ -56,7 +56,9 @@ STEP_ENTRIES = {
 }
 WRAPPED = ("analyse",)
 #: Modules whose content cannot change a result (versions, hashes, logging): not followed.
-NEUTRAL = ("infra.provenance", "infra.logs")
+#: ``simulate.pair_plugin`` builds the plugin, which reaches a simulate job as an input file
+#: (the ``pair_plugin`` rule's output): a new build re-runs the cases that load it, and only those.
+NEUTRAL = ("infra.provenance", "infra.logs", "simulate.pair_plugin")
 #: The templates simulate.lammps_input renders for a compression.
 TEMPLATES = ("simulate/templates/compress.lmp.j2", "simulate/templates/interactions.lmp.j2")
 

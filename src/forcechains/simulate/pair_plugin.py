@@ -40,7 +40,8 @@ class PluginError(RuntimeError):
 
 @dataclass(frozen=True)
 class Build:
-    """What :func:`build` made. ``library`` is None when no compiler was found (``reason``)."""
+    """What :func:`build` made. ``library`` is the library's file name in the build directory,
+    None when no compiler was found (``reason``)."""
 
     library: str | None
     reason: str
@@ -115,7 +116,7 @@ def build(out_dir: str | Path, cxx: str | None | bool = True) -> Build:
     none. Without a compiler nothing is compiled, and the manifest says the inputs fall back
     to the hybrid/overlay law. A compiler that fails, or a library LAMMPS refuses, raises
     PluginError: a build that was possible is never silently replaced."""
-    out = Path(out_dir)
+    out = Path(out_dir).resolve()  # LAMMPS loads it from its own working directory
     out.mkdir(parents=True, exist_ok=True)
     compiler = find_compiler() if cxx is True else (cxx or None)
     digest, version = source_digest(), engine.lammps_version()
@@ -130,13 +131,14 @@ def build(out_dir: str | Path, cxx: str | None | bool = True) -> Build:
             raise PluginError(f"{' '.join(cmd)} failed ({done.returncode}):\n{done.stderr[-2000:]}")
         check_loads(scratch)
         os.replace(scratch, out / LIBRARY)
-        made = Build(str((out / LIBRARY).resolve()), "built", compiler, cmd, digest, version)
+        made = Build(LIBRARY, "built", compiler, cmd, digest, version)
     write_text_atomic(json.dumps(asdict(made), indent=1) + "\n", out / MANIFEST)
     return made
 
 
 def library(build_dir: str | Path) -> str | None:
-    """The library a build directory holds, or None if its build found no compiler.
+    """The absolute path of the library a build directory holds (an input loads it from
+    LAMMPS' working directory), or None if its build found no compiler.
 
     Raises PluginError if the directory has no manifest, or if the sources or the LAMMPS
     binary changed since the build (rebuild: the DAG's ``pair_plugin`` rule does)."""
@@ -151,6 +153,9 @@ def library(build_dir: str | Path) -> str | None:
         raise PluginError(
             f"{manifest}: built for LAMMPS {made.lammps_version!r}, running {running!r}; rebuild it"
         )
-    if made.library is not None and not Path(made.library).exists():
-        raise PluginError(f"{manifest}: its library {made.library} is gone; rebuild it")
-    return made.library
+    if made.library is None:
+        return None
+    path = (Path(build_dir) / made.library).resolve()
+    if not path.exists():
+        raise PluginError(f"{manifest}: its library {path} is gone; rebuild it")
+    return str(path)

@@ -42,7 +42,7 @@ class RunRecord:
     indenter: str
     #: the pair style that stated the contact law: "linear/cohesive" (the plugin) or
     #: "harmonic/cut" (one term, or a hybrid/overlay of them; records before the plugin)
-    pair_style: str = "harmonic/cut"
+    lammps_pair_style: str = "harmonic/cut"
     resumed_from_step: int = 0
     shortcut: int = 0
     ke_per_particle: float = NAN

@@ -177,7 +177,7 @@ def simulate(
             resumed_from_step=int(restart.suffix[1:]) if restart else 0,
             shortcut=int(equilibrium is not None),
             indenter=packing.indenter,
-            pair_style=pair_style,
+            lammps_pair_style=pair_style,
         )
         if error is not None:
             if ckpt:
