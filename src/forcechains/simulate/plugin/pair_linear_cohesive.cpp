@@ -34,21 +34,22 @@ PairLinearCohesive::~PairLinearCohesive()
   }
 }
 
-double PairLinearCohesive::law(int itype, int jtype, double r, double &u) const
+double PairLinearCohesive::force_of(int itype, int jtype, double r) const
 {
   const double rr = r_rep[itype][jtype];
-  if (r <= rr) {
-    u = 0.5 * k_rep[itype][jtype] * (rr - r) * (rr - r) - u_bond[itype][jtype];
-    return k_rep[itype][jtype] * (rr - r);
-  }
+  if (r <= rr) return k_rep[itype][jtype] * (rr - r);
+  if (r <= r_mid[itype][jtype]) return -k_att[itype][jtype] * (r - rr);
+  return -k_att[itype][jtype] * (r_cut[itype][jtype] - r);
+}
+
+double PairLinearCohesive::energy_of(int itype, int jtype, double r) const
+{
+  const double rr = r_rep[itype][jtype];
+  if (r <= rr) return 0.5 * k_rep[itype][jtype] * (rr - r) * (rr - r) - u_bond[itype][jtype];
   const double ka = k_att[itype][jtype];
-  if (r <= r_mid[itype][jtype]) {
-    u = 0.5 * ka * (r - rr) * (r - rr) - u_bond[itype][jtype];
-    return -ka * (r - rr);
-  }
+  if (r <= r_mid[itype][jtype]) return 0.5 * ka * (r - rr) * (r - rr) - u_bond[itype][jtype];
   const double rc = r_cut[itype][jtype];
-  u = -0.5 * ka * (rc - r) * (rc - r);
-  return -ka * (rc - r);
+  return -0.5 * ka * (rc - r) * (rc - r);
 }
 
 void PairLinearCohesive::compute(int eflag, int vflag)
@@ -87,8 +88,7 @@ void PairLinearCohesive::compute(int eflag, int vflag)
       if (rsq >= cutsq[itype][jtype]) continue;
 
       const double r = sqrt(rsq);
-      double evdwl;
-      const double fpair = factor_lj * law(itype, jtype, r, evdwl) / r;
+      const double fpair = factor_lj * force_of(itype, jtype, r) / r;
       f[i][0] += delx * fpair;
       f[i][1] += dely * fpair;
       f[i][2] += delz * fpair;
@@ -97,7 +97,10 @@ void PairLinearCohesive::compute(int eflag, int vflag)
         f[j][1] -= dely * fpair;
         f[j][2] -= delz * fpair;
       }
-      if (evflag) ev_tally(i, j, nlocal, newton_pair, factor_lj * evdwl, 0.0, fpair, delx, dely, delz);
+      if (evflag) {
+        const double evdwl = eflag ? factor_lj * energy_of(itype, jtype, r) : 0.0;
+        ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+      }
     }
   }
   if (vflag_fdotr) virial_fdotr_compute();
@@ -183,9 +186,8 @@ double PairLinearCohesive::single(int /*i*/, int /*j*/, int itype, int jtype, do
     return 0.0;
   }
   const double r = sqrt(rsq);
-  double u;
-  fforce = factor_lj * law(itype, jtype, r, u) / r;
-  return factor_lj * u;
+  fforce = factor_lj * force_of(itype, jtype, r) / r;
+  return factor_lj * energy_of(itype, jtype, r);
 }
 
 static Pair *linear_cohesive_creator(LAMMPS *lmp)

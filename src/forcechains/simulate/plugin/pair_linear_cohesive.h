@@ -29,8 +29,10 @@ class PairLinearCohesive : public Pair {
   double init_one(int, int) override;
   double single(int, int, int, int, double, double, double, double &) override;
 
-  /* F(r) of the pair types (itype, jtype); sets u to U(r). */
-  double law(int itype, int jtype, double r, double &u) const;
+  /* F(r) and U(r) of the pair types (itype, jtype); the loop asks for U only when an
+     energy is tallied. */
+  double force_of(int itype, int jtype, double r) const;
+  double energy_of(int itype, int jtype, double r) const;
 
  protected:
   double **k_rep, **k_att, **r_rep, **r_mid, **r_cut, **u_bond, **cut;
