@@ -1,5 +1,13 @@
 """Running one case: the LAMMPS compression with checkpoints, the perfect-lattice
-short-circuit and failure records, its outputs moved into place atomically."""
+short-circuit and failure records, its outputs moved into place atomically.
+
+The scratch directory sits beside the run record, so every move is an atomic rename.
+Checkpoints: LAMMPS writes restart files every ``protocol.checkpoint_every`` steps, and a
+later call with the same parameters (``max_steps`` may grow) resumes from the newest readable
+one. ``lattice_shortcut`` starts a monodisperse lattice at its equilibrium by symmetry and runs
+no dynamics (``simulate.shortcut``; the record says ``shortcut = 1``). ``pair_library`` is the
+built plugin (``pair_plugin.library``), used under ``protocol.pair_style`` plugin; None keeps
+the ``harmonic/cut`` terms. The run record names the style used (``lammps_pair_style``)."""
 
 from __future__ import annotations
 
@@ -9,6 +17,7 @@ import shutil
 import tempfile
 import time
 from dataclasses import replace
+from functools import partial
 from pathlib import Path
 
 from ..infra.provenance import code_fingerprint, project_version
@@ -92,121 +101,147 @@ def simulate(
     lattice_shortcut: bool = False,
     pair_library: str | None = None,
 ) -> RunRecord:
-    """Run the LAMMPS compression of one case, then move its outputs into place (the
-    run record last, so that it marks a complete run).
-
-    The scratch directory sits beside ``run_file`` so every move is an atomic rename.
-    With ``checkpoint_dir`` LAMMPS writes restart files every
-    ``protocol.checkpoint_every`` steps, and a later call with the same parameters
-    (``max_steps`` may grow) resumes from the newest readable one. Checkpoints are removed
-    once the case converged. ``on_failure = "record"`` turns a LAMMPS failure into a run
-    record with ``failed = 1`` and its reason (the sweep goes on); ``"raise"`` raises
-    :class:`engine.SimulationError`, as does a LAMMPS ended by a signal in either mode.
-    ``packing`` overrides the lattice of ``system`` (tests of hand-built geometries); it
-    must be the packing ``data_file`` holds.
-    ``lattice_shortcut`` starts a monodisperse lattice at its equilibrium by symmetry and
-    runs no dynamics (``forcechains.simulate.shortcut``; the run record says ``shortcut = 1``).
-    ``pair_library``: the built ``linear/cohesive`` plugin (``pair_plugin.library``), which
-    states a cohesive law in one pass under ``protocol.pair_style`` plugin; None (no
-    compiler) keeps the ``harmonic/cut`` terms. The run record names the style used.
+    """Run the LAMMPS compression of one case, then move its outputs into place, the run
+    record last (it marks a complete run). ``checkpoint_dir``: restart files to resume from
+    (removed once converged). ``on_failure``: ``"record"`` records a LAMMPS failure, ``"raise"``
+    raises (a run ended by a signal always raises). ``packing``: a hand-built geometry (the
+    one ``data_file`` holds). ``lattice_shortcut``, ``pair_library``: the module's docstring.
     """
     packing = packing or build_packing(system, case.D_size, case.seed)
     packing, protocol, equilibrium = starting_point(packing, physics, protocol, lattice_shortcut)
-    out_dir = Path(run_file).parent
-    out_dir.mkdir(parents=True, exist_ok=True)
-    for stale in out_dir.glob(".simulate-*"):  # scratch of a killed run: never a result
-        shutil.rmtree(stale, ignore_errors=True)
+    out_dir = _output_dir(Path(run_file).parent)
     ckpt = Path(checkpoint_dir).resolve() if checkpoint_dir and protocol.checkpoint_every else None
     pair_style = pair_style_name(protocol, pair_library, case.D_cohesion)
     key = _checkpoint_key(system, physics, protocol, case, execution, pair_style)
-    candidates = _checkpoints(ckpt, key) if ckpt else []
-    if ckpt:
-        if not candidates and ckpt.exists():
-            shutil.rmtree(ckpt)
-        ckpt.mkdir(parents=True, exist_ok=True)
-        (ckpt / "key").write_text(key)
+    candidates = _prepare_checkpoints(ckpt, key)
     with tempfile.TemporaryDirectory(prefix=".simulate-", dir=out_dir) as tmp:
         work = Path(tmp)
         # the unloaded stage's record: beside the checkpoints, so that a resumed run has it
         settle_file = (ckpt or work) / "settle.json"
-        settle_name = str(settle_file) if ckpt else settle_file.name  # LAMMPS runs in work/
-        if equilibrium is not None:
-            write_data_file(equilibrium, work / "in.data")
-        else:
-            shutil.copy(data_file, work / "in.data")
-        t0 = time.perf_counter()
-        error: engine.SimulationError | None = None
-        for restart in [*candidates, None]:
-            text = render(
-                case,
-                packing,
-                physics,
-                protocol,
-                data_file="in.data",
-                atoms_dump="atoms.dump",
-                pairs_dump="pairs.dump",
-                summary_file="summary.json",
-                restart_file=str(restart) if restart else None,
-                checkpoint_pattern=str(ckpt / "ckpt.*") if ckpt else None,
-                settle_file=settle_name,
-                pair_library=pair_library,
-            )
-            (work / "in.lmp").write_text(text)
-            try:
-                engine.run("in.lmp", "log.lammps", cwd=work, execution=execution, label=case.name)
-                error = None
-                break
-            except engine.SimulationError as err:
-                error = err
-                if restart is not None and "restart" in str(err).lower():
-                    restart.unlink()  # unreadable (cut short by a kill): try the previous one
-                    continue
-                break
-            finally:
-                if (work / "log.lammps").exists():
-                    Path(log_file).parent.mkdir(parents=True, exist_ok=True)
-                    shutil.copy(work / "log.lammps", log_file)
-        seconds = time.perf_counter() - t0
-        meta = dict(
-            wall_seconds=seconds,
-            max_steps=protocol.max_steps,
-            tasks=execution.tasks,
-            omp_threads=execution.omp_threads,
-            lammps_version=engine.lammps_version(),
-            project_version=project_version(),
-            resumed_from_step=int(restart.suffix[1:]) if restart else 0,
-            shortcut=int(equilibrium is not None),
-            indenter=packing.indenter,
-            lammps_pair_style=pair_style,
+        start = work / "in.data"
+        write_data_file(equilibrium, start) if equilibrium else shutil.copy(data_file, start)
+        files = dict(
+            checkpoint_pattern=str(ckpt / "ckpt.*") if ckpt else None,
+            settle_file=str(settle_file) if ckpt else settle_file.name,  # LAMMPS runs in work/
+            pair_library=pair_library,
         )
-        if error is not None:
+        text_for = partial(_input_text, case, packing, physics, protocol, **files)
+        t0 = time.perf_counter()
+        restart, error = _run_from_newest(work, candidates, text_for, execution, case.name, Path(log_file))
+        meta = _meta(time.perf_counter() - t0, protocol, execution, restart, equilibrium, packing, pair_style)
+        if error is not None and (on_failure != "record" or error.killed):
             if ckpt:
                 shutil.rmtree(ckpt, ignore_errors=True)
-            if on_failure != "record" or error.killed:  # a killed run is no result of the case
-                raise error
-            run = RunRecord(failed=1, reason=str(error), done=0, steps=-1, **meta)
-            for name in ("atoms.dump", "pairs.dump"):
-                (work / name).write_text(FAILED_DUMP)
-        else:
-            settle = json.loads(settle_file.read_text()) if settle_file.exists() else {}
-            front = front_step(
-                read_thermo(work / "log.lammps"), settle.get("settle_steps", 0), meta["resumed_from_step"]
-            )
-            run = RunRecord(
-                failed=0,
-                reason="",
-                **read_summary(work / "summary.json"),
-                **settle,
-                **meta,
-                front_steps=front,
-            )
-            if ckpt and run.done:
-                shutil.rmtree(ckpt, ignore_errors=True)
-        for src, dst in (("in.lmp", input_file), ("atoms.dump", atoms_dump), ("pairs.dump", pairs_dump)):
-            os.replace(work / src, dst)
-        (work / "run.json").write_text(run.to_json())
-        os.replace(work / "run.json", run_file)
+            raise error  # a killed run is no result of the case
+        run = _record(work, meta, error, settle_file)
+        if ckpt and (error is not None or run.done):
+            shutil.rmtree(ckpt, ignore_errors=True)
+        _move_into_place(
+            work, run, {"in.lmp": input_file, "atoms.dump": atoms_dump, "pairs.dump": pairs_dump}, run_file
+        )
     return run
+
+
+def _output_dir(out_dir: Path) -> Path:
+    """The case's directory, made, without the scratch of a killed run (never a result)."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for stale in out_dir.glob(".simulate-*"):
+        shutil.rmtree(stale, ignore_errors=True)
+    return out_dir
+
+
+def _move_into_place(work: Path, run: RunRecord, outputs: dict, run_file) -> None:
+    """Each output by an atomic rename, the run record last: it marks a complete run."""
+    for src, dst in outputs.items():
+        os.replace(work / src, dst)
+    (work / "run.json").write_text(run.to_json())
+    os.replace(work / "run.json", run_file)
+
+
+def _input_text(case, packing, physics, protocol, restart: Path | None, **files) -> str:
+    """The case's input, from ``restart`` (None: from the start), in the scratch directory's names."""
+    return render(
+        case,
+        packing,
+        physics,
+        protocol,
+        data_file="in.data",
+        atoms_dump="atoms.dump",
+        pairs_dump="pairs.dump",
+        summary_file="summary.json",
+        restart_file=str(restart) if restart else None,
+        **files,
+    )
+
+
+def _meta(seconds, protocol, execution, restart, equilibrium, packing, pair_style) -> dict:
+    """How the run went: the run record's entries that LAMMPS does not report."""
+    return dict(
+        wall_seconds=seconds,
+        max_steps=protocol.max_steps,
+        tasks=execution.tasks,
+        omp_threads=execution.omp_threads,
+        lammps_version=engine.lammps_version(),
+        project_version=project_version(),
+        resumed_from_step=int(restart.suffix[1:]) if restart else 0,
+        shortcut=int(equilibrium is not None),
+        indenter=packing.indenter,
+        lammps_pair_style=pair_style,
+    )
+
+
+def _prepare_checkpoints(ckpt: Path | None, key: str) -> list[Path]:
+    """The restart files a run with ``key`` may resume from, newest first; a checkpoint
+    directory of another key is emptied, and the directory marked with this key."""
+    if ckpt is None:
+        return []
+    candidates = _checkpoints(ckpt, key)
+    if not candidates and ckpt.exists():
+        shutil.rmtree(ckpt)
+    ckpt.mkdir(parents=True, exist_ok=True)
+    (ckpt / "key").write_text(key)
+    return candidates
+
+
+def _run_from_newest(
+    work: Path, candidates: list[Path], text_for, execution: Execution, label: str, log_file: Path
+) -> tuple[Path | None, engine.SimulationError | None]:
+    """Run LAMMPS in ``work`` from the newest readable checkpoint (else from the start);
+    the restart used and the run's error, if any. An unreadable restart (cut short by a
+    kill) is removed and the previous one tried. The log is copied to ``log_file``."""
+    error: engine.SimulationError | None = None
+    restart: Path | None = None
+    for restart in [*candidates, None]:
+        (work / "in.lmp").write_text(text_for(restart))
+        try:
+            engine.run("in.lmp", "log.lammps", cwd=work, execution=execution, label=label)
+            return restart, None
+        except engine.SimulationError as err:
+            error = err
+            if restart is not None and "restart" in str(err).lower():
+                restart.unlink()
+                continue
+            return restart, error
+        finally:
+            if (work / "log.lammps").exists():
+                log_file.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy(work / "log.lammps", log_file)
+    return restart, error
+
+
+def _record(work: Path, meta: dict, error: engine.SimulationError | None, settle_file: Path) -> RunRecord:
+    """The run record of a finished LAMMPS run (or of a failure, recorded: its dumps say so)."""
+    if error is not None:
+        for name in ("atoms.dump", "pairs.dump"):
+            (work / name).write_text(FAILED_DUMP)
+        return RunRecord(failed=1, reason=str(error), done=0, steps=-1, **meta)
+    settle = json.loads(settle_file.read_text()) if settle_file.exists() else {}
+    front = front_step(
+        read_thermo(work / "log.lammps"), settle.get("settle_steps", 0), meta["resumed_from_step"]
+    )
+    return RunRecord(
+        failed=0, reason="", **read_summary(work / "summary.json"), **settle, **meta, front_steps=front
+    )
 
 
 def simulate_in(
