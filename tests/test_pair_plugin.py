@@ -115,23 +115,24 @@ def test_without_a_compiler_the_law_falls_back_to_the_hybrid(tmp_path, monkeypat
     packing = build_packing(system_of(4, 4), case.D_size, case.seed)
     text = render(case, packing, physics_of(), protocol_of("fast"), pair_library=None, **FILES)
     assert "pair_style      hybrid/overlay harmonic/cut" in text and "plugin" not in text
-    assert pair_style_name(protocol_of("fast"), None, 0.1) == "harmonic/cut"
+    assert pair_style_name(protocol_of("fast"), None) == "harmonic/cut"
 
 
-def test_plugin_lines_only_where_the_case_is_cohesive_and_the_protocol_asks():
-    """The plugin states a cohesive law under pair_style plugin; a cohesionless law, or the
-    hybrid protocol, keep the harmonic/cut lines they had before the plugin existed."""
+def test_plugin_lines_where_the_protocol_asks_cohesive_or_not():
+    """Under pair_style plugin the plugin states every law, cohesionless too (r_cut = r_rep,
+    K_att = 0); the hybrid protocol keeps the harmonic/cut lines of the inputs before it."""
     lib = "/nowhere/pair.so"
     physics = physics_of()
     cohesive = interaction_law(R_A, R_B, physics, 0.1, lib)
     assert cohesive[:2] == [f"plugin          load {lib}", "pair_style      linear/cohesive"]
     r_rep, _, r_cut = contact.distances(R_A, R_B, physics.delta_cohesion)
     assert f"pair_coeff      1 2 {physics.K_rep!r} {0.1 * physics.K_rep!r} {r_rep!r} {r_cut!r}" in cohesive
-    assert interaction_law(R_A, R_B, physics, 0.0, lib) == interaction_law(R_A, R_B, physics, 0.0, None)
+    dry = interaction_law(R_A, R_B, physics, 0.0, lib)
+    assert f"pair_coeff      1 2 {physics.K_rep!r} 0.0 {R_A + R_B!r} {R_A + R_B!r}" in dry
+    assert interaction_law(R_A, R_B, physics, 0.0, None)[0] == "pair_style      harmonic/cut"
     fast = protocol_of("fast")
-    assert pair_style_name(replace(fast, pair_style="hybrid"), lib, 0.1) == "harmonic/cut"
-    assert pair_style_name(fast, lib, 0.1) == "linear/cohesive"
-    assert pair_style_name(fast, lib, 0.0) == "harmonic/cut"
+    assert pair_style_name(replace(fast, pair_style="hybrid"), lib) == "harmonic/cut"
+    assert pair_style_name(fast, lib) == "linear/cohesive"
 
 
 def test_a_build_of_other_sources_or_another_lammps_is_refused(tmp_path, monkeypatch):

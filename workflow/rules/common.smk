@@ -282,9 +282,7 @@ LAMMPS_VERSION = fcengine.lammps_version()
 
 
 def plugin_input(wildcards):
-    """The built plugin, for a case whose input states its law with it (cohesive, under
-    protocol.pair_style plugin); nothing for any other, which a rebuild then leaves alone.
-    """
-    cohesive = case_of(wildcards).D_cohesion > 0.0
+    """The built plugin, for a case whose input states its law with it (protocol.pair_style
+    plugin); nothing for one under hybrid, which a rebuild then leaves alone."""
     plugin = case_cfg(wildcards)["protocol"]["pair_style"] == "plugin"
-    return layout.PAIR_PLUGIN if cohesive and plugin else []
+    return layout.PAIR_PLUGIN if plugin else []

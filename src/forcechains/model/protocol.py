@@ -25,10 +25,10 @@ class Protocol:
     times over which a damped stop criterion must hold at consecutive checks (0: the first
     check that meets it stops). The relative-drag compaction, the approach under a lighter
     drag and the staged load were rejected and retired (docs/model.md, "Rejected methods").
-    pair_style: how LAMMPS sums a cohesive law: ``plugin``, the one-pass ``linear/cohesive``
+    pair_style: how LAMMPS evaluates the law: ``plugin``, the one-pass ``linear/cohesive``
     pair style (``simulate.pair_plugin``; the hybrid where no compiler built it), or
-    ``hybrid``, a hybrid/overlay of ``harmonic/cut`` terms. The same law either way, summed
-    in another order; cohesionless cases run one ``harmonic/cut`` term under both.
+    ``hybrid``, a hybrid/overlay of ``harmonic/cut`` terms (one term without cohesion). The
+    same law either way, summed in another order.
     No defaults here: the schema holds them, ``build.protocol`` makes this from a validated
     config.
 

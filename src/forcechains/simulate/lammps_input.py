@@ -82,30 +82,24 @@ def plugin_law_lines(R_A: float, R_B: float, physics: Physics, D_cohesion: float
     return lines
 
 
-def uses_plugin(library: str | None, D_cohesion: float) -> bool:
-    """Whether an input states the law as the plugin: a library was built and the case is
-    cohesive (docs/benchmarks/pair_plugin.md: without cohesion the single ``harmonic/cut``
-    pass is as fast, and its inputs stay as they were)."""
-    return library is not None and D_cohesion > 0.0
-
-
 def case_library(protocol: Protocol, library: str | None) -> str | None:
     """The plugin a case's input may use: ``library`` under ``protocol.pair_style`` plugin,
     None under hybrid."""
     return library if protocol.pair_style == "plugin" else None
 
 
-def pair_style_name(protocol: Protocol, library: str | None, D_cohesion: float) -> str:
-    """The pair style a case's input states its law with (the run record's ``pair_style``)."""
-    return pair_plugin.STYLE if uses_plugin(case_library(protocol, library), D_cohesion) else "harmonic/cut"
+def pair_style_name(protocol: Protocol, library: str | None) -> str:
+    """The pair style a case's input states its law with (the run record's ``lammps_pair_style``)."""
+    return pair_plugin.STYLE if case_library(protocol, library) is not None else "harmonic/cut"
 
 
 def interaction_law(
     R_A: float, R_B: float, physics: Physics, D_cohesion: float, pair_library: str | None = None
 ) -> list[str]:
-    """The contact law's lines of an input: the plugin's where :func:`uses_plugin` says,
-    else the ``harmonic/cut`` terms."""
-    if uses_plugin(pair_library, D_cohesion):
+    """The contact law's lines of an input: the plugin's where one is given (cohesive or not:
+    docs/benchmarks/pair_plugin.md, section 3, measured it faster either way), else the
+    ``harmonic/cut`` terms."""
+    if pair_library is not None:
         return plugin_law_lines(R_A, R_B, physics, D_cohesion, str(pair_library))
     return law_lines(*pair_coefficients(R_A, R_B, physics, D_cohesion))
 
@@ -125,7 +119,7 @@ def interaction_context(
     ``indenter = "plate"`` adds the plate's walls at the height of atom ``indenter_id``;
     the grain-indenter pair coefficients are then unused (those pairs are excluded).
     ``pair_library``: the built ``linear/cohesive`` plugin (``pair_plugin.library``), used
-    where :func:`uses_plugin` says; None states the law as ``harmonic/cut`` terms."""
+    or None, which states the law as ``harmonic/cut`` terms."""
     return dict(
         law=interaction_law(R_A, R_B, physics, D_cohesion, pair_library),
         skin=skin,

@@ -111,7 +111,7 @@ def simulate(
     packing, protocol, equilibrium = starting_point(packing, physics, protocol, lattice_shortcut)
     out_dir = _output_dir(Path(run_file).parent)
     ckpt = Path(checkpoint_dir).resolve() if checkpoint_dir and protocol.checkpoint_every else None
-    pair_style = pair_style_name(protocol, pair_library, case.D_cohesion)
+    pair_style = pair_style_name(protocol, pair_library)
     key = _checkpoint_key(system, physics, protocol, case, execution, pair_style)
     candidates = _prepare_checkpoints(ckpt, key)
     with tempfile.TemporaryDirectory(prefix=".simulate-", dir=out_dir) as tmp:
