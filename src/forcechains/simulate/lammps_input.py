@@ -8,7 +8,7 @@ from pathlib import Path
 import jinja2
 
 from ..model.contact import ramps
-from ..model.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing
+from ..model.lattice import DENSE_FILL, TYPE_A, TYPE_B, TYPE_INDENTER, Packing
 from ..model.params import Case, Physics
 from ..model.protocol import Protocol
 
@@ -102,6 +102,26 @@ def ke_blowup_bound(packing: Packing, physics: Physics, D_cohesion: float) -> fl
     return 10.0 * (work + cohesive) / packing.x.size
 
 
+#: The dense start's relaxation (``system.start: dense``): FIRE stops when the largest force
+#: on an atom is below this fraction of the load per lattice column P a (the default stop's
+#: contact-force tolerance), or after RELAX_MAX_ITERATIONS iterations.
+RELAX_FORCE = 1.0e-2
+RELAX_MAX_ITERATIONS = 100_000
+
+
+def relax_context(packing: Packing, physics: Physics) -> dict:
+    """Template variables of the dense start's relaxation (``compress.lmp.j2``): the fill, the
+    force tolerance (force units), the iteration cap and the wall fixes whose energy the
+    minimisation includes (the bottom wall's, and the plate's where the indenter is a plate)."""
+    walls = ["wallA", "wallB"] + (["plateA", "plateB"] if packing.indenter == "plate" else [])
+    return dict(
+        fill=DENSE_FILL,
+        ftol=RELAX_FORCE * physics.pressure * packing.a,
+        max_iterations=RELAX_MAX_ITERATIONS,
+        walls=walls,
+    )
+
+
 def render(
     case: Case,
     packing: Packing,
@@ -157,6 +177,9 @@ def render(
             settle_file=settle_file,
             use_hold=protocol.hold > 0 and dynamics,
             hold_checks=hold_checks(protocol),
+            relax=relax_context(packing, physics)
+            if packing.start == "dense" and dynamics and restart_file is None
+            else None,
         )
     )
 
