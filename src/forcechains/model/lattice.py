@@ -45,9 +45,11 @@ TYPE_A, TYPE_B, TYPE_INDENTER = 1, 2, 3
 #: Packing fraction of the slab the amorphous start fills (grain area / (L_x H)).
 AMORPHOUS_FILL = 0.5
 #: Packing fraction of the dense start's slab, a little below jamming (docs/model.md,
-#: "Packing order"): there the minimisation reaches a force-free packing, and the load
-#: compacts it by a few per cent only.
-DENSE_FILL = 0.81
+#: "Packing order"). Measured at D_size 1 (20 x 20 and 40 x 40, one seed each): FIRE with the
+#: plate held leaves the plate's reaction below 0.05 P L_x at 0.81 and 0.82 (force-free),
+#: 1.3-43 P L_x at 0.83 (jammed, and 100,000 iterations at 40 x 40); the loaded packings end
+#: at 0.825-0.836. 0.82 is the densest unjammed start: the least compaction under the load.
+DENSE_FILL = 0.82
 #: Second entropy word of the amorphous positions' random stream (the first is the seed):
 #: the A/B assignment keeps the lattice's stream, the positions draw from their own.
 POSITION_STREAM = 1
