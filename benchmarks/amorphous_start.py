@@ -82,9 +82,8 @@ def commit() -> str:
 
 
 def relax_iterations(log: Path) -> int:
-    """FIRE's iterations in a compression log (0 where it ran no minimisation)."""
-    found = re.findall(r"Iterations, force evaluations = (\d+) \d+", log.read_text())
-    return int(found[0]) if found else 0
+    """FIRE's iterations in a compression log, summed over its minimisations (0 where it ran none)."""
+    return sum(int(n) for n in re.findall(r"Iterations, force evaluations = (\d+) \d+", log.read_text()))
 
 
 def run_case(route: str, size: int, seed: int) -> dict:

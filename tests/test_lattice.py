@@ -170,8 +170,86 @@ def test_random_sequential_addition_refuses_an_overfull_slab():
 
 
 def test_unknown_start_is_refused():
-    with pytest.raises(ValueError, match=r"system.start = 'random': allowed are \['lattice', 'amorphous'\]"):
+    with pytest.raises(
+        ValueError, match=r"system.start = 'random': allowed are \['lattice', 'amorphous', 'dense'\]"
+    ):
         System(10, 8, 0.5, 0.1, "plate", start="random")
+
+
+def dense(n: int = 20, rows: int | None = None, **settings) -> System:
+    return system_of(n, rows or n, start="dense", **settings)
+
+
+@pytest.mark.parametrize("D_size", [0.0, 0.1, 1.0])
+def test_dense_start_has_the_lattice_grains_inside_the_slab_at_its_fill(D_size):
+    """system.start dense: the lattice case's grains (N, radii, the seed's A/B assignment), box
+    width, indenter and mass; every centre inside the slab (0 <= x < L_x, R_i <= y <= H - R_i)
+    whose top the indenter holds, H set so that the grains fill DENSE_FILL of it. Overlaps are
+    allowed: uniform centres at fill phi put 4 phi ~ 3.3 others within a diameter of each disc
+    on average, so most discs overlap one (Poisson: 1 - exp(-3.3) ~ 0.96); the relaxation
+    removes them."""
+    from forcechains.model.lattice import DENSE_FILL
+
+    lat = build_packing(system_of(20, 20), D_size, seed=5)
+    p = build_packing(dense(), D_size, seed=5)
+    assert p.start == "dense" and p.n_grains == lat.n_grains == 400
+    assert np.array_equal(p.type, lat.type) and np.array_equal(p.radius, lat.radius)
+    assert (p.Lx, p.a, p.R_A, p.R_B, p.indenter, p.indenter_mass) == (
+        lat.Lx,
+        lat.a,
+        lat.R_A,
+        lat.R_B,
+        lat.indenter,
+        lat.indenter_mass,
+    )
+    g = p.type != TYPE_INDENTER
+    x, y, r = p.x[g], p.y[g], p.radius[g]
+    assert np.all((x >= 0) & (x < p.Lx))
+    assert np.all((y - r >= 0.0) & (y + r <= p.y_indenter))
+    assert np.all(p.y[~g] == p.y_indenter) and p.y_box_hi > p.y_indenter
+    assert np.sum(np.pi * r**2) / (p.Lx * p.y_indenter) == pytest.approx(DENSE_FILL, rel=1e-12)
+    d = min_periodic_distance(x, y, p.Lx)
+    overlapping = np.any(d < r[:, None] + r[None, :], axis=1)
+    assert overlapping.mean() > 0.5
+
+
+def test_dense_start_is_reproducible_by_seed_and_differs_across_seeds():
+    """The positions follow the seed (the same packing twice), another seed gives other
+    positions and the lattice's other A/B assignment; the positions are not the slab route's."""
+    a1, a2 = build_packing(dense(), 1.0, seed=1), build_packing(dense(), 1.0, seed=1)
+    b = build_packing(dense(), 1.0, seed=2)
+    assert np.array_equal(a1.x, a2.x) and np.array_equal(a1.y, a2.y)
+    assert not np.allclose(a1.x, b.x) and not np.array_equal(a1.type, b.type)
+    assert not np.allclose(a1.y, build_packing(amorphous(), 1.0, seed=1).y)
+
+
+def test_dense_positions_are_uniform_in_the_slab():
+    """Law: independent uniform centres. Over 20,000 discs the mean of x / L_x and of the
+    height's fraction (y - R) / (H - 2R) is 1/2 and their variance 1/12, each within 4
+    standard errors; a slab lower than a diameter is refused with the numbers."""
+    from forcechains.model.lattice import random_positions
+
+    radius = np.where(np.arange(20_000) % 2 == 0, 0.55, 0.45)
+    x, y = random_positions(radius, 40.0, 30.0, seed=3)
+    for u in (x / 40.0, (y - radius) / (30.0 - 2.0 * radius)):
+        assert np.all((u >= 0) & (u <= 1))
+        assert abs(u.mean() - 0.5) < 4 * math.sqrt(1 / 12 / u.size)
+        assert abs(u.var() - 1 / 12) < 4 * math.sqrt(1 / 180 / u.size)
+    with pytest.raises(ValueError, match="slab 40.0 x 1.0 is too low for discs of radius 0.55"):
+        random_positions(radius, 40.0, 1.0, seed=3)
+
+
+def test_dense_packing_files_round_trip(tmp_path):
+    """make_packing / read_packing keep the start (packing.json), the positions and the
+    indenter's height at the slab top."""
+    from forcechains.model.lattice import make_packing, read_packing
+    from forcechains.model.params import Case
+
+    make_packing(dense(10), Case(1.0, 0.0, 3), tmp_path / "in.data", tmp_path / "packing.json")
+    back = read_packing(tmp_path / "in.data", tmp_path / "packing.json")
+    p = build_packing(dense(10), 1.0, seed=3)
+    assert back.start == "dense" and back.y_indenter == p.y_indenter
+    assert np.array_equal(back.x, p.x) and np.array_equal(back.y, p.y)
 
 
 @pytest.mark.lammps
@@ -207,3 +285,100 @@ def test_an_amorphous_start_converges_under_the_default_protocol(tmp_path):
     phi = float(np.sum(np.pi * r**2)) / (start.Lx * st.attrs["y_indenter"])
     assert 0.75 < phi < 0.92  # from 0.5: jammed
     assert st.attrs["y_indenter"] < 0.7 * start.y_indenter
+
+
+def overlaps(x: np.ndarray, y: np.ndarray, r: np.ndarray, Lx: float) -> np.ndarray:
+    """Pair overlaps (R_i + R_j - r) / min(R_i, R_j), minimum image in x, each pair once."""
+    d = min_periodic_distance(x, y, Lx)
+    i, j = np.triu_indices(x.size, 1)
+    return (r[i] + r[j] - d[i, j]) / np.minimum(r[i], r[j])
+
+
+@pytest.mark.lammps
+def test_the_dense_start_relaxes_to_small_overlaps_with_the_plate_held(tmp_path):
+    """Real LAMMPS, 10 x 10 discs at D_size 1: the compression input's relaxation alone (cut
+    after FIRE, positions dumped at 17 digits). Before it most discs overlap, some by more
+    than half a radius; after it no overlap reaches the model's bound MAX_OVERLAP, nor any grain's
+    with the wall or the plate, and the plate has not moved. (FIRE stops at force
+    balance, not at zero overlap: a slab this small, walls on a fifth of its grains, jams below
+    0.82, here with overlaps up to 0.009 of a radius.)"""
+    from forcechains.analyse.state import MAX_OVERLAP
+    from forcechains.config.build import physics_of, protocol_of
+    from forcechains.model.lattice import write_data_file
+    from forcechains.model.params import Case
+    from forcechains.simulate import engine
+    from forcechains.simulate.lammps_input import render
+    from forcechains.simulate.readers import read_atoms_dump
+
+    p = build_packing(dense(10), 1.0, seed=2)
+    g = p.type != TYPE_INDENTER
+    before = overlaps(p.x[g], p.y[g], p.radius[g], p.Lx)
+    assert before.max() > 0.5
+    write_data_file(p, tmp_path / "in.data")
+    files = dict(data_file="in.data", atoms_dump="a.dump", pairs_dump="p.dump", summary_file="s.json")
+    text = render(Case(1.0, 0.0, 2), p, physics_of(), protocol_of("fast"), **files)
+    cut = text.index("unfix           relax_hold")
+    dump = "write_dump all custom relaxed.dump id type x y modify format float %.17g\n"
+    (tmp_path / "in.lmp").write_text(text[:cut] + dump)
+    engine.run("in.lmp", "log.lammps", cwd=tmp_path)
+    _, atoms = read_atoms_dump(tmp_path / "relaxed.dump")
+    grains = atoms[atoms["type"] != TYPE_INDENTER]
+    r = np.where(grains["type"] == TYPE_A, p.R_A, p.R_B)
+    after = overlaps(grains["x"].to_numpy(), grains["y"].to_numpy(), r, p.Lx)
+    assert after.max() < MAX_OVERLAP
+    y_plate = float(atoms.loc[atoms["type"] == TYPE_INDENTER, "y"].iloc[0])
+    assert y_plate == p.y_indenter
+    y = grains["y"].to_numpy()
+    assert np.all((y > r * (1 - MAX_OVERLAP)) & (y < y_plate - r * (1 - MAX_OVERLAP)))
+
+
+@pytest.mark.lammps
+def test_a_dense_start_reaches_equilibrium_under_the_load(tmp_path):
+    """Real LAMMPS, 10 x 10 discs at D_size 1 from the dense start, under the default protocol
+    (fast): after the relaxation, the unloaded stage and the load, the run stops on its
+    criterion with the wall and the plate each carrying the load within balance_tol, and the
+    state passes every check of a converged case (grains between wall and plate, overlaps
+    below MAX_OVERLAP, the stress balance); the plate sinks by a few per cent at most."""
+    from forcechains.analyse.state import MAX_OVERLAP, open_state
+    from forcechains.config.build import default_config, physics, protocol, system
+    from forcechains.model.params import Case
+    from forcechains.simulate.runner import simulate_in
+    from forcechains.steps import extract
+
+    cfg = default_config(system={"sites_per_row": 10, "rows": 10, "start": "dense"})
+    proto = protocol(cfg)
+    run = simulate_in(tmp_path, system(cfg), physics(cfg, 0.0), proto, Case(1.0, 0.0, 1))
+    assert run.done == 1 and run.failed == 0 and run.settled == 1
+    assert run.wall_residual < proto.balance_tol and run.indenter_residual < proto.balance_tol
+    attrs = {"D_size": 1.0, "D_cohesion": 0.0, "seed": 1, "K_rep": 1e5, "pressure": 4.0}
+    names = ("atoms.dump", "pairs.dump", "run.json", "packing.json", "state.nc")
+    extract(*(tmp_path / n for n in names), attrs, stress_tol=analysis()["stress_tol"])
+    st = open_state(tmp_path / "state.nc")
+    assert st.attrs["converged"] == 1 and st.attrs["max_overlap"] < MAX_OVERLAP
+    start = build_packing(system(cfg), 1.0, 1)
+    assert 0.9 * start.y_indenter < st.attrs["y_indenter"] < 1.02 * start.y_indenter
+
+
+def test_only_a_fresh_dense_start_renders_the_relaxation():
+    """The relaxation block (FIRE with the indenter held, the added walls, the model's walls'
+    energy switched on and back off) is in the input of a dense start only, and not in the
+    input that resumes it from a checkpoint (written under the load, after the relaxation);
+    the lattice's and the slab route's inputs have none of it."""
+    from forcechains.config.build import physics_of, protocol_of
+    from forcechains.model.params import Case
+    from forcechains.simulate.lammps_input import render
+
+    files = dict(data_file="in.data", atoms_dump="a.dump", pairs_dump="p.dump", summary_file="s.json")
+    case, phys, proto = Case(1.0, 0.0, 1), physics_of(), protocol_of("fast")
+
+    def text(start: str, **kw) -> str:
+        p = build_packing(system_of(10, 10, start=start), 1.0, seed=1)
+        return render(case, p, phys, proto, **files, **kw)
+
+    fresh = text("dense")
+    assert fresh.count("minimize ") == 2 and "fix             relax_hold indenter setforce 0.0 0.0 0.0" in fresh
+    for wall in ("wallA", "wallB", "plateA", "plateB"):
+        assert f"{wall} energy yes" in fresh and f"{wall} energy no" in fresh
+    assert fresh.index("unfix           relax_hold") < fresh.index("fix             nve all nve")
+    for other in (text("dense", restart_file="ckpt/ckpt.100000"), text("lattice"), text("amorphous")):
+        assert "minimize" not in other and "relax_" not in other
