@@ -376,7 +376,8 @@ def test_only_a_fresh_dense_start_renders_the_relaxation():
         return render(case, p, phys, proto, **files, **kw)
 
     fresh = text("dense")
-    assert fresh.count("minimize ") == 2 and "fix             relax_hold indenter setforce 0.0 0.0 0.0" in fresh
+    assert fresh.count("minimize ") == 2
+    assert "fix             relax_hold indenter setforce 0.0 0.0 0.0" in fresh
     for wall in ("wallA", "wallB", "plateA", "plateB"):
         assert f"{wall} energy yes" in fresh and f"{wall} energy no" in fresh
     assert fresh.index("unfix           relax_hold") < fresh.index("fix             nve all nve")
