@@ -21,9 +21,10 @@ did not converge (``converged`` of its state) enters no mean and is listed.
     .venv/bin/python benchmarks/amorphous_start.py run --route dense --size 40
     .venv/bin/python benchmarks/amorphous_start.py table --out docs/benchmarks/amorphous_start.md
 
-``run`` keeps each case under ``runs/amorphous_start/<route>_<size>/seed<k>/`` with its
-``row.json`` (a case with one is not run again; checkpoints let a killed run resume), and
-records the commit it ran at; ``table`` writes the table and its CSV from every row there.
+``run`` keeps each case under ``runs/amorphous_start/<route>_<size>/seed<k>/``: the commit it
+was simulated at (``commit.txt``), its run and state, and its ``row.json``. A case whose run
+record is there is not simulated again, only analysed anew (checkpoints let a killed run
+resume); ``table`` writes the table and its CSV from every row there.
 """
 
 from __future__ import annotations
@@ -46,6 +47,7 @@ from forcechains.analyse.state import open_state
 from forcechains.config import build
 from forcechains.config.variants import deep_merge, reference_config
 from forcechains.model.params import Case
+from forcechains.simulate.record import RunRecord
 from forcechains.simulate.runner import simulate_in
 from forcechains.steps import extract
 
@@ -86,38 +88,47 @@ def relax_iterations(log: Path) -> int:
     return sum(int(n) for n in re.findall(r"Iterations, force evaluations = (\d+) \d+", log.read_text()))
 
 
-def run_case(route: str, size: int, seed: int) -> dict:
-    """One reference case, run (unless its row is there) and analysed: its row."""
-    d = RUNS / f"{route}_{size}" / f"seed{seed}"
-    if (d / "row.json").exists():
-        return json.loads((d / "row.json").read_text())
-    cfg = reference(size, route)
-    case = Case(1.0, 0.0, seed)
-    run = simulate_in(
-        d, build.system(cfg), build.physics(cfg, 0.0), build.protocol(cfg), case, checkpoints=True
-    )
+def case_dir(route: str, size: int, seed: int) -> Path:
+    return RUNS / f"{route}_{size}" / f"seed{seed}"
+
+
+def run_case(route: str, size: int, seed: int, at: str) -> dict:
+    """One reference case: simulated unless its run record is there (the commit ``at`` goes to
+    ``commit.txt`` first), then analysed into its row (``row.json``)."""
+    d = case_dir(route, size, seed)
+    cfg, case = reference(size, route), Case(1.0, 0.0, seed)
+    if not (d / "run.json").exists():
+        d.mkdir(parents=True, exist_ok=True)
+        (d / "commit.txt").write_text(at + "\n")
+        simulate_in(
+            d, build.system(cfg), build.physics(cfg, 0.0), build.protocol(cfg), case, checkpoints=True
+        )
+    row = row_of(d, cfg, case, route, size)
+    (d / "row.json").write_text(json.dumps(row, indent=1) + "\n")
+    return row
+
+
+def row_of(d: Path, cfg: dict, case: Case, route: str, size: int) -> dict:
+    """The row of a simulated case: its state (extracted as the pipeline does), the steps by
+    stage, the compared quantities and the commit it was simulated at."""
     analysis = cfg["analysis"]
-    extract(
-        d / "atoms.dump",
-        d / "pairs.dump",
-        d / "run.json",
-        d / "packing.json",
-        d / "state.nc",
-        build.case_attrs(cfg, case),
-        stress_tol=analysis["stress_tol"],
-    )
-    st = open_state(d / "state.nc")
+    files = ("atoms.dump", "pairs.dump", "run.json", "packing.json", "state.nc")
+    extract(*(d / f for f in files), build.case_attrs(cfg, case), stress_tol=analysis["stress_tol"])
+    st, run = open_state(d / "state.nc"), RunRecord.read(d / "run.json")
     c = StateCase(st, Settings(r_max=analysis["rdf_r_max"], dr=analysis["rdf_dr"]))
     psi6, psi6_global = c.order
-    row = dict(
+    return dict(
         route=route,
         size=size,
-        seed=seed,
+        seed=case.seed,
         converged=int(st.attrs["converged"]),
         reason=str(st.attrs.get("not_converged_reason", "")),
         steps=int(run.steps),
         relax_steps=relax_iterations(d / "log.lammps"),
         settle_steps=int(run.settle_steps),
+        load_steps=int(run.steps - run.settle_steps),
+        front_steps=float(run.front_steps),
+        approach_steps=float(run.steps - run.front_steps),
         psi6=psi6,
         psi6_global=psi6_global,
         g_first_min=first_minimum(*c.rdf),
@@ -125,10 +136,8 @@ def run_case(route: str, size: int, seed: int) -> dict:
         height_per_grain=float(st.attrs["y_indenter"]) * float(st.attrs["Lx"]) / st.sizes["particle"],
         max_overlap=float(st.attrs["max_overlap"]),
         wall_seconds=run.wall_seconds,
-        commit=commit(),
+        commit=(d / "commit.txt").read_text().strip(),
     )
-    (d / "row.json").write_text(json.dumps(row, indent=1) + "\n")
-    return row
 
 
 def rows() -> list[dict]:
@@ -151,8 +160,20 @@ def compare(slab: list[float], dense: list[float]) -> dict:
     return dict(slab=a, dense=b, p=p, inside=inside, passes=bool(inside and p >= ALPHA))
 
 
+#: the step counts reported beside the tested quantities: column -> label
+STEPS = {
+    "steps": "steps in all",
+    "relax_steps": "FIRE iterations (relaxation)",
+    "settle_steps": "unloaded stage (relaxation included)",
+    "load_steps": "under the load",
+    "front_steps": "to the wall carrying the load within 1 % (the compaction front's arrival)",
+    "approach_steps": "from then to the stop (the approach)",
+}
+
+
 def summary(table: list[dict]) -> list[dict]:
-    """Per size and quantity (steps first): both routes' spreads over converged seeds, and the test."""
+    """Per size, the steps and then each tested quantity: both routes' spreads over the
+    converged seeds, and for a quantity the test. A size without both routes is left out."""
     out = []
     for size in sorted({r["size"] for r in table}):
         ok = {
@@ -161,16 +182,30 @@ def summary(table: list[dict]) -> list[dict]:
         }
         if not all(ok.values()):
             continue
-        for q in ("steps", "relax_steps", "settle_steps", *QUANTITIES):
-            res = compare([r[q] for r in ok["slab"]], [r[q] for r in ok["dense"]])
-            out.append(dict(size=size, quantity=q, **res))
+        for q in STEPS:
+            spreads = {route: spread([r[q] for r in ok[route]]) for route in ROUTES}
+            out.append(dict(size=size, quantity=q, **spreads))
+        for q in QUANTITIES:
+            out.append(
+                dict(
+                    size=size, quantity=q, **compare([r[q] for r in ok["slab"]], [r[q] for r in ok["dense"]])
+                )
+            )
     return out
 
 
 def fmt(v: float, digits: int = 3) -> str:
+    """A table value: NaN as a dash, integers and values >= 1000 with thousands separators."""
     if isinstance(v, float) and math.isnan(v):
         return "–"
-    return f"{v:,.0f}" if abs(v) >= 1000 else f"{v:.{digits}f}"
+    if isinstance(v, int) or abs(v) >= 1000:
+        return f"{v:,.0f}"
+    return f"{v:.{digits}f}"
+
+
+def label(q: str) -> str:
+    """A quantity's label, its bars escaped for a Markdown table."""
+    return {**STEPS, **QUANTITIES}[q].replace("|", "\\|")
 
 
 def markdown(table: list[dict], summ: list[dict], command: str) -> str:
@@ -189,29 +224,7 @@ def markdown(table: list[dict], summ: list[dict], command: str) -> str:
     ]
     for size in sorted({s["size"] for s in summ}):
         block = [s for s in summ if s["size"] == size]
-        steps = next(s for s in block if s["quantity"] == "steps")
-        ratio = steps["slab"]["mean"] / steps["dense"]["mean"]
-        tested = [s for s in block if s["quantity"] in QUANTITIES]
-        failed = [QUANTITIES[s["quantity"]] for s in tested if not s["passes"]]
-        verdict = "every quantity passes" if not failed else "fails: " + ", ".join(failed)
-        lines += [
-            f"## {size} × {size}: step ratio {ratio:.2f} (slab / dense, seed means); {verdict}",
-            "",
-            "| quantity | slab mean ± sd | slab range | dense mean ± sd | dense range "
-            "| dense mean in slab range | Welch p | passes |",
-            "|---|---|---|---|---|---|---|---|",
-        ]
-        for s in block:
-            a, b = s["slab"], s["dense"]
-            test = s["quantity"] in QUANTITIES
-            lines.append(
-                f"| {QUANTITIES.get(s['quantity'], s['quantity'])} (n = {a['n']}, {b['n']}) "
-                f"| {fmt(a['mean'])} ± {fmt(a['sd'])} | {fmt(a['lo'])}–{fmt(a['hi'])} "
-                f"| {fmt(b['mean'])} ± {fmt(b['sd'])} | {fmt(b['lo'])}–{fmt(b['hi'])} "
-                f"| {('yes' if s['inside'] else 'no') if test else '–'} | {fmt(s['p']) if test else '–'} "
-                f"| {('yes' if s['passes'] else 'no') if test else '–'} |"
-            )
-        lines.append("")
+        lines += size_section(size, block)
     lines += ["## Cases", "", "| " + " | ".join(CASE_COLUMNS) + " |", "|" + "---|" * len(CASE_COLUMNS)]
     for r in table:
         lines.append(
@@ -222,6 +235,35 @@ def markdown(table: list[dict], summ: list[dict], command: str) -> str:
     return "\n".join(lines) + "\n"
 
 
+def pm(x: dict, digits: int) -> str:
+    """A spread as two table cells: mean ± sd, then the range."""
+    mean, sd, lo, hi = (fmt(x[k], digits) for k in ("mean", "sd", "lo", "hi"))
+    return f"{mean} ± {sd} | {lo}–{hi}"
+
+
+def size_section(size: int, block: list[dict]) -> list[str]:
+    """One size's heading (the step ratio, the verdict) and its rows."""
+    ratio = block[0]["slab"]["mean"] / block[0]["dense"]["mean"]  # block[0]: steps in all
+    failed = [label(s["quantity"]) for s in block if "passes" in s and not s["passes"]]
+    verdict = "every quantity passes" if not failed else "fails: " + ", ".join(failed)
+    lines = [
+        f"## {size} × {size}: step ratio {ratio:.2f} (slab / dense, seed means); {verdict}",
+        "",
+        "| quantity | slab mean ± sd | slab range | dense mean ± sd | dense range "
+        "| dense mean in slab range | Welch p | passes |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for s in block:
+        a, b, test = s["slab"], s["dense"], "passes" in s
+        digits = 4 if test else 0  # quantities to 4 decimals, step counts whole
+        lines.append(
+            f"| {label(s['quantity'])} (n = {a['n']}, {b['n']}) | {pm(a, digits)} | {pm(b, digits)} "
+            f"| {('yes' if s['inside'] else 'no') if test else '–'} | {fmt(s['p']) if test else '–'} "
+            f"| {('yes' if s['passes'] else 'no') if test else '–'} |"
+        )
+    return [*lines, ""]
+
+
 CASE_COLUMNS = (
     "size",
     "route",
@@ -230,8 +272,12 @@ CASE_COLUMNS = (
     "steps",
     "relax_steps",
     "settle_steps",
+    "load_steps",
+    "front_steps",
+    "approach_steps",
     *QUANTITIES,
     "max_overlap",
+    "commit",
     "reason",
 )
 
@@ -247,13 +293,16 @@ def main() -> None:
     t.add_argument("--out", type=Path, default=ROOT / "docs" / "benchmarks" / "amorphous_start.md")
     args = ap.parse_args()
     if args.what == "run":
+        at = commit()
         for seed in args.seeds or SIZES[args.size][1]:
-            row = run_case(args.route, args.size, seed)
+            row = run_case(args.route, args.size, seed, at)
             print(json.dumps(row), flush=True)
         return
     table = rows()
     write_csv(table, args.out.with_suffix(".csv"))
-    command = f".venv/bin/python benchmarks/amorphous_start.py table --out {args.out.relative_to(ROOT)}"
+    out = args.out.resolve()
+    shown = out.relative_to(ROOT) if out.is_relative_to(ROOT) else out
+    command = f".venv/bin/python benchmarks/amorphous_start.py table --out {shown}"
     args.out.write_text(markdown(table, summary(table), command))
     print(f"{args.out}: {len(table)} cases")
 
