@@ -228,9 +228,7 @@ def markdown(table: list[dict], summ: list[dict], command: str) -> str:
     lines += ["## Cases", "", "| " + " | ".join(CASE_COLUMNS) + " |", "|" + "---|" * len(CASE_COLUMNS)]
     for r in table:
         lines.append(
-            "| "
-            + " | ".join(str(r[c]) if isinstance(r[c], (int, str)) else fmt(r[c], 4) for c in CASE_COLUMNS)
-            + " |"
+            "| " + " | ".join(str(r[c]) if c in RAW_COLUMNS else fmt(r[c], 4) for c in CASE_COLUMNS) + " |"
         )
     return "\n".join(lines) + "\n"
 
@@ -280,6 +278,10 @@ CASE_COLUMNS = (
     "commit",
     "reason",
 )
+
+
+#: the case columns shown as they are (the rest as numbers, steps with thousands separators)
+RAW_COLUMNS = ("size", "route", "seed", "converged", "commit", "reason")
 
 
 def main() -> None:
