@@ -17,8 +17,8 @@ properties:
                  description: "the indenter: a flat frictionless rigid plate (the model) or a row of point particles (comparison)"}
       indenter_spacing: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 0.1,
                          description: "spacing of the point-row indenter's particles (indenter points; at most 0.1)"}
-      start: {enum: [lattice, amorphous, dense], default: lattice,
-              description: "the initial positions: the paper's hex lattice; or the same grains (N, radii, A/B counts, box width, wall, indenter) at random positions, for the amorphous reference of the order claim (order_reference): amorphous, non-overlapping, filling half a slab of that width; dense, overlapping, filling a slab to 0.82 (a little below jamming), relaxed by energy minimisation with the indenter held before the load"}
+      start: {enum: [lattice, amorphous], default: lattice,
+              description: "the initial positions: the paper's hex lattice, or the same grains (N, radii, A/B counts, box width, wall, indenter) at random non-overlapping positions filling half a slab of that width (the amorphous reference of the order claim, order_reference)"}
   physics:
     description: "material and load, reduced units: K_rep in force per length, pressure in force per unit width"
     type: object

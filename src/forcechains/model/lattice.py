@@ -19,13 +19,6 @@ the larger grains first, in a slab of height H = (total grain area) / (AMORPHOUS
 saturation (about 0.547 for equal discs): placement takes under a second at 10,000 discs
 (0.53 takes 2 s); the load compacts the slab to the jammed fraction (~0.84). The indenter touches the
 highest grain, as it touches the top row of the lattice. Zero velocities, as every start.
-
-Dense start (``system.start: dense``, the amorphous reference from a dense random start:
-O'Hern et al., PRE 68, 011306, 2003). The same grains, box, wall, indenter and mass; centres
-drawn uniformly (x in [0, L_x), y in [R_i, H - R_i]) in a slab of height H = (total grain
-area) / (DENSE_FILL L_x), overlaps allowed; the indenter at the slab top, y = H. The
-compression input first removes the overlaps by energy minimisation with the indenter held
-there, then loads it as every case (``templates/compress.lmp.j2``).
 """
 
 from __future__ import annotations
@@ -44,12 +37,6 @@ TYPE_A, TYPE_B, TYPE_INDENTER = 1, 2, 3
 
 #: Packing fraction of the slab the amorphous start fills (grain area / (L_x H)).
 AMORPHOUS_FILL = 0.5
-#: Packing fraction of the dense start's slab, a little below jamming (docs/model.md,
-#: "Packing order"). Measured at D_size 1 (20 x 20 and 40 x 40, one seed each): FIRE with the
-#: plate held leaves the plate's reaction below 0.05 P L_x at 0.81 and 0.82 (force-free),
-#: 1.3-43 P L_x at 0.83 (jammed, and 100,000 iterations at 40 x 40); the loaded packings end
-#: at 0.825-0.836. 0.82 is the densest unjammed start: the least compaction under the load.
-DENSE_FILL = 0.82
 #: Second entropy word of the amorphous positions' random stream (the first is the seed):
 #: the A/B assignment keeps the lattice's stream, the positions draw from their own.
 POSITION_STREAM = 1
@@ -71,8 +58,7 @@ class Packing:
     R_B: float
     #: "plate" (one atom carries the plate's height) or "points" (a row of point particles)
     indenter: str
-    #: "lattice" (the paper's start), "amorphous" or "dense" (random positions, the order
-    #: reference: a half-filled slab, or a dense overlapping start relaxed by minimisation);
+    #: "lattice" (the paper's start) or "amorphous" (random positions, the order reference);
     #: None for a hand-built geometry that is neither (a probe's)
     start: str | None
     #: mass of each indenter atom: the plate's is the number of sites per row (docs/model.md)
@@ -167,19 +153,6 @@ def random_sequential_addition(
     return x, y
 
 
-def random_positions(radius: np.ndarray, Lx: float, H: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
-    """Centres (x, y) of discs of ``radius`` drawn uniformly and independently in the slab
-    0 <= x < Lx by R_i <= y <= H - R_i (each disc inside it; overlaps allowed), in index
-    order. Reproducible from ``seed`` (the positions' stream, as random sequential addition's)."""
-    radius = np.asarray(radius, float)
-    if radius.size and 2.0 * radius.max() > H:
-        raise ValueError(f"slab {Lx} x {H} is too low for discs of radius {radius.max()}")
-    rng = np.random.default_rng([seed, POSITION_STREAM])
-    x = rng.uniform(0.0, Lx, radius.size)
-    y = radius + rng.uniform(0.0, 1.0, radius.size) * (H - 2.0 * radius)
-    return x, y
-
-
 def _indenter(system: System, Lx: float, y_ind: float) -> tuple[np.ndarray, np.ndarray, float]:
     """Indenter atoms (x, y) at height ``y_ind`` and their mass: the plate's single atom at
     L_x / 2 with mass sites_per_row, or point particles at (k + 1/2) L_x / n of unit mass."""
@@ -192,7 +165,7 @@ def _indenter(system: System, Lx: float, y_ind: float) -> tuple[np.ndarray, np.n
 
 def build_packing(system: System, D_size: float, seed: int) -> Packing:
     """The docs/model.md initial packing for one case (zero velocities implied): the lattice,
-    or with ``system.start`` amorphous or dense the same grains at random positions."""
+    or with ``system.start = "amorphous"`` the same grains at random positions."""
     if system.sites_per_row < 2 or system.rows < 1:
         raise ValueError(
             f"system = {system.sites_per_row} x {system.rows}: allowed are >= 2 sites per row and >= 1 row"
@@ -207,13 +180,10 @@ def build_packing(system: System, D_size: float, seed: int) -> Packing:
     if start == "lattice":
         xg, yg = hex_lattice(system.sites_per_row, system.rows, a, R_max)
         y_ind = float(yg.max()) + R_max
-    elif start == "amorphous":
+    else:
         H = float(np.sum(np.pi * rg**2)) / (AMORPHOUS_FILL * Lx)
         xg, yg = random_sequential_addition(rg, Lx, H, seed)
         y_ind = float(np.max(yg + rg))
-    else:
-        y_ind = float(np.sum(np.pi * rg**2)) / (DENSE_FILL * Lx)
-        xg, yg = random_positions(rg, Lx, y_ind, seed)
     xi, yi, mass = _indenter(system, Lx, y_ind)
     return Packing(
         x=np.concatenate([xg, xi]),

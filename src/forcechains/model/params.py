@@ -82,9 +82,8 @@ class Physics:
 #: Indenter models: the flat frictionless plate (default, docs/model.md) and the row of point
 #: particles (kept for comparison).
 INDENTERS = ("plate", "points")
-#: Initial arrangements: the paper's lattice, or random positions (the amorphous reference):
-#: non-overlapping in a half-filled slab, or overlapping at a density a little below jamming.
-STARTS = ("lattice", "amorphous", "dense")
+#: Initial arrangements: the paper's lattice, or random positions (the amorphous reference).
+STARTS = ("lattice", "amorphous")
 
 
 @dataclass(frozen=True)
@@ -96,9 +95,7 @@ class System:
     height; mass = sites_per_row, about one per column) or ``points`` (a rigid row of point
     particles at ``indenter_spacing``, unit mass each, pinned in x: a corrugated wall).
     start: ``lattice`` (the paper's hex lattice) or ``amorphous`` (the same grains at random
-    non-overlapping positions in a half-filled slab: the disorder reference of the order
-    claim; ``lattice.py``) or ``dense`` (the same grains at random overlapping positions a
-    little below jamming, relaxed by minimisation before the load).
+    non-overlapping positions: the disorder reference of the order claim; ``lattice.py``).
     """
 
     sites_per_row: int

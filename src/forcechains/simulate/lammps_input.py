@@ -8,7 +8,7 @@ from pathlib import Path
 import jinja2
 
 from ..model.contact import ramps
-from ..model.lattice import DENSE_FILL, TYPE_A, TYPE_B, TYPE_INDENTER, Packing
+from ..model.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing
 from ..model.params import Case, Physics
 from ..model.protocol import Protocol
 
@@ -102,38 +102,6 @@ def ke_blowup_bound(packing: Packing, physics: Physics, D_cohesion: float) -> fl
     return 10.0 * (work + cohesive) / packing.x.size
 
 
-#: The dense start's relaxation (``system.start: dense``), two FIRE minimisations with the
-#: indenter held: the first with walls of RELAX_WALL x K_rep added at the wall and the slab top
-#: (a disc pressed by deep overlaps against the model's wall of K_rep alone can cross its
-#: plane, and LAMMPS stops: "Particle on or inside fix wall surface"), until the largest force
-#: on an atom is below RELAX_COARSE x K_rep x R_B (overlaps of about a tenth of a radius,
-#: which the model's walls hold); the second with the model's walls alone, until it is below
-#: RELAX_FORCE x P a (the default stop's contact-force tolerance); each at most
-#: RELAX_MAX_ITERATIONS iterations.
-RELAX_WALL = 10.0
-RELAX_COARSE = 0.1
-RELAX_FORCE = 1.0e-2
-RELAX_MAX_ITERATIONS = 100_000
-
-
-def relax_context(packing: Packing, physics: Physics) -> dict:
-    """Template variables of the dense start's relaxation (``compress.lmp.j2``): the fill, the
-    force tolerances (force units), the iteration cap, the added walls' stiffness and height,
-    and the model's wall fixes, whose energy the minimisation includes (the bottom wall's, and
-    the plate's where the indenter is a plate)."""
-    walls = ["wallA", "wallB"] + (["plateA", "plateB"] if packing.indenter == "plate" else [])
-    return dict(
-        fill=DENSE_FILL,
-        coarse_ftol=RELAX_COARSE * physics.K_rep * min(packing.R_A, packing.R_B),
-        ftol=RELAX_FORCE * physics.pressure * packing.a,
-        max_iterations=RELAX_MAX_ITERATIONS,
-        walls=walls,
-        wall_stiffness=(RELAX_WALL + 1.0) * physics.K_rep,
-        added_stiffness=RELAX_WALL * physics.K_rep,
-        y_top=packing.y_indenter,
-    )
-
-
 def render(
     case: Case,
     packing: Packing,
@@ -189,9 +157,6 @@ def render(
             settle_file=settle_file,
             use_hold=protocol.hold > 0 and dynamics,
             hold_checks=hold_checks(protocol),
-            relax=relax_context(packing, physics)
-            if packing.start == "dense" and dynamics and restart_file is None
-            else None,
         )
     )
 
