@@ -49,15 +49,15 @@ def test_the_default_sweep_keeps_its_cases_and_two_axes_name_in_a_fixed_order():
     assert all(not k.axes for k in cases(default_config()))
     c = default_config(
         sweeps={
-            "s": {"D_size": [1.0], "D_cohesion": [0.5], "physics.pressure": [2.0], "system.rows": [10, 40]}
+            "s": {"D_size": [1.0], "D_cohesion": [0.5], "physics.pressure": [2.0], "system.rows": [16, 40]}
         },
         seeds=[1],
     )
     assert [k.name for k in cases(c)] == [
         "Dsize1.0_Dcoh0.5_seed1_pressure2.0",
-        "Dsize1.0_Dcoh0.5_seed1_pressure2.0_rows10",
+        "Dsize1.0_Dcoh0.5_seed1_pressure2.0_rows16",
     ]
-    assert axes.case_config(c, cases(c)[1])["system"]["rows"] == 10
+    assert axes.case_config(c, cases(c)[1])["system"]["rows"] == 16
 
 
 def test_delta_cohesion_does_not_enter_a_cohesionless_case():

@@ -322,12 +322,12 @@ def test_variants_merge_validate_and_name_the_variant(default_config):
     cfg = copy.deepcopy(default_config)
     assert list(variant_configs(cfg, SCHEMA)) == [""]
     cfg["study"] = {"name": "s", "x": "variant"}
-    cfg["variants"] = {"small": {"system": {"rows": 10}}, "wide": {"physics": {"delta_cohesion": 0.02}}}
+    cfg["variants"] = {"small": {"system": {"rows": 16}}, "wide": {"physics": {"delta_cohesion": 0.02}}}
     validate(cfg, SCHEMA)
     v = variant_configs(cfg, SCHEMA)
     assert set(v) == {"variants/small/", "variants/wide/"}
     assert (
-        v["variants/small/"]["system"]["rows"] == 10
+        v["variants/small/"]["system"]["rows"] == 16
         and v["variants/small/"]["system"]["sites_per_row"] == cfg["system"]["sites_per_row"]
     )
     assert v["variants/wide/"]["physics"]["delta_cohesion"] == 0.02

@@ -16,6 +16,7 @@ BASE = {
     "system": {"sites_per_row": 10, "rows": 10, "fraction_A": 0.5},
     "physics": {"K_rep": 1.0e5, "pressure": 4.0, "delta_cohesion": 0.01},
     "protocol": {"timestep": 5e-4, "damping": 1.0, "ke_threshold": 1e-9, "max_steps": 1000},
+    "analysis": {"rdf_r_max": 3.0},  # g(r) must fit 10 x 10 discs: at most 3.346 at D_size 1
     "sweeps": {"disorder": {"D_size": [0.0, 0.1], "D_cohesion": [0.0]}},
     "seeds": [1, 2],
 }
@@ -187,6 +188,22 @@ def oracle(c) -> bool:
             D = num(D)
             if P * (1 + 0.1 * D) / (math.sqrt(3) * K) > 0.01 * 0.5 * (1 - 0.1 * D):
                 return False
+    sizes = [num(D) for sweep in sw.values() for D in sweep["D_size"]]
+    return rdf_fits(num(a.get("rdf_r_max", 5.0)), s, sizes)
+
+
+def rdf_fits(r_max, s, sizes) -> bool:
+    """g(r) fits every packing (README, "Making a sweep"): r_max below half the box width
+    sites x 2 R_A, and at most half the least height less R_A (rounded down to 1e-3), the
+    least height being the discs' area, radii 1 % short, at the densest fraction pi/sqrt(12)."""
+    n, sites = num(s["sites_per_row"]) * num(s["rows"]), num(s["sites_per_row"])
+    n_A = round(num(s["fraction_A"]) * n)
+    for D in sizes:
+        R_A, R_B = 0.5 + 0.05 * D, 0.5 - 0.05 * D
+        width = 2 * R_A * sites
+        height = math.pi * 0.99**2 * (n_A * R_A**2 + (n - n_A) * R_B**2) / (math.pi / math.sqrt(12) * width)
+        if r_max >= width / 2 or r_max > math.floor((height / 2 - R_A) * 1000) / 1000:
+            return False
     return True
 
 

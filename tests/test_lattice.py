@@ -182,11 +182,14 @@ def test_an_amorphous_start_converges_under_the_default_protocol(tmp_path):
     overlaps small, the packing far denser than its start and locally disordered."""
     from forcechains.analyse.state import open_state
     from forcechains.config.build import default_config, physics, protocol, system
+    from forcechains.config.lengths import least_height
     from forcechains.model.params import Case
     from forcechains.simulate.runner import simulate_in
     from forcechains.steps import extract
 
-    cfg = default_config(system={"sites_per_row": 10, "rows": 10, "start": "amorphous"})
+    # g(r) fits 10 x 10 discs up to r_max 3.346 (config.lengths)
+    ten = {"sites_per_row": 10, "rows": 10, "start": "amorphous"}
+    cfg = default_config(system=ten, analysis={"rdf_r_max": 3.0})
     case = Case(1.0, 0.0, 1)
     run = simulate_in(tmp_path, system(cfg), physics(cfg, 0.0), protocol(cfg), case)
     assert run.done == 1 and run.failed == 0
@@ -207,3 +210,5 @@ def test_an_amorphous_start_converges_under_the_default_protocol(tmp_path):
     phi = float(np.sum(np.pi * r**2)) / (start.Lx * st.attrs["y_indenter"])
     assert 0.75 < phi < 0.92  # from 0.5: jammed
     assert st.attrs["y_indenter"] < 0.7 * start.y_indenter
+    # the height config.lengths assumes no packing of these grains goes below
+    assert st.attrs["y_indenter"] > least_height(cfg["system"], 1.0)

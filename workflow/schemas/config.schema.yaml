@@ -91,7 +91,8 @@ properties:
                          description: "Peters et al. (2005) chains: largest angle (degrees) between a grain's most compressive principal axis and the branch vector to a chain neighbour"}
       peters_min_length: {type: integer, minimum: 1, default: 3,
                           description: "Peters et al. (2005) chains: fewest grains in a chain"}
-      rdf_r_max: {type: number, exclusiveMinimum: 0, default: 5.0, description: largest r of g(r)}
+      rdf_r_max: {type: number, exclusiveMinimum: 0, default: 5.0,
+                  description: "largest r of g(r); checked before any job against every packing of the sweeps: below half the box width, and at most half the least compressed height less R_A (forcechains.config.lengths)"}
       rdf_dr: {type: number, exclusiveMinimum: 0, default: 0.02, description: bin width of g(r)}
       claim_alpha: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.05,
                     description: "level of the claims' one-sided and equivalence tests (results/claims.md)"}

@@ -39,9 +39,11 @@ ANALYSIS_KEYS: dict[str, tuple[str, ...]] = {
 }
 
 
-def validated(config: dict) -> dict:
-    """A validated copy of ``config`` with the schema's defaults filled in."""
-    return fcc.validate(fcv.deep_merge({}, config), SCHEMA)
+def validated(config: dict, *, sweep: bool = True) -> dict:
+    """A validated copy of ``config`` with the schema's defaults filled in (``sweep=False``:
+    read only for its parameter objects, so its analysis lengths are not checked against
+    its packings; ``validate.validate``)."""
+    return fcc.validate(fcv.deep_merge({}, config), SCHEMA, sweep=sweep)
 
 
 def load(path: str | Path) -> dict:
@@ -57,8 +59,10 @@ def default_config(**sections: dict | str) -> dict:
 
 
 def system_of(sites_per_row: int, rows: int, **settings) -> System:
-    """``System`` of the given size, the rest from the default config and the schema."""
-    return system(default_config(system={"sites_per_row": sites_per_row, "rows": rows, **settings}))
+    """``System`` of the given size, the rest from the default config and the schema (a
+    System has no analysis lengths, so none is checked against its packing)."""
+    sections = {"system": {"sites_per_row": sites_per_row, "rows": rows, **settings}}
+    return system(validated(fcv.layered(fcv.read_yaml(DEFAULT_CONFIG), sections), sweep=False))
 
 
 def physics_of(**settings) -> Physics:

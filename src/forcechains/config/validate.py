@@ -1,6 +1,7 @@
 """Sweep configuration: validation against the JSON schema, with one message naming the key,
 the value and what is allowed, and the checks the schema cannot state (the small-overlap load,
-every point of a sweep's extra axes, ``forcechains.config.axes``).
+the analysis lengths against the packings, ``lengths``, and every point of a sweep's extra
+axes, ``forcechains.config.axes``).
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from ..model.presets import PRESETS
 from . import axes as fcaxes
 from . import axes_schema
 from .errors import ConfigError, _allowed
+from .lengths import check_lengths
 
 
 def _key(path: Any) -> str:
@@ -101,8 +103,10 @@ def expand_preset(config: dict) -> None:
     config["protocol"] = {**PRESETS[name], **overrides}
 
 
-def validate(config: dict, schema_path: str | Path) -> dict:
+def validate(config: dict, schema_path: str | Path, *, sweep: bool = True) -> dict:
     """Validate ``config`` against the schema and fill defaults (in place; returned).
+    ``sweep=False`` is for a config read only for its parameter objects (``build.system_of``),
+    never run: its analysis lengths are not checked against its packings.
 
     Raises :class:`ConfigError` with one message naming the key, the value and what
     is allowed, for the first violation found.
@@ -130,19 +134,24 @@ def validate(config: dict, schema_path: str | Path) -> dict:
     config["order_reference"].setdefault("seeds", list(config["seeds"]))
     _integers_as_int(config, schema)
     check_physics(config)
-    check_axes(config, schema)
+    if sweep:
+        check_lengths(config)
+    check_axes(config, schema, sweep=sweep)
     return config
 
 
-def check_axes(config: dict, schema: dict) -> None:
+def check_axes(config: dict, schema: dict, *, sweep: bool = True) -> None:
     """Refuse a sweep's extra axis the schema does not allow (``axes_schema.check``), and a point
-    of the axes whose settings the model refuses (check_physics)."""
+    of the axes whose settings the model refuses (check_physics) or whose packing cannot fit
+    the analysis lengths (``lengths.check_lengths``)."""
     axes_schema.check(config, schema)
     combos = {tuple(sorted(at.items())) for _, at in fcaxes.points(config)}
     for combo in sorted(combos):
         applied = fcaxes.apply(config, dict(combo))
         try:
             check_physics(applied)
+            if sweep:
+                check_lengths(applied)
         except ConfigError as err:
             where = ", ".join(f"{k} = {v!r}" for k, v in combo)
             raise ConfigError(f"at the sweep point {where}: {err}") from err
