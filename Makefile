@@ -22,55 +22,55 @@ run: $(STAMP)
 # the paper's study at its size, in its own directory (runs/paper/results, runs/paper/logs)
 # so that it and the default sweep never overwrite each other's cases
 paper: $(STAMP)
-	$(BIN)/snakemake --cores 2 --configfile config/paper.yaml --directory runs/paper
+	$(BIN)/snakemake --cores 2 --configfile config/studies/paper.yaml --directory runs/paper
 
-# speed against error: every protocol of config/benchmark.yaml against the paper's
+# speed against error: every protocol of config/benchmarks/benchmark.yaml against the paper's
 benchmark: $(STAMP)
-	$(BIN)/snakemake --cores 2 --configfile config/benchmark.yaml
+	$(BIN)/snakemake --cores 2 --configfile config/benchmarks/benchmark.yaml
 	mkdir -p docs/benchmarks/speed_vs_error
 	cp results/benchmarks/speed_vs_error* results/figures/speed_vs_error.png docs/benchmarks/speed_vs_error/
 
 # the chosen default against the reference at the paper's size (100 x 100, 2 groups x 2 seeds),
 # in its own directory so that its benchmark tables never overwrite the 50 x 50 ones
 paper-check: $(STAMP)
-	$(BIN)/snakemake --cores 2 --configfile config/paper_check.yaml --directory runs/paper_check
+	$(BIN)/snakemake --cores 2 --configfile config/benchmarks/paper_check.yaml --directory runs/paper_check
 	mkdir -p docs/benchmarks/paper_check
 	cp runs/paper_check/results/benchmarks/speed_vs_error* runs/paper_check/results/figures/speed_vs_error.png \
 		docs/benchmarks/paper_check/
 
-# the stop that holds against the snapshot stop, by the paired rule (config/hold_check.yaml)
+# the stop that holds against the snapshot stop, by the paired rule (config/benchmarks/hold_check.yaml)
 hold-check: $(STAMP)
-	$(BIN)/snakemake --cores 2 --configfile config/hold_check.yaml --directory runs/hold_check
+	$(BIN)/snakemake --cores 2 --configfile config/benchmarks/hold_check.yaml --directory runs/hold_check
 	mkdir -p docs/benchmarks/hold_check
 	cp runs/hold_check/results/benchmarks/speed_vs_error* runs/hold_check/results/figures/speed_vs_error.png \
 		docs/benchmarks/hold_check/
 
-# the unloaded stage and the held stop, paired on the default sweep (config/stages.yaml)
+# the unloaded stage and the held stop, paired on the default sweep (config/studies/stages.yaml)
 stages: $(STAMP)
-	$(BIN)/snakemake --cores 2 all docs --configfile config/stages.yaml
+	$(BIN)/snakemake --cores 2 all docs --configfile config/studies/stages.yaml
 	mkdir -p docs/results/stages
 	cp -r results/docs/stages/. docs/results/stages/
 
-# the claims under the choices that need their own simulations (config/robustness.yaml:
+# the claims under the choices that need their own simulations (config/studies/robustness.yaml:
 # damping time, delta_cohesion, the point row; wall time in docs/results/robustness/robustness.md)
 robustness: $(STAMP)
-	$(BIN)/snakemake --cores 2 --configfile config/robustness.yaml
+	$(BIN)/snakemake --cores 2 --configfile config/studies/robustness.yaml
 
 # the start order of a sweep's cases against its makespan, from the committed case times
 makespan: $(STAMP)
 	( echo "# Makespan against start order (\`make makespan\`: benchmarks/makespan.py)"; echo; \
 	  $(BIN)/python benchmarks/makespan.py docs/results/default_run_cases.csv config/config.yaml; echo; \
-	  $(BIN)/python benchmarks/makespan.py docs/results/paper/paper_run_cases.csv config/paper.yaml \
+	  $(BIN)/python benchmarks/makespan.py docs/results/paper/paper_run_cases.csv config/studies/paper.yaml \
 	) > docs/benchmarks/makespan.md
 
-# the plate against the point row on the same cases (config/indenter.yaml)
+# the plate against the point row on the same cases (config/studies/indenter.yaml)
 indenter: $(STAMP)
-	$(BIN)/snakemake --cores 2 --configfile config/indenter.yaml
+	$(BIN)/snakemake --cores 2 --configfile config/studies/indenter.yaml
 
 # docs/results from the runs' summaries: each config's docs target (config key docs,
 # workflow/rules/docs.smk) writes results/docs/<stem>/ from exactly the files it reads, then a
 # plain copy of it into docs/results. Run the sweeps first (`make run`, `make indenter`,
-# `make robustness`, `make paper`, `snakemake --cores 2 --configfile config/size_default.yaml`):
+# `make robustness`, `make paper`, `snakemake --cores 2 --configfile config/studies/size_default.yaml`):
 # the docs target runs whatever of its inputs is missing or stale; the paper's and the
 # robustness summaries are skipped while their datasets are absent.
 SUMMARY := $(BIN)/snakemake --cores 2
@@ -78,18 +78,19 @@ docs: $(STAMP)
 	$(SUMMARY) docs
 	cp -r results/docs/default_run/. docs/results/
 	if [ -f runs/paper/results/forcechains.nc ]; then \
-		$(SUMMARY) docs --configfile config/paper.yaml --directory runs/paper && \
+		$(SUMMARY) docs --configfile config/studies/paper.yaml --directory runs/paper && \
 		cp -r runs/paper/results/docs/paper_run/. docs/results/paper/; fi
-	$(SUMMARY) docs --configfile config/indenter.yaml
+	$(SUMMARY) docs --configfile config/studies/indenter.yaml
 	cp -r results/docs/indenter/. docs/results/
 	if [ -f results/study/robustness.nc ]; then \
-		$(SUMMARY) docs --configfile config/robustness.yaml && \
+		$(SUMMARY) docs --configfile config/studies/robustness.yaml && \
 		cp -r results/docs/robustness/. docs/results/robustness/; fi
-	$(SUMMARY) docs --configfile config/size_default.yaml
+	$(SUMMARY) docs --configfile config/studies/size_default.yaml
 	cp -r results/docs/size_default/. docs/results/
 
-# the references generated from the code: config keys from the schema, the test table from
-# the tests' docstrings (tests check both are current)
+# the references generated from the code: config/README.md (the configs from their header
+# comments, the keys from the schema), the test table from the tests' docstrings (tests check
+# both are current)
 reference: $(STAMP)
 	$(BIN)/python -m forcechains.config.schema_doc > config/README.md
 	$(BIN)/python tests/suite_table.py > docs/tests.md
@@ -113,16 +114,16 @@ lint: $(STAMP)
 	$(BIN)/snakemake --lint
 	$(BIN)/snakemake -n --cores 2 -q
 	$(BIN)/snakemake docs -n --cores 2 -q
-	$(BIN)/snakemake docs -n --cores 2 -q --configfile config/paper.yaml --directory runs/paper
-	$(BIN)/snakemake -n --cores 2 -q --configfile config/paper.yaml
-	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmark.yaml
-	$(BIN)/snakemake -n --cores 2 -q --configfile config/paper_check.yaml --directory runs/paper_check
-	$(BIN)/snakemake -n --cores 2 -q --configfile config/indenter.yaml
-	$(BIN)/snakemake -n --cores 2 -q --configfile config/sensitivity.yaml
-	$(BIN)/snakemake -n --cores 2 -q --configfile config/size_default.yaml
-	$(BIN)/snakemake -n --cores 2 -q --configfile config/robustness.yaml
-	$(BIN)/snakemake -n --cores 2 -q --configfile config/stages.yaml
-	$(BIN)/snakemake -n --cores 2 -q --configfile config/hold_check.yaml --directory runs/hold_check
+	$(BIN)/snakemake docs -n --cores 2 -q --configfile config/studies/paper.yaml --directory runs/paper
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/studies/paper.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmarks/benchmark.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmarks/paper_check.yaml --directory runs/paper_check
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/studies/indenter.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/studies/sensitivity.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/studies/size_default.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/studies/robustness.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/studies/stages.yaml
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmarks/hold_check.yaml --directory runs/hold_check
 
 clean:
 	rm -rf results logs .snakemake

@@ -14,7 +14,7 @@ case times:
 36508d1 holds it.)
 
     .venv/bin/python benchmarks/makespan.py docs/results/default_run_cases.csv config/config.yaml
-    .venv/bin/python benchmarks/makespan.py docs/results/paper/paper_run_cases.csv config/paper.yaml
+    .venv/bin/python benchmarks/makespan.py docs/results/paper/paper_run_cases.csv config/studies/paper.yaml
 
 Writes the table to stdout (Markdown). The times are the cases' own, as measured in their
 run (a shared machine: compare the orders with each other, not with another run).

@@ -5,7 +5,7 @@ approach to the stop, and in all; the mean indenter height and the group's LAMMP
 From the run records (``run.json``) of a finished run of a config, at the paths
 ``config.layout`` gives its sweeps' cases (none globbed).
 
-    .venv/bin/python benchmarks/phases.py config/paper.yaml runs/paper \
+    .venv/bin/python benchmarks/phases.py config/studies/paper.yaml runs/paper \
         --out docs/benchmarks/paper_study_phases.md
 
 It also wrote docs/benchmarks/compaction_check/phases.md and approach_check/phases.md, the

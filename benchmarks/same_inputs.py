@@ -6,7 +6,7 @@ aside (the templates name their own path in a comment). Exit status 1 if any inp
 Used to show that a run made at an earlier commit is a run of the landed simulate code, e.g.
 the paper study (run at dc9feca, before the package moved into stage folders):
 
-    .venv/bin/python benchmarks/same_inputs.py config/paper.yaml runs/paper
+    .venv/bin/python benchmarks/same_inputs.py config/studies/paper.yaml runs/paper
 
 With ``--render OUT`` it runs nothing and needs no run: it writes the inputs this code renders
 for every case of each config given (its variants and amorphous references, each case's
@@ -17,7 +17,7 @@ them), its bare run for benchmarks (``bare.lmp``), and the case's simulate param
 attributes (``params.json``). Two such folders, rendered by two commits, compare with
 ``diff -r``: how a change of the simulate code shows that every input stays byte-identical,
 
-    .venv/bin/python benchmarks/same_inputs.py --render /tmp/inputs_before config/*.yaml
+    .venv/bin/python benchmarks/same_inputs.py --render /tmp/inputs_before config/*.yaml config/*/*.yaml
 """
 
 from __future__ import annotations

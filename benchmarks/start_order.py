@@ -20,7 +20,7 @@ the run's datasets; for a row measured before that column, read from its run dir
 is still there).
 
     .venv/bin/python benchmarks/start_order.py --rounds 2 --fresh --out docs/benchmarks/start_order.md
-    .venv/bin/python benchmarks/start_order.py --configfile config/paper.yaml --values true \
+    .venv/bin/python benchmarks/start_order.py --configfile config/studies/paper.yaml --values true \
         --out docs/benchmarks/start_order_paper.md
 
 Refuses to reuse a run directory (nothing computed is deleted: remove runs/start_order/

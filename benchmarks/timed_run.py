@@ -4,7 +4,7 @@ virtual machine meanwhile (a shared machine's timings are only comparable with i
 Refuses to start if any case of the config was already simulated (the time would not be that
 of the whole sweep, and nothing computed is deleted here: move or remove results/ yourself).
 
-    .venv/bin/python benchmarks/timed_run.py [--configfile config/paper.yaml] \
+    .venv/bin/python benchmarks/timed_run.py [--configfile config/studies/paper.yaml] \
         --out docs/results/default_run_time.json
 """
 

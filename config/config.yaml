@@ -1,5 +1,7 @@
-# Default sweep: both of the paper's sweeps at 40 x 40 discs, 3 seeds (README "The default
-# run"). Edit to make a new sweep; `protocol: paper` selects the paper's own protocol.
+# The default sweep: both of the paper's sweeps at 40 x 40 discs on 3 seeds, with the amorphous
+# order reference.
+# Run: `make run`
+# Edit it to make a new sweep; `protocol: paper` selects the paper's own protocol.
 system: {sites_per_row: 40, rows: 40, fraction_A: 0.5, indenter: plate}
 physics: {K_rep: 1.0e5, pressure: 4.0, delta_cohesion: 0.01}
 # The "fast" preset (forcechains.model.presets): the reference's damping time 1 (the authors'),

@@ -197,13 +197,15 @@ def test_named_values_are_values_of_an_axis_each_a_set_of_settings():
 
 
 def test_a_variant_in_a_sweep_runs_what_the_same_top_level_variant_runs():
-    """One concept: each variant of config/robustness.yaml, given as a value of the in-sweep
+    """One concept: each variant of config/studies/robustness.yaml, given as a value of the in-sweep
     axis, makes every case's packing and simulation params exactly those of the same case
     of the whole-sweep variant (results/variants/<name>/)."""
     from forcechains.config.build import DEFAULT_CONFIG, validated
     from forcechains.config.variants import layered, variant_configs
 
-    study = layered(read_yaml(DEFAULT_CONFIG), read_yaml(SCHEMA.parents[2] / "config" / "robustness.yaml"))
+    study = layered(
+        read_yaml(DEFAULT_CONFIG), read_yaml(SCHEMA.parents[2] / "config" / "studies" / "robustness.yaml")
+    )
     whole = variant_configs(validated(study), SCHEMA)
     inline = {k: v for k, v in study.items() if k not in ("variants", "study", "docs")}
     inline["sweeps"] = {n: {**g, "variant": study["variants"]} for n, g in study["sweeps"].items()}

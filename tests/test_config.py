@@ -295,7 +295,7 @@ def test_benchmark_seed_sets_default_to_all_seeds_without_confirmation(default_c
 
 
 def test_benchmark_config_pairs_its_twin_with_the_paper_reference():
-    """config/benchmark.yaml is valid; its reference is the paper's protocol with the
+    """config/benchmarks/benchmark.yaml is valid; its reference is the paper's protocol with the
     Langevin drag at T = 0 written as viscous drag (the same trajectories: the pipeline's
     benchmark test checks it), its twin differs from the reference in the skin only; the
     choose and confirm seeds split the seeds."""
@@ -303,7 +303,9 @@ def test_benchmark_config_pairs_its_twin_with_the_paper_reference():
     from forcechains.config.variants import benchmark_seed_sets, layered, read_yaml, variant_configs
 
     config_dir = pathlib.Path(SCHEMA).parents[2] / "config"
-    cfg = layered(read_yaml(config_dir / "config.yaml"), read_yaml(config_dir / "benchmark.yaml"))
+    cfg = layered(
+        read_yaml(config_dir / "config.yaml"), read_yaml(config_dir / "benchmarks" / "benchmark.yaml")
+    )
     v = variant_configs(validate(cfg, SCHEMA), SCHEMA)
     b = cfg["benchmark"]
     base = {k: val for k, val in copy.deepcopy(cfg).items() if k not in ("variants", "benchmark", "study")}
@@ -347,11 +349,11 @@ def test_shipped_configs_are_valid():
     from forcechains.config.variants import layered, read_yaml, variant_configs
     from tests.conftest import ROOT
 
-    for name in ("config.yaml", "paper.yaml", "size.yaml", "sensitivity.yaml"):
+    for name in ("config.yaml", "studies/paper.yaml", "studies/size.yaml", "studies/sensitivity.yaml"):
         cfg = layered(read_yaml(ROOT / "config" / "config.yaml"), read_yaml(ROOT / "config" / name))
         validate(cfg, SCHEMA)
         assert variant_configs(cfg, SCHEMA)
-    paper = yaml.safe_load((ROOT / "config" / "paper.yaml").read_text())
+    paper = yaml.safe_load((ROOT / "config" / "studies" / "paper.yaml").read_text())
     assert paper["system"]["sites_per_row"] * paper["system"]["rows"] == 10_000 and len(paper["seeds"]) >= 5
 
 
@@ -378,6 +380,32 @@ def test_config_reference_is_generated_from_the_schema():
     for section, spec in schema["properties"].items():
         for key in spec.get("properties", {}):
             assert f"| `{key}` |" in text, (section, key)
+
+
+def test_the_config_list_names_every_config_from_its_header(tmp_path):
+    """config/README.md lists every config under config/ (the default, studies/, benchmarks/)
+    by the first sentence of its header comment and its Run: line; a config without them, or
+    in a folder of its own, is refused naming the file."""
+    from forcechains.config.catalogue import entries, render
+    from tests.conftest import ROOT
+
+    text = (ROOT / "config" / "README.md").read_text()
+    shipped = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "config").rglob("*.yaml"))
+    assert sorted(e.path for e in entries(ROOT / "config")) == shipped
+    for e in entries(ROOT / "config"):
+        assert f"| [`{e.path}`]" in text and e.what in text and e.run in text, e.path
+        assert e.what.endswith(".") and len(e.what.split()) <= 30, e.path
+    (tmp_path / "config" / "studies").mkdir(parents=True)
+    (tmp_path / "config" / "config.yaml").write_text("# The default.\n# Run: `make run`\nseeds: [1]\n")
+    assert "| `make run` |" in "\n".join(render(tmp_path / "config"))
+    (tmp_path / "config" / "studies" / "bare.yaml").write_text("seeds: [1]\n")
+    with pytest.raises(ValueError, match="config/studies/bare.yaml: its header comment"):
+        render(tmp_path / "config")
+    (tmp_path / "config" / "studies" / "bare.yaml").unlink()
+    (tmp_path / "config" / "other").mkdir()
+    (tmp_path / "config" / "other" / "x.yaml").write_text("# X.\n# Run: x\n")
+    with pytest.raises(ValueError, match="a config belongs in config/"):
+        render(tmp_path / "config")
 
 
 def test_a_study_config_is_layered_on_the_default_section_by_section():
@@ -433,7 +461,7 @@ def test_shipped_study_configs_state_only_what_they_change():
             if k not in REPLACED_WHOLE
         }
     )
-    for path in sorted(config_dir.glob("*.yaml")):
+    for path in sorted(config_dir.rglob("*.yaml")):
         if path.name == "config.yaml":
             continue
         study = yaml.safe_load(path.read_text())
@@ -499,9 +527,9 @@ def test_shipped_configs_choose_their_order_reference():
 
     config_dir = pathlib.Path(SCHEMA).parents[2] / "config"
     assert load(config_dir / "config.yaml")["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
-    assert load(config_dir / "paper.yaml")["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
-    assert load(config_dir / "robustness.yaml")["order_reference"]["D_size"] == [1.0]
-    off = ("benchmark", "paper_check", "hold_check", "stages", "size", "sensitivity", "indenter")
-    off += ("size_default",)
+    assert load(config_dir / "studies/paper.yaml")["order_reference"] == {"D_size": [1.0], "seeds": [1, 2, 3]}
+    assert load(config_dir / "studies/robustness.yaml")["order_reference"]["D_size"] == [1.0]
+    off = ("benchmarks/benchmark", "benchmarks/paper_check", "benchmarks/hold_check", "studies/stages")
+    off += ("studies/size", "studies/sensitivity", "studies/indenter", "studies/size_default")
     for name in off:
         assert reference_config(load(config_dir / f"{name}.yaml"), SCHEMA) is None, name

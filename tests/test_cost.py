@@ -15,7 +15,7 @@ ROOT = Path(__file__).resolve().parents[1]
 #: config's now (none: both ran on the final model, with the unloaded stage and the held stop).
 RUNS = [
     (ROOT / "docs/results/default_run_cases.csv", ROOT / "config/config.yaml", {}),
-    (ROOT / "docs/results/paper/paper_run_cases.csv", ROOT / "config/paper.yaml", {}),
+    (ROOT / "docs/results/paper/paper_run_cases.csv", ROOT / "config/studies/paper.yaml", {}),
 ]
 
 

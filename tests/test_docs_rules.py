@@ -62,7 +62,7 @@ def layout_files(configfile: str) -> tuple[set[str], set[str]]:
             {"results/forcechains.nc", "results/claims.md", "results/claims_matrix.md",
              "results/claims_matrix.csv", "results/figures/fig4_1_nf_vs_disorder.png"},
         ),
-        ("config/indenter.yaml", "indenter", {"results/study/indenter.nc"}),
+        ("config/studies/indenter.yaml", "indenter", {"results/study/indenter.nc"}),
     ],
 )  # fmt: skip
 def test_docs_target_runs_one_summary_job_on_exactly_its_files(tmp_path, configfile, stem, reads):

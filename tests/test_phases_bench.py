@@ -26,7 +26,7 @@ def record(steps: int, settle: int, front: float, y: float) -> RunRecord:
 def test_phases_add_up_to_the_steps_and_group_by_protocol(tmp_path):
     """The three phases add up to a case's steps; medians per protocol and group; the records
     are read at the paths config.layout gives the config's cases, a stray directory is not."""
-    configfile = ROOT / "config" / "hold_check.yaml"
+    configfile = ROOT / "config" / "benchmarks" / "hold_check.yaml"
     variants = fcv.variant_configs(build.load(configfile), build.SCHEMA)
     by_name = {(v, c.D_size, c.D_cohesion, c.seed): (v, c) for v in variants for c in fcv.cases(variants[v])}
     records = {

@@ -346,7 +346,7 @@ def test_speed_vs_error_benchmark_runs_from_its_config(tmp_path):
     assert (visc["cost"].to_numpy() == ref["cost"].to_numpy()).all()
     assert (visc["e_N_F"] < 1e-9).all() and (visc["e_y_indenter"] < 1e-9).all()
     # Langevin at T = 0 is the drag m/damping without random numbers: viscous drag gives
-    # the same trajectory bit for bit (config/benchmark.yaml's reference relies on it)
+    # the same trajectory bit for bit (config/benchmarks/benchmark.yaml's reference relies on it)
     for case in ("Dsize1.0_Dcoh0.0_seed1", "Dsize1.0_Dcoh1.0_seed2"):
         for dump in ("atoms.dump", "pairs.dump"):
             a, b = (wd / "results" / "variants" / v / "cases" / case / dump for v in ("reference", "viscous"))

@@ -369,7 +369,7 @@ def test_per_group_table_shows_where_a_rejected_protocol_errs():
 
 
 def test_the_acceptance_rule_is_stated_verbatim_in_the_module_and_the_benchmark_config():
-    """The rule the code applies is the one the module docstring and config/benchmark.yaml
+    """The rule the code applies is the one the module docstring and config/benchmarks/benchmark.yaml
     state, word for word; its numbers are the module's constants."""
 
     def words(text):
@@ -377,7 +377,7 @@ def test_the_acceptance_rule_is_stated_verbatim_in_the_module_and_the_benchmark_
 
     rule = words(speed.ACCEPTANCE_RULE)
     assert rule in words(speed.__doc__)
-    assert rule in words((ROOT / "config" / "benchmark.yaml").read_text())
+    assert rule in words((ROOT / "config" / "benchmarks" / "benchmark.yaml").read_text())
     assert speed.ERROR_FACTOR == 1.5 and speed.CONFIDENCE == 0.95
     assert f"one-sided {speed.CONFIDENCE * 100:g} % upper" in rule
     assert f"{speed.ERROR_FACTOR - 1:g} x mean_k f_k" in rule and f"{speed.ERROR_FACTOR:g} x the" in rule

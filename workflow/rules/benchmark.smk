@@ -1,6 +1,6 @@
 # Speed against error: a config with `benchmark: {reference: <variant>, twin: <variant>}`
 # compares every variant (a protocol) with the reference case by case, against the twin's
-# round-off floor, on the choose and the confirm seeds (config/benchmark.yaml).
+# round-off floor, on the choose and the confirm seeds (config/benchmarks/benchmark.yaml).
 
 
 rule speed_vs_error:

@@ -1,5 +1,5 @@
 # Studies: a config with `variants` runs each variant as a whole sweep under
-# results/variants/<name>/ and compares them here (config/size.yaml, config/sensitivity.yaml).
+# results/variants/<name>/ and compares them here (config/studies/size.yaml, config/studies/sensitivity.yaml).
 
 
 rule study:

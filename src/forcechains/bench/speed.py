@@ -1,6 +1,6 @@
 """Speed against error: protocols compared with a reference protocol, case by case.
 
-A *protocol* is one variant of a benchmark config (config/benchmark.yaml); every variant
+A *protocol* is one variant of a benchmark config (config/benchmarks/benchmark.yaml); every variant
 runs the same cases (same lattice, same seed), so a protocol is compared with the
 reference case by case. For each case k = (D_size, D_cohesion, seed) and observable m the
 *paired distance* e_k of the protocol's case to the reference's same case is

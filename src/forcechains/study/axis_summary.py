@@ -3,7 +3,7 @@
 and seed standard deviation, the chains, the LAMMPS steps and the final indenter height.
 
     python -m forcechains.study.axis_summary runs/pressure/results/forcechains.nc pressure \\
-        --command "snakemake --cores 2 --configfile config/pressure.yaml --directory runs/pressure"
+        --command "snakemake --cores 2 --configfile config/studies/pressure.yaml --directory runs/pressure"
 """
 
 from __future__ import annotations

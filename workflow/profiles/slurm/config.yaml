@@ -1,6 +1,6 @@
 # Run every job through SLURM with the executor plugin (pip install
 # snakemake-executor-plugin-slurm). Usage:
-#   snakemake --profile workflow/profiles/slurm --configfile config/paper.yaml
+#   snakemake --profile workflow/profiles/slurm --configfile config/studies/paper.yaml
 # Set your partition/account here or on the command line:
 #   --default-resources slurm_partition=<partition> slurm_account=<account>
 executor: slurm

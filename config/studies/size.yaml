@@ -1,6 +1,7 @@
-# Size study: how N_F's seed spread and finite-size shift depend on the number of discs
-# (issue: pick the default size from a measurement). `snakemake --cores 2 --configfile config/size.yaml`
-# writes results/study/size.nc and results/figures/study_size.png (about 10 minutes).
+# How N_F's seed spread and finite-size shift depend on the number of discs.
+# Run: `.venv/bin/snakemake --cores 2 --configfile config/studies/size.yaml` (about 10 minutes)
+# It picked the default size from a measurement. It writes results/study/size.nc and
+# results/figures/study_size.png.
 system: {sites_per_row: 50, rows: 50}
 protocol: {timestep: 5.0e-4, damping: 1.0, ke_threshold: 1.0e-9, max_steps: 2000000, thermostat: viscous}
 sweeps:

@@ -1,8 +1,9 @@
-# The paper's study at its size: 10,000 discs (100 x 100), both sweeps, 5 seeds, the flat
-# plate, with the default protocol (`fast`: dt 1e-3, damping time 1, viscous drag, stop on
-# contact forces < 1e-2 P a with both balances within 1e-4). The paper's own protocol is
+# The paper's study at its size: 10,000 discs, both sweeps, 5 seeds, under the default protocol.
+# Run: `make paper` (in runs/paper/; about 85 minutes on 2 cores)
+# 100 x 100 discs, the flat plate, the default protocol (`fast`: dt 1e-3, damping time 1,
+# viscous drag, stop on contact forces < 1e-2 P a with both balances within 1e-4). The paper's own protocol is
 # `protocol: paper` (dt 1e-4, Langevin at T = 0, KE < 1e-9 per particle): about 10x the steps.
-# The cohesion sweep resolves the onset (0.01) and spans the paper's range; `make paper`.
+# The cohesion sweep resolves the onset (0.01) and spans the paper's range.
 system: {sites_per_row: 100, rows: 100}
 sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}

@@ -1,5 +1,7 @@
-# The stop that holds over a damping time against the snapshot stop (docs/model.md, "Loading"),
-# by the paired rule of config/benchmark.yaml (forcechains.bench.speed: each protocol's paired
+# The stop that holds over a damping time against the snapshot stop, by the paired rule at 30 x 30 discs.
+# Run: `make hold-check` (in runs/hold_check/; docs/benchmarks/hold_check/)
+# The held stop is the model's (docs/model.md, "Loading"). The comparison uses the paired
+# rule of config/benchmarks/benchmark.yaml (forcechains.bench.speed: each protocol's paired
 # distances to the reference against the reference's round-off twin, rule (a)-(c) there), at
 # 30 x 30 discs on seeds never used before (11-14), D_size 0.1 and 1 x D_cohesion 0 and 0.01.
 # The reference is the paper's protocol (dt 1e-4; its Langevin drag written as viscous drag,
@@ -7,7 +9,6 @@
 # reference that stopped on a snapshot would carry the error this compares. `fast` is the
 # default protocol; `fast_snapshot` the same with the first check that meets the criterion
 # stopping the run (hold 0).
-#   .venv/bin/snakemake --cores 2 --configfile config/hold_check.yaml --directory runs/hold_check
 system: {sites_per_row: 30, rows: 30}
 protocol: paper
 sweeps:

@@ -1,7 +1,7 @@
-# The default sweep at 40 x 40 (the default) and 50 x 50 discs, same seeds: what the
-# smaller default costs in finite-size shift. `snakemake --cores 2 --configfile
-# config/size_default.yaml` (about 25 minutes), then `make docs` writes
-# docs/results/size_default.md (group means, their difference and the seed spread).
+# The default sweep at 40 x 40 and 50 x 50 discs on the same seeds: what the smaller default costs.
+# Run: `.venv/bin/snakemake --cores 2 --configfile config/studies/size_default.yaml`, then `make docs`
+# About 25 minutes; `make docs` then writes docs/results/size_default.md (group means,
+# their difference and the seed spread).
 sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
   cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.01, 0.1, 1.0]}

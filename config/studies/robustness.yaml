@@ -1,9 +1,9 @@
-# The claims under the choices the paper leaves open that need their own simulations: the
-# damping time, the cohesive range delta_cohesion and the indenter, each against the model
-# (the default sweep: 40 x 40 discs, both sweeps, 3 seeds, the default protocol). The
+# The claims under each choice the paper leaves open that needs its own simulations.
+# Run: `make robustness` (about 6 default runs; docs/results/robustness/)
+# The choices: the damping time, the cohesive range delta_cohesion and the indenter, each
+# against the model (the default sweep: 40 x 40 discs, both sweeps, 3 seeds, the default protocol). The
 # analysis-only readings (edge criterion, boundary rows, node stress) need no simulation: every
 # run writes them to results/claims_matrix.md. Writes results/study/robustness_claims.md (.csv).
-#   .venv/bin/snakemake --cores 2 --configfile config/robustness.yaml   (about 6 default runs)
 sweeps:
   disorder: {D_size: [0.0, 0.005, 0.01, 0.05, 0.1, 0.2, 0.5, 1.0], D_cohesion: [0.0]}
   cohesion: {D_size: [0.05, 0.1, 1.0], D_cohesion: [0.0, 0.01, 0.1, 1.0]}

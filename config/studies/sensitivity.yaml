@@ -1,7 +1,7 @@
-# Sensitivity of N_F to what the paper leaves open (docs/model.md assumptions): the cohesive range
-# delta_cohesion, the damping time, the edge reading, and the indenter (plate or point row).
-# `snakemake --cores 2 --configfile config/sensitivity.yaml` writes results/study/sensitivity.nc
-# and results/figures/study_sensitivity.png (about 5 minutes).
+# N_F's sensitivity to the cohesive range, the damping time, the edge reading and the indenter.
+# Run: `.venv/bin/snakemake --cores 2 --configfile config/studies/sensitivity.yaml` (about 5 minutes)
+# These are choices the paper leaves open (docs/model.md). It writes results/study/sensitivity.nc
+# and results/figures/study_sensitivity.png.
 system: {sites_per_row: 30, rows: 30}
 protocol: {timestep: 5.0e-4, damping: 1.0, ke_threshold: 1.0e-9, max_steps: 2000000, thermostat: viscous}
 sweeps:

@@ -1,9 +1,10 @@
+# The paper's unloaded stage and the stop that holds, each paired against the model on the default sweep.
+# Run: `make stages` (docs/results/stages/)
 # The paper's unloaded stage and the stop that holds (docs/model.md, "Loading"), each against
 # the model on the default sweep's lattices and seeds (40 x 40 discs, both sweeps, 3 seeds):
 # the model (unloaded stage, stop held over one damping time), the load at t = 0 with the held
 # stop, and the load at t = 0 with the snapshot stop (the model as it was before both; its
-# dataset equals that run's, checked with forcechains.study.same_dataset). Then
-#   make stages   runs it and writes docs/results/stages/ (the docs target, then a copy).
+# dataset equals that run's, checked with forcechains.study.same_dataset).
 study: {name: stages, x: variant}
 variants:
   model: {}

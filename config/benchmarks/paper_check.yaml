@@ -1,12 +1,11 @@
-# The chosen default against the reference at the paper's size (100 x 100 discs): the
-# paired comparison of config/benchmark.yaml (forcechains.bench.speed, the same acceptance rule,
+# The default protocol against the paper's at the paper's size, 100 x 100 discs, by the same paired rule.
+# Run: `make paper-check` (in runs/paper_check/; docs/benchmarks/paper_check/)
+# The paired comparison of config/benchmarks/benchmark.yaml (forcechains.bench.speed, the same acceptance rule,
 # the reference's round-off twin as the floor) on 2 groups x 2 seeds, D_size 0.1 (near the
 # lattice) and 1 (the creeping packings, where the two protocols' stops differ most), both
-# cohesionless. A check, not a choice: the protocol was chosen at 50 x 50 (config/benchmark.yaml);
+# cohesionless. A check, not a choice: the protocol was chosen at 50 x 50 (config/benchmarks/benchmark.yaml);
 # the summary's "chosen" column only says which candidate is accepted here.
-# `make paper-check`, i.e.
-#   .venv/bin/snakemake --cores 2 --configfile config/paper_check.yaml --directory runs/paper_check
-# writes runs/paper_check/results/benchmarks/speed_vs_error*.{csv,md}; the reference at
+# It writes runs/paper_check/results/benchmarks/speed_vs_error*.{csv,md}; the reference at
 # D_size 1 takes millions of steps at this size, most of the run's LAMMPS time.
 system: {sites_per_row: 100, rows: 100}
 protocol: paper

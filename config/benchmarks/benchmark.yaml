@@ -1,4 +1,6 @@
-# Speed against error at the production size (50 x 50 discs). Every variant is a protocol
+# Speed against error at 50 x 50 discs: every candidate protocol paired with the paper's, case by case.
+# Run: `make benchmark` (docs/benchmarks/speed_vs_error/)
+# Every variant is a protocol
 # run on the same cases (same lattice, same seed: 3 D_size x 3 D_cohesion x 6 seeds) and
 # compared with the reference, the paper's protocol, case by case (forcechains.bench.speed): the
 # paired distance e_k of each case to the reference's same case (|N_F - N_F,ref|,
@@ -23,9 +25,7 @@
 #
 # The protocol is chosen on seeds 1-3 (the cheapest in LAMMPS steps x particles among the
 # accepted ones, the reference and its twin excepted) and confirmed, or not, on the held-out
-# seeds 4-6. `make benchmark`, i.e.
-#   .venv/bin/snakemake --cores 2 --configfile config/benchmark.yaml
-# writes results/benchmarks/speed_vs_error.csv (per protocol, case group and seed set),
+# seeds 4-6. It writes results/benchmarks/speed_vs_error.csv (per protocol, case group and seed set),
 # speed_vs_error_summary.csv / .md (per protocol and seed set: speed-ups, acceptance, the
 # choice and its confirmation) and results/figures/speed_vs_error.png. The reference and its
 # twin at the paper's timestep 1e-4 take most of its LAMMPS time.

@@ -1,8 +1,0 @@
-# A pressure sweep by config alone (forcechains.config.axes; docs/results/pressure/): N_F against
-# the indenter load at 20 x 20 discs, D_size 0.1 and 1, cohesionless, seeds 1-3. The loads
-# stay inside the small-overlap model (config.check_physics: at most about 700 here).
-# Run: snakemake --cores 2 --configfile config/pressure.yaml --directory runs/pressure
-system: {sites_per_row: 20, rows: 20}
-sweeps:
-  pressure: {D_size: [0.1, 1.0], D_cohesion: [0.0], physics.pressure: [1.0, 4.0, 16.0]}
-order_reference: {D_size: []}
