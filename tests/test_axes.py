@@ -133,7 +133,7 @@ def test_the_figures_follow_the_axes_a_sweep_varies_not_its_name():
         "fig2_1_contact_law", "fig2_2_initial_packings", "fig2_3_stress_maps", "fig2_4_network",
         "fig4_1_nf_vs_disorder", "fig4_2_rdf", "fig4_3_nf_vs_cohesion", "fig4_4_stress_cdf",
         "fig_chain_sizes", "fig_chains_by_definition", "fig_contact_number_vs_disorder",
-        "fig_nf_by_definition", "fig_nf_vs_order",
+        "fig_nf_by_definition", "fig_nf_paper_and_prototype", "fig_nf_vs_order",
     ]  # fmt: skip
     assert all("axes" in row for row in table.values())
     renamed = default_config(sweeps={"a": default["sweeps"]["disorder"], "b": default["sweeps"]["cohesion"]})

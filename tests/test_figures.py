@@ -5,6 +5,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import pytest  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from forcechains.study.maps import discs, stress_map  # noqa: E402
@@ -102,6 +103,32 @@ def test_order_figures_show_the_amorphous_reference():
         "amorphous reference (3 seeds)"
     ]
     assert not [ln for ln in panels[0].lines if ln.get_label().startswith("amorphous")]
+
+
+def test_the_front_door_figure_draws_the_paper_and_the_prototype_reading_only():
+    """The README's figure: N_F against D_size at D_cohesion 0, one curve for the paper's
+    stated reading and one for the authors' prototype (the other definitions left out), each
+    through every D_size, the span the paper calls constant (first D_size > 0 up to 0.1) shaded."""
+    from forcechains.analyse.readings import compared_definitions, label
+    from forcechains.study.definition_figures import PAPER_AND_PROTOTYPE, nf_paper_and_prototype
+
+    names = [label(r) for r in compared_definitions().values()]
+    dims = ("D_size", "D_cohesion", "seed", "reading")
+    sizes = [0.0, 0.005, 0.1, 1.0]
+    nf = np.random.default_rng(2).uniform(0.3, 0.4, (4, 2, 3, len(names)))
+    ds = xr.Dataset(
+        {"N_F_reading": (dims, nf), "converged": (dims[:3], np.ones((4, 2, 3), int))},
+        coords={"D_size": sizes, "D_cohesion": [0.0, 0.5], "seed": [1, 2, 3], "reading": names},
+    )
+    fig = nf_paper_and_prototype(ds)
+    ax = fig.axes[0]
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert legend[1:] == list(PAPER_AND_PROTOTYPE) and "constant" in legend[0]
+    curves = [ln for ln in ax.get_lines() if len(ln.get_xdata()) == len(sizes)]
+    assert len(curves) == 2 and all(list(c.get_xdata()) == sizes for c in curves)
+    (span,) = ax.patches
+    assert (span.get_x(), span.get_x() + span.get_width()) == pytest.approx((0.005, 0.1))
+    plt.close(fig)
 
 
 def test_definition_figures_draw_one_curve_per_definition_and_both_networks():

@@ -17,10 +17,14 @@ from ..analyse.readings import compared_definitions, label, peters_of  # noqa: E
 from ..infra.stats import t_interval  # noqa: E402
 from .chain_maps import chains_side_by_side  # noqa: E402
 
+#: The two readings of the paper's own chains the front door compares (``compared_definitions``).
+PAPER_AND_PROTOTYPE = ("paper (stated reading)", "authors' prototype")
 
-def _long(ds: xr.Dataset) -> pd.DataFrame:
-    """N_F of every converged case under every definition, one row per case and definition."""
-    names = {name: label(r) for name, r in compared_definitions().items()}
+
+def _long(ds: xr.Dataset, definitions: tuple[str, ...] | None = None) -> pd.DataFrame:
+    """N_F of every converged case under every definition (or those named), one row per case
+    and definition."""
+    names = {name: label(r) for name, r in compared_definitions().items() if name in (definitions or (name,))}
     nf = ds["N_F_reading"].sel(reading=list(names.values()))
     nf = nf.where(ds["converged"] == 1).assign_coords(reading=list(names))
     df = nf.rename("N_F").to_dataframe().reset_index()
@@ -58,6 +62,27 @@ def nf_by_definition(ds: xr.Dataset) -> plt.Figure:
         ax.get_legend().remove()
     n = ds.sizes["seed"]
     fig.suptitle(f"N_F under each chain definition; {n} seed(s), mean and 95 % t-interval", fontsize=9)
+    return fig
+
+
+def nf_paper_and_prototype(ds: xr.Dataset) -> plt.Figure:
+    """N_F against D_size without cohesion under the paper's stated reading and the authors'
+    prototype reading (mean and 95 % t-interval over seeds), the span where the paper calls
+    N_F constant shaded: the README's figure."""
+    df = _long(ds, PAPER_AND_PROTOTYPE)
+    df = df[df["D_cohesion"] == 0.0]
+    fig, ax = plt.subplots(figsize=(5.6, 3.6), layout="constrained")
+    positive = sorted(d for d in df["D_size"].unique() if d > 0)
+    if positive:
+        ax.axvspan(positive[0], 0.1, color="0.92", zorder=0, label="the paper: N_F constant here")
+    sns.lineplot(data=df, x="D_size", y="N_F", hue="definition", marker="o", errorbar=t_interval, ax=ax)
+    ax.set_xscale("symlog", linthresh=0.01)
+    ax.set_xlim(left=-0.001)
+    ax.set_xlabel(r"$D_\mathrm{size}$ (symlog axis); $D_\mathrm{cohesion} = 0$")
+    ax.set_ylabel(r"$N_F$ (fraction of grains in force chains)")
+    ax.legend(fontsize=7, loc="lower right")
+    n = ds.sizes["seed"]
+    ax.set_title(f"N_F under two readings of the paper; {n} seed(s), mean and 95 % t-interval", fontsize=8)
     return fig
 
 

@@ -82,6 +82,13 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
             {},
             category="Force chains",
         )
+        table["fig_nf_paper_and_prototype"] = _dataset_row(
+            "beyond the paper",
+            "N_F against D_size under the paper's reading and the authors' prototype reading",
+            ("D_size", "D_cohesion"),
+            {},
+            category="Force chains",
+        )
     if rdf_sizes:
         table["fig4_2_rdf"] = _dataset_row(
             "Fig. 4.2", "g(r) per D_size", ("r", "D_size"), {"D_sizes": rdf_sizes}

@@ -80,6 +80,12 @@ def _nf_by_definition(ds: xr.Dataset) -> plt.Figure:
     return nf_by_definition(ds)
 
 
+def _nf_paper_and_prototype(ds: xr.Dataset) -> plt.Figure:
+    from .definition_figures import nf_paper_and_prototype
+
+    return nf_paper_and_prototype(ds)
+
+
 def _initial_packings(inputs: dict, params: dict) -> plt.Figure:
     from ..model.lattice import read_packing
     from .maps import initial_packings
@@ -150,6 +156,7 @@ FIGURES = {
     "fig_chain_sizes": _chain_sizes,
     "fig_chains_by_definition": _chains_by_definition,
     "fig_nf_by_definition": lambda i, p: _nf_by_definition(load_at_default(i["dataset"][0])),
+    "fig_nf_paper_and_prototype": lambda i, p: _nf_paper_and_prototype(load_at_default(i["dataset"][0])),
 }
 
 
@@ -162,3 +169,29 @@ def draw(name: str, inputs: dict, params: dict) -> plt.Figure:
     if name not in FIGURES:
         raise ValueError(f"figure {name!r}: unknown; allowed are {sorted(FIGURES)}")
     return FIGURES[name](inputs, params)
+
+
+def main(argv: list[str] | None = None) -> None:
+    """A dataset figure by hand, as the figure rule draws it, from any run's dataset:
+    ``python -m forcechains.study.figures NAME --dataset DATASET --out STEM.png``."""
+    import argparse
+
+    from ..infra.provenance import project_version
+
+    ap = argparse.ArgumentParser(description="one figure of FIGURES from a run's dataset (forcechains.nc)")
+    ap.add_argument(
+        "name", choices=sorted(n for n in FIGURES if n.startswith("fig_nf_") or n.startswith("fig4_1"))
+    )
+    ap.add_argument("--dataset", type=Path, required=True)
+    ap.add_argument("--out", type=Path, required=True, help="the PNG; a PDF is written beside it")
+    args = ap.parse_args(argv)
+    fig = draw(args.name, {"dataset": [str(args.dataset)]}, {})
+    prov = {"project_version": project_version(), "figure": args.name}
+    with xr.open_dataset(args.dataset) as ds:
+        prov.update({k: ds.attrs[k] for k in ("config_hash", "lammps_version") if k in ds.attrs})
+    for path in save(fig, args.out.with_suffix(""), prov):
+        print(path)
+
+
+if __name__ == "__main__":
+    main()
