@@ -67,7 +67,8 @@ makespan: $(STAMP)
 indenter: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/studies/indenter.yaml
 
-# docs/results from the runs' summaries: each config's docs target (config key docs,
+# docs/results from the runs' summaries, then the README's verdict table from the paper study's
+# claims matrix (forcechains.study.verdict_table): each config's docs target (config key docs,
 # workflow/rules/docs.smk) writes results/docs/<stem>/ from exactly the files it reads, then a
 # plain copy of it into docs/results. Run the sweeps first (`make run`, `make indenter`,
 # `make robustness`, `make paper`, `snakemake --cores 2 --configfile config/studies/size_default.yaml`):
@@ -87,6 +88,7 @@ docs: $(STAMP)
 		cp -r results/docs/robustness/. docs/results/robustness/; fi
 	$(SUMMARY) docs --configfile config/studies/size_default.yaml
 	cp -r results/docs/size_default/. docs/results/
+	$(BIN)/python -m forcechains.study.verdict_table --readme README.md --matrix docs/results/paper/claims_matrix.csv
 
 # the references generated from the code: config/README.md (the configs from their header
 # comments, the keys from the schema), the test table from the tests' docstrings (tests check
