@@ -59,8 +59,12 @@ def job_input(config: dict, case: Case):
 
 
 def small(**protocol) -> dict:
+    """The default sweep at 8 x 8 discs (g(r) to r_max 2, which that packing fits:
+    config.lengths) under ``fast`` with ``protocol`` on top."""
     return build.default_config(
-        system={"sites_per_row": 8, "rows": 8}, protocol={"preset": "fast", **protocol}
+        system={"sites_per_row": 8, "rows": 8},
+        protocol={"preset": "fast", **protocol},
+        analysis={"rdf_r_max": 2.0},
     )
 
 
