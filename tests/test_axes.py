@@ -49,15 +49,15 @@ def test_the_default_sweep_keeps_its_cases_and_two_axes_name_in_a_fixed_order():
     assert all(not k.axes for k in cases(default_config()))
     c = default_config(
         sweeps={
-            "s": {"D_size": [1.0], "D_cohesion": [0.5], "physics.pressure": [2.0], "system.rows": [10, 40]}
+            "s": {"D_size": [1.0], "D_cohesion": [0.5], "physics.pressure": [2.0], "system.rows": [16, 40]}
         },
         seeds=[1],
     )
     assert [k.name for k in cases(c)] == [
         "Dsize1.0_Dcoh0.5_seed1_pressure2.0",
-        "Dsize1.0_Dcoh0.5_seed1_pressure2.0_rows10",
+        "Dsize1.0_Dcoh0.5_seed1_pressure2.0_rows16",
     ]
-    assert axes.case_config(c, cases(c)[1])["system"]["rows"] == 10
+    assert axes.case_config(c, cases(c)[1])["system"]["rows"] == 16
 
 
 def test_delta_cohesion_does_not_enter_a_cohesionless_case():
@@ -133,7 +133,7 @@ def test_the_figures_follow_the_axes_a_sweep_varies_not_its_name():
         "fig2_1_contact_law", "fig2_2_initial_packings", "fig2_3_stress_maps", "fig2_4_network",
         "fig4_1_nf_vs_disorder", "fig4_2_rdf", "fig4_3_nf_vs_cohesion", "fig4_4_stress_cdf",
         "fig_chain_sizes", "fig_chains_by_definition", "fig_contact_number_vs_disorder",
-        "fig_nf_by_definition", "fig_nf_vs_order",
+        "fig_nf_by_definition", "fig_nf_paper_and_prototype", "fig_nf_vs_order",
     ]  # fmt: skip
     assert all("axes" in row for row in table.values())
     renamed = default_config(sweeps={"a": default["sweeps"]["disorder"], "b": default["sweeps"]["cohesion"]})
@@ -197,13 +197,15 @@ def test_named_values_are_values_of_an_axis_each_a_set_of_settings():
 
 
 def test_a_variant_in_a_sweep_runs_what_the_same_top_level_variant_runs():
-    """One concept: each variant of config/robustness.yaml, given as a value of the in-sweep
+    """One concept: each variant of config/studies/robustness.yaml, given as a value of the in-sweep
     axis, makes every case's packing and simulation params exactly those of the same case
     of the whole-sweep variant (results/variants/<name>/)."""
     from forcechains.config.build import DEFAULT_CONFIG, validated
     from forcechains.config.variants import layered, variant_configs
 
-    study = layered(read_yaml(DEFAULT_CONFIG), read_yaml(SCHEMA.parents[2] / "config" / "robustness.yaml"))
+    study = layered(
+        read_yaml(DEFAULT_CONFIG), read_yaml(SCHEMA.parents[2] / "config" / "studies" / "robustness.yaml")
+    )
     whole = variant_configs(validated(study), SCHEMA)
     inline = {k: v for k, v in study.items() if k not in ("variants", "study", "docs")}
     inline["sweeps"] = {n: {**g, "variant": study["variants"]} for n, g in study["sweeps"].items()}
