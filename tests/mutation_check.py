@@ -93,7 +93,7 @@ MUTATIONS = [
         "src/forcechains/simulate/templates/interactions.lmp.j2",
         "wall/harmonic ylo 0.0 {{ K_rep / 2 }}",
         "wall/harmonic ylo 0.0 {{ K_rep / 4 }}",
-        count=2,  # the walls of both grain classes
+        count=4,  # the walls of both grain classes, under either indenter
         first=("tests/test_engine.py",),
     ),
     # ---- force chains: every clause (tests/test_clauses.py)
