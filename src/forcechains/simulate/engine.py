@@ -6,6 +6,7 @@ raises :class:`SimulationError` naming the case and the cause.
 
 from __future__ import annotations
 
+import functools
 import os
 import re
 import shutil
@@ -56,8 +57,11 @@ def lmp_executable() -> str:
     return found
 
 
+@functools.cache
 def lammps_version() -> str:
-    """Version string of the LAMMPS binary, e.g. '22 Jul 2025 - Update 4'."""
+    """Version string of the LAMMPS binary, e.g. '22 Jul 2025 - Update 4'. Asked once per
+    process (``lmp -h`` starts LAMMPS): a simulate job needs it for the plugin's manifest
+    check and for its run record."""
     out = subprocess.run([lmp_executable(), "-h"], capture_output=True, text=True, check=False).stdout
     m = re.search(r"Large-scale Atomic/Molecular Massively Parallel Simulator - (.+)", out)
     return m.group(1).strip() if m else "unknown"

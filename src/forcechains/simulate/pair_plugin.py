@@ -148,8 +148,8 @@ def library(build_dir: str | Path) -> str | None:
     made = Build(**json.loads(manifest.read_text()))
     if made.source_digest != source_digest():
         raise PluginError(f"{manifest}: built from other sources than {SOURCE_DIR}; rebuild it")
-    if made.lammps_version != engine.lammps_version():
-        running = engine.lammps_version()
+    running = engine.lammps_version()
+    if made.lammps_version != running:
         raise PluginError(
             f"{manifest}: built for LAMMPS {made.lammps_version!r}, running {running!r}; rebuild it"
         )
