@@ -9,7 +9,7 @@ from scipy import stats
 
 from forcechains.infra.stats import paired
 from forcechains.study import claims, claims_markdown
-from forcechains.study.verdicts import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, _Sweep
+from forcechains.study.verdicts import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, Sweep
 from tests.conftest import analysis
 
 
@@ -236,7 +236,7 @@ def hand_built(mean, se, n=5):
 
 def plateau_verdict(d, m=6):
     """The equivalence verdict at alpha 0.05 and margin 0.02 as one of m pairs."""
-    return _Sweep(xr.Dataset(coords={"seed": np.arange(d.n)}), 0.05, 0.02).equivalence(d, m)
+    return Sweep(xr.Dataset(coords={"seed": np.arange(d.n)}), 0.05, 0.02).equivalence(d, m)
 
 
 def test_a_difference_just_beyond_the_margin_follows_the_one_sided_test():

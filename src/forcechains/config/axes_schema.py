@@ -25,7 +25,7 @@ from .axes import (
     text,
     value_of,
 )
-from .errors import ConfigError, _allowed
+from .errors import ConfigError, allowed_by
 
 #: Units of the settings an axis may vary (reduced units: d = 1, unit grain mass);
 #: a numeric key not listed here gets units "see config/README.md", a choice none.
@@ -90,7 +90,7 @@ def _check_value(schema: dict, where: str, key: str, value: Any) -> Value:
     err = jsonschema.exceptions.best_match(jsonschema.Draft202012Validator(spec).iter_errors(value))
     numeric = spec.get("type") in ("number", "integer")
     if err is not None or (numeric and isinstance(value, bool)):
-        shown = _allowed(err) if err is not None else f"a value of type {spec['type']}"
+        shown = allowed_by(err) if err is not None else f"a value of type {spec['type']}"
         raise ConfigError(f"config key {where} = {value!r}: allowed is {shown}")
     if numeric:
         return int(value) if spec["type"] == "integer" else float(value)

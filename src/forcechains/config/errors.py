@@ -20,7 +20,7 @@ def bounds(spec: dict, fmt: str = "") -> list[str]:
     return [f"{word} {spec[key]:{fmt}}" for key, word in BOUNDS if key in spec]
 
 
-def _allowed(error: jsonschema.ValidationError) -> str:
+def allowed_by(error: jsonschema.ValidationError) -> str:
     s = error.schema if isinstance(error.schema, dict) else {}
     v = error.validator
     if v in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum", "type"):

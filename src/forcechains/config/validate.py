@@ -18,7 +18,7 @@ from ..model.params import radii
 from ..model.presets import PRESETS
 from . import axes as fcaxes
 from . import axes_schema
-from .errors import ConfigError, _allowed
+from .errors import ConfigError, allowed_by
 
 
 def _key(path: Any) -> str:
@@ -124,7 +124,7 @@ def validate(config: dict, schema_path: str | Path) -> dict:
         if e.validator == "required":
             missing = [k for k in e.schema["required"] if k not in e.instance]
             raise ConfigError(f"config key {_key([*e.path, missing[0]])} is missing: it is required")
-        raise ConfigError(f"config key {_key(e.path)} = {e.instance!r}: allowed is {_allowed(e)}")
+        raise ConfigError(f"config key {_key(e.path)} = {e.instance!r}: allowed is {allowed_by(e)}")
     _fill_defaults(config, schema)
     # the reference's seeds default to the sweep's own (a value the schema cannot hold)
     config["order_reference"].setdefault("seeds", list(config["seeds"]))

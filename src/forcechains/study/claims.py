@@ -48,18 +48,18 @@ import xarray as xr
 
 from ..infra.stats import paired
 from .axis_select import at_default
-from .order_claims import _order_claims
+from .order_claims import packing_order_claims
 from .verdicts import (
     FAILS,
     HOLDS,
     UNCHECKED,
     Claim,
-    _bound,
-    _combine,
-    _fmt,
-    _has,
-    _needed,
-    _Sweep,
+    Sweep,
+    claim_bound,
+    combine,
+    has_value,
+    paired_text,
+    seeds_to_resolve_all,
 )
 
 
@@ -67,148 +67,139 @@ def check(ds: xr.Dataset, alpha: float, margin: float) -> list[Claim]:
     """All claims, in the paper's order, under the rules of the module docstring; on a
     dataset with extra axes (``forcechains.config.axes``), at each one's default."""
     ds = at_default(ds)
-    sw = _Sweep(ds, alpha, margin)
-    out: list[Claim] = []
-    dis = _has(ds, "D_cohesion", 0.0)
+    sw = Sweep(ds, alpha, margin)
+    dis = has_value(ds, "D_cohesion", 0.0)
     sizes = [float(v) for v in ds["D_size"].values] if dis else []
     sizes = [s for s in sizes if np.isfinite(sw.mean("N_F", D_size=s, D_cohesion=0.0))]
+    out = [zero_claim(sw, sizes), rise_claim(sw, sizes), plateau_claim(sw, sizes), decrease_claim(sw, sizes)]
+    out += cohesion_claims(ds, sw)
+    out += packing_order_claims(ds, sw, sizes)
+    return out
 
-    def nf(s: float) -> np.ndarray:
-        return sw.seeds("N_F", D_size=s, D_cohesion=0.0)
 
-    # 1. N_F = 0 for the perfect lattice: exact, in every converged seed
-    if 0.0 in sizes:
-        v = nf(0.0)
-        v = v[np.isfinite(v)]
-        ok = bool(np.all(v == 0.0))
-        out.append(
-            Claim(
-                "zero",
-                "N_F = 0 at D_size = 0 (perfect lattice)",
-                HOLDS if ok else FAILS,
-                f"max {v.max():.3f}",
-            )
-        )
-    else:
-        out.append(Claim("zero", "N_F = 0 at D_size = 0 (perfect lattice)", UNCHECKED, "no converged case"))
+def _nf(sw: Sweep, s: float) -> np.ndarray:
+    """The seeds' N_F of the cohesionless cases at D_size ``s``."""
+    return sw.seeds("N_F", D_size=s, D_cohesion=0.0)
 
+
+def _mean_nf(sw: Sweep, s: float) -> float:
+    return sw.mean("N_F", D_size=s, D_cohesion=0.0)
+
+
+def zero_claim(sw: Sweep, sizes: list[float]) -> Claim:
+    """1. N_F = 0 for the perfect lattice: exact, in every converged seed."""
+    statement = "N_F = 0 at D_size = 0 (perfect lattice)"
+    if 0.0 not in sizes:
+        return Claim("zero", statement, UNCHECKED, "no converged case")
+    v = _nf(sw, 0.0)
+    v = v[np.isfinite(v)]
+    return Claim("zero", statement, HOLDS if bool(np.all(v == 0.0)) else FAILS, f"max {v.max():.3f}")
+
+
+def rise_claim(sw: Sweep, sizes: list[float]) -> Claim:
+    """2. Sharp rise at small D_size: N_F(s0) > N_F(0), and at least half the largest mean."""
     small = [s for s in sizes if 0 < s <= 0.01]
+    if not (0.0 in sizes and small):
+        return Claim("rise", "sharp rise of N_F at small D_size", UNCHECKED, "needs D_size 0 and (0, 0.01]")
+    s0 = min(small)
+    d = paired(_nf(sw, s0), _nf(sw, 0.0))
+    peak = max(_mean_nf(sw, s) for s in sizes)
+    v = sw.direction(d, +1)
+    if v == HOLDS and _mean_nf(sw, s0) < 0.5 * peak:
+        v = FAILS
+    return Claim(
+        "rise",
+        f"sharp rise of N_F at small D_size (0 -> {s0:g}, to at least half the peak)",
+        v,
+        f"N_F({s0:g}) - N_F(0) = {paired_text(d)}; largest mean N_F = {peak:.3f}",
+        1,
+        seeds_to_resolve_all([d], sw.alpha),
+    )
+
+
+def plateau_claim(sw: Sweep, sizes: list[float]) -> Claim:
+    """3. Plateau up to D_size ~ 0.1: every pair of plateau points equivalent within the margin."""
     plateau = [s for s in sizes if 0 < s <= 0.1]
+    if len(plateau) < 2:
+        return Claim(
+            "plateau", "N_F constant for 0 < D_size <= 0.1", UNCHECKED, "needs two D_size in (0, 0.1]"
+        )
+    alpha, margin = sw.alpha, sw.margin
+    pairs = [(a, b) for k, a in enumerate(plateau) for b in plateau[k + 1 :]]
+    diffs = {(a, b): paired(_nf(sw, b), _nf(sw, a)) for a, b in pairs}
+    verdicts = [sw.equivalence(d, len(pairs)) for d in diffs.values()]
+    (wa, wb), worst = max(diffs.items(), key=lambda kv: abs(kv[1].mean))
+    (oa, ob), outside = min(diffs.items(), key=lambda kv: kv[1].p_outside(margin))
+    bound = claim_bound([d.equivalence_bound(alpha) for d in diffs.values()])
+    means = ", ".join(f"{x:g}: {_mean_nf(sw, x):.3f}" for x in plateau)
+    numbers = f"means {means}; largest pair difference {wb:g} - {wa:g} = {paired_text(worst)}"
+    if bound is not None:
+        numbers += (
+            f"; smallest p of a pair outside ±{margin:g}: {outside.p_outside(margin):.2g} "
+            f"({ob:g} - {oa:g}; alpha/{len(pairs)} = {alpha / len(pairs):.2g}); "
+            f"equivalence bound ±{bound:.3f} (largest over pairs of |mean| + t({1 - alpha:g}, n-1) se)"
+        )
+    statement = f"N_F constant for 0 < D_size <= 0.1 (within ±{margin:g})"
+    return Claim("plateau", statement, combine(verdicts), numbers, len(pairs), bound=bound)
+
+
+def decrease_claim(sw: Sweep, sizes: list[float]) -> Claim:
+    """4. N_F decreases beyond D_size 0.1 (0.1 -> the largest D_size)."""
     beyond = [s for s in sizes if s > 0.1]
+    if not (beyond and 0.1 in sizes):
+        return Claim("decrease", "N_F decreases beyond D_size = 0.1", UNCHECKED, "needs D_size 0.1 and > 0.1")
+    top = max(beyond)
+    d = paired(_nf(sw, top), _nf(sw, 0.1))
+    return Claim(
+        "decrease",
+        f"N_F decreases beyond D_size = 0.1 (0.1 -> {top:g})",
+        sw.direction(d, -1),
+        f"N_F({top:g}) - N_F(0.1) = {paired_text(d)}",
+        1,
+        seeds_to_resolve_all([d], sw.alpha),
+    )
 
-    # 2. sharp rise at small D_size: N_F(s0) > N_F(0), and at least half the largest mean
-    if 0.0 in sizes and small:
-        s0 = min(small)
-        d = paired(nf(s0), nf(0.0))
-        peak = max(sw.mean("N_F", D_size=s, D_cohesion=0.0) for s in sizes)
-        v = sw.direction(d, +1)
-        if v == HOLDS and sw.mean("N_F", D_size=s0, D_cohesion=0.0) < 0.5 * peak:
-            v = FAILS
-        out.append(
-            Claim(
-                "rise",
-                f"sharp rise of N_F at small D_size (0 -> {s0:g}, to at least half the peak)",
-                v,
-                f"N_F({s0:g}) - N_F(0) = {_fmt(d)}; largest mean N_F = {peak:.3f}",
-                1,
-                _needed([d], alpha),
-            )
-        )
-    else:
-        out.append(
-            Claim("rise", "sharp rise of N_F at small D_size", UNCHECKED, "needs D_size 0 and (0, 0.01]")
-        )
 
-    # 3. plateau up to D_size ~ 0.1: every pair of plateau points equivalent within the margin
-    if len(plateau) >= 2:
-        pairs = [(a, b) for k, a in enumerate(plateau) for b in plateau[k + 1 :]]
-        diffs = {(a, b): paired(nf(b), nf(a)) for a, b in pairs}
-        verdicts = [sw.equivalence(d, len(pairs)) for d in diffs.values()]
-        worst = max(diffs.items(), key=lambda kv: abs(kv[1].mean))
-        outside = min(diffs.items(), key=lambda kv: kv[1].p_outside(margin))
-        bound = _bound([d.equivalence_bound(alpha) for d in diffs.values()])
-        means = ", ".join(f"{x:g}: {sw.mean('N_F', D_size=x, D_cohesion=0.0):.3f}" for x in plateau)
-        numbers = (
-            f"means {means}; largest pair difference {worst[0][1]:g} - {worst[0][0]:g} = {_fmt(worst[1])}"
-        )
-        if bound is not None:
-            numbers += (
-                f"; smallest p of a pair outside ±{margin:g}: {outside[1].p_outside(margin):.2g} "
-                f"({outside[0][1]:g} - {outside[0][0]:g}; alpha/{len(pairs)} = {alpha / len(pairs):.2g}); "
-                f"equivalence bound ±{bound:.3f} (largest over pairs of |mean| + t({1 - alpha:g}, n-1) se)"
-            )
-        out.append(
-            Claim(
-                "plateau",
-                f"N_F constant for 0 < D_size <= 0.1 (within ±{margin:g})",
-                _combine(verdicts),
-                numbers,
-                len(pairs),
-                bound=bound,
-            )
-        )
-    else:
-        out.append(
-            Claim("plateau", "N_F constant for 0 < D_size <= 0.1", UNCHECKED, "needs two D_size in (0, 0.1]")
-        )
+def cohesion_claims(ds: xr.Dataset, sw: Sweep) -> list[Claim]:
+    """5 and 6. Cohesion: N_F decreases, tension grows (0 -> largest D_cohesion), every D_size."""
+    return [
+        _cohesion_claim(ds, sw, "N_F", "cohesion", "N_F decreases with D_cohesion", -1),
+        _cohesion_claim(
+            ds, sw, "fraction_tension", "tension", "more grains in tension (s < 0) as D_cohesion grows", +1
+        ),
+    ]
 
-    # 4. decrease beyond 0.1
-    if beyond and 0.1 in sizes:
-        top = max(beyond)
-        d = paired(nf(top), nf(0.1))
-        out.append(
-            Claim(
-                "decrease",
-                f"N_F decreases beyond D_size = 0.1 (0.1 -> {top:g})",
-                sw.direction(d, -1),
-                f"N_F({top:g}) - N_F(0.1) = {_fmt(d)}",
-                1,
-                _needed([d], alpha),
-            )
-        )
-    else:
-        out.append(
-            Claim("decrease", "N_F decreases beyond D_size = 0.1", UNCHECKED, "needs D_size 0.1 and > 0.1")
-        )
 
-    # 5 and 6. cohesion: N_F decreases, tension grows (0 -> largest D_cohesion), every D_size
+def _cohesion_claim(ds: xr.Dataset, sw: Sweep, var: str, name: str, statement: str, sign: int) -> Claim:
+    """``var`` moves with sign ``sign`` from the smallest to the largest D_cohesion run, at
+    every D_size with two of them."""
+    if var not in ds:
+        return Claim(name, statement, UNCHECKED, f"no {var} in the dataset")
     coh = sorted(float(c) for c in ds["D_cohesion"].values)
-    for var, name, statement, sign in (
-        ("N_F", "cohesion", "N_F decreases with D_cohesion", -1),
-        ("fraction_tension", "tension", "more grains in tension (s < 0) as D_cohesion grows", +1),
-    ):
-        if var not in ds:
-            out.append(Claim(name, statement, UNCHECKED, f"no {var} in the dataset"))
+    spans, tests = [], []
+    for dsz in [float(v) for v in ds["D_size"].values]:
+        pts = [c for c in coh if np.isfinite(sw.mean(var, D_size=dsz, D_cohesion=c))]
+        if len(pts) < 2:
             continue
-        spans, tests = [], []
-        for dsz in [float(v) for v in ds["D_size"].values]:
-            pts = [c for c in coh if np.isfinite(sw.mean(var, D_size=dsz, D_cohesion=c))]
-            if len(pts) < 2:
-                continue
-            d = paired(
+        tests.append(
+            paired(
                 sw.seeds(var, D_size=dsz, D_cohesion=pts[-1]), sw.seeds(var, D_size=dsz, D_cohesion=pts[0])
             )
-            spans.append((dsz, pts[0], pts[-1]))
-            tests.append(d)
-        # "does not hold" from any of the m D_size uses alpha / m (module docstring)
-        verdicts = [sw.direction(d, sign, len(tests)) for d in tests]
-        rows = [
-            f"D_size {dsz:g} ({c0:g} -> {c1:g}): {_fmt(d)} {v}"
-            for (dsz, c0, c1), d, v in zip(spans, tests, verdicts, strict=True)
-        ]
-        if verdicts:
-            out.append(
-                Claim(
-                    name,
-                    statement + " (every D_size)",
-                    _combine(verdicts),
-                    "; ".join(rows),
-                    len(verdicts),
-                    _needed(tests, alpha),
-                )
-            )
-        else:
-            out.append(Claim(name, statement, UNCHECKED, "needs two D_cohesion values"))
-
-    out += _order_claims(ds, sw, sizes)
-    return out
+        )
+        spans.append((dsz, pts[0], pts[-1]))
+    if not tests:
+        return Claim(name, statement, UNCHECKED, "needs two D_cohesion values")
+    # "does not hold" from any of the m D_size uses alpha / m (module docstring)
+    verdicts = [sw.direction(d, sign, len(tests)) for d in tests]
+    rows = [
+        f"D_size {dsz:g} ({c0:g} -> {c1:g}): {paired_text(d)} {v}"
+        for (dsz, c0, c1), d, v in zip(spans, tests, verdicts, strict=True)
+    ]
+    return Claim(
+        name,
+        statement + " (every D_size)",
+        combine(verdicts),
+        "; ".join(rows),
+        len(verdicts),
+        seeds_to_resolve_all(tests, sw.alpha),
+    )

@@ -8,7 +8,7 @@ from __future__ import annotations
 import xarray as xr
 
 from .axis_select import at_default
-from .order_claims import DISORDERED_FRACTION, ORDER_MEASURES, ORDERED_FRACTION, _Reference, _spread
+from .order_claims import DISORDERED_FRACTION, ORDER_MEASURES, ORDERED_FRACTION, AmorphousReference, spread
 from .verdicts import MARGIN_SOURCE, Claim
 
 
@@ -91,13 +91,13 @@ def order_table(ds: xr.Dataset) -> list[str]:
             if n == 0:
                 continue
             cells = [
-                _spread(ds[v].sel(**sel).where(ok.sel(**sel)).values.astype(float), False)
+                spread(ds[v].sel(**sel).where(ok.sel(**sel)).values.astype(float), False)
                 for v, _, _ in measures
             ]
             lines.append(f"| D_size {dsz:g}, D_cohesion {dc:g} | {n} | " + " | ".join(cells) + " |")
-    ref = _Reference(ds)
+    ref = AmorphousReference(ds)
     for rs in ref.sizes:
-        cells = [_spread(ref.seeds(v, rs), False) if f"ref_{v}" in ds else "—" for v, _, _ in measures]
+        cells = [spread(ref.seeds(v, rs), False) if f"ref_{v}" in ds else "—" for v, _, _ in measures]
         n = int((ds["ref_converged"].sel(ref_D_size=rs) == 1).sum())
         lines.append(f"| amorphous reference, D_size {rs:g} | {n} | " + " | ".join(cells) + " |")
     return lines

@@ -52,6 +52,17 @@ def assemble(
     if not cases:
         raise AggregationError("no cases to aggregate")
     varied = {_attr_name(k) for a in axes for k in a.get("sets", a["config_key"]).split(", ") if k}
+    keys = _shared_keys(cases, physics_keys, varied)
+    out = _grid(cases, axes, _common_bins(cases))
+    _describe(out, axes)
+    _record_settings(out, cases, physics_keys, sorted(keys - varied), varied)
+    out.attrs.update(attrs or {})
+    return out
+
+
+def _shared_keys(cases: Sequence[dict], physics_keys: Sequence[str], varied: set[str]) -> set[str]:
+    """The attributes every case must share (physics, protocol, system), checked to agree
+    except where an extra axis varies them."""
     keys = set(physics_keys) | {
         k for c in cases for k in c["attrs"] if k.startswith(("protocol_", "system_"))
     }
@@ -62,25 +73,38 @@ def assemble(
     cohesive = {str(c["attrs"].get("delta_cohesion")) for c in cases if c["D_cohesion"] > 0}
     if len(cohesive) > 1 and "delta_cohesion" not in varied:
         raise AggregationError(f"cohesive cases disagree on delta_cohesion: {sorted(cohesive)}")
+    return keys
+
+
+def _common_bins(cases: Sequence[dict]) -> np.ndarray:
+    """The g(r) bins every case shares."""
     r = np.asarray(cases[0]["r"])
     for c in cases:
         if not np.array_equal(np.asarray(c["r"]), r):
             raise AggregationError(f"case {c['name']}: g(r) bins differ from the first case's")
+    return r
+
+
+def _grid(cases: Sequence[dict], axes: Sequence[dict], r: np.ndarray) -> xr.Dataset:
+    """The cases' values on the grid (D_size, D_cohesion, extra axes, seed): the SCALARS, N_F
+    under each reading (where a case has them), converged, the reason and g(r)."""
     labels = reading_labels()
-    ds_vals = sorted({c["D_size"] for c in cases})
-    dc_vals = sorted({c["D_cohesion"] for c in cases})
-    seeds = sorted({c["seed"] for c in cases})
     names = [a["name"] for a in axes]
-    axis_vals = [_axis_values(a, [c["axes"][a["name"]] for c in cases]) for a in axes]
-    shape = (len(ds_vals), len(dc_vals), *map(len, axis_vals), len(seeds))
+    coords = {
+        "D_size": sorted({c["D_size"] for c in cases}),
+        "D_cohesion": sorted({c["D_cohesion"] for c in cases}),
+        **{a["name"]: _axis_values(a, [c["axes"][a["name"]] for c in cases]) for a in axes},
+        "seed": sorted({c["seed"] for c in cases}),
+    }
+    shape = tuple(len(v) for v in coords.values())
     data = {k: np.full(shape, np.nan) for k in SCALARS}
     converged = np.full(shape, -1, dtype=np.int8)
     g_r = np.full((*shape, r.size), np.nan)
     nf_reading = np.full((*shape, len(labels)), np.nan)
     reasons = np.full(shape, "", dtype=object)
     for c in cases:
-        at = tuple(v.index(c["axes"][n]) for n, v in zip(names, axis_vals, strict=True))
-        idx = (ds_vals.index(c["D_size"]), dc_vals.index(c["D_cohesion"]), *at, seeds.index(c["seed"]))
+        values = (c["D_size"], c["D_cohesion"], *(c["axes"][n] for n in names), c["seed"])
+        idx = tuple(v.index(x) for v, x in zip(coords.values(), values, strict=True))
         for k in SCALARS:
             data[k][idx] = c[k]
         converged[idx] = int(c["converged"])
@@ -88,15 +112,20 @@ def assemble(
         by_reading = c.get("N_F_reading")
         nf_reading[idx] = [by_reading[k] for k in labels] if by_reading else np.nan
         reasons[idx] = c.get("reason", "")
-    dims = ("D_size", "D_cohesion", *names, "seed")
-    extra = dict(zip(names, axis_vals, strict=True))
-    out = xr.Dataset(
-        {k: (dims, v) for k, v in data.items()},
-        coords={"D_size": ds_vals, "D_cohesion": dc_vals, **extra, "seed": seeds, "r": r},
-    )
+    dims = tuple(coords)
+    out = xr.Dataset({k: (dims, v) for k, v in data.items()}, coords={**coords, "r": r})
     if any(c.get("N_F_reading") for c in cases):
         out = out.assign_coords(reading=labels)
         out["N_F_reading"] = ((*dims, "reading"), nf_reading)
+    out["converged"] = (dims, converged)
+    out["not_converged_reason"] = (dims, reasons.astype(str))
+    out["g_r"] = ((*dims, "r"), g_r)
+    return out
+
+
+def _describe(out: xr.Dataset, axes: Sequence[dict]) -> None:
+    """Descriptions and units of the dataset's variables and coordinates."""
+    if "N_F_reading" in out:
         o = BY_NAME["N_F_reading"]
         out["N_F_reading"].attrs.update(description=o.description, units=o.units)
         out["reading"].attrs.update(description="an analysis-only reading of N_F (readings.label)")
@@ -104,16 +133,20 @@ def assemble(
         out[a["name"]].attrs.update({k: v for k, v in a.items() if k not in ("name", "values")})
     for k, (desc, units) in SCALARS.items():
         out[k].attrs.update(description=desc, units=units)
-    out["converged"] = (dims, converged)
     out["converged"].attrs.update(
         description="1 = equilibrium reached and checked, 0 = not converged, -1 = not run"
     )
-    out["not_converged_reason"] = (dims, reasons.astype(str))
-    out["g_r"] = ((*dims, "r"), g_r)
     out["g_r"].attrs.update(description=BY_NAME["g_r"].description, units=BY_NAME["g_r"].units)
     out["r"].attrs.update(description="centre distance", units="d")
     out["D_size"].attrs.update(description="size disorder: R_A,B = 0.5 (1 +- 0.1 D_size)", units="1")
     out["D_cohesion"].attrs.update(description="cohesion factor K_att / K_rep", units="1")
+
+
+def _record_settings(
+    out: xr.Dataset, cases: Sequence[dict], physics_keys: Sequence[str], shared: list[str], varied: set[str]
+) -> None:
+    """The dataset's attributes: the physics, the chain reading, the indenter and the protocol
+    that every case shares (``shared``, checked by ``_shared_keys``), axes aside."""
     first = cases[0]["attrs"]
     for key in physics_keys:
         if key not in varied:  # an axis' values are its coordinate's
@@ -130,10 +163,7 @@ def assemble(
         out["N_F"].attrs["edge_mean"] = out.attrs["edge_mean"]
     if "system_indenter" not in varied:
         out.attrs["indenter"] = str(first["indenter"])
-    # the protocol every case shares (assemble refused cases that differ), axes aside
-    out.attrs.update({k: first[k] for k in sorted(keys - varied) if k.startswith("protocol_") and k in first})
-    out.attrs.update(attrs or {})
-    return out
+    out.attrs.update({k: first[k] for k in shared if k.startswith("protocol_") and k in first})
 
 
 def _axis_values(axis: dict, values: list) -> list:

@@ -54,16 +54,11 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
     seeds = sorted(int(s) for s in config["seeds"])
     plain = [c for c in cases if not getattr(c, "axes", ())]
     cohesionless = sorted({c.D_size for c in plain if c.D_cohesion == 0.0})
-    # an axis is varied where the cases (the union of the sweeps) take two values or more of it
-    disorder_sizes = cohesionless if len(cohesionless) > 1 else []
-    rdf_sizes = [d for d in disorder_sizes if d in (0.0, 0.005, 0.01, 0.05, 0.1, 1.0)] or disorder_sizes
     cohesions: dict[float, set] = {}
     for c in plain:
         cohesions.setdefault(c.D_size, set()).add(c.D_cohesion)
+    # an axis is varied where the cases (the union of the sweeps) take two values or more of it
     cohesion_sizes = sorted(d for d, v in cohesions.items() if len(v) > 1)
-    cdf_sizes = sorted({nearest(cohesion_sizes, t) for t in (0.1, 1.0)}) if cohesion_sizes else []
-    cdf_cases = [c for c in plain if c.D_size in cdf_sizes]
-
     table = {
         "fig2_1_contact_law": dict(
             label="Fig. 2.1b",
@@ -73,6 +68,21 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
             params={"delta_cohesion": config["physics"]["delta_cohesion"]},
         )
     }
+    table |= dataset_figures(config, cohesionless if len(cohesionless) > 1 else [], cohesion_sizes)
+    if cohesionless:
+        table |= picture_figures(config, cohesionless, seeds[0])
+    table |= distribution_figures(plain, cohesion_sizes, seeds)
+    return table
+
+
+def dataset_figures(
+    config: dict, disorder_sizes: list[float], cohesion_sizes: list[float]
+) -> dict[str, dict]:
+    """The figures drawn from the dataset alone: against D_size (where two D_size or more are
+    cohesionless: ``disorder_sizes``), against D_cohesion (the D_size with two or more,
+    ``cohesion_sizes``), against each extra axis that takes two values or more."""
+    rdf_sizes = [d for d in disorder_sizes if d in (0.0, 0.005, 0.01, 0.05, 0.1, 1.0)] or disorder_sizes
+    table = {}
     if disorder_sizes:
         table["fig4_1_nf_vs_disorder"] = _dataset_row("Fig. 4.1", "N_F against D_size", ("D_size",), {})
         table["fig_nf_by_definition"] = _dataset_row(
@@ -99,7 +109,13 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
                 {"observable": o.name},
                 category="Observables",
             )
+    return table | axis_figures(config)
+
+
+def axis_figures(config: dict) -> dict[str, dict]:
+    """N_F against each extra axis (``fcaxes``) whose points take two values or more of it."""
     points = fcaxes.points(config)
+    table = {}
     for key in fcaxes.keys(config):
         if len({at[key] for _, at in points}) > 1:
             name = key.split(".")[-1]
@@ -110,11 +126,16 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
                 {"axis": name},
                 category="Sweep axes",
             )
-    if cohesionless:
-        pictures = sorted({nearest(cohesionless, t) for t in (0.1, 1.0)})
-        network = nearest(cohesionless, 1.0)
-        first = seeds[0]
-        table["fig2_2_initial_packings"] = dict(
+    return table
+
+
+def picture_figures(config: dict, cohesionless: list[float], first: int) -> dict[str, dict]:
+    """The per-case pictures (figs. 2.2-2.4, the chains under two definitions) of the first
+    seed's cohesionless cases nearest D_size 0.1 and 1, and N_F against packing order."""
+    pictures = sorted({nearest(cohesionless, t) for t in (0.1, 1.0)})
+    network = [case_file(nearest(cohesionless, 1.0), 0.0, first, f) for f in ("state.nc", "chains.graphml")]
+    return {
+        "fig2_2_initial_packings": dict(
             label="Fig. 2.2",
             shows="initial packings",
             axes=("D_size",),
@@ -123,52 +144,56 @@ def figure_table(config: dict, cases: list) -> dict[str, dict]:
                 "meta": [case_file(d, 0.0, first, "packing.json") for d in pictures],
             },
             params={"D_sizes": pictures},
-        )
-        table["fig2_3_stress_maps"] = dict(
+        ),
+        "fig2_3_stress_maps": dict(
             label="Fig. 2.3",
             shows="stress maps",
             axes=("D_size",),
             inputs={"states": [case_file(d, 0.0, first, "state.nc") for d in pictures]},
             params={"pressure": config["physics"]["pressure"]},
-        )
-        table["fig2_4_network"] = dict(
+        ),
+        "fig2_4_network": dict(
             label="Fig. 2.4",
             shows="force-chain network",
             axes=(),
-            inputs={
-                "states": [case_file(network, 0.0, first, "state.nc")],
-                "graph": [case_file(network, 0.0, first, "chains.graphml")],
-            },
+            inputs={"states": network[:1], "graph": network[1:]},
             params={},
-        )
-        table["fig_chains_by_definition"] = dict(
+        ),
+        "fig_chains_by_definition": dict(
             label="beyond the paper",
             shows="one packing's chains under the paper's and Peters' definitions",
             axes=(),
             category="Force chains",
-            inputs={
-                "states": [case_file(network, 0.0, first, "state.nc")],
-                "graph": [case_file(network, 0.0, first, "chains.graphml")],
-            },
+            inputs={"states": network[:1], "graph": network[1:]},
             params={k: config["analysis"][k] for k in ("peters_tolerance", "peters_min_length", "tie_tol")},
-        )
-        table["fig_nf_vs_order"] = _dataset_row(
+        ),
+        "fig_nf_vs_order": _dataset_row(
             "beyond the paper", "N_F against packing order", ("psi6", "D_size"), {}, category="Packing order"
-        )
-    if cdf_sizes:
-        table["fig_chain_sizes"] = dict(
+        ),
+    }
+
+
+def distribution_figures(plain: list, cohesion_sizes: list[float], seeds: list[int]) -> dict[str, dict]:
+    """The chain-size and stress distributions of every case at the D_size (of those with two
+    D_cohesion or more) nearest 0.1 and 1."""
+    if not cohesion_sizes:
+        return {}
+    cdf_sizes = sorted({nearest(cohesion_sizes, t) for t in (0.1, 1.0)})
+    cdf_cases = [c for c in plain if c.D_size in cdf_sizes]
+    return {
+        "fig_chain_sizes": dict(
             label="beyond the paper",
             shows="chain-size distributions",
             axes=("D_size", "D_cohesion"),
             category="Force chains",
             inputs={"chains": [case_file(c.D_size, c.D_cohesion, c.seed, "chains.json") for c in cdf_cases]},
             params={"title": f"all chains of {len(seeds)} seed(s) pooled per group"},
-        )
-        table["fig4_4_stress_cdf"] = dict(
+        ),
+        "fig4_4_stress_cdf": dict(
             label="Fig. 4.4",
             shows="stress distributions",
             axes=("D_size", "D_cohesion"),
             inputs={"states": [case_file(c.D_size, c.D_cohesion, c.seed, "state.nc") for c in cdf_cases]},
             params={"n_seeds": len(seeds)},
-        )
-    return table
+        ),
+    }

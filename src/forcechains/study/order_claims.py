@@ -11,7 +11,7 @@ import numpy as np
 import xarray as xr
 
 from ..infra.stats import Between, between
-from .verdicts import FAILS, HOLDS, MEASURED, ONE_SEED, UNCHECKED, UNRESOLVED, Claim, _combine, _Sweep
+from .verdicts import FAILS, HOLDS, MEASURED, ONE_SEED, UNCHECKED, UNRESOLVED, Claim, Sweep, combine
 
 #: Fractions of the way from the amorphous reference to the lattice: "near-hexagonal" beyond
 #: the first, "disordered" short of the second (nearer the reference than the lattice).
@@ -25,7 +25,7 @@ ORDER_MEASURES = (
 )
 
 
-class _Reference:
+class AmorphousReference:
     """The amorphous reference's converged seed values (``ref_*`` variables, dims ref_D_size
     and ref_seed), as a dataset holds them."""
 
@@ -47,7 +47,7 @@ class _Reference:
         return v.values.astype(float).ravel()
 
 
-def _spread(values: np.ndarray, count: bool = True) -> str:
+def spread(values: np.ndarray, count: bool = True) -> str:
     """'mean ± sd (n=k)' over the finite seed values ('mean (n=1)' for one; without the
     count where ``count`` is false)."""
     v = values[np.isfinite(values)]
@@ -59,7 +59,7 @@ def _spread(values: np.ndarray, count: bool = True) -> str:
     return f"{v.mean():.3f} ± {v.std(ddof=1):.3f}{n}"
 
 
-def _placed(sw: _Sweep, ref: _Reference, b: Between, phi: float, ordered: bool, m: int) -> str:
+def _placed(sw: Sweep, ref: AmorphousReference, b: Between, phi: float, ordered: bool, m: int) -> str:
     """Verdict of "the cases lie beyond ``phi`` of the way to the lattice" (``ordered``) or
     "short of ``phi``", as one of ``m`` tests (module docstring)."""
     if b.n_cases < 2 or b.n_reference < 2:
@@ -72,77 +72,109 @@ def _placed(sw: _Sweep, ref: _Reference, b: Between, phi: float, ordered: bool, 
     return UNRESOLVED
 
 
-def _order_claims(ds: xr.Dataset, sw: _Sweep, sizes: list[float]) -> list[Claim]:
+WAY = "of the way from the amorphous reference to the lattice"
+NEAR = f"near-hexagonal up to D_size 0.1 (beyond {ORDERED_FRACTION:.0%} {WAY})"
+DISORDERED = f"disordered at D_size 1 (short of {DISORDERED_FRACTION:.0%} {WAY})"
+TRANSITION = "size -> positional disorder: D_size where local |psi6| falls below the near-hexagonal line"
+
+
+def packing_order_claims(ds: xr.Dataset, sw: Sweep, sizes: list[float]) -> list[Claim]:
     """The claims "near-hexagonal up to D_size 0.1" and "disordered at D_size 1", judged between the
     lattice and the amorphous reference (module docstring), and the D_size where local
     |psi6| leaves the near-hexagonal range (measured)."""
-    way = "of the way from the amorphous reference to the lattice"
-    near = f"near-hexagonal up to D_size 0.1 (beyond {ORDERED_FRACTION:.0%} {way})"
-    dis = f"disordered at D_size 1 (short of {DISORDERED_FRACTION:.0%} {way})"
-    transition = "size -> positional disorder: D_size where local |psi6| falls below the near-hexagonal line"
-    named = (("order", near), ("disorder", dis), ("transition", transition))
-    ref = _Reference(ds)
+    named = (("order", NEAR), ("disorder", DISORDERED), ("transition", TRANSITION))
+    ref = AmorphousReference(ds)
     measures = [m for m in ORDER_MEASURES if m[0] in ds and f"ref_{m[0]}" in ds]
     if not ref.present or not measures:
         why = "no amorphous reference (order_reference) in the dataset"
         return [Claim(n, t, UNCHECKED, why) for n, t in named]
     if not sizes:
         return [Claim(n, t, UNCHECKED, "no converged case") for n, t in named]
+    ordered_sizes = [s for s in sizes if s <= 0.1]
+    return [
+        _placement_claim(sw, ref, measures, "order", NEAR, ordered_sizes, ORDERED_FRACTION, True),
+        _placement_claim(
+            sw,
+            ref,
+            measures,
+            "disorder",
+            DISORDERED,
+            [1.0] if 1.0 in sizes else [],
+            DISORDERED_FRACTION,
+            False,
+        ),
+        _transition_claim(ds, sw, ref, sizes),
+    ]
 
-    def cases(var: str, s: float) -> np.ndarray:
+
+def _placement_claim(
+    sw: Sweep,
+    ref: AmorphousReference,
+    measures: list[tuple[str, str, float]],
+    name: str,
+    statement: str,
+    pts: list[float],
+    phi: float,
+    ordered: bool,
+) -> Claim:
+    """Claim ``name``: the cases at every D_size of ``pts`` beyond (``ordered``) or short of
+    ``phi`` of the way, by every measure."""
+    if not pts:
+        return Claim(name, statement, UNCHECKED, "cases missing")
+    m = len(pts) * len(measures)
+    verdicts, rows = [], []
+    for var, label, exact in measures:
+        v, text = _measure_row(sw, ref, (var, label, exact), pts, phi, ordered, m)
+        verdicts += v
+        rows.append(text)
+    return Claim(name, statement, combine(verdicts), " — ".join(rows), m)
+
+
+def _measure_row(
+    sw: Sweep,
+    ref: AmorphousReference,
+    measure: tuple[str, str, float],
+    pts: list[float],
+    phi: float,
+    ordered: bool,
+    m: int,
+) -> tuple[list[str], str]:
+    """One measure's tests over the D_size ``pts``, and its text: the references', the
+    cases' values (mean ± sd over seeds), where they lie, the weakest p, the verdict."""
+    var, label, exact = measure
+
+    def cases(s: float) -> np.ndarray:
         return sw.seeds(var, D_size=s, D_cohesion=0.0)
 
-    def row(var: str, label: str, exact: float, pts: list[float], phi: float, ordered: bool, m: int):
-        """One measure's tests over the D_size ``pts``, and its text: the references', the
-        cases' values (mean ± sd over seeds), where they lie, the weakest p, the verdict."""
-        tests = [between(cases(var, s), ref.seeds(var, ref.size_for(s)), exact) for s in pts]
-        verdicts = [_placed(sw, ref, b, phi, ordered, m) for b in tests]
-        refs = sorted({ref.size_for(s) for s in pts})
-        text = f"{label}: " + ", ".join(
-            f"amorphous (D_size {rs:g}) {_spread(ref.seeds(var, rs))}" for rs in refs
-        )
-        text += f", lattice {exact:g}; D_size " + ", ".join(f"{s:g}: {_spread(cases(var, s))}" for s in pts)
-        fracs = sorted(
-            {f"{b.fraction:.0%}" for b in tests if math.isfinite(b.fraction)}, key=lambda t: float(t[:-1])
-        )
-        if fracs:
-            text += f"; {fracs[0]}{'–' + fracs[-1] if len(fracs) > 1 else ''} of the way"
-        ps = [b.p_beyond(phi) if ordered else b.p_short(phi) for b in tests]
-        ps = [p for p in ps if math.isfinite(p)]
-        if ps:
-            text += f", {'largest ' if len(ps) > 1 else ''}p {max(ps):.2g}"
-        verdict = _combine(verdicts)
-        others = [f"{s:g} {v}" for s, v in zip(pts, verdicts, strict=True) if v != verdict]
-        text += f": {verdict}" + (f" ({', '.join(others)})" if others else "")
-        return verdicts, text
+    tests = [between(cases(s), ref.seeds(var, ref.size_for(s)), exact) for s in pts]
+    verdicts = [_placed(sw, ref, b, phi, ordered, m) for b in tests]
+    refs = sorted({ref.size_for(s) for s in pts})
+    text = f"{label}: " + ", ".join(f"amorphous (D_size {rs:g}) {spread(ref.seeds(var, rs))}" for rs in refs)
+    text += f", lattice {exact:g}; D_size " + ", ".join(f"{s:g}: {spread(cases(s))}" for s in pts)
+    fracs = sorted(
+        {f"{b.fraction:.0%}" for b in tests if math.isfinite(b.fraction)}, key=lambda t: float(t[:-1])
+    )
+    if fracs:
+        text += f"; {fracs[0]}{'–' + fracs[-1] if len(fracs) > 1 else ''} of the way"
+    ps = [b.p_beyond(phi) if ordered else b.p_short(phi) for b in tests]
+    ps = [p for p in ps if math.isfinite(p)]
+    if ps:
+        text += f", {'largest ' if len(ps) > 1 else ''}p {max(ps):.2g}"
+    verdict = combine(verdicts)
+    others = [f"{s:g} {v}" for s, v in zip(pts, verdicts, strict=True) if v != verdict]
+    text += f": {verdict}" + (f" ({', '.join(others)})" if others else "")
+    return verdicts, text
 
-    out = []
-    ordered_sizes = [s for s in sizes if s <= 0.1]
-    for name, statement, pts, phi, is_ordered in (
-        ("order", near, ordered_sizes, ORDERED_FRACTION, True),
-        ("disorder", dis, [1.0] if 1.0 in sizes else [], DISORDERED_FRACTION, False),
-    ):
-        if not pts:
-            out.append(Claim(name, statement, UNCHECKED, "cases missing"))
-            continue
-        m = len(pts) * len(measures)
-        verdicts, rows = [], []
-        for var, label, exact in measures:
-            v, text = row(var, label, exact, pts, phi, is_ordered, m)
-            verdicts += v
-            rows.append(text)
-        out.append(Claim(name, statement, _combine(verdicts), " — ".join(rows), m))
 
-    # where local |psi6| crosses the near-hexagonal line of the reference at the largest D_size
+def _transition_claim(ds: xr.Dataset, sw: Sweep, ref: AmorphousReference, sizes: list[float]) -> Claim:
+    """Where local |psi6| crosses the near-hexagonal line of the reference at the largest D_size."""
     r_size = max(ref.sizes)
     r_psi = ref.seeds("psi6", r_size)
     r_psi = r_psi[np.isfinite(r_psi)]
     if "psi6" not in ds or r_psi.size == 0:
-        out.append(Claim("transition", transition, UNCHECKED, "no local |psi6| of the reference"))
-        return out
+        return Claim("transition", TRANSITION, UNCHECKED, "no local |psi6| of the reference")
     hi = float(r_psi.mean()) + ORDERED_FRACTION * (1.0 - float(r_psi.mean()))
-    psi = {s: sw.mean("psi6", D_size=s, D_cohesion=0.0) for s in sizes}
-    pts = [(s, psi[s]) for s in sizes]
+    pts = [(s, sw.mean("psi6", D_size=s, D_cohesion=0.0)) for s in sizes]
     line = (
         f"line {hi:.3f}: {ORDERED_FRACTION:.0%} of the way from the amorphous reference "
         f"(D_size {r_size:g}, {r_psi.mean():.3f}) to the lattice"
@@ -154,5 +186,4 @@ def _order_claims(ds: xr.Dataset, sw: _Sweep, sizes: list[float]) -> list[Claim]
             break
     else:
         numbers = f"no crossing in D_size {pts[0][0]:g}–{pts[-1][0]:g} ({line})"
-    out.append(Claim("transition", transition, MEASURED, numbers))
-    return out
+    return Claim("transition", TRANSITION, MEASURED, numbers)

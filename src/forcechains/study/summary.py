@@ -17,7 +17,6 @@ import xarray as xr
 
 from .summary_claims import recheck, robustness_study
 from .summary_tables import (
-    _write,
     case_table,
     group_table,
     markdown,
@@ -27,6 +26,7 @@ from .summary_tables import (
     require,
     size_comparison,
     wall_time,
+    write_output,
 )
 
 
@@ -78,8 +78,8 @@ def default_run(inputs: Mapping, outputs: Mapping, stem: str) -> None:
         "reading: `claims_matrix.md` (.csv); figures: `figures/`.",
         "",
     ]
-    _write(outputs["md"], "\n".join(lines))
-    _write(outputs["cases"], cases.to_csv(index=False))
+    write_output(outputs["md"], "\n".join(lines))
+    write_output(outputs["cases"], cases.to_csv(index=False))
     for name in ("claims", "matrix_md", "matrix_csv"):
         shutil.copy(inputs[name], outputs[name])
     copy_figures(paths(inputs["figures"]), paths(outputs["figures"]))
@@ -112,8 +112,8 @@ def indenter_study(inputs: Mapping, outputs: Mapping) -> None:
             markdown(table),
         ]
     )
-    _write(outputs["md"], text)
-    _write(outputs["csv"], table.to_csv(index=False))
+    write_output(outputs["md"], text)
+    write_output(outputs["csv"], table.to_csv(index=False))
 
 
 def size_study(inputs: Mapping, outputs: Mapping) -> None:
@@ -142,8 +142,8 @@ def size_study(inputs: Mapping, outputs: Mapping) -> None:
             markdown(table),
         ]
     )
-    _write(outputs["md"], text)
-    _write(outputs["csv"], table.to_csv(index=False))
+    write_output(outputs["md"], text)
+    write_output(outputs["csv"], table.to_csv(index=False))
 
 
 def stages_study(inputs: Mapping, outputs: Mapping, *, name: str) -> None:
@@ -181,8 +181,8 @@ def stages_study(inputs: Mapping, outputs: Mapping, *, name: str) -> None:
     converged = {str(v): int((st["converged"].sel(variant=v) == 1).sum()) for v in st["variant"].values}
     cases = {str(v): int((st["converged"].sel(variant=v) >= 0).sum()) for v in st["variant"].values}
     lines += [f"Converged cases per variant: {converged} of {cases}.", ""]
-    _write(outputs["md"], "\n".join(lines))
-    _write(outputs["paired"], pd.concat(tables, ignore_index=True).to_csv(index=False))
+    write_output(outputs["md"], "\n".join(lines))
+    write_output(outputs["paired"], pd.concat(tables, ignore_index=True).to_csv(index=False))
 
 
 #: The summary of each ``docs.summary`` (``config.layout.summary_kind``).

@@ -16,7 +16,7 @@ import xarray as xr
 
 from .claims import check
 from .claims_markdown import to_markdown
-from .summary_tables import _write, case_table, markdown, paired_comparison, require, wall_time
+from .summary_tables import case_table, markdown, paired_comparison, require, wall_time, write_output
 
 
 def robustness_study(inputs: Mapping, outputs: Mapping, *, name: str, readings: bool = True) -> None:
@@ -31,12 +31,59 @@ def robustness_study(inputs: Mapping, outputs: Mapping, *, name: str, readings: 
     with xr.open_dataset(study_file) as st:
         st = st.load()
     variants = [str(v) for v in st["variant"].values]
-    base = variants[0]
+    cases, paired = variant_cases(st, variants), variant_pairs(st, variants)
+    timing = json.loads(Path(inputs["run_time"]).read_text()) if inputs.get("run_time") else None
+    lines = study_page(st, study_file, name, variants[0], cases, paired, timing)
+    write_output(outputs["md"], "\n".join(lines))
+    write_output(outputs["cases"], cases.to_csv(index=False))
+    write_output(outputs["paired"], paired.to_csv(index=False))
+    shutil.copy(inputs["claims"], outputs["claims"])
+    shutil.copy(inputs["claims_csv"], outputs["claims_csv"])
+    if readings:
+        whole_matrix(
+            Path(inputs["model"]), st, variants[0], Path(outputs["matrix_md"]), Path(outputs["matrix_csv"])
+        )
+    Path(outputs["figure"]).parent.mkdir(parents=True, exist_ok=True)
+    shutil.copy(inputs["figure"], outputs["figure"])
+
+
+def _variant_first(df: pd.DataFrame) -> pd.DataFrame:
+    return df[["variant", *[c for c in df.columns if c != "variant"]]]
+
+
+def variant_cases(st: xr.Dataset, variants: list[str]) -> pd.DataFrame:
+    """Every case of every variant of a study (``case_table``), the variant first."""
     cases = pd.concat(
         [case_table(st.sel(variant=v).drop_vars("variant")).assign(variant=v) for v in variants],
         ignore_index=True,
     )
-    cases = cases[["variant", *[c for c in cases.columns if c != "variant"]]]
+    return _variant_first(cases)
+
+
+def variant_pairs(st: xr.Dataset, variants: list[str]) -> pd.DataFrame:
+    """Each variant's N_F against the first's on the same cases (``paired_comparison``)."""
+    base = variants[0]
+    paired = pd.concat(
+        [
+            paired_comparison(st, v, base).rename(columns={f"N_F_{v}": "N_F_variant"}).assign(variant=v)
+            for v in variants[1:]
+        ],
+        ignore_index=True,
+    )
+    return _variant_first(paired)
+
+
+def study_page(
+    st: xr.Dataset,
+    study_file: str,
+    name: str,
+    base: str,
+    cases: pd.DataFrame,
+    paired: pd.DataFrame,
+    timing: dict | None,
+) -> list[str]:
+    """The lines of a study's page: where it came from, the wall time, cases per variant and
+    each variant's N_F against ``base``."""
     per_variant = (
         cases.groupby("variant", sort=False)
         .agg(
@@ -48,15 +95,6 @@ def robustness_study(inputs: Mapping, outputs: Mapping, *, name: str, readings: 
         )
         .reset_index()
     )
-    paired = pd.concat(
-        [
-            paired_comparison(st, v, base).rename(columns={f"N_F_{v}": "N_F_variant"}).assign(variant=v)
-            for v in variants[1:]
-        ],
-        ignore_index=True,
-    )
-    paired = paired[["variant", *[c for c in paired.columns if c != "variant"]]]
-    timing = json.loads(Path(inputs["run_time"]).read_text()) if inputs.get("run_time") else None
     lines = [
         "# The claims under the choices that need their own simulations",
         "",
@@ -67,7 +105,7 @@ def robustness_study(inputs: Mapping, outputs: Mapping, *, name: str, readings: 
     ]
     if timing:
         lines += [wall_time(timing), ""]
-    lines += [
+    return lines + [
         "## Cases per variant",
         "",
         markdown(per_variant),
@@ -79,15 +117,6 @@ def robustness_study(inputs: Mapping, outputs: Mapping, *, name: str, readings: 
         f"Per-case numbers: `cases.csv`, `paired.csv`; figure: `figures/study_{name}.png`.",
         "",
     ]
-    _write(outputs["md"], "\n".join(lines))
-    _write(outputs["cases"], cases.to_csv(index=False))
-    _write(outputs["paired"], paired.to_csv(index=False))
-    shutil.copy(inputs["claims"], outputs["claims"])
-    shutil.copy(inputs["claims_csv"], outputs["claims_csv"])
-    if readings:
-        whole_matrix(Path(inputs["model"]), st, base, Path(outputs["matrix_md"]), Path(outputs["matrix_csv"]))
-    Path(outputs["figure"]).parent.mkdir(parents=True, exist_ok=True)
-    shutil.copy(inputs["figure"], outputs["figure"])
 
 
 def whole_matrix(model: Path, study: xr.Dataset, base: str, out_md: Path, out_csv: Path) -> pd.DataFrame:
@@ -108,8 +137,8 @@ def whole_matrix(model: Path, study: xr.Dataset, base: str, out_md: Path, out_cs
         f"states, read the model's way); `{base}` is the model"
     )
     text = mx.to_markdown(table, alpha, margin, str(model), "The claims under every reading tried", intro)
-    _write(out_md, text)
-    _write(out_csv, table.to_csv(index=False))
+    write_output(out_md, text)
+    write_output(out_csv, table.to_csv(index=False))
     return table
 
 
@@ -130,4 +159,4 @@ def recheck(cases_csv: Path, out: Path, alpha: float, margin: float) -> None:
         f"Recomputed by `python -m forcechains.study.summary recheck` from `{cases_csv.name}` (per-case N_F, "
         "psi6, convergence) under the claim rules of the current code. Do not edit.\n\n"
     )
-    _write(out, preface + text)
+    write_output(out, preface + text)

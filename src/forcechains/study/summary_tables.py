@@ -175,7 +175,7 @@ def markdown(df: pd.DataFrame, digits: int = 4) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _write(path: Path | str, text: str) -> None:
+def write_output(path: Path | str, text: str) -> None:
     write_text_atomic(text, Path(path))
 
 

@@ -45,11 +45,11 @@ class Claim:
     bound: float | None = None
 
 
-def _has(ds: xr.Dataset, dim: str, value: float) -> bool:
+def has_value(ds: xr.Dataset, dim: str, value: float) -> bool:
     return dim in ds.coords and bool(np.isclose(ds[dim].values, value).any())
 
 
-class _Sweep:
+class Sweep:
     """Seed vectors of a dataset's converged cases."""
 
     def __init__(self, ds: xr.Dataset, alpha: float, margin: float) -> None:
@@ -92,7 +92,7 @@ class _Sweep:
         return UNRESOLVED
 
 
-def _combine(verdicts: list[str]) -> str:
+def combine(verdicts: list[str]) -> str:
     """All of several tests (intersection-union): holds if each holds."""
     if not verdicts:
         return UNCHECKED
@@ -105,16 +105,16 @@ def _combine(verdicts: list[str]) -> str:
     return UNRESOLVED
 
 
-def _fmt(d: Paired) -> str:
+def paired_text(d: Paired) -> str:
     return f"{d.mean:+.3f} ± {d.se:.3f} (n={d.n})" if d.n > 1 else f"{d.mean:+.3f} (n={d.n})"
 
 
-def _needed(ds: list[Paired], alpha: float) -> int | None:
+def seeds_to_resolve_all(ds: list[Paired], alpha: float) -> int | None:
     counts = [d.seeds_to_resolve(alpha) for d in ds]
     return None if not counts or None in counts else max(counts)
 
 
-def _bound(bounds: list[float]) -> float | None:
+def claim_bound(bounds: list[float]) -> float | None:
     """The claim's equivalence bound: the largest of its pairs', rounded up to the next 0.001
     (so TOST passes at it); None if a pair has fewer than two seeds."""
     if not bounds or not all(math.isfinite(b) for b in bounds):
