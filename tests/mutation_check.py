@@ -202,10 +202,10 @@ MUTATIONS = [
     kernel(
         "the edge mean over node-node pairs only",
         CHAINS,
-        "        weight, mean = edge_threshold(force, edge_mean)\n",
-        "        weight = edge_threshold(force, edge_mean)[0]\n"
-        "        among = np.isin(pair_i, list(g0)) & np.isin(pair_j, list(g0))\n"
-        "        mean = edge_threshold(force[among], edge_mean)[1]\n",
+        "    weight, mean = edge_threshold(force, edge_mean)\n",
+        "    weight = edge_threshold(force, edge_mean)[0]\n"
+        "    among = np.isin(pair_i, list(g0)) & np.isin(pair_j, list(g0))\n"
+        "    mean = edge_threshold(force[among], edge_mean)[1]\n",
         T_CLAUSES,
     ),
     kernel(
@@ -299,8 +299,8 @@ MUTATIONS = [
     kernel(
         "the state's stress recomputed without the plate (a plate state read as a point row)",
         STATE,
-        '    plate = run.indenter == "plate"\n',
-        "    plate = False\n",
+        '    plate_y = y_ind if run.indenter == "plate" else None\n',
+        "    plate_y = None\n",
         T_STATE,
     ),
     kernel(
@@ -320,14 +320,14 @@ MUTATIONS = [
     kernel(
         "a state whose stress does not balance the load accepted as converged",
         STATE,
-        "        and balance < stress_tol\n",
+        '        and checks["stress_balance_residual"] < stress_tol\n',
         "",
         T_STATE,
     ),
     kernel(
         "a state whose stress differs from the recomputed one accepted as converged",
         STATE,
-        "        and recompute < RECOMPUTE_TOL\n",
+        '        and checks["stress_recompute_residual"] < RECOMPUTE_TOL\n',
         "",
         T_STATE,
     ),

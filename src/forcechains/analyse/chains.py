@@ -167,33 +167,22 @@ def force_chains(
         ``nonzero`` (default): the pairs with a nonzero force form the population; ``all``:
         every pair given, zero forces included (the prototype's rows, module docstring).
     """
-    if pair_rows not in PAIR_ROWS:
-        raise ValueError(f"pair_rows = {pair_rows!r}: allowed are {list(PAIR_ROWS)}")
-    if edge_mean not in EDGE_MEANS:
-        raise ValueError(f"edge_mean = {edge_mean!r}: allowed are {list(EDGE_MEANS)}")
+    _check_reading(pair_rows=pair_rows, edge_mean=edge_mean)
     ids = np.asarray(ids)
     s = normalized_stress(sigma_yy)
-    node_mask = node_set(s, node_threshold, tie_tol)
-    if exclude is not None:
-        node_mask &= ~np.isin(ids, exclude)
+    node_mask = node_set(s, node_threshold, tie_tol) & ~np.isin(ids, [] if exclude is None else exclude)
     g0 = nx.Graph()
-    for i, si in zip(ids[node_mask], s[node_mask], strict=True):
-        g0.add_node(int(i), s=float(si))
-    keep = nonzero_pairs(force)
-    if pair_rows == "all":
-        keep = np.ones_like(keep)
-    force = np.asarray(force, dtype=float)[keep]
-    pair_i, pair_j = np.asarray(pair_i)[keep], np.asarray(pair_j)[keep]
-    if force.size:
-        weight, mean = edge_threshold(force, edge_mean)
-        strong = exceeds(weight, mean, tie_tol)
-        for i, j, f in zip(pair_i[strong], pair_j[strong], force[strong], strict=True):
-            if int(i) in g0 and int(j) in g0:
-                g0.add_edge(int(i), int(j), force=float(f))
-    g = g0.copy()
-    for comp in list(nx.connected_components(g0)):
-        if len(comp) < min_size:
-            g.remove_nodes_from(comp)
+    g0.add_nodes_from((int(i), {"s": float(si)}) for i, si in zip(ids[node_mask], s[node_mask], strict=True))
+    keep = population_rows(force, pair_rows)
+    add_strong_edges(
+        g0,
+        np.asarray(pair_i)[keep],
+        np.asarray(pair_j)[keep],
+        np.asarray(force, float)[keep],
+        edge_mean=edge_mean,
+        tie_tol=tie_tol,
+    )
+    g = without_small_components(g0, min_size)
     sizes = sorted((len(c) for c in nx.connected_components(g)), reverse=True)
     return ChainResult(
         N_F=g.number_of_nodes() / ids.size,
@@ -204,3 +193,41 @@ def force_chains(
         graph=g,
         normalized_stress=s,
     )
+
+
+def _check_reading(**reading: str) -> None:
+    """Refuse a value of ``pair_rows`` or ``edge_mean`` outside PAIR_ROWS or EDGE_MEANS."""
+    for key, allowed in (("pair_rows", PAIR_ROWS), ("edge_mean", EDGE_MEANS)):
+        if reading[key] not in allowed:
+            raise ValueError(f"{key} = {reading[key]!r}: allowed are {list(allowed)}")
+
+
+def population_rows(force: np.ndarray, pair_rows: str) -> np.ndarray:
+    """Mask of the pairs whose forces form the population of the edge mean (``pair_rows``)."""
+    keep = nonzero_pairs(force)
+    if pair_rows == "all":
+        keep = np.ones_like(keep)
+    return keep
+
+
+def add_strong_edges(
+    g0: nx.Graph, pair_i: np.ndarray, pair_j: np.ndarray, force: np.ndarray, *, edge_mean: str, tie_tol: float
+) -> None:
+    """Join two nodes of ``g0`` where their pair's force exceeds the population's mean (under
+    the reading ``edge_mean``, ties within ``tie_tol``): the edge criterion."""
+    if not force.size:
+        return
+    weight, mean = edge_threshold(force, edge_mean)
+    strong = exceeds(weight, mean, tie_tol)
+    for i, j, f in zip(pair_i[strong], pair_j[strong], force[strong], strict=True):
+        if int(i) in g0 and int(j) in g0:
+            g0.add_edge(int(i), int(j), force=float(f))
+
+
+def without_small_components(g0: nx.Graph, min_size: int) -> nx.Graph:
+    """A copy of ``g0`` without its connected components of fewer than ``min_size`` nodes."""
+    g = g0.copy()
+    for comp in list(nx.connected_components(g0)):
+        if len(comp) < min_size:
+            g.remove_nodes_from(comp)
+    return g

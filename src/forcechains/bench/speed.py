@@ -195,18 +195,7 @@ def compare(
         upper bounds ``ucb_<m>`` and limits ``limit_<m>`` (an upper bound is inf with fewer
         than 2 cases), the groups shifted by rule (c), ``accepted``, ``chosen``, ``confirmed``.
     """
-    for key, name in (("reference", reference), ("twin", twin), ("viscous reference", viscous_reference)):
-        if name is not None and name not in variants:
-            raise ValueError(f"{key} protocol {name!r}: not among {sorted(variants)}")
-    keys = sorted(variants[reference])
-    for name, cases in variants.items():
-        if sorted(cases) != keys:
-            raise ValueError(f"protocol {name!r}: its cases differ from the reference's")
-    seeds = sorted({k[2] for k in keys})
-    seed_sets = seed_sets or {"choose": seeds}
-    for set_name, set_seeds in seed_sets.items():
-        if not set_seeds or set(set_seeds) - set(seeds):
-            raise ValueError(f"seed set {set_name!r} = {set_seeds}: allowed is a non-empty subset of {seeds}")
+    seed_sets = _checked_seed_sets(variants, reference, twin, viscous_reference, seed_sets)
     frame = paired_cases(variants, reference, twin)
     rows, pooled = [], []
     for set_name, set_seeds in seed_sets.items():
@@ -224,7 +213,39 @@ def compare(
             pooled.append(
                 {"protocol": name, "seed_set": set_name, "seeds": seed_text} | _pooled_row(mine, groups)
             )
-    table, summary = pd.concat(rows, ignore_index=True), pd.DataFrame(pooled)
+    table = pd.concat(rows, ignore_index=True)
+    summary = _with_speedups(pd.DataFrame(pooled), reference, viscous_reference)
+    return table, _with_choice(summary, reference, twin)
+
+
+def _checked_seed_sets(
+    variants: dict[str, dict],
+    reference: str,
+    twin: str,
+    viscous_reference: str | None,
+    seed_sets: dict[str, list[int]] | None,
+) -> dict[str, list[int]]:
+    """The seed sets (every seed a choose seed by default), after checking that the named
+    protocols exist, that all hold the reference's cases and that each set is a non-empty
+    subset of the seeds."""
+    for key, name in (("reference", reference), ("twin", twin), ("viscous reference", viscous_reference)):
+        if name is not None and name not in variants:
+            raise ValueError(f"{key} protocol {name!r}: not among {sorted(variants)}")
+    keys = sorted(variants[reference])
+    for name, cases in variants.items():
+        if sorted(cases) != keys:
+            raise ValueError(f"protocol {name!r}: its cases differ from the reference's")
+    seeds = sorted({k[2] for k in keys})
+    seed_sets = seed_sets or {"choose": seeds}
+    for set_name, set_seeds in seed_sets.items():
+        if not set_seeds or set(set_seeds) - set(seeds):
+            raise ValueError(f"seed set {set_name!r} = {set_seeds}: allowed is a non-empty subset of {seeds}")
+    return seed_sets
+
+
+def _with_speedups(summary: pd.DataFrame, reference: str, viscous_reference: str | None) -> pd.DataFrame:
+    """The summary with each protocol's speed-ups in cost and seconds over the reference (and
+    the viscous one), those columns after the costs."""
     for prefix, base in (("speedup", reference), ("speedup_viscous", viscous_reference)):
         for what, suffix in (("cost", ""), ("wall_seconds", "_seconds")):
             if base is None:
@@ -235,7 +256,12 @@ def compare(
             summary[prefix + suffix] = summary["seed_set"].map(of_base) / summary[what]
     speedups = summary.columns[summary.columns.str.startswith("speedup")].tolist()
     first = ["protocol", "seed_set", "seeds", "cases", "converged", "cost", "wall_seconds", *speedups]
-    summary = summary[first + [c for c in summary.columns if c not in first]]
+    return summary[first + [c for c in summary.columns if c not in first]]
+
+
+def _with_choice(summary: pd.DataFrame, reference: str, twin: str) -> pd.DataFrame:
+    """The summary with the rule's choice (the cheapest accepted candidate on the choose
+    seeds) and whether the confirm seeds confirm it."""
     choice = summary[
         (summary["seed_set"] == "choose") & summary["accepted"] & ~summary["protocol"].isin([reference, twin])
     ].sort_values(["cost", "protocol"])
@@ -247,4 +273,4 @@ def compare(
         summary.loc[summary["chosen"], "confirmed"] = (
             "confirmed" if confirm["accepted"].iloc[0] else "not confirmed"
         )
-    return table, summary
+    return summary
