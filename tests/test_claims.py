@@ -7,8 +7,8 @@ import pytest
 import xarray as xr
 from scipy import stats
 
-from forcechains.infra.stats import paired
 from forcechains.study import claims, claims_markdown
+from forcechains.study.claim_statistics import paired
 from forcechains.study.verdicts import FAILS, HOLDS, ONE_SEED, UNCHECKED, UNRESOLVED, Sweep
 from tests.conftest import analysis
 
@@ -153,7 +153,7 @@ def test_the_order_verdict_is_a_welch_test_of_where_the_cases_lie():
     midpoint (scipy.stats.ttest_ind, unequal variances). Global |<psi6>| 0.48 ± 0.037 against
     the reference's 0.06 ± 0.01 (45 % of the way): p = 0.07, not resolved; 0.75 ± 0.01 (73 %)
     significantly beyond: does not hold (at alpha / 3); 0.2: holds."""
-    from forcechains.infra.stats import between
+    from forcechains.study.claim_statistics import between
 
     def disorder(global_at_1, sd):
         ds = dataset(**PAPER)

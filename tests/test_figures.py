@@ -7,7 +7,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from forcechains.study.maps import discs, stress_map  # noqa: E402
+from forcechains.study.case_pictures import discs, stress_map  # noqa: E402
 
 
 def state(sigma):

@@ -13,7 +13,7 @@ import xarray as xr
 from forcechains.bench import distance, speed, speed_report
 from forcechains.bench.distance import CaseResult, ks_distance, l2_distance
 from forcechains.bench.speed import compare
-from forcechains.infra.stats import t_interval, t_ppf
+from forcechains.study.claim_statistics import t_interval, t_ppf
 from tests.conftest import ROOT
 
 

@@ -46,7 +46,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from ..infra.stats import t_interval
+from ..study.claim_statistics import t_interval
 from .distance import METRICS, SIGNED, distances
 
 #: Rule (b): a protocol's mean error may be at most this multiple of the mean floor.

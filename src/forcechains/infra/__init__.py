@@ -1,1 +1,1 @@
-"""Infrastructure with no science: provenance, atomic writes, logging, statistics."""
+"""Infrastructure with no science: provenance, atomic writes, logging."""

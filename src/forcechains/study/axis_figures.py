@@ -1,7 +1,7 @@
 """N_F against an extra axis of a sweep (``forcechains.config.axes``): figure ``fig_nf_vs_<name>``.
 
 One curve per (D_size, D_cohesion) of the dataset, the mean over converged seeds with a
-95 % t-interval (``stats.t_interval``), every other extra axis at its default; the x axis
+95 % t-interval (``claim_statistics.t_interval``), every other extra axis at its default; the x axis
 is labelled with the axis' config key and units (its coordinate's attributes) and drawn
 logarithmic where its positive values span more than a factor 10.
 """
@@ -16,8 +16,8 @@ import numpy as np  # noqa: E402
 import seaborn as sns  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from ..infra.stats import t_interval  # noqa: E402
 from .axis_select import at_default, extra_dims, is_numeric  # noqa: E402
+from .claim_statistics import t_interval  # noqa: E402
 
 
 def load_at_default(path) -> xr.Dataset:

@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
 from ..analyse.periodic import minimum_image  # noqa: E402
-from .maps import discs  # noqa: E402
+from .case_pictures import discs  # noqa: E402
 
 
 def draw_chains(ax: plt.Axes, state, graph: nx.Graph, title: str = "") -> None:

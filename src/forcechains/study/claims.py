@@ -33,7 +33,7 @@ Rules (also written in the table's header):
   the reference (0) to the lattice (1). "Near-hexagonal" at a D_size: beyond 90 % of the way
   (ORDERED_FRACTION); "disordered": short of half way (DISORDERED_FRACTION), nearer the
   amorphous packing than the lattice. Each is an unpaired one-sided Welch t-test at ``alpha``
-  of the cases' seeds against the reference's (``stats.Between``): holds when the cases lie
+  of the cases' seeds against the reference's (``claim_statistics.Between``): holds when the cases lie
   significantly on the claim's side; does not hold when significantly on the other side (at
   alpha / m for a claim of m tests); else not resolved. A claim holds only if every measure
   (and every D_size) does. The reference is the one at the case's D_size where
@@ -46,8 +46,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ..infra.stats import paired
 from .axis_select import at_default
+from .claim_statistics import paired
 from .order_claims import packing_order_claims
 from .verdicts import (
     FAILS,

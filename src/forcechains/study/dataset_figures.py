@@ -1,7 +1,7 @@
 """Figures of the paper from the aggregated dataset (seaborn on matplotlib, Agg).
 
 With several seeds a curve is the mean over converged seeds with a 95 % t-interval
-over the seeds (``stats.t_interval``; a bootstrap band is unreliable with 3-5 seeds);
+over the seeds (``claim_statistics.t_interval``; a bootstrap band is unreliable with 3-5 seeds);
 every non-converged case is drawn as a red cross at its value and
 left out of the mean, and the legend says so.
 """
@@ -19,8 +19,8 @@ import pandas as pd  # noqa: E402
 import seaborn as sns  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from ..infra.stats import t_interval  # noqa: E402
 from ..model.params import radii  # noqa: E402
+from .claim_statistics import t_interval  # noqa: E402
 
 HEX_PEAKS = (1.0, math.sqrt(3.0), 2.0, math.sqrt(7.0), 3.0)
 

@@ -14,8 +14,8 @@ import seaborn as sns  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from ..analyse.readings import compared_definitions, label, peters_of  # noqa: E402
-from ..infra.stats import t_interval  # noqa: E402
 from .chain_maps import chains_side_by_side  # noqa: E402
+from .claim_statistics import t_interval  # noqa: E402
 
 
 def _long(ds: xr.Dataset) -> pd.DataFrame:

@@ -45,7 +45,7 @@ def _load(path) -> xr.Dataset:
 
 
 def _stress_cdf(inputs: dict, params: dict) -> plt.Figure:
-    from .maps import stress_cdfs
+    from .case_pictures import stress_cdfs
 
     groups: dict = {}
     for st in map(_load, inputs["states"]):
@@ -60,7 +60,7 @@ def _stress_cdf(inputs: dict, params: dict) -> plt.Figure:
 def _network(inputs: dict, params: dict) -> plt.Figure:
     import networkx as nx
 
-    from .maps import network
+    from .case_pictures import network
 
     return network(_load(inputs["states"][0]), nx.read_graphml(inputs["graph"][0], node_type=int))
 
@@ -82,14 +82,14 @@ def _nf_by_definition(ds: xr.Dataset) -> plt.Figure:
 
 def _initial_packings(inputs: dict, params: dict) -> plt.Figure:
     from ..model.lattice import read_packing
-    from .maps import initial_packings
+    from .case_pictures import initial_packings
 
     packings = [read_packing(d, m) for d, m in zip(inputs["data"], inputs["meta"], strict=True)]
     return initial_packings(list(zip(params["D_sizes"], packings, strict=True)))
 
 
 def _stress_maps(inputs: dict, params: dict) -> plt.Figure:
-    from .maps import stress_maps
+    from .case_pictures import stress_maps
 
     return stress_maps([_load(p) for p in inputs["states"]], params["pressure"])
 

@@ -10,7 +10,7 @@ import math
 import numpy as np
 import xarray as xr
 
-from ..infra.stats import Between, between
+from .claim_statistics import Between, between
 from .verdicts import FAILS, HOLDS, MEASURED, ONE_SEED, UNCHECKED, UNRESOLVED, Claim, Sweep, combine
 
 #: Fractions of the way from the amorphous reference to the lattice: "near-hexagonal" beyond

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from ..infra.stats import Paired
+from .claim_statistics import Paired
 
 HOLDS, FAILS, UNRESOLVED, UNCHECKED, MEASURED = (
     "holds",

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from forcechains.infra.stats import paired, t_interval, t_ppf, t_sf
+from forcechains.study.claim_statistics import paired, t_interval, t_ppf, t_sf
 
 
 @pytest.mark.parametrize(
@@ -85,7 +85,7 @@ def test_between_places_cases_on_the_line_from_a_reference_to_an_exact_value():
     times the reference's); the same when the exact value lies below the reference (g(r) at
     its first minimum: lattice 0); a side without spread falls back to the one-sample test;
     no spread anywhere decides exactly; one seed on either side gives NaN."""
-    from forcechains.infra.stats import between
+    from forcechains.study.claim_statistics import between
 
     cases, ref = np.array([0.45, 0.48, 0.52]), np.array([0.05, 0.06, 0.07])
     b = between(cases, ref, 1.0)
