@@ -185,3 +185,13 @@ def test_front_step_is_the_first_loaded_thermo_line_with_the_wall_carrying_the_l
     assert math.isnan(front_step(t.assign(v_wall_res=1.0), after=2100))
     assert front_step(t, after=step) > step
     assert math.isnan(front_step(t[t.Step >= step], after=0, resumed_from=int(step)))
+
+
+def test_the_fixture_input_is_what_the_code_renders_for_the_fixture_case(fixtures):
+    """tests/fixtures/small_in.lmp, the input LAMMPS ran to make the fixture dumps, is the one
+    ``lammps_input.render`` writes today for the fixture's case, packing and protocol
+    (tests/fixtures/make_fixtures.py): a template change that alters the input fails here
+    until the fixtures are made again."""
+    from tests.fixtures.make_fixtures import fixture_input
+
+    assert (fixtures / "small_in.lmp").read_text() == fixture_input()

@@ -250,8 +250,8 @@ def test_a_state_off_the_stress_balance_is_not_converged(fixtures):
 def test_a_state_whose_forces_do_not_give_its_stress_is_not_converged(fixtures, tmp_path):
     """The per-grain stress recomputed from the pair list must reproduce LAMMPS' stress/atom,
     on every grain, to RECOMPUTE_TOL (1e-8) of the largest |S|: the strongest pair's force
-    (|F| = 29.1, a B-B pair at r = 0.900) raised by 1e-7 of itself moves its two grains' S by
-    up to 1.1e-6, 3.0e-8 of the largest |S| = 36.8 (the fixture recomputes to 5e-15), and the
+    (|F| = 24.6, an A-B pair at r = 1.000) raised by 1e-7 of itself moves its two grains' S by
+    up to 9.6e-7, 3.7e-8 of the largest |S| = 26.3 (the fixture recomputes to 8e-15), and the
     state is refused, nothing else changed. (Averaged over the 37 atoms, two of them moved, the
     error would be ~18 x smaller, below the tolerance.)"""
     lines = (fixtures / "small_pairs.dump").read_text().splitlines()

@@ -89,22 +89,32 @@ def test_without_fix_follows_the_users_of_what_it_removes():
 
 
 def test_parse_log_sums_the_runs_with_steps_and_their_breakdown():
-    """tests/fixtures/small_log.lammps: the unloaded stage (2100 steps) and the loaded one
-    (85500), the two ``run 0`` left out; section seconds summed over both, percentages of the
-    summed loop time (each stage alone gives back LAMMPS' %total column)."""
+    """tests/fixtures/small_log.lammps: the unloaded stage and the loaded one (their steps as
+    the fixture's run record has them), the two ``run 0`` left out; loop and section seconds
+    summed over both (each stage's "Loop time" and section rows, read line by line), the
+    neighbour-list builds summed, percentages of the summed loop time; the unloaded stage
+    alone gives back LAMMPS' own %total column."""
+    import json
+
     text = (FIXTURES / "small_log.lammps").read_text()
+    run = json.loads((FIXTURES / "small_run.json").read_text())
     log = tp.parse_log(text)
-    assert log["runs"] == [2100, 85500] and log["steps"] == 87600
-    assert log["loop"] == pytest.approx(0.0193076 + 1.11134, rel=1e-12)
-    assert log["seconds"]["Pair"] == pytest.approx(0.0071781 + 0.46788, rel=1e-12)
-    assert log["seconds"]["Other"] == pytest.approx(0.002474 + 0.07811, rel=1e-12)
-    assert log["neigh_builds"] == 10
+    assert log["runs"] == [run["settle_steps"], run["steps"] - run["settle_steps"]]
+    assert log["steps"] == run["steps"]
+    loops = re.findall(r"^Loop time of (\S+) on 1 procs for [1-9]\d* steps", text, re.M)
+    assert len(loops) == 2 and log["loop"] == pytest.approx(sum(map(float, loops)), rel=1e-12)
+    for name in ("Pair", "Other"):  # columns min | avg | max | %varavg | %total (Other: avg only)
+        avg = [float(r.split("|")[1]) for r in re.findall(rf"^{name}\s*\|(.*)$", text, re.M)]
+        assert len(avg) == 2 and log["seconds"][name] == pytest.approx(sum(avg), rel=1e-12)
+    builds = re.findall(r"^Neighbor list builds = (\d+)", text, re.M)
+    assert log["neigh_builds"] == sum(map(int, builds))
     assert sum(log["percent"].values()) == pytest.approx(100, abs=0.05)
-    first = tp.parse_log(text[: text.index('print           """{"settle_steps"')])
-    assert first["steps"] == 2100
-    lammps_pct = dict(Pair=37.18, Neigh=0.0, Comm=1.49, Output=0.40, Modify=48.12, Other=12.81)
-    for name, pct in lammps_pct.items():
-        assert first["percent"][name] == pytest.approx(pct, abs=0.006)
+    first_chunk = text[: text.index('print           """{"settle_steps"')]
+    first = tp.parse_log(first_chunk)
+    assert first["steps"] == run["settle_steps"]
+    for name in tp.SECTIONS:
+        lammps_pct = float(re.search(rf"^{name}\s*\|.*\|\s*(\S+)\s*$", first_chunk, re.M)[1])
+        assert first["percent"][name] == pytest.approx(lammps_pct, abs=0.006)
 
 
 @pytest.mark.parametrize("refine", [1, 3])
