@@ -61,6 +61,7 @@ class Mutation:
 CHAINS = "src/forcechains/analyse/chains.py"
 STRESS = "src/forcechains/analyse/stress.py"
 STATE = "src/forcechains/analyse/state.py"
+EQUILIBRIUM = "src/forcechains/analyse/equilibrium.py"
 MATRIX = "src/forcechains/study/matrix.py"
 READINGS = "src/forcechains/analyse/readings.py"
 #: The schema: the one source of the defaults (tests/test_defaults.py)
@@ -298,7 +299,7 @@ MUTATIONS = [
     # ---- the state (tests/test_state.py on the fixture)
     kernel(
         "the state's stress recomputed without the plate (a plate state read as a point row)",
-        STATE,
+        EQUILIBRIUM,
         '    plate_y = y_ind if run.indenter == "plate" else None\n',
         "    plate_y = None\n",
         T_STATE,
@@ -319,21 +320,21 @@ MUTATIONS = [
     ),
     kernel(
         "a state whose stress does not balance the load accepted as converged",
-        STATE,
+        EQUILIBRIUM,
         '        and checks["stress_balance_residual"] < stress_tol\n',
         "",
         T_STATE,
     ),
     kernel(
         "a state whose stress differs from the recomputed one accepted as converged",
-        STATE,
+        EQUILIBRIUM,
         '        and checks["stress_recompute_residual"] < RECOMPUTE_TOL\n',
         "",
         T_STATE,
     ),
     kernel(
         "the state's recompute residual averaged over atoms (not the worst grain)",
-        STATE,
+        EQUILIBRIUM,
         "    recompute = max(float(np.abs(S[k] - atoms[c]).max()) for k, c in components) / scale\n",
         "    recompute = max(float(np.abs(S[k] - atoms[c]).mean()) for k, c in components) / scale\n",
         T_STATE,
@@ -347,7 +348,7 @@ MUTATIONS = [
     ),
     kernel(
         "the overlap relative to the larger disc (not the smaller)",
-        STATE,
+        EQUILIBRIUM,
         "/ np.minimum(Ri, Rj) if len(gg)",
         "/ np.maximum(Ri, Rj) if len(gg)",
         T_STATE,

@@ -12,17 +12,19 @@ PACKAGE = ROOT / "src" / "forcechains"
 MAX_LINES = 300
 #: The floor of each part of the package, from the ground up: a module may import only from
 #: its own floor or below. ``forcechains`` is the package's own __init__ (the version).
+#: ``bench`` (the benchmarks and the speed-against-error rule) sits on top: it reads the claims'
+#: statistics (study) and runs the pipeline's steps.
 FLOORS = {
     "forcechains": 0,
     "infra": 0,
     "model": 1,
     "simulate": 2,
-    "bench": 2,
     "analyse": 3,
     "config": 3,
     "study": 4,
     "steps": 5,
     "cli": 5,
+    "bench": 5,
 }
 
 
@@ -104,16 +106,35 @@ def test_every_module_has_at_most_300_lines():
     assert not long, f"modules over {MAX_LINES} lines: {long}"
 
 
+def parts(package: Path = PACKAGE) -> set[str]:
+    """The parts of the package as the file system has them: its subpackages (folders with an
+    __init__.py), its top-level modules, and ``forcechains`` for its own __init__."""
+    folders = {p.name for p in package.iterdir() if (p / "__init__.py").is_file()}
+    return folders | {p.stem for p in package.glob("*.py") if p.stem != "__init__"} | {"forcechains"}
+
+
 def test_every_part_of_the_package_has_a_floor():
-    """Every subpackage and top-level module of src/forcechains is in FLOORS, so that rule (b)
-    judges every import."""
-    assert {floor(m) for m in modules()} <= set(FLOORS.values())
+    """The parts of src/forcechains on disk (subpackages and top-level modules) are exactly the
+    keys of FLOORS, so that rule (b) judges every import and FLOORS names no part that is gone."""
+    assert parts() == set(FLOORS)
+
+
+def test_a_part_without_a_floor_is_found(tmp_path):
+    """The floor check can fail: in a copy of the package, a new subpackage is a part that
+    FLOORS does not name."""
+    import shutil
+
+    fake = tmp_path / "forcechains"
+    shutil.copytree(PACKAGE, fake, ignore=shutil.ignore_patterns("__pycache__"))
+    (fake / "extra").mkdir()
+    (fake / "extra" / "__init__.py").write_text("")
+    assert parts(fake) - set(FLOORS) == {"extra"}
 
 
 def test_imports_go_only_to_the_same_floor_or_below():
     """Rule (b): every import of a package module (relative or ``forcechains.``, at the top
     or inside a function, parsed with ``ast``) points to a module on the same floor of FLOORS
-    or a lower one: infra -> model -> simulate, bench -> analyse, config -> study -> steps."""
+    or a lower one: infra -> model -> simulate -> analyse, config -> study -> steps, cli, bench."""
     assert upward(graph()) == []
 
 
