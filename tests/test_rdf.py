@@ -77,7 +77,8 @@ def test_psi6_of_one_grain_by_hand():
     """|psi_6,i| = |(1/6) sum over the 6 nearest neighbours of exp(6 i theta)|: a grain with
     five neighbours at distance 1 and angles 0, 60, ..., 240 deg and a sixth at distance 1.05
     and 300 + 15 deg has |5 + exp(i 90 deg)| / 6 = sqrt(26) / 6 = 0.8498 (the five alone would
-    give 1, seven neighbours would take in the grain at distance 2)."""
+    give 1, seven neighbours would take in the grain at distance 2); to 1e-5, as freud computes
+    in single precision."""
     from forcechains.analyse.order import hexatic
 
     angles = np.radians([0, 60, 120, 180, 240, 315])
@@ -85,7 +86,7 @@ def test_psi6_of_one_grain_by_hand():
     x = np.concatenate([[10.0], 10.0 + dist * np.cos(angles), [12.0]])
     y = np.concatenate([[5.0], 5.0 + dist * np.sin(angles), [5.0]])
     psi = hexatic(x, y, 20.0, 10.0)
-    assert psi[0] == pytest.approx(math.sqrt(26) / 6, rel=1e-12)
+    assert psi[0] == pytest.approx(math.sqrt(26) / 6, abs=1e-5)
 
 
 def test_local_and_global_order_of_a_lattice_are_both_one():

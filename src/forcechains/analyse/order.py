@@ -14,31 +14,55 @@ angle of the bond i -> j (minimum image in x). Two readings (docs/model.md, "Pac
 Both measure positional (bond-angle) order and ignore size disorder that keeps the lattice:
 the paper's size- vs positional-disorder distinction. Grains within ``wall_gap`` of the wall
 or the indenter (fewer than 6 neighbours below/above) are excluded.
+
+psi_6,i is freud's ``order.Hexatic(k=6)`` over the 6 nearest neighbours that an AABB tree
+(``locality.AABBQuery``) finds, in single precision (float32 positions, complex64 psi_6).
+freud's queries refuse a box that is not periodic in every direction, so the box is periodic
+in y too but taller than twice the packing plus Lx: every grain is then nearer than any
+image across y, and the neighbours are those of the slab, periodic in x only.
 """
 
 from __future__ import annotations
 
+import freud
 import numpy as np
 
-from .periodic import minimum_image
+#: Neighbours of a grain in psi_6.
+NEIGHBOURS = 6
+
+
+def slab_box(x: np.ndarray, y: np.ndarray, Lx: float) -> tuple[freud.box.Box, np.ndarray]:
+    """freud's box and points for grains at (x, y) in a slab periodic in x (width ``Lx``) and
+    bounded in y: x wrapped and centred, y centred, the box periodic in y but of height
+    2 (y_max - y_min) + Lx, so that no bond reaches an image across y."""
+    lo, hi = float(y.min()), float(y.max())
+    box = freud.box.Box(Lx, 2 * (hi - lo) + Lx, is2D=True)
+    points = np.column_stack([x - Lx * np.floor(x / Lx) - Lx / 2, y - (lo + hi) / 2, np.zeros_like(x)])
+    return box, points
 
 
 def bond_order(x: np.ndarray, y: np.ndarray, Lx: float, H: float, wall_gap: float = 1.5) -> np.ndarray:
     """Complex psi_6,i of every grain at least ``wall_gap`` from the wall and the indenter."""
     x = np.asarray(x, float)
     y = np.asarray(y, float)
-    inner = np.flatnonzero((y > wall_gap) & (y < H - wall_gap))
-    out = np.empty(inner.size, complex)
-    for start in range(0, inner.size, 512):
-        rows = inner[start : start + 512]
-        dx = minimum_image(x[None, :] - x[rows, None], Lx)
-        dy = y[None, :] - y[rows, None]
-        d2 = dx * dx + dy * dy
-        d2[np.arange(rows.size), rows] = np.inf
-        nn = np.argpartition(d2, 6, axis=1)[:, :6]
-        theta = np.arctan2(np.take_along_axis(dy, nn, 1), np.take_along_axis(dx, nn, 1))
-        out[start : start + rows.size] = np.exp(6j * theta).mean(axis=1)
-    return out
+    inner = (y > wall_gap) & (y < H - wall_gap)
+    if not inner.any():
+        return np.empty(0, complex)
+    if x.size <= NEIGHBOURS:
+        raise ValueError(f"psi_6 needs more than {NEIGHBOURS} grains, got {x.size}")
+    box, points = slab_box(x, y, Lx)
+    hexatic = freud.order.Hexatic(k=NEIGHBOURS)
+    query = freud.locality.AABBQuery(box, points)
+    nlist = query.query(points, {"num_neighbors": NEIGHBOURS, "exclude_ii": True}).toNeighborList()
+    hexatic.compute(query, neighbors=nlist)
+    farthest = float(nlist.distances.max())
+    if farthest >= Lx / 2:
+        raise ValueError(
+            f"Lx = {Lx}: a grain's {NEIGHBOURS}th neighbour is {farthest:.3g} away, at least Lx / 2, "
+            "so one neighbour could count twice (through the periodic boundary); allowed is Lx "
+            f"above {2 * farthest:.3g}"
+        )
+    return hexatic.particle_order[inner].astype(complex)
 
 
 def hexatic(x: np.ndarray, y: np.ndarray, Lx: float, H: float, wall_gap: float = 1.5) -> np.ndarray:
