@@ -56,12 +56,10 @@ stages: $(STAMP)
 robustness: $(STAMP)
 	$(BIN)/snakemake --cores 2 --configfile config/robustness.yaml
 
-# the start order of a sweep's cases against its makespan, from the committed case times
+# the start order of a sweep's cases against its makespan, from the committed case times (the
+# other benchmarks: `.venv/bin/python -m forcechains.bench --list`)
 makespan: $(STAMP)
-	( echo "# Makespan against start order (\`make makespan\`: benchmarks/makespan.py)"; echo; \
-	  $(BIN)/python benchmarks/makespan.py docs/results/default_run_cases.csv config/config.yaml; echo; \
-	  $(BIN)/python benchmarks/makespan.py docs/results/paper/paper_run_cases.csv config/paper.yaml \
-	) > docs/benchmarks/makespan.md
+	$(BIN)/python -m forcechains.bench makespan
 
 # the plate against the point row on the same cases (config/indenter.yaml)
 indenter: $(STAMP)

@@ -597,7 +597,7 @@ MUTATIONS = [
     ),
 ]
 
-COPY = ("src", "tests", "workflow", "config", "docs", "benchmarks", "Snakefile", "Makefile", "pyproject.toml")
+COPY = ("src", "tests", "workflow", "config", "docs", "Snakefile", "Makefile", "pyproject.toml")
 #: What the kernel tests need (no docs, no Snakefile).
 FAST_COPY = ("src", "tests", "workflow", "config", "pyproject.toml")
 #: The kernel tests: no LAMMPS, no Snakemake, no SLURM.

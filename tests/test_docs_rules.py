@@ -183,10 +183,10 @@ def listings_of_cases(path: Path) -> list[str]:
 
 
 def test_nothing_outside_a_rule_globs_case_directories():
-    """No module of the package, workflow script or benchmark lists case directories
-    (glob, rglob, iterdir ... whose text mentions cases or results/**): each reads the paths
-    config.layout gives or a run's dataset; nor does the Makefile spell a case path."""
-    files = [*(ROOT / "src").rglob("*.py"), *(ROOT / "benchmarks").glob("*.py")]
+    """No module of the package (the benchmarks among them) or workflow script lists case
+    directories (glob, rglob, iterdir ... whose text mentions cases or results/**): each reads
+    the paths config.layout gives or a run's dataset; nor does the Makefile spell a case path."""
+    files = [*(ROOT / "src").rglob("*.py")]
     files += [*(ROOT / "workflow" / "scripts").glob("*.py")]
     found = [hit for f in sorted(files) for hit in listings_of_cases(f)]
     assert found == []

@@ -1,17 +1,15 @@
-"""The pure helpers of benchmarks/job_share.py (no LAMMPS run): the engine's CPU from a LAMMPS
-log, the jobs per rule of a dry run, the side-by-side table."""
+"""The pure helpers of the job-share benchmark (``forcechains.bench.job_share``; no LAMMPS run):
+the engine's CPU from a LAMMPS log, the jobs per rule of a dry run, the side-by-side table."""
 
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "benchmarks"))
-import job_share  # noqa: E402
+from forcechains.bench import job_share
+from forcechains.bench.timing import job_counts
 
 FIXTURES = Path(__file__).parent / "fixtures"
 
@@ -38,9 +36,9 @@ def test_jobs_per_rule_and_the_table_name_every_rule_of_either_record():
     dry = (
         "Building DAG of jobs...\nJob stats:\njob        count\n-----  -----\nanalyse  3\nall  1\ntotal  4\n"
     )
-    assert job_share.job_counts(dry) == {"analyse": 3, "all": 1}
+    assert job_counts(dry) == {"analyse": 3, "all": 1}
     rec = {"project_version": "x", "wall_seconds": 1.0, "cpu_seconds": 2.0, "lammps_cpu_seconds": 1.5}
     table = {"before": {**rec, "jobs": {"chains": 3}}, "after": {**rec, "jobs": {"analyse": 3}}}
-    md = job_share.to_markdown(table, "cmd")
+    md = job_share.to_markdown(table)
     assert "| jobs: chains | 3 | 0 |" in md and "| jobs: analyse | 0 | 3 |" in md
-    assert "| | before | after |" in md and "`cmd`" in md
+    assert "| | before | after |" in md

@@ -1,20 +1,16 @@
-"""The helpers of benchmarks/phases.py (no LAMMPS): a case's steps split into the unloaded
-stage, the compaction and the approach, which add up to its steps, and the group medians."""
+"""The helpers of the phases benchmark (``forcechains.bench.phases``; no LAMMPS): a case's steps
+split into the unloaded stage, the compaction and the approach, which add up to its steps, and
+the group medians."""
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "benchmarks"))
-import phases  # noqa: E402
-
-from forcechains.config import build, layout  # noqa: E402
-from forcechains.config import variants as fcv  # noqa: E402
-from forcechains.simulate.record import RunRecord  # noqa: E402
+from forcechains.bench import phases, suite
+from forcechains.config import build, layout
+from forcechains.config import variants as fcv
+from forcechains.simulate.record import RunRecord
+from tests.conftest import ROOT
 
 
 def record(steps: int, settle: int, front: float, y: float) -> RunRecord:
@@ -57,4 +53,4 @@ def test_phases_add_up_to_the_steps_and_group_by_protocol(tmp_path):
     assert fast == "| fast | 1 | 0 | 3 | 400 | 10 | 150 | 240 | 3.0000 | 3 |"
     assert phases.table(rows)[-1] == "LAMMPS seconds in all: 4 over 4 cases."
     with pytest.raises(SystemExit, match="no run record"):
-        phases.main([str(configfile), str(tmp_path / "empty"), "--out", str(tmp_path / "p.md")])
+        suite.main(["phases", str(configfile), str(tmp_path / "empty"), "--out", str(tmp_path / "p.md")])

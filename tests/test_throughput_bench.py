@@ -1,25 +1,24 @@
-"""The pure helpers of benchmarks/throughput.py (no LAMMPS): the fix-removal transform, the
-log's timing-breakdown parser and the law-table writer; and, marked ``lammps``, the forces
+"""The pure helpers of the throughput benchmark (``forcechains.bench``: ``lammps_text``,
+``law_table``; no LAMMPS): the fix-removal transform, the log's timing-breakdown parser and
+the law-table writer; and, marked ``lammps``, the forces
 LAMMPS computes with the table and with the production hybrid/overlay against the law."""
 
 from __future__ import annotations
 
 import re
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "benchmarks"))
-import throughput as tp  # noqa: E402
-
-from forcechains.config.build import physics_of, protocol_of, system_of  # noqa: E402
-from forcechains.model import contact  # noqa: E402
-from forcechains.model.lattice import build_packing  # noqa: E402
-from forcechains.model.params import Case  # noqa: E402
-from forcechains.simulate.lammps_input import render  # noqa: E402
+from forcechains.bench import lammps_text as lt
+from forcechains.bench import law_table as laws
+from forcechains.bench.throughput_sections import FILES
+from forcechains.config.build import physics_of, protocol_of, system_of
+from forcechains.model import contact
+from forcechains.model.lattice import build_packing
+from forcechains.model.params import Case
+from forcechains.simulate.lammps_input import render
 
 FIXTURES = Path(__file__).parent / "fixtures"
 
@@ -31,7 +30,7 @@ def bare_input() -> str:
     case = Case(1.0, 0.1, 101)
     packing = build_packing(system_of(6, 6), case.D_size, case.seed)
     protocol = replace(protocol_of("fast"), max_steps=300, force_tol=0.0)
-    return render(case, packing, physics_of(), protocol, checks=False, **tp.FILES)
+    return render(case, packing, physics_of(), protocol, checks=False, **FILES)
 
 
 def commands(text: str) -> list[str]:
@@ -41,18 +40,18 @@ def commands(text: str) -> list[str]:
 def test_fix_ids_lists_the_bare_inputs_fixes_in_order():
     """The bare input's fixes: walls, plate walls, integrator, indenter, contact store, drag
     (damped dynamics has no enforce2d: no force has a z component)."""
-    assert tp.fix_ids(bare_input()) == [
+    assert lt.fix_ids(bare_input()) == [
         "wallA", "wallB", "plateA", "plateB", "nve", "ind_x", "ind_y", "contact", "damp",
     ]  # fmt: skip
 
 
-@pytest.mark.parametrize("fix", tp.fix_ids(bare_input()))
+@pytest.mark.parametrize("fix", lt.fix_ids(bare_input()))
 def test_without_fix_lacks_exactly_that_fix_and_its_references(fix):
     """The variant has no ``fix``, ``fix_modify`` or ``unfix`` line of the fix and no ``f_ID``
     anywhere; every other command line of the input is there unchanged and in order, except
     variables whose ``f_ID`` values became 0 (and nothing else in them changed)."""
     text = bare_input()
-    variant = tp.without_fix(text, fix)
+    variant = lt.without_fix(text, fix)
     ref = re.compile(rf"\bf_{re.escape(fix)}\b")
     kept = commands(variant)
     for line in kept:
@@ -83,7 +82,7 @@ def test_without_fix_follows_the_users_of_what_it_removes():
         "run             10\n"
         "unfix           a\n"
     )
-    assert tp.without_fix(text, "a") == (
+    assert lt.without_fix(text, "a") == (
         "variable        v equal 0+1\nthermo_style    custom step v_v\nrun             10\n"
     )
 
@@ -98,7 +97,7 @@ def test_parse_log_sums_the_runs_with_steps_and_their_breakdown():
 
     text = (FIXTURES / "small_log.lammps").read_text()
     run = json.loads((FIXTURES / "small_run.json").read_text())
-    log = tp.parse_log(text)
+    log = lt.parse_log(text)
     assert log["runs"] == [run["settle_steps"], run["steps"] - run["settle_steps"]]
     assert log["steps"] == run["steps"]
     loops = re.findall(r"^Loop time of (\S+) on 1 procs for [1-9]\d* steps", text, re.M)
@@ -110,9 +109,9 @@ def test_parse_log_sums_the_runs_with_steps_and_their_breakdown():
     assert log["neigh_builds"] == sum(map(int, builds))
     assert sum(log["percent"].values()) == pytest.approx(100, abs=0.05)
     first_chunk = text[: text.index('print           """{"settle_steps"')]
-    first = tp.parse_log(first_chunk)
+    first = lt.parse_log(first_chunk)
     assert first["steps"] == run["settle_steps"]
-    for name in tp.SECTIONS:
+    for name in lt.SECTIONS:
         lammps_pct = float(re.search(rf"^{name}\s*\|.*\|\s*(\S+)\s*$", first_chunk, re.M)[1])
         assert first["percent"][name] == pytest.approx(lammps_pct, abs=0.006)
 
@@ -127,10 +126,10 @@ def test_law_table_has_knots_on_the_breakpoints_and_the_law_at_every_knot(refine
     physics = physics_of()
     delta = physics.cohesive_range(0.1)
     K_att = 0.1 * physics.K_rep
-    n, i_rep, i_mid, i_cut = tp.table_grid(delta, refine)
+    n, i_rep, i_mid, i_cut = laws.table_grid(delta, refine)
     assert i_cut == n - 1 and 0 < i_rep < i_mid < i_cut
     assert (i_mid - i_rep, i_cut - i_mid) == (401 * refine, 403 * refine)
-    text = tp.law_table(*radii, physics.K_rep, K_att, delta, n, i_rep, "T")
+    text = laws.law_table(*radii, physics.K_rep, K_att, delta, n, i_rep, "T")
     lines = text.splitlines()
     assert lines[0] == "T"
     head = lines[1].split()
@@ -152,7 +151,7 @@ def test_with_table_replaces_every_pair_line_by_the_table():
     """The table variant: one ``pair_style table linear N`` where the pair style was, one
     ``pair_coeff`` per type pair naming its section, every other line unchanged."""
     text = bare_input()
-    variant = tp.with_table(text, 2389, "law.table")
+    variant = laws.with_table(text, 2389, "law.table")
     pair_lines = [ln for ln in commands(variant) if ln.split()[0] in ("pair_style", "pair_coeff")]
     assert pair_lines[0].split() == ["pair_style", "table", "linear", "2389"]
     assert [ln.split()[1:] for ln in pair_lines[1:]] == [
@@ -174,20 +173,22 @@ def test_lammps_forces_of_the_table_and_the_hybrid_against_the_law(tmp_path):
     R_A, R_B = 0.55, 0.45
     delta = physics.cohesive_range(0.1)
     scale = physics.K_rep * delta * (R_A + R_B)
-    hybrid = tp.force_errors(tp.probe_forces(tmp_path, R_A, R_B, tp.hybrid_block(bare_input()), physics, 0.1))
+    hybrid = laws.force_errors(
+        laws.probe_forces(tmp_path, R_A, R_B, laws.hybrid_block(bare_input()), physics, 0.1)
+    )
     assert hybrid["rel"] < 1e-9 and hybrid["abs"] < 1e-9 * scale
-    n, text = tp.law_tables(R_A, R_B, physics, 0.1, 1)
+    n, text = laws.law_tables(R_A, R_B, physics, 0.1, 1)
     (tmp_path / "law.table").write_text(text)
-    block = tp.with_table("pair_style\n", n, "law.table")
-    between = tp.force_errors(tp.probe_forces(tmp_path, R_A, R_B, block, physics, 0.1))
+    block = laws.with_table("pair_style\n", n, "law.table")
+    between = laws.force_errors(laws.probe_forces(tmp_path, R_A, R_B, block, physics, 0.1))
     assert 1e-9 < between["rel"] < 1e-4
-    _, i_rep, i_mid, _ = tp.table_grid(delta, 1)
+    _, i_rep, i_mid, _ = laws.table_grid(delta, 1)
     knots = {}
     for name in ("T11", "T12", "T22"):
         section = text[text.index(f"\n{name}\n") :]
         r = [float(ln.split()[1]) for ln in section.splitlines()[4 : 4 + n]]
         knots[name[1:]] = [r[k] for k in (1, i_rep - 7, i_rep, i_rep + 5, i_mid - 1, i_mid, i_mid + 3, n - 2)]
-    at_knots = tp.probe_forces(tmp_path, R_A, R_B, block, physics, 0.1, at=knots)
+    at_knots = laws.probe_forces(tmp_path, R_A, R_B, block, physics, 0.1, at=knots)
     assert len(at_knots) == 24
     for pair, r, f, law, _ in at_knots:
         assert abs(f - law) <= 1e-9 * max(abs(law), scale * 1e-3), (pair, r, f, law)

@@ -38,7 +38,7 @@ properties:
     required: [timestep, damping, ke_threshold, max_steps]
     properties:
       timestep: {type: number, exclusiveMinimum: 0, maximum: 0.0015,
-                 description: "MD timestep; at most 1.5e-3, below the lowest blow-up limit measured (docs/benchmarks/previous-model); the default 1e-3 also avoids a numerical limit cycle of cohesive packings (docs/model.md)"}
+                 description: "MD timestep; at most 1.5e-3, below the lowest blow-up limit measured (docs/benchmarks/archive/previous-model); the default 1e-3 also avoids a numerical limit cycle of cohesive packings (docs/model.md)"}
       damping: {type: number, exclusiveMinimum: 0, description: "Langevin damping time (assumption 1: the authors' deck)"}
       ke_threshold: {type: number, exclusiveMinimum: 0, description: kinetic energy per particle at equilibrium}
       max_steps: {type: integer, minimum: 1, description: steps after which a case is flagged not converged}
@@ -241,4 +241,4 @@ properties:
         description: "name of the summary's directory (results/docs/<stem>/) and main file (<stem>.md)"
       run_time:
         type: string
-        description: "optional (sweep, robustness): the wall-time record of the run (benchmarks/timed_run.py, JSON), relative to the repository, quoted in the summary"
+        description: "optional (sweep, robustness): the wall-time record of the run (python -m forcechains.bench timed_run, JSON), relative to the repository, quoted in the summary"

@@ -196,7 +196,7 @@ def require(inputs: Mapping, what: str) -> None:
 
 
 def wall_time(timing: dict) -> str:
-    """The sentence for a sweep's wall time as ``benchmarks/timed_run.py`` recorded it."""
+    """The sentence for a sweep's wall time as the ``timed_run`` benchmark recorded it."""
     steal = (
         f", while the host took {timing['cpu_steal_fraction']:.0%} of this virtual machine's CPU time "
         "for others (steal)."
@@ -205,7 +205,7 @@ def wall_time(timing: dict) -> str:
     )
     return (
         f"Wall time from empty results (`{timing['command']}`, {timing['jobs']} jobs, {timing['date']}, "
-        f"project {timing.get('project_version', '?')}, `benchmarks/timed_run.py`): "
+        f"project {timing.get('project_version', '?')}, `python -m forcechains.bench timed_run`): "
         f"**{timing['wall_seconds'] / 60:.1f} min**{steal}"
         + (f" {timing['note']}." if "note" in timing else "")
     )

@@ -1,10 +1,11 @@
-"""Wall time of a whole sweep with and without an execution setting, measured: the sweep
-from nothing under ``snakemake --cores 2``, once with ``execution.<setting>: true`` (the
+"""A sweep's wall time with and without an execution setting (the start order), measured.
+
+The sweep from nothing under ``snakemake --cores 2``, once with ``execution.<setting>: true`` (the
 default) and once with ``false``, in alternation (A B, then B A in the next round, so that a slow spell of the
 shared machine hits both alike), each in its own directory under ``runs/start_order/``.
 The setting (``--setting``): ``longest_first``, the start order (the rules' priority from
 the expected cost against every job at priority 0); the script at 36508d1 also measured the
-retired ``execution.wide_tail`` (docs/benchmarks/wide_tail.md). Reports the seconds of each
+retired ``execution.wide_tail`` (docs/benchmarks/archive/wide_tail.md). Reports the seconds of each
 run, the host's CPU steal meanwhile, the share of the machine's CPU time that processes
 other than the sweep used meanwhile ("other load": anything else running on the machine),
 and per round the ratio without / with (> 1: the setting makes the sweep faster). The
@@ -19,8 +20,8 @@ ran on 2 ranks and how many converged (the pipeline's verdict, the ``converged``
 the run's datasets; for a row measured before that column, read from its run directory if it
 is still there).
 
-    .venv/bin/python benchmarks/start_order.py --rounds 2 --fresh --out docs/benchmarks/start_order.md
-    .venv/bin/python benchmarks/start_order.py --configfile config/paper.yaml --values true \
+    .venv/bin/python -m forcechains.bench start_order --rounds 2 --fresh
+    .venv/bin/python -m forcechains.bench start_order --configfile config/paper.yaml --values true \
         --out docs/benchmarks/start_order_paper.md
 
 Refuses to reuse a run directory (nothing computed is deleted: remove runs/start_order/
@@ -30,7 +31,6 @@ yourself). Run it with nothing else on the machine.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import math
 import os
@@ -39,21 +39,35 @@ import time
 from datetime import date
 from pathlib import Path
 
-from timed_run import ROOT, SNAKEMAKE, cpu_jiffies, steal_fraction
+from .suite import Report, read_csv, write_csv
+from .timing import ROOT, SNAKEMAKE, cpu_jiffies, other_load, steal_fraction
 
 #: setting -> {value: label}
 SETTINGS = {
     "longest_first": {"true": "longest first", "false": "Snakemake's own (priority 0)"},
 }
 FIELDS = ("round", "setting", "value", "seconds", "steal", "other_load", "wide_cases", "converged", "date")
+OUT = "docs/benchmarks/start_order.md"
 
 
-def other_load(j0: dict[str, int], j1: dict[str, int], own_cpu_s: float, seconds: float) -> float:
-    """Share of the machine's CPU time (all CPUs, ``seconds`` of wall time) that was busy
-    but not spent by the sweep's own processes (``own_cpu_s``, their user + system time)."""
-    hz = os.sysconf("SC_CLK_TCK")
-    busy = sum(j1[k] - j0[k] for k in ("user", "nice", "system", "irq", "softirq")) / hz
-    return max(busy - own_cpu_s, 0.0) / (seconds * (os.cpu_count() or 1))
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--configfile", default="config/config.yaml")
+    p.add_argument("--rounds", type=int, default=1)
+    p.add_argument(
+        "--first-round",
+        type=int,
+        default=None,
+        help="number of the first round (default: after the kept rows)",
+    )
+    p.add_argument("--setting", choices=list(SETTINGS), default="longest_first")
+    p.add_argument(
+        "--values",
+        nargs="+",
+        choices=["true", "false"],
+        default=["true", "false"],
+        help="values to run (default both)",
+    )
+    p.add_argument("--fresh", action="store_true", help="drop the rows already in the CSV")
 
 
 def run_dir(configfile: Path, setting: str, value: str, round_: int) -> Path:
@@ -64,8 +78,8 @@ def run_dir(configfile: Path, setting: str, value: str, round_: int) -> Path:
 def sweeps(configfile: Path) -> dict[str, dict]:
     """The sweeps a run of ``configfile`` makes (its variants, or itself, and their amorphous
     references) by results sub-directory, as the workflow builds them (common.smk)."""
-    from forcechains.config import build
-    from forcechains.config import variants as fcv
+    from ..config import build
+    from ..config import variants as fcv
 
     return fcv.sweep_configs(build.load(configfile), build.SCHEMA)
 
@@ -76,7 +90,7 @@ def converged(workdir: Path, configfile: Path) -> str:
     "" if the run's directory (or a dataset) is gone."""
     import xarray as xr
 
-    from forcechains.config import layout
+    from ..config import layout
 
     files = [workdir / layout.dataset(vdir) for vdir in sweeps(configfile)]
     if not all(f.exists() for f in files):
@@ -91,8 +105,8 @@ def converged(workdir: Path, configfile: Path) -> str:
 
 def case_runs(workdir: Path, configfile: Path) -> list[dict]:
     """The run.json of every case of the run (``config.layout``; none globbed)."""
-    from forcechains.config import layout
-    from forcechains.config.variants import cases
+    from ..config import layout
+    from ..config.variants import cases
 
     files = [
         workdir / layout.case_file(v, c.name, "run.json")
@@ -134,28 +148,16 @@ def read_rows(path: Path) -> list[dict]:
     """Rows of an earlier call (none if the CSV does not exist). A CSV of the first version
     (a ``longest_first`` column, before ``execution.wide_tail`` existed) reads as the
     longest_first setting with no case widened."""
-    if not path.exists():
-        return []
     rows = []
-    with path.open() as f:
-        for r in csv.DictReader(f):
-            if "setting" not in r:
-                r |= {"setting": "longest_first", "value": r["longest_first"], "wide_cases": "0"}
-            rows.append(
-                {"round": int(r["round"]), "setting": r["setting"], "value": r["value"], "date": r["date"]}
-                | {k: float(r[k]) for k in ("seconds", "steal", "other_load")}
-                | {"wide_cases": int(r["wide_cases"]), "converged": r.get("converged") or ""}
-            )
+    for r in read_csv(path):
+        if "setting" not in r:
+            r |= {"setting": "longest_first", "value": r["longest_first"], "wide_cases": "0"}
+        rows.append(
+            {"round": int(r["round"]), "setting": r["setting"], "value": r["value"], "date": r["date"]}
+            | {k: float(r[k]) for k in ("seconds", "steal", "other_load")}
+            | {"wide_cases": int(r["wide_cases"]), "converged": r.get("converged") or ""}
+        )
     return rows
-
-
-def write_rows(path: Path, rows: list[dict]) -> None:
-    """All rows, by round (a round's two runs in the order they ran)."""
-    rows.sort(key=lambda x: x["round"])
-    with path.open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=FIELDS)
-        w.writeheader()
-        w.writerows(rows)
 
 
 def pct(share: float) -> str:
@@ -163,16 +165,14 @@ def pct(share: float) -> str:
     return "not recorded" if math.isnan(share) else f"{share:.1%}"
 
 
-def table(rows: list[dict], command: str) -> list[str]:
+def table(rows: list[dict]) -> list[str]:
     """The markdown table of all rows, with per round the ratio without / with."""
     setting = rows[0]["setting"]
-    title = {"longest_first": "its start order"}[setting]
     lines = [
-        f"# A sweep's wall time against {title}, measured",
-        "",
-        f"`{command}`: the whole sweep from nothing on 2 cores, each run in its own directory,",
-        "in alternation; steal = the host's share of this machine's CPU time meanwhile; other load =",
-        "the share of the machine's CPU time that processes other than the sweep used meanwhile.",
+        "The whole sweep from nothing on 2 cores, each run in its own directory, in alternation;",
+        "steal = the host's share of this machine's CPU time meanwhile; other load = the share of",
+        "the machine's CPU time that processes other than the sweep used meanwhile. Each call adds",
+        "its runs to the CSV beside this file (see its dates).",
         "",
         "| round | run | wall seconds | CPU steal | other load | cases on 2 ranks | converged | date |",
         "|---|---|---|---|---|---|---|---|",
@@ -190,30 +190,9 @@ def table(rows: list[dict], command: str) -> list[str]:
     return lines
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--configfile", default="config/config.yaml")
-    ap.add_argument("--rounds", type=int, default=1)
-    ap.add_argument(
-        "--first-round",
-        type=int,
-        default=None,
-        help="number of the first round (default: after the kept rows)",
-    )
-    ap.add_argument("--setting", choices=list(SETTINGS), default="longest_first")
-    ap.add_argument(
-        "--values",
-        nargs="+",
-        choices=["true", "false"],
-        default=["true", "false"],
-        help="values to run (default both)",
-    )
-    ap.add_argument("--out", default="docs/benchmarks/start_order.md")
-    ap.add_argument("--fresh", action="store_true", help="drop the rows already in the CSV")
-    args = ap.parse_args()
+def run(args: argparse.Namespace) -> Report:
     configfile = (ROOT / args.configfile).resolve()
-    out = ROOT / args.out
-    store = out.with_suffix(".csv")
+    store = args.out.with_suffix(".csv")
     rows = [] if args.fresh else read_rows(store)
     if args.rounds < 1 and not rows:
         raise SystemExit(f"start_order: no rows in {store} and nothing to run (--rounds {args.rounds})")
@@ -224,22 +203,15 @@ def main() -> None:
         if not x["converged"]:
             x["converged"] = converged(run_dir(configfile, x["setting"], x["value"], x["round"]), configfile)
     for r in range(first, first + args.rounds):
-        names = args.values if r % 2 == 1 else args.values[::-1]
-        for value in names:
+        for value in args.values if r % 2 == 1 else args.values[::-1]:
             wd = run_dir(configfile, args.setting, value, r)
             rows.append(
                 {"round": r, "setting": args.setting, "value": value}
                 | timed_sweep(configfile, args.setting, value, wd)
             )
             print(rows[-1], flush=True)
-            write_rows(store, rows)
-    write_rows(store, rows)  # also a CSV of the first version, in today's columns
-    command = ".venv/bin/python benchmarks/start_order.py"
-    command += f" --configfile {args.configfile} --setting {args.setting} --out {args.out}"
-    lines = table(rows, command + " (calls: see the CSV's dates)")
-    out.write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
-
-
-if __name__ == "__main__":
-    main()
+            store.parent.mkdir(parents=True, exist_ok=True)
+            write_csv(sorted(rows, key=lambda x: x["round"]), store, FIELDS)  # kept if a later run fails
+    rows.sort(key=lambda x: x["round"])
+    title = {"longest_first": "its start order"}[args.setting]
+    return Report(f"A sweep's wall time against {title}, measured", table(rows), rows=rows, columns=FIELDS)

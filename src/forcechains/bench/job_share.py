@@ -1,4 +1,5 @@
-"""The CPU of a sweep from nothing, the LAMMPS engine's against the rest (issue 26, item 3):
+"""The CPU of a sweep from nothing: the LAMMPS engine's against the rest (issue 26, item 3).
+
 `snakemake --cores 2` on a config in a fresh copy of this checkout's workflow (a temporary
 directory: the repository's results/ are untouched), with
 
@@ -9,10 +10,10 @@ directory: the repository's results/ are untouched), with
   extraction, force chains, g(r), aggregation, claims, figures), as a share of the CPU;
 - the jobs per rule, and the CPU time the host stole meanwhile.
 
-    .venv/bin/python benchmarks/job_share.py --label before --out docs/benchmarks/job_share.json
+    .venv/bin/python -m forcechains.bench job_share --label before
 
-Each run adds (or replaces) its label's record in the JSON file, so the records of two
-checkouts (before and after a change) sit side by side.
+Each run adds (or replaces) its label's record in the JSON file beside the Markdown
+(``job_share.json``), so the records of two checkouts (before and after a change) sit side by side.
 """
 
 from __future__ import annotations
@@ -23,17 +24,22 @@ import re
 import resource
 import shutil
 import subprocess
-import sys
 import tempfile
 import time
 from datetime import date
 from pathlib import Path
 
-from timed_run import cpu_jiffies, steal_fraction
+from ..infra.provenance import project_version
+from .suite import Report
+from .timing import ROOT, SNAKEMAKE, cpu_jiffies, job_counts, steal_fraction
 
-ROOT = Path(__file__).resolve().parents[1]
-SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps", re.M)
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--configfile", default=None)
+    p.add_argument("--cores", type=int, default=2)
+    p.add_argument("--label", required=True, help="the record's name, e.g. before / after")
 
 
 def engine_cpu(text: str) -> tuple[float, int]:
@@ -44,12 +50,6 @@ def engine_cpu(text: str) -> tuple[float, int]:
         cpu += float(m[1]) * int(m[2])
         steps += int(m[3])
     return cpu, steps
-
-
-def job_counts(dry_run: str) -> dict[str, int]:
-    """Jobs per rule of a dry run's "Job stats" table."""
-    table = dry_run[dry_run.index("Job stats:") :] if "Job stats:" in dry_run else ""
-    return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M) if m[1] != "total"}
 
 
 def copy_workflow(dest: Path, configfile: str | None) -> list[str]:
@@ -66,9 +66,9 @@ def analysis_work(wd: Path, configfile: str | None) -> tuple[float, int]:
     """CPU seconds of every case's analysis (extract, force chains, g(r)) run in this one
     process on the run's dumps, into a scratch directory: the work the analysis jobs do
     without any job's start-up; and the number of cases."""
-    from forcechains.config import axes, build
-    from forcechains.config import variants as fcv
-    from forcechains.steps import chains, extract, radial_distribution
+    from ..config import axes, build
+    from ..config import variants as fcv
+    from ..steps import chains, extract, radial_distribution
 
     c = build.load(wd / (configfile or "config/config.yaml"))  # the default config, a study layered on it
     a = c["analysis"]
@@ -91,7 +91,7 @@ def analysis_work(wd: Path, configfile: str | None) -> tuple[float, int]:
     return cpu, n
 
 
-def to_markdown(table: dict, command: str) -> str:
+def to_markdown(table: dict) -> list[str]:
     """The records side by side."""
     rows = [
         ("checkout", "project_version"),
@@ -105,11 +105,9 @@ def to_markdown(table: dict, command: str) -> str:
     ]
     labels = list(table)
     out = [
-        "# CPU of the default run: the LAMMPS engine against the rest",
-        "",
-        f"Made by `{command}` (one run per label, from nothing in a fresh copy of the workflow).",
-        "The rest is Snakemake's scheduling, each job's Python start-up and imports, the packings,",
-        "the analysis, aggregation, claims and figures.",
+        "One run per label, from nothing in a fresh copy of the workflow. The rest is Snakemake's",
+        "scheduling, each job's Python start-up and imports, the packings, the analysis,",
+        "aggregation, claims and figures.",
         "",
         "| | " + " | ".join(labels) + " |",
         "|---|" + "---|" * len(labels),
@@ -128,7 +126,7 @@ def to_markdown(table: dict, command: str) -> str:
                 f"in one process takes {rec['analysis_in_one_process_cpu_seconds']} s CPU: the work the "
                 "per-case analysis jobs do, without their start-up.",
             ]
-    return "\n".join(out) + "\n"
+    return out
 
 
 def measure(configfile: str | None, cores: int) -> dict:
@@ -152,7 +150,7 @@ def measure(configfile: str | None, cores: int) -> dict:
         wall = time.perf_counter() - t0
         j1, after = cpu_jiffies(), resource.getrusage(resource.RUSAGE_CHILDREN)
         if proc.returncode:
-            sys.exit(f"job_share: snakemake failed (exit {proc.returncode}):\n{proc.stderr[-3000:]}")
+            raise SystemExit(f"job_share: snakemake failed (exit {proc.returncode}):\n{proc.stderr[-3000:]}")
         logs = sorted(wd.glob("logs/simulate/**/*.lammps.log"))
         engine = [engine_cpu(p.read_text(errors="replace")) for p in logs]
         work = analysis_work(wd, configfile)
@@ -175,28 +173,15 @@ def measure(configfile: str | None, cores: int) -> dict:
     }
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--configfile", default=None)
-    ap.add_argument("--cores", type=int, default=2)
-    ap.add_argument("--label", required=True, help="the record's name, e.g. before / after")
-    ap.add_argument("--out", required=True)
-    args = ap.parse_args()
+def run(args: argparse.Namespace) -> Report:
     record = measure(args.configfile, args.cores)
-    describe = subprocess.run(
-        ["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True, text=True
-    ).stdout.strip()
-    record.update(date=date.today().isoformat(), project_version=describe)
-    out = Path(args.out)
-    table = json.loads(out.read_text()) if out.exists() else {}
+    record.update(date=date.today().isoformat(), project_version=project_version())
+    store = args.out.with_suffix(".json")
+    table = json.loads(store.read_text()) if store.exists() else {}
     table[args.label] = record
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(table, indent=1) + "\n")
-    out.with_suffix(".md").write_text(
-        to_markdown(table, "python benchmarks/job_share.py --label <label> --out " + args.out)
-    )
     print(json.dumps(record, indent=1))
-
-
-if __name__ == "__main__":
-    main()
+    return Report(
+        "CPU of the default run: the LAMMPS engine against the rest",
+        to_markdown(table),
+        files={".json": json.dumps(table, indent=1) + "\n"},
+    )

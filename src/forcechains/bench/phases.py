@@ -1,15 +1,16 @@
-"""Where a run's steps went: per sweep (a paired check's protocols, a study's amorphous
-references) and case group, the median steps of the unloaded stage, the compaction (to the
-first thermo line with the bottom wall loaded within 1 %, ``readers.front_step``), the
-approach to the stop, and in all; the mean indenter height and the group's LAMMPS seconds.
-From the run records (``run.json``) of a finished run of a config, at the paths
-``config.layout`` gives its sweeps' cases (none globbed).
+"""Where a run's steps went: per sweep and case group, the steps of each phase.
 
-    .venv/bin/python benchmarks/phases.py config/paper.yaml runs/paper \
+Per sweep (a paired check's protocols, a study's amorphous references) and case group: the
+median steps of the unloaded stage, the compaction (to the first thermo line with the bottom
+wall loaded within 1 %, ``readers.front_step``), the approach to the stop, and in all; the mean
+indenter height and the group's LAMMPS seconds. From the run records (``run.json``) of a
+finished run of a config, at the paths ``config.layout`` gives its sweeps' cases (none globbed).
+
+    .venv/bin/python -m forcechains.bench phases config/paper.yaml runs/paper \
         --out docs/benchmarks/paper_study_phases.md
 
-It also wrote docs/benchmarks/compaction_check/phases.md and approach_check/phases.md, the
-paired checks of two rejected candidates (their configs and make targets: 36508d1).
+The script before the suite also wrote docs/benchmarks/archive/compaction_check/phases.md and
+approach_check/phases.md, the paired checks of two rejected candidates (36508d1 holds them).
 """
 
 from __future__ import annotations
@@ -19,9 +20,15 @@ import math
 import statistics
 from pathlib import Path
 
-from forcechains.config import build, layout
-from forcechains.config import variants as fcv
-from forcechains.simulate.record import RunRecord
+from ..config import build, layout
+from ..config import variants as fcv
+from ..simulate.record import RunRecord
+from .suite import Report
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("configfile", type=Path, help="the config that was run")
+    p.add_argument("run_dir", type=Path, help="the directory it ran in")
 
 
 def sweep_name(vdir: str) -> str:
@@ -61,6 +68,7 @@ def phase_rows(configfile: Path, run_dir: Path) -> list[dict]:
 
 
 def median(values: list[float]) -> float:
+    """The median of the values that are not NaN (NaN if none is)."""
     finite = [v for v in values if not math.isnan(v)]
     return statistics.median(finite) if finite else math.nan
 
@@ -71,6 +79,7 @@ def steps(x: float) -> str:
 
 
 def table(rows: list[dict]) -> list[str]:
+    """Per sweep and case group: the medians of the phases' steps, the mean height, the seconds."""
     names = ["protocol", "D_size", "D_cohesion", "cases", "steps", "unloaded stage", "compaction"]
     names += ["approach", "mean y_indenter", "LAMMPS s (sum)"]
     out = ["| " + " | ".join(names) + " |", "|" + "---|" * len(names)]
@@ -88,31 +97,17 @@ def table(rows: list[dict]) -> list[str]:
     return [*out, "", f"LAMMPS seconds in all: {total:,.0f} over {len(rows)} cases."]
 
 
-def main(argv: list[str] | None = None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("configfile", type=Path, help="the benchmark config that was run")
-    ap.add_argument("run_dir", type=Path, help="the directory it ran in")
-    ap.add_argument("--out", type=Path, required=True)
-    args = ap.parse_args(argv)
+def run(args: argparse.Namespace) -> Report:
     rows = phase_rows(args.configfile, args.run_dir)
     if not rows:
         raise SystemExit(f"phases: no run record of a case of {args.configfile} under {args.run_dir}")
     text = [
-        "# Steps by phase",
-        "",
-        f"Made by `benchmarks/phases.py {args.configfile} {args.run_dir} --out {args.out}`",
-        "from the run records of the run: per sweep (protocol, or amorphous reference) and case",
+        "From the run records of the run: per sweep (protocol, or amorphous reference) and case",
         "group, medians over the seeds of the steps of the unloaded stage, of the compaction (to the",
         "first thermo line, every 1,000 steps, with the bottom wall loaded within 1 %) and of the",
         "approach to the stop (– where no step was taken); the mean indenter height; the LAMMPS",
-        "seconds of the group's cases (one core each) summed.",
+        "seconds of the group's cases (one core each) summed. Every case: the CSV beside this file.",
         "",
         *table(rows),
     ]
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text("\n".join(text) + "\n")
-    print(args.out.read_text())
-
-
-if __name__ == "__main__":
-    main()
+    return Report("Steps by phase", text, rows=rows)

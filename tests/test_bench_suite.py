@@ -1,0 +1,84 @@
+"""The benchmark suite (``python -m forcechains.bench``): every benchmark behind one entry point
+with one output convention (a Markdown file whose header names the regenerating command and the
+commit, the CSV of its rows beside it, further files by suffix); and the makespan benchmark,
+which needs no LAMMPS, end to end on the committed case tables."""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+
+import pytest
+
+from forcechains.bench import suite
+from tests.conftest import ROOT
+
+
+@pytest.mark.parametrize("name", list(suite.BENCHMARKS))
+def test_every_benchmark_has_the_suites_signature(name):
+    """Each benchmark module states what it measures in its docstring's first line, takes its
+    options through ``add_arguments`` and runs as ``run(args) -> Report``; the suite gives it
+    ``--out``, by default docs/benchmarks/<name>.md unless the module names another."""
+    m = suite.module(name)
+    assert m.__doc__ and m.__doc__.splitlines()[0].endswith(".")
+    assert callable(m.add_arguments) and callable(m.run)
+    sub = next(a for a in suite.parser()._actions if isinstance(a, argparse._SubParsersAction))
+    out = sub.choices[name]._option_string_actions["--out"].default
+    assert str(out) == getattr(m, "OUT", f"docs/benchmarks/{name}.md")
+
+
+def test_a_report_is_written_by_the_convention(tmp_path):
+    """A report with rows and a further file: the Markdown opens with its title and the line
+    "Made by `<command>` at commit <commit> on <date>.", then its text; the rows go to the CSV
+    beside it in the given column order; the further file takes the Markdown's stem."""
+    report = suite.Report(
+        "A title", ["body line"], rows=[{"b": 1, "a": 2}], columns=("a", "b"), files={".json": "{}\n"}
+    )
+    out = tmp_path / "sub" / "x.md"
+    written = suite.write(report, out, "python -m forcechains.bench x --out sub/x.md", "abc1234")
+    assert written == [out, out.with_suffix(".csv"), out.with_suffix(".json")]
+    lines = out.read_text().splitlines()
+    assert lines[0] == "# A title" and lines[-1] == "body line"
+    assert lines[2].startswith("Made by `python -m forcechains.bench x --out sub/x.md` at commit abc1234 on ")
+    assert out.with_suffix(".csv").read_text().splitlines() == ["a,b", "2,1"]
+    assert out.with_suffix(".json").read_text() == "{}\n"
+    assert suite.read_csv(out.with_suffix(".csv")) == [{"a": "2", "b": "1"}]
+    assert suite.read_csv(tmp_path / "none.csv") == []
+
+
+def test_the_makespan_benchmark_regenerates_its_table(tmp_path):
+    """``python -m forcechains.bench makespan`` on the committed case tables writes the
+    Markdown and CSV, the command in the header. For each run, list scheduling in any order
+    takes at least max(sum / cores, longest) and at most sum / cores + (1 - 1 / cores) longest
+    (Graham's bound); the worst of the random orders takes at least their mean."""
+    import pandas as pd
+
+    out = tmp_path / "makespan.md"
+    proc = subprocess.run(
+        [sys.executable, "-m", "forcechains.bench", "makespan", "--out", str(out)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert f"Made by `python -m forcechains.bench makespan --out {out}`" in out.read_text()
+    rows = suite.read_csv(out.with_suffix(".csv"))
+    assert len({r["cases"] for r in rows}) == 2
+    for cases in {r["cases"] for r in rows}:
+        t = pd.read_csv(ROOT / cases)["wall_seconds"]
+        span = {r["order"]: float(r["makespan_seconds"]) for r in rows if r["cases"] == cases}
+        bound = span.pop("lower bound max(sum / cores, longest)")
+        assert bound == pytest.approx(max(t.sum() / 2, t.max()), abs=0.05)
+        graham = t.sum() / 2 + t.max() / 2
+        assert all(bound - 0.05 <= v <= graham + 0.05 for v in span.values())
+        assert span["arbitrary (worst of 1,000)"] >= span["arbitrary (mean of 1,000 random orders)"]
+
+
+def test_the_list_names_every_benchmark():
+    """``--list`` prints one line per benchmark, its name first."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "forcechains.bench", "--list"], cwd=ROOT, capture_output=True, text=True
+    )
+    assert proc.returncode == 0
+    assert [line.split()[0] for line in proc.stdout.splitlines()] == list(suite.BENCHMARKS)
