@@ -2,7 +2,7 @@
 # the model on the default sweep's lattices and seeds (40 x 40 discs, both sweeps, 3 seeds):
 # the model (unloaded stage, stop held over one damping time), the load at t = 0 with the held
 # stop, and the load at t = 0 with the snapshot stop (the model as it was before both; its
-# dataset equals that run's, checked with forcechains.study.same_dataset). Then
+# dataset equals that run's, checked with `forcechains same dataset`). Then
 #   make stages   runs it and writes docs/results/stages/ (the docs target, then a copy).
 study: {name: stages, x: variant}
 variants:

@@ -12,8 +12,8 @@ PACKAGE = ROOT / "src" / "forcechains"
 MAX_LINES = 300
 #: The floor of each part of the package, from the ground up: a module may import only from
 #: its own floor or below. ``forcechains`` is the package's own __init__ (the version).
-#: ``bench`` (the benchmarks and the speed-against-error rule) sits on top: it reads the claims'
-#: statistics (study) and runs the pipeline's steps.
+#: ``bench`` (the benchmarks and the speed-against-error rule) and ``equivalence`` (``forcechains
+#: same``) sit on top: they read the claims' statistics and datasets (study) and run the steps.
 FLOORS = {
     "forcechains": 0,
     "infra": 0,
@@ -25,6 +25,7 @@ FLOORS = {
     "steps": 5,
     "cli": 5,
     "bench": 5,
+    "equivalence": 5,
 }
 
 
@@ -134,7 +135,7 @@ def test_a_part_without_a_floor_is_found(tmp_path):
 def test_imports_go_only_to_the_same_floor_or_below():
     """Rule (b): every import of a package module (relative or ``forcechains.``, at the top
     or inside a function, parsed with ``ast``) points to a module on the same floor of FLOORS
-    or a lower one: infra -> model -> simulate -> analyse, config -> study -> steps, cli, bench."""
+    or a lower one: infra -> model -> simulate -> analyse, config -> study -> steps, cli, bench, equivalence."""
     assert upward(graph()) == []
 
 

@@ -1,6 +1,8 @@
 """The ``forcechains`` command. ``forcechains chains``: the force chains of any packing from
 its LAMMPS dumps (``analyse.dumps``), under the paper's definition, the authors' prototype or
-Peters et al. (2005), with the same code and defaults as the pipeline.
+Peters et al. (2005), with the same code and defaults as the pipeline. ``forcechains same
+inputs|analysis|dataset``: whether a change of code keeps what a run made (``equivalence``;
+exit status 1 where something differs).
 
 Bad input gets one line on stderr and exit status 2; no output file is written unless every
 one of them could be made.
@@ -9,6 +11,7 @@ one of them could be made.
 from __future__ import annotations
 
 import argparse
+import importlib
 import io
 import json
 import sys
@@ -90,7 +93,33 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--json", type=Path, help="write the result here instead of stdout")
     p.add_argument("--graphml", type=Path, help="write the chains' network here")
     p.add_argument("--png", type=Path, help="draw the packing with its chains here")
+    add_same(sub)
     return top
+
+
+#: The checks of ``forcechains same``, each a module of ``equivalence`` with ``add_arguments``
+#: and ``main(args) -> exit status``.
+SAME = ("inputs", "analysis", "dataset")
+
+
+def add_same(sub) -> None:
+    """The ``same`` subcommand: one check per module of ``equivalence``."""
+    p = sub.add_parser(
+        "same",
+        help="whether a change of code keeps what a run made",
+        description="Whether a change of code keeps what a run made: its LAMMPS inputs, its "
+        "analysis, its dataset. Exit status 0 when all is the same, 1 when something differs.",
+    )
+    checks = p.add_subparsers(dest="check", required=True)
+    for name in SAME:
+        module = importlib.import_module(f".equivalence.{name}", __package__)
+        q = checks.add_parser(
+            name,
+            help=module.__doc__.splitlines()[0],
+            description=module.__doc__,
+            formatter_class=argparse.RawDescriptionHelpFormatter,
+        )
+        module.add_arguments(q)
 
 
 def reading_of(args: argparse.Namespace) -> dict:
@@ -210,14 +239,24 @@ def write(outputs: dict[Path | None, bytes]) -> None:
             tmp.write_bytes(data)
 
 
+def bad_input(command: str, err: Exception) -> int:
+    """One line on stderr naming the command and the error; the exit status of bad input."""
+    message = str(err).splitlines()[0] if str(err) else type(err).__name__
+    print(f"forcechains {command}: error: {message}", file=sys.stderr)
+    return EXIT_BAD_INPUT
+
+
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
+    if args.command == "same":
+        try:
+            return importlib.import_module(f".equivalence.{args.check}", __package__).main(args)
+        except (ValueError, KeyError, OSError) as err:
+            return bad_input(f"same {args.check}", err)
     try:
         outputs = run(args)
     except (ValueError, KeyError, OSError) as err:  # ReadError is a ValueError
-        message = str(err).splitlines()[0] if str(err) else type(err).__name__
-        print(f"forcechains {args.command}: error: {message}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+        return bad_input(args.command, err)
     write(outputs)
     return 0
 

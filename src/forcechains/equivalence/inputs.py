@@ -1,12 +1,13 @@
-"""Whether the code on the path would run the same simulations as a finished run: for every
-case of a config (and its amorphous reference) that the run simulated, render the LAMMPS input
+"""Whether this code would run the same simulations as a finished run, input by input.
+
+For every case of a config (and its amorphous reference) that the run simulated, render the LAMMPS input
 with this code and compare it line by line with the ``in.lmp`` the run wrote, comment lines
 aside (the templates name their own path in a comment). Exit status 1 if any input differs.
 
 Used to show that a run made at an earlier commit is a run of the landed simulate code, e.g.
 the paper study (run at dc9feca, before the package moved into stage folders):
 
-    .venv/bin/python benchmarks/same_inputs.py config/paper.yaml runs/paper
+    .venv/bin/forcechains same inputs config/paper.yaml runs/paper
 
 With ``--render OUT`` it runs nothing and needs no run: it writes the inputs this code renders
 for every case of each config given (its variants and amorphous references, each case's
@@ -17,7 +18,7 @@ them), its bare run for benchmarks (``bare.lmp``), and the case's simulate param
 attributes (``params.json``). Two such folders, rendered by two commits, compare with
 ``diff -r``: how a change of the simulate code shows that every input stays byte-identical,
 
-    .venv/bin/python benchmarks/same_inputs.py --render /tmp/inputs_before config/*.yaml
+    .venv/bin/forcechains same inputs --render /tmp/inputs_before config/*.yaml
 """
 
 from __future__ import annotations
@@ -26,16 +27,15 @@ import argparse
 import difflib
 import json
 import re
-import sys
 from pathlib import Path
 
-from forcechains.config import layout
-from forcechains.config.axes import case_config
-from forcechains.config.build import SCHEMA, case_attrs, from_simulate_params, load, simulate_params
-from forcechains.config.variants import cases, sweep_configs
-from forcechains.model.lattice import build_packing, read_packing
-from forcechains.simulate.lammps_input import render
-from forcechains.simulate.runner import starting_point
+from ..config import layout
+from ..config.axes import case_config
+from ..config.build import SCHEMA, case_attrs, from_simulate_params, load, simulate_params
+from ..config.variants import cases, sweep_configs
+from ..model.lattice import build_packing, read_packing
+from ..simulate.lammps_input import render
+from ..simulate.runner import starting_point
 
 
 def rendered(config: dict, case, case_dir: Path, written: str) -> str:
@@ -60,6 +60,11 @@ def rendered(config: dict, case, case_dir: Path, written: str) -> str:
     )
 
 
+def commands(text: str) -> list[str]:
+    """The lines of an input that are not comments (the templates name their own path in one)."""
+    return [line for line in text.splitlines() if not line.lstrip().startswith("#")]
+
+
 def compare(config_file: str, run_dir: Path) -> tuple[int, list[str]]:
     """(inputs identical, names of the cases whose input differs, with the first lines of the diff)."""
     config = load(config_file)
@@ -70,11 +75,7 @@ def compare(config_file: str, run_dir: Path) -> tuple[int, list[str]]:
             if not (d / "in.lmp").exists():
                 continue
             written = (d / "in.lmp").read_text()
-
-            def body(text: str) -> list[str]:
-                return [line for line in text.splitlines() if not line.lstrip().startswith("#")]
-
-            a, b = body(written), body(rendered(cfg, case, d, written))
+            a, b = commands(written), commands(rendered(cfg, case, d, written))
             if a == b:
                 same += 1
             else:
@@ -118,22 +119,29 @@ def render_all(config_file: str, out: Path) -> int:
     return n
 
 
-def main() -> None:
-    if sys.argv[1:2] == ["--render"]:
-        ap = argparse.ArgumentParser(description="render every case's inputs of the configs")
-        ap.add_argument("--render", type=Path, required=True, metavar="OUT")
-        ap.add_argument("configs", nargs="+")
-        args = ap.parse_args()
-        for f in args.configs:
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--render",
+        type=Path,
+        metavar="OUT",
+        help="run nothing: write every input of the configs' cases under OUT/<config stem>/",
+    )
+    p.add_argument(
+        "paths", nargs="+", metavar="PATH", help="CONFIG RUN_DIR; with --render, one config or more"
+    )
+
+
+def main(args: argparse.Namespace) -> int:
+    """Compare a run's inputs (CONFIG RUN_DIR) or render the configs' (``--render``)."""
+    if args.render:
+        for f in args.paths:
             print(f"{f}: {render_all(f, args.render / Path(f).stem)} inputs")
-        return
-    config_file, run_dir = sys.argv[1], Path(sys.argv[2])
+        return 0
+    if len(args.paths) != 2:
+        raise ValueError(f"give CONFIG RUN_DIR (got {args.paths}), or --render OUT CONFIG...")
+    config_file, run_dir = args.paths[0], Path(args.paths[1])
     same, different = compare(config_file, run_dir)
     print(f"{same} inputs identical, {len(different)} different")
     for d in different:
         print(d)
-    sys.exit(1 if different or not same else 0)
-
-
-if __name__ == "__main__":
-    main()
+    return 1 if different or not same else 0

@@ -1,0 +1,122 @@
+"""``forcechains same``: the equivalence checks a change of code is held to. The dataset check
+finds every changed value, missing variable and attribute, and no difference where there is
+none; the input check finds a changed command of a run's LAMMPS input but not a changed comment,
+on inputs this code renders for a tiny config; bad input gets exit status 2."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from forcechains.cli import main
+from forcechains.config import layout
+from forcechains.config.axes import case_config
+from forcechains.config.build import SCHEMA, from_simulate_params, load, simulate_params
+from forcechains.config.variants import cases, sweep_configs
+from forcechains.equivalence import dataset
+from forcechains.equivalence.inputs import compare, render_all
+from forcechains.model.lattice import make_packing
+from tests.conftest import ROOT
+
+TINY = ROOT / "tests" / "configs" / "tiny.yaml"
+
+
+def two_datasets(tmp_path):
+    """A small dataset written twice: (path, path, the dataset)."""
+    ds = xr.Dataset(
+        {
+            "N_F": (("D_size", "seed"), np.array([[0.1, np.nan], [0.3, 0.4]])),
+            "wall_seconds": (("D_size", "seed"), np.ones((2, 2))),
+        },
+        coords={"D_size": [0.0, 1.0], "seed": [1, 2]},
+        attrs={"project_version": "a"},
+    )
+    a, b = tmp_path / "a.nc", tmp_path / "b.nc"
+    ds.to_netcdf(a)
+    return a, b, ds
+
+
+def test_the_same_dataset_is_the_same_and_a_changed_value_is_not(tmp_path, capsys):
+    """Identical values (NaN where NaN) with other timings and provenance: exit 0, the timing
+    and the attribute reported apart; one value moved by 1e-12: exit 1 naming the variable and
+    its largest difference; a variable only the new dataset has is new, not a difference; one it
+    lacks is missing, exit 1."""
+    a, b, ds = two_datasets(tmp_path)
+    other = ds.copy(deep=True)
+    other["wall_seconds"] += 5.0
+    other.attrs["project_version"] = "b"
+    other["extra"] = other["N_F"] * 2
+    other.to_netcdf(b)
+    assert main(["same", "dataset", str(a), str(b)]) == 0
+    out = capsys.readouterr().out
+    assert "same (1): N_F" in out and "timing (1): wall_seconds" in out and "new (1): extra" in out
+    assert "attribute project_version: 'a' -> 'b'" in out
+    moved = ds.copy(deep=True)
+    moved["N_F"][1, 1] += 1e-12
+    moved.to_netcdf(b)
+    assert main(["same", "dataset", str(a), str(b)]) == 1
+    out = capsys.readouterr().out
+    assert "different (1): N_F" in out and "N_F: largest difference 1e-12" in out
+    ds.drop_vars("N_F").to_netcdf(b)
+    assert main(["same", "dataset", str(a), str(b)]) == 1
+    assert "missing (1): N_F" in capsys.readouterr().out
+
+
+def test_a_coordinate_that_moved_is_a_difference():
+    """The same values on another grid (a D_size coordinate changed) are not the same result."""
+    a = xr.DataArray([1.0, 2.0], coords={"D_size": [0.0, 1.0]}, dims="D_size")
+    assert dataset.same_values(a, a.copy())
+    assert not dataset.same_values(a, a.assign_coords(D_size=[0.0, 0.5]))
+
+
+def fake_run(tmp_path):
+    """The tiny config's inputs as this code renders them, laid out as a run's case directories
+    with the initial packings a run writes beside them (``lattice.make_packing``)."""
+    run = tmp_path / "run"
+    render_all(str(TINY), run)
+    for vdir, cfg in sweep_configs(load(TINY), SCHEMA).items():
+        for case in cases(cfg):
+            system, _, _, c = from_simulate_params(simulate_params(case_config(cfg, case), case))
+            d = run / layout.case_dir(vdir, case.name)
+            make_packing(system, c, d / "initial.data", d / "packing.json")
+    return run
+
+
+def test_inputs_this_code_renders_are_the_same_and_a_changed_command_is_not(tmp_path, capsys):
+    """The tiny config's rendered inputs compare identical to themselves, whatever their
+    comments say; one changed command (the timestep of one case) makes exit 1 and names that
+    case with the diff's lines."""
+    run = fake_run(tmp_path)
+    same, different = compare(str(TINY), run)
+    assert same == len(cases(load(TINY))) and different == []
+    first = next(iter(sorted(run.rglob("in.lmp"))))
+    text = first.read_text()
+    first.write_text("# a comment that says something else\n" + text)
+    assert main(["same", "inputs", str(TINY), str(run)]) == 0
+    capsys.readouterr()
+    changed = text.replace("\ntimestep        ", "\ntimestep        2*", 1)
+    assert changed != text
+    first.write_text(changed)
+    assert main(["same", "inputs", str(TINY), str(run)]) == 1
+    out = capsys.readouterr().out
+    assert "1 different" in out and first.parent.name in out and "+timestep" in out
+
+
+def test_bad_input_to_same_is_one_line_and_exit_2(tmp_path, capsys):
+    """A missing dataset, or inputs without their run directory, get one line on stderr naming
+    the check, and exit status 2."""
+    assert main(["same", "dataset", str(tmp_path / "none.nc"), str(tmp_path / "none.nc")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("forcechains same dataset: error:") and "none.nc" in err
+    assert main(["same", "inputs", str(TINY)]) == 2
+    assert "give CONFIG RUN_DIR" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("check", ["inputs", "analysis", "dataset"])
+def test_every_check_explains_itself(check, capsys):
+    """``forcechains same <check> --help`` prints the check's docstring."""
+    with pytest.raises(SystemExit) as exit_:
+        main(["same", check, "--help"])
+    assert exit_.value.code == 0
+    assert "forcechains same " + check in capsys.readouterr().out
