@@ -10,7 +10,7 @@
 # The reference runs with viscous drag: the paper's Langevin thermostat at T = 0 is the same
 # drag m/damping without random numbers, and the two give bit-identical trajectories
 # (atoms.dump and pairs.dump equal byte for byte on the 4 of 4 cases run both ways at 50 x 50,
-# D_size 1; docs/benchmarks/thermostat_identity.md), Langevin taking 1.1-1.9x the seconds. So the seconds
+# D_size 1; docs/benchmarks/archive/thermostat_identity.md), Langevin taking 1.1-1.9x the seconds. So the seconds
 # speed-ups below count no gain that is only a cheaper thermostat, and the Langevin-based
 # speed-ups are docs/benchmarks/cost_growth.md's.
 #

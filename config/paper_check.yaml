@@ -20,7 +20,7 @@ benchmark:
   choose_seeds: [1, 2]
 variants:
   # the paper's protocol, its Langevin drag at T = 0 written as viscous drag (bit-identical:
-  # docs/benchmarks/thermostat_identity.md)
+  # docs/benchmarks/archive/thermostat_identity.md)
   reference: {protocol: {preset: paper, thermostat: viscous}}
   reference_skin0.6: {protocol: {preset: paper, thermostat: viscous, skin: 0.6}}
   # the default protocol (config/config.yaml)
