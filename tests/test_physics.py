@@ -262,7 +262,7 @@ def test_single_column_carries_its_share_exactly(tmp_path):
 def test_schema_timestep_limit_is_stable_on_hard_cases(tmp_path, D_size, D_coh, delta):
     """dt = 1.5e-3, the schema's maximum, is stable on the hard cases under weak damping
     (damping time 1; strong damping raises the limits). Measured limits at damping 1
-    (benchmarks/stable_timestep.py, README "Speed against error"): cohesive near-lattice
+    (docs/benchmarks/archive/previous-model/stable_timestep.csv): cohesive near-lattice
     D_size 0.1 the lowest, then D_size 0.05, D_size 1 at full cohesion, the perfect
     lattice, cohesionless D_size 1."""
     proto = protocol(timestep=1.5e-3, damping=1.0, max_steps=20_000, thermostat="viscous")
