@@ -135,7 +135,8 @@ def test_a_part_without_a_floor_is_found(tmp_path):
 def test_imports_go_only_to_the_same_floor_or_below():
     """Rule (b): every import of a package module (relative or ``forcechains.``, at the top
     or inside a function, parsed with ``ast``) points to a module on the same floor of FLOORS
-    or a lower one: infra -> model -> simulate -> analyse, config -> study -> steps, cli, bench, equivalence."""
+    or a lower one: infra -> model -> simulate -> analyse, config -> study -> the top floor
+    (steps, cli, bench, equivalence)."""
     assert upward(graph()) == []
 
 
