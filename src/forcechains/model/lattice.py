@@ -213,7 +213,7 @@ def write_data_file(packing: Packing, path: str | Path) -> None:
     (``k + 1`` for ``packing`` index ``k``): LAMMPS keeps this order (the compression turns
     its spatial sort off), so a fix that acts on one grain class loops over a contiguous
     run of atoms instead of branching at random (issue 26: 0.64-0.69x the cohesionless loop
-    time at 10,000 discs, docs/benchmarks/archive/atom_order.md).
+    time at 10,000 discs, docs/benchmarks/atom_order.md).
     """
     n = packing.x.size
     lines = [
