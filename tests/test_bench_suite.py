@@ -33,7 +33,7 @@ def test_a_report_is_written_by_the_convention(tmp_path):
     "Made by `<command>` at commit <commit> on <date>.", then its text; the rows go to the CSV
     beside it in the given column order; the further file takes the Markdown's stem."""
     report = suite.Report(
-        "A title", ["body line"], rows=[{"b": 1, "a": 2}], columns=("a", "b"), files={".json": "{}\n"}
+        "A title", ["body line"], records=[{"b": 1, "a": 2}], columns=("a", "b"), files={".json": "{}\n"}
     )
     out = tmp_path / "sub" / "x.md"
     written = suite.write(report, out, "python -m forcechains.bench x --out sub/x.md", "abc1234")

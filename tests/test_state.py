@@ -250,10 +250,10 @@ def test_a_state_off_the_stress_balance_is_not_converged(fixtures):
 def test_a_state_whose_forces_do_not_give_its_stress_is_not_converged(fixtures, tmp_path):
     """The per-grain stress recomputed from the pair list must reproduce LAMMPS' stress/atom,
     on every grain, to RECOMPUTE_TOL (1e-8) of the largest |S|: the strongest pair's force
-    (|F| = 24.6, an A-B pair at r = 1.000) raised by 1e-7 of itself moves its two grains' S by
-    up to 9.6e-7, 3.7e-8 of the largest |S| = 26.3 (the fixture recomputes to 8e-15), and the
-    state is refused, nothing else changed. (Averaged over the 37 atoms, two of them moved, the
-    error would be ~18 x smaller, below the tolerance.)"""
+    raised by 1e-7 of itself moves its two grains' S by about 1e-7 |F| r, a few 1e-8 of the
+    largest |S| in the fixture (which itself recomputes to ~1e-14), and the state is refused,
+    nothing else changed. (Averaged over the 37 atoms, two of them moved, the error would be
+    ~18 x smaller, below the tolerance.)"""
     lines = (fixtures / "small_pairs.dump").read_text().splitlines()
     body = [k for k in range(9, len(lines)) if lines[k].strip()]
     k = max(body, key=lambda n: abs(float(lines[n].split()[5])))

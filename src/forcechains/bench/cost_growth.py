@@ -185,5 +185,5 @@ def run(args: argparse.Namespace) -> Report:
     png = io.BytesIO()
     figure(rows).savefig(png, format="png", dpi=120)
     return Report(
-        "Cost growth with the number of discs", summary(rows), rows=rows, files={".png": png.getvalue()}
+        "Cost growth with the number of discs", summary(rows), records=rows, files={".png": png.getvalue()}
     )

@@ -86,4 +86,4 @@ def run(args: argparse.Namespace) -> Report:
             {"cases": cases_file, "cores": args.cores, "order": name, "makespan_seconds": round(value, 1)}
             for name, value in spans.items()
         ]
-    return Report("Makespan against start order", lines, rows=rows)
+    return Report("Makespan against start order", lines, records=rows)

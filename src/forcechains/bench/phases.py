@@ -110,4 +110,4 @@ def run(args: argparse.Namespace) -> Report:
         "",
         *table(rows),
     ]
-    return Report("Steps by phase", text, rows=rows)
+    return Report("Steps by phase", text, records=rows)

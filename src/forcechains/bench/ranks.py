@@ -34,11 +34,14 @@ RANKS = {1: SERIAL, 2: Execution(tasks=2, omp_threads=1)}
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--sizes", type=int, nargs="+", default=[20, 50, 100], help="sites per row = rows")
     p.add_argument("--repeats", type=int, default=2)
-    p.add_argument("--max-steps", type=int, default=1_000_000)
+    p.add_argument(
+        "--max-steps", type=int, default=None, help="cap of each run (default: the default protocol's)"
+    )
 
 
 def timed(size: int, ranks: int, max_steps: int) -> dict:
-    """One compression of the case at ``size`` x ``size`` sites on ``ranks`` ranks."""
+    """One compression of the case at ``size`` x ``size`` sites on ``ranks`` ranks, at most
+    ``max_steps`` steps."""
     system = system_of(size, size)
     protocol = dataclasses.replace(protocol_of("fast"), max_steps=max_steps)
     with tempfile.TemporaryDirectory() as tmp:
@@ -53,15 +56,16 @@ def timed(size: int, ranks: int, max_steps: int) -> dict:
 
 
 def run(args: argparse.Namespace) -> Report:
+    cap = args.max_steps or protocol_of("fast").max_steps
     rows = []
     for size in args.sizes:
         for r in range(args.repeats):
             for ranks in (1, 2) if r % 2 == 0 else (2, 1):
-                rows.append({"repeat": r + 1} | timed(size, ranks, args.max_steps))
+                rows.append({"repeat": r + 1} | timed(size, ranks, cap))
                 print(rows[-1], flush=True)
     lines = [
         "D_size 1, D_cohesion 0, seed 1, the default protocol, each run to its stop or capped at",
-        f"{args.max_steps:,} steps; {args.repeats} run(s) per size and rank count in alternation",
+        f"{cap:,} steps; {args.repeats} run(s) per size and rank count in alternation",
         "(every run: the CSV beside this file).",
         "",
         "| discs | s/step x 1e6, 1 rank | s/step x 1e6, 2 ranks | speed-up |",
@@ -71,4 +75,4 @@ def run(args: argparse.Namespace) -> Report:
         here = [x for x in rows if x["discs"] == discs]
         per = {k: median([x["us_per_step"] for x in here if x["ranks"] == k]) for k in RANKS}
         lines.append(f"| {discs:,} | {per[1]:.1f} | {per[2]:.1f} | {per[1] / per[2]:.3f} |")
-    return Report("One compression on 2 MPI ranks against 1", lines, rows=rows)
+    return Report("One compression on 2 MPI ranks against 1", lines, records=rows)

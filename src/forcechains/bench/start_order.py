@@ -135,7 +135,7 @@ def timed_sweep(configfile: Path, setting: str, value: str, workdir: Path) -> di
     measured = bool(j0 and j1)
     runs = case_runs(workdir, configfile)
     return {
-        "wide_cases": sum(r.get("tasks", 1) > 1 for r in runs),
+        "wide_cases": sum(r["tasks"] > 1 for r in runs),
         "converged": converged(workdir, configfile),
         "seconds": seconds,
         "steal": steal_fraction(j0, j1) if measured else math.nan,
@@ -214,4 +214,4 @@ def run(args: argparse.Namespace) -> Report:
             write_csv(sorted(rows, key=lambda x: x["round"]), store, FIELDS)  # kept if a later run fails
     rows.sort(key=lambda x: x["round"])
     title = {"longest_first": "its start order"}[args.setting]
-    return Report(f"A sweep's wall time against {title}, measured", table(rows), rows=rows, columns=FIELDS)
+    return Report(f"A sweep's wall time against {title}, measured", table(rows), records=rows, columns=FIELDS)

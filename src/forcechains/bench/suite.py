@@ -45,12 +45,12 @@ PROG = "python -m forcechains.bench"
 
 @dataclass
 class Report:
-    """What a benchmark hands the suite: a title, its Markdown text, the rows of its CSV
+    """What a benchmark hands the suite: a title, its Markdown text, the records of its CSV
     (optional, in ``columns`` order if given) and further files by suffix (text or bytes)."""
 
     title: str
     lines: list[str]
-    rows: list[dict] = field(default_factory=list)
+    records: list[dict] = field(default_factory=list)
     columns: tuple[str, ...] = ()
     files: dict[str, str | bytes] = field(default_factory=dict)
 
@@ -102,8 +102,8 @@ def write(report: Report, out: Path, command: str, commit: str) -> list[Path]:
     text = header(report, command, commit, date.today().isoformat()) + report.lines
     out.write_text("\n".join(text).rstrip("\n") + "\n")
     written = [out]
-    if report.rows:
-        write_csv(report.rows, out.with_suffix(".csv"), report.columns)
+    if report.records:
+        write_csv(report.records, out.with_suffix(".csv"), report.columns)
         written.append(out.with_suffix(".csv"))
     for suffix, content in report.files.items():
         path = out.with_suffix(suffix)

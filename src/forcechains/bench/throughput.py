@@ -45,8 +45,7 @@ CASES = [Case(1.0, 0.0, 101), Case(1.0, 0.1, 101), Case(0.1, 0.0, 101), Case(0.1
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--sites", type=int, default=100, help="sites per row")
-    p.add_argument("--rows", type=int, default=100)
+    p.add_argument("--size", type=int, default=100, help="sites per row = rows of the lattice")
     p.add_argument("--steps", type=int, default=20_000, help="steps of every run")
     p.add_argument("--repeats", type=int, default=3, help="rounds of every alternation")
     p.add_argument("--seed", type=int, default=101)
@@ -57,7 +56,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> Report:
-    system, physics = system_of(args.sites, args.rows), physics_of()
+    system, physics = system_of(args.size, args.size), physics_of()
     # the default protocol; the held stop out of reach (force tolerance 0), so that every run
     # does all its steps; the unloaded stage ends as in production (its steps count)
     protocol = replace(protocol_of("fast"), max_steps=args.steps, force_tol=0.0)
@@ -67,7 +66,7 @@ def run(args: argparse.Namespace) -> Report:
         b = Bench(Path(tmp), cases, system, physics, protocol, args.steps, args.repeats)
         md = [
             f"Run on {started}: {os.cpu_count()} CPUs, LAMMPS {engine.lammps_version()}, one MPI rank per",
-            f"run; {args.sites} x {args.rows} sites ({b.grains[cases[0]]} grains), {args.steps} steps per",
+            f"run; {args.size} x {args.size} sites ({b.grains[cases[0]]} grains), {args.steps} steps per",
             f"run, {args.repeats} round(s) of every alternation, seed {args.seed}. Seconds are LAMMPS' loop",
             "time (summed over the runs of an input); particle-steps/s = grains x steps / loop seconds;",
             "medians over the rounds. Sections (Pair, Neigh, ...) are LAMMPS' timing breakdown, % of the",
@@ -83,4 +82,4 @@ def run(args: argparse.Namespace) -> Report:
         f"{load0:.2f} at the start, {os.getloadavg()[0]:.2f} at the end. Every timing row: the CSV",
         "beside this file.",
     ]
-    return Report("Throughput of the production input", md, rows=b.rows, columns=ROW_KEYS)
+    return Report("Throughput of the production input", md, records=b.rows, columns=ROW_KEYS)
