@@ -61,6 +61,7 @@ class Mutation:
 CHAINS = "src/forcechains/analyse/chains.py"
 STRESS = "src/forcechains/analyse/stress.py"
 STATE = "src/forcechains/analyse/state.py"
+EQUILIBRIUM = "src/forcechains/analyse/equilibrium.py"
 MATRIX = "src/forcechains/study/matrix.py"
 READINGS = "src/forcechains/analyse/readings.py"
 #: The schema: the one source of the defaults (tests/test_defaults.py)
@@ -202,10 +203,10 @@ MUTATIONS = [
     kernel(
         "the edge mean over node-node pairs only",
         CHAINS,
-        "        weight, mean = edge_threshold(force, edge_mean)\n",
-        "        weight = edge_threshold(force, edge_mean)[0]\n"
-        "        among = np.isin(pair_i, list(g0)) & np.isin(pair_j, list(g0))\n"
-        "        mean = edge_threshold(force[among], edge_mean)[1]\n",
+        "    weight, mean = edge_threshold(force, edge_mean)\n",
+        "    weight = edge_threshold(force, edge_mean)[0]\n"
+        "    among = np.isin(pair_i, list(g0)) & np.isin(pair_j, list(g0))\n"
+        "    mean = edge_threshold(force[among], edge_mean)[1]\n",
         T_CLAUSES,
     ),
     kernel(
@@ -298,9 +299,9 @@ MUTATIONS = [
     # ---- the state (tests/test_state.py on the fixture)
     kernel(
         "the state's stress recomputed without the plate (a plate state read as a point row)",
-        STATE,
-        '    plate = run.indenter == "plate"\n',
-        "    plate = False\n",
+        EQUILIBRIUM,
+        '    plate_y = y_ind if run.indenter == "plate" else None\n',
+        "    plate_y = None\n",
         T_STATE,
     ),
     kernel(
@@ -319,21 +320,21 @@ MUTATIONS = [
     ),
     kernel(
         "a state whose stress does not balance the load accepted as converged",
-        STATE,
-        "        and balance < stress_tol\n",
+        EQUILIBRIUM,
+        '        and checks["stress_balance_residual"] < stress_tol\n',
         "",
         T_STATE,
     ),
     kernel(
         "a state whose stress differs from the recomputed one accepted as converged",
-        STATE,
-        "        and recompute < RECOMPUTE_TOL\n",
+        EQUILIBRIUM,
+        '        and checks["stress_recompute_residual"] < RECOMPUTE_TOL\n',
         "",
         T_STATE,
     ),
     kernel(
         "the state's recompute residual averaged over atoms (not the worst grain)",
-        STATE,
+        EQUILIBRIUM,
         "    recompute = max(float(np.abs(S[k] - atoms[c]).max()) for k, c in components) / scale\n",
         "    recompute = max(float(np.abs(S[k] - atoms[c]).mean()) for k, c in components) / scale\n",
         T_STATE,
@@ -347,7 +348,7 @@ MUTATIONS = [
     ),
     kernel(
         "the overlap relative to the larger disc (not the smaller)",
-        STATE,
+        EQUILIBRIUM,
         "/ np.minimum(Ri, Rj) if len(gg)",
         "/ np.maximum(Ri, Rj) if len(gg)",
         T_STATE,
@@ -422,30 +423,37 @@ MUTATIONS = [
     kernel(
         "psi_4 instead of psi_6",
         "src/forcechains/analyse/order.py",
-        "np.exp(6j * theta).mean(axis=1)",
-        "np.exp(4j * theta).mean(axis=1)",
+        "freud.order.Hexatic(k=NEIGHBOURS)",
+        "freud.order.Hexatic(k=4)",
         T_PSI6,
     ),
     kernel(
         "|psi_6| over the 5 nearest neighbours (not 6)",
         "src/forcechains/analyse/order.py",
-        "nn = np.argpartition(d2, 6, axis=1)[:, :6]",
-        "nn = np.argpartition(d2, 5, axis=1)[:, :5]",
+        '{"num_neighbors": NEIGHBOURS, ',
+        '{"num_neighbors": NEIGHBOURS - 1, ',
         T_PSI6_ONE,
     ),
     kernel(
         "|psi_6| over the boundary rows too",
         "src/forcechains/analyse/order.py",
-        "inner = np.flatnonzero((y > wall_gap) & (y < H - wall_gap))",
-        "inner = np.arange(y.size)",
+        "inner = (y > wall_gap) & (y < H - wall_gap)",
+        "inner = np.ones(y.size, bool)",
         T_PSI6,
     ),
     kernel(
-        "|psi_6| without the minimum image in x",
+        "|psi_6| without the periodic boundary in x (a box three times as wide)",
         "src/forcechains/analyse/order.py",
-        "dx = minimum_image(x[None, :] - x[rows, None], Lx)",
-        "dx = x[None, :] - x[rows, None]",
+        "box = freud.box.Box(Lx, 2 * (hi - lo) + Lx, is2D=True)",
+        "box = freud.box.Box(3 * Lx, 2 * (hi - lo) + Lx, is2D=True)",
         T_PSI6,
+    ),
+    kernel(
+        "|psi_6| with y periodic (the box not padded in y: bonds reach across it)",
+        "src/forcechains/analyse/order.py",
+        "box = freud.box.Box(Lx, 2 * (hi - lo) + Lx, is2D=True)",
+        "box = freud.box.Box(Lx, (hi - lo) + 0.5, is2D=True)",
+        "tests/test_order.py::test_a_triangular_lattice_has_psi6_one_and_its_bottom_row_one_third",
     ),
     # ---- the readings beside the model's (tests/test_stress_split.py, test_chain_readings.py)
     kernel(
@@ -601,7 +609,6 @@ COPY = (
     "workflow",
     "config",
     "docs",
-    "benchmarks",
     "Snakefile",
     "Makefile",
     "pyproject.toml",
