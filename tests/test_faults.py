@@ -142,7 +142,9 @@ run(Path(sys.argv[1]), Case(1.0, 0.0, 2), checkpoint_every=2_000, system=system_
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
 def test_killed_run_leaves_no_result_and_resumes(tmp_path, sig):
     """Kill a compression after its first checkpoint: no run record (the mark of a
-    complete run) exists; the rerun resumes from the checkpoint and converges."""
+    complete run) exists; the rerun resumes from a checkpoint and converges. (The kill waits
+    for a second restart file: the first is then complete. A restart file cut short by the
+    kill is skipped for an older one, or the start.)"""
     work = tmp_path / "case"
     proc = subprocess.Popen(
         [sys.executable, "-c", KILL_SCRIPT, str(work)],
@@ -150,8 +152,8 @@ def test_killed_run_leaves_no_result_and_resumes(tmp_path, sig):
         start_new_session=True,
     )
     deadline = time.time() + 60
-    while time.time() < deadline and not list((work / "ckpt").glob("ckpt.*")):
-        time.sleep(0.05)
+    while time.time() < deadline and len(list((work / "ckpt").glob("ckpt.*"))) < 2:
+        time.sleep(0.01)
     os.killpg(proc.pid, sig)
     proc.wait(timeout=30)
     assert not (work / "run.json").exists() and not (work / "atoms.dump").exists()
