@@ -92,7 +92,8 @@ def test_delta_cohesion_only_for_cohesive_cases(default_config):
 def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
     """A step's fingerprint covers every package module its entry imports (transitively)
     and the LAMMPS templates where it renders them: editing a file changes exactly the
-    fingerprints of the steps that depend on it."""
+    fingerprints of the steps that depend on it. A module's comments and layout are not its
+    code: a comment added to one (a mutation pragma) or a line rewrapped changes none."""
     import shutil
 
     import forcechains.infra.provenance as pv
@@ -113,13 +114,17 @@ def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
     before = {s: pv.code_fingerprint(s) for s in pv.STEP_ENTRIES}
     assert len(set(before.values())) == len(before)
 
-    def changed_by(name: str) -> set[str]:
+    def changed_by(name: str, edit: bytes = b"\n_EDITED = 1\n") -> set[str]:
         path = fake / name
         old = path.read_bytes()
-        path.write_bytes(old + b"\n# edited\n")
+        path.write_bytes(old + edit)
         out = {s for s in pv.STEP_ENTRIES if pv.code_fingerprint(s) != before[s]}
         path.write_bytes(old)
         return out
+
+    assert changed_by("simulate/templates/compress.lmp.j2", b"\n# edited\n") == {"simulate"}
+    for name in ("model/lattice.py", "analyse/chains.py", "simulate/runner.py"):
+        assert changed_by(name, b"\n# edited  # pragma: no mutate\n\n\n") == set()
 
     assert changed_by("simulate/templates/compress.lmp.j2") == {"simulate"}
     # the docs summary reads datasets through study.dataset, which imports the registry

@@ -119,5 +119,14 @@ def code_fingerprint(step: str) -> str:
     h = hashlib.sha256()
     for path in step_files(step):
         h.update(str(path.relative_to(PACKAGE)).encode())
-        h.update(path.read_bytes())
+        h.update(code_text(path))
     return h.hexdigest()[:16]
+
+
+def code_text(path: Path) -> bytes:
+    """What of a package file its step's results depend on: a Python module's syntax tree
+    (``ast.dump``: code and docstrings; comments and layout left out, so a ``# pragma: no
+    mutate`` or a reworded comment re-runs nothing); a template's bytes."""
+    if path.suffix == ".py":
+        return ast.dump(ast.parse(path.read_text())).encode()
+    return path.read_bytes()
