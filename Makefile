@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper paper-check hold-check stages benchmark robustness makespan indenter docs reference mutations mutations-fast test lint dry-run clean
+.PHONY: setup run paper paper-check hold-check stages benchmark robustness makespan indenter docs reference mutations template-mutations mutations-fast test lint dry-run clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -95,13 +95,23 @@ reference: $(STAMP)
 	$(BIN)/python -m forcechains.config.schema_doc > config/README.md
 	$(BIN)/python tests/suite_table.py > docs/tests.md
 
-# deliberate bugs, one at a time: which tests catch which (docs/mutations.md)
+# every mutant mutmut makes of the package, against the tests without LAMMPS, Snakemake and
+# SLURM ([tool.mutmut] in pyproject.toml); docs/mutations.md from its results. mutmut keeps its
+# results in mutants/ and re-tests only what changed since.
 mutations: $(STAMP)
+	$(BIN)/mutmut run || true
+	$(BIN)/python tests/mutmut_report.py --commit $$(git rev-parse --short HEAD) > docs/mutations.md.new
+	mv docs/mutations.md.new docs/mutations.md
+
+# the hand-written mutants of the LAMMPS templates and the schema's defaults, which mutmut
+# cannot reach, against the suite with real LAMMPS (docs/template_mutations.md, ~30 min)
+template-mutations: $(STAMP)
 	$(BIN)/python tests/mutation_check.py
 
-# the kernel mutants against the kernel tests (no LAMMPS, about 2 min): CI fails if the
-# suite loses the power to catch one
+# CI's mutation check: mutmut on the force-chain kernels against their unit tests, and the
+# schema's hand-written mutants (a few minutes); fails if a mutant survives
 mutations-fast: $(STAMP)
+	$(BIN)/python tests/mutmut_fast.py
 	$(BIN)/python tests/mutation_check.py --fast
 
 test: $(STAMP)

@@ -1,17 +1,18 @@
-"""Mutation check: deliberate bugs, one at a time, in a copy of the repository; the test
-suite (without the Snakemake pipeline tests) must fail on each. Writes docs/mutations.md:
-which tests catch which bug.
+"""Hand-written mutants of what mutmut cannot reach: the LAMMPS input templates and the
+config schema's defaults. Each deliberate bug is applied alone to a copy of the repository; the
+test suite (without the Snakemake pipeline tests, real LAMMPS included) must fail on each.
+Writes docs/template_mutations.md: which tests catch which bug. The package's Python is judged
+by mutmut instead (`make mutations`, docs/mutations.md).
 
     .venv/bin/python tests/mutation_check.py            # every mutation (~2 min each)
     .venv/bin/python tests/mutation_check.py --list     # what they are
-    .venv/bin/python tests/mutation_check.py --fast     # kernel mutants only (< 2 min, CI)
+    .venv/bin/python tests/mutation_check.py --fast     # the schema's mutants only (seconds, CI)
 
 A mutation that no test can catch because it does not change what the code computes (an
 equivalent mutant) is reported as such, with the reason, not counted as caught.
 
-Kernel mutants (``kernel=True``) are bugs in the Python analysis (chains, stress, state, the
-matrix, rdf, order, shortcut, the contact law, the run record) that tests without LAMMPS
-catch; each names those test files (``kernel_tests``). ``--fast`` applies each kernel mutant
+Kernel mutants (``kernel=True``) are bugs that tests without LAMMPS catch (the schema's
+defaults); each names those test files (``kernel_tests``). ``--fast`` applies each kernel mutant
 in turn to one copy of the code and runs only its kernel test files (``-m "not lammps"``), after
 checking that they pass unmutated; it writes nothing and exits non-zero if a non-equivalent
 kernel mutant survives.
@@ -32,7 +33,7 @@ from datetime import date
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-OUT = ROOT / "docs" / "mutations.md"
+OUT = ROOT / "docs" / "template_mutations.md"
 
 
 @dataclass(frozen=True)
@@ -58,22 +59,10 @@ class Mutation:
             raise ValueError(f"{self.name}: a kernel mutant names its kernel tests, and only it does")
 
 
-CHAINS = "src/forcechains/analyse/chains.py"
-STRESS = "src/forcechains/analyse/stress.py"
-STATE = "src/forcechains/analyse/state.py"
-EQUILIBRIUM = "src/forcechains/analyse/equilibrium.py"
-MATRIX = "src/forcechains/study/matrix.py"
-READINGS = "src/forcechains/analyse/readings.py"
 #: The schema: the one source of the defaults (tests/test_defaults.py)
 SCHEMA = "workflow/schemas/config.schema.yaml"
 COMPRESS = "src/forcechains/simulate/templates/compress.lmp.j2"
-T_CHAINS, T_CLAUSES, T_MATRIX = "tests/test_chains.py", "tests/test_clauses.py", "tests/test_matrix.py"
-T_STATE, T_READERS = "tests/test_state.py", "tests/test_readers.py"
-#: test_rdf.py's node ids (its random-gas test alone takes 8 s)
-T_HEX = "tests/test_rdf.py::test_hex_peaks_and_large_r_limit"
-T_BAND = "tests/test_rdf.py::test_the_density_is_that_of_the_reference_band"
-T_PSI6 = "tests/test_rdf.py::test_hexatic_order_limits"
-T_PSI6_ONE = "tests/test_rdf.py::test_psi6_of_one_grain_by_hand"
+T_CHAINS, T_CLAUSES = "tests/test_chains.py", "tests/test_clauses.py"
 
 
 def kernel(name: str, file: str, old: str, new: str, *tests: str, **kw) -> Mutation:
@@ -82,13 +71,6 @@ def kernel(name: str, file: str, old: str, new: str, *tests: str, **kw) -> Mutat
 
 
 MUTATIONS = [
-    kernel(
-        "the law's middle breakpoint at 0.5 r_cut (instead of (r_rep + r_cut) / 2)",
-        "src/forcechains/model/contact.py",
-        "return r_rep, 0.5 * (r_rep + r_cut), r_cut",
-        "return r_rep, 0.5 * r_cut, r_cut",
-        "tests/test_contact.py",
-    ),
     Mutation(
         "the bottom wall's stiffness halved",
         "src/forcechains/simulate/templates/interactions.lmp.j2",
@@ -97,77 +79,11 @@ MUTATIONS = [
         count=4,  # the walls of both grain classes, under either indenter
         first=("tests/test_engine.py",),
     ),
-    # ---- force chains: every clause (tests/test_clauses.py)
-    kernel(
-        "chains of 3 grains kept (minimum size 3 instead of 4)",
-        CHAINS,
-        "if len(comp) < min_size:",
-        "if len(comp) < min_size - 1:",
-        T_CHAINS,
-        T_CLAUSES,
-    ),
-    kernel(
-        "chains of 4 grains removed (minimum size 5: <= instead of <)",
-        CHAINS,
-        "if len(comp) < min_size:",
-        "if len(comp) <= min_size:",
-        T_CLAUSES,
-    ),
     kernel(
         "the default minimum chain size 5",
         SCHEMA,
         "min_chain_size: {type: integer, minimum: 1, default: 4,",
         "min_chain_size: {type: integer, minimum: 1, default: 5,",
-        T_CLAUSES,
-    ),
-    kernel(
-        "the normalized stress without its mean (s = sigma_yy)",
-        CHAINS,
-        "    return sigma_yy / mean\n",
-        "    return sigma_yy\n",
-        T_CHAINS,
-    ),
-    kernel(
-        "the normalized stress by minus the mean's magnitude (right only if compression is negative)",
-        CHAINS,
-        "    mean = sigma_yy.mean()\n",
-        "    mean = -abs(sigma_yy.mean())\n",
-        T_CHAINS,
-    ),
-    kernel(
-        "the node threshold loosened to s > 0.9",
-        CHAINS,
-        "return exceeds(s, 1.0, tie_tol)",
-        "return exceeds(s, 0.9, tie_tol)",
-        T_CLAUSES,
-    ),
-    kernel(
-        "'exceeds' not strict (>= instead of >): nodes and edges at their mean pass",
-        CHAINS,
-        "return np.asarray(values) > threshold + tie_tol * abs(threshold)",
-        "return np.asarray(values) >= threshold + tie_tol * abs(threshold)",
-        T_CLAUSES,
-    ),
-    kernel(
-        "the tie margin dropped from 'exceeds' (nodes and edges)",
-        CHAINS,
-        "return np.asarray(values) > threshold + tie_tol * abs(threshold)",
-        "return np.asarray(values) > threshold",
-        T_CLAUSES,
-        T_CHAINS,
-    ),
-    kernel(
-        "the tie margin dropped from the node threshold",
-        CHAINS,
-        "return exceeds(s, 1.0, tie_tol)",
-        "return exceeds(s, 1.0, 0.0)",
-        T_CLAUSES,
-    ),
-    kernel(
-        "the tie margin dropped from the edge threshold",
-        CHAINS,
-        "strong = exceeds(weight, mean, tie_tol)",
-        "strong = exceeds(weight, mean, 0.0)",
         T_CLAUSES,
     ),
     kernel(
@@ -184,298 +100,6 @@ MUTATIONS = [
         "tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 1.0e-3,",
         "tie_tol: {type: number, minimum: 0, maximum: 0.1, default: 1.0e-2,",
         T_CLAUSES,
-    ),
-    kernel(
-        "zero-force pairs in the population of the edge mean (the filter dropped)",
-        CHAINS,
-        "    keep = nonzero_pairs(force)\n",
-        "    keep = np.ones(np.shape(force), bool)\n",
-        T_CHAINS,
-        T_CLAUSES,
-    ),
-    kernel(
-        "round-off forces (1e-13) counted as nonzero (ZERO_FORCE = 0)",
-        CHAINS,
-        "ZERO_FORCE = 1e-9\n",
-        "ZERO_FORCE = 0.0\n",
-        T_CLAUSES,
-    ),
-    kernel(
-        "the edge mean over node-node pairs only",
-        CHAINS,
-        "    weight, mean = edge_threshold(force, edge_mean)\n",
-        "    weight = edge_threshold(force, edge_mean)[0]\n"
-        "    among = np.isin(pair_i, list(g0)) & np.isin(pair_j, list(g0))\n"
-        "    mean = edge_threshold(force[among], edge_mean)[1]\n",
-        T_CLAUSES,
-    ),
-    kernel(
-        "edges with one node end (or instead of and)",
-        CHAINS,
-        "if int(i) in g0 and int(j) in g0:",
-        "if int(i) in g0 or int(j) in g0:",
-        T_CLAUSES,
-        T_MATRIX,
-    ),
-    kernel(
-        "every pair of two nodes an edge (no force threshold: nodes by s only)",
-        CHAINS,
-        "strong = exceeds(weight, mean, tie_tol)",
-        "strong = np.ones(weight.shape, bool)",
-        T_CLAUSES,
-    ),
-    kernel(
-        "the magnitude reading on the signed force (weight F, not |F|)",
-        CHAINS,
-        '    weight = np.abs(force) if edge_mean == "magnitude" else force\n',
-        "    weight = force\n",
-        T_CLAUSES,
-        T_CHAINS,
-    ),
-    # ---- the per-grain stress (tests/test_clauses.py on a hand-built column, tests/test_state.py
-    # on the fixture's equilibrium)
-    kernel(
-        "the bottom wall's contact dropped from sigma",
-        STRESS,
-        '    S["yy"] -= F_wall * y\n',
-        "",
-        T_CLAUSES,
-        T_STATE,
-    ),
-    kernel(
-        "the bottom wall's contact counted half in sigma",
-        STRESS,
-        'S["yy"] -= F_wall * y',
-        'S["yy"] -= 0.5 * F_wall * y',
-        T_CLAUSES,
-        T_STATE,
-    ),
-    kernel(
-        "the plate's contact dropped from sigma",
-        STRESS,
-        '        S["yy"] -= F_plate * gap\n',
-        "",
-        T_CLAUSES,
-        T_STATE,
-    ),
-    kernel(
-        "the plate's contact counted half in sigma (as LAMMPS gives a pair)",
-        STRESS,
-        'S["yy"] -= F_plate * gap',
-        'S["yy"] -= 0.5 * F_plate * gap',
-        T_CLAUSES,
-        T_STATE,
-    ),
-    kernel(
-        "the wall pulls as well as pushes in sigma (K_rep (R - y) unclipped)",
-        STRESS,
-        "F_wall = np.where(grain, K_rep * np.clip(R - y, 0.0, None), 0.0)",
-        "F_wall = np.where(grain, K_rep * (R - y), 0.0)",
-        T_CLAUSES,
-    ),
-    kernel(
-        "a pair's virial to its first grain only (not half each)",
-        STRESS,
-        "        np.add.at(S[k], j, -w)\n",
-        "",
-        T_CLAUSES,
-        T_STATE,
-    ),
-    kernel(
-        "the pair's branch vector without the minimum image in x",
-        STRESS,
-        "    dx = minimum_image(x[i] - x[j], Lx)\n    dy = y[i] - y[j]\n    r = np.hypot(dx, dy)\n",
-        "    dx = x[i] - x[j]\n    dy = y[i] - y[j]\n    r = np.hypot(dx, dy)\n",
-        T_CLAUSES,
-    ),
-    kernel(
-        "the stress balance without the plate's height (sum S_yy / L_x against P)",
-        STRESS,
-        "return abs(S_yy_total / (Lx * height) + pressure) / pressure",
-        "return abs(S_yy_total / Lx + pressure) / pressure",
-        T_CLAUSES,
-        T_STATE,
-    ),
-    # ---- the state (tests/test_state.py on the fixture)
-    kernel(
-        "the state's stress recomputed without the plate (a plate state read as a point row)",
-        EQUILIBRIUM,
-        '    plate_y = y_ind if run.indenter == "plate" else None\n',
-        "    plate_y = None\n",
-        T_STATE,
-    ),
-    kernel(
-        "sigma = S / (pi R), not S / (pi R^2)",
-        STATE,
-        'area = np.pi * grains["radius"].to_numpy() ** 2',
-        'area = np.pi * grains["radius"].to_numpy()',
-        T_STATE,
-    ),
-    kernel(
-        "sigma_yy taken from S_xx",
-        STATE,
-        '"sigma_yy": ("particle", grains["S_yy"].to_numpy() / area),',
-        '"sigma_yy": ("particle", grains["S_xx"].to_numpy() / area),',
-        T_STATE,
-    ),
-    kernel(
-        "a state whose stress does not balance the load accepted as converged",
-        EQUILIBRIUM,
-        '        and checks["stress_balance_residual"] < stress_tol\n',
-        "",
-        T_STATE,
-    ),
-    kernel(
-        "a state whose stress differs from the recomputed one accepted as converged",
-        EQUILIBRIUM,
-        '        and checks["stress_recompute_residual"] < RECOMPUTE_TOL\n',
-        "",
-        T_STATE,
-    ),
-    kernel(
-        "the state's recompute residual averaged over atoms (not the worst grain)",
-        EQUILIBRIUM,
-        "    recompute = max(float(np.abs(S[k] - atoms[c]).max()) for k, c in components) / scale\n",
-        "    recompute = max(float(np.abs(S[k] - atoms[c]).mean()) for k, c in components) / scale\n",
-        T_STATE,
-    ),
-    kernel(
-        "sigma_xx taken from S_yy",
-        STATE,
-        '"sigma_xx": ("particle", grains["S_xx"].to_numpy() / area),',
-        '"sigma_xx": ("particle", grains["S_yy"].to_numpy() / area),',
-        T_STATE,
-    ),
-    kernel(
-        "the overlap relative to the larger disc (not the smaller)",
-        EQUILIBRIUM,
-        "/ np.minimum(Ri, Rj) if len(gg)",
-        "/ np.maximum(Ri, Rj) if len(gg)",
-        T_STATE,
-    ),
-    kernel(
-        "the state's pair list with the indenter's pairs (not grain-grain only)",
-        STATE,
-        'gg = pairs[(pairs["type_i"] != TYPE_INDENTER) & (pairs["type_j"] != TYPE_INDENTER)]',
-        "gg = pairs",
-        T_STATE,
-    ),
-    # ---- the robustness matrix (tests/test_matrix.py, counted by hand)
-    kernel(
-        "the matrix's boundary rows without the wall's",
-        READINGS,
-        'touching = (y < R) | (float(state.attrs["y_indenter"]) - y < R)',
-        'touching = float(state.attrs["y_indenter"]) - y < R',
-        T_MATRIX,
-    ),
-    kernel(
-        "the matrix's boundary rows within a diameter of the wall (not a radius)",
-        READINGS,
-        'touching = (y < R) | (float(state.attrs["y_indenter"]) - y < R)',
-        'touching = (y < 2 * R) | (float(state.attrs["y_indenter"]) - y < R)',
-        T_MATRIX,
-    ),
-    kernel(
-        "the matrix's virial reading judged by sigma (S = sigma pi R^2 dropped)",
-        READINGS,
-        '        stress = stress * np.pi * state["radius"].values ** 2\n',
-        "        stress = stress * np.pi\n",
-        T_MATRIX,
-    ),
-    kernel(
-        "the matrix's edge reading ignored (always magnitude)",
-        READINGS,
-        '        edge_mean=reading["edge_mean"],\n',
-        '        edge_mean="magnitude",\n',
-        T_MATRIX,
-    ),
-    kernel(
-        "the matrix's boundary rows never excluded",
-        READINGS,
-        'exclude = boundary_rows(state) if reading["boundary_rows"] == "excluded" else None',
-        "exclude = None",
-        T_MATRIX,
-    ),
-    # ---- g(r) and packing order (tests/test_rdf.py)
-    kernel(
-        "g(r) references in the boundary layers too (the walls not handled)",
-        "src/forcechains/analyse/rdf.py",
-        "    ref = (y >= r_max) & (y <= H - r_max)\n",
-        "    ref = np.ones(y.size, bool)\n",
-        T_HEX,
-        T_BAND,
-    ),
-    kernel(
-        "g(r) without the minimum image in x",
-        "src/forcechains/analyse/rdf.py",
-        "d = np.hypot(minimum_image(x - x[k], Lx), y - y[k])",
-        "d = np.hypot(x - x[k], y - y[k])",
-        T_HEX,
-        T_BAND,
-    ),
-    kernel(
-        "g(r) normalised by the density of the whole slab (not the reference band)",
-        "src/forcechains/analyse/rdf.py",
-        "density = np.count_nonzero(ref) / band_area",
-        "density = x.size / (Lx * H)",
-        T_BAND,
-    ),
-    kernel(
-        "psi_4 instead of psi_6",
-        "src/forcechains/analyse/order.py",
-        "freud.order.Hexatic(k=NEIGHBOURS)",
-        "freud.order.Hexatic(k=4)",
-        T_PSI6,
-    ),
-    kernel(
-        "|psi_6| over the 5 nearest neighbours (not 6)",
-        "src/forcechains/analyse/order.py",
-        '{"num_neighbors": NEIGHBOURS, ',
-        '{"num_neighbors": NEIGHBOURS - 1, ',
-        T_PSI6_ONE,
-    ),
-    kernel(
-        "|psi_6| over the boundary rows too",
-        "src/forcechains/analyse/order.py",
-        "inner = (y > wall_gap) & (y < H - wall_gap)",
-        "inner = np.ones(y.size, bool)",
-        T_PSI6,
-    ),
-    kernel(
-        "|psi_6| without the periodic boundary in x (a box three times as wide)",
-        "src/forcechains/analyse/order.py",
-        "box = freud.box.Box(Lx, 2 * (hi - lo) + Lx, is2D=True)",
-        "box = freud.box.Box(3 * Lx, 2 * (hi - lo) + Lx, is2D=True)",
-        T_PSI6,
-    ),
-    kernel(
-        "|psi_6| with y periodic (the box not padded in y: bonds reach across it)",
-        "src/forcechains/analyse/order.py",
-        "box = freud.box.Box(Lx, 2 * (hi - lo) + Lx, is2D=True)",
-        "box = freud.box.Box(Lx, (hi - lo) + 0.5, is2D=True)",
-        "tests/test_order.py::test_a_triangular_lattice_has_psi6_one_and_its_bottom_row_one_third",
-    ),
-    # ---- the readings beside the model's (tests/test_stress_split.py, test_chain_readings.py)
-    kernel(
-        "the branch split's shares swapped (R_j / (R_i + R_j) to grain i)",
-        STRESS,
-        "    return R_i / (R_i + R_j)\n",
-        "    return R_j / (R_i + R_j)\n",
-        "tests/test_stress_split.py",
-    ),
-    kernel(
-        "the prototype's node percentile at 50 instead of 60",
-        "src/forcechains/analyse/chains.py",
-        "NODE_PERCENTILE = 60.0\n",
-        "NODE_PERCENTILE = 50.0\n",
-        "tests/test_chain_readings.py",
-    ),
-    kernel(
-        "the prototype's every pair row read as the nonzero ones",
-        "src/forcechains/analyse/chains.py",
-        "        keep = np.ones_like(keep)\n",
-        "        keep = keep\n",
-        "tests/test_chain_readings.py",
     ),
     # ---- the unloaded stage and the stop that holds (tests/test_stages.py, real LAMMPS)
     Mutation(
@@ -499,51 +123,7 @@ MUTATIONS = [
         "fix             settle_hold indenter setforce 0.0 NULL 0.0\n",
         first=("tests/test_stages.py",),
     ),
-    # ---- the perfect-lattice short-circuit (tests/test_shortcut.py, statics by hand)
-    kernel(
-        "the short-circuit's bottom row not pressed into the wall (y_0 = R)",
-        "src/forcechains/simulate/shortcut.py",
-        "    y0 = R - F / K\n",
-        "    y0 = R\n",
-        "tests/test_shortcut.py",
-    ),
-    kernel(
-        "the short-circuit's column load P L_x instead of P a",
-        "src/forcechains/simulate/shortcut.py",
-        "    F = physics.pressure * a\n",
-        "    F = physics.pressure * packing.Lx\n",
-        "tests/test_shortcut.py",
-    ),
-    kernel(
-        "the short-circuit's plate not pressed into the top row (at R above it)",
-        "src/forcechains/simulate/shortcut.py",
-        "y_top + R - F / K",
-        "y_top + R",
-        "tests/test_shortcut.py",
-        count=2,  # the plate atom's height and the packing's y_indenter
-    ),
-    kernel(
-        "the short-circuit's row spacing without the bond angle (2 f = F)",
-        "src/forcechains/simulate/shortcut.py",
-        "return 2.0 * K_rep * (a - d) * h / d - F",
-        "return 2.0 * K_rep * (a - d) - F",
-        "tests/test_shortcut.py",
-    ),
-    # ---- the run record (tests/test_readers.py)
-    kernel(
-        "a failed run's record read as a success (failed forced to 0)",
-        "src/forcechains/simulate/record.py",
-        '        data.setdefault("failed", 0)\n',
-        '        data["failed"] = 0\n',
-        T_READERS,
-    ),
     # ---- LAMMPS: the load, the stop, the plate (the full suite)
-    Mutation(
-        "the load P a (one column's) instead of P L_x",
-        "src/forcechains/simulate/lammps_input.py",
-        "    total_load = physics.pressure * packing.Lx  # P L_x",
-        "    total_load = physics.pressure * packing.a  # P L_x",
-    ),
     Mutation(
         "the balance clause dropped from the stop",
         COMPRESS,
@@ -728,7 +308,10 @@ def report(results: list[tuple[Mutation, list[str], float]]) -> str:
     caught = sum(1 for m, f, _ in results if f and not m.equivalent)
     real = sum(1 for m, _, _ in results if not m.equivalent)
     lines = [
-        "# Mutation check",
+        "# Hand-written mutants of the templates and the schema",
+        "",
+        "mutmut mutates the package's Python ([`mutations.md`](mutations.md)); it cannot reach the",
+        "LAMMPS input templates or the schema's defaults, so these mutants are written by hand.",
         "",
         f"Generated by `.venv/bin/python tests/mutation_check.py` (`make mutations`) on {date.today()}:",
         "each deliberate bug applied alone to a copy of the repository (two side by side), then",

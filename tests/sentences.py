@@ -1,10 +1,11 @@
 """The docs' house style: sentences of at most 30 words (docs/glossary.md, "House style").
 
 Checked: README.md, the pages of docs/ and every README.md under docs/ (the hand-written
-pages). Not checked: the pages a command writes (docs/tests.md, docs/mutations.md, and the
-results and benchmark tables under docs/results/ and docs/benchmarks/, each named with its
-command). In a page, tables, code blocks, headings and HTML comments are not prose; inline
-code counts as one word, a link as its text. A word is a token with a letter or a digit.
+pages). Not checked: the pages a command writes (docs/tests.md, docs/mutations.md,
+docs/template_mutations.md, and the results and benchmark tables under docs/results/ and
+docs/benchmarks/, each named with its command). In a page, tables, code blocks, headings and
+HTML comments are not prose; inline code counts as one word, a link as its text. A word is
+a token with a letter or a digit.
 
     .venv/bin/python tests/sentences.py [--root DIR] [--limit 30]   # lists the long ones
 """
@@ -20,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[1]
 #: Most words a sentence may have.
 LIMIT = 30
 #: Pages a command writes, under docs/ but outside the hand-written set.
-GENERATED = ("docs/tests.md", "docs/mutations.md")
+GENERATED = ("docs/tests.md", "docs/mutations.md", "docs/template_mutations.md")
 #: Abbreviations whose full stop ends no sentence.
 ABBREVIATIONS = (
     "e.g.", "i.e.", "et al.", "vs.", "cf.", "Fig.", "fig.", "Figs.", "Eq.", "eq.", "No.", "Phys.",

@@ -18,8 +18,9 @@ Generated from the tests' docstrings by `.venv/bin/python tests/suite_table.py >
 `make test` after bringing up a one-node SLURM cluster. Markers: **lammps** runs the real
 LAMMPS binary on small systems, **pipeline** runs the whole workflow through Snakemake on
 `tests/configs/tiny.yaml`, **slurm** through a SLURM cluster. Every test that runs LAMMPS states
-the law it checks and its tolerance. Whether the suite catches real bugs is measured by
-`.venv/bin/python tests/mutation_check.py` ([`mutations.md`](mutations.md)).
+the law it checks and its tolerance. Whether the suite catches real bugs is measured by mutmut
+over the package ([`mutations.md`](mutations.md)) and by hand-written mutants of the templates
+([`template_mutations.md`](template_mutations.md)).
 """
 
 

@@ -89,6 +89,17 @@ def test_a_stale_verdict_table_is_caught():
         with_table("no markers\n", "| new |")
 
 
+#: Top-level folders of what runs write (mutmut's copy of the tree, runs, results): not the repository's text.
+WRITTEN = ("mutants", "runs", "results", "logs")
+
+
+def skipped(rel: Path) -> bool:
+    """Whether a file below the root is not the repository's own text: hidden, written by a
+    run, or this test file (which names what it looks for)."""
+    hidden = any(part.startswith(".") for part in rel.parts)
+    return hidden or rel.parts[0] in WRITTEN or rel == Path("tests/test_docs_style.py")
+
+
 def cited_sections() -> dict[str, set[str]]:
     """Section names cited as docs/model.md, "Name" (or model.md "Name") in the repository's
     docs, code, configs and workflow, with the files that cite them."""
@@ -97,7 +108,7 @@ def cited_sections() -> dict[str, set[str]]:
     for pattern in CITING:
         for path in ROOT.rglob(pattern):
             rel = path.relative_to(ROOT)
-            if any(part.startswith(".") for part in rel.parts) or rel == Path("tests/test_docs_style.py"):
+            if skipped(rel):
                 continue
             # one line of text, comment markers of continued lines dropped
             text = re.sub(r"\s#:?(?=\s)", " ", " ".join(path.read_text(errors="replace").split()))
@@ -126,7 +137,7 @@ def test_nothing_cites_the_spec_outside_the_repository():
     for pattern in CITING:
         for path in ROOT.rglob(pattern):
             rel = path.relative_to(ROOT)
-            if any(part.startswith(".") for part in rel.parts) or rel == Path("tests/test_docs_style.py"):
+            if skipped(rel):
                 continue
             found += [
                 f"{rel}:{n}" for n, line in enumerate(path.read_text().splitlines(), 1) if "SPEC" in line

@@ -1,0 +1,90 @@
+"""CI's mutation check: mutmut on the force-chain kernels against their own unit tests, in a
+clean copy of the repository; it fails if any mutant survives.
+
+    .venv/bin/python tests/mutmut_fast.py        # `make mutations-fast`, a few minutes
+
+The kernels are the modules of KERNELS, the tests those of TESTS (no LAMMPS, no Snakemake).
+The copy's ``[tool.mutmut]`` is the repository's with ``only_mutate`` and the test selection
+narrowed to them; the whole package's run is `make mutations` (docs/mutations.md). A line
+the tool must leave alone carries ``# pragma: no mutate: <why>`` in the code itself."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from mutmut_report import counts, results, status  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+KERNELS = ("analyse/chains.py", "analyse/contacts.py", "analyse/stress.py")
+TESTS = (
+    "tests/test_chains.py",
+    "tests/test_contacts.py",
+    "tests/test_stress_split.py",
+    "tests/test_chain_readings.py",
+    "tests/test_clauses.py",
+)
+COPY = ("src", "tests", "workflow", "config", "pyproject.toml")
+IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".pytest_cache", "mutants")
+
+
+def narrowed(pyproject: str) -> str:
+    """``pyproject`` with its ``[tool.mutmut]`` table mutating only KERNELS against TESTS."""
+    table = "\n".join(
+        [
+            "[tool.mutmut]",
+            'source_paths = ["src/forcechains"]',
+            "only_mutate = [" + ", ".join(f'"src/forcechains/{k}"' for k in KERNELS) + "]",
+            'also_copy = ["workflow", "config"]',
+            "pytest_add_cli_args_test_selection = ["
+            + ", ".join(f'"{t}"' for t in TESTS)
+            + ', "-m", "not lammps and not pipeline and not slurm"]',
+            'pytest_add_cli_args = ["-q", "-p", "no:cacheprovider"]',
+            "",
+        ]
+    )
+    head, sep, rest = pyproject.partition("[tool.mutmut]")
+    if not sep:
+        return pyproject.rstrip("\n") + "\n\n" + table
+    after = re.search(r"^\[", rest, re.M)
+    return head + table + (rest[after.start() :] if after else "")
+
+
+def main() -> int:
+    tmp = Path(tempfile.mkdtemp(prefix="mutmut-fast-"))
+    try:
+        for item in COPY:
+            src = ROOT / item
+            shutil.copytree(src, tmp / item, ignore=IGNORE) if src.is_dir() else shutil.copy(src, tmp / item)
+        (tmp / "pyproject.toml").write_text(narrowed((ROOT / "pyproject.toml").read_text()))
+        mutmut = Path(sys.executable).with_name("mutmut")
+        proc = subprocess.run([str(mutmut), "run"], cwd=tmp, capture_output=True, text=True)
+        res = {m: codes for m, codes in results(tmp / "mutants").items() if m in KERNELS}
+        if proc.returncode != 0 and not res:
+            print(proc.stdout[-3000:], proc.stderr[-3000:], sep="\n")
+            return proc.returncode
+        survivors = []
+        for module, codes in res.items():
+            c = counts(codes)
+            print(f"{module}: {c['mutants']} mutants, {c['killed']} killed, {c['timeout']} timed out,"
+                  f" {c['survived']} survived, {c['no tests']} reached by no test")  # fmt: skip
+            survivors += [n for n, v in codes.items() if status(v) in ("survived", "no tests", "other")]
+        if sorted(res) != sorted(KERNELS):
+            print(f"mutmut reported {sorted(res)}, not the kernels {sorted(KERNELS)}")
+            return 1
+        if survivors:
+            print("not killed (kill it with a test of the law it breaks, or mark the line):")
+            print("\n".join(f"  {n}" for n in survivors))
+            return 1
+        return 0
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
