@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper paper-check hold-check stages benchmark robustness makespan indenter docs reference mutations template-mutations mutations-fast test lint dry-run clean
+.PHONY: setup run paper paper-check hold-check stages benchmark robustness makespan indenter docs reference mutations template-mutations mutations-fast test lint clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)

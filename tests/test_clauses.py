@@ -1,8 +1,8 @@
 """Every clause is necessary: for each clause of the force-chain criterion (chains.force_chains,
 docs/model.md "Force chains") and of the per-grain stress (stress.virial_stress, docs/model.md
 "Measurements"), a hand-built case whose answer changes when that clause is removed or
-loosened. The numbers in the comments are worked by hand; each test names the mutants of
-tests/mutation_check.py it kills."""
+loosened. The numbers in the comments are worked by hand; mutmut judges these kernels against
+these tests (`make mutations`, docs/mutations.md)."""
 
 import numpy as np
 import pandas as pd

@@ -414,7 +414,7 @@ def test_the_config_list_names_every_config_from_its_header(tmp_path):
 
 
 def test_a_study_config_is_layered_on_the_default_section_by_section():
-    """config.layered: a study's nested sections override the default key by key, while its
+    """config.variants.layered: a study's nested sections override the default key by key, while its
     protocol, sweeps, seeds and variants replace the default's whole (merging sweeps would add
     the default's cases to the study)."""
     from forcechains.config.variants import layered
@@ -452,7 +452,7 @@ def _leaves(d: dict, prefix: str = "") -> dict:
 def test_shipped_study_configs_state_only_what_they_change():
     """No study config under config/ repeats a setting of the default config with the same
     value (outside the sections it replaces whole): the default has one home, and a study
-    layered on it (config.layered) still validates."""
+    layered on it (config.variants.layered) still validates."""
     import yaml
 
     from forcechains.config.build import load

@@ -33,7 +33,7 @@ the paper's own. Its edge mean is "over every row of the pair dump": its dump li
 grain-grain pair within its table's cutoff, 1.1 r_rep, zero forces included, about 1.6 times
 the pairs in contact. ``pair_rows = "all"`` keeps every pair given, zero forces included, in
 the population (the default ``nonzero`` drops them, see Nonzero below); the caller supplies
-the rows (``matrix.prototype_rows``). With the signed mean a zero force can pass a negative
+the rows (``readings.prototype_rows``). With the signed mean a zero force can pass a negative
 mean, so ``all`` is meant for the magnitude reading, the prototype's. Its edge test is
 |F| / mean |F| >= 1, the model's |F| > mean |F| with the tie margin: the same edges except
 at ties (the perfect lattice, where all inclined pairs carry the same force).

@@ -179,7 +179,7 @@ def compare(
     reference, twin
         The reference protocol and its round-off twin (module docstring).
     seed_sets
-        ``{"choose": seeds, "confirm": seeds}`` (``config.benchmark_seed_sets``); ``confirm``
+        ``{"choose": seeds, "confirm": seeds}`` (``config.variants.benchmark_seed_sets``); ``confirm``
         optional; default: every seed is a choose seed.
     viscous_reference
         Optional: the reference with viscous drag, a second base of the speed-ups.

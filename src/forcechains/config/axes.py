@@ -208,7 +208,7 @@ def points(config: dict) -> list[tuple[SweepCase, dict[str, Value]]]:
 
 
 def cases(config: dict) -> list[SweepCase]:
-    """The cases of a config: each once, sorted (``config.cases``)."""
+    """The cases of a config: each once, sorted."""
     return sorted({c for c, _ in points(config)}, key=_order)
 
 

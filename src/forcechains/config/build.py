@@ -48,13 +48,13 @@ def validated(config: dict, *, sweep: bool = True) -> dict:
 
 def load(path: str | Path) -> dict:
     """The validated config of a YAML file, layered on the default config as the workflow
-    layers a ``--configfile`` (``config.layered``)."""
+    layers a ``--configfile`` (``config.variants.layered``)."""
     return validated(fcv.layered(fcv.read_yaml(DEFAULT_CONFIG), fcv.read_yaml(path)))
 
 
 def default_config(**sections: dict | str) -> dict:
     """The default sweep's config (``config/config.yaml``) with overrides layered on it as a
-    study config is (``config.layered``), validated. For tests, benchmarks and scripts."""
+    study config is (``config.variants.layered``), validated. For tests, benchmarks and scripts."""
     return validated(fcv.layered(fcv.read_yaml(DEFAULT_CONFIG), sections))
 
 

@@ -21,7 +21,7 @@ from .claim_statistics import t_interval  # noqa: E402
 
 
 def load_at_default(path) -> xr.Dataset:
-    """A dataset file at each extra axis' default (``axes.at_default``), as the paper's
+    """A dataset file at each extra axis' default (``axis_select.at_default``), as the paper's
     figures read it."""
     with xr.open_dataset(path) as ds:
         return at_default(ds.load())

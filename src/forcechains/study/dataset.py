@@ -1,5 +1,5 @@
 """All cases of a sweep in one xarray dataset, coords (D_size, D_cohesion, seed, r), and a
-dimension per extra axis of the sweep (``forcechains.axes``) between D_cohesion and seed.
+dimension per extra axis of the sweep (``forcechains.config.axes``) between D_cohesion and seed.
 
 Grid points that were not run are NaN (and ``converged`` is -1 there: "not run"). A sweep
 with an amorphous reference (``order_reference``) also holds the reference's cases as

@@ -17,7 +17,7 @@ plots, whatever the sweeps are called:
 
 Only the cases at every extra axis' default count for the paper's figures.
 
-The dataset figures read the dataset at each extra axis' default (``axes.at_default``).
+The dataset figures read the dataset at each extra axis' default (``axis_select.at_default``).
 """
 
 from __future__ import annotations
@@ -50,7 +50,7 @@ def _dataset_row(label: str, shows: str, axes: tuple, params: dict, **extra) -> 
 
 
 def figure_table(config: dict, cases: list) -> dict[str, dict]:
-    """The figures of a validated config whose cases are ``cases`` (``config.cases``)."""
+    """The figures of a validated config whose cases are ``cases`` (``config.variants.cases``)."""
     seeds = sorted(int(s) for s in config["seeds"])
     plain = [c for c in cases if not getattr(c, "axes", ())]
     cohesionless = sorted({c.D_size for c in plain if c.D_cohesion == 0.0})

@@ -1,0 +1,81 @@
+"""docs/mutations.md is made from mutmut's own records (tests/mutmut_report.py), and CI's
+narrowed run (tests/mutmut_fast.py) mutates only the kernels against their unit tests."""
+
+from __future__ import annotations
+
+import json
+import sys
+import tomllib
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import mutmut_fast  # noqa: E402
+import mutmut_report as mr  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def write_meta(mutants: Path, module: str, codes: dict) -> None:
+    meta = mutants / "src" / "forcechains" / f"{module}.meta"
+    meta.parent.mkdir(parents=True, exist_ok=True)
+    record = {"exit_code_by_key": codes, "durations_by_key": {}, "estimated_durations_by_key": {}}
+    meta.write_text(json.dumps(record))
+
+
+def test_the_report_counts_each_modules_mutants_by_mutmuts_exit_codes(tmp_path):
+    """mutmut's exit codes (1 killed, 0 survived, 36 timeout, 33 no tests, None not run) fold
+    into the columns; the totals are the modules' sums; every survivor is listed by name."""
+    write_meta(tmp_path, "analyse/chains.py", {"a__mutmut_1": 1, "a__mutmut_2": 0, "a__mutmut_3": 36})
+    write_meta(tmp_path, "model/contact.py", {"b__mutmut_1": 1, "b__mutmut_2": 33, "b__mutmut_3": None})
+    res = mr.results(tmp_path)
+    assert sorted(res) == ["analyse/chains.py", "model/contact.py"]
+    c = mr.counts(res["analyse/chains.py"])
+    assert (c["mutants"], c["killed"], c["survived"], c["timeout"]) == (3, 1, 1, 1)
+    text = mr.report(res, [], "abc1234")
+    assert "| `analyse/chains.py` | 3 | 1 | 1 | 1 | 0 | 0 |" in text
+    assert "| `model/contact.py` | 3 | 1 | 0 | 0 | 1 | 1 |" in text
+    assert "| **all** | 6 | 2 | 1 | 1 | 1 | 1 |" in text
+    assert "- `a__mutmut_2` (survived)" in text and "- `b__mutmut_2` (no tests)" in text
+    assert "a__mutmut_1" not in text and "commit abc1234" in text
+    assert "6 mutants: 2 killed, 1 timed out, 1 survived, 1 reached by no test (33.3 % not killed)" in text
+
+
+def test_a_pragma_needs_its_reason(tmp_path):
+    """A line left to mutmut's pragma carries its reason, which the report quotes; a bare
+    pragma is refused, naming its file and line."""
+    pkg = tmp_path / "forcechains"
+    pkg.mkdir()
+    (pkg / "a.py").write_text("x = 1  # pragma: no mutate: float input only\ny = 2\n")
+    assert mr.pragmas(pkg) == [("a.py", 1, "float input only")]
+    (pkg / "b.py").write_text("y = 2\nz = 3  # pragma: no mutate\n")
+    with pytest.raises(ValueError, match=r"b\.py:2"):
+        mr.pragmas(pkg)
+
+
+def test_the_packages_pragmas_all_give_a_reason():
+    """Every ``# pragma: no mutate`` in src/forcechains says why (docs/mutations.md lists them)."""
+    for module, line, reason in mr.pragmas():
+        assert reason, f"{module}:{line}"
+
+
+def test_ci_mutates_only_the_kernels_against_their_unit_tests():
+    """The copy's [tool.mutmut] (tests/mutmut_fast.py) keeps the package's source path, mutates
+    only the three kernels and selects only their unit test files; nothing else of pyproject.toml
+    changes."""
+    text = (ROOT / "pyproject.toml").read_text()
+    narrowed = tomllib.loads(mutmut_fast.narrowed(text))
+    full = tomllib.loads(text)
+    table = narrowed["tool"]["mutmut"]
+    assert table["only_mutate"] == [f"src/forcechains/{k}" for k in mutmut_fast.KERNELS]
+    assert table["source_paths"] == full["tool"]["mutmut"]["source_paths"]
+    selection = table["pytest_add_cli_args_test_selection"]
+    assert [a for a in selection if a.startswith("tests/")] == list(mutmut_fast.TESTS)
+    assert all((ROOT / t).exists() for t in mutmut_fast.TESTS)
+    for key in full:
+        if key != "tool":
+            assert narrowed[key] == full[key]
+    assert {k: v for k, v in narrowed["tool"].items() if k != "mutmut"} == {
+        k: v for k, v in full["tool"].items() if k != "mutmut"
+    }
