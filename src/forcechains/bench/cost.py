@@ -14,7 +14,8 @@ in the paper's time units::
     T = 16 + 60 D_size (rows / 40)^1.5 x (0.45 if D_cohesion > 0 else 1) x damping^-0.55 (damping < 1)
 
 (fits every group mean of both runs within 36 %; the damping factor is the ratio of the
-largest case's steps at damping 0.1 and 1 in the damping study, docs/results/robustness/; above 1 it is not measured and left 1).
+largest case's steps at damping 0.1 and 1 in the damping study, docs/results/robustness/;
+above 1 it is not measured and left 1).
 An amorphous start (``system.start``, the order reference) first compacts its half-filled
 slab: the plate pushes a growing layer against the drag, so that phase takes a time growing
 as rows^2, ``+ 0.0625 rows^2 / damping`` (measured at D_size 1 under the default protocol,
