@@ -132,3 +132,82 @@ def test_edge_mean_repulsive_ignores_attractive_pairs():
     assert model_chains(ids, sigma, pi, pj, f, edge_mean="repulsive").N_F == 0.0  # 1.0 is not above 1.0
     with pytest.raises(ValueError, match="edge_mean"):
         model_chains(ids, sigma, pi, pj, f, edge_mean="median")
+
+
+def test_excluded_grains_are_no_nodes_but_count_in_the_mean_and_the_total():
+    """``exclude`` (the reading without the boundary rows): an excluded grain cannot be a node,
+    but still counts in the mean stress and in the number of grains. On the ten-grain system:
+    excluding grain 3 cuts the path 1-2-3-4-5 into {1, 2} and {4, 5}, both removed (N_F = 0);
+    excluding grain 1 leaves the path 2-3-4-5 of 4 (N_F = 4 / 10). s is unchanged either way;
+    no exclusion (None) is the plain criterion."""
+    ids, sigma, pi, pj, f = chain_system()
+    plain = model_chains(ids, sigma, pi, pj, f)
+    assert model_chains(ids, sigma, pi, pj, f, exclude=None).N_F == plain.N_F == pytest.approx(0.5)
+    cut = model_chains(ids, sigma, pi, pj, f, exclude=np.array([3]))
+    assert cut.N_F == 0.0 and cut.n_nodes_before == 6 and 3 not in cut.graph_before
+    end = model_chains(ids, sigma, pi, pj, f, exclude=np.array([1]))
+    assert end.N_F == pytest.approx(4 / 10) and sorted(end.graph.nodes) == [2, 3, 4, 5]
+    assert end.n_nodes_before == 6
+    assert end.normalized_stress == pytest.approx(plain.normalized_stress, rel=0, abs=0)
+    # a weak grain excluded changes nothing: it was no node
+    assert model_chains(ids, sigma, pi, pj, f, exclude=np.array([8, 9])).N_F == plain.N_F
+
+
+def test_the_network_carries_each_nodes_stress_and_each_edges_signed_force():
+    """The graph (graphml, the network figure) holds s_i on every node and the pair's signed
+    force on every edge: the values the criterion judged."""
+    ids = np.arange(1, 6)
+    sigma = -np.array([2.0, 2.0, 2.0, 2.0, 0.0])
+    pi, pj = np.array([1, 2, 3, 1]), np.array([2, 3, 4, 4])
+    f = np.array([3.0, 4.0, 5.0, -9.0])
+    res = model_chains(ids, sigma, pi, pj, f, edge_mean="signed")  # mean 0.75: three edges
+    s = res.normalized_stress
+    assert s == pytest.approx([1.25, 1.25, 1.25, 1.25, 0.0])
+    assert {n: d["s"] for n, d in res.graph.nodes(data=True)} == {
+        k: pytest.approx(1.25) for k in (1, 2, 3, 4)
+    }
+    assert {(a, b): d["force"] for a, b, d in res.graph.edges(data=True)} == {
+        (1, 2): 3.0,
+        (2, 3): 4.0,
+        (3, 4): 5.0,
+    }
+    # magnitude: mean |F| 5.25, only the attractive pair 1-4 is an edge, and it keeps its sign
+    mag = model_chains(ids, sigma, pi, pj, f)
+    assert dict(mag.graph_before.edges.items()) == {(1, 4): {"force": -9.0}}
+
+
+def test_each_reading_weighs_and_averages_its_own_population():
+    """edge_threshold: magnitude weighs |F| against mean |F|; signed weighs F against mean F;
+    repulsive weighs F against the mean over F > 0 only (zero and attractive forces are not
+    repulsive). Forces 0.5, 2, 4, 0, -1: means 1.5, 1.1 and 6.5 / 3. A population with no
+    repulsive pair has an infinite threshold (no edge)."""
+    from forcechains.analyse.chains import edge_threshold
+
+    f = np.array([0.5, 2.0, 4.0, 0.0, -1.0])
+    w, m = edge_threshold(f, "magnitude")
+    assert w.tolist() == [0.5, 2.0, 4.0, 0.0, 1.0] and m == pytest.approx(1.5)
+    w, m = edge_threshold(f, "signed")
+    assert w.tolist() == f.tolist() and m == pytest.approx(1.1)
+    w, m = edge_threshold(f, "repulsive")
+    assert w.tolist() == f.tolist() and m == pytest.approx(6.5 / 3)
+    assert edge_threshold(np.array([-1.0, 0.0]), "repulsive")[1] == np.inf
+    assert edge_threshold(np.array([]), "magnitude")[1] == np.inf
+
+
+def test_bad_readings_are_refused_naming_the_key_the_value_and_the_choices():
+    """A reading outside its choices is refused with a message naming the key, the value
+    given and every allowed value, for edge_mean, node_threshold and pair_rows."""
+    from forcechains.analyse.chains import EDGE_MEANS, NODE_THRESHOLDS, PAIR_ROWS
+
+    ids, sigma, pi, pj, f = chain_system()
+    for key, allowed in (
+        ("edge_mean", EDGE_MEANS),
+        ("node_threshold", NODE_THRESHOLDS),
+        ("pair_rows", PAIR_ROWS),
+    ):
+        with pytest.raises(ValueError) as err:
+            model_chains(ids, sigma, pi, pj, f, **{key: "median"})
+        assert str(err.value) == f"{key} = 'median': allowed are {list(allowed)}"
+    with pytest.raises(ValueError) as err:
+        normalized_stress(np.array([1.0, -1.0]))
+    assert str(err.value) == "mean sigma_yy = 0.0: cannot normalize stresses (is the packing loaded?)"

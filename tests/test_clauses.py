@@ -213,3 +213,16 @@ def test_a_pair_across_the_periodic_boundary_uses_the_minimum_image():
     S = virial_stress(atoms, pairs, 3.0, K)
     assert S["xx"] == pytest.approx([-4.9995, -4.9995], rel=1e-9)
     assert np.all(S["yy"] == 0.0)
+
+
+def test_the_wall_and_the_plate_act_on_grains_only():
+    """The boundaries' contacts are grain contacts: an atom of the indenter (type 3) within a
+    radius of the wall or of the plate takes no wall or plate term (its S_yy stays 0), while a
+    grain at the same place takes its full K (R - d) d. A type-3 atom of radius R at y = 0.3
+    under a plate at 0.6 would otherwise get K (R - 0.3) 0.3 = 6e3 from each."""
+    atoms = pd.DataFrame({"id": [1, 2], "type": [3, 1], "radius": [R, R], "x": [0.2, 1.2], "y": [0.3, 0.3]})
+    pairs = pd.DataFrame({"i": pd.Series([], dtype=int), "j": pd.Series([], dtype=int), "force": []})
+    S = virial_stress(atoms, pairs, 3.0, K, plate_y=0.6)
+    assert S["yy"][0] == 0.0
+    assert S["yy"][1] == pytest.approx(-2 * K * (R - 0.3) * 0.3, rel=1e-12)
+    assert S["xx"].tolist() == [0.0, 0.0] and S["xy"].tolist() == [0.0, 0.0]

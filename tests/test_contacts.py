@@ -65,6 +65,17 @@ def test_attractive_pairs_are_contacts_and_round_off_forces_are_not():
     assert np.isnan(Z) and rattlers == 1.0
 
 
+@pytest.mark.parametrize("unit", [1e-3, 1.0, 1e3])
+def test_round_off_is_judged_relative_to_the_largest_force(unit):
+    """The round-off cut is relative (``ZERO_FORCE`` times the largest |F|), so the contacts
+    do not depend on the unit of force: K4 with one bond at 1e-10 of the others is a rattler
+    cascade in every unit, and at 1e-8 of them (above the cut) is held, z = 3 everywhere."""
+    k4 = [(1, 2), (1, 3), (1, 4), (2, 3), (2, 4), (3, 4)]
+    Z, rattlers = contact_number(*state(k4, [unit] * 5 + [1e-10 * unit]))
+    assert np.isnan(Z) and rattlers == 1.0
+    assert contact_number(*state(k4, [unit] * 5 + [1e-8 * unit])) == (3.0, 0.0)
+
+
 def test_a_packing_lammps_held_obeys_maxwell_counting(fixture_state):
     """Maxwell: a rigid network of frictionless discs has at least as many contacts as
     degrees of freedom, C_gg + C_b >= 2 N_left, i.e. Z >= 4 - C_b / N_left, on the fixture
