@@ -10,6 +10,7 @@ the tool must leave alone carries ``# pragma: no mutate: <why>`` in the code its
 
 from __future__ import annotations
 
+import argparse
 import re
 import shutil
 import subprocess
@@ -55,12 +56,18 @@ def narrowed(pyproject: str) -> str:
     return head + table + (rest[after.start() :] if after else "")
 
 
-def main() -> int:
-    tmp = Path(tempfile.mkdtemp(prefix="mutmut-fast-"))
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--keep", type=Path, help="run in this folder and keep it (mutmut show/apply there)")
+    args = ap.parse_args(argv)
+    tmp = args.keep or Path(tempfile.mkdtemp(prefix="mutmut-fast-"))
     try:
         for item in COPY:
             src = ROOT / item
-            shutil.copytree(src, tmp / item, ignore=IGNORE) if src.is_dir() else shutil.copy(src, tmp / item)
+            if src.is_dir():
+                shutil.copytree(src, tmp / item, ignore=IGNORE, dirs_exist_ok=True)
+            else:
+                shutil.copy(src, tmp / item)
         (tmp / "pyproject.toml").write_text(narrowed((ROOT / "pyproject.toml").read_text()))
         mutmut = Path(sys.executable).with_name("mutmut")
         proc = subprocess.run([str(mutmut), "run"], cwd=tmp, capture_output=True, text=True)
@@ -79,11 +86,14 @@ def main() -> int:
             return 1
         if survivors:
             print("not killed (kill it with a test of the law it breaks, or mark the line):")
-            print("\n".join(f"  {n}" for n in survivors))
+            for name in survivors:
+                shown = subprocess.run([str(mutmut), "show", name], cwd=tmp, capture_output=True, text=True)
+                print(shown.stdout.strip() or f"# {name}")
             return 1
         return 0
     finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+        if args.keep is None:
+            shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -211,3 +211,42 @@ def test_bad_readings_are_refused_naming_the_key_the_value_and_the_choices():
     with pytest.raises(ValueError) as err:
         normalized_stress(np.array([1.0, -1.0]))
     assert str(err.value) == "mean sigma_yy = 0.0: cannot normalize stresses (is the packing loaded?)"
+
+
+@pytest.mark.parametrize("unit", [1e-3, 1.0, 1e3])
+def test_a_nonzero_force_is_judged_relative_to_the_largest(unit):
+    """``nonzero_pairs``: |F| above ZERO_FORCE (1e-9) times the largest |F| in any unit of
+    force; a population of exact zeros has no nonzero pair (0 is not above 0); no pair, no
+    mask. The attractive sign does not matter."""
+    from forcechains.analyse.chains import nonzero_pairs, population_rows
+
+    f = unit * np.array([1.0, -1e-8, 1e-10, 0.0, -1.0])
+    assert nonzero_pairs(f).tolist() == [True, True, False, False, True]
+    assert not nonzero_pairs(np.zeros(3)).any()
+    assert nonzero_pairs(np.array([])).size == 0
+    assert population_rows(f, "nonzero").tolist() == [True, True, False, False, True]
+    rows = population_rows(f, "all")
+    assert rows.dtype == bool and rows.tolist() == [True] * 5
+
+
+def test_at_or_above_counts_a_tie_within_the_margin_as_at():
+    """``at_or_above`` (the percentile reading): values >= threshold - tie_tol |threshold|, the
+    margin relative to the threshold: threshold 2, tie_tol 0.25 puts the cut at 1.5 exactly
+    (binary), so 1.5 is at it and 1.49 is not; ``exceeds`` puts it at 2.5, exclusive."""
+    from forcechains.analyse.chains import at_or_above, exceeds
+
+    v = np.array([1.49, 1.5, 1.6, 2.5, 2.51])
+    assert at_or_above(v, 2.0, 0.25).tolist() == [False, True, True, True, True]
+    assert exceeds(v, 2.0, 0.25).tolist() == [False, False, False, False, True]
+    # a negative threshold: the margin still lies below it (|threshold|), the cut at -2.5
+    assert at_or_above(-v, -2.0, 0.25).tolist() == [True, True, True, True, False]
+
+
+def test_edge_threshold_refuses_an_unknown_reading_by_name():
+    """Called on its own, ``edge_threshold`` refuses a reading outside EDGE_MEANS, naming the
+    key, the value and the choices."""
+    from forcechains.analyse.chains import EDGE_MEANS, edge_threshold
+
+    with pytest.raises(ValueError) as err:
+        edge_threshold(np.array([1.0]), "median")
+    assert str(err.value) == f"edge_mean = 'median': allowed are {list(EDGE_MEANS)}"

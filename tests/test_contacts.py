@@ -96,3 +96,44 @@ def test_a_packing_lammps_held_obeys_maxwell_counting(fixture_state):
     boundary = contacts(*args)[2]
     assert Z >= 4 - boundary.sum() / left - 1e-12
     assert Z <= 7
+
+
+def test_zero_forces_are_no_contacts_and_counts_are_integers():
+    """A packing whose pair forces are all exactly zero has no grain-grain contact (0 is not
+    above ZERO_FORCE times the largest, 0), so only the boundaries count; ``contacts`` returns
+    row indices and boundary counts as integers, also when no pair touches."""
+    k4 = [(1, 2), (1, 3), (1, 4), (2, 3), (2, 4), (3, 4)]
+    a, b, boundary = contacts(*state(k4, [0.0] * 6))
+    assert a.size == b.size == 0
+    assert a.dtype.kind == b.dtype.kind == boundary.dtype.kind == "i"
+    Z, rattlers = contact_number(*state(k4, [0.0] * 6))
+    assert np.isnan(Z) and rattlers == 1.0
+    a, b, boundary = contacts(*state(k4, [1.0] * 6))
+    assert a.dtype.kind == b.dtype.kind == "i" and (a.tolist(), b.tolist()) == (
+        [0, 0, 0, 1, 1, 2],
+        [1, 2, 3, 2, 3, 3],
+    )
+
+
+def test_a_boundary_at_exactly_one_radius_is_no_contact():
+    """A boundary contact is an overlap: the wall's and the plate's force K (R - d)_+ vanish at
+    distance d = R, so a grain at exactly one radius from either has no contact with it, and
+    one a hair closer has (R = 0.5, exact in binary)."""
+    args = dict(radius=[0.5, 0.5, 0.5], n=3, y_indenter=2.0)
+    _, _, boundary = contacts(*state([(1, 2)], [1.0], y=[0.5, 1.5, 1.0], **args))
+    assert boundary.tolist() == [0, 0, 0]
+    _, _, boundary = contacts(*state([(1, 2)], [1.0], y=[0.4999, 1.5001, 1.0], **args))
+    assert boundary.tolist() == [1, 1, 0]
+
+
+def test_no_grains_and_all_rattlers_give_nan_without_a_warning():
+    """With no grain, and with every grain a rattler, Z is NaN; with no grain the rattler
+    fraction is NaN too. Neither takes a mean of nothing (no numpy warning)."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        Z, rattlers = contact_number(np.array([], dtype=int), [], [], H, [], [], [])
+        assert np.isnan(Z) and np.isnan(rattlers)
+        Z, rattlers = contact_number(*state([(1, 2)], [1.0]))
+        assert np.isnan(Z) and rattlers == 1.0

@@ -106,7 +106,16 @@ def test_a_state_resplit_from_its_own_pairs_equals_the_branch_virial():
 
 
 def test_unknown_split_is_refused():
+    """A split outside SPLITS is refused by both the virial and the resplit of a state, with a
+    message naming the key, the value and the choices."""
     atoms, pairs, plate = packing([0.5] * 6)
     assert SPLITS[0] == "half"
-    with pytest.raises(ValueError, match="split"):
+    message = "split = 'love': allowed are ['half', 'branch']"
+    with pytest.raises(ValueError) as err:
         virial_stress(atoms, pairs, LX, K, split="love")
+    assert str(err.value) == message
+    args = [atoms[c].to_numpy() for c in ("id", "radius", "x", "y")]
+    pair_args = [pairs[c].to_numpy() for c in ("i", "j", "force")]
+    with pytest.raises(ValueError) as err:
+        resplit_sigma_yy(*args, np.zeros(len(atoms)), *pair_args, LX, "love")
+    assert str(err.value) == message

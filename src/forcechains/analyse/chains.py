@@ -50,6 +50,7 @@ the law is 0 exactly at r_rep (and r_cut), where LAMMPS' sum of ramps leaves rou
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import networkx as nx
@@ -71,7 +72,7 @@ class ChainResult:
 
 def normalized_stress(sigma_yy: np.ndarray) -> np.ndarray:
     """s_i = sigma_yy,i / mean(sigma_yy); raises if the mean stress vanishes."""
-    sigma_yy = np.asarray(sigma_yy, dtype=float)
+    sigma_yy = np.asarray(sigma_yy)
     mean = sigma_yy.mean()
     if not np.isfinite(mean) or mean == 0.0:
         raise ValueError(
@@ -92,8 +93,8 @@ PAIR_ROWS = ("nonzero", "all")
 
 def nonzero_pairs(force: np.ndarray) -> np.ndarray:
     """Mask of the pairs with a nonzero force (beyond round-off, see ZERO_FORCE)."""
-    force = np.abs(np.asarray(force, dtype=float))
-    return force > ZERO_FORCE * (force.max() if force.size else 0.0)
+    force = np.abs(np.asarray(force))
+    return force > ZERO_FORCE * force.max(initial=0.0)
 
 
 def edge_threshold(force: np.ndarray, edge_mean: str) -> tuple[np.ndarray, float]:
@@ -101,7 +102,7 @@ def edge_threshold(force: np.ndarray, edge_mean: str) -> tuple[np.ndarray, float
     |F| and mean |F| (magnitude), F and mean F (signed), F and the mean of F > 0 (repulsive)."""
     if edge_mean not in EDGE_MEANS:
         raise ValueError(f"edge_mean = {edge_mean!r}: allowed are {list(EDGE_MEANS)}")
-    force = np.asarray(force, dtype=float)
+    force = np.asarray(force)
     weight = np.abs(force) if edge_mean == "magnitude" else force
     reference = force[force > 0] if edge_mean == "repulsive" else weight
     return weight, float(reference.mean()) if reference.size else np.inf
@@ -143,7 +144,7 @@ def force_chains(
     min_size: int,
     tie_tol: float,
     edge_mean: str,
-    exclude: np.ndarray | None = None,
+    exclude: Sequence[int] | np.ndarray = (),
     node_threshold: str = "mean",
     pair_rows: str = "nonzero",
 ) -> ChainResult:
@@ -160,7 +161,8 @@ def force_chains(
         The reading of the edge criterion, one of EDGE_MEANS (module docstring).
     exclude
         Ids of grains that may not be nodes (e.g. the boundary rows, to show what they do
-        to N_F); they still count in the mean stress and in the number of grains.
+        to N_F; none by default); they still count in the mean stress and in the number of
+        grains.
     node_threshold
         The reading of the node criterion, one of NODE_THRESHOLDS (module docstring).
     pair_rows
@@ -170,15 +172,15 @@ def force_chains(
     _check_reading(pair_rows=pair_rows, edge_mean=edge_mean)
     ids = np.asarray(ids)
     s = normalized_stress(sigma_yy)
-    node_mask = node_set(s, node_threshold, tie_tol) & ~np.isin(ids, [] if exclude is None else exclude)
+    node_mask = node_set(s, node_threshold, tie_tol) & ~np.isin(ids, exclude)
     g0 = nx.Graph()
-    g0.add_nodes_from((int(i), {"s": float(si)}) for i, si in zip(ids[node_mask], s[node_mask], strict=True))
+    g0.add_nodes_from((int(ids[k]), {"s": float(s[k])}) for k in np.flatnonzero(node_mask))
     keep = population_rows(force, pair_rows)
     add_strong_edges(
         g0,
         np.asarray(pair_i)[keep],
         np.asarray(pair_j)[keep],
-        np.asarray(force, float)[keep],
+        np.asarray(force)[keep],
         edge_mean=edge_mean,
         tie_tol=tie_tol,
     )
@@ -204,10 +206,9 @@ def _check_reading(**reading: str) -> None:
 
 def population_rows(force: np.ndarray, pair_rows: str) -> np.ndarray:
     """Mask of the pairs whose forces form the population of the edge mean (``pair_rows``)."""
-    keep = nonzero_pairs(force)
     if pair_rows == "all":
-        keep = np.ones_like(keep)
-    return keep
+        return np.ones(np.shape(force), dtype=bool)
+    return nonzero_pairs(force)
 
 
 def add_strong_edges(
@@ -218,10 +219,10 @@ def add_strong_edges(
     if not force.size:
         return
     weight, mean = edge_threshold(force, edge_mean)
-    strong = exceeds(weight, mean, tie_tol)
-    for i, j, f in zip(pair_i[strong], pair_j[strong], force[strong], strict=True):
-        if int(i) in g0 and int(j) in g0:
-            g0.add_edge(int(i), int(j), force=float(f))
+    for k in np.flatnonzero(exceeds(weight, mean, tie_tol)):
+        i, j = int(pair_i[k]), int(pair_j[k])
+        if i in g0 and j in g0:
+            g0.add_edge(i, j, force=float(force[k]))
 
 
 def without_small_components(g0: nx.Graph, min_size: int) -> nx.Graph:

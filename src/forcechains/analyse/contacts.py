@@ -41,13 +41,12 @@ def contacts(
     """(a, b, boundary): row indices of the grains of each contact pair, and each grain's
     number of boundary contacts (0, 1 or 2)."""
     ids = np.asarray(ids)
-    force = np.asarray(force, dtype=float)
+    force = np.abs(np.asarray(force))
     row = {int(i): k for k, i in enumerate(ids)}
-    largest = float(np.abs(force).max()) if force.size else 0.0
-    touching = np.abs(force) > ZERO_FORCE * largest
+    touching = force > ZERO_FORCE * force.max(initial=0.0)
     a = np.array([row[int(i)] for i in np.asarray(pair_i)[touching]], dtype=int)
     b = np.array([row[int(j)] for j in np.asarray(pair_j)[touching]], dtype=int)
-    y, radius = np.asarray(y, dtype=float), np.asarray(radius, dtype=float)
+    y, radius = np.asarray(y), np.asarray(radius)
     boundary = (y < radius).astype(int) + (y_indenter - y < radius).astype(int)
     return a, b, boundary
 
@@ -74,5 +73,5 @@ def contact_number(
             break
         left &= ~rattlers
     kept = int(left.sum())
-    Z = float(z[left].mean()) if kept else float("nan")
-    return Z, (n - kept) / n if n else float("nan")
+    Z = float(z[left].mean()) if kept else np.nan
+    return Z, (n - kept) / n if n else np.nan

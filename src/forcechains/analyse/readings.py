@@ -176,7 +176,7 @@ def chains_under(
         )
     if reading["stress"] == "virial":
         stress = stress * np.pi * state["radius"].values ** 2
-    exclude = boundary_rows(state) if reading["boundary_rows"] == "excluded" else None
+    exclude = boundary_rows(state) if reading["boundary_rows"] == "excluded" else ()
     if r["pair_rows"] == "prototype":
         pair_i, pair_j, force = prototype_rows(state)
     else:

@@ -31,7 +31,7 @@ SPLITS = ("half", "branch")
 def branch_shares(R_i: np.ndarray, R_j: np.ndarray) -> np.ndarray:
     """Share R_i / (R_i + R_j) of each pair's r (x) f that atom i takes under the branch split
     (exactly ½ for equal radii)."""
-    R_i, R_j = np.asarray(R_i, dtype=float), np.asarray(R_j, dtype=float)
+    R_i, R_j = np.asarray(R_i), np.asarray(R_j)
     return R_i / (R_i + R_j)
 
 
@@ -63,8 +63,8 @@ def virial_stress(
     if split not in SPLITS:
         raise ValueError(f"split = {split!r}: allowed are {list(SPLITS)}")
     index = pd.Series(np.arange(len(atoms)), index=atoms["id"].to_numpy())
-    i = index.loc[pairs["i"].astype(int)].to_numpy()
-    j = index.loc[pairs["j"].astype(int)].to_numpy()
+    i = index.loc[pairs["i"]].to_numpy()
+    j = index.loc[pairs["j"]].to_numpy()
     x = atoms["x"].to_numpy()
     y = atoms["y"].to_numpy()
     dx = minimum_image(x[i] - x[j], Lx)
@@ -123,16 +123,16 @@ def resplit_sigma_yy(
     """
     if split not in SPLITS:
         raise ValueError(f"split = {split!r}: allowed are {list(SPLITS)}")
-    sigma_yy = np.asarray(sigma_yy, dtype=float)
+    sigma_yy = np.asarray(sigma_yy)
     if split == "half":
         return sigma_yy
     index = pd.Series(np.arange(len(ids)), index=np.asarray(ids))
     i = index.loc[np.asarray(pair_i)].to_numpy()
     j = index.loc[np.asarray(pair_j)].to_numpy()
-    x, y, R = (np.asarray(a, dtype=float) for a in (x, y, radius))
+    x, y, R = (np.asarray(a) for a in (x, y, radius))
     dx = minimum_image(x[i] - x[j], Lx)
     dy = y[i] - y[j]
-    fy = np.asarray(force, dtype=float) * dy / np.hypot(dx, dy)
+    fy = np.asarray(force) * dy / np.hypot(dx, dy)
     area = np.pi * R**2
     S = sigma_yy * area
     add_branch_shift(S, i, j, branch_shares(R[i], R[j]), dy * fy)
