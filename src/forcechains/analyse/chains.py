@@ -160,9 +160,8 @@ def force_chains(
     edge_mean
         The reading of the edge criterion, one of EDGE_MEANS (module docstring).
     exclude
-        Ids of grains that may not be nodes (e.g. the boundary rows, to show what they do
-        to N_F; none by default); they still count in the mean stress and in the number of
-        grains.
+        Ids of grains that may not be nodes (none by default; e.g. the boundary rows): they
+        still count in the mean stress and in the number of grains.
     node_threshold
         The reading of the node criterion, one of NODE_THRESHOLDS (module docstring).
     pair_rows
