@@ -9,16 +9,14 @@ from pathlib import Path
 
 from ..model.lattice import build_packing, write_data_file
 from ..model.params import Case, Physics
-from ..simulate.lammps_input import render
+from ..simulate.lammps_input import SCRATCH_FILES, render
 from .lammps_text import SECTIONS, fix_ids, without_fix
 from .law_table import force_errors, hybrid_block, law_tables, probe_forces, with_table
 from .throughput_runs import fmt, med, med_pct, row, run_text, table, timed
 from .timing import alternating
 
 #: The file names the inputs are rendered with.
-FILES = dict(
-    data_file="in.data", atoms_dump="atoms.dump", pairs_dump="pairs.dump", summary_file="summary.json"
-)
+FILES = SCRATCH_FILES
 
 
 class Bench:

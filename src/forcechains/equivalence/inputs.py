@@ -34,7 +34,7 @@ from ..config.axes import case_config
 from ..config.build import SCHEMA, case_attrs, from_simulate_params, load, simulate_params
 from ..config.variants import cases, sweep_configs
 from ..model.lattice import build_packing, read_packing
-from ..simulate.lammps_input import render
+from ..simulate.lammps_input import SCRATCH_FILES, render
 from ..simulate.runner import starting_point
 
 
@@ -51,10 +51,7 @@ def rendered(config: dict, case, case_dir: Path, written: str) -> str:
         packing,
         physics,
         protocol,
-        data_file="in.data",
-        atoms_dump="atoms.dump",
-        pairs_dump="pairs.dump",
-        summary_file="summary.json",
+        **SCRATCH_FILES,
         checkpoint_pattern=ckpt.group(1) if ckpt else None,
         settle_file=settle.group(1) if settle else "settle.json",
     )

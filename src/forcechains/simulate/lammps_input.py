@@ -14,6 +14,11 @@ from ..model.protocol import Protocol
 from . import pair_plugin
 
 TEMPLATES = Path(__file__).with_name("templates")
+#: The file names an input is rendered with where LAMMPS runs in a scratch directory (the
+#: runner, the benchmarks, the inputs check): ``render``'s file arguments.
+SCRATCH_FILES = dict(
+    data_file="in.data", atoms_dump="atoms.dump", pairs_dump="pairs.dump", summary_file="summary.json"
+)
 
 
 def _environment() -> jinja2.Environment:

@@ -25,7 +25,7 @@ from ..model.lattice import Packing, build_packing, make_packing, write_data_fil
 from ..model.params import Case, Physics, System
 from ..model.protocol import SERIAL, Execution, Protocol
 from . import engine
-from .lammps_input import pair_style_name, render
+from .lammps_input import SCRATCH_FILES, pair_style_name, render
 from .readers import front_step, read_summary, read_thermo
 from .record import RunRecord
 from .shortcut import lattice_equilibrium
@@ -165,10 +165,7 @@ def _input_text(case, packing, physics, protocol, restart: Path | None, **files)
         packing,
         physics,
         protocol,
-        data_file="in.data",
-        atoms_dump="atoms.dump",
-        pairs_dump="pairs.dump",
-        summary_file="summary.json",
+        **SCRATCH_FILES,
         restart_file=str(restart) if restart else None,
         **files,
     )
