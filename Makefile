@@ -96,12 +96,10 @@ reference: $(STAMP)
 	$(BIN)/python tests/suite_table.py > docs/tests.md
 
 # every mutant mutmut makes of the package, against the tests without LAMMPS, Snakemake and
-# SLURM ([tool.mutmut] in pyproject.toml); docs/mutations.md from its results. mutmut keeps its
-# results in mutants/ and re-tests only what changed since.
+# SLURM ([tool.mutmut] in pyproject.toml), in a copy of the tree (.mutmut/, kept: a later call
+# re-tests only what changed); docs/mutations.md from its results (tests/mutmut_full.py)
 mutations: $(STAMP)
-	$(BIN)/mutmut run || true
-	$(BIN)/python tests/mutmut_report.py --commit $$(git rev-parse --short HEAD) > docs/mutations.md.new
-	mv docs/mutations.md.new docs/mutations.md
+	$(BIN)/python tests/mutmut_full.py
 
 # the hand-written mutants of the LAMMPS templates and the schema's defaults, which mutmut
 # cannot reach, against the suite with real LAMMPS (docs/template_mutations.md, ~30 min)

@@ -2,8 +2,8 @@
 tests killed, how many timed out, survived or reached no test; then every surviving mutant by
 name, and every line the tool is told to leave alone (``# pragma: no mutate``) with its reason.
 
-    .venv/bin/mutmut run                      # writes mutants/ (`make mutations` runs both)
-    .venv/bin/python tests/mutmut_report.py --commit <sha> > docs/mutations.md
+    .venv/bin/python tests/mutmut_full.py     # `make mutations`: mutmut in .mutmut/, then this
+    .venv/bin/python tests/mutmut_report.py --mutants .mutmut/mutants --commit <sha> > docs/mutations.md
 
 The results are read from ``mutants/src/forcechains/**/*.py.meta`` (mutmut 3's record of each
 mutant's exit code). A pragma must give its reason on its line, ``# pragma: no mutate: <why>``:

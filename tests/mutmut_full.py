@@ -1,0 +1,66 @@
+"""`make mutations`: mutmut over the whole package in a copy of the tree, then
+docs/mutations.md from its results.
+
+    .venv/bin/python tests/mutmut_full.py [--timeout SECONDS]
+
+mutmut re-copies sources that change while it runs, so it works in ``.mutmut/`` (git ignores
+it), not in the tree: edit freely meanwhile. The copy persists, so a later call re-tests only
+the functions that changed (mutmut keeps its results beside the mutated files). The report
+names the commit the copy was made from (``git describe --always --dirty``)."""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from mutmut_report import pragmas, report, results  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+WORK = ROOT / ".mutmut"
+COPY = ("src", "tests", "workflow", "config", "docs", "README.md", "Snakefile", "Makefile", "pyproject.toml")
+IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".pytest_cache")
+
+
+def sync(work: Path) -> None:
+    """The tree's files into ``work`` (over an earlier copy; mutmut's own folder stays)."""
+    work.mkdir(exist_ok=True)
+    for item in COPY:
+        src = ROOT / item
+        if src.is_dir():
+            shutil.rmtree(work / item, ignore_errors=True)
+            shutil.copytree(src, work / item, ignore=IGNORE)
+        else:
+            shutil.copy2(src, work / item)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--timeout", type=float, default=None, help="stop mutmut after this long (it resumes)")
+    args = ap.parse_args(argv)
+    commit = subprocess.run(
+        ["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True, text=True
+    ).stdout.strip()
+    sync(WORK)
+    mutmut = Path(sys.executable).with_name("mutmut")
+    try:
+        subprocess.run([str(mutmut), "run"], cwd=WORK, timeout=args.timeout)
+    except subprocess.TimeoutExpired:
+        print(f"mutmut stopped after {args.timeout} s; the report counts the mutants not yet run")
+    res = results(WORK / "mutants")
+    if not res:
+        print("mutmut wrote no results", file=sys.stderr)
+        return 2
+    text = report(res, pragmas(), commit)
+    out = ROOT / "docs" / "mutations.md"
+    out.with_suffix(".md.new").write_text(text)
+    out.with_suffix(".md.new").replace(out)
+    print(text.split("\n\n")[2])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
