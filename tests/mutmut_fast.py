@@ -31,6 +31,8 @@ TESTS = (
     "tests/test_clauses.py",
 )
 COPY = ("src", "tests", "workflow", "config", "pyproject.toml")
+#: What fails the check: a mutant the tests let live, or one mutmut did not get to judge.
+UNKILLED = ("survived", "no tests", "not run", "other")
 IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".pytest_cache", "mutants")
 
 
@@ -80,7 +82,7 @@ def main(argv: list[str] | None = None) -> int:
             c = counts(codes)
             print(f"{module}: {c['mutants']} mutants, {c['killed']} killed, {c['timeout']} timed out,"
                   f" {c['survived']} survived, {c['no tests']} reached by no test")  # fmt: skip
-            survivors += [n for n, v in codes.items() if status(v) in ("survived", "no tests", "other")]
+            survivors += [n for n, v in codes.items() if status(v) in UNKILLED]
         if sorted(res) != sorted(KERNELS):
             print(f"mutmut reported {sorted(res)}, not the kernels {sorted(KERNELS)}")
             return 1

@@ -25,8 +25,9 @@ def write_meta(mutants: Path, module: str, codes: dict) -> None:
 
 
 def test_the_report_counts_each_modules_mutants_by_mutmuts_exit_codes(tmp_path):
-    """mutmut's exit codes (1 killed, 0 survived, 36 timeout, 33 no tests, None not run) fold
-    into the columns; the totals are the modules' sums; every survivor is listed by name."""
+    """mutmut's exit codes (1 killed, 0 survived, 36 timeout, 33 no tests, None not run: a run
+    stopped before it) fold into the columns; the totals are the modules' sums; every survivor
+    is listed by name."""
     write_meta(tmp_path, "analyse/chains.py", {"a__mutmut_1": 1, "a__mutmut_2": 0, "a__mutmut_3": 36})
     write_meta(tmp_path, "model/contact.py", {"b__mutmut_1": 1, "b__mutmut_2": 33, "b__mutmut_3": None})
     res = mr.results(tmp_path)
@@ -34,12 +35,15 @@ def test_the_report_counts_each_modules_mutants_by_mutmuts_exit_codes(tmp_path):
     c = mr.counts(res["analyse/chains.py"])
     assert (c["mutants"], c["killed"], c["survived"], c["timeout"]) == (3, 1, 1, 1)
     text = mr.report(res, [], "abc1234")
-    assert "| `analyse/chains.py` | 3 | 1 | 1 | 1 | 0 | 0 |" in text
-    assert "| `model/contact.py` | 3 | 1 | 0 | 0 | 1 | 1 |" in text
-    assert "| **all** | 6 | 2 | 1 | 1 | 1 | 1 |" in text
+    assert "| `analyse/chains.py` | 3 | 1 | 1 | 1 | 0 | 0 | 0 |" in text
+    assert "| `model/contact.py` | 3 | 1 | 0 | 0 | 1 | 1 | 0 |" in text
+    assert "| **all** | 6 | 2 | 1 | 1 | 1 | 1 | 0 |" in text
     assert "- `a__mutmut_2` (survived)" in text and "- `b__mutmut_2` (no tests)" in text
     assert "a__mutmut_1" not in text and "commit abc1234" in text
-    assert "6 mutants: 2 killed, 1 timed out, 1 survived, 1 reached by no test (33.3 % not killed)" in text
+    assert (
+        "6 mutants: 2 killed, 1 timed out, 1 survived, 1 reached by no test (33.3 % not killed), 1 not run"
+        in text
+    )
 
 
 def test_a_pragma_needs_its_reason(tmp_path):
