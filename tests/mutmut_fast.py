@@ -36,16 +36,36 @@ UNKILLED = ("survived", "no tests", "not run", "other")
 IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".pytest_cache", "mutants")
 
 
-def narrowed(pyproject: str) -> str:
-    """``pyproject`` with its ``[tool.mutmut]`` table mutating only KERNELS against TESTS."""
+#: The science beside the kernels (issue 38, item 2): the analysis, the model, the claims'
+#: statistics and verdicts, the config's validation, each against its own unit tests.
+SCIENCE = (
+    "analyse/*",
+    "model/*",
+    "study/claim_statistics.py",
+    "study/verdicts.py",
+    "config/validate.py",
+    "config/errors.py",
+    "config/lengths.py",
+)
+SCIENCE_TESTS = TESTS + tuple(
+    f"tests/test_{name}.py"
+    for name in (
+        "claim_statistics", "claims", "contact", "lattice", "lengths", "matrix_readings", "observables",
+        "order", "peters", "rdf", "readers", "state", "config", "fuzz_config", "protocol_keys", "axes",
+    )
+)  # fmt: skip
+
+
+def narrowed(pyproject: str, modules: tuple[str, ...] = KERNELS, tests: tuple[str, ...] = TESTS) -> str:
+    """``pyproject`` with its ``[tool.mutmut]`` table mutating only ``modules`` against ``tests``."""
     table = "\n".join(
         [
             "[tool.mutmut]",
             'source_paths = ["src/forcechains"]',
-            "only_mutate = [" + ", ".join(f'"src/forcechains/{k}"' for k in KERNELS) + "]",
+            "only_mutate = [" + ", ".join(f'"src/forcechains/{k}"' for k in modules) + "]",
             'also_copy = ["workflow", "config"]',
             "pytest_add_cli_args_test_selection = ["
-            + ", ".join(f'"{t}"' for t in TESTS)
+            + ", ".join(f'"{t}"' for t in tests)
             + ', "-m", "not lammps and not pipeline and not slurm"]',
             'pytest_add_cli_args = ["-q", "-p", "no:cacheprovider"]',
             "",
@@ -61,7 +81,16 @@ def narrowed(pyproject: str) -> str:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--keep", type=Path, help="run in this folder and keep it (mutmut show/apply there)")
+    ap.add_argument(
+        "--science",
+        type=Path,
+        metavar="REPORT",
+        help="the science modules (SCIENCE) against their unit tests instead; write the report to"
+        " REPORT and exit 0 whatever survives",
+    )
     args = ap.parse_args(argv)
+    if args.science:
+        return science(args.science, args.keep)
     tmp = args.keep or Path(tempfile.mkdtemp(prefix="mutmut-fast-"))
     try:
         for item in COPY:
@@ -95,6 +124,37 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     finally:
         if args.keep is None:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def science(out: Path, keep: Path | None) -> int:
+    """mutmut on SCIENCE against SCIENCE_TESTS in a copy; the report (mutmut_report) to ``out``."""
+    from mutmut_report import pragmas, report
+
+    tmp = keep or Path(tempfile.mkdtemp(prefix="mutmut-science-"))
+    try:
+        for item in COPY:
+            src = ROOT / item
+            if src.is_dir():
+                shutil.copytree(src, tmp / item, ignore=IGNORE, dirs_exist_ok=True)
+            else:
+                shutil.copy(src, tmp / item)
+        text = narrowed((ROOT / "pyproject.toml").read_text(), SCIENCE, SCIENCE_TESTS)
+        (tmp / "pyproject.toml").write_text(text)
+        subprocess.run([str(Path(sys.executable).with_name("mutmut")), "run"], cwd=tmp)
+        commit = subprocess.run(
+            ["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True, text=True
+        ).stdout.strip()
+        made = (
+            "`.venv/bin/python tests/mutmut_fast.py --science docs/mutations.md`",
+            "the science modules (SCIENCE in tests/mutmut_fast.py) against their unit tests"
+            " (SCIENCE_TESTS); the whole package's run is `make mutations`",
+        )
+        page = report(results(tmp / "mutants"), pragmas(), commit, made)
+        out.write_text(page)
+        return 0
+    finally:
+        if keep is None:
             shutil.rmtree(tmp, ignore_errors=True)
 
 
