@@ -30,7 +30,7 @@ TESTS = (
     "tests/test_chain_readings.py",
     "tests/test_clauses.py",
 )
-COPY = ("src", "tests", "workflow", "config", "docs", "README.md", "pyproject.toml")
+COPY = ("src", "tests", "workflow", "config", "docs", "README.md", "Snakefile", "Makefile", "pyproject.toml")
 #: What fails the check: a mutant the tests let live, or one mutmut did not get to judge.
 UNKILLED = ("survived", "no tests", "not run", "other")
 IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".pytest_cache", "mutants")
@@ -63,7 +63,7 @@ def narrowed(pyproject: str, modules: tuple[str, ...] = KERNELS, tests: tuple[st
             "[tool.mutmut]",
             'source_paths = ["src/forcechains"]',
             "only_mutate = [" + ", ".join(f'"src/forcechains/{k}"' for k in modules) + "]",
-            'also_copy = ["workflow", "config", "docs", "README.md"]',
+            'also_copy = ["workflow", "config", "docs", "README.md", "Snakefile", "Makefile"]',
             "pytest_add_cli_args_test_selection = ["
             + ", ".join(f'"{t}"' for t in tests)
             + ', "-m", "not lammps and not pipeline and not slurm"]',
