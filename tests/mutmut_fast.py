@@ -88,6 +88,7 @@ def main(argv: list[str] | None = None) -> int:
         help="the science modules (SCIENCE) against their unit tests instead; write the report to"
         " REPORT and exit 0 whatever survives",
     )
+    ap.add_argument("--report", type=Path, help="also write the kernels' report (mutmut_report) here")
     args = ap.parse_args(argv)
     if args.science:
         return science(args.science, args.keep)
@@ -112,6 +113,15 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{module}: {c['mutants']} mutants, {c['killed']} killed, {c['timeout']} timed out,"
                   f" {c['survived']} survived, {c['no tests']} reached by no test")  # fmt: skip
             survivors += [n for n, v in codes.items() if status(v) in UNKILLED]
+        if args.report:
+            from mutmut_report import pragmas, report
+
+            made = (
+                f"`.venv/bin/python tests/mutmut_fast.py --report {args.report}` (CI's check)",
+                "the three chain kernels (KERNELS in tests/mutmut_fast.py) against their five unit-test"
+                " files (TESTS); the whole package's run is `make mutations`",
+            )
+            args.report.write_text(report(res, pragmas(), describe(), made))
         if sorted(res) != sorted(KERNELS):
             print(f"mutmut reported {sorted(res)}, not the kernels {sorted(KERNELS)}")
             return 1
@@ -125,6 +135,13 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         if args.keep is None:
             shutil.rmtree(tmp, ignore_errors=True)
+
+
+def describe() -> str:
+    """The commit the tree is at (``git describe --always --dirty``)."""
+    return subprocess.run(
+        ["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True, text=True
+    ).stdout.strip()
 
 
 def science(out: Path, keep: Path | None) -> int:
@@ -144,9 +161,7 @@ def science(out: Path, keep: Path | None) -> int:
         run = subprocess.run([str(Path(sys.executable).with_name("mutmut")), "run"], cwd=tmp)
         if run.returncode != 0 and not results(tmp / "mutants"):
             return run.returncode
-        commit = subprocess.run(
-            ["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True, text=True
-        ).stdout.strip()
+        commit = describe()
         made = (
             "`.venv/bin/python tests/mutmut_fast.py --science docs/mutations.md`",
             "the science modules (SCIENCE in tests/mutmut_fast.py) against their unit tests"
