@@ -94,12 +94,7 @@ def main(argv: list[str] | None = None) -> int:
         return science(args.science, args.keep)
     tmp = args.keep or Path(tempfile.mkdtemp(prefix="mutmut-fast-"))
     try:
-        for item in COPY:
-            src = ROOT / item
-            if src.is_dir():
-                shutil.copytree(src, tmp / item, ignore=IGNORE, dirs_exist_ok=True)
-            else:
-                shutil.copy(src, tmp / item)
+        copy_tree(tmp)
         (tmp / "pyproject.toml").write_text(narrowed((ROOT / "pyproject.toml").read_text()))
         mutmut = Path(sys.executable).with_name("mutmut")
         proc = subprocess.run([str(mutmut), "run"], cwd=tmp, capture_output=True, text=True)
@@ -137,6 +132,16 @@ def main(argv: list[str] | None = None) -> int:
             shutil.rmtree(tmp, ignore_errors=True)
 
 
+def copy_tree(tmp: Path) -> None:
+    """The files the tests need (COPY) into ``tmp``, over an earlier copy if kept."""
+    for item in COPY:
+        src = ROOT / item
+        if src.is_dir():
+            shutil.copytree(src, tmp / item, ignore=IGNORE, dirs_exist_ok=True)
+        else:
+            shutil.copy(src, tmp / item)
+
+
 def describe() -> str:
     """The commit the tree is at (``git describe --always --dirty``)."""
     return subprocess.run(
@@ -150,12 +155,7 @@ def science(out: Path, keep: Path | None) -> int:
 
     tmp = keep or Path(tempfile.mkdtemp(prefix="mutmut-science-"))
     try:
-        for item in COPY:
-            src = ROOT / item
-            if src.is_dir():
-                shutil.copytree(src, tmp / item, ignore=IGNORE, dirs_exist_ok=True)
-            else:
-                shutil.copy(src, tmp / item)
+        copy_tree(tmp)
         text = narrowed((ROOT / "pyproject.toml").read_text(), SCIENCE, SCIENCE_TESTS)
         (tmp / "pyproject.toml").write_text(text)
         run = subprocess.run([str(Path(sys.executable).with_name("mutmut")), "run"], cwd=tmp)
