@@ -106,7 +106,7 @@ def report(
         f"{total['mutants']} mutants: {total['killed']} killed, {total['timeout']} timed out,"
         f" {total['survived']} survived, {total['no tests']} reached by no test ({share:.1f} % not killed),"
         f" {total['not run']} not run yet.",
-        "The hand-written mutants of the LAMMPS templates and rule files are in"
+        "The hand-written mutants of the LAMMPS templates and the schema's defaults are in"
         " [`template_mutations.md`](template_mutations.md).",
         "",
         "| module | " + " | ".join(COLUMNS) + " |",
