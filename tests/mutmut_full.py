@@ -17,12 +17,11 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from mutmut_fast import COPY, IGNORE, describe  # noqa: E402
 from mutmut_report import pragmas, report, results  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 WORK = ROOT / ".mutmut"
-COPY = ("src", "tests", "workflow", "config", "docs", "README.md", "Snakefile", "Makefile", "pyproject.toml")
-IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".pytest_cache")
 
 
 def sync(work: Path) -> None:
@@ -41,9 +40,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--timeout", type=float, default=None, help="stop mutmut after this long (it resumes)")
     args = ap.parse_args(argv)
-    commit = subprocess.run(
-        ["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True, text=True
-    ).stdout.strip()
+    commit = describe()
     sync(WORK)
     mutmut = Path(sys.executable).with_name("mutmut")
     try:

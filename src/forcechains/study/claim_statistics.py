@@ -148,9 +148,13 @@ class Between:
     def _sd(v: np.ndarray) -> float:
         return float(v.std(ddof=1)) if v.size > 1 else math.nan
 
+    @staticmethod
+    def _mean(v: np.ndarray) -> float:
+        return float(v.mean()) if v.size else math.nan
+
     @property
     def mean_cases(self) -> float:
-        return float(self.cases.mean()) if self.cases.size else math.nan
+        return self._mean(self.cases)
 
     @property
     def sd_cases(self) -> float:
@@ -158,7 +162,7 @@ class Between:
 
     @property
     def mean_reference(self) -> float:
-        return float(self.reference.mean()) if self.reference.size else math.nan
+        return self._mean(self.reference)
 
     @property
     def sd_reference(self) -> float:
