@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper paper-check hold-check stages benchmark robustness makespan indenter docs reference mutations template-mutations mutations-fast test lint clean
+.PHONY: setup run paper paper-check plugin-check hold-check stages benchmark robustness makespan indenter docs reference mutations template-mutations mutations-fast test lint clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -37,6 +37,14 @@ paper-check: $(STAMP)
 	mkdir -p docs/benchmarks/paper_check
 	cp runs/paper_check/results/benchmarks/speed_vs_error* runs/paper_check/results/figures/speed_vs_error.png \
 		docs/benchmarks/paper_check/
+
+# the plugin pair style against the hybrid/overlay at 100 x 100, by the paired rule
+# (config/benchmarks/plugin_check.yaml; issue 36)
+plugin-check: $(STAMP)
+	$(BIN)/snakemake --cores 2 --configfile config/benchmarks/plugin_check.yaml --directory runs/plugin_check
+	mkdir -p docs/benchmarks/plugin_check
+	cp runs/plugin_check/results/benchmarks/speed_vs_error* runs/plugin_check/results/figures/speed_vs_error.png \
+		docs/benchmarks/plugin_check/
 
 # the stop that holds against the snapshot stop, by the paired rule (config/benchmarks/hold_check.yaml)
 hold-check: $(STAMP)
@@ -132,6 +140,7 @@ lint: $(STAMP)
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/studies/robustness.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/studies/stages.yaml
 	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmarks/hold_check.yaml --directory runs/hold_check
+	$(BIN)/snakemake -n --cores 2 -q --configfile config/benchmarks/plugin_check.yaml --directory runs/plugin_check
 
 clean:
 	rm -rf results logs .snakemake

@@ -82,3 +82,47 @@ def test_the_list_names_every_benchmark():
     )
     assert proc.returncode == 0
     assert [line.split()[0] for line in proc.stdout.splitlines()] == list(suite.BENCHMARKS)
+
+
+def test_study_gain_pairs_the_groups_of_two_runs():
+    """``study_gain`` sums each (D_size, D_cohesion) group's steps and LAMMPS seconds in both
+    runs and divides new by old; a group without steps has no steps ratio ("–"), and a group
+    only one run has keeps its row with the other side missing."""
+    import pandas as pd
+
+    from forcechains.bench import study_gain
+
+    def table(rows):
+        return pd.DataFrame(rows, columns=["D_size", "D_cohesion", "seed", "steps", "wall_seconds"])
+
+    old = table([(0.0, 0.0, 1, 0, 1.0), (1.0, 0.0, 1, 100, 10.0), (1.0, 0.0, 2, 300, 30.0)])
+    new = table([(0.0, 0.0, 1, 0, 2.0), (1.0, 0.0, 1, 200, 10.0), (1.0, 0.0, 2, 200, 10.0), (1.0, 1.0, 1, 5, 1.0)])
+    g = study_gain.by_group(old, new).set_index(["D_size", "D_cohesion"])
+    assert g.loc[(1.0, 0.0), "steps_ratio"] == 1.0 and g.loc[(1.0, 0.0), "seconds_ratio"] == 0.5
+    assert g.loc[(1.0, 0.0), "seed_new"] == 2
+    assert study_gain.ratio(g.loc[(0.0, 0.0), "steps_ratio"]) == "–"
+    assert g.loc[(0.0, 0.0), "seconds_ratio"] == 2.0
+    assert pd.isna(g.loc[(1.0, 1.0), "steps_old"]) and g.loc[(1.0, 1.0), "steps_new"] == 5
+
+
+def test_study_gain_of_a_run_against_itself_is_one(tmp_path):
+    """The committed paper study against its own commit (HEAD): the wall time, the steps and the
+    LAMMPS seconds of every group are unchanged, ratio 1."""
+    out = tmp_path / "gain.md"
+    here = (ROOT / "docs/results/paper/paper_run_cases.csv").read_text()
+    head = subprocess.run(
+        ["git", "show", "HEAD:docs/results/paper/paper_run_cases.csv"], cwd=ROOT, capture_output=True, text=True
+    ).stdout
+    if here != head:
+        pytest.skip("the work tree's paper study differs from HEAD's (a rerun not yet committed)")
+    proc = subprocess.run(
+        [sys.executable, "-m", "forcechains.bench", "study_gain", "--old", "HEAD", "--out", str(out)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode == 0, proc.stderr
+    text = out.read_text()
+    assert "Wall time: rerun / former = 1.000." in text and "per step 1.000x" in text
+    rows = suite.read_csv(out.with_suffix(".csv"))
+    assert rows and all(r["seconds_ratio"] == "1.0" for r in rows)

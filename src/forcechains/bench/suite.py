@@ -40,6 +40,7 @@ BENCHMARKS = {
     "job_share": "job_share",
     "start_order": "start_order",
     "pair_plugin": "pair_plugin",
+    "study_gain": "study_gain",
 }
 PROG = "python -m forcechains.bench"
 
