@@ -96,7 +96,9 @@ def test_study_gain_pairs_the_groups_of_two_runs():
         return pd.DataFrame(rows, columns=["D_size", "D_cohesion", "seed", "steps", "wall_seconds"])
 
     old = table([(0.0, 0.0, 1, 0, 1.0), (1.0, 0.0, 1, 100, 10.0), (1.0, 0.0, 2, 300, 30.0)])
-    new = table([(0.0, 0.0, 1, 0, 2.0), (1.0, 0.0, 1, 200, 10.0), (1.0, 0.0, 2, 200, 10.0), (1.0, 1.0, 1, 5, 1.0)])
+    new = table(
+        [(0.0, 0.0, 1, 0, 2.0), (1.0, 0.0, 1, 200, 10.0), (1.0, 0.0, 2, 200, 10.0), (1.0, 1.0, 1, 5, 1.0)]
+    )
     g = study_gain.by_group(old, new).set_index(["D_size", "D_cohesion"])
     assert g.loc[(1.0, 0.0), "steps_ratio"] == 1.0 and g.loc[(1.0, 0.0), "seconds_ratio"] == 0.5
     assert g.loc[(1.0, 0.0), "seed_new"] == 2
@@ -109,10 +111,9 @@ def test_study_gain_of_a_run_against_itself_is_one(tmp_path):
     """The committed paper study against its own commit (HEAD): the wall time, the steps and the
     LAMMPS seconds of every group are unchanged, ratio 1."""
     out = tmp_path / "gain.md"
-    here = (ROOT / "docs/results/paper/paper_run_cases.csv").read_text()
-    head = subprocess.run(
-        ["git", "show", "HEAD:docs/results/paper/paper_run_cases.csv"], cwd=ROOT, capture_output=True, text=True
-    ).stdout
+    cases = "docs/results/paper/paper_run_cases.csv"
+    here = (ROOT / cases).read_text()
+    head = subprocess.run(["git", "show", f"HEAD:{cases}"], cwd=ROOT, capture_output=True, text=True).stdout
     if here != head:
         pytest.skip("the work tree's paper study differs from HEAD's (a rerun not yet committed)")
     proc = subprocess.run(
