@@ -15,6 +15,10 @@ from tests.conftest import ROOT
 
 pytestmark = [pytest.mark.lammps, pytest.mark.pipeline]
 SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
+#: Targets of the tests that check the dataset or the claims and not every figure (test_dataset
+#: checks those): each skips the figure jobs, whose start-up is most of a tiny run's time. A
+#: target goes before --configfile, which takes every word after it as a config file.
+DATASET, CLAIMS = "results/forcechains.nc", "results/claims.md"
 
 
 def smk(workdir, *args, check=True):
@@ -371,14 +375,15 @@ def test_speed_vs_error_benchmark_runs_from_its_config(tmp_path):
 def test_killed_sweep_finishes_on_rerun_with_the_same_dataset(workdir, tmp_path, sig):
     """Kill Snakemake and its LAMMPS children while a simulation runs: no case output
     is left looking complete; after `snakemake --unlock` (needed after SIGKILL) the same
-    command finishes the sweep and the dataset equals the uninterrupted run's."""
+    command finishes the sweep and the dataset equals the uninterrupted run's. Both runs ask
+    for the dataset only: the figures and claims read it and nothing else."""
     import os
     import signal
     import time
 
     wd = copy_workflow(tmp_path / "killed")
     proc = subprocess.Popen(
-        [SNAKEMAKE, "--cores", "2", "--configfile", "tiny.yaml"],
+        [SNAKEMAKE, "--cores", "2", DATASET, "--configfile", "tiny.yaml"],
         cwd=wd,
         start_new_session=True,
         stdout=subprocess.DEVNULL,
@@ -403,7 +408,7 @@ def test_killed_sweep_finishes_on_rerun_with_the_same_dataset(workdir, tmp_path,
             continue  # finished before the kill
         assert not (case / "state.nc").exists() and not (case / "atoms.dump").exists()
     smk(wd, "--unlock", "--configfile", "tiny.yaml")
-    rerun = smk(wd, "--configfile", "tiny.yaml")
+    rerun = smk(wd, DATASET, "--configfile", "tiny.yaml")
     counts = job_counts(rerun.stdout + rerun.stderr)
     assert counts["simulate"] >= 1  # the interrupted case ran again
     assert not list(wd.glob("results/cases/*/.simulate-*"))  # its stale scratch is gone
@@ -457,7 +462,8 @@ def test_the_amorphous_reference_runs_as_cases_of_the_dag_and_judges_order(tmp_p
     protocol): the dry run plans the reference's packings and compressions under
     results/reference/cases/ beside the sweep's; after the run its dataset and the sweep's
     ref_* variables hold them, the claims judge order against them (no Poisson gas), and a
-    rerun has nothing to do (cached like any case)."""
+    rerun has nothing to do (cached like any case). It runs up to the claims, which read the
+    dataset the figures read."""
     wd = copy_workflow(tmp_path / "wf")
     cfg = {
         "system": {"sites_per_row": 12, "rows": 12},
@@ -467,12 +473,12 @@ def test_the_amorphous_reference_runs_as_cases_of_the_dag_and_judges_order(tmp_p
         "order_reference": {"D_size": [1.0]},
     }
     (wd / "ref.yaml").write_text(yaml.safe_dump(cfg))
-    dry = smk(wd, "-n", "--configfile", "ref.yaml").stdout
+    dry = smk(wd, "-n", CLAIMS, "--configfile", "ref.yaml").stdout
     counts = job_counts(dry)
     assert counts["simulate"] == 4 + 2 and counts["aggregate"] == 2, counts
     for seed in (1, 2):
         assert f"results/reference/cases/Dsize1.0_Dcoh0.0_seed{seed}/run.json" in dry
-    smk(wd, "--configfile", "ref.yaml")
+    smk(wd, CLAIMS, "--configfile", "ref.yaml")
     meta = yaml.safe_load((wd / "results/reference/cases/Dsize1.0_Dcoh0.0_seed1/packing.json").read_text())
     assert meta["start"] == "amorphous"
     with xr.open_dataset(wd / "results" / "forcechains.nc") as ds:
@@ -485,7 +491,7 @@ def test_the_amorphous_reference_runs_as_cases_of_the_dag_and_judges_order(tmp_p
     row = next(ln for ln in claims.splitlines() if ln.startswith("| disordered at D_size 1"))
     assert "local \\|psi6\\|: amorphous (D_size 1)" in row and "(n=2)" in row and "not checked" not in row
     assert "poisson" not in claims.lower()
-    assert "Nothing to be done" in smk(wd, "-n", "--configfile", "ref.yaml").stdout
+    assert "Nothing to be done" in smk(wd, "-n", CLAIMS, "--configfile", "ref.yaml").stdout
 
 
 def test_a_pressure_sweep_runs_from_its_config_alone(tmp_path):
@@ -494,7 +500,8 @@ def test_a_pressure_sweep_runs_from_its_config_alone(tmp_path):
     others carry the suffix; the dataset has a `pressure` dimension with its units, N_F is
     finite and converged at each value, and the N_F-against-pressure figure is drawn."""
     wd = copy_workflow(tmp_path / "wf", ROOT / "tests" / "configs" / "tiny_pressure.yaml")
-    smk(wd, "--configfile", "tiny.yaml")
+    targets = (CLAIMS, "results/figures/fig_nf_vs_pressure.png")
+    smk(wd, *targets, "--configfile", "tiny.yaml")
     cases = sorted(p.name for p in (wd / "results" / "cases").iterdir())
     assert cases == [
         "Dsize1.0_Dcoh0.0_seed1",
@@ -514,7 +521,7 @@ def test_a_pressure_sweep_runs_from_its_config_alone(tmp_path):
     for ext in ("png", "pdf"):
         assert (wd / "results" / "figures" / f"fig_nf_vs_pressure.{ext}").stat().st_size > 1000
     assert "pressure = 4 (the default)" in (wd / "results" / "claims.md").read_text()
-    assert "nothing to be done" in smk(wd, "-n", "--configfile", "tiny.yaml").stdout.lower()
+    assert "nothing to be done" in smk(wd, "-n", *targets, "--configfile", "tiny.yaml").stdout.lower()
 
 
 def test_named_values_sweep_from_their_config_alone(tmp_path):
@@ -525,7 +532,8 @@ def test_named_values_sweep_from_their_config_alone(tmp_path):
     initial.data); the dataset has text dimensions in the listed order, the claims read the
     defaults, and the N_F figure of each axis is drawn."""
     wd = copy_workflow(tmp_path / "wf", ROOT / "tests" / "configs" / "tiny_named.yaml")
-    smk(wd, "--configfile", "tiny.yaml")
+    targets = (CLAIMS, "results/figures/fig_nf_vs_indenter.png", "results/figures/fig_nf_vs_variant.png")
+    smk(wd, *targets, "--configfile", "tiny.yaml")
     base = "Dsize1.0_Dcoh0.0_seed1"
     names = [base, f"{base}_indenterpoints", f"{base}_indenterpoints_variantstiff", f"{base}_variantstiff"]
     assert sorted(p.name for p in (wd / "results" / "cases").iterdir()) == names
@@ -548,4 +556,4 @@ def test_named_values_sweep_from_their_config_alone(tmp_path):
         assert (wd / "results" / "figures" / f"{fig}.png").stat().st_size > 1000
     claims = (wd / "results" / "claims.md").read_text()
     assert "indenter = plate (the default); variant = model (the default)" in claims
-    assert "nothing to be done" in smk(wd, "-n", "--configfile", "tiny.yaml").stdout.lower()
+    assert "nothing to be done" in smk(wd, "-n", *targets, "--configfile", "tiny.yaml").stdout.lower()

@@ -14,3 +14,5 @@ variants:
   reference_skin0.6: {protocol: {preset: paper, skin: 0.6}}
   viscous: {protocol: {thermostat: viscous}}
   fast: {protocol: {thermostat: viscous, timestep: 1.0e-3, stop: force, force_tol: 1.0e-2}}
+# As config/benchmarks/benchmark.yaml: a check of the protocols, no amorphous order reference
+order_reference: {D_size: []}
