@@ -127,3 +127,34 @@ def test_study_gain_of_a_run_against_itself_is_one(tmp_path):
     assert "Wall time: rerun / former = 1.000." in text and "per step 1.000x" in text
     rows = suite.read_csv(out.with_suffix(".csv"))
     assert rows and all(r["seconds_ratio"] == "1.0" for r in rows)
+
+
+def test_roundoff_tells_a_twin_from_a_protocol_with_larger_errors():
+    """``roundoff``: a protocol whose paired errors are the twin's own, permuted, has mean (e - f)
+    inside its interval around 0 (inside the floor); one whose errors are three times the
+    floor's has an interval that excludes 0 (not inside). The interval is Student t's: for
+    d = (1, 2, 3) it is 2 ± t(0.975, 2) / sqrt(3)."""
+    import numpy as np
+    import pandas as pd
+    from scipy import stats
+
+    from forcechains.bench import roundoff
+    from forcechains.bench.distance import METRICS
+
+    mean, lo, hi = roundoff.interval(np.array([1.0, 2.0, 3.0]))
+    half = stats.t.ppf(0.975, 2) / np.sqrt(3)
+    assert mean == 2.0 and lo == pytest.approx(2 - half) and hi == pytest.approx(2 + half)
+    f = np.array([0.010, 0.002, 0.007, 0.004, 0.012, 0.001])
+    rows = []
+    for name, e in (("twin", f[[3, 0, 5, 1, 2, 4]]), ("worse", 3 * f)):
+        for k, (ek, fk) in enumerate(zip(e, f, strict=True)):
+            row = {"protocol": name, "seed": k, "converged": True}
+            row |= {f"e_{m}": ek for m in METRICS} | {f"f_{m}": fk for m in METRICS}
+            rows.append(row)
+    cases = pd.DataFrame(rows)
+    seeds = {"all": list(range(6))}
+    assert all(r["holds_zero"] for r in roundoff.rows(cases, "twin", seeds))
+    worse = roundoff.rows(cases, "worse", seeds)
+    assert not any(r["holds_zero"] for r in worse) and worse[0]["ratio"] == pytest.approx(3.0)
+    with pytest.raises(SystemExit, match="no converged case of protocol 'none'"):
+        roundoff.rows(cases, "none", seeds)

@@ -41,6 +41,7 @@ BENCHMARKS = {
     "start_order": "start_order",
     "pair_plugin": "pair_plugin",
     "study_gain": "study_gain",
+    "roundoff": "roundoff",
 }
 PROG = "python -m forcechains.bench"
 
