@@ -117,7 +117,8 @@ def test_study_gain_of_a_run_against_itself_is_one(tmp_path):
     if here != head:
         pytest.skip("the work tree's paper study differs from HEAD's (a rerun not yet committed)")
     proc = subprocess.run(
-        [sys.executable, "-m", "forcechains.bench", "study_gain", "--old", "HEAD", "--out", str(out)],
+        [sys.executable, "-m", "forcechains.bench", "study_gain", "--old", "HEAD", "--out", str(out)]
+        + ["--configfile", "config/studies/paper.yaml"],
         cwd=ROOT,
         capture_output=True,
         text=True,

@@ -1,10 +1,10 @@
 """What a study's rerun gained over a former run: wall time, jobs, steal, steps and LAMMPS seconds.
 
-Reads the study's committed case table and wall-time record (``docs.run_time``) at a former
-revision and in the work tree:
+Reads the study's committed case table (``STEM_cases.csv`` beside its wall-time record, the
+config's ``docs.stem`` and ``docs.run_time``) at a former revision and in the work tree:
 
     .venv/bin/python -m forcechains.bench study_gain --old 7dbe637 \\
-        --dir docs/results/paper --stem paper_run --out docs/benchmarks/paper_study_gain.md
+        --configfile config/studies/paper.yaml --out docs/benchmarks/paper_study_gain.md
 
 Steps are deterministic for a given code; seconds are this shared machine's, so the two runs'
 seconds compare only as well as the machine's load on their two days did (their steal is
@@ -17,9 +17,11 @@ import argparse
 import io
 import json
 import subprocess
+from pathlib import Path
 
 import pandas as pd
 
+from ..config.build import load
 from .suite import Report
 from .timing import ROOT
 
@@ -28,8 +30,16 @@ GROUP = ["D_size", "D_cohesion"]
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--old", required=True, help="the git revision of the former run's docs")
-    p.add_argument("--dir", default="docs/results/paper", help="where the study's docs are")
-    p.add_argument("--stem", default="paper_run", help="STEM_cases.csv and STEM_time.json there")
+    p.add_argument("--configfile", required=True, help="the study's config (its docs.stem, docs.run_time)")
+
+
+def docs_files(configfile: str) -> tuple[str, str]:
+    """The study's case table and wall-time record, relative to the repository, from its config."""
+    docs = load(configfile)["docs"]
+    if not docs.get("run_time"):
+        raise SystemExit(f"study_gain: {configfile} names no docs.run_time (the wall-time record)")
+    run_time = docs["run_time"]
+    return str(Path(run_time).parent / f"{docs['stem']}_cases.csv"), run_time
 
 
 def at_revision(rev: str, path: str) -> str:
@@ -70,7 +80,7 @@ def run_rows(t_old: dict, t_new: dict) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> Report:
-    cases, time_file = f"{args.dir}/{args.stem}_cases.csv", f"{args.dir}/{args.stem}_time.json"
+    cases, time_file = docs_files(args.configfile)
     old = pd.read_csv(io.StringIO(at_revision(args.old, cases)))
     new = pd.read_csv(ROOT / cases)
     t_old = json.loads(at_revision(args.old, time_file))
