@@ -435,7 +435,8 @@ def slurm_reachable() -> bool:
 @pytest.mark.slurm
 def test_slurm_profile_reproduces_the_local_dataset(workdir, tmp_path):
     """The tiny sweep submitted through workflow/profiles/slurm to a real SLURM cluster
-    (.ci/slurm-up.sh; CI brings it up) gives the local --cores 2 dataset, bitwise."""
+    (.ci/slurm-up.sh; CI brings it up) gives the local --cores 2 dataset, bitwise. It asks for
+    the dataset only: each further job is one more submission and status poll."""
     import os
 
     if not slurm_reachable():
@@ -444,7 +445,7 @@ def test_slurm_profile_reproduces_the_local_dataset(workdir, tmp_path):
         pytest.skip("no SLURM cluster here (run .ci/slurm-up.sh as root)")
     wd = copy_workflow(tmp_path / "slurm")
     proc = subprocess.run(
-        [SNAKEMAKE, "--profile", "workflow/profiles/slurm", "--configfile", "tiny.yaml"],
+        [SNAKEMAKE, "--profile", "workflow/profiles/slurm", DATASET, "--configfile", "tiny.yaml"],
         cwd=wd,
         capture_output=True,
         text=True,
