@@ -159,3 +159,27 @@ def test_roundoff_tells_a_twin_from_a_protocol_with_larger_errors():
     assert not any(r["holds_zero"] for r in worse) and worse[0]["ratio"] == pytest.approx(3.0)
     with pytest.raises(SystemExit, match="no converged case of protocol 'none'"):
         roundoff.rows(cases, "none", seeds)
+
+
+def test_suite_time_reads_pytests_result_and_slowest_tests():
+    """``suite_time`` takes pytest's last result line and its seconds, and the slowest
+    durations in descending order, from output as pytest prints it (lines copied from a run)."""
+    from forcechains.bench import suite_time
+
+    out = "\n".join(
+        [
+            "============================= slowest 40 durations =============================",
+            "152.60s call     tests/test_pipeline.py::test_speed_vs_error_benchmark_runs_from_its_config",
+            "238.04s call     tests/test_pipeline.py::test_slurm_profile_reproduces_the_local_dataset",
+            "59.98s setup    tests/test_pipeline.py::test_dataset",
+            "FAILED tests/test_config.py::test_the_config_list_names_every_config_from_its_header",
+            "4 failed, 505 passed in 497.91s (0:08:17)",
+        ]
+    )
+    line, seconds, slow = suite_time.parse(out, 2)
+    assert line == "4 failed, 505 passed" and seconds == 497.91
+    assert slow == [
+        (238.04, "call", "tests/test_pipeline.py::test_slurm_profile_reproduces_the_local_dataset"),
+        (152.6, "call", "tests/test_pipeline.py::test_speed_vs_error_benchmark_runs_from_its_config"),
+    ]
+    assert suite_time.parse("no tests ran", 3) == ("no result line", None, [])

@@ -42,6 +42,7 @@ BENCHMARKS = {
     "pair_plugin": "pair_plugin",
     "study_gain": "study_gain",
     "roundoff": "roundoff",
+    "suite_time": "suite_time",
 }
 PROG = "python -m forcechains.bench"
 
