@@ -45,6 +45,8 @@ plugin-check: $(STAMP)
 	mkdir -p docs/benchmarks/plugin_check
 	cp runs/plugin_check/results/benchmarks/speed_vs_error* runs/plugin_check/results/figures/speed_vs_error.png \
 		docs/benchmarks/plugin_check/
+	$(BIN)/python -m forcechains.bench roundoff --protocol plugin --cases docs/benchmarks/plugin_check/speed_vs_error_cases.csv \
+		--choose 51 52 --confirm 53 54 --out docs/benchmarks/plugin_check/roundoff.md
 
 # the stop that holds against the snapshot stop, by the paired rule (config/benchmarks/hold_check.yaml)
 hold-check: $(STAMP)

@@ -1,7 +1,8 @@
 """The benchmark suite (``python -m forcechains.bench``): every benchmark behind one entry point
 with one output convention (a Markdown file whose header names the regenerating command and the
-commit, the CSV of its rows beside it, further files by suffix); and the makespan benchmark,
-which needs no LAMMPS, end to end on the committed case tables."""
+commit, the CSV of its rows beside it, further files by suffix); the makespan and study_gain
+benchmarks, which need no LAMMPS, end to end on the committed tables; the round-off test's and
+the suite timing's kernels."""
 
 from __future__ import annotations
 
@@ -111,9 +112,12 @@ def test_study_gain_of_a_run_against_itself_is_one(tmp_path):
     """The committed paper study against its own commit (HEAD): the wall time, the steps and the
     LAMMPS seconds of every group are unchanged, ratio 1."""
     out = tmp_path / "gain.md"
-    cases = "docs/results/paper/paper_run_cases.csv"
-    here = (ROOT / cases).read_text()
-    head = subprocess.run(["git", "show", f"HEAD:{cases}"], cwd=ROOT, capture_output=True, text=True).stdout
+    files = ("docs/results/paper/paper_run_cases.csv", "docs/results/paper/paper_run_time.json")
+    here = [(ROOT / f).read_text() for f in files]
+    head = [
+        subprocess.run(["git", "show", f"HEAD:{f}"], cwd=ROOT, capture_output=True, text=True).stdout
+        for f in files
+    ]
     if here != head:
         pytest.skip("the work tree's paper study differs from HEAD's (a rerun not yet committed)")
     proc = subprocess.run(
@@ -127,14 +131,16 @@ def test_study_gain_of_a_run_against_itself_is_one(tmp_path):
     text = out.read_text()
     assert "Wall time: rerun / former = 1.000." in text and "per step 1.000x" in text
     rows = suite.read_csv(out.with_suffix(".csv"))
-    assert rows and all(r["seconds_ratio"] == "1.0" for r in rows)
+    assert rows and all(r["seconds_ratio"] in ("1.0", "nan") for r in rows)
+    assert all(r["steps_ratio"] in ("1.0", "nan") for r in rows)  # nan where a group took no steps
 
 
-def test_roundoff_tells_a_twin_from_a_protocol_with_larger_errors():
-    """``roundoff``: a protocol whose paired errors are the twin's own, permuted, has mean (e - f)
-    inside its interval around 0 (inside the floor); one whose errors are three times the
-    floor's has an interval that excludes 0 (not inside). The interval is Student t's: for
-    d = (1, 2, 3) it is 2 ± t(0.975, 2) / sqrt(3)."""
+def test_roundoff_tells_round_off_from_larger_errors():
+    """``roundoff``: on one set of cases, the one-sided 95 % bounds of mean (e - f) are Student
+    t's (for e - f = (1, 2, 3): 2 -+ t(0.95, 2) / sqrt(3)). A protocol with errors of the twin's
+    size, or none at all (equal to the reference), is inside the floor (lower bound <= 0); one
+    with three times the floor's errors is not, and the largest factor not excluded is at least
+    that; cases where e or f is missing (NaN) are left out, and fewer than 2 pairs are not judged."""
     import numpy as np
     import pandas as pd
     from scipy import stats
@@ -142,23 +148,28 @@ def test_roundoff_tells_a_twin_from_a_protocol_with_larger_errors():
     from forcechains.bench import roundoff
     from forcechains.bench.distance import METRICS
 
-    mean, lo, hi = roundoff.interval(np.array([1.0, 2.0, 3.0]))
-    half = stats.t.ppf(0.975, 2) / np.sqrt(3)
-    assert mean == 2.0 and lo == pytest.approx(2 - half) and hi == pytest.approx(2 + half)
     f = np.array([0.010, 0.002, 0.007, 0.004, 0.012, 0.001])
+    r = roundoff.row(np.array([2.0, 4.0, 6.0]), np.array([1.0, 2.0, 3.0]))
+    half = stats.t.ppf(0.95, 2) / np.sqrt(3)
+    assert r["lo"] == pytest.approx(2 - half) and r["hi"] == pytest.approx(2 + half) and r["ratio"] == 2.0
+    same = roundoff.row(np.array([0.009, 0.003, 0.006, 0.005, 0.011, 0.002]), f)
+    assert same["holds"] and same["largest_factor"] > 1.0
+    assert roundoff.row(np.zeros(6), f)["holds"]  # equal to the reference
+    worse = roundoff.row(3 * f, f)
+    assert worse["holds"] is False and worse["largest_factor"] >= 3.0 and worse["ratio"] == pytest.approx(3.0)
+    gaps = roundoff.row(np.array([np.nan, 0.002, 0.007]), np.array([0.01, np.nan, 0.007]))
+    assert gaps["cases"] == 1 and gaps["holds"] is None
     rows = []
     for name, e in (("twin", f[[3, 0, 5, 1, 2, 4]]), ("worse", 3 * f)):
         for k, (ek, fk) in enumerate(zip(e, f, strict=True)):
-            row = {"protocol": name, "seed": k, "converged": True}
-            row |= {f"e_{m}": ek for m in METRICS} | {f"f_{m}": fk for m in METRICS}
-            rows.append(row)
+            rec = {"protocol": name, "seed": k, "converged": True}
+            rows.append(rec | {f"e_{m}": ek for m in METRICS} | {f"f_{m}": fk for m in METRICS})
     cases = pd.DataFrame(rows)
-    seeds = {"all": list(range(6))}
-    assert all(r["holds_zero"] for r in roundoff.rows(cases, "twin", seeds))
-    worse = roundoff.rows(cases, "worse", seeds)
-    assert not any(r["holds_zero"] for r in worse) and worse[0]["ratio"] == pytest.approx(3.0)
+    assert all(r["holds"] for r in roundoff.rows(cases, "twin", {"all": list(range(6))}))
+    assert not any(r["holds"] for r in roundoff.rows(cases, "worse", {"all": list(range(6))}))
+    assert all(r["holds"] is None for r in roundoff.rows(cases, "twin", {"none": [99]}))
     with pytest.raises(SystemExit, match="no converged case of protocol 'none'"):
-        roundoff.rows(cases, "none", seeds)
+        roundoff.rows(cases, "none", {"all": [0]})
 
 
 def test_suite_time_reads_pytests_result_and_slowest_tests():
@@ -182,4 +193,5 @@ def test_suite_time_reads_pytests_result_and_slowest_tests():
         (238.04, "call", "tests/test_pipeline.py::test_slurm_profile_reproduces_the_local_dataset"),
         (152.6, "call", "tests/test_pipeline.py::test_speed_vs_error_benchmark_runs_from_its_config"),
     ]
-    assert suite_time.parse("no tests ran", 3) == ("no result line", None, [])
+    assert suite_time.parse("no result here", 3) == ("no result line", None, [])
+    assert suite_time.parse("======= 1 error in 3.10s =======", 3)[:2] == ("1 error", 3.1)

@@ -424,14 +424,6 @@ def test_killed_sweep_finishes_on_rerun_with_the_same_dataset(workdir, tmp_path,
 SLURM_MARK = Path("/run/forcechains-slurm-up")
 
 
-def slurm_reachable() -> bool:
-    """Whether ``sinfo`` reaches a SLURM controller with a usable node."""
-    if shutil.which("sinfo") is None:
-        return False
-    proc = subprocess.run(["sinfo", "-h", "-o", "%T"], capture_output=True, text=True)
-    return proc.returncode == 0 and any(s in proc.stdout for s in ("idle", "mixed", "alloc"))
-
-
 @pytest.mark.slurm
 def test_slurm_profile_reproduces_the_local_dataset(workdir, tmp_path):
     """The tiny sweep submitted through workflow/profiles/slurm to a real SLURM cluster
@@ -439,7 +431,9 @@ def test_slurm_profile_reproduces_the_local_dataset(workdir, tmp_path):
     the dataset only: each further job is one more submission and status poll."""
     import os
 
-    if not slurm_reachable():
+    from forcechains.bench.suite_time import slurm_up
+
+    if not slurm_up():
         if SLURM_MARK.exists() or os.environ.get("CI"):
             pytest.fail(f"a SLURM cluster was started here ({SLURM_MARK}) but sinfo cannot reach it")
         pytest.skip("no SLURM cluster here (run .ci/slurm-up.sh as root)")
@@ -463,8 +457,8 @@ def test_the_amorphous_reference_runs_as_cases_of_the_dag_and_judges_order(tmp_p
     protocol): the dry run plans the reference's packings and compressions under
     results/reference/cases/ beside the sweep's; after the run its dataset and the sweep's
     ref_* variables hold them, the claims judge order against them (no Poisson gas), and a
-    rerun has nothing to do (cached like any case). It runs up to the claims, which read the
-    dataset the figures read."""
+    rerun has nothing to do (cached like any case). It runs up to the claims and the figure of
+    N_F against order, which reads the reference's ref_* variables (test_dataset draws the rest)."""
     wd = copy_workflow(tmp_path / "wf")
     cfg = {
         "system": {"sites_per_row": 12, "rows": 12},
@@ -474,12 +468,13 @@ def test_the_amorphous_reference_runs_as_cases_of_the_dag_and_judges_order(tmp_p
         "order_reference": {"D_size": [1.0]},
     }
     (wd / "ref.yaml").write_text(yaml.safe_dump(cfg))
-    dry = smk(wd, "-n", CLAIMS, "--configfile", "ref.yaml").stdout
+    targets = (CLAIMS, "results/figures/fig_nf_vs_order.png")
+    dry = smk(wd, "-n", *targets, "--configfile", "ref.yaml").stdout
     counts = job_counts(dry)
     assert counts["simulate"] == 4 + 2 and counts["aggregate"] == 2, counts
     for seed in (1, 2):
         assert f"results/reference/cases/Dsize1.0_Dcoh0.0_seed{seed}/run.json" in dry
-    smk(wd, CLAIMS, "--configfile", "ref.yaml")
+    smk(wd, *targets, "--configfile", "ref.yaml")
     meta = yaml.safe_load((wd / "results/reference/cases/Dsize1.0_Dcoh0.0_seed1/packing.json").read_text())
     assert meta["start"] == "amorphous"
     with xr.open_dataset(wd / "results" / "forcechains.nc") as ds:
@@ -492,16 +487,18 @@ def test_the_amorphous_reference_runs_as_cases_of_the_dag_and_judges_order(tmp_p
     row = next(ln for ln in claims.splitlines() if ln.startswith("| disordered at D_size 1"))
     assert "local \\|psi6\\|: amorphous (D_size 1)" in row and "(n=2)" in row and "not checked" not in row
     assert "poisson" not in claims.lower()
-    assert "Nothing to be done" in smk(wd, "-n", CLAIMS, "--configfile", "ref.yaml").stdout
+    assert (wd / "results" / "figures" / "fig_nf_vs_order.png").stat().st_size > 1000
+    assert "Nothing to be done" in smk(wd, "-n", *targets, "--configfile", "ref.yaml").stdout
 
 
 def test_a_pressure_sweep_runs_from_its_config_alone(tmp_path):
     """An extra axis by config alone (forcechains.config.axes): physics.pressure at 1, 4 and 16 on
     10 x 10 discs, one seed. The case at the default pressure 4 is the plain case, the
     others carry the suffix; the dataset has a `pressure` dimension with its units, N_F is
-    finite and converged at each value, and the N_F-against-pressure figure is drawn."""
+    finite and converged at each value, the N_F-against-pressure figure is drawn, and so is
+    N_F against order from the dataset with its extra axis."""
     wd = copy_workflow(tmp_path / "wf", ROOT / "tests" / "configs" / "tiny_pressure.yaml")
-    targets = (CLAIMS, "results/figures/fig_nf_vs_pressure.png")
+    targets = (CLAIMS, "results/figures/fig_nf_vs_pressure.png", "results/figures/fig_nf_vs_order.png")
     smk(wd, *targets, "--configfile", "tiny.yaml")
     cases = sorted(p.name for p in (wd / "results" / "cases").iterdir())
     assert cases == [
@@ -521,6 +518,8 @@ def test_a_pressure_sweep_runs_from_its_config_alone(tmp_path):
         assert y[0] > y[1] > y[2], y  # a larger load compresses more
     for ext in ("png", "pdf"):
         assert (wd / "results" / "figures" / f"fig_nf_vs_pressure.{ext}").stat().st_size > 1000
+    # a figure of the sweep's own axes drawn from a dataset with an extra axis (at its default)
+    assert (wd / "results" / "figures" / "fig_nf_vs_order.png").stat().st_size > 1000
     assert "pressure = 4 (the default)" in (wd / "results" / "claims.md").read_text()
     assert "nothing to be done" in smk(wd, "-n", *targets, "--configfile", "tiny.yaml").stdout.lower()
 
@@ -531,9 +530,10 @@ def test_named_values_sweep_from_their_config_alone(tmp_path):
     on 10 x 10 discs. Each value reaches its run (the indenter the state records, K_rep its
     attribute); a value that does not enter the packing leaves it unchanged (K_rep: the same
     initial.data); the dataset has text dimensions in the listed order, the claims read the
-    defaults, and the N_F figure of each axis is drawn."""
+    defaults, and the N_F figure of each axis is drawn, and N_F against order at the defaults."""
     wd = copy_workflow(tmp_path / "wf", ROOT / "tests" / "configs" / "tiny_named.yaml")
     targets = (CLAIMS, "results/figures/fig_nf_vs_indenter.png", "results/figures/fig_nf_vs_variant.png")
+    targets += ("results/figures/fig_nf_vs_order.png",)  # a figure of the sweep's axes, at the defaults
     smk(wd, *targets, "--configfile", "tiny.yaml")
     base = "Dsize1.0_Dcoh0.0_seed1"
     names = [base, f"{base}_indenterpoints", f"{base}_indenterpoints_variantstiff", f"{base}_variantstiff"]
@@ -553,7 +553,7 @@ def test_named_values_sweep_from_their_config_alone(tmp_path):
         nf = ds["N_F"].values
         assert np.isfinite(nf).all() and ((nf > 0) & (nf < 1)).all(), nf
         assert "K_rep" not in ds.attrs and "indenter" not in ds.attrs
-    for fig in ("fig_nf_vs_indenter", "fig_nf_vs_variant"):
+    for fig in ("fig_nf_vs_indenter", "fig_nf_vs_variant", "fig_nf_vs_order"):
         assert (wd / "results" / "figures" / f"{fig}.png").stat().st_size > 1000
     claims = (wd / "results" / "claims.md").read_text()
     assert "indenter = plate (the default); variant = model (the default)" in claims

@@ -35,7 +35,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def docs_files(configfile: str) -> tuple[str, str]:
     """The study's case table and wall-time record, relative to the repository, from its config."""
-    docs = load(configfile)["docs"]
+    docs = load(ROOT / configfile)["docs"]
     if not docs.get("run_time"):
         raise SystemExit(f"study_gain: {configfile} names no docs.run_time (the wall-time record)")
     run_time = docs["run_time"]
@@ -56,13 +56,21 @@ def by_group(old: pd.DataFrame, new: pd.DataFrame) -> pd.DataFrame:
     b = new.groupby(GROUP).agg(cols).reset_index()
     out = a.merge(b, on=GROUP, suffixes=("_old", "_new"), how="outer")
     out["steps_ratio"] = out["steps_new"] / out["steps_old"].where(out["steps_old"] > 0)
-    out["seconds_ratio"] = out["wall_seconds_new"] / out["wall_seconds_old"]
+    out["seconds_ratio"] = out["wall_seconds_new"] / out["wall_seconds_old"].where(
+        out["wall_seconds_old"] > 0
+    )
     return out
 
 
 def ratio(x: float) -> str:
     """A ratio to 3 decimals, or "–" where it is undefined (a group of no steps)."""
     return "–" if pd.isna(x) else f"{x:.3f}"
+
+
+def steal(record: dict) -> str:
+    """A wall-time record's CPU steal in percent, or "not recorded" (older records)."""
+    value = record.get("cpu_steal_fraction")
+    return "not recorded" if value is None else f"{100 * value:.1f} %"
 
 
 def run_rows(t_old: dict, t_new: dict) -> list[str]:
@@ -74,7 +82,7 @@ def run_rows(t_old: dict, t_new: dict) -> list[str]:
     for name, t in (("former", t_old), ("rerun", t_new)):
         rows.append(
             f"| {name} | {t['project_version']} | {t['date']} | {t['wall_seconds']:,.0f} s "
-            f"({t['wall_seconds'] / 60:.1f} min) | {t['jobs']} | {100 * t['cpu_steal_fraction']:.1f} % |"
+            f"({t['wall_seconds'] / 60:.1f} min) | {t['jobs']} | {steal(t)} |"
         )
     return rows
 
@@ -94,17 +102,18 @@ def run(args: argparse.Namespace) -> Report:
         *run_rows(t_old, t_new),
         "",
         f"Wall time: rerun / former = {t_new['wall_seconds'] / t_old['wall_seconds']:.3f}.",
-        f"Over the {len(new)} cases: steps {s0:,.0f} → {s1:,.0f} ({s1 / s0:.3f}x), LAMMPS seconds"
-        f" {w0:,.0f} → {w1:,.0f} ({w1 / w0:.3f}x), per step {(w1 / s1) / (w0 / s0):.3f}x.",
+        f"Over the {len(old)} former and {len(new)} rerun cases: steps {s0:,.0f} → {s1:,.0f}"
+        f" ({s1 / s0:.3f}x), LAMMPS seconds {w0:,.0f} → {w1:,.0f} ({w1 / w0:.3f}x),"
+        f" per step {(w1 / s1) / (w0 / s0):.3f}x.",
         "",
-        "| D_size | D_cohesion | cases | steps former | steps rerun | steps ratio | LAMMPS s former "
-        "| LAMMPS s rerun | seconds ratio |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| D_size | D_cohesion | cases former | cases rerun | steps former | steps rerun | steps ratio"
+        " | LAMMPS s former | LAMMPS s rerun | seconds ratio |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     groups = by_group(old, new)
     for r in groups.itertuples():
         lines.append(
-            f"| {r.D_size:g} | {r.D_cohesion:g} | {r.seed_new:.0f} | {r.steps_old:,.0f} | "
+            f"| {r.D_size:g} | {r.D_cohesion:g} | {r.seed_old:.0f} | {r.seed_new:.0f} | {r.steps_old:,.0f} | "
             f"{r.steps_new:,.0f} | {ratio(r.steps_ratio)} | {r.wall_seconds_old:,.0f} | "
             f"{r.wall_seconds_new:,.0f} | {ratio(r.seconds_ratio)} |"
         )

@@ -21,12 +21,11 @@ import tempfile
 import time
 from datetime import date
 
-from ..infra.provenance import project_version
 from .suite import Report
 from .timing import ROOT, cpu_jiffies, steal_fraction
 
 DURATION = re.compile(r"^([0-9.]+)s (call|setup|teardown)\s+(\S+)$", re.M)
-RESULT = re.compile(r"^=*\s*(.*\b(passed|failed)\b.*) in ([0-9.]+)s", re.M)
+RESULT = re.compile(r"^=*\s*(.*\b(passed|failed|error|errors|no tests ran)\b.*?) in ([0-9.]+)s", re.M)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -37,7 +36,10 @@ def slurm_up() -> bool:
     """Whether ``sinfo`` reaches a SLURM controller with a usable node."""
     if shutil.which("sinfo") is None:
         return False
-    proc = subprocess.run(["sinfo", "-h", "-o", "%T"], capture_output=True, text=True, timeout=60)
+    try:
+        proc = subprocess.run(["sinfo", "-h", "-o", "%T"], capture_output=True, text=True, timeout=60)
+    except subprocess.TimeoutExpired:
+        return False
     return proc.returncode == 0 and any(s in proc.stdout for s in ("idle", "mixed", "alloc"))
 
 
@@ -55,6 +57,9 @@ def run(args: argparse.Namespace) -> Report:
         clone = os.path.join(where, "clone")
         subprocess.run(["git", "clone", "-q", str(ROOT), clone], check=True)
         subprocess.run(["make", ".venv/.installed"], cwd=clone, check=True, capture_output=True)
+        checkout = subprocess.run(
+            ["git", "describe", "--always", "--dirty"], cwd=clone, capture_output=True, text=True
+        ).stdout.strip()
         env = dict(os.environ, PYTEST_ADDOPTS=f"--durations={args.slowest}")
         up = slurm_up()
         j0, t0 = cpu_jiffies(), time.perf_counter()
@@ -67,7 +72,7 @@ def run(args: argparse.Namespace) -> Report:
     lines = [
         "| checkout | date | `make test` wall s | pytest s | result | exit | SLURM up | CPU steal |",
         "|---|---|---|---|---|---|---|---|",
-        f"| {project_version()} | {date.today().isoformat()} | {wall:.1f} | {pytest_s} | {line} "
+        f"| {checkout} | {date.today().isoformat()} | {wall:.1f} | {pytest_s or 'n/a'} | {line} "
         f"| {proc.returncode} | {'yes' if up else 'no'} | {steal} |",
         "",
         f"The {len(slow)} slowest tests (pytest `--durations`, seconds on one of the two workers):",
