@@ -10,6 +10,10 @@
    cohesionless: one harmonic/cut against plugin.
 
     .venv/bin/python -m forcechains.bench pair_plugin
+
+``--speed-only --groups 1.0:0.0 --steps 150000 --repeats 1`` times one group's compression far
+into its dense phase (docs/benchmarks/pair_plugin_dense.md): the default runs stay in the first
+5,000 steps, before the packing is dense.
 """
 
 from __future__ import annotations
@@ -226,6 +230,21 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--steps", type=int, default=5_000, help="steps of every timed run")
     p.add_argument("--traj-steps", type=int, default=10_000, help="steps of the trajectory check")
     p.add_argument("--repeats", type=int, default=3, help="rounds of every alternation")
+    p.add_argument("--speed-only", action="store_true", help="section 3 only")
+    p.add_argument(
+        "--groups", nargs="+", default=None, metavar="D_SIZE:D_COHESION", help="these of CASES only (all)"
+    )
+
+
+def chosen(groups: list[str] | None) -> list[Case]:
+    """The CASES of ``groups`` ("D_size:D_cohesion"), all if None; an unknown one is refused."""
+    if groups is None:
+        return CASES
+    known = {f"{c.D_size}:{c.D_cohesion}": c for c in CASES}
+    wrong = [g for g in groups if g not in known]
+    if wrong:
+        raise SystemExit(f"pair_plugin --groups: {wrong} not among {sorted(known)}")
+    return [known[g] for g in groups]
 
 
 def run(args: argparse.Namespace) -> Report:
@@ -240,16 +259,18 @@ def run(args: argparse.Namespace) -> Report:
         if made.library is None:
             raise SystemExit(f"no plugin: {made.reason}")
         library = pair_plugin.library(tmp / "plugin")
-        packings = {c: build_packing(system, c.D_size, c.seed) for c in CASES}
+        cases = chosen(args.groups)
+        packings = {c: build_packing(system, c.D_size, c.seed) for c in cases}
         md = [
             f"Run on {started}: {os.cpu_count()} CPUs, LAMMPS {engine.lammps_version()}, one MPI rank",
             f"per run; {args.size} x {args.size} sites, seed 101 (no sweep uses it); plugin built by",
             f"`{' '.join(made.command[:6])} ...`.",
             "",
         ]
-        md += forces_section(system, physics, library) + [""]
-        md += trajectory_section(tmp, CASES, packings, physics, protocol, library, args.traj_steps) + [""]
-        md += speed_section(tmp, CASES, packings, physics, protocol, library, args.steps, args.repeats, rows)
+        if not args.speed_only:
+            md += forces_section(system, physics, library) + [""]
+            md += trajectory_section(tmp, cases, packings, physics, protocol, library, args.traj_steps) + [""]
+        md += speed_section(tmp, cases, packings, physics, protocol, library, args.steps, args.repeats, rows)
     steal = steal_fraction(j0, cpu_jiffies()) if j0 else math.nan
     md += [
         "",
