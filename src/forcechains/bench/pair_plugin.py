@@ -11,7 +11,7 @@
 
     .venv/bin/python -m forcechains.bench pair_plugin
 
-``--speed-only --groups 1.0:0.0 --steps 150000 --repeats 1`` times one group's compression far
+``--speed-only --groups 1.0:0.0 --steps 150000 --repeats 2`` times one group's compression far
 into its dense phase (docs/benchmarks/pair_plugin_dense.md): the default runs stay in the first
 5,000 steps, before the packing is dense.
 """
