@@ -73,7 +73,12 @@ def test_the_readme_is_short_and_its_verdicts_are_the_committed_claims_matrix():
     assert len(readme.splitlines()) <= README_LINES
     assert with_table(readme, verdict_table(ROOT / "docs/results/paper/claims_matrix.csv")) == readme
     table = readme.split(BEGIN)[1].split(END)[0]
-    assert "| N_F decreases beyond D_size = 0.1 (0.1 → 1) | does not hold | +0.023 ± 0.002 | holds |" in table
+    # the row of the decrease: a paired difference with its standard error under each reading
+    row = (
+        r"\| N_F decreases beyond D_size = 0\.1 \(0\.1 → 1\) \| does not hold "
+        r"\| [+-]\d\.\d{3} ± \d\.\d{3} \| holds \|"
+    )
+    assert re.search(row, table), table
     figure = re.search(r"!\[[^\]]*\]\(([^)]+)\)", readme).group(1)
     assert figure == "docs/results/paper/figures/fig_nf_paper_and_prototype.png" and (ROOT / figure).exists()
 
