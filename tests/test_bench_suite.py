@@ -195,3 +195,19 @@ def test_suite_time_reads_pytests_result_and_slowest_tests():
     ]
     assert suite_time.parse("no result here", 3) == ("no result line", None, [])
     assert suite_time.parse("======= 1 error in 3.10s =======", 3)[:2] == ("1 error", 3.1)
+
+
+def test_pair_plugin_groups_choose_among_its_cases():
+    """``pair_plugin --groups``: every case by default, the named "D_size:D_cohesion" groups
+    otherwise, and a group it does not run is refused, naming what it runs."""
+    from forcechains.bench import pair_plugin
+
+    assert pair_plugin.chosen(None) == pair_plugin.CASES
+    assert [(c.D_size, c.D_cohesion) for c in pair_plugin.chosen(["1.0:0.0", "0.1:0.1"])] == [
+        (1.0, 0.0),
+        (0.1, 0.1),
+    ]
+    with pytest.raises(
+        SystemExit, match=r"\['2:0'\] not among \['0.1:0.0', '0.1:0.1', '1.0:0.0', '1.0:0.1'\]"
+    ):
+        pair_plugin.chosen(["2:0"])
