@@ -111,14 +111,11 @@ def test_study_gain_pairs_the_groups_of_two_runs():
 def test_study_gain_of_a_run_against_itself_is_one(tmp_path):
     """The committed paper study against its own commit (HEAD): the wall time, the steps and the
     LAMMPS seconds of every group are unchanged, ratio 1."""
+    from forcechains.bench import study_gain
+
     out = tmp_path / "gain.md"
-    files = ("docs/results/paper/paper_run_cases.csv", "docs/results/paper/paper_run_time.json")
-    here = [(ROOT / f).read_text() for f in files]
-    head = [
-        subprocess.run(["git", "show", f"HEAD:{f}"], cwd=ROOT, capture_output=True, text=True).stdout
-        for f in files
-    ]
-    if here != head:
+    files = study_gain.docs_files("config/studies/paper.yaml")
+    if [(ROOT / f).read_text() for f in files] != [study_gain.at_revision("HEAD", f) for f in files]:
         pytest.skip("the work tree's paper study differs from HEAD's (a rerun not yet committed)")
     proc = subprocess.run(
         [sys.executable, "-m", "forcechains.bench", "study_gain", "--old", "HEAD", "--out", str(out)]

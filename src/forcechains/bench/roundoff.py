@@ -53,10 +53,10 @@ def row(e: np.ndarray, f: np.ndarray) -> dict:
     if e.size < 2:
         return out
     lo, hi = t_interval(e - f, level=2 * CONFIDENCE - 1)
-    mean_f = float(f.mean())
-    out |= dict(mean_e=float(e.mean()), mean_f=mean_f, lo=lo, hi=hi, holds=bool(lo <= 0))
+    mean_e, mean_f = float(e.mean()), float(f.mean())
+    out |= dict(mean_e=mean_e, mean_f=mean_f, lo=lo, hi=hi, holds=bool(lo <= 0))
     if mean_f > 0:
-        out |= dict(ratio=float(e.mean()) / mean_f, largest_factor=(mean_f + hi) / mean_f)
+        out |= dict(ratio=mean_e / mean_f, largest_factor=(mean_f + hi) / mean_f)
     return out
 
 
