@@ -103,6 +103,27 @@ def test_inputs_this_code_renders_are_the_same_and_a_changed_command_is_not(tmp_
     assert "1 different" in out and first.parent.name in out and "+timestep" in out
 
 
+def test_the_plugin_a_run_loaded_is_compared_too(tmp_path):
+    """Rendered inputs load the plugin for cohesive cases only (``pair_plugin.wanted``); a
+    cohesive input that does not load it, or a cohesionless one that does, is not a run of
+    this code."""
+    from forcechains.equivalence.inputs import PLUGIN
+
+    run = fake_run(tmp_path)
+    load = f"plugin          load {PLUGIN}"
+    inputs = {p.parent.name: p for p in run.rglob("in.lmp")}
+    assert inputs and all((load in p.read_text()) == ("Dcoh0.0_" not in k) for k, p in inputs.items())
+    cohesive = next(p for k, p in inputs.items() if "Dcoh0.0_" not in k)
+    dry = next(p for k, p in inputs.items() if "Dcoh0.0_" in k)
+    cohesive.write_text(cohesive.read_text().replace(load, "# " + load))
+    law = "pair_style      harmonic/cut"
+    dry.write_text(dry.read_text().replace(law, f"{load}\n{law}"))
+    _, different = compare(str(TINY), run)
+    assert sorted(d.split(":")[0].rsplit("/", 1)[-1] for d in different) == sorted(
+        [cohesive.parent.name, dry.parent.name]
+    ), different
+
+
 def test_bad_input_to_same_is_one_line_and_exit_2(tmp_path, capsys):
     """A missing dataset, or inputs without their run directory, get one line on stderr naming
     the check, and exit status 2."""

@@ -115,24 +115,35 @@ def test_without_a_compiler_the_law_falls_back_to_the_hybrid(tmp_path, monkeypat
     packing = build_packing(system_of(4, 4), case.D_size, case.seed)
     text = render(case, packing, physics_of(), protocol_of("fast"), pair_library=None, **FILES)
     assert "pair_style      hybrid/overlay harmonic/cut" in text and "plugin" not in text
-    assert pair_style_name(protocol_of("fast"), None) == "harmonic/cut"
+    assert pair_style_name(protocol_of("fast"), case.D_cohesion, None) == "harmonic/cut"
 
 
-def test_plugin_lines_where_the_protocol_asks_cohesive_or_not():
-    """Under pair_style plugin the plugin states every law, cohesionless too (r_cut = r_rep,
-    K_att = 0); the hybrid protocol keeps the harmonic/cut lines of the inputs before it."""
+def test_plugin_lines_for_cohesive_cases_only():
+    """The plugin states a cohesive law under pair_style plugin; a cohesionless case keeps the
+    one harmonic/cut term (faster over a run: docs/benchmarks/pair_plugin_dense.md), its input
+    byte for byte the one without a plugin; the hybrid protocol keeps the harmonic/cut lines."""
     lib = "/nowhere/pair.so"
     physics = physics_of()
     cohesive = interaction_law(R_A, R_B, physics, 0.1, lib)
     assert cohesive[:2] == [f"plugin          load {lib}", "pair_style      linear/cohesive"]
     r_rep, _, r_cut = contact.distances(R_A, R_B, physics.delta_cohesion)
     assert f"pair_coeff      1 2 {physics.K_rep!r} {0.1 * physics.K_rep!r} {r_rep!r} {r_cut!r}" in cohesive
-    dry = interaction_law(R_A, R_B, physics, 0.0, lib)
+    dry = interaction_law(R_A, R_B, physics, 0.0, lib)  # the benchmarks' plugin without cohesion
     assert f"pair_coeff      1 2 {physics.K_rep!r} 0.0 {R_A + R_B!r} {R_A + R_B!r}" in dry
     assert interaction_law(R_A, R_B, physics, 0.0, None)[0] == "pair_style      harmonic/cut"
     fast = protocol_of("fast")
-    assert pair_style_name(replace(fast, pair_style="hybrid"), lib) == "harmonic/cut"
-    assert pair_style_name(fast, lib) == "linear/cohesive"
+    hybrid = replace(fast, pair_style="hybrid")
+    assert pair_style_name(hybrid, 0.1, lib) == "harmonic/cut"
+    assert pair_style_name(fast, 0.1, lib) == "linear/cohesive"
+    assert pair_style_name(fast, 0.0, lib) == "harmonic/cut"
+    assert pair_style_name(fast, 0.1, None) == "harmonic/cut"
+    for D_coh, plugin in ((0.0, False), (1e-3, True)):
+        case = Case(1.0, D_coh, 3)
+        packing = build_packing(system_of(4, 4), case.D_size, case.seed)
+        text = render(case, packing, physics, fast, pair_library=lib, **FILES)
+        assert (f"plugin          load {lib}" in text) is plugin
+        bare = render(case, packing, physics, hybrid, pair_library=lib, **FILES)
+        assert (text == bare) is not plugin, "without cohesion the input is the hybrid protocol's"
 
 
 def test_a_build_of_other_sources_or_another_lammps_is_refused(tmp_path, monkeypatch):

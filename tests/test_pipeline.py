@@ -212,16 +212,33 @@ def simulate_priorities(output: str) -> dict:
     }
 
 
-def test_the_costliest_cases_start_first_unless_switched_off(tmp_path):
+@pytest.fixture(scope="module")
+def tiny_plan(tmp_path_factory):
+    """A fresh copy of the workflow and its dry run on the tiny config (nothing run)."""
+    wd = copy_workflow(tmp_path_factory.mktemp("plan"))
+    return wd, smk(wd, "-n", "--configfile", "tiny.yaml").stdout
+
+
+def test_the_costliest_cases_start_first_unless_switched_off(tiny_plan):
     """Start order (longest-processing-time first): a dry run gives each simulate job its
     expected cost as priority, highest for the creeping D_size 1 without cohesion, lowest
     for the lattice; execution.longest_first false gives every job priority 0."""
-    wd = copy_workflow(tmp_path / "wf")
-    on = simulate_priorities(smk(wd, "-n", "--configfile", "tiny.yaml").stdout)
+    wd, plan = tiny_plan
+    on = simulate_priorities(plan)
     assert on[(1.0, 0.0)] > on[(1.0, 0.5)] > on[(0.0, 0.0)] > 0, on
     (wd / "order.yaml").write_text("execution: {longest_first: false}\n")
     off = simulate_priorities(smk(wd, "-n", "--configfile", "tiny.yaml", "order.yaml").stdout)
     assert off == dict.fromkeys(on, 0.0), off
+
+
+def test_only_cohesive_cases_wait_for_the_pair_plugin(tiny_plan):
+    """The plugin's build is an input of the cohesive simulate jobs only (pair_plugin.wanted):
+    a cohesionless case states its law as one harmonic/cut term, and a rebuild leaves it alone."""
+    from forcechains.config.layout import PAIR_PLUGIN
+
+    blocks = simulate_blocks(tiny_plan[1])
+    takes = {k: f"input: {PAIR_PLUGIN}" in b for k, b in blocks.items()}
+    assert takes == {(1.0, 0.5): True, (1.0, 0.0): False, (0.0, 0.0): False}, takes
 
 
 def test_a_sweep_of_its_own_plans_only_the_figures_its_cases_can_draw(tmp_path):

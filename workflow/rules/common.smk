@@ -282,7 +282,12 @@ LAMMPS_VERSION = fcengine.lammps_version()
 
 
 def plugin_input(wildcards):
-    """The built plugin, for a case whose input states its law with it (protocol.pair_style
-    plugin); nothing for one under hybrid, which a rebuild then leaves alone."""
-    plugin = case_cfg(wildcards)["protocol"]["pair_style"] == "plugin"
-    return layout.PAIR_PLUGIN if plugin else []
+    """The built plugin, for a case whose input states its law with it (a cohesive case under
+    protocol.pair_style plugin); nothing for the others, which a rebuild then leaves alone.
+    """
+    pair_style = case_cfg(wildcards)["protocol"]["pair_style"]
+    return (
+        layout.PAIR_PLUGIN
+        if fcplugin.wanted(pair_style, case_of(wildcards).D_cohesion)
+        else []
+    )

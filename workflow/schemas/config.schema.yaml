@@ -60,7 +60,7 @@ properties:
                      description: "indenter speed at equilibrium (stop velocity), d per time unit"}
       skin: {type: number, exclusiveMinimum: 0, maximum: 2, default: 0.3, description: neighbour-list skin (d)}
       pair_style: {enum: [plugin, hybrid], default: plugin,
-                   description: "how LAMMPS evaluates the contact law: plugin, the one-pass linear/cohesive pair style built by the pair_plugin rule (the hybrid where no C++ compiler is found), or hybrid, a hybrid/overlay of harmonic/cut terms (one term without cohesion); the same law in another summation order (docs/benchmarks/pair_plugin.md)"}
+                   description: "how LAMMPS evaluates a cohesive contact law: plugin, the one-pass linear/cohesive pair style built by the pair_plugin rule (the hybrid where no C++ compiler is found), or hybrid, a hybrid/overlay of harmonic/cut terms; the same law in another summation order (docs/benchmarks/pair_plugin.md). Without cohesion both are one harmonic/cut term, faster over a run (pair_plugin_dense.md)"}
       settle: {type: boolean, default: true,
                description: "the paper's unloaded stage before the load: damped dynamics with the indenter held and not pushing, until the kinetic energy per particle is below ke_threshold at consecutive checks spanning `hold` damping times (the paper, Simulation Setup)"}
       hold: {type: number, minimum: 0, maximum: 100, default: 1.0,

@@ -12,7 +12,7 @@ log = log_to(snakemake.log.log)
 system, physics, protocol, case = from_simulate_params(snakemake.params.sim)
 make_packing(system, case, snakemake.output.data, snakemake.output.meta)
 log.info("packing for D_size=%s seed=%s written to %s", case.D_size, case.seed, snakemake.output.data)
-# the plugin's input is there only for a case under protocol.pair_style plugin
+# the plugin's input is there only for a cohesive case under protocol.pair_style plugin
 pair_library = library(snakemake.input.plugin) if snakemake.input.plugin else None
 if snakemake.input.plugin and pair_library is None:
     log.warning("no pair style plugin was built (no C++ compiler): the law runs as the hybrid/overlay")

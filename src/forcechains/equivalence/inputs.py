@@ -35,6 +35,7 @@ from ..config.build import SCHEMA, case_attrs, from_simulate_params, load, simul
 from ..config.variants import cases, sweep_configs
 from ..model.lattice import build_packing, read_packing
 from ..simulate.lammps_input import SCRATCH_FILES, render
+from ..simulate.pair_plugin import LIBRARY
 from ..simulate.runner import starting_point
 
 
@@ -46,6 +47,7 @@ def rendered(config: dict, case, case_dir: Path, written: str) -> str:
     packing, protocol, _ = starting_point(packing, physics, protocol, lattice_shortcut=True)
     ckpt = re.search(r"restart\s+\d+\s+(\S+)", written)
     settle = re.search(r"(\S*settle\.json)", written)
+    plugin = re.search(r"^plugin\s+load\s+(\S+)", written, re.M)  # the build the run loaded
     return render(
         c,
         packing,
@@ -54,6 +56,7 @@ def rendered(config: dict, case, case_dir: Path, written: str) -> str:
         **SCRATCH_FILES,
         checkpoint_pattern=ckpt.group(1) if ckpt else None,
         settle_file=settle.group(1) if settle else "settle.json",
+        pair_library=plugin.group(1) if plugin else PLUGIN,
     )
 
 
@@ -86,6 +89,9 @@ CKPT, RESTART, SETTLE = "ckpt/ckpt.*", "ckpt/ckpt.100000", "ckpt/settle.json"
 FILES = dict(
     data_file="in.data", atoms_dump="atoms.dump", pairs_dump="pairs.dump", summary_file="summary.json"
 )
+#: The plugin a rendered input loads where its case uses one (``pair_plugin.wanted``); a run's
+#: is the absolute path of its build.
+PLUGIN = f"{layout.PAIR_PLUGIN}/{LIBRARY}"
 
 
 def render_all(config_file: str, out: Path) -> int:
@@ -101,13 +107,14 @@ def render_all(config_file: str, out: Path) -> int:
             d = out / layout.case_dir(vdir, case.name)
             d.mkdir(parents=True, exist_ok=True)
             ckpt = dict(checkpoint_pattern=CKPT, settle_file=SETTLE) if resumable else {}
-            inputs = {"in.lmp": render(c, packing, physics, proto, **FILES, **ckpt)}
+            files = dict(FILES, pair_library=PLUGIN)
+            inputs = {"in.lmp": render(c, packing, physics, proto, **files, **ckpt)}
             if resumable:
                 inputs["resume.lmp"] = render(
-                    c, packing, physics, proto, **FILES, **ckpt, restart_file=RESTART
+                    c, packing, physics, proto, **files, **ckpt, restart_file=RESTART
                 )
             if proto.method == "damped":
-                inputs["bare.lmp"] = render(c, built, physics, protocol, **FILES, checks=False)
+                inputs["bare.lmp"] = render(c, built, physics, protocol, **files, checks=False)
             for name, text in inputs.items():
                 (d / name).write_text(text)
             attrs = case_attrs(case_config(cfg, case), case)

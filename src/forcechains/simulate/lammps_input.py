@@ -87,23 +87,22 @@ def plugin_law_lines(R_A: float, R_B: float, physics: Physics, D_cohesion: float
     return lines
 
 
-def case_library(protocol: Protocol, library: str | None) -> str | None:
-    """The plugin a case's input may use: ``library`` under ``protocol.pair_style`` plugin,
-    None under hybrid."""
-    return library if protocol.pair_style == "plugin" else None
+def case_library(protocol: Protocol, D_cohesion: float, library: str | None) -> str | None:
+    """The plugin a case's input uses: ``library`` where ``pair_plugin.wanted`` (a cohesive
+    case under ``protocol.pair_style`` plugin), else None."""
+    return library if pair_plugin.wanted(protocol.pair_style, D_cohesion) else None
 
 
-def pair_style_name(protocol: Protocol, library: str | None) -> str:
+def pair_style_name(protocol: Protocol, D_cohesion: float, library: str | None) -> str:
     """The pair style a case's input states its law with (the run record's ``lammps_pair_style``)."""
-    return pair_plugin.STYLE if case_library(protocol, library) is not None else "harmonic/cut"
+    return pair_plugin.STYLE if case_library(protocol, D_cohesion, library) is not None else "harmonic/cut"
 
 
 def interaction_law(
     R_A: float, R_B: float, physics: Physics, D_cohesion: float, pair_library: str | None = None
 ) -> list[str]:
-    """The contact law's lines of an input: the plugin's where one is given (cohesive or not:
-    docs/benchmarks/pair_plugin.md, section 3, measured it faster either way), else the
-    ``harmonic/cut`` terms."""
+    """The contact law's lines of an input: the plugin's where one is given (``render`` gives
+    one to cohesive cases only: ``pair_plugin.wanted``), else the ``harmonic/cut`` terms."""
     if pair_library is not None:
         return plugin_law_lines(R_A, R_B, physics, D_cohesion, str(pair_library))
     return law_lines(*pair_coefficients(R_A, R_B, physics, D_cohesion))
@@ -190,7 +189,7 @@ def render(
                 protocol.skin,
                 indenter=packing.indenter,
                 indenter_id=packing.n_grains + 1,
-                pair_library=case_library(protocol, pair_library),
+                pair_library=case_library(protocol, case.D_cohesion, pair_library),
             ),
             indenter_mass=packing.indenter_mass,
             case=case,

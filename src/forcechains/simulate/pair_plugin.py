@@ -34,6 +34,13 @@ MANIFEST = "build.json"
 COMPILERS = ("g++", "c++", "clang++")
 
 
+def wanted(pair_style: str, D_cohesion: float) -> bool:
+    """Whether a case's input states its law with the plugin: under ``protocol.pair_style``
+    plugin, and only with cohesion. Without it the law is one ``harmonic/cut`` term, faster
+    over a run's length (1.06x and 1.13x: docs/benchmarks/pair_plugin_dense*.md)."""
+    return pair_style == "plugin" and D_cohesion > 0
+
+
 class PluginError(RuntimeError):
     """The plugin was asked for and cannot be built, loaded or trusted."""
 

@@ -6,8 +6,9 @@ Checkpoints: LAMMPS writes restart files every ``protocol.checkpoint_every`` ste
 later call with the same parameters (``max_steps`` may grow) resumes from the newest readable
 one. ``lattice_shortcut`` starts a monodisperse lattice at its equilibrium by symmetry and runs
 no dynamics (``simulate.shortcut``; the record says ``shortcut = 1``). ``pair_library`` is the
-built plugin (``pair_plugin.library``), used under ``protocol.pair_style`` plugin; None keeps
-the ``harmonic/cut`` terms. The run record names the style used (``lammps_pair_style``)."""
+built plugin (``pair_plugin.library``), used by cohesive cases under ``protocol.pair_style``
+plugin (``pair_plugin.wanted``); None, or a case without cohesion, keeps the ``harmonic/cut``
+terms. The run record names the style used (``lammps_pair_style``)."""
 
 from __future__ import annotations
 
@@ -111,7 +112,7 @@ def simulate(
     packing, protocol, equilibrium = starting_point(packing, physics, protocol, lattice_shortcut)
     out_dir = _output_dir(Path(run_file).parent)
     ckpt = Path(checkpoint_dir).resolve() if checkpoint_dir and protocol.checkpoint_every else None
-    pair_style = pair_style_name(protocol, pair_library)
+    pair_style = pair_style_name(protocol, case.D_cohesion, pair_library)
     key = _checkpoint_key(system, physics, protocol, case, execution, pair_style)
     candidates = _prepare_checkpoints(ckpt, key)
     with tempfile.TemporaryDirectory(prefix=".simulate-", dir=out_dir) as tmp:
