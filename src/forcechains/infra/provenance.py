@@ -4,6 +4,7 @@ fingerprint of the package code each workflow step runs."""
 from __future__ import annotations
 
 import ast
+import functools
 import hashlib
 import json
 import subprocess
@@ -95,9 +96,8 @@ def imports(module: str) -> set[str]:
         if name in seen or name in NEUTRAL or not _file(name).exists():
             continue
         seen.add(name)
-        for node in ast.walk(ast.parse(_file(name).read_text())):
-            if isinstance(node, ast.ImportFrom):
-                todo += _imported(name, node)
+        for node in _import_nodes(_file(name).read_text()):
+            todo += _imported(name, node)
     return seen
 
 
@@ -128,5 +128,19 @@ def code_text(path: Path) -> bytes:
     (``ast.dump``: code and docstrings; comments and layout left out, so a ``# pragma: no
     mutate`` or a reworded comment re-runs nothing); a template's bytes."""
     if path.suffix == ".py":
-        return ast.dump(ast.parse(path.read_text())).encode()
+        return _syntax(path.read_text())
     return path.read_bytes()
+
+
+# Parsing is the cost of a fingerprint (a DAG asks for one per job); these two remember it per
+# source text, so an edited file is parsed again and an unchanged one not.
+@functools.lru_cache(maxsize=1024)
+def _import_nodes(text: str) -> tuple[ast.ImportFrom, ...]:
+    """The ``from ... import`` statements of a module's source."""
+    return tuple(n for n in ast.walk(ast.parse(text)) if isinstance(n, ast.ImportFrom))
+
+
+@functools.lru_cache(maxsize=1024)
+def _syntax(text: str) -> bytes:
+    """A module's syntax tree (``ast.dump``) as bytes."""
+    return ast.dump(ast.parse(text)).encode()
