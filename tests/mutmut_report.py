@@ -6,8 +6,10 @@ name, and every line the tool is told to leave alone (``# pragma: no mutate``) w
     .venv/bin/python tests/mutmut_report.py --mutants .mutmut/mutants --commit <sha> > docs/mutations.md
 
 The results are read from ``mutants/src/forcechains/**/*.py.meta`` (mutmut 3's record of each
-mutant's exit code). A pragma must give its reason on its line, ``# pragma: no mutate: <why>``:
-a bare pragma is refused, naming the file and line."""
+mutant's exit code). A pragma must give its reason on its line, ``# pragma: no mutate: <why>``,
+in words or as a tag of REASONS (``# pragma: no mutate: dtype``); a statement too long for a
+trailing tag sits between ``# pragma: no mutate start, <why>`` and ``# pragma: no mutate end``
+lines. A bare pragma is refused, naming the file and line."""
 
 from __future__ import annotations
 
@@ -26,6 +28,25 @@ STATUS = {1: "killed", 3: "killed", 37: "killed", 0: "survived", 5: "no tests", 
 STATUS |= dict.fromkeys((36, -24, 24, 152, 255), "timeout")
 COLUMNS = ("mutants", "killed", "timeout", "survived", "no tests", "not run", "other")
 PRAGMA = re.compile(r"#\s*pragma:\s*no mutate\b(?P<tail>.*)$")
+#: Why a line is left alone, by the tag its pragma names: each an equivalent mutant, one
+#: that no input can tell from the code.
+REASONS = {
+    "dtype": "equivalent: the `dtype` of `np.asarray`/`np.array` of numeric input; what follows is float"
+    " (or int) either way",
+    "strict": "equivalent: `zip(strict=True)` over arrays of one length by construction",
+    "einsum": "equivalent: `np.einsum` reads upper-case subscripts as lower-case ones",
+    "clamp": "equivalent: the clamp only absorbs round-off (a unit vector's component above 1)",
+    "eigen": "equivalent: column +1 of a 2 x 2 eigenbasis is column -1",
+    "reflection": "equivalent: flipping every unwrapped branch reflects a chain's centres through its"
+    " root, which keeps its long axis",
+    "component": "equivalent: a chain is a connected component, so a search from its root stays in it",
+    "empty": "equivalent: the guard of an empty input returns what the general expression returns",
+    "continuous": "equivalent: at a breakpoint both branches give the same force (the law is continuous)",
+    "default": "equivalent: the argument restates the function's default",
+    "nan": "equivalent: `float()` reads 'NAN' as it reads 'nan'",
+    "import": "not judged: the call runs once, at import, before mutmut switches a mutant on",
+    "nonempty": "equivalent: `contact.ramps` always returns a term, so the sum's start value never shows",
+}
 
 
 def status(code: int | None) -> str:
@@ -53,15 +74,19 @@ def counts(codes: dict[str, int | None]) -> Counter:
 
 
 def pragmas(package: Path = PACKAGE) -> list[tuple[str, int, str]]:
-    """(module, line, reason) of every ``# pragma: no mutate`` in the package; a pragma without
-    a reason raises ValueError naming the file and line."""
+    """(module, line, reason) of every ``# pragma: no mutate`` in the package (a region's
+    ``start`` line with its reason; its ``end`` line is not listed); a pragma without a reason
+    raises ValueError naming the file and line."""
     found, bare = [], []
     for path in sorted(package.rglob("*.py")):
         for n, line in enumerate(path.read_text().splitlines(), 1):
             m = PRAGMA.search(line)
             if m is None:
                 continue
-            reason = m.group("tail").lstrip(" :").strip()
+            tail = m.group("tail").lstrip(" :,").strip()
+            if tail == "end":
+                continue
+            reason = tail.removeprefix("start").lstrip(" :,").strip() if tail.startswith("start") else tail
             where = path.relative_to(package).as_posix()
             if not reason:
                 bare.append(f"{where}:{n}")
@@ -121,7 +146,7 @@ def report(
     ]
     if marks:
         out += ["| line | reason |", "|---|---|"]
-        out += [f"| `{m}:{n}` | {reason} |" for m, n, reason in marks]
+        out += [f"| `{m}:{n}` | {REASONS.get(reason, reason)} |" for m, n, reason in marks]
     else:
         out.append("None.")
     out += ["", "## Survivors", ""]

@@ -35,13 +35,25 @@ def test_continuity_at_breakpoints(D_coh):
     assert force([r_mid], Ri, Rj, K, D_coh * K, 0.01)[0] == pytest.approx(-D_coh * K * (r_mid - r_rep))
 
 
-@pytest.mark.parametrize("D_coh", [0.0, 0.2, 1.0])
+@pytest.mark.parametrize("D_coh", [0.0, 1e-5, 0.2, 1.0])  # 1e-5: K_att = 1
 def test_ramps_equal_law_everywhere(D_coh):
     r = np.linspace(0.9, 1.03, 5001)
     terms = ramps(0.5, 0.5, K, D_coh * K, 0.01)
     assert force_from_ramps(r, terms) == pytest.approx(force(r, 0.5, 0.5, K, D_coh * K, 0.01), abs=1e-9)
     if D_coh == 0.0:
         assert len(terms) == 1  # no cohesive terms where the case has no cohesion
+
+
+def test_the_law_is_a_float_array_of_the_distances_shape():
+    """F, U and a sum of ramps are float arrays shaped as r (a scalar r gives a 0-d result);
+    the sum of no ramps is no force."""
+    terms = ramps(0.5, 0.5, K, 0.3 * K, 0.01)
+    for r in (np.linspace(0.99, 1.02, 7), np.full((2, 3), 1.004), 1.004):
+        for value in (force(r, 0.5, 0.5, K, 0.3 * K, 0.01), energy(r, 0.5, 0.5, K, 0.3 * K, 0.01),
+                      force_from_ramps(r, terms)):  # fmt: skip
+            assert value.dtype == np.float64 and value.shape == np.shape(r)
+        none = force_from_ramps(r, [])
+        assert isinstance(none, np.ndarray) and none.shape == np.shape(r) and not none.any()
 
 
 def test_energy_is_potential_of_force():
@@ -65,3 +77,18 @@ def test_walls_and_indenter_never_attract():
             k, rc = float(parts[-2]), float(parts[-1])
             assert k == K / 2 and rc in (0.55, 0.45)
         assert n_terms == (1 if D_coh == 0 else 3 if D_coh < 1 else 2)
+
+
+def test_the_cohesive_range_enters_only_cohesive_cases():
+    """delta_cohesion is the range of a cohesive law (D_cohesion > 0, up to 1) and 0 without
+    cohesion, even where no range is set; a cohesive case without one is refused by name."""
+    from dataclasses import replace
+
+    physics = physics_of()
+    assert physics.cohesive_range(0.0) == 0.0
+    assert physics.cohesive_range(1.0) == physics.cohesive_range(0.2) == physics.delta_cohesion == 0.01
+    unset = replace(physics, delta_cohesion=None)
+    assert unset.cohesive_range(0.0) == 0.0
+    with pytest.raises(ValueError) as err:
+        unset.cohesive_range(0.3)
+    assert str(err.value) == "physics.delta_cohesion is None but D_cohesion = 0.3 > 0"

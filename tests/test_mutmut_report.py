@@ -53,15 +53,23 @@ def test_a_pragma_needs_its_reason(tmp_path):
     pkg.mkdir()
     (pkg / "a.py").write_text("x = 1  # pragma: no mutate: float input only\ny = 2\n")
     assert mr.pragmas(pkg) == [("a.py", 1, "float input only")]
+    (pkg / "c.py").write_text(
+        "# pragma: no mutate start, dtype\nx = (\n    1\n)\n# pragma: no mutate end\n"
+        "w = 0  # pragma: no mutate: strict\n"
+    )
+    assert mr.pragmas(pkg) == [("a.py", 1, "float input only"), ("c.py", 1, "dtype"), ("c.py", 6, "strict")]
+    page = mr.report({}, mr.pragmas(pkg), "abc")
+    assert f"| `c.py:1` | {mr.REASONS['dtype']} |" in page and "| `a.py:1` | float input only |" in page
     (pkg / "b.py").write_text("y = 2\nz = 3  # pragma: no mutate\n")
     with pytest.raises(ValueError, match=r"b\.py:2"):
         mr.pragmas(pkg)
 
 
 def test_the_packages_pragmas_all_give_a_reason():
-    """Every ``# pragma: no mutate`` in src/forcechains says why (docs/mutations.md lists them)."""
+    """Every ``# pragma: no mutate`` in src/forcechains says why (docs/mutations.md lists them):
+    in words, or by a tag REASONS explains."""
     for module, line, reason in mr.pragmas():
-        assert reason, f"{module}:{line}"
+        assert reason in mr.REASONS or " " in reason, f"{module}:{line}: {reason!r}"
 
 
 def test_ci_mutates_only_the_kernels_against_their_unit_tests():

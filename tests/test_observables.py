@@ -10,6 +10,7 @@ import xarray as xr
 from forcechains.analyse import observables
 from forcechains.analyse.case import Case, Settings
 from forcechains.analyse.observables import OBSERVABLES, STEPS, evaluate, of_step
+from forcechains.analyse.rdf import bin_centres
 from forcechains.analyse.readings import all_readings, label, nf_under
 from forcechains.steps import chains, radial_distribution
 from forcechains.study import dataset
@@ -102,7 +103,8 @@ def test_a_failed_case_is_nan_except_what_it_still_has(fixture_state):
     )
     values = {**evaluate("chains", case), **evaluate("rdf", case)}
     assert values.pop("failed") == 1.0 and values.pop("grains_outside") == 0.0
-    assert np.isnan(values.pop("g_r")).all()
+    g_r = values.pop("g_r")
+    assert g_r.shape == bin_centres(3.0, 0.05).shape and np.isnan(g_r).all()
     assert all(np.isnan(v) for v in values.pop("N_F_reading").values())
     assert all(np.isnan(v) for v in values.values()), values
 
@@ -159,3 +161,15 @@ def test_one_analysis_job_writes_what_the_three_steps_write(fixtures, tmp_path):
         with xr.open_dataset(files[one][k]) as x, xr.open_dataset(files[three][k]) as y:
             xr.testing.assert_identical(x.load(), y.load())
     assert ds.sizes["particle"] > 0 and 0 < summary["N_F"] < 1
+
+
+def test_a_step_and_a_state_attribute_are_refused_by_name(fixture_state):
+    """An unknown step is refused naming it and the steps allowed; a state attribute is the
+    extract step's to write, so evaluating that step refuses, naming the attribute."""
+    with pytest.raises(ValueError) as err:
+        of_step("plot")
+    assert str(err.value) == "step = 'plot': allowed are ['extract', 'chains', 'rdf']"
+    case = Case(fixture_state, Settings(r_max=3.0, dr=0.05, min_size=4, tie_tol=1e-3, edge_mean="magnitude"))
+    with pytest.raises(ValueError) as err:
+        evaluate("extract", case)
+    assert str(err.value) == "observable 'steps' is a state attribute: the extract step writes it"

@@ -280,3 +280,148 @@ def test_a_larger_tolerance_never_loses_a_chain_grain():
             pk.contact(int(i), int(j), float(rng.uniform(-1, 5)))
         nodes = [set(pk.chains(tolerance=t).graph.nodes) for t in (0.0, 20.0, 45.0, 70.0, 90.0)]
         assert all(lo <= hi for lo, hi in zip(nodes, nodes[1:], strict=False))
+
+
+def test_a_link_needs_both_grains_highly_stressed():
+    """Peters' rule 3 links two *highly stressed* grains: a weakly compressed grain aligned
+    with the top of a column touches it and stays out of the chain."""
+    pk = Packing()
+    col = column(pk, 4)
+    weak = pk.grain(0.0, 4.0, uniaxial(1.0, 90.0, 0.1))  # below the mean, same axis
+    pk.contact(col[-1], weak)
+    pk.background()
+    res = pk.chains()
+    assert res.chain_sizes == [4] and weak not in res.graph
+    assert res.N_F == pytest.approx(4 / 15)
+
+
+def test_the_network_carries_each_grains_compression_and_each_links_force():
+    """The chain network (the figure and the graphml read it): a node's ``c`` is its grain's
+    compressive principal stress, an edge's ``force`` its contact's normal force; the result
+    keeps every grain's compression and principal axis."""
+    pk = Packing()
+    col = column(pk, 3)
+    pk.pairs[1] = (col[1], col[2], 7.5)
+    pk.background()
+    res = pk.chains()
+    assert res.graph.nodes[col[0]]["c"] == pytest.approx(10.0, rel=1e-12)
+    assert res.graph.edges[col[1], col[2]]["force"] == 7.5
+    assert res.graph.edges[col[0], col[1]]["force"] == 10.0
+    assert res.compression.shape == (13,) and res.compression[-1] == pytest.approx(1.0)
+    assert res.direction.shape == (13, 2)
+    assert abs(res.direction[0] @ [0.0, 1.0]) == pytest.approx(1.0, abs=1e-12)
+
+
+def test_chains_are_listed_largest_first_then_by_smallest_id():
+    """chain_sizes and orientations list the chains by size, largest first (ties: the chain
+    with the smallest grain id first)."""
+    pk = Packing()
+    column(pk, 3, x0=0.0)  # ids 1-3: the smaller chain has the smaller ids
+    column(pk, 5, x0=20.0)
+    tilted = [pk.grain(40.0 + 0.5 * k, float(k), uniaxial(10.0, 63.43494882292201, 1.0)) for k in range(3)]
+    for a, b in zip(tilted, tilted[1:], strict=False):
+        pk.contact(a, b)
+    pk.background()
+    res = pk.chains()
+    assert res.chain_sizes == [5, 3, 3]
+    assert res.orientations == pytest.approx([0.0, 0.0, 26.56505117707799], abs=1e-9)
+
+
+def test_a_strong_grain_outside_every_chain_is_not_counted():
+    """N_F counts grains in chains only: a highly stressed grain with no aligned link is no
+    chain of 3 (min_length 3) and adds nothing; with min_length 1 it is a chain of its own."""
+    pk = Packing()
+    col = column(pk, 5)
+    lone = pk.grain(30.0, 0.0, VERTICAL)
+    pk.background()
+    res = pk.chains()
+    assert sorted(res.graph.nodes) == col and res.N_F == pytest.approx(5 / 16)
+    single = pk.chains(min_length=1)
+    assert single.chain_sizes == [5, 1] and lone in single.graph
+    assert pk.chains(min_length=2).chain_sizes == [5]
+
+
+def test_alignment_is_an_angle_whatever_the_branch_length():
+    """|n . b| >= cos(tolerance) |b| compares directions: the same 30 degree turn as in the
+    unit-spaced test keeps or splits the chain alike at spacings 0.4 and 2.5."""
+    for spacing in (0.4, 2.5):
+        pk = Packing()
+        a, b = (pk.grain(0.0, spacing * k, VERTICAL) for k in range(2))
+        pk.contact(a, b)
+        t = np.radians(60.0)
+        c = pk.grain(spacing * np.cos(t), spacing * (1.0 + np.sin(t)), uniaxial(10.0, 60.0, 1.0))
+        pk.contact(b, c)
+        pk.background()
+        assert pk.chains().chain_sizes == [3], spacing
+        assert pk.chains(tolerance=20.0).chain_sizes == [], spacing
+
+
+def test_isotropy_is_relative_to_the_largest_principal_magnitude():
+    """A tensor is isotropic when lambda_max - lambda_min (as 2 radius) is within tie_tol of
+    its largest principal magnitude |centre| + radius: radius 0.01 about -10 ties at 1e-3
+    (0.01 / 10.01 < 1e-3), radius 0.0101 does not; the zero tensor has every direction
+    principal."""
+    _, _, iso = principal_compression([-10.01, -10.0101, 0.0], [-9.99, -9.9899, 0.0], [0.0, 0.0, 0.0], TIE)
+    assert iso.tolist() == [True, False, True]
+
+
+def test_the_mean_compression_decides_whatever_its_size():
+    """The threshold is the mean of c over all grains, at any scale: compressions 0.2, 0.4,
+    0.9 (mean 0.5) make only the last highly stressed; an empty packing is refused."""
+    assert highly_stressed(np.array([0.2, 0.4, 0.9]), TIE).tolist() == [False, False, True]
+    with pytest.raises(ValueError, match=r"mean compressive principal stress = 0\.0"):
+        highly_stressed(np.zeros(0), TIE)
+
+
+def test_round_off_forces_and_cohesive_pairs_make_no_contact():
+    """A contact is a repulsive force beyond round-off (ZERO_FORCE of the largest |F|): a
+    column joined by a 1e-10-relative force breaks there; a packing whose pairs are all
+    cohesive, all without force, or that has no pairs, has no chain."""
+    pk = Packing()
+    col = column(pk, 6)
+    for k in range(len(pk.pairs)):
+        pk.pairs[k] = (*pk.pairs[k][:2], 1.0e4)
+    pk.pairs[2] = (col[2], col[3], 1.0e-6)
+    pk.background()
+    assert pk.chains().chain_sizes == [3, 3]
+    pk.pairs = [(p, q, -2.0) for p, q, _ in pk.pairs]
+    assert pk.chains().n_chains == 0
+    pk.pairs = [(p, q, 0.0) for p, q, _ in pk.pairs]  # touching at r_rep exactly: no force
+    assert pk.chains().n_chains == 0
+    pk.pairs = []
+    assert pk.chains().n_chains == 0
+
+
+def test_a_packing_periodic_in_y_links_across_its_y_boundary():
+    """Translation invariance in y where the box is periodic in y (``Ly``): a column across
+    y = Ly is found and oriented as the same column inside; read as bounded in y (no Ly),
+    the wrapped branch spans the box and the chain's long axis is not the column's."""
+    LY = 30.0
+
+    def tilted(y0: float, Ly):
+        pk = Packing()
+        stress = uniaxial(10.0, 80.0, 1.0)
+        u = np.array([np.cos(np.radians(80.0)), np.sin(np.radians(80.0))])
+        ids = [pk.grain(float(10.0 + k * u[0]), float((y0 + k * u[1]) % LY), stress) for k in range(6)]
+        for a, b in zip(ids, ids[1:], strict=False):
+            pk.contact(a, b)
+        pk.background()
+        for k, (x, y) in enumerate(pk.xy[6:], start=6):
+            pk.xy[k] = (x, y % LY)
+        return pk.chains(Ly=Ly)
+
+    inside, across = tilted(5.0, LY), tilted(LY - 2.5, LY)
+    assert inside.chain_sizes == across.chain_sizes == [6]
+    assert across.orientations == pytest.approx(inside.orientations, abs=1e-9)
+    assert inside.orientations[0] == pytest.approx(10.0, abs=1e-9)
+    assert abs(tilted(LY - 2.5, None).orientations[0] - 10.0) > 5.0
+
+
+def test_parameters_at_their_bounds():
+    """tolerance 90 and min_length 1 are allowed; 90.5 degrees is refused by name."""
+    pk = Packing()
+    column(pk, 3)
+    pk.background()
+    assert pk.chains(tolerance=90.0, min_length=1).chain_sizes == [3]
+    with pytest.raises(ValueError, match=r"tolerance = 90\.5: allowed is an angle in degrees from 0 to 90"):
+        pk.chains(tolerance=90.5)

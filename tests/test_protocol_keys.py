@@ -108,3 +108,24 @@ def test_every_key_the_table_omits_is_unused_by_the_stop(stop):
             if rendered(**values) != text:  # name the key
                 used = [k for k, v in values.items() if rendered(**{k: v}) != text]
                 pytest.fail(f"stop {stop}, settle {settle}, hold {hold}, D_size {D_size}: reads {used}")
+
+
+@pytest.mark.parametrize(
+    "key, value, allowed",
+    [
+        ("method", "fire", "['damped']"),
+        ("stop", "energy", "['ke', 'force', 'velocity']"),
+        ("pair_style", "gpu", "['plugin', 'hybrid']"),
+        ("thermostat", "nose-hoover", "['langevin', 'viscous']"),
+    ],
+)
+def test_a_bad_choice_is_refused_naming_key_value_and_what_is_allowed(key, value, allowed):
+    """Each choice of the protocol outside its allowed values raises, and the message names
+    the key, the value given and the values allowed."""
+    from dataclasses import replace
+
+    from forcechains.config.build import protocol_of
+
+    with pytest.raises(ValueError) as err:
+        replace(protocol_of("fast"), **{key: value})
+    assert str(err.value) == f"protocol.{key} = {value!r}: allowed are {allowed}"

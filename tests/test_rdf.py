@@ -153,3 +153,37 @@ def test_first_minimum_of_g_is_zero_in_every_triangular_lattice_and_not_in_a_squ
     rho = 1.0  # the interior band's density of a unit square lattice
     expected = 4 / (rho * 2 * math.pi * r[k] * 0.02) / inside.sum()
     assert first_minimum(r, g) == pytest.approx(expected, rel=0.02)
+
+
+def test_bins_are_centred_between_their_edges():
+    """The r coordinate: bin k spans [k dr, (k + 1) dr] and sits at (k + 1/2) dr, up to r_max."""
+    from forcechains.analyse.rdf import bin_centres, bin_edges
+
+    r = bin_centres(3.0, 0.25)
+    assert r == pytest.approx(0.25 * (np.arange(12) + 0.5), abs=1e-15)
+    assert r.size == bin_edges(3.0, 0.25).size - 1
+
+
+def test_first_minimum_is_the_mean_over_its_window_ends_included():
+    """The first minimum's height: the mean of g over the bins whose centres lie in the
+    window, its two ends included; NaN where no bin lies there."""
+    from forcechains.analyse.rdf import first_minimum
+
+    r = np.array([1.0, 1.2, 1.3, 1.45, 1.5])
+    g = np.array([9.0, 1.0, 2.0, 6.0, 9.0])
+    assert first_minimum(r, g, (1.2, 1.45)) == pytest.approx(3.0)
+    assert math.isnan(first_minimum(r, g, (2.0, 3.0)))
+
+
+def test_only_grains_beyond_wall_gap_from_the_wall_and_indenter_carry_psi6():
+    """psi_6 is measured on the grains farther than ``wall_gap`` (1.5 d by default) from the
+    wall (y = 0) and the indenter (y = H); none left gives NaN order parameters."""
+    from forcechains.analyse.order import bond_order, hexatic, mean_hexatic, order_parameters
+
+    x, y = hex_lattice(20, 20, 1.0, 0.5)
+    H = y.max() + 0.5
+    for gap in (1.5, 3.0):
+        inner = int(((y > gap) & (y < H - gap)).sum())
+        expected = hexatic(x, y, 20.0, H) if gap == 1.5 else hexatic(x, y, 20.0, H, gap)
+        assert expected.size == inner == bond_order(x, y, 20.0, H, gap).size
+    assert all(math.isnan(v) for v in (mean_hexatic(x, y, 20.0, 2.0), *order_parameters(x, y, 20.0, 2.0)))

@@ -49,7 +49,7 @@ class Observable:
 
 
 def _attr(name: str, description: str, units: str) -> Observable:
-    return Observable(name, description, units, "extract")
+    return Observable(name, description, units, "extract")  # pragma: no mutate: import
 
 
 def _readings(case: Case) -> dict[str, float]:

@@ -73,7 +73,7 @@ def hexatic(x: np.ndarray, y: np.ndarray, Lx: float, H: float, wall_gap: float =
 def mean_hexatic(x: np.ndarray, y: np.ndarray, Lx: float, H: float) -> float:
     """Local order: mean |psi_6,i| over the interior grains (NaN if there are none)."""
     v = hexatic(x, y, Lx, H)
-    return float(v.mean()) if v.size else float("nan")
+    return float(v.mean()) if v.size else float("nan")  # pragma: no mutate: nan
 
 
 def order_parameters(x: np.ndarray, y: np.ndarray, Lx: float, H: float) -> tuple[float, float]:
@@ -81,5 +81,5 @@ def order_parameters(x: np.ndarray, y: np.ndarray, Lx: float, H: float) -> tuple
     there are none). The local value is ``mean_hexatic``'s, bit for bit."""
     psi = bond_order(x, y, Lx, H)
     if not psi.size:
-        return float("nan"), float("nan")
+        return float("nan"), float("nan")  # pragma: no mutate: nan
     return float(np.abs(psi).mean()), float(np.abs(psi.mean()))

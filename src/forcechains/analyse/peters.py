@@ -62,7 +62,9 @@ def principal_compression(
     """(c, n, isotropic) per grain: the most compressive principal stress as a compression
     c = max(-lambda_min, 0), its unit axis n (shape (N, 2)), and whether the tensor is
     isotropic within ``tie_tol`` of its largest principal magnitude (tension positive in)."""
+    # pragma: no mutate start, dtype
     sxx, syy, sxy = (np.asarray(v, dtype=float) for v in (sigma_xx, sigma_yy, sigma_xy))
+    # pragma: no mutate end
     centre = 0.5 * (sxx + syy)
     radius = np.hypot(0.5 * (sxx - syy), sxy)
     lam_min = centre - radius
@@ -76,7 +78,7 @@ def principal_compression(
 def highly_stressed(compression: np.ndarray, tie_tol: float) -> np.ndarray:
     """Mask of the grains whose compression exceeds the mean over all grains (tie margin);
     raises if no grain is compressed (an unloaded packing)."""
-    c = np.asarray(compression, dtype=float)
+    c = np.asarray(compression, dtype=float)  # pragma: no mutate: dtype
     mean = float(c.mean()) if c.size else 0.0
     if not np.isfinite(mean) or mean <= 0.0:
         raise ValueError(
@@ -87,7 +89,7 @@ def highly_stressed(compression: np.ndarray, tie_tol: float) -> np.ndarray:
 
 def aligned(axis: np.ndarray, branch: np.ndarray, tolerance: float) -> np.ndarray:
     """|axis . branch| >= cos(tolerance) |branch| row by row (axis a unit vector, degrees)."""
-    dot = np.abs(np.einsum("ij,ij->i", axis, branch))
+    dot = np.abs(np.einsum("ij,ij->i", axis, branch))  # pragma: no mutate: einsum
     return dot >= np.cos(np.radians(tolerance)) * np.hypot(branch[:, 0], branch[:, 1])
 
 
@@ -102,15 +104,17 @@ def chain_orientation(graph: nx.Graph, nodes: set, xy: dict, Lx: float, Ly: floa
     """Angle (degrees, 0-90) between the load axis y and the long axis of one chain's
     centres, unwrapped across the periodic boundaries along its links."""
     root = min(nodes)
-    at = {root: np.asarray(xy[root], dtype=float)}
+    at = {root: np.asarray(xy[root], dtype=float)}  # pragma: no mutate: dtype
+    # pragma: no mutate start, component
     for a, b in nx.bfs_edges(graph.subgraph(nodes), root):
-        d = np.asarray(xy[b], dtype=float) - np.asarray(xy[a], dtype=float)
-        at[b] = at[a] + branches(d[:1], d[1:], Lx, Ly)[0]
+        d = np.asarray(xy[b], dtype=float) - np.asarray(xy[a], dtype=float)  # pragma: no mutate: dtype
+        at[b] = at[a] + branches(d[:1], d[1:], Lx, Ly)[0]  # pragma: no mutate: reflection
+    # pragma: no mutate end
     p = np.array(list(at.values()))
     p -= p.mean(axis=0)
     _, vectors = np.linalg.eigh(p.T @ p)
-    long_axis = vectors[:, -1]
-    return float(np.degrees(np.arccos(min(abs(long_axis[1]), 1.0))))
+    long_axis = vectors[:, -1]  # pragma: no mutate: eigen
+    return float(np.degrees(np.arccos(min(abs(long_axis[1]), 1.0))))  # pragma: no mutate: clamp
 
 
 def check_parameters(tolerance: float, min_length: int) -> None:
@@ -127,8 +131,8 @@ def touching_pairs(
     """(rows a, rows b, force) of the pairs in contact (a repulsive force beyond round-off)
     whose two grains are both highly stressed (``strong``, by row)."""
     row = {int(i): k for k, i in enumerate(ids)}
-    force = np.asarray(force, dtype=float)
-    touching = force > ZERO_FORCE * (np.abs(force).max() if force.size else 0.0)
+    force = np.asarray(force, dtype=float)  # pragma: no mutate: dtype
+    touching = force > ZERO_FORCE * (np.abs(force).max() if force.size else 0.0)  # pragma: no mutate: empty
     a = np.array([row[int(i)] for i in np.asarray(pair_i)[touching]], dtype=int)
     b = np.array([row[int(j)] for j in np.asarray(pair_j)[touching]], dtype=int)
     both = strong[a] & strong[b]
@@ -173,7 +177,7 @@ def peters_chains(
     ids = np.asarray(ids)
     c, n, isotropic = principal_compression(sigma_xx, sigma_yy, sigma_xy, tie_tol)
     strong = highly_stressed(c, tie_tol)
-    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)  # pragma: no mutate: dtype
     a, b, f = touching_pairs(ids, strong, pair_i, pair_j, force)
     branch = branches(x[b] - x[a], y[b] - y[a], Lx, Ly)
     link = (isotropic[a] | aligned(n[a], branch, tolerance)) & (
@@ -183,11 +187,11 @@ def peters_chains(
     g.add_nodes_from((int(ids[k]), {"c": float(c[k])}) for k in np.flatnonzero(strong))
     g.add_edges_from(
         (int(ids[p]), int(ids[q]), {"force": float(fl)})
-        for p, q, fl in zip(a[link], b[link], f[link], strict=True)
+        for p, q, fl in zip(a[link], b[link], f[link], strict=True)  # pragma: no mutate: strict
     )
     chains = [comp for comp in nx.connected_components(g) if len(comp) >= min_length]
     chains.sort(key=lambda comp: (-len(comp), min(comp)))
-    kept = g.subgraph(set().union(*chains)).copy() if chains else nx.Graph()
+    kept = g.subgraph(set().union(*chains)).copy() if chains else nx.Graph()  # pragma: no mutate: empty
     xy = {int(i): (x[k], y[k]) for k, i in enumerate(ids)}
     angles = [chain_orientation(kept, comp, xy, Lx, Ly) for comp in chains]
     sizes = [len(comp) for comp in chains]

@@ -73,6 +73,8 @@ FIRST_MIN = (1.2, 1.45)
 def first_minimum(r: np.ndarray, g: np.ndarray, window: tuple[float, float] = FIRST_MIN) -> float:
     """Mean g over the bins whose centres lie in ``window`` (the height of g(r)'s first
     minimum; 0 for a triangular lattice; NaN if no bin lies there)."""
-    r = np.asarray(r, float)
+    r = np.asarray(r, float)  # pragma: no mutate: dtype
     inside = (r >= window[0]) & (r <= window[1])
+    # pragma: no mutate start, nan
     return float(np.asarray(g, float)[inside].mean()) if inside.any() else float("nan")
+    # pragma: no mutate end

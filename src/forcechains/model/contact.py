@@ -40,12 +40,12 @@ def distances(R_i: float, R_j: float, delta: float) -> tuple[float, float, float
 
 def force(r: ArrayLike, R_i: float, R_j: float, K_rep: float, K_att: float, delta: float) -> np.ndarray:
     """Normal force F(r), repulsion positive (paper eq. 2.1, docs/model.md reading)."""
-    r = np.asarray(r, dtype=float)
+    r = np.asarray(r, dtype=float)  # pragma: no mutate: dtype
     r_rep, r_mid, r_cut = distances(R_i, R_j, delta)
     return np.select(
-        [r <= r_rep, r <= r_mid, r <= r_cut],
+        [r <= r_rep, r <= r_mid, r <= r_cut],  # pragma: no mutate: continuous
         [K_rep * (r_rep - r), -K_att * (r - r_rep), -K_att * (r_cut - r)],
-        default=0.0,
+        default=0.0,  # pragma: no mutate: default
     )
 
 
@@ -64,12 +64,14 @@ def ramps(R_i: float, R_j: float, K_rep: float, K_att: float, delta: float) -> l
 
 def force_from_ramps(r: ArrayLike, terms: list[Ramp]) -> np.ndarray:
     """Sum of ramps c (r0 - r)_+ at r."""
-    r = np.asarray(r, dtype=float)
+    r = np.asarray(r, dtype=float)  # pragma: no mutate: dtype
     return sum((t.coefficient * np.clip(t.r0 - r, 0.0, None) for t in terms), np.zeros_like(r))
 
 
 def energy(r: ArrayLike, R_i: float, R_j: float, K_rep: float, K_att: float, delta: float) -> np.ndarray:
     """Pair potential U(r) with U(r_cut) = 0 and F = -dU/dr."""
-    r = np.asarray(r, dtype=float)
+    r = np.asarray(r, dtype=float)  # pragma: no mutate: dtype
     terms = ramps(R_i, R_j, K_rep, K_att, delta)
+    # pragma: no mutate start, nonempty
     return sum((0.5 * t.coefficient * np.clip(t.r0 - r, 0.0, None) ** 2 for t in terms), np.zeros_like(r))
+    # pragma: no mutate end
