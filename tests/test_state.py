@@ -269,3 +269,107 @@ def test_a_state_whose_forces_do_not_give_its_stress_is_not_converged(fixtures, 
     assert ds.attrs["stress_balance_residual"] < 1e-5
     assert ds.attrs["converged"] == 0
     assert ds.attrs["not_converged_reason"].startswith("stress from forces differs from LAMMPS")
+
+
+def test_the_state_file_states_its_variables_units_and_run(fixtures, tmp_path):
+    """The state file is self-describing (state.VARIABLES): each variable on its dimension,
+    with its dtype, description and units, read back from netCDF4 as written; the attributes
+    carry the run record's counts and the sign conventions; a state that is no equilibrium
+    says every reason, joined by "; "."""
+    from dataclasses import replace
+
+    import xarray as xr
+
+    from forcechains.analyse.state import VARIABLES, atomic_write_netcdf
+
+    run = RunRecord.read(fixtures / "small_run.json")
+    stuck = replace(run, done=0, settled=0)
+    atoms, pairs = fixtures / "small_atoms.dump", fixtures / "small_pairs.dump"
+    ds = build_state(atoms, pairs, stuck, fixture_attrs(fixtures), stress_tol=1e-3)
+    path = tmp_path / "state.nc"
+    atomic_write_netcdf(ds, path)
+    with xr.open_dataset(path, engine="netcdf4") as back:
+        for name, (dim, dtype, description, units) in VARIABLES.items():
+            assert back[name].dims == (dim,) and back[name].dtype == np.dtype(dtype), name
+            assert (back[name].attrs["description"], back[name].attrs["units"]) == (description, units)
+        st = back.load()
+    assert st.attrs["stress_sign"] == "tension positive (LAMMPS); compression gives sigma_yy < 0"
+    assert st.attrs["force_sign"] == "repulsion positive"
+    assert (st.attrs["steps"], st.attrs["settle_steps"], st.attrs["front_steps"]) == (79200, 2100, 27000.0)
+    assert (st.attrs["indenter"], st.attrs["stress_tol"], st.attrs["failed"]) == ("plate", 1e-3, 0)
+    assert st.attrs["wall_seconds"] == run.wall_seconds and st.attrs["converged"] == 0
+    assert st.attrs["not_converged_reason"] == (
+        "stop criterion not met in 79200 steps; the unloaded stage did not settle in 2100 steps"
+    )
+
+
+def test_a_state_without_its_contract_is_refused_naming_what_is_missing(fixture_state, tmp_path):
+    """open_state reads the contract: a file that is no netCDF, or lacks a variable or an
+    attribute, raises ReadError naming the file and each missing name."""
+    from forcechains.analyse.state import atomic_write_netcdf, open_state
+    from forcechains.simulate.readers import ReadError
+
+    junk = tmp_path / "junk.nc"
+    junk.write_text("not netCDF")
+    with pytest.raises(ReadError, match=r"junk\.nc: not a readable netCDF state"):
+        open_state(junk)
+    for drop, missing in ((("force",), "variables ['force'] and attributes []"),
+                          ((), "variables [] and attributes ['steps']")):  # fmt: skip
+        ds = fixture_state.drop_vars(list(drop))
+        if not drop:
+            del ds.attrs["steps"]
+        path = tmp_path / f"lacks{len(drop)}.nc"
+        atomic_write_netcdf(ds, path)
+        with pytest.raises(ReadError) as err:
+            open_state(path)
+        assert str(err.value) == f"{path}: state lacks {missing}"
+
+
+@pytest.mark.parametrize(
+    "attractive, attrs",
+    [
+        (True, {"K_rep": K, "D_cohesion": 0.5, "delta_cohesion": 0.01}),
+        (False, {"K_rep": K, "D_cohesion": 0.0}),  # no cohesion: no cohesive range needed
+    ],
+)
+def test_a_nan_force_is_recomputed_on_its_branch_of_the_law(fixtures, tmp_path, attractive, attrs):
+    """The law that replaces a NaN pair force is the case's: an attractive pair of the
+    cohesive fixture gets its cohesive force back (K_att = D_cohesion K_rep over the range
+    delta_cohesion); a repulsive pair read as cohesionless needs no range. A cohesive case
+    without its range is refused, naming what is missing."""
+    from forcechains.simulate.readers import ReadError
+
+    lines = (fixtures / "small_pairs.dump").read_text().splitlines()
+    row = next(
+        n for n in range(9, len(lines))
+        if "3" not in lines[n].split()[2:4] and (float(lines[n].split()[5]) < 0) == attractive
+    )  # fmt: skip
+    parts = lines[row].split()
+    lines[row] = " ".join(parts[:5] + ["nan"])
+    bad = tmp_path / "pairs.dump"
+    bad.write_text("\n".join(lines) + "\n")
+    run = RunRecord.read(fixtures / "small_run.json")
+    ds = build_state(fixtures / "small_atoms.dump", bad, run, attrs, stress_tol=analysis()["stress_tol"])
+    same = (ds["pair_i"] == int(parts[0])).values & (ds["pair_j"] == int(parts[1])).values
+    assert ds["force"].values[same][0] == pytest.approx(float(parts[5]), rel=1e-9, abs=1e-9)
+    if attractive:
+        with pytest.raises(ReadError) as err:
+            build_state(fixtures / "small_atoms.dump", bad, run, {"K_rep": K, "D_cohesion": 0.5}, stress_tol=1e-3)
+        assert str(err.value) == f"{bad}: 1 NaN pair forces and no ['delta_cohesion'] to recompute them"
+
+
+def test_dumps_of_two_timesteps_are_refused(fixtures, tmp_path):
+    """The atoms and the pairs of a state are one instant: dumps of different timesteps raise,
+    naming both files and both steps."""
+    from forcechains.simulate.readers import ReadError
+
+    lines = (fixtures / "small_pairs.dump").read_text().splitlines()
+    step = int(lines[1])
+    lines[1] = str(step + 100)
+    bad = tmp_path / "pairs.dump"
+    bad.write_text("\n".join(lines) + "\n")
+    atoms = fixtures / "small_atoms.dump"
+    run = RunRecord.read(fixtures / "small_run.json")
+    with pytest.raises(ReadError) as err:
+        build_state(atoms, bad, run, fixture_attrs(fixtures), stress_tol=1e-3)
+    assert str(err.value) == f"{bad}: timestep {step + 100} differs from {atoms} ({step})"

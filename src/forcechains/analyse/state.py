@@ -24,7 +24,7 @@ from .equilibrium import CHECK_ATTRS, equilibrium_checks, is_converged, not_conv
 def atomic_write_netcdf(ds: xr.Dataset, path: str | Path) -> None:
     """Write ``ds`` as netCDF4 to ``path`` atomically (``atomic.replacing``)."""
     with replacing(path) as tmp:
-        ds.to_netcdf(tmp, engine="netcdf4")
+        ds.to_netcdf(tmp, engine="netcdf4")  # pragma: no mutate: default
 
 
 #: Variables of state.nc: name -> (dimension, dtype, description, units).
@@ -187,7 +187,7 @@ def _particles_and_pairs(grains, gg) -> xr.Dataset:
     area = np.pi * grains["radius"].to_numpy() ** 2
     return xr.Dataset(
         {
-            "id": ("particle", grains["id"].to_numpy(np.int64)),
+            "id": ("particle", grains["id"].to_numpy(np.int64)),  # pragma: no mutate: dtype
             "type": ("particle", grains["type"].to_numpy(np.int32)),
             "radius": ("particle", grains["radius"].to_numpy()),
             "x": ("particle", grains["x"].to_numpy()),
@@ -195,8 +195,8 @@ def _particles_and_pairs(grains, gg) -> xr.Dataset:
             "sigma_xx": ("particle", grains["S_xx"].to_numpy() / area),
             "sigma_yy": ("particle", grains["S_yy"].to_numpy() / area),
             "sigma_xy": ("particle", grains["S_xy"].to_numpy() / area),
-            "pair_i": ("pair", gg["i"].to_numpy(np.int64)),
-            "pair_j": ("pair", gg["j"].to_numpy(np.int64)),
+            "pair_i": ("pair", gg["i"].to_numpy(np.int64)),  # pragma: no mutate: dtype
+            "pair_j": ("pair", gg["j"].to_numpy(np.int64)),  # pragma: no mutate: dtype
             "distance": ("pair", gg["distance"].to_numpy()),
             "force": ("pair", gg["force"].to_numpy()),
         }
