@@ -45,7 +45,10 @@ def test_each_check_at_its_bound_alone_is_no_equilibrium_and_says_why(key, value
 
 @pytest.mark.parametrize(
     "field, reason",
-    [("done", "stop criterion not met in 5000 steps"), ("settled", "the unloaded stage did not settle in 300 steps")],
+    [
+        ("done", "stop criterion not met in 5000 steps"),
+        ("settled", "the unloaded stage did not settle in 300 steps"),
+    ],
 )
 def test_a_run_that_did_not_stop_or_settle_is_no_equilibrium(field, reason):
     run = SimpleNamespace(**(vars(RUN) | {field: 0}))

@@ -354,7 +354,8 @@ def test_a_nan_force_is_recomputed_on_its_branch_of_the_law(fixtures, tmp_path, 
     assert ds["force"].values[same][0] == pytest.approx(float(parts[5]), rel=1e-9, abs=1e-9)
     if attractive:
         with pytest.raises(ReadError) as err:
-            build_state(fixtures / "small_atoms.dump", bad, run, {"K_rep": K, "D_cohesion": 0.5}, stress_tol=1e-3)
+            no_range = {"K_rep": K, "D_cohesion": 0.5}
+            build_state(fixtures / "small_atoms.dump", bad, run, no_range, stress_tol=1e-3)
         assert str(err.value) == f"{bad}: 1 NaN pair forces and no ['delta_cohesion'] to recompute them"
 
 
