@@ -45,6 +45,10 @@ REASONS = {
     "default": "equivalent: the argument restates the function's default",
     "nan": "equivalent: `float()` reads 'NAN' as it reads 'nan'",
     "import": "not judged: the call runs once, at import, before mutmut switches a mutant on",
+    "fallback": "equivalent: a fallback value only has to differ from the one it is compared with",
+    "injective": "equivalent: any one-to-one integer key of an unordered id pair serves",
+    "order": "equivalent: the pairs are a set; the sort's stability only orders them",
+    "window": "equivalent: a wider candidate window is filtered by the exact distance test after it",
     "nonempty": "equivalent: `contact.ramps` always returns a term, so the sum's start value never shows",
 }
 

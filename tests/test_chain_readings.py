@@ -102,3 +102,60 @@ def test_unknown_readings_are_refused():
         model_chains(ids, sigma, pi, pj, f, node_threshold="median")
     with pytest.raises(ValueError, match="pair_rows"):
         model_chains(ids, sigma, pi, pj, f, pair_rows="some")
+
+
+def state_of(x, y, radius, y_indenter, Lx=10.0, **attrs):
+    """A minimal state (ids from 1) with the coordinates the readings read."""
+    import xarray as xr
+
+    n = len(x)
+    return xr.Dataset(
+        {"id": ("particle", np.arange(1, n + 1)), "x": ("particle", np.asarray(x, float)),
+         "y": ("particle", np.asarray(y, float)), "radius": ("particle", np.asarray(radius, float))},
+        attrs={"y_indenter": y_indenter, "Lx": Lx, **attrs},
+    )  # fmt: skip
+
+
+def test_boundary_rows_are_the_grains_touching_the_wall_or_the_indenter():
+    """A grain touches the wall where y < R and the indenter where y_I - y < R (strictly: a
+    gap of exactly R is no contact); grains in between are not boundary rows."""
+    from forcechains.analyse.readings import boundary_rows
+
+    y = [0.4, 0.5, 3.0, 9.5, 9.6]  # R 0.5, indenter at 10: ids 1 and 5 touch, 2 and 4 sit at R
+    st = state_of([1.0, 2.0, 3.0, 4.0, 5.0], y, [0.5] * 5, 10.0)
+    assert boundary_rows(st).tolist() == [1, 5]
+
+
+def test_pairs_within_are_every_pair_closer_than_factor_r_rep_once():
+    """pairs_within finds exactly the pairs a brute-force search finds (minimum image in x,
+    distance strictly below factor (R_a + R_b)), each once, at any factor; none of none."""
+    from forcechains.analyse.periodic import minimum_image
+    from forcechains.analyse.readings import pairs_within
+
+    rng = np.random.default_rng(11)
+    x, y, R = rng.uniform(0, 8, 60), rng.uniform(0, 6, 60), rng.choice([0.45, 0.55], 60)
+    cases = [(x, y, R, 8.0, f) for f in (1.0, 1.1, 1.7)] + [(5 * x, 5 * y, 5 * R, 40.0, 1.1)]  # R above 1 too
+    for x, y, R, Lx, factor in cases:
+        a, b = pairs_within(x, y, R, Lx, factor)
+        got = {frozenset((int(i), int(j))) for i, j in zip(a, b, strict=True)}
+        assert len(got) == a.size
+        d = np.hypot(minimum_image(x[:, None] - x[None, :], Lx), y[:, None] - y[None, :])
+        close = d < factor * (R[:, None] + R[None, :])
+        want = {frozenset((i, j)) for i, j in zip(*np.nonzero(np.triu(close, 1)), strict=True)}
+        assert got == want, factor
+    a, b = pairs_within([0.0, 2.0], [1.0, 1.0], [0.5, 0.5], 8.0, 2.0)  # exactly 2 (R_a + R_b)
+    assert a.size == b.size == 0
+    assert pairs_within([], [], [], 8.0, 1.1)[0].size == 0
+
+
+def test_reading_labels_name_every_choice_once():
+    """The dataset's reading coordinate: every reading's label is distinct and names its
+    choices (the model's three, then each extra choice, comma separated)."""
+    from forcechains.analyse.readings import MODEL, all_readings, label
+
+    labels = [label(r) for r in all_readings()]
+    assert len(set(labels)) == len(labels)
+    assert label(MODEL | {"node_threshold": "percentile60", "min_size": 26}) == (
+        "magnitude, boundary included, sigma, nodes at or above the 60th percentile,"
+        " components of <= 25 removed"
+    )

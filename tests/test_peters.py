@@ -425,3 +425,34 @@ def test_parameters_at_their_bounds():
     assert pk.chains(tolerance=90.0, min_length=1).chain_sizes == [3]
     with pytest.raises(ValueError, match=r"tolerance = 90\.5: allowed is an angle in degrees from 0 to 90"):
         pk.chains(tolerance=90.5)
+
+
+def test_the_peters_reading_of_a_state_is_peters_chains_with_its_box():
+    """chains_under a Peters reading of a state is peters_chains on the state's grains, pairs
+    and box: a state periodic in y (attribute ``Ly``) links across its y boundary, and the
+    column across it gets the orientation of the same column inside."""
+    import xarray as xr
+
+    from forcechains.analyse.readings import MODEL, chains_under
+
+    LY = 30.0
+    pk = Packing()
+    stress = uniaxial(10.0, 80.0, 1.0)
+    u = np.array([np.cos(np.radians(80.0)), np.sin(np.radians(80.0))])
+    ids = [pk.grain(float(10.0 + k * u[0]), float((LY - 2.5 + k * u[1]) % LY), stress) for k in range(6)]
+    for a, b in zip(ids, ids[1:], strict=False):
+        pk.contact(a, b)
+    pk.background()
+    xy, s = np.array(pk.xy), np.array(pk.stress)
+    pi, pj, f = (np.array(c) for c in zip(*pk.pairs, strict=True))
+    grains = {"id": np.arange(1, len(xy) + 1), "x": xy[:, 0], "y": xy[:, 1]}
+    grains |= {f"sigma_{k}": s[:, n] for n, k in enumerate(("xx", "yy", "xy"))}
+    pairs = {"pair_i": pi, "pair_j": pj, "force": f}
+    state = xr.Dataset(
+        {**{k: ("particle", v) for k, v in grains.items()}, **{k: ("pair", v) for k, v in pairs.items()}},
+        attrs={"Lx": LX, "Ly": LY},
+    )
+    reading = MODEL | {"definition": "peters", "tolerance": PETERS_TOLERANCE}
+    res = chains_under(state, reading, min_size=4, tie_tol=TIE, min_length=PETERS_MIN_LENGTH)
+    assert res.chain_sizes == [6] and res.orientations[0] == pytest.approx(10.0, abs=1e-9)
+    assert res.N_F == pk.chains(Ly=LY).N_F
