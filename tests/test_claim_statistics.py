@@ -105,3 +105,16 @@ def test_between_places_cases_on_the_line_from_a_reference_to_an_exact_value():
     assert math.isnan(between([0.5], ref, 1.0).p_short(0.5))
     assert math.isnan(between(cases, [0.06], 1.0).p_short(0.5))
     assert math.isnan(between(cases, [0.06, np.nan], 1.0).p_short(0.5))
+
+
+def test_between_reports_each_sides_mean_and_sample_spread():
+    """Between's summaries are the sample mean and the sample standard deviation (ddof 1) of
+    each side; one seed has no spread (NaN) and no seed no mean (NaN)."""
+    from forcechains.study.claim_statistics import Between
+
+    b = Between(cases=np.array([0.2, 0.4, 0.9]), reference=np.array([0.1]), exact=1.0)
+    assert b.mean_cases == pytest.approx(0.5) and b.sd_cases == pytest.approx(np.std([0.2, 0.4, 0.9], ddof=1))
+    assert b.mean_reference == 0.1 and math.isnan(b.sd_reference)
+    assert b.n_cases == 3 and b.n_reference == 1
+    none = Between(cases=np.array([]), reference=np.array([0.1, 0.3]), exact=1.0)
+    assert math.isnan(none.mean_cases) and none.sd_reference == pytest.approx(np.std([0.1, 0.3], ddof=1))

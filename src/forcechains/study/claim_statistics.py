@@ -98,7 +98,7 @@ def paired(a: np.ndarray, b: np.ndarray) -> Paired:
 def t_interval(values, level: float = 0.95) -> tuple[float, float]:
     """Two-sided t-interval of the mean of ``values`` (finite ones); the value itself
     for a single one."""
-    v = np.asarray(values, float)
+    v = np.asarray(values, float)  # pragma: no mutate: dtype
     v = v[np.isfinite(v)]
     if v.size == 0:
         return math.nan, math.nan
