@@ -47,8 +47,13 @@ REASONS = {
     "import": "not judged: the call runs once, at import, before mutmut switches a mutant on",
     "fallback": "equivalent: a fallback value only has to differ from the one it is compared with",
     "injective": "equivalent: any one-to-one integer key of an unordered id pair serves",
-    "order": "equivalent: the pairs are a set; the sort's stability only orders them",
+    "order": "equivalent: the sort's stability only orders ties, and there are none that matter (unique"
+    " ids; pairs read as a set)",
     "window": "equivalent: a wider candidate window is filtered by the exact distance test after it",
+    "budget": "a performance knob: the batch size and the batch budget decide how fast, and when an"
+    " overfull slab gives up, not the law of the placement",
+    "box": "equivalent: any y period above 2 H keeps every disc's image out of reach (slabs above 1 d)",
+    "slice": "equivalent: a longer slice still starts with the same rows, the only ones read",
     "nonempty": "equivalent: `contact.ramps` always returns a term, so the sum's start value never shows",
 }
 

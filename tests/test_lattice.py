@@ -147,7 +147,8 @@ def test_amorphous_start_is_not_a_lattice_and_gets_no_shortcut():
 
 
 def test_amorphous_packing_files_round_trip(tmp_path):
-    """make_packing / read_packing keep the start (packing.json) and the positions."""
+    """make_packing / read_packing keep the start (packing.json), the positions, the types
+    (integers), radii and the indenter's mass; packing.json counts grains and indenter atoms."""
     from forcechains.model.lattice import make_packing, read_packing
     from forcechains.model.params import Case
 
@@ -157,6 +158,12 @@ def test_amorphous_packing_files_round_trip(tmp_path):
     assert back.start == "amorphous"
     assert np.array_equal(back.x, p.x) and np.array_equal(back.y, p.y)
     assert back.y_box_hi == p.y_box_hi
+    assert back.type.dtype.kind == "i" and np.array_equal(back.type, p.type)
+    assert np.array_equal(back.radius, p.radius) and back.indenter_mass == p.indenter_mass
+    import json
+
+    meta = json.loads((tmp_path / "packing.json").read_text())
+    assert (meta["n_grains"], meta["n_indenter"]) == (p.n_grains, p.n_indenter)
 
 
 def test_random_sequential_addition_refuses_an_overfull_slab():
@@ -212,3 +219,106 @@ def test_an_amorphous_start_converges_under_the_default_protocol(tmp_path):
     assert st.attrs["y_indenter"] < 0.7 * start.y_indenter
     # the height config.lengths assumes no packing of these grains goes below
     assert st.attrs["y_indenter"] > least_height(cfg["system"], 1.0)
+
+
+def one_at_a_time(radius, Lx, H, seed, batch):
+    """Random sequential addition by its definition: larger discs first (then by index), each
+    candidate of the same random stream accepted when it overlaps (or touches) no disc placed
+    before it, periodic in x."""
+    from forcechains.model.lattice import POSITION_STREAM
+
+    rng = np.random.default_rng([seed, POSITION_STREAM])
+    x, y = np.full(radius.size, np.nan), np.full(radius.size, np.nan)
+    for R in sorted(set(radius.tolist()), reverse=True):
+        todo = list(np.flatnonzero(radius == R))
+        while todo:
+            cx, cy = rng.uniform(0.0, Lx, batch), rng.uniform(R, H - R, batch)
+            for px, py in zip(cx, cy, strict=True):
+                if not todo:
+                    break
+                placed = np.isfinite(x)
+                dx = (px - x[placed]) - Lx * np.round((px - x[placed]) / Lx)
+                if np.all(np.hypot(dx, py - y[placed]) > R + radius[placed]):
+                    k = todo.pop(0)
+                    x[k], y[k] = px, py
+    return x, y
+
+
+def test_batched_random_sequential_addition_is_one_candidate_at_a_time():
+    """The batched placement (k-d trees, a batch's own conflicts in drawing order) gives the
+    discs exactly the positions one-at-a-time addition gives from the same stream, for a
+    bidisperse set listed small and large mixed; a single disc and none are placed too."""
+    from forcechains.model.lattice import random_sequential_addition
+
+    radius = np.where(np.arange(40) % 3 == 0, 0.55, 0.45)
+    for seed in (1, 2):
+        got = random_sequential_addition(radius, 10.0, 8.0, seed=seed, batch=16)
+        want = one_at_a_time(radius, 10.0, 8.0, seed, 16)
+        assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1]), seed
+    x, y = random_sequential_addition(np.array([0.5]), 10.0, 8.0, seed=1, batch=16)
+    assert np.isfinite(x).all() and 0.5 <= y[0] <= 7.5
+    assert random_sequential_addition(np.array([]), 10.0, 8.0, seed=1)[0].size == 0
+
+
+def test_a_slab_too_small_for_its_discs_is_refused_at_its_bounds():
+    """A disc must fit the slab's height (2R <= H) and be narrower than half its width
+    (2R < Lx / 2, so no disc meets its own image); the message names the slab and radius."""
+    from forcechains.model.lattice import random_sequential_addition
+
+    random_sequential_addition(np.array([0.5]), 2.01, 1.0, seed=1, batch=16)  # 2R = H: fits
+    for Lx, H in ((10.0, 0.99), (2.0, 5.0)):
+        with pytest.raises(ValueError) as err:
+            random_sequential_addition(np.array([0.5, 0.4]), Lx, H, seed=1)
+        assert str(err.value) == f"slab {Lx} x {H} is too small for discs of radius 0.5"
+
+
+def _number(word: str) -> bool:
+    try:
+        float(word)
+    except ValueError:
+        return False
+    return True
+
+
+def lammps_data(path):
+    """(header counts and box, masses by type, atoms by id as (type, x, y)) of a data file
+    LAMMPS wrote (``write_data``: sections ``Masses`` and ``Atoms # atomic``)."""
+    lines = path.read_text().splitlines()
+    head = {}
+    for ln in lines[1 : lines.index("Masses")]:
+        words = ln.split()
+        values = [w for w in words if _number(w)]
+        if words:
+            head[" ".join(words[len(values) :])] = values
+    section = {}
+    for name in ("Masses", "Atoms # atomic"):
+        start = lines.index(name) + 2
+        end = next((k for k in range(start, len(lines)) if not lines[k].strip()), len(lines))
+        section[name] = [ln.split() for ln in lines[start:end]]
+    masses = {int(r[0]): float(r[1]) for r in section["Masses"]}
+    atoms = {int(r[0]): (int(r[1]), float(r[2]), float(r[3])) for r in section["Atoms # atomic"]}
+    return head, masses, atoms
+
+
+@pytest.mark.lammps_read
+def test_lammps_reads_the_initial_packing_as_written(tmp_path):
+    """The data file is what LAMMPS reads: read back by the real binary and written out by
+    ``write_data``, it has every grain and the plate with its id, type and exact position
+    (17 digits), three types, the box 0..L_x by 0..y_box_hi, unit grain masses and the
+    plate's; the file lists the atoms by type, by id within a type."""
+    from forcechains.model.lattice import write_data_file
+    from forcechains.simulate import engine
+
+    p = build_packing(system_of(10, 10), 1.0, seed=4)
+    write_data_file(p, tmp_path / "in.data")
+    commands = ("units lj", "dimension 2", "atom_style atomic", "boundary p f p", "read_data in.data")
+    (tmp_path / "in.lmp").write_text("\n".join([*commands, "write_data out.data nocoeff", ""]))
+    engine.run("in.lmp", "log.lammps", cwd=tmp_path, label="read back")
+    head, masses, atoms = lammps_data(tmp_path / "out.data")
+    assert head["atoms"] == [str(p.x.size)] and head["atom types"] == ["3"]
+    assert [float(v) for v in head["xlo xhi"] + head["ylo yhi"]] == [0.0, p.Lx, 0.0, p.y_box_hi]
+    assert masses == {1: 1.0, 2: 1.0, 3: p.indenter_mass}
+    assert atoms == {k + 1: (int(p.type[k]), float(p.x[k]), float(p.y[k])) for k in range(p.x.size)}
+    body = (tmp_path / "in.data").read_text().split("Atoms # atomic\n\n")[1]
+    ids = [int(ln.split()[0]) for ln in body.splitlines()]
+    assert ids == sorted(ids, key=lambda i: (p.type[i - 1], i))

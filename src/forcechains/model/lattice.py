@@ -94,7 +94,12 @@ def hex_lattice(sites_per_row: int, rows: int, a: float, y0: float) -> tuple[np.
 
 
 def random_sequential_addition(
-    radius: np.ndarray, Lx: float, H: float, seed: int, batch: int = 2048, max_batches: int = 20_000
+    radius: np.ndarray,
+    Lx: float,
+    H: float,
+    seed: int,
+    batch: int = 2048,  # pragma: no mutate: budget
+    max_batches: int = 20_000,  # pragma: no mutate: budget
 ) -> tuple[np.ndarray, np.ndarray]:
     """Centres (x, y) of discs of ``radius`` placed by random sequential addition in the slab
     0 <= x < Lx (periodic) by 0 <= y <= H, every disc inside it and overlapping none placed
@@ -106,7 +111,7 @@ def random_sequential_addition(
     drawn, so the result is that of placing one candidate at a time."""
     from scipy.spatial import cKDTree
 
-    radius = np.asarray(radius, float)
+    radius = np.asarray(radius, float)  # pragma: no mutate: dtype
     n = radius.size
     x, y = np.full(n, np.nan), np.full(n, np.nan)
     if n == 0:
@@ -114,18 +119,20 @@ def random_sequential_addition(
     if 2.0 * radius.max() > H or 2.0 * radius.max() >= Lx / 2:
         raise ValueError(f"slab {Lx} x {H} is too small for discs of radius {radius.max()}")
     rng = np.random.default_rng([seed, POSITION_STREAM])
-    box = [Lx, 3.0 * H + 1.0]  # periodic in x only: no disc sees an image in y
-    batches = 0
+    box = [Lx, 3.0 * H + 1.0]  # pragma: no mutate: box; periodic in x only: no disc sees an image in y
+    batches = 0  # pragma: no mutate: budget
     for R in sorted(set(radius.tolist()), reverse=True):
         todo = np.flatnonzero(radius == R)  # this radius' discs, by index
         done = 0
         while done < todo.size:
-            batches += 1
+            batches += 1  # pragma: no mutate: budget
+            # pragma: no mutate start, budget
             if batches > max_batches:
                 raise RuntimeError(
                     f"random sequential addition: {int(np.isfinite(x).sum())} of {n} discs placed after "
                     f"{max_batches} batches of {batch}; lower the fill fraction"
                 )
+            # pragma: no mutate end
             c = np.c_[rng.uniform(0.0, Lx, batch), rng.uniform(R, H - R, batch)]
             free = np.ones(batch, bool)
             placed = np.isfinite(x)
@@ -246,13 +253,17 @@ def read_packing(data_file: str | Path, meta_file: str | Path) -> Packing:
 
     meta = json.loads(Path(meta_file).read_text())
     lines = Path(data_file).read_text().splitlines()
-    masses = lines[lines.index("Masses") + 2 : lines.index("Masses") + 5]
+    masses = lines[lines.index("Masses") + 2 : lines.index("Masses") + 5]  # pragma: no mutate: slice
     body = lines[lines.index("Atoms # atomic") + 2 :]
     rows = np.array([ln.split() for ln in body if ln.strip()], dtype=float)
+    # pragma: no mutate start, order
     rows = rows[np.argsort(rows[:, 0], kind="stable")]  # by id: the file lists them by type
+    # pragma: no mutate end
     kind = rows[:, 1].astype(int)
     y_box_hi = float(next(ln for ln in lines if ln.endswith("ylo yhi")).split()[1])
+    # pragma: no mutate start, default
     radius = np.select([kind == TYPE_A, kind == TYPE_B], [meta["R_A"], meta["R_B"]], 0.0)
+    # pragma: no mutate end
     return Packing(
         x=rows[:, 2],
         y=rows[:, 3],
