@@ -4,6 +4,7 @@ bound it is one. A simulation that did not reach equilibrium is flagged, never u
 
 from types import SimpleNamespace
 
+import numpy as np
 import pytest
 
 from forcechains.analyse.equilibrium import MAX_OVERLAP, RECOMPUTE_TOL, is_converged, not_converged_reasons
@@ -54,3 +55,85 @@ def test_a_run_that_did_not_stop_or_settle_is_no_equilibrium(field, reason):
     run = SimpleNamespace(**(vars(RUN) | {field: 0}))
     assert not is_converged(run, PASSING, TOL)
     assert not_converged_reasons(run, PASSING, TOL) == [reason]
+
+
+def fixture_checks(fixtures, edit=None, **run_changes):
+    """equilibrium_checks of the fixture's dumps (real LAMMPS, 6 x 6 under the plate), after
+    ``edit(atoms)`` and with the run record's fields ``run_changes``."""
+    import json
+    from dataclasses import replace
+
+    from forcechains.analyse.equilibrium import equilibrium_checks
+    from forcechains.model.lattice import TYPE_INDENTER
+    from forcechains.simulate.readers import read_atoms, read_pairs
+    from forcechains.simulate.record import RunRecord
+    from tests.conftest import FIXTURE_ATTRS
+
+    _, atoms = read_atoms(fixtures / "small_atoms.dump")
+    _, pairs = read_pairs(fixtures / "small_pairs.dump")
+    atoms = edit(atoms) if edit else atoms
+    gg = pairs[(pairs["type_i"] != TYPE_INDENTER) & (pairs["type_j"] != TYPE_INDENTER)]
+    run = replace(RunRecord.read(fixtures / "small_run.json"), **run_changes)
+    attrs = {**FIXTURE_ATTRS, "Lx": json.loads((fixtures / "small_packing.json").read_text())["Lx"]}
+    return equilibrium_checks(atoms, pairs, gg, run, attrs), run, attrs
+
+
+def test_grains_outside_the_box_are_counted_at_strict_bounds(fixtures):
+    """A grain above the indenter (y > y_I) or below the wall (y < 0) is outside; one exactly
+    at either bound is not."""
+    from forcechains.model.lattice import TYPE_INDENTER
+
+    def moved(y_of):
+        def edit(atoms):
+            atoms = atoms.copy()
+            y_ind = float(atoms.loc[atoms["type"] == TYPE_INDENTER, "y"].mean())
+            grains = atoms.index[atoms["type"] != TYPE_INDENTER]
+            atoms.loc[grains[0], "y"], atoms.loc[grains[1], "y"] = y_of(y_ind)
+            return atoms
+
+        return edit
+
+    at, _, _ = fixture_checks(fixtures, moved(lambda y_ind: (y_ind, 0.0)))
+    assert (at["grains_above_indenter"], at["grains_below_wall"]) == (0, 0)
+    out, _, _ = fixture_checks(fixtures, moved(lambda y_ind: (y_ind + 1e-9, -1e-9)))
+    assert (out["grains_above_indenter"], out["grains_below_wall"]) == (1, 1)
+
+
+def test_without_indenter_atoms_the_run_records_height_and_nothing_tilts(fixtures):
+    """Dumps without the indenter's atoms (type 3): its height is the run record's, and it can
+    neither tilt nor drift."""
+    from forcechains.model.lattice import TYPE_INDENTER
+
+    checks, run, _ = fixture_checks(fixtures, lambda a: a[a["type"] != TYPE_INDENTER])
+    assert checks["y_indenter"] == run.y_indenter
+    assert (checks["indenter_tilt"], checks["indenter_x_drift"]) == (0.0, 0.0)
+
+
+def test_a_row_of_point_indenters_drifts_from_its_even_spacing(fixtures):
+    """A point indenter of n atoms sits at x = (k + 1/2) L_x / n; the drift is the largest
+    distance from there, the tilt the spread of heights."""
+    import json
+
+    import pandas as pd
+
+    from forcechains.model.lattice import TYPE_INDENTER
+
+    Lx = json.loads((fixtures / "small_packing.json").read_text())["Lx"]
+
+    def points(shift):
+        def edit(atoms):
+            plate = atoms[atoms["type"] == TYPE_INDENTER].iloc[0]
+            grains = atoms[atoms["type"] != TYPE_INDENTER]
+            row = pd.DataFrame([plate] * 4).reset_index(drop=True)
+            row["id"] = 100 + np.arange(4)
+            row["x"] = (np.arange(4) + 0.5) * Lx / 4 + np.array([0.0, shift, 0.0, 0.0])
+            row["y"] = plate["y"] + np.array([0.0, 0.0, 2 * shift, 0.0])
+            return pd.concat([grains, row], ignore_index=True)
+
+        return edit
+
+    even, _, _ = fixture_checks(fixtures, points(0.0), indenter="points")
+    assert even["indenter_x_drift"] == pytest.approx(0.0, abs=1e-12) and even["indenter_tilt"] == 0.0
+    off, _, _ = fixture_checks(fixtures, points(1e-6), indenter="points")
+    assert off["indenter_x_drift"] == pytest.approx(1e-6, rel=1e-6)
+    assert off["indenter_tilt"] == pytest.approx(2e-6, rel=1e-6)
