@@ -1,0 +1,104 @@
+"""A bad config gets one message that names the key, the value and what is allowed (the
+Standards' rule): each kind of refusal of ``config.validate``, read back word for word, its
+allowed values taken from the schema itself."""
+
+import copy
+import math
+
+import pytest
+import yaml
+
+from forcechains.config.build import SCHEMA
+from forcechains.config.errors import ConfigError
+from forcechains.config.validate import MAX_MEAN_OVERLAP, validate
+from forcechains.model.params import radii
+
+PROPS = yaml.safe_load(SCHEMA.read_text())["properties"]
+
+
+def refusal(cfg: dict) -> str:
+    with pytest.raises(ConfigError) as err:
+        validate(copy.deepcopy(cfg), SCHEMA)
+    return str(err.value)
+
+
+def edited(cfg: dict, section: str, key: str, value) -> dict:
+    out = copy.deepcopy(cfg)
+    out[section][key] = value
+    return out
+
+
+def test_a_value_outside_its_type_bounds_or_choices_is_named_with_what_is_allowed(default_config):
+    """Bounds, types, choices, list rules and non-finite numbers, each in its own words."""
+    cfg = default_config
+    assert refusal(edited(cfg, "physics", "pressure", -1.0)) == (
+        "config key physics.pressure = -1.0: allowed is a value of type number > 0"
+    )
+    assert refusal(edited(cfg, "system", "rows", 2)) == (
+        "config key system.rows = 2: allowed is a value of type integer >= 4 <= 1000"
+    )
+    assert refusal(edited(cfg, "system", "rows", "ten")) == (
+        "config key system.rows = 'ten': allowed is a value of type integer >= 4 <= 1000"
+    )
+    stops = PROPS["protocol"]["properties"]["stop"]["enum"]
+    assert refusal(edited(cfg, "protocol", "stop", "energy")) == (
+        f"config key protocol.stop = 'energy': allowed is one of {stops}"
+    )
+    assert refusal(cfg | {"seeds": []}) == "config key seeds = []: allowed is a list of at least 1 value(s)"
+    assert (
+        refusal(cfg | {"seeds": [1, 1]})
+        == "config key seeds = [1, 1]: allowed is a list without duplicate values"
+    )
+    assert refusal(edited(cfg, "physics", "K_rep", math.inf)) == (
+        "config key physics.K_rep = inf: allowed is a finite number"
+    )
+    assert refusal(cfg | {"seeds": [1, math.nan]}) == "config key seeds[1] = nan: allowed is a finite number"
+
+
+def test_an_unknown_or_missing_key_is_named_with_the_keys_allowed(default_config):
+    """An unknown key lists the keys its section allows; a missing required key says so."""
+    cfg = default_config
+    allowed = sorted(PROPS["physics"]["properties"])
+    assert refusal(edited(cfg, "physics", "friction", 0.3)) == (
+        f"config key physics.friction is unknown: allowed keys in physics are {allowed}"
+    )
+    top = sorted(PROPS)
+    assert (
+        refusal(cfg | {"colour": "red"})
+        == f"config key colour is unknown: allowed keys in <top level> are {top}"
+    )
+    dropped = copy.deepcopy(cfg)
+    del dropped["physics"]["K_rep"]
+    assert refusal(dropped) == "config key physics.K_rep is missing: it is required"
+    dropped = copy.deepcopy(cfg)
+    del dropped["seeds"]
+    assert refusal(dropped) == "config key seeds is missing: it is required"
+
+
+def test_an_unknown_named_protocol_lists_the_names(default_config):
+    """``protocol: <name>`` names one of the presets; another name is refused with them."""
+    from forcechains.model.presets import PRESETS
+
+    assert refusal(default_config | {"protocol": "quick"}) == (
+        "config key protocol = 'quick': allowed is a mapping of protocol settings "
+        f"or one of the named protocols {sorted(PRESETS)}"
+    )
+    assert refusal(default_config | {"protocol": {"preset": "slow", "damping": 2.0}}).startswith(
+        "config key protocol.preset = 'slow': allowed is a mapping"
+    )
+
+
+def test_the_pressure_bound_it_names_is_where_the_small_overlap_model_ends(default_config):
+    """Outside the small-overlap contact model (mean lattice overlap P a / (sqrt(3) K_rep) above
+    1 % of the smallest radius) the pressure is refused, naming both keys, the D_size and the
+    largest pressure allowed; that pressure is accepted and 0.1 % more is not."""
+    cfg = validate(copy.deepcopy(default_config), SCHEMA)  # numbers as numbers ("1.0e5" read)
+    sizes = sorted({d for sw in cfg["sweeps"].values() for d in sw["D_size"]})
+    K = cfg["physics"]["K_rep"]
+    bound = {D: MAX_MEAN_OVERLAP * radii(D)[1] * math.sqrt(3) * K / (2 * radii(D)[0]) for D in sizes}
+    worst = min(bound, key=bound.get)
+    P = 1.001 * bound[worst]
+    message = refusal(edited(cfg, "physics", "pressure", P))
+    assert message.startswith(f"config key physics.pressure = {P!r} with physics.K_rep = {K!r}: at D_size = {worst}")
+    assert message.endswith(f"allowed is pressure <= {bound[worst]:.4g}")
+    validate(edited(cfg, "physics", "pressure", 0.999 * bound[worst]), SCHEMA)
