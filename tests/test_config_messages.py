@@ -99,6 +99,7 @@ def test_the_pressure_bound_it_names_is_where_the_small_overlap_model_ends(defau
     worst = min(bound, key=bound.get)
     P = 1.001 * bound[worst]
     message = refusal(edited(cfg, "physics", "pressure", P))
-    assert message.startswith(f"config key physics.pressure = {P!r} with physics.K_rep = {K!r}: at D_size = {worst}")
+    head = f"config key physics.pressure = {P!r} with physics.K_rep = {K!r}: at D_size = {worst}"
+    assert message.startswith(head)
     assert message.endswith(f"allowed is pressure <= {bound[worst]:.4g}")
     validate(edited(cfg, "physics", "pressure", 0.999 * bound[worst]), SCHEMA)
