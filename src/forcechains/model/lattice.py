@@ -94,12 +94,7 @@ def hex_lattice(sites_per_row: int, rows: int, a: float, y0: float) -> tuple[np.
 
 
 def random_sequential_addition(
-    radius: np.ndarray,
-    Lx: float,
-    H: float,
-    seed: int,
-    batch: int = 2048,  # pragma: no mutate: budget
-    max_batches: int = 20_000,  # pragma: no mutate: budget
+    radius: np.ndarray, Lx: float, H: float, seed: int, batch: int = 2048, max_batches: int = 20_000
 ) -> tuple[np.ndarray, np.ndarray]:
     """Centres (x, y) of discs of ``radius`` placed by random sequential addition in the slab
     0 <= x < Lx (periodic) by 0 <= y <= H, every disc inside it and overlapping none placed
@@ -126,13 +121,11 @@ def random_sequential_addition(
         done = 0
         while done < todo.size:
             batches += 1  # pragma: no mutate: budget
-            # pragma: no mutate start, budget
-            if batches > max_batches:
+            if batches > max_batches:  # pragma: no mutate: budget
                 raise RuntimeError(
                     f"random sequential addition: {int(np.isfinite(x).sum())} of {n} discs placed after "
                     f"{max_batches} batches of {batch}; lower the fill fraction"
                 )
-            # pragma: no mutate end
             c = np.c_[rng.uniform(0.0, Lx, batch), rng.uniform(R, H - R, batch)]
             free = np.ones(batch, bool)
             placed = np.isfinite(x)
