@@ -52,7 +52,7 @@ SCIENCE_TESTS = TESTS + tuple(
     for name in (
         "claim_statistics", "claims", "contact", "lattice", "lengths", "matrix_readings", "observables",
         "order", "peters", "rdf", "readers", "state", "config", "fuzz_config", "protocol_keys", "axes",
-        "equilibrium", "cli_chains", "config_messages",
+        "equilibrium", "cli_chains", "config_messages", "verdicts",
     )
 )  # fmt: skip
 

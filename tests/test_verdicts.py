@@ -1,0 +1,111 @@
+"""The verdict rules of a claim (``study.verdicts``; ``study.claims`` states them): a direction
+holds when significant at alpha, does not hold when the opposite is significant or TOST puts it
+inside the margin (each at alpha / m), else is not resolved; equivalence likewise; several
+tests combine by intersection-union; the equivalence bound rounds up."""
+
+import math
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from forcechains.study.claim_statistics import paired
+from forcechains.study.verdicts import (
+    FAILS,
+    HOLDS,
+    ONE_SEED,
+    UNCHECKED,
+    UNRESOLVED,
+    Sweep,
+    claim_bound,
+    combine,
+    paired_text,
+    seeds_to_resolve_all,
+)
+
+ALPHA, MARGIN = 0.05, 0.02
+
+
+def sweep(n_seeds: int = 4) -> Sweep:
+    ds = xr.Dataset(coords={"seed": np.arange(1, n_seeds + 1)})
+    return Sweep(ds, ALPHA, MARGIN)
+
+
+def d(*values):
+    return paired(np.array(values), np.zeros(len(values)))
+
+
+RISE = d(0.10, 0.12, 0.09, 0.11)
+FALL = d(-0.10, -0.12, -0.09, -0.11)
+FLAT = d(0.001, -0.001, 0.0005, -0.0005)  # well inside +-0.02
+NOISE = d(0.5, -0.4, 0.3, -0.35)
+WEAK = d(0.05, -0.01, 0.04, 0.02, 0.03)  # a rise significant at alpha, not at alpha / 3
+
+
+def test_a_direction_holds_fails_or_is_not_resolved_by_its_tests():
+    s = sweep()
+    assert s.direction(RISE, +1) == HOLDS and s.direction(FALL, -1) == HOLDS
+    assert s.direction(FALL, +1) == FAILS and s.direction(RISE, -1) == FAILS
+    assert s.direction(FLAT, +1) == FAILS, "a change inside the margin is no rise"
+    assert s.direction(NOISE, +1) == UNRESOLVED and s.direction(NOISE, -1) == UNRESOLVED
+
+
+def test_only_the_refutations_are_corrected_for_the_number_of_tests():
+    """The claim's own test stays at alpha; the tests that refute it are at alpha / m."""
+    s = sweep()
+    weak_rise = WEAK
+    assert ALPHA / 3 < weak_rise.p_greater() < ALPHA
+    assert s.direction(weak_rise, +1, m=3) == HOLDS
+    assert ALPHA / 3 < weak_rise.p_greater() and s.direction(weak_rise, -1, m=1) == FAILS
+    assert s.direction(weak_rise, -1, m=3) == UNRESOLVED
+
+
+def test_equivalence_holds_by_tost_and_fails_outside_the_margin():
+    s = sweep()
+    assert s.equivalence(FLAT) == HOLDS
+    assert s.equivalence(RISE) == FAILS and s.equivalence(FALL) == FAILS
+    assert s.equivalence(NOISE) == UNRESOLVED
+    just_out = d(0.03, 0.021, 0.027, 0.02, 0.025)
+    assert ALPHA / 3 < just_out.p_outside(MARGIN) < ALPHA
+    assert s.equivalence(just_out, m=1) == FAILS and s.equivalence(just_out, m=3) == UNRESOLVED
+
+
+def test_one_seed_is_not_testable_and_one_pair_of_many_is_not_resolved():
+    one = d(0.2)
+    assert sweep(1).direction(one, +1) == ONE_SEED and sweep(1).equivalence(one) == ONE_SEED
+    assert sweep(4).direction(one, +1) == UNRESOLVED and sweep(4).equivalence(one) == UNRESOLVED
+
+
+def test_tests_combine_by_intersection_union():
+    assert combine([]) == UNCHECKED
+    assert combine([HOLDS, HOLDS]) == HOLDS
+    assert combine([HOLDS, FAILS, UNRESOLVED]) == FAILS
+    assert combine([HOLDS, UNRESOLVED]) == UNRESOLVED
+    assert combine([FAILS, ONE_SEED]) == ONE_SEED
+
+
+def test_the_equivalence_bound_rounds_up_to_the_next_thousandth():
+    assert claim_bound([0.0123, 0.004]) == 0.013
+    assert claim_bound([0.012]) == 0.013, "strictly above, so TOST passes at it"
+    assert claim_bound([]) is None and claim_bound([0.01, math.nan]) is None
+
+
+def test_seed_counts_and_the_paired_text():
+    assert seeds_to_resolve_all([], ALPHA) is None
+    assert seeds_to_resolve_all([RISE, d(0.0, 0.0)], ALPHA) is None
+    assert seeds_to_resolve_all([RISE, WEAK], ALPHA) == max(
+        RISE.seeds_to_resolve(ALPHA), WEAK.seeds_to_resolve(ALPHA)
+    )
+    assert paired_text(RISE) == f"+0.105 ± {RISE.se:.3f} (n=4)"
+    assert paired_text(d(-0.2)) == "-0.200 (n=1)"
+
+
+def test_a_sweep_reads_the_converged_seeds_only():
+    ds = xr.Dataset(
+        {"N_F": ("seed", [0.1, 0.2, 0.9]), "converged": ("seed", [1, 1, 0])}, coords={"seed": [1, 2, 3]}
+    )
+    s = Sweep(ds, ALPHA, MARGIN)
+    assert s.n_seeds == 3
+    assert np.isnan(s.seeds("N_F")[2]) and s.mean("N_F") == pytest.approx(0.15)
+    none = Sweep(ds.assign(converged=("seed", [0, 0, 0])), ALPHA, MARGIN)
+    assert math.isnan(none.mean("N_F"))
