@@ -134,10 +134,38 @@ def test_bad_input_to_same_is_one_line_and_exit_2(tmp_path, capsys):
     assert "give CONFIG RUN_DIR" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("check", ["inputs", "analysis", "dataset"])
+@pytest.mark.parametrize("check", ["inputs", "analysis", "dataset", "states"])
 def test_every_check_explains_itself(check, capsys):
     """``forcechains same <check> --help`` prints the check's docstring."""
     with pytest.raises(SystemExit) as exit_:
         main(["same", check, "--help"])
     assert exit_.value.code == 0
     assert "forcechains same " + check in capsys.readouterr().out
+
+
+def test_two_runs_states_compare_case_by_case(tmp_path, capsys):
+    """``same states``: the steps of every case both runs finished and whether both dumps are
+    byte-identical; one changed byte of one dump makes that case differ (exit 1); a case only
+    one run finished is left out; no common case is bad input (exit 2)."""
+    runs = {}
+    for name in ("a", "b"):
+        for vdir, cfg in sweep_configs(load(TINY), SCHEMA).items():
+            for k, case in enumerate(cases(cfg)):
+                d = tmp_path / name / layout.case_dir(vdir, case.name)
+                d.mkdir(parents=True)
+                (d / "run.json").write_text(f'{{"steps": {1000 + k}}}')
+                for dump in ("atoms.dump", "pairs.dump"):
+                    (d / dump).write_text(f"{case.name} {dump}\n")
+        runs[name] = tmp_path / name
+    out = tmp_path / "states.md"
+    assert main(["same", "states", str(TINY), str(runs["a"]), str(runs["b"]), "--out", str(out)]) == 0
+    n = len(cases(load(TINY)))
+    assert out.read_text().startswith(f"{n} of {n} cases reached byte-identical states")
+    first = sorted(runs["b"].rglob("pairs.dump"))[0]
+    first.write_text(first.read_text() + " ")
+    (sorted(runs["b"].rglob("run.json"))[-1]).unlink()
+    capsys.readouterr()
+    assert main(["same", "states", str(TINY), str(runs["a"]), str(runs["b"])]) == 1
+    text = capsys.readouterr().out
+    assert text.startswith(f"{n - 2} of {n - 1} cases") and f"| {first.parent.name} | " in text
+    assert main(["same", "states", str(TINY), str(runs["a"]), str(tmp_path / "none")]) == 2

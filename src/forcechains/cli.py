@@ -99,7 +99,7 @@ def parser() -> argparse.ArgumentParser:
 
 #: The checks of ``forcechains same``, each a module of ``equivalence`` with ``add_arguments``
 #: and ``main(args) -> exit status``.
-SAME = ("inputs", "analysis", "dataset", "identity")
+SAME = ("inputs", "analysis", "dataset", "identity", "states")
 
 
 def add_same(sub) -> None:
