@@ -160,12 +160,13 @@ def test_two_runs_states_compare_case_by_case(tmp_path, capsys):
     out = tmp_path / "states.md"
     assert main(["same", "states", str(TINY), str(runs["a"]), str(runs["b"]), "--out", str(out)]) == 0
     n = len(cases(load(TINY)))
-    assert out.read_text().startswith(f"{n} of {n} cases reached byte-identical states")
+    assert out.read_text().splitlines()[2].startswith(f"{n} of {n} cases reached byte-identical states")
     first = sorted(runs["b"].rglob("pairs.dump"))[0]
     first.write_text(first.read_text() + " ")
     (sorted(runs["b"].rglob("run.json"))[-1]).unlink()
     capsys.readouterr()
     assert main(["same", "states", str(TINY), str(runs["a"]), str(runs["b"])]) == 1
     text = capsys.readouterr().out
-    assert text.startswith(f"{n - 2} of {n - 1} cases") and f"| {first.parent.name} | " in text
+    assert text.splitlines()[2].startswith(f"{n - 2} of {n - 1} cases")
+    assert f"| {first.parent.name} | " in text
     assert main(["same", "states", str(TINY), str(runs["a"]), str(tmp_path / "none")]) == 2

@@ -45,10 +45,12 @@ def compare(config_file: str | Path, before: Path, after: Path) -> list[tuple[st
     return rows
 
 
-def table(rows: list[tuple[str, int, int, bool]], before: Path, after: Path) -> str:
-    """The comparison as Markdown: a summary line, then one row per case."""
+def table(rows: list[tuple[str, int, int, bool]], config: Path, before: Path, after: Path) -> str:
+    """The comparison as Markdown: the command, a summary line, then one row per case."""
     same = sum(r[3] for r in rows)
     lines = [
+        f"Made by `forcechains same states {config} {before} {after}`.",
+        "",
         f"{same} of {len(rows)} cases reached byte-identical states ({before} against {after}).",
         "",
         "| case | steps before | steps after | dumps identical |",
@@ -62,7 +64,7 @@ def main(args: argparse.Namespace) -> int:
     rows = compare(args.configfile, args.before, args.after)
     if not rows:
         raise ValueError(f"no case of {args.configfile} finished in both {args.before} and {args.after}")
-    text = table(rows, args.before, args.after)
+    text = table(rows, args.configfile, args.before, args.after)
     print(text, end="")
     if args.out:
         args.out.write_text(text)
