@@ -54,6 +54,10 @@ REASONS = {
     " overfull slab gives up, not the law of the placement",
     "box": "equivalent: any y period above 2 H keeps every disc's image out of reach (slabs above 1 d)",
     "slice": "equivalent: a longer slice still starts with the same rows, the only ones read",
+    "cohesionless": "equivalent: without cohesion K_att = 0, so the cohesive range never shows",
+    "ddof": "equivalent: numpy's sample spread (ddof 1) of one value is NaN already",
+    "case": "equivalent: numpy reads a sort kind in any letter case",
+    "format": "equivalent: the JSON's indentation, not its content",
     "nonempty": "equivalent: `contact.ramps` always returns a term, so the sum's start value never shows",
 }
 

@@ -267,3 +267,94 @@ def test_dump_box_and_ids_as_read(fixtures, tmp_path):
     twice.write_text("\n".join(lines) + "\n")
     with pytest.raises(ReadError, match="atom ids repeat"):
         packing_from_dumps(twice, pairs, exclude_types=(3,))
+
+
+def dump_variant(tmp_path, path, name, edit):
+    """A copy of a fixture dump under ``name`` with ``edit`` applied to its text."""
+    out = tmp_path / name
+    out.write_text(edit(path.read_text()))
+    return out
+
+
+def test_the_packing_of_user_dumps_is_the_states_shape_and_box(fixtures, tmp_path):
+    """Read from two dumps, a packing has the state's variables on its dimensions, ids and
+    pair ids as integers, only grain-grain pairs (a pair with an excluded type's atom is left
+    out), and its periods from the box as hi - lo, wherever the box starts."""
+    from forcechains.analyse.dumps import packing_from_dumps
+    from forcechains.analyse.state import VARIABLES
+
+    atoms, pairs = fixtures / "small_atoms.dump", fixtures / "small_pairs.dump"
+
+    def with_plate_pair(text):
+        lines = text.splitlines()
+        lines[3] = str(int(lines[3]) + 1)
+        return "\n".join([*lines, "36 37 1 3 0.5 1.0"]) + "\n"
+
+    plate_pair = dump_variant(tmp_path, pairs, "plate_pair.dump", with_plate_pair)
+    st = packing_from_dumps(atoms, plate_pair, exclude_types=(3,))
+    assert {name: st[name].dims for name in st.data_vars} == {
+        name: (dim,) for name, (dim, *_) in VARIABLES.items() if name != "distance"
+    }
+    assert all(st[v].dtype.kind == "i" for v in ("id", "type", "pair_i", "pair_j"))
+    assert 37 not in set(st["pair_i"].values) | set(st["pair_j"].values)
+
+    def shifted(text):  # the same box, moved by -1 in x and y, periodic in y too
+        text = text.replace("ITEM: BOX BOUNDS pp ff pp", "ITEM: BOX BOUNDS pp pp pp")
+        text = text.replace("0.0000000000000000e+00 6.6000000000000005e+00", "-1.0 5.6000000000000005")
+        return text.replace("0.0000000000000000e+00 1.1726279441628824e+01", "-1.0 10.726279441628824")
+
+    moved = packing_from_dumps(
+        dump_variant(tmp_path, atoms, "moved.dump", shifted), pairs, exclude_types=(3,)
+    )
+    assert moved.attrs["Lx"] == pytest.approx(6.6, abs=1e-12)
+    assert moved.attrs["Ly"] == pytest.approx(11.726279441628824, abs=1e-12)
+
+
+def test_virial_columns_are_divided_by_the_disc_area_and_stresses_are_not(fixtures):
+    """``--stress virial`` reads stress x area and divides by pi R^2; ``--stress stress`` takes
+    the columns as stresses; any other kind is refused, naming the kinds allowed."""
+    from forcechains.analyse.dumps import packing_from_dumps
+
+    atoms, pairs = fixtures / "small_atoms.dump", fixtures / "small_pairs.dump"
+    virial = packing_from_dumps(atoms, pairs, exclude_types=(3,), stress="virial")
+    stress = packing_from_dumps(atoms, pairs, exclude_types=(3,), stress="stress")
+    area = np.pi * virial["radius"].values ** 2
+    for k in ("xx", "yy", "xy"):
+        assert np.allclose(virial[f"sigma_{k}"].values * area, stress[f"sigma_{k}"].values, rtol=1e-15)
+    assert not np.allclose(virial["sigma_yy"].values, stress["sigma_yy"].values)
+    with pytest.raises(ValueError) as err:
+        packing_from_dumps(atoms, pairs, stress="area")
+    assert str(err.value) == "stress = 'area': allowed are ['virial', 'stress']"
+
+
+def test_each_refusal_of_user_dumps_names_its_file_and_cause(fixtures, tmp_path):
+    """A missing column names its option's flag and the columns found; dumps of two timesteps
+    name both; a pair naming an unknown atom id names its row and the id, whichever side; no
+    grain left names the types excluded."""
+    from forcechains.analyse.dumps import packing_from_dumps
+    from forcechains.simulate.readers import ReadError
+
+    atoms, pairs = fixtures / "small_atoms.dump", fixtures / "small_pairs.dump"
+
+    def refusal(a, p, **kw):
+        with pytest.raises(ReadError) as err:
+            packing_from_dumps(a, p, **kw)
+        return str(err.value)
+
+    text = refusal(atoms, pairs, columns={"pair_i": "c_none[1]"}, exclude_types=(3,))
+    assert text.startswith(f"{pairs}: no column 'c_none[1]' (--pair-i); the columns found: ['c_pa[1]'")
+    later = dump_variant(tmp_path, pairs, "later.dump", lambda t: t.replace("79200", "79300", 1))
+    assert refusal(atoms, later) == f"{later}: timestep 79300 differs from {atoms} (79200)"
+    for side, row in (("i", "99 2 1 2 1.0 1.0"), ("j", "2 99 1 2 1.0 1.0")):
+
+        def extra(t, row=row):
+            lines = t.splitlines()
+            lines[3] = str(int(lines[3]) + 1)
+            return "\n".join([*lines, row]) + "\n"
+
+        bad = dump_variant(tmp_path, pairs, f"unknown_{side}.dump", extra)
+        n = len(bad.read_text().splitlines()) - 9
+        assert refusal(atoms, bad) == f"{bad}: pair row {n} names atom id 99, which is not in {atoms}"
+    assert refusal(atoms, pairs, exclude_types=(1, 2, 3)) == (
+        f"{atoms}: no grain left once types [1, 2, 3] are excluded"
+    )

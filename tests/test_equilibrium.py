@@ -137,3 +137,16 @@ def test_a_row_of_point_indenters_drifts_from_its_even_spacing(fixtures):
     off, _, _ = fixture_checks(fixtures, points(1e-6), indenter="points")
     assert off["indenter_x_drift"] == pytest.approx(1e-6, rel=1e-6)
     assert off["indenter_tilt"] == pytest.approx(2e-6, rel=1e-6)
+
+
+def test_no_grain_pair_has_no_overlap(fixtures):
+    """The largest overlap of no grain pair is 0 (none overlaps)."""
+    from forcechains.analyse.equilibrium import largest_overlap
+    from forcechains.simulate.readers import read_atoms, read_pairs
+
+    _, atoms = read_atoms(fixtures / "small_atoms.dump")
+    _, pairs = read_pairs(fixtures / "small_pairs.dump")
+    assert largest_overlap(atoms[atoms["type"] != 3], pairs.iloc[:0]) == 0.0
+    assert 0.0 < largest_overlap(
+        atoms[atoms["type"] != 3], pairs[(pairs["type_i"] != 3) & (pairs["type_j"] != 3)]
+    )

@@ -374,3 +374,24 @@ def test_dumps_of_two_timesteps_are_refused(fixtures, tmp_path):
     with pytest.raises(ReadError) as err:
         build_state(atoms, bad, run, fixture_attrs(fixtures), stress_tol=1e-3)
     assert str(err.value) == f"{bad}: timestep {step + 100} differs from {atoms} ({step})"
+
+
+def test_a_state_counts_the_forces_it_recomputed_and_needs_the_cases_cohesion(fixtures, tmp_path):
+    """pair_forces_from_law counts the NaN forces replaced (0 for LAMMPS' own dumps); a NaN force
+    with no D_cohesion to say which law applies is refused, naming what is missing."""
+    from forcechains.simulate.readers import ReadError
+
+    run = RunRecord.read(fixtures / "small_run.json")
+    atoms, pairs = fixtures / "small_atoms.dump", fixtures / "small_pairs.dump"
+    ds = build_state(atoms, pairs, run, fixture_attrs(fixtures), stress_tol=1e-3)
+    assert ds.attrs["pair_forces_from_law"] == 0
+    lines = pairs.read_text().splitlines()
+    lines[12] = " ".join(lines[12].split()[:5] + ["nan"])
+    bad = tmp_path / "pairs.dump"
+    bad.write_text("\n".join(lines) + "\n")
+    with pytest.raises(ReadError) as err:
+        build_state(atoms, bad, run, {"K_rep": K}, stress_tol=1e-3)
+    assert (
+        str(err.value)
+        == f"{bad}: 1 NaN pair forces and no ['D_cohesion', 'delta_cohesion'] to recompute them"
+    )

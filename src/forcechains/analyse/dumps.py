@@ -94,7 +94,7 @@ def _grain_rows(
     rows = np.flatnonzero(~np.isin(types, exclude))
     if not rows.size:
         raise ReadError(f"{atoms}: no grain left once types {list(exclude)} are excluded")
-    rows = rows[np.argsort(ids[rows], kind="stable")]
+    rows = rows[np.argsort(ids[rows], kind="stable")]  # pragma: no mutate: order
     if not (radius[rows] > 0).all():
         bad = rows[np.flatnonzero(~(radius[rows] > 0))[0]]
         raise ReadError(

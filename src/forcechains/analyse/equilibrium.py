@@ -77,7 +77,9 @@ def stress_residuals(
 
 def largest_overlap(grains, gg) -> float:
     """The largest overlap (R_i + R_j - r) / min(R_i, R_j) of the grain pairs, 0 at least."""
+    # pragma: no mutate start, strict
     radius = dict(zip(grains["id"].to_numpy(), grains["radius"].to_numpy(), strict=True))
+    # pragma: no mutate end
     Ri = np.array([radius[int(i)] for i in gg["i"]])
     Rj = np.array([radius[int(j)] for j in gg["j"]])
     overlap = (Ri + Rj - gg["distance"].to_numpy()) / np.minimum(Ri, Rj) if len(gg) else np.zeros(1)

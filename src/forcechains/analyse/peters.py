@@ -96,7 +96,7 @@ def aligned(axis: np.ndarray, branch: np.ndarray, tolerance: float) -> np.ndarra
 def branches(dx: np.ndarray, dy: np.ndarray, Lx: float, Ly: float | None) -> np.ndarray:
     """Branch vectors (N, 2) from centre separations: minimum image in x, and in y where the
     box is periodic in y too (``Ly``; None: bounded in y)."""
-    dy = np.asarray(dy, dtype=float) if Ly is None else minimum_image(dy, Ly)
+    dy = np.asarray(dy, dtype=float) if Ly is None else minimum_image(dy, Ly)  # pragma: no mutate: dtype
     return np.column_stack([minimum_image(dx, Lx), dy])
 
 

@@ -128,7 +128,9 @@ def repair_pair_forces(pairs, atoms, attrs: dict, source) -> int:
         raise ReadError(f"{source}: {nan.sum()} NaN pair forces and no {missing} to recompute them")
     radius = atoms.set_index("id")["radius"]
     K = float(attrs["K_rep"])
+    # pragma: no mutate start, cohesionless
     delta = float(attrs["delta_cohesion"]) if cohesive else 0.0  # without cohesion r_cut = r_rep
+    # pragma: no mutate end
     for row in np.flatnonzero(nan):
         i, j, r = pairs.iloc[row][["i", "j", "distance"]]
         pairs.iloc[row, pairs.columns.get_loc("force")] = float(
@@ -188,7 +190,7 @@ def _particles_and_pairs(grains, gg) -> xr.Dataset:
     return xr.Dataset(
         {
             "id": ("particle", grains["id"].to_numpy(np.int64)),  # pragma: no mutate: dtype
-            "type": ("particle", grains["type"].to_numpy(np.int32)),
+            "type": ("particle", grains["type"].to_numpy(np.int32)),  # pragma: no mutate: dtype
             "radius": ("particle", grains["radius"].to_numpy()),
             "x": ("particle", grains["x"].to_numpy()),
             "y": ("particle", grains["y"].to_numpy()),

@@ -235,7 +235,7 @@ def write_data_file(packing: Packing, path: str | Path) -> None:
         "Atoms # atomic",
         "",
     ]
-    order = np.argsort(packing.type, kind="stable")
+    order = np.argsort(packing.type, kind="stable")  # pragma: no mutate: case
     lines += [f"{k + 1} {packing.type[k]} {packing.x[k]:.17g} {packing.y[k]:.17g} 0.0" for k in order]
     write_text_atomic("\n".join(lines) + "\n", path)
 
@@ -292,4 +292,4 @@ def make_packing(system: System, case, data_file: str | Path, meta_file: str | P
         "indenter": packing.indenter,
         "start": packing.start,
     }
-    write_text_atomic(json.dumps(meta, indent=1), meta_file)
+    write_text_atomic(json.dumps(meta, indent=1), meta_file)  # pragma: no mutate: format

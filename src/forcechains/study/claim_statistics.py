@@ -146,7 +146,7 @@ class Between:
 
     @staticmethod
     def _sd(v: np.ndarray) -> float:
-        return float(v.std(ddof=1)) if v.size > 1 else math.nan
+        return float(v.std(ddof=1)) if v.size > 1 else math.nan  # pragma: no mutate: ddof
 
     @staticmethod
     def _mean(v: np.ndarray) -> float:
