@@ -276,6 +276,17 @@ def dump_variant(tmp_path, path, name, edit):
     return out
 
 
+def with_row(row: str):
+    """An edit that appends ``row`` to a local dump and counts it in its header."""
+
+    def edit(text):
+        lines = text.splitlines()
+        lines[3] = str(int(lines[3]) + 1)
+        return "\n".join([*lines, row]) + "\n"
+
+    return edit
+
+
 def test_the_packing_of_user_dumps_is_the_states_shape_and_box(fixtures, tmp_path):
     """Read from two dumps, a packing has the state's variables on its dimensions, ids and
     pair ids as integers, only grain-grain pairs (a pair with an excluded type's atom is left
@@ -285,12 +296,7 @@ def test_the_packing_of_user_dumps_is_the_states_shape_and_box(fixtures, tmp_pat
 
     atoms, pairs = fixtures / "small_atoms.dump", fixtures / "small_pairs.dump"
 
-    def with_plate_pair(text):
-        lines = text.splitlines()
-        lines[3] = str(int(lines[3]) + 1)
-        return "\n".join([*lines, "36 37 1 3 0.5 1.0"]) + "\n"
-
-    plate_pair = dump_variant(tmp_path, pairs, "plate_pair.dump", with_plate_pair)
+    plate_pair = dump_variant(tmp_path, pairs, "plate_pair.dump", with_row("36 37 1 3 0.5 1.0"))
     st = packing_from_dumps(atoms, plate_pair, exclude_types=(3,))
     assert {name: st[name].dims for name in st.data_vars} == {
         name: (dim,) for name, (dim, *_) in VARIABLES.items() if name != "distance"
@@ -346,13 +352,7 @@ def test_each_refusal_of_user_dumps_names_its_file_and_cause(fixtures, tmp_path)
     later = dump_variant(tmp_path, pairs, "later.dump", lambda t: t.replace("79200", "79300", 1))
     assert refusal(atoms, later) == f"{later}: timestep 79300 differs from {atoms} (79200)"
     for side, row in (("i", "99 2 1 2 1.0 1.0"), ("j", "2 99 1 2 1.0 1.0")):
-
-        def extra(t, row=row):
-            lines = t.splitlines()
-            lines[3] = str(int(lines[3]) + 1)
-            return "\n".join([*lines, row]) + "\n"
-
-        bad = dump_variant(tmp_path, pairs, f"unknown_{side}.dump", extra)
+        bad = dump_variant(tmp_path, pairs, f"unknown_{side}.dump", with_row(row))
         n = len(bad.read_text().splitlines()) - 9
         assert refusal(atoms, bad) == f"{bad}: pair row {n} names atom id 99, which is not in {atoms}"
     assert refusal(atoms, pairs, exclude_types=(1, 2, 3)) == (

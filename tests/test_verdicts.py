@@ -53,11 +53,10 @@ def test_a_direction_holds_fails_or_is_not_resolved_by_its_tests():
 def test_only_the_refutations_are_corrected_for_the_number_of_tests():
     """The claim's own test stays at alpha; the tests that refute it are at alpha / m."""
     s = sweep()
-    weak_rise = WEAK
-    assert ALPHA / 3 < weak_rise.p_greater() < ALPHA
-    assert s.direction(weak_rise, +1, m=3) == HOLDS
-    assert ALPHA / 3 < weak_rise.p_greater() and s.direction(weak_rise, -1, m=1) == FAILS
-    assert s.direction(weak_rise, -1, m=3) == UNRESOLVED
+    assert ALPHA / 3 < WEAK.p_greater() < ALPHA
+    assert s.direction(WEAK, +1, m=3) == HOLDS
+    assert s.direction(WEAK, -1, m=1) == FAILS
+    assert s.direction(WEAK, -1, m=3) == UNRESOLVED
 
 
 def test_equivalence_holds_by_tost_and_fails_outside_the_margin():

@@ -97,6 +97,7 @@ PLUGIN = f"{layout.PAIR_PLUGIN}/{LIBRARY}"
 def render_all(config_file: str, out: Path) -> int:
     """Write every input of ``config_file``'s cases under ``out`` (``--render``); the count."""
     config, n = load(config_file), 0
+    files = dict(FILES, pair_library=PLUGIN)
     for vdir, cfg in sweep_configs(config, SCHEMA).items():  # variants and references
         for case in cases(cfg):
             params = simulate_params(case_config(cfg, case), case)  # as common.smk's
@@ -107,7 +108,6 @@ def render_all(config_file: str, out: Path) -> int:
             d = out / layout.case_dir(vdir, case.name)
             d.mkdir(parents=True, exist_ok=True)
             ckpt = dict(checkpoint_pattern=CKPT, settle_file=SETTLE) if resumable else {}
-            files = dict(FILES, pair_library=PLUGIN)
             inputs = {"in.lmp": render(c, packing, physics, proto, **files, **ckpt)}
             if resumable:
                 inputs["resume.lmp"] = render(
