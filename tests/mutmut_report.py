@@ -55,10 +55,20 @@ REASONS = {
     "box": "equivalent: any y period above 2 H keeps every disc's image out of reach (slabs above 1 d)",
     "slice": "equivalent: a longer slice still starts with the same rows, the only ones read",
     "cohesionless": "equivalent: without cohesion K_att = 0, so the cohesive range never shows",
-    "ddof": "equivalent: numpy's sample spread (ddof 1) of one value is NaN already",
     "case": "equivalent: numpy reads a sort kind in any letter case",
     "format": "equivalent: the JSON's indentation, not its content",
     "nonempty": "equivalent: `contact.ramps` always returns a term, so the sum's start value never shows",
+    "tie": "equivalent: `<` and `<=` differ only for a spread exactly 1e-12 of the values' size, which a"
+    " search of floats from 1 to 2 did not find",
+    "unit": "equivalent: `side` is copysign(1, ...): only its sign is read, and it is never 0",
+    "falsy": "equivalent: scipy reads `equal_var=None` as False (Welch's test either way)",
+    "sign": "equivalent: a claim's sign is +1 or -1, never 0",
+    "required": "equivalent: every case's attributes carry K_rep, so the default never applies",
+    "freudbox": "equivalent: freud makes a box with Lz = 0 two-dimensional itself, and any y period above"
+    " 2 H keeps every image out of reach",
+    "wrap": "equivalent: freud wraps points into its periodic box, so shifting them in x, or in y within the"
+    " y period's gap, changes no bond",
+    "pairs": "equivalent: cKDTree's set of index pairs serves as its array (each pair read once, in any order)",
 }
 
 

@@ -118,3 +118,103 @@ def test_between_reports_each_sides_mean_and_sample_spread():
     assert b.n_cases == 3 and b.n_reference == 1
     none = Between(cases=np.array([]), reference=np.array([0.1, 0.3]), exact=1.0)
     assert math.isnan(none.mean_cases) and none.sd_reference == pytest.approx(np.std([0.1, 0.3], ddof=1))
+
+
+def test_two_seeds_are_enough_for_every_paired_test():
+    """Two seeds give a sample spread (ddof 1), a finite p, an equivalence bound and a seed
+    count; only one seed is too few."""
+    d = paired(np.array([0.10, 0.14]), np.zeros(2))
+    assert d.n == 2 and d.sd == pytest.approx(np.std([0.10, 0.14], ddof=1))
+    assert d.p_greater() == pytest.approx(stats.ttest_1samp([0.10, 0.14], 0.0, alternative="greater").pvalue)
+    assert d.equivalence_bound(0.05) == pytest.approx(0.12 + t_ppf(0.95, 1) * d.sd / math.sqrt(2))
+    assert d.seeds_to_resolve(0.05) is not None
+    one = paired(np.array([0.1]), np.array([0.0]))
+    assert math.isnan(one.p_greater()) and one.seeds_to_resolve(0.05) is None
+
+
+def test_one_or_no_seed_gives_nan_without_a_numpy_warning():
+    """The guards of one seed (no spread) and no seed (no mean) give NaN themselves: numpy's
+    degrees-of-freedom and empty-slice warnings never fire."""
+    import warnings
+
+    from forcechains.study.claim_statistics import Between
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        one = paired(np.array([0.3]), np.array([0.1]))
+        none = paired(np.array([np.nan, 0.2]), np.array([0.1, np.nan]))
+        b = Between(cases=np.array([]), reference=np.array([0.4]), exact=1.0)
+        summaries = (b.mean_cases, b.sd_reference)
+    assert (one.n, one.mean) == (1, pytest.approx(0.2)) and math.isnan(one.sd)
+    assert none.n == 0 and math.isnan(none.mean) and math.isnan(none.sd)
+    assert all(math.isnan(v) for v in summaries)
+
+
+def test_two_differences_equal_up_to_round_off_are_exact():
+    """With two seeds too, differences a last bit apart have sd 0 (exact tests)."""
+    d = paired(np.array([0.3, 0.1 + 0.2]), np.zeros(2))
+    assert np.ptp(d.values) > 0 and d.sd == 0.0 and d.p_greater() == 0.0
+
+
+def test_spreads_above_round_off_are_not_constant_at_any_scale():
+    """_constant: a spread of 1e-12 of the values' size or less is round-off, at every size;
+    a larger one is not, also for values far below 1 (no absolute floor of the bound)."""
+    from forcechains.study.claim_statistics import _constant
+
+    for size in (1e-13, 1e-6, 1.0, 1e6):
+        assert _constant(np.array([size, size * (1 + 5e-13)]))
+        assert not _constant(np.array([size, size * (1 + 1e-9)]))
+    assert _constant(np.zeros(3))
+
+
+def test_identical_differences_test_exactly_with_ties_not_significant():
+    """sd 0: p 0 when the mean lies strictly beyond the shift, 1 otherwise, on the shift too."""
+    d = paired(np.full(3, 0.02), np.zeros(3))
+    assert (d.p_greater(0.01), d.p_greater(0.02), d.p_greater(0.03)) == (0.0, 1.0, 1.0)
+    assert (d.p_less(0.03), d.p_less(0.02), d.p_less(0.01)) == (0.0, 1.0, 1.0)
+
+
+def test_seeds_to_resolve_is_the_first_count_strictly_past_the_critical_t():
+    """The smallest n with |mean| / (sd / sqrt n) > t(1 - alpha, n - 1): strictly, as p < alpha
+    (at n = 4 the statistic equals the quantile, so 5); sd 0 needs 2 seeds; a shift that needs
+    more than ``limit`` (1000 by default) seeds gives None, and exactly ``limit`` its count."""
+    import warnings
+
+    from forcechains.study.claim_statistics import Paired
+
+    q = stats.t.ppf(0.95, 3)
+    tie = Paired(np.zeros(3), mean=q, sd=2.0, n=3)
+    assert tie.seeds_to_resolve(0.05) == 5
+    assert Paired(np.zeros(3), mean=0.01, sd=0.0, n=3).seeds_to_resolve(0.05) == 2
+    one = Paired(np.zeros(3), mean=0.5, sd=1.0, n=3)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # counts below 2 (no t quantile) are never tried
+        n = one.seeds_to_resolve(0.05)
+    assert 0.5 * math.sqrt(n) > stats.t.ppf(0.95, n - 1) >= 0.5 * math.sqrt(n - 1) * (1 - 1e-9)
+    need = 1001
+    far = Paired(np.zeros(3), mean=stats.t.ppf(0.95, need - 1) / math.sqrt(need) * (1 + 1e-7), sd=1.0, n=3)
+    assert far.seeds_to_resolve(0.05, limit=need) == need
+    assert far.seeds_to_resolve(0.05) is None and far.seeds_to_resolve(0.05, limit=need - 1) is None
+
+
+def test_between_without_spread_decides_exactly_in_both_directions():
+    """No spread on either side: p 0 when the cases lie strictly beyond (or short of) the
+    point phi of the way, 1 otherwise; on the point itself neither is significant."""
+    from forcechains.study.claim_statistics import between
+
+    ref = [0.0, 0.0, 0.0]
+    at, short, past = between([0.5] * 3, ref, 1.0), between([0.2] * 3, ref, 1.0), between([0.8] * 3, ref, 1.0)
+    assert (at.p_beyond(0.5), at.p_short(0.5)) == (1.0, 1.0)
+    assert (short.p_beyond(0.5), short.p_short(0.5)) == (1.0, 0.0)
+    assert (past.p_beyond(0.5), past.p_short(0.5)) == (0.0, 1.0)
+
+
+def test_between_against_a_reference_without_spread_is_the_one_sample_test():
+    """A reference without spread maps to one point: the cases' one-sample t-test against it,
+    one-sided in the direction asked."""
+    from forcechains.study.claim_statistics import between
+
+    cases = np.array([0.4, 0.6, 0.7])
+    b = between(cases, [0.0, 0.0, 0.0], 1.0)
+    assert b.p_beyond(0.3) == pytest.approx(stats.ttest_1samp(cases, 0.3, alternative="greater").pvalue)
+    assert b.p_short(0.3) == pytest.approx(stats.ttest_1samp(cases, 0.3, alternative="less").pvalue)

@@ -244,6 +244,7 @@ def test_dump_box_and_ids_as_read(fixtures, tmp_path):
     atoms, pairs = fixtures / "small_atoms.dump", fixtures / "small_pairs.dump"
     st = packing_from_dumps(atoms, pairs, exclude_types=(3,))
     assert st.attrs["Lx"] == 6.6000000000000005 and st.attrs["periodic_x"] == 1 and "Ly" not in st.attrs
+    assert (st.attrs["timestep"], st.attrs["atoms"], st.attrs["pairs"]) == (79200, str(atoms), str(pairs))
     text = atoms.read_text()
     variants = {
         "fixed_x": text.replace("ITEM: BOX BOUNDS pp ff pp", "ITEM: BOX BOUNDS ff ff pp"),
@@ -304,10 +305,10 @@ def test_the_packing_of_user_dumps_is_the_states_shape_and_box(fixtures, tmp_pat
     assert all(st[v].dtype.kind == "i" for v in ("id", "type", "pair_i", "pair_j"))
     assert 37 not in set(st["pair_i"].values) | set(st["pair_j"].values)
 
-    def shifted(text):  # the same box, moved by -1 in x and y, periodic in y too
+    def shifted(text):  # the same box, moved by -1 in x and -2 in y, periodic in y too
         text = text.replace("ITEM: BOX BOUNDS pp ff pp", "ITEM: BOX BOUNDS pp pp pp")
         text = text.replace("0.0000000000000000e+00 6.6000000000000005e+00", "-1.0 5.6000000000000005")
-        return text.replace("0.0000000000000000e+00 1.1726279441628824e+01", "-1.0 10.726279441628824")
+        return text.replace("0.0000000000000000e+00 1.1726279441628824e+01", "-2.0 9.726279441628824")
 
     moved = packing_from_dumps(
         dump_variant(tmp_path, atoms, "moved.dump", shifted), pairs, exclude_types=(3,)
@@ -349,6 +350,8 @@ def test_each_refusal_of_user_dumps_names_its_file_and_cause(fixtures, tmp_path)
 
     text = refusal(atoms, pairs, columns={"pair_i": "c_none[1]"}, exclude_types=(3,))
     assert text.startswith(f"{pairs}: no column 'c_none[1]' (--pair-i); the columns found: ['c_pa[1]'")
+    text = refusal(atoms, pairs, columns={"sxx": "c_none[1]"}, exclude_types=(3,))
+    assert text.startswith(f"{atoms}: no column 'c_none[1]' (--sxx); the columns found: ['id'")
     later = dump_variant(tmp_path, pairs, "later.dump", lambda t: t.replace("79200", "79300", 1))
     assert refusal(atoms, later) == f"{later}: timestep 79300 differs from {atoms} (79200)"
     for side, row in (("i", "99 2 1 2 1.0 1.0"), ("j", "2 99 1 2 1.0 1.0")):

@@ -150,3 +150,46 @@ def test_no_grain_pair_has_no_overlap(fixtures):
     assert 0.0 < largest_overlap(
         atoms[atoms["type"] != 3], pairs[(pairs["type_i"] != 3) & (pairs["type_j"] != 3)]
     )
+
+
+def test_the_indenters_height_is_the_dumps_and_the_record_only_fills_in(fixtures):
+    """With the indenter in the dump, its height is the dump's mean, whatever the run record
+    says; the height the outside-grain counts and the stress balance use is that one."""
+    from forcechains.model.lattice import TYPE_INDENTER
+    from forcechains.simulate.readers import read_atoms
+
+    _, atoms = read_atoms(fixtures / "small_atoms.dump")
+    y_dump = float(atoms.loc[atoms["type"] == TYPE_INDENTER, "y"].mean())
+    true, run, _ = fixture_checks(fixtures)
+    wrong, _, _ = fixture_checks(fixtures, y_indenter=run.y_indenter + 0.5)
+    assert true["y_indenter"] == wrong["y_indenter"] == y_dump
+    assert wrong["stress_balance_residual"] == true["stress_balance_residual"]
+
+
+def test_the_plates_contacts_enter_the_recomputed_virial_only_for_a_plate(fixtures):
+    """The plate's contacts K_rep (R - gap)_+ are no pairs: the recomputed virial matches
+    LAMMPS' (below RECOMPUTE_TOL) for the plate run, and misses them when the same dumps are
+    read as a point indenter's, whose contacts are pairs."""
+    plate, _, _ = fixture_checks(fixtures)
+    point, _, _ = fixture_checks(fixtures, indenter="points")
+    assert plate["stress_recompute_residual"] < RECOMPUTE_TOL < point["stress_recompute_residual"]
+
+
+def test_the_recompute_residual_is_relative_to_the_largest_component_or_absolute(fixtures):
+    """stress_residuals: max |S_recomputed - S_LAMMPS| over components, divided by LAMMPS'
+    largest |S| component, or by 1 when LAMMPS' virial is zero everywhere."""
+    import json
+
+    from forcechains.analyse.equilibrium import stress_residuals
+    from forcechains.analyse.stress import virial_stress
+    from forcechains.simulate.readers import read_atoms, read_pairs
+    from tests.conftest import FIXTURE_ATTRS
+
+    _, atoms = read_atoms(fixtures / "small_atoms.dump")
+    _, pairs = read_pairs(fixtures / "small_pairs.dump")
+    attrs = {**FIXTURE_ATTRS, "Lx": json.loads((fixtures / "small_packing.json").read_text())["Lx"]}
+    y = float(atoms.loc[atoms["type"] == 3, "y"].mean())
+    zero = atoms.assign(S_xx=0.0, S_yy=0.0, S_xy=0.0)
+    S = virial_stress(zero, pairs, attrs["Lx"], attrs["K_rep"], plate_y=y)
+    recompute, _ = stress_residuals(zero, pairs, attrs["Lx"], attrs, y, y)
+    assert recompute == max(float(np.abs(S[k]).max()) for k in ("xx", "yy", "xy")) > 0

@@ -3,9 +3,10 @@ the pipeline refuses exactly the configs it should, with a message naming the ke
 
 import copy
 import math
+import os
 import re
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
 from forcechains.config.errors import ConfigError
@@ -292,7 +293,18 @@ def configs(draw):
     return cfg
 
 
-@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+#: Under mutmut (which sets MUTANT_UNDER_TEST) a mutant is judged on 100 configs and its
+#: counterexample is not shrunk: a kill needs one failure, not the smallest one.
+UNDER_MUTMUT = bool(os.environ.get("MUTANT_UNDER_TEST"))
+PHASES = (Phase.explicit, Phase.reuse, Phase.generate) if UNDER_MUTMUT else tuple(Phase)
+
+
+@settings(
+    max_examples=100 if UNDER_MUTMUT else 400,
+    phases=PHASES,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow],
+)
 @given(configs())
 def test_validation_matches_oracle(cfg):
     expected = oracle(copy.deepcopy(cfg))

@@ -319,6 +319,8 @@ def test_lammps_reads_the_initial_packing_as_written(tmp_path):
     assert [float(v) for v in head["xlo xhi"] + head["ylo yhi"]] == [0.0, p.Lx, 0.0, p.y_box_hi]
     assert masses == {1: 1.0, 2: 1.0, 3: p.indenter_mass}
     assert atoms == {k + 1: (int(p.type[k]), float(p.x[k]), float(p.y[k])) for k in range(p.x.size)}
+    title = "LAMMPS data file: forcechains initial packing (types 1 = A, 2 = B, 3 = indenter)"
+    assert (tmp_path / "in.data").read_text().splitlines()[:2] == [title, ""], "LAMMPS skips the title"
     body = (tmp_path / "in.data").read_text().split("Atoms # atomic\n\n")[1]
     ids = [int(ln.split()[0]) for ln in body.splitlines()]
     assert ids == sorted(ids, key=lambda i: (p.type[i - 1], i))

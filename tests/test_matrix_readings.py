@@ -90,3 +90,78 @@ def test_prototype_rows_add_every_pair_within_1_1_r_rep_with_zero_force(gap, ext
     assert len(f) == 4 + extra and np.all(f[4:] == 0.0)
     if extra:
         assert {int(pi[4]), int(pj[4])} == {1, 5}
+
+
+def test_chains_under_each_reading_are_the_kernel_on_that_readings_inputs(fixture_state):
+    """chains_under of every reading of the paper's definition is force_chains on the inputs
+    the reading names (the node stress, resplit by branch and times pi R^2 for the virial;
+    boundary rows excluded; the prototype's pair rows; its node threshold and cut): the same
+    normalised stresses, chain graph and N_F. Readings that change the inputs do change them."""
+    from forcechains.analyse.chains import force_chains
+    from forcechains.analyse.readings import MODEL, boundary_rows, chains_under
+
+    st = fixture_state
+    ids, sigma = st["id"].values, st["sigma_yy"].values
+    where = tuple(st[v].values for v in ("radius", "x", "y"))
+    pairs = tuple(st[v].values for v in ("pair_i", "pair_j", "force"))
+    seen = {}
+    for reading in all_readings():
+        if reading.get("definition") == "peters":
+            continue
+        r = MODEL | reading
+        stress = sigma
+        if r["split"] == "branch":
+            stress = resplit_sigma_yy(ids, *where, sigma, *pairs, float(st.attrs["Lx"]), "branch")
+        if r["stress"] == "virial":
+            stress = stress * np.pi * st["radius"].values ** 2
+        rows = prototype_rows(st) if r["pair_rows"] == "prototype" else pairs
+        want = force_chains(
+            ids, stress, *rows, min_size=r["min_size"] or 4, tie_tol=1e-3, edge_mean=r["edge_mean"],
+            exclude=boundary_rows(st) if r["boundary_rows"] == "excluded" else (),
+            node_threshold=r["node_threshold"],
+            pair_rows="all" if r["pair_rows"] == "prototype" else "nonzero",
+        )  # fmt: skip
+        got = chains_under(st, reading, **KW, min_length=3)
+        assert np.array_equal(got.normalized_stress, want.normalized_stress), label(reading)
+        assert sorted(got.graph.edges) == sorted(want.graph.edges), label(reading)
+        assert got.N_F == want.N_F and got.n_nodes_before == want.n_nodes_before, label(reading)
+        seen[label(reading)] = (got.normalized_stress, sorted(got.graph.nodes), got.graph.number_of_edges())
+    model = seen[label(readings()[0])]
+    for more in ({"split": "branch"}, {"stress": "virial"}):
+        assert not np.allclose(seen[label(readings()[0] | more)][0], model[0]), more
+    assert seen[label(readings()[0] | {"boundary_rows": "excluded"})][1] != model[1]
+
+
+def test_the_prototype_pair_rows_reach_the_chains_through_chains_under():
+    """Four grains in a periodic row and a fifth 5 % beyond contact above grain 1: the
+    prototype's zero-force row lowers the edge mean, so the weaker contact (F = 8 against 10)
+    becomes an edge under the prototype's pair rows and not under the model's."""
+    from forcechains.analyse.readings import MODEL, chains_under
+
+    st = grid_state(0.05).assign(
+        force=("pair", np.array([10.0, 10.0, 8.0, 10.0])),
+        sigma_yy=("particle", np.array([-2.0, -2.0, -2.0, -2.0, -0.1])),
+    )
+    model = chains_under(st, dict(MODEL), **KW, min_length=3)
+    prototype = chains_under(st, MODEL | {"pair_rows": "prototype"}, **KW, min_length=3)
+    assert sorted(model.graph.edges) == [(1, 2), (1, 4), (2, 3)]
+    assert sorted(prototype.graph.edges) == [(1, 2), (1, 4), (2, 3), (3, 4)]
+
+
+def test_the_compared_definitions_are_the_stated_reading_the_prototype_and_peters():
+    """The definitions the results compare, by name: the model's reading (a copy), the
+    prototype's node threshold and cut on it, Peters et al. at 30, 45 and 60 degrees; each is
+    a row of the claims matrix (its label is a reading's)."""
+    from forcechains.analyse.readings import MODEL, compared_definitions
+
+    defs = compared_definitions()
+    assert list(defs) == [
+        "paper (stated reading)", "authors' prototype",
+        "Peters et al., 30 deg", "Peters et al., 45 deg", "Peters et al., 60 deg",
+    ]  # fmt: skip
+    assert defs["paper (stated reading)"] == MODEL and defs["paper (stated reading)"] is not MODEL
+    assert defs["authors' prototype"] == MODEL | {"node_threshold": "percentile60", "min_size": 26}
+    for t in (30, 45, 60):
+        assert defs[f"Peters et al., {t} deg"] == MODEL | {"definition": "peters", "tolerance": float(t)}
+    rows = {label(r) for r in all_readings()}
+    assert all(label(r) in rows for r in defs.values())

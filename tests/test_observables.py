@@ -173,3 +173,26 @@ def test_a_step_and_a_state_attribute_are_refused_by_name(fixture_state):
     with pytest.raises(ValueError) as err:
         evaluate("extract", case)
     assert str(err.value) == "observable 'steps' is a state attribute: the extract step writes it"
+
+
+def test_the_peters_summaries_are_the_means_of_the_chains_and_nan_without_any(
+    fixture_state_file, fixture_state, tmp_path
+):
+    """chains.json's Peters summaries: the mean chain size and mean angle of the Peters chains
+    of the state (``readings.peters_of``), the largest chain; NaN means and size 0 without chains,
+    with no numpy warning."""
+    import math
+    import warnings
+
+    from forcechains.analyse.readings import peters_of
+
+    c, _ = _write_steps(fixture_state_file, tmp_path)
+    written = json.loads(c.read_text())
+    p = peters_of(fixture_state, tolerance=45.0, min_length=3, tie_tol=1e-3)
+    assert p.chain_sizes, "the fixture has Peters chains"
+    assert written["chain_length_peters"] == pytest.approx(np.mean(p.chain_sizes))
+    assert written["chain_angle_peters"] == pytest.approx(np.mean(p.orientations))
+    assert written["largest_chain_peters"] == max(p.chain_sizes)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert math.isnan(observables._mean([]))

@@ -144,3 +144,18 @@ def test_too_few_grains_and_too_narrow_a_box_are_refused():
     x, y = hex_lattice(3, 20, 1.0, 0.5)
     with pytest.raises(ValueError, match=r"Lx = 3\.0: .*allowed is Lx above"):
         bond_order(x, y, 3.0, y.max() + 0.5)
+
+
+def test_grains_on_the_wall_gap_are_out_and_six_grains_are_too_few():
+    """Only grains strictly farther than wall_gap from the wall and the indenter carry psi_6
+    (rows at y = 2 and y = H - 2 = 9 are out); none left gives an empty complex array; six
+    grains are refused (a grain needs six others), naming the count."""
+    x, y = np.meshgrid(np.arange(12.0), np.arange(1.0, 11.0))
+    x, y = x.ravel(), y.ravel()
+    psi = bond_order(x, y, 12.0, 11.0, wall_gap=2.0)
+    assert psi.size == 12 * 6 and psi.dtype == complex
+    none = bond_order(x, y, 12.0, 2.0)
+    assert none.size == 0 and none.dtype == complex
+    with pytest.raises(ValueError) as err:
+        bond_order(np.arange(6.0), np.full(6, 5.0), 12.0, 10.0)
+    assert str(err.value) == "psi_6 needs more than 6 grains, got 6"

@@ -456,3 +456,25 @@ def test_the_peters_reading_of_a_state_is_peters_chains_with_its_box():
     res = chains_under(state, reading, min_size=4, tie_tol=TIE, min_length=PETERS_MIN_LENGTH)
     assert res.chain_sizes == [6] and res.orientations[0] == pytest.approx(10.0, abs=1e-9)
     assert res.N_F == pk.chains(Ly=LY).N_F
+
+
+def test_a_branch_across_the_y_boundary_is_judged_by_its_image():
+    """The alignment test reads a branch across y = Ly as its minimum image: a column at 30
+    degrees across the boundary is one chain of 6 with Ly; read without Ly the crossing branch
+    points along -y, 62 degrees off the column's axis, so the column splits."""
+    LY = 30.0
+
+    def column_at_30(Ly):
+        pk = Packing()
+        stress = uniaxial(10.0, 30.0, 1.0)
+        u = np.array([np.cos(np.radians(30.0)), np.sin(np.radians(30.0))])
+        ids = [pk.grain(float(10.0 + k * u[0]), float((LY - 1.2 + k * u[1]) % LY), stress) for k in range(6)]
+        for a, b in zip(ids, ids[1:], strict=False):
+            pk.contact(a, b)
+        pk.background()
+        for k, (x, y) in enumerate(pk.xy[6:], start=6):
+            pk.xy[k] = (x, y % LY)
+        return pk.chains(Ly=Ly)
+
+    assert column_at_30(LY).chain_sizes == [6]
+    assert column_at_30(None).chain_sizes == [3, 3]

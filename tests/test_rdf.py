@@ -187,3 +187,21 @@ def test_only_grains_beyond_wall_gap_from_the_wall_and_indenter_carry_psi6():
         expected = hexatic(x, y, 20.0, H) if gap == 1.5 else hexatic(x, y, 20.0, H, gap)
         assert expected.size == inner == bond_order(x, y, 20.0, H, gap).size
     assert all(math.isnan(v) for v in (mean_hexatic(x, y, 20.0, 2.0), *order_parameters(x, y, 20.0, 2.0)))
+
+
+def test_r_max_must_stay_below_half_the_box_width_word_for_word():
+    """r_max = L_x / 2 is refused (a neighbour would be its own image), naming both values."""
+    with pytest.raises(ValueError) as err:
+        rdf(np.arange(10.0), np.full(10, 5.0), 10.0, 10.0, r_max=5.0, dr=0.5)
+    assert str(err.value) == "rdf r_max = 5.0: allowed is below half the box width 5.0"
+
+
+def test_references_include_the_band_edges_and_separations_stop_below_r_max():
+    """The reference band r_max <= y <= H - r_max is closed: grains on both its edges are
+    references (4 of them, density 4 / (L_x (H - 2 r_max)) = 0.4); a separation of exactly
+    r_max lies outside the last bin [r_max - dr, r_max). So only the pair at 1 counts, from
+    both its grains: g = 2 / (4 x 0.4 x pi (1.5^2 - 1^2)) = 1 / pi in [1, 1.5), 0 elsewhere."""
+    x, y = np.array([0.0, 1.0, 3.0, 6.0]), np.array([2.0, 2.0, 2.0, 3.0])  # d = 1, 2 (= r_max), ...
+    r, g = rdf(x, y, 10.0, 5.0, r_max=2.0, dr=0.5)
+    assert list(r) == [0.25, 0.75, 1.25, 1.75]
+    assert g == pytest.approx([0.0, 0.0, 1 / math.pi, 0.0], abs=1e-15)

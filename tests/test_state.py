@@ -395,3 +395,48 @@ def test_a_state_counts_the_forces_it_recomputed_and_needs_the_cases_cohesion(fi
         str(err.value)
         == f"{bad}: 1 NaN pair forces and no ['D_cohesion', 'delta_cohesion'] to recompute them"
     )
+
+
+def test_a_failed_simulation_gives_an_empty_flagged_state_that_round_trips(tmp_path):
+    """failed_state: the contract's variables, empty but with their dtypes, descriptions and
+    units; every step count, run measurement and check NaN; flagged failed = 1 and not
+    converged, with LAMMPS' reason; the case's attributes kept; open_state accepts it."""
+    import math
+
+    from forcechains.analyse.equilibrium import CHECK_ATTRS
+    from forcechains.analyse.state import RUN_ATTRS, VARIABLES, atomic_write_netcdf, failed_state, open_state
+
+    run = RunRecord(
+        failed=1, reason="ERROR: Lost atoms", done=0, steps=-1, wall_seconds=2.5, max_steps=1000, tasks=2,
+        omp_threads=1, lammps_version="22 Jul 2025", project_version="abc", indenter="point",
+    )  # fmt: skip
+    from tests.conftest import FIXTURE_ATTRS
+
+    attrs = {**FIXTURE_ATTRS, "Lx": 12.5, "lattice_spacing": 1.0}
+    ds = failed_state(run, attrs)
+    for name, (dim, dtype, description, units) in VARIABLES.items():
+        assert ds[name].dims == (dim,) and ds[name].size == 0 and ds[name].dtype == np.dtype(dtype), name
+        assert (ds[name].attrs["description"], ds[name].attrs["units"]) == (description, units)
+    for key in ("steps", "settle_steps", "front_steps", *RUN_ATTRS, *CHECK_ATTRS):
+        assert math.isnan(ds.attrs[key]), key
+    assert {k: ds.attrs[k] for k in attrs} == attrs
+    assert (ds.attrs["converged"], ds.attrs["failed"], ds.attrs["pair_forces_from_law"]) == (0, 1, 0)
+    assert ds.attrs["not_converged_reason"] == "simulation failed: ERROR: Lost atoms"
+    assert (ds.attrs["wall_seconds"], ds.attrs["indenter"]) == (2.5, "point")
+    atomic_write_netcdf(ds, tmp_path / "state.nc")
+    back = open_state(tmp_path / "state.nc")
+    assert back.attrs["failed"] == 1 and back["force"].size == 0
+
+
+def test_a_case_without_its_box_width_records_nan_and_is_no_equilibrium(fixtures):
+    """Without L_x in the case's attributes the state says Lx = NaN, and its stress balance,
+    which needs the width, cannot pass: not converged, and the reason says so."""
+    import math
+
+    from tests.conftest import FIXTURE_ATTRS
+
+    run = RunRecord.read(fixtures / "small_run.json")
+    atoms, pairs = fixtures / "small_atoms.dump", fixtures / "small_pairs.dump"
+    ds = build_state(atoms, pairs, run, dict(FIXTURE_ATTRS), stress_tol=1e-3)
+    assert math.isnan(ds.attrs["Lx"]) and ds.attrs["converged"] == 0
+    assert "stress balance residual nan" in ds.attrs["not_converged_reason"]

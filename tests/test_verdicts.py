@@ -108,3 +108,56 @@ def test_a_sweep_reads_the_converged_seeds_only():
     assert np.isnan(s.seeds("N_F")[2]) and s.mean("N_F") == pytest.approx(0.15)
     none = Sweep(ds.assign(converged=("seed", [0, 0, 0])), ALPHA, MARGIN)
     assert math.isnan(none.mean("N_F"))
+
+
+def test_significant_means_p_strictly_below_alpha():
+    """Each verdict's test passes only with p < alpha (or alpha / m), never at p = alpha: the
+    sweep's alpha set to the very p of a test leaves that test unpassed."""
+    p = RISE.p_greater()
+    assert Sweep(sweep().ds, p, MARGIN).direction(RISE, +1) == UNRESOLVED
+    assert Sweep(sweep().ds, FALL.p_less(), MARGIN).direction(FALL, -1) == UNRESOLVED
+    assert Sweep(sweep().ds, p, MARGIN).direction(RISE, -1) == UNRESOLVED, "the opposite at p = alpha"
+    assert Sweep(sweep().ds, FLAT.p_equivalent(MARGIN), MARGIN).direction(FLAT, +1) != FAILS
+    assert Sweep(sweep().ds, FLAT.p_equivalent(MARGIN), MARGIN).equivalence(FLAT) != HOLDS
+    assert Sweep(sweep().ds, RISE.p_outside(MARGIN), MARGIN).equivalence(RISE) != FAILS
+
+
+def test_refutation_by_equivalence_is_corrected_for_the_number_of_tests():
+    """A change inside the margin refutes a direction by TOST at alpha / m, and m is 1 unless
+    given, for directions and for equivalences alike."""
+    s = sweep()
+    near = d(0.012, -0.006, -0.012, 0.007, 0.018)
+    assert ALPHA / 3 < near.p_equivalent(MARGIN) < ALPHA and min(near.p_greater(), near.p_less()) > ALPHA
+    assert s.direction(near, +1) == FAILS and s.direction(near, +1, m=3) == UNRESOLVED
+    weak = d(0.05, -0.01, 0.04, 0.02, 0.03)
+    assert ALPHA / 2 < weak.p_greater() < ALPHA
+    assert s.direction(weak, -1) == FAILS, "m = 1 by default"
+    just_out = d(0.03, 0.021, 0.027, 0.02, 0.025)
+    assert ALPHA / 2 < just_out.p_outside(MARGIN) < ALPHA and s.equivalence(just_out) == FAILS
+
+
+def test_two_seeds_get_a_verdict_and_a_spread():
+    """Two converged seeds are a paired test (not one seed): verdicts and the text's ± se."""
+    two = d(0.10, 0.11)
+    assert sweep(2).direction(two, +1) == HOLDS and sweep(2).equivalence(two) == FAILS
+    assert paired_text(two) == f"+0.105 ± {two.se:.3f} (n=2)"
+
+
+def test_a_dataset_without_seeds_has_none_and_no_values():
+    """No seed dimension: n_seeds 0, so one difference is not resolved (not "1 seed"); a
+    coordinate absent from the dataset has no value."""
+    from forcechains.study.verdicts import has_value
+
+    s = Sweep(xr.Dataset({"N_F": ("D_size", [0.1, 0.2])}, coords={"D_size": [0.0, 1.0]}), ALPHA, MARGIN)
+    assert s.n_seeds == 0 and s.direction(d(0.2), +1) == UNRESOLVED
+    assert has_value(s.ds, "D_size", 1.0) and not has_value(s.ds, "D_size", 0.5)
+    assert not has_value(s.ds, "D_cohesion", 0.0)
+
+
+def test_a_mean_of_no_converged_seed_is_nan_without_a_warning():
+    import warnings
+
+    ds = xr.Dataset({"N_F": ("seed", [0.1, 0.2]), "converged": ("seed", [0, 0])}, coords={"seed": [1, 2]})
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert math.isnan(Sweep(ds, ALPHA, MARGIN).mean("N_F"))

@@ -129,7 +129,7 @@ def packing_from_dumps(
         raise ValueError(f"stress = {stress!r}: allowed are {list(STRESS_KINDS)}")
     atoms, pairs = Path(atoms), Path(pairs)
     step, a, p, flags, bounds = _read(atoms, pairs, columns or {})
-    ids, types = a["id"].astype(np.int64), a["type"].astype(np.int64)
+    ids, types = a["id"].astype(np.int64), a["type"].astype(np.int64)  # pragma: no mutate: dtype
     pi, pj = p["pair_i"].astype(np.int64), p["pair_j"].astype(np.int64)
     _check_ids(atoms, pairs, ids, pi, pj)
     g = _grain_rows(atoms, ids, types, a["radius"], tuple(exclude_types))

@@ -65,7 +65,9 @@ def stress_residuals(
 ) -> tuple[float, float]:
     """(how far the virial recomputed from the pairs is from LAMMPS', relative to the largest
     component; the stress balance residual against the applied pressure)."""
+    # pragma: no mutate start, required
     S = virial_stress(atoms, pairs, Lx, float(attrs.get("K_rep", np.nan)), plate_y=plate_y)
+    # pragma: no mutate end
     components = (("xx", "S_xx"), ("yy", "S_yy"), ("xy", "S_xy"))
     scale = max(float(np.abs(atoms[c]).max()) for _, c in components) or 1.0
     recompute = max(float(np.abs(S[k] - atoms[c]).max()) for k, c in components) / scale

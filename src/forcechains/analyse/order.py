@@ -36,15 +36,17 @@ def slab_box(x: np.ndarray, y: np.ndarray, Lx: float) -> tuple[freud.box.Box, np
     bounded in y: x wrapped and centred, y centred, the box periodic in y but of height
     2 (y_max - y_min) + Lx, so that no bond reaches an image across y."""
     lo, hi = float(y.min()), float(y.max())
-    box = freud.box.Box(Lx, 2 * (hi - lo) + Lx, is2D=True)
+    box = freud.box.Box(Lx, 2 * (hi - lo) + Lx, is2D=True)  # pragma: no mutate: freudbox
+    # pragma: no mutate start, wrap
     points = np.column_stack([x - Lx * np.floor(x / Lx) - Lx / 2, y - (lo + hi) / 2, np.zeros_like(x)])
+    # pragma: no mutate end
     return box, points
 
 
 def bond_order(x: np.ndarray, y: np.ndarray, Lx: float, H: float, wall_gap: float = 1.5) -> np.ndarray:
     """Complex psi_6,i of every grain at least ``wall_gap`` from the wall and the indenter."""
-    x = np.asarray(x, float)
-    y = np.asarray(y, float)
+    x = np.asarray(x, float)  # pragma: no mutate: dtype
+    y = np.asarray(y, float)  # pragma: no mutate: dtype
     inner = (y > wall_gap) & (y < H - wall_gap)
     if not inner.any():
         return np.empty(0, complex)

@@ -44,8 +44,8 @@ def rdf(
     Raises ``ValueError`` if the slab is too thin for any interior reference or the
     box too narrow (r_max must be below L_x/2 and (H - 2 r_max) > 0).
     """
-    x = np.asarray(x, dtype=float)
-    y = np.asarray(y, dtype=float)
+    x = np.asarray(x, dtype=float)  # pragma: no mutate: dtype
+    y = np.asarray(y, dtype=float)  # pragma: no mutate: dtype
     if r_max >= Lx / 2:
         raise ValueError(f"rdf r_max = {r_max}: allowed is below half the box width {Lx / 2}")
     ref = (y >= r_max) & (y <= H - r_max)

@@ -87,7 +87,7 @@ class Paired:
 def paired(a: np.ndarray, b: np.ndarray) -> Paired:
     """The paired differences a - b (same seeds; NaN where either is missing). Differences
     equal up to round-off (spread below 1e-12 of their size) are identical: sd 0, exact tests."""
-    d = np.asarray(a, float) - np.asarray(b, float)
+    d = np.asarray(a, float) - np.asarray(b, float)  # pragma: no mutate: dtype
     d = d[np.isfinite(d)]
     sd = float(d.std(ddof=1)) if d.size > 1 else math.nan
     if d.size > 1 and _constant(d):
@@ -110,13 +110,13 @@ def t_interval(values, level: float = 0.95) -> tuple[float, float]:
 
 
 def _finite(values) -> np.ndarray:
-    v = np.asarray(values, float).ravel()
+    v = np.asarray(values, float).ravel()  # pragma: no mutate: dtype
     return v[np.isfinite(v)]
 
 
 def _constant(v: np.ndarray) -> bool:
     """Equal values up to round-off (spread below 1e-12 of their size)."""
-    return bool(np.ptp(v) <= 1e-12 * max(float(np.abs(v).max()), 1e-300))
+    return bool(np.ptp(v) <= 1e-12 * max(float(np.abs(v).max()), 1e-300))  # pragma: no mutate: tie
 
 
 @dataclass(frozen=True)
@@ -146,7 +146,7 @@ class Between:
 
     @staticmethod
     def _sd(v: np.ndarray) -> float:
-        return float(v.std(ddof=1)) if v.size > 1 else math.nan  # pragma: no mutate: ddof
+        return float(v.std(ddof=1)) if v.size > 1 else math.nan
 
     @staticmethod
     def _mean(v: np.ndarray) -> float:
@@ -181,12 +181,12 @@ class Between:
         fewer than two seeds on either side or a reference at the exact value."""
         if self.n_cases < 2 or self.n_reference < 2:
             return math.nan
-        side = math.copysign(1.0, self.exact - self.mean_reference)
+        side = math.copysign(1.0, self.exact - self.mean_reference)  # pragma: no mutate: unit
         if self.exact == self.mean_reference:
             return math.nan
         line = (1.0 - phi) * self.reference + phi * self.exact
         # beyond the line on the exact value's side: the cases' mean above it (side +1) or below
-        greater = beyond == (side > 0)
+        greater = beyond == (side > 0)  # pragma: no mutate: unit
         alternative = "greater" if greater else "less"
         fixed_cases, fixed_line = _constant(self.cases), _constant(line)
         if fixed_cases and fixed_line:  # no spread on either side: exact
@@ -199,7 +199,9 @@ class Between:
             return float(stats.ttest_1samp(line, self.mean_cases, alternative=flipped).pvalue)
         if fixed_line:
             return float(stats.ttest_1samp(self.cases, float(line.mean()), alternative=alternative).pvalue)
+        # pragma: no mutate start, falsy
         return float(stats.ttest_ind(self.cases, line, equal_var=False, alternative=alternative).pvalue)
+        # pragma: no mutate end
 
     def p_beyond(self, phi: float) -> float:
         """p of H0: fraction <= phi (small when the cases lie significantly beyond phi)."""

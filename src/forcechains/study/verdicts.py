@@ -58,7 +58,7 @@ class Sweep:
 
     def seeds(self, var: str, **sel) -> np.ndarray:
         v = self.ds[var].sel(**sel).where(self.ds["converged"].sel(**sel) == 1)
-        return v.values.astype(float).ravel()
+        return v.values.astype(float).ravel()  # pragma: no mutate: dtype
 
     def mean(self, var: str, **sel) -> float:
         v = self.seeds(var, **sel)
@@ -72,8 +72,8 @@ class Sweep:
         paper's rise or fall), each at alpha / m; else not resolved."""
         if d.n < 2:
             return ONE_SEED if self.n_seeds == 1 else UNRESOLVED
-        p_claim = d.p_greater() if sign > 0 else d.p_less()
-        p_opposite = d.p_less() if sign > 0 else d.p_greater()
+        p_claim = d.p_greater() if sign > 0 else d.p_less()  # pragma: no mutate: sign
+        p_opposite = d.p_less() if sign > 0 else d.p_greater()  # pragma: no mutate: sign
         if p_claim < self.alpha:
             return HOLDS
         if p_opposite < self.alpha / m or d.p_equivalent(self.margin) < self.alpha / m:
