@@ -93,14 +93,9 @@ def hex_lattice(sites_per_row: int, rows: int, a: float, y0: float) -> tuple[np.
     return x.ravel().astype(float), y.ravel().astype(float)  # pragma: no mutate: dtype
 
 
-def random_sequential_addition(
-    radius: np.ndarray,
-    Lx: float,
-    H: float,
-    seed: int,
-    batch: int = 2048,  # pragma: no mutate: budget
-    max_batches: int = 20_000,  # pragma: no mutate: budget
-) -> tuple[np.ndarray, np.ndarray]:
+def random_sequential_addition(radius: np.ndarray, Lx: float, H: float, seed: int,
+    batch: int = 2048, max_batches: int = 20_000  # pragma: no mutate: budget
+) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
     """Centres (x, y) of discs of ``radius`` placed by random sequential addition in the slab
     0 <= x < Lx (periodic) by 0 <= y <= H, every disc inside it and overlapping none placed
     before (touching counts as overlap, so every gap is positive); larger discs first (then
