@@ -155,6 +155,7 @@ def test_a_dataset_without_seeds_has_none_and_no_values():
 
 
 def test_a_mean_of_no_converged_seed_is_nan_without_a_warning():
+    """A sweep's mean over seeds none of which converged is NaN, by its own guard."""
     import warnings
 
     ds = xr.Dataset({"N_F": ("seed", [0.1, 0.2]), "converged": ("seed", [0, 0])}, coords={"seed": [1, 2]})
