@@ -103,3 +103,36 @@ def test_the_pressure_bound_it_names_is_where_the_small_overlap_model_ends(defau
     assert message.startswith(head)
     assert message.endswith(f"allowed is pressure <= {bound[worst]:.4g}")
     validate(edited(cfg, "physics", "pressure", 0.999 * bound[worst]), SCHEMA)
+
+
+@pytest.mark.parametrize(
+    "schema, value, allowed",
+    [
+        ({"type": "number", "exclusiveMaximum": 1}, 2, "a value of type number < 1"),
+        ({"exclusiveMaximum": 1}, 2, "< 1"),
+        ({"type": "integer", "minimum": 0, "maximum": 5}, 7, "a value of type integer >= 0 <= 5"),
+        ({"type": "integer"}, "x", "a value of type integer"),
+        ({"enum": [1, 2]}, 3, "one of [1, 2]"),
+        ({"required": ["a", "b"]}, {"a": 1}, "the keys ['a', 'b'] must all be present"),
+        (
+            {"properties": {"b": {}, "a": {}}, "additionalProperties": False},
+            {"c": 1},
+            "only the keys ['a', 'b']",
+        ),
+        ({"minProperties": 1}, {}, "at least one entry"),
+        ({"minItems": 2}, [1], "a list of at least 2 value(s)"),
+        ({"uniqueItems": True}, [1, 1], "a list without duplicate values"),
+        (False, 3, "False schema does not allow 3"),
+        ({"pattern": "^a"}, "b", "'b' does not match '^a'"),
+    ],
+)
+def test_each_schema_keyword_is_written_as_what_it_allows(schema, value, allowed):
+    """errors.allowed_by writes what the failed keyword allows: the type and every bound,
+    the choices, the keys required or known, the list's length and uniqueness; a keyword it
+    has no words for (or a false schema) keeps jsonschema's message."""
+    import jsonschema
+
+    from forcechains.config.errors import allowed_by
+
+    error = next(iter(jsonschema.Draft202012Validator(schema).iter_errors(value)))
+    assert allowed_by(error) == allowed
