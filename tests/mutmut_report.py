@@ -68,7 +68,12 @@ REASONS = {
     " 2 H keeps every image out of reach",
     "wrap": "equivalent: freud wraps points into its periodic box, so shifting them in x, or in y within the"
     " y period's gap, changes no bond",
-    "pairs": "equivalent: cKDTree's set of index pairs serves as its array (each pair read once, in any order)",
+    "tiebreak": "equivalent: the width's and the height's bounds tie in no packing searched (2-79 sites,"
+    " 1-119 rows, six D_size; every fraction_A at D_size 1), so the tie-break never acts",
+    "unreachable": "equivalent: the schema's least packing (4 rows) still takes a range of 0.70, so no"
+    " bound is 0 or less and this branch never runs",
+    "pairs": "equivalent: cKDTree's set of index pairs serves as its array (each pair read once, in any"
+    " order)",
 }
 
 

@@ -137,3 +137,20 @@ def test_g_of_r_at_the_largest_range_runs_on_the_packing_lammps_made(fixture_sta
     assert np.isfinite(g).all() and g.max() > 0
     with pytest.raises(ValueError, match="no grain is farther than r_max"):
         rdf(x, y, Lx, H, r_max=min(H / 2 + 1e-6, Lx / 2 - 1e-6), dr=0.02)
+
+
+def test_the_refusal_names_the_largest_range_floored_to_three_decimals_word_for_word():
+    """The bound a refusal names is the largest range floored to 3 decimals, so it fits itself:
+    3.3467 at 10 x 10 is written 3.346; the thinnest packing the schema allows (4 rows, all
+    small grains) still takes a range, 0.7 (a bound below 1 is a bound, not "no value")."""
+    with pytest.raises(ConfigError) as err:
+        build.default_config(system=TEN)
+    assert str(err.value).endswith(
+        'less the larger radius is 3.3467 (docs/model.md, "Packing order"); allowed is rdf_r_max <= 3.346,'
+        " the largest that fits every case"
+    )
+    thin = {"sites_per_row": 10, "rows": 4, "fraction_A": 0.0}
+    with pytest.raises(ConfigError) as err:
+        build.default_config(system=thin, analysis={"rdf_r_max": 2.0})
+    assert str(err.value).endswith("allowed is rdf_r_max <= 0.7, the largest that fits every case")
+    build.default_config(system=thin, analysis={"rdf_r_max": 0.7})
