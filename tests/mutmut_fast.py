@@ -134,7 +134,11 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def copy_tree(tmp: Path) -> None:
-    """The files the tests need (COPY) into ``tmp``, over an earlier copy if kept."""
+    """The files the tests need (COPY) into ``tmp``, over an earlier copy if kept (forgetting
+    the results of modules whose pragmas changed: ``mutmut_report.forget_changed_pragmas``)."""
+    from mutmut_report import forget_changed_pragmas
+
+    forget_changed_pragmas(tmp)
     for item in COPY:
         src = ROOT / item
         if src.is_dir():

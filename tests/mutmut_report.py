@@ -124,6 +124,42 @@ def pragmas(package: Path = PACKAGE) -> list[tuple[str, int, str]]:
     return found
 
 
+def pragma_lines(package: Path = PACKAGE) -> dict[str, list[str]]:
+    """Module -> the stripped lines mutmut leaves alone: every pragma line and every line of a
+    ``start``/``end`` region, in order (what a pragma change changes)."""
+    out: dict[str, list[str]] = {}
+    for path in sorted(package.rglob("*.py")):
+        lines, inside = [], False
+        for line in path.read_text().splitlines():
+            m = PRAGMA.search(line)
+            tail = m.group("tail").lstrip(" :,").strip() if m else ""
+            if m or inside:
+                lines.append(line.strip())
+            if m and tail.startswith("start"):
+                inside = True
+            elif m and tail == "end":
+                inside = False
+        out[path.relative_to(package).as_posix()] = lines
+    return out
+
+
+def forget_changed_pragmas(work: Path, package: Path = PACKAGE) -> list[str]:
+    """Delete mutmut's results of every module whose pragmas changed since ``work``'s last run.
+
+    mutmut 3.8.1 keeps a function's results while its syntax tree (``ast.dump``) is unchanged,
+    and comments are not in it: a pragma added or removed renumbers the function's mutants
+    under the results of the old numbers. Returns the modules forgotten."""
+    record = work / "pragma_lines.json"
+    now = pragma_lines(package)
+    before = json.loads(record.read_text()) if record.exists() else {}
+    changed = sorted(m for m in now if before.get(m) != now[m])
+    for module in changed:
+        (work / "mutants" / "src" / "forcechains" / f"{module}.meta").unlink(missing_ok=True)
+    work.mkdir(parents=True, exist_ok=True)
+    record.write_text(json.dumps(now, indent=1))
+    return changed
+
+
 def row(name: str, c: Counter) -> str:
     return "| " + " | ".join([name, *(str(c[k]) for k in COLUMNS)]) + " |"
 

@@ -91,3 +91,29 @@ def test_ci_mutates_only_the_kernels_against_their_unit_tests():
     assert {k: v for k, v in narrowed["tool"].items() if k != "mutmut"} == {
         k: v for k, v in full["tool"].items() if k != "mutmut"
     }
+
+
+def test_a_pragma_change_forgets_that_modules_results_and_only_its(tmp_path):
+    """mutmut keys results by a function's syntax tree, blind to comments; so a module whose
+    pragma lines (or a region's lines) changed loses its results (.meta) before the next run,
+    and a module whose pragmas did not change keeps them."""
+    from mutmut_report import forget_changed_pragmas
+
+    package, work = tmp_path / "forcechains", tmp_path / "work"
+    package.mkdir()
+    (package / "a.py").write_text("x = 1  # pragma: no mutate: dtype\n")
+    (package / "b.py").write_text("# pragma: no mutate start, order\ny = 2\n# pragma: no mutate end\n")
+    metas = work / "mutants" / "src" / "forcechains"
+    metas.mkdir(parents=True)
+
+    def touch():
+        for m in ("a", "b"):
+            (metas / f"{m}.py.meta").write_text("{}")
+
+    touch()
+    assert forget_changed_pragmas(work, package) == ["a.py", "b.py"]  # no record yet: all unknown
+    touch()
+    assert forget_changed_pragmas(work, package) == [] and (metas / "a.py.meta").exists()
+    (package / "b.py").write_text("# pragma: no mutate start, order\ny = 3\n# pragma: no mutate end\n")
+    assert forget_changed_pragmas(work, package) == ["b.py"]
+    assert (metas / "a.py.meta").exists() and not (metas / "b.py.meta").exists()
