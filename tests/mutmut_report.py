@@ -72,6 +72,13 @@ REASONS = {
     " 1-119 rows, six D_size; every fraction_A at D_size 1), so the tie-break never acts",
     "unreachable": "equivalent: the schema's least packing (4 rows) still takes a range of 0.70, so no"
     " bound is 0 or less and this branch never runs",
+    "zeros": "equivalent: the largest of one zero or of two is 0",
+    "freudnn": "equivalent: freud's Hexatic(k=6) takes the 6 nearest neighbours itself when given none"
+    " (the same psi_6 to 1e-7, its single precision)",
+    "half": "equivalent: `resplit_sigma_yy` by `half` returns sigma_yy itself, so resplitting a `half`"
+    " reading changes nothing",
+    "boolschema": "equivalent: a schema that is no dict is a boolean one, whose error names no keyword, so"
+    " no branch reads it",
     "pairs": "equivalent: cKDTree's set of index pairs serves as its array (each pair read once, in any"
     " order)",
 }

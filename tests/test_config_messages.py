@@ -119,6 +119,7 @@ def test_the_pressure_bound_it_names_is_where_the_small_overlap_model_ends(defau
             {"c": 1},
             "only the keys ['a', 'b']",
         ),
+        ({"additionalProperties": False}, {"c": 1}, "only the keys []"),
         ({"minProperties": 1}, {}, "at least one entry"),
         ({"minItems": 2}, [1], "a list of at least 2 value(s)"),
         ({"uniqueItems": True}, [1, 1], "a list without duplicate values"),

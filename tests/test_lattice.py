@@ -320,7 +320,36 @@ def test_lammps_reads_the_initial_packing_as_written(tmp_path):
     assert masses == {1: 1.0, 2: 1.0, 3: p.indenter_mass}
     assert atoms == {k + 1: (int(p.type[k]), float(p.x[k]), float(p.y[k])) for k in range(p.x.size)}
     title = "LAMMPS data file: forcechains initial packing (types 1 = A, 2 = B, 3 = indenter)"
-    assert (tmp_path / "in.data").read_text().splitlines()[:2] == [title, ""], "LAMMPS skips the title"
+    written = (tmp_path / "in.data").read_text().splitlines()
+    assert written[:2] == [title, ""], "LAMMPS skips the title"
+    for keyword in ("Masses", "Atoms # atomic"):  # LAMMPS skips the line after a keyword unread
+        assert written[written.index(keyword) + 1] == "", keyword
     body = (tmp_path / "in.data").read_text().split("Atoms # atomic\n\n")[1]
     ids = [int(ln.split()[0]) for ln in body.splitlines()]
     assert ids == sorted(ids, key=lambda i: (p.type[i - 1], i))
+
+
+def test_a_point_indenter_spaced_to_divide_the_box_has_exactly_that_many_points():
+    """Points at ``indenter_spacing`` across L_x: n = L_x / spacing when that is a whole number
+    (round-off below 1e-9 does not add a point), otherwise the next whole number."""
+    from dataclasses import replace
+
+    base = system_of(10, 10, indenter="points")
+    a = 2 * max(radii(1.0))
+    exact = build_packing(replace(base, indenter_spacing=a), 1.0, seed=1)
+    assert exact.n_indenter == 10 and np.allclose(np.diff(exact.x[exact.type == TYPE_INDENTER]), a)
+    assert build_packing(replace(base, indenter_spacing=a * 1.01), 1.0, seed=1).n_indenter == 10
+    assert build_packing(replace(base, indenter_spacing=a * 0.99), 1.0, seed=1).n_indenter == 11
+
+
+@pytest.mark.parametrize("size", [(1, 5), (2, 0)])
+def test_a_packing_needs_two_sites_per_row_and_one_row(size):
+    """build_packing refuses fewer than 2 sites per row or no row, naming the size and what
+    is allowed; 2 x 1 is built."""
+    from dataclasses import replace
+
+    base = system_of(10, 10)
+    with pytest.raises(ValueError) as err:
+        build_packing(replace(base, sites_per_row=size[0], rows=size[1]), 0.0, seed=1)
+    assert str(err.value) == (f"system = {size[0]} x {size[1]}: allowed are >= 2 sites per row and >= 1 row")
+    assert build_packing(replace(base, sites_per_row=2, rows=1), 0.0, seed=1).n_grains == 2

@@ -146,6 +146,13 @@ def test_the_prototype_pair_rows_reach_the_chains_through_chains_under():
     prototype = chains_under(st, MODEL | {"pair_rows": "prototype"}, **KW, min_length=3)
     assert sorted(model.graph.edges) == [(1, 2), (1, 4), (2, 3)]
     assert sorted(prototype.graph.edges) == [(1, 2), (1, 4), (2, 3), (3, 4)]
+    # the model's rows are the nonzero ones: a zero-force row of the state's own is no row of it
+    zero = st.drop_dims("pair").assign(
+        pair_i=("pair", np.array([1, 2, 3, 4, 1])),
+        pair_j=("pair", np.array([2, 3, 4, 1, 5])),
+        force=("pair", np.array([10.0, 10.0, 8.0, 10.0, 0.0])),
+    )
+    assert sorted(chains_under(zero, dict(MODEL), **KW, min_length=3).graph.edges) == [(1, 2), (1, 4), (2, 3)]
 
 
 def test_the_compared_definitions_are_the_stated_reading_the_prototype_and_peters():

@@ -159,3 +159,20 @@ def test_grains_on_the_wall_gap_are_out_and_six_grains_are_too_few():
     with pytest.raises(ValueError) as err:
         bond_order(np.arange(6.0), np.full(6, 5.0), 12.0, 10.0)
     assert str(err.value) == "psi_6 needs more than 6 grains, got 6"
+
+
+def test_a_box_of_twice_the_sixth_neighbour_distance_is_refused_and_a_wider_one_taken():
+    """Two rows of grains spaced 1, 3 apart: at L_x = 6 a grain's neighbours lie at 1, 1, 2, 2,
+    3 (in x) and 3 (above or below), so the 6th is L_x / 2 away: refused, word for word; at
+    L_x = 7 the 6th is still 3, below 3.5, and psi_6 is computed."""
+
+    def rows(n):
+        return np.tile(np.arange(float(n)), 2), np.repeat([5.0, 8.0], n)
+
+    with pytest.raises(ValueError) as err:
+        bond_order(*rows(6), 6.0, 13.0)
+    assert str(err.value) == (
+        "Lx = 6.0: a grain's 6th neighbour is 3 away, at least Lx / 2, so one neighbour could count"
+        " twice (through the periodic boundary); allowed is Lx above 6"
+    )
+    assert bond_order(*rows(7), 7.0, 13.0).size == 14

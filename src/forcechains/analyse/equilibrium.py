@@ -84,7 +84,9 @@ def largest_overlap(grains, gg) -> float:
     # pragma: no mutate end
     Ri = np.array([radius[int(i)] for i in gg["i"]])
     Rj = np.array([radius[int(j)] for j in gg["j"]])
+    # pragma: no mutate start, zeros
     overlap = (Ri + Rj - gg["distance"].to_numpy()) / np.minimum(Ri, Rj) if len(gg) else np.zeros(1)
+    # pragma: no mutate end
     return float(max(overlap.max(), 0.0))
 
 

@@ -56,7 +56,7 @@ def bond_order(x: np.ndarray, y: np.ndarray, Lx: float, H: float, wall_gap: floa
     hexatic = freud.order.Hexatic(k=NEIGHBOURS)
     query = freud.locality.AABBQuery(box, points)
     nlist = query.query(points, {"num_neighbors": NEIGHBOURS, "exclude_ii": True}).toNeighborList()
-    hexatic.compute(query, neighbors=nlist)
+    hexatic.compute(query, neighbors=nlist)  # pragma: no mutate: freudnn
     farthest = float(nlist.distances.max())
     if farthest >= Lx / 2:
         raise ValueError(

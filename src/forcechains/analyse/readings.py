@@ -170,7 +170,7 @@ def chains_under(
     if r["definition"] == "peters":
         return peters_of(state, tolerance=r["tolerance"], min_length=min_length, tie_tol=tie_tol)
     stress = state["sigma_yy"].values
-    if r["split"] != "half":
+    if r["split"] != "half":  # pragma: no mutate: half
         stress = resplit_sigma_yy(
             *(state[v].values for v in ("id", "radius", "x", "y", "sigma_yy", "pair_i", "pair_j", "force")),
             float(state.attrs["Lx"]),

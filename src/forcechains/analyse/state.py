@@ -98,7 +98,7 @@ def failed_state(run: RunRecord, attrs: dict) -> xr.Dataset:
         xr.Dataset({k: (dim, np.array([], dtype=dt)) for k, (dim, dt, _, _) in VARIABLES.items()})
     )
     ds.attrs.update(attrs)
-    nan = float("nan")
+    nan = float("nan")  # pragma: no mutate: nan
     ds.attrs.update({k: nan for k in ("steps", "settle_steps", "front_steps", *RUN_ATTRS, *CHECK_ATTRS)})
     ds.attrs.update(
         wall_seconds=float(run.wall_seconds),

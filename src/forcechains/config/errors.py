@@ -21,7 +21,7 @@ def bounds(spec: dict, fmt: str = "") -> list[str]:
 
 
 def allowed_by(error: jsonschema.ValidationError) -> str:
-    s = error.schema if isinstance(error.schema, dict) else {}
+    s = error.schema if isinstance(error.schema, dict) else {}  # pragma: no mutate: boolschema
     v = error.validator
     if v in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum", "type"):
         parts = [f"a value of type {s['type']}"] if "type" in s else []
