@@ -353,3 +353,39 @@ def test_a_packing_needs_two_sites_per_row_and_one_row(size):
         build_packing(replace(base, sites_per_row=size[0], rows=size[1]), 0.0, seed=1)
     assert str(err.value) == (f"system = {size[0]} x {size[1]}: allowed are >= 2 sites per row and >= 1 row")
     assert build_packing(replace(base, sites_per_row=2, rows=1), 0.0, seed=1).n_grains == 2
+
+
+def test_the_box_reaches_above_the_indenter_by_its_height_or_two_spacings():
+    """y_box_hi = y_I + max(2 a, y_I): room above the indenter as tall as the packing, and at
+    least two lattice spacings for a packing lower than that (one row at D_size 1, a = 1.1)."""
+    from dataclasses import replace
+
+    low = build_packing(replace(system_of(10, 10), sites_per_row=2, rows=1), 1.0, seed=1)
+    assert low.a == pytest.approx(1.1) and low.y_indenter < 2 * low.a
+    assert low.y_box_hi == low.y_indenter + 2 * low.a
+    tall = build_packing(system_of(10, 10), 1.0, seed=1)
+    assert tall.y_box_hi == 2 * tall.y_indenter
+
+
+def test_fractions_of_large_grains_from_none_to_all_are_allowed():
+    """fraction_A = 0 makes every grain B, 1 every grain A; outside [0, 1] is refused."""
+    assert set(assign_types(20, 0.0, seed=1)) == {TYPE_B}
+    assert set(assign_types(20, 1.0, seed=1)) == {TYPE_A}
+    with pytest.raises(ValueError, match=r"fraction_A = 1\.5: allowed is a number in \[0, 1\]"):
+        assign_types(20, 1.5, seed=1)
+
+
+def test_a_case_refuses_each_parameter_out_of_range_by_name():
+    """Case names the parameter, its value and the range allowed (D_size in [0, 1], D_cohesion
+    in [0, D_COHESION_MAX], seed an integer >= 0)."""
+    from forcechains.model.params import D_COHESION_MAX, Case
+
+    for kw, message in (
+        ({"D_size": 1.5}, "D_size = 1.5: allowed is a number in [0.0, 1.0]"),
+        ({"D_cohesion": -0.1}, f"D_cohesion = -0.1: allowed is a number in [0.0, {D_COHESION_MAX}]"),
+        ({"seed": 1.5}, "seed = 1.5: allowed are integers >= 0"),
+    ):
+        with pytest.raises(ValueError) as err:
+            Case(**({"D_size": 0.1, "D_cohesion": 0.0, "seed": 1} | kw))
+        assert str(err.value) == message
+    assert Case(D_size=1.0, D_cohesion=D_COHESION_MAX, seed=0).name

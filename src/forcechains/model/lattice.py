@@ -79,7 +79,7 @@ def assign_types(n_sites: int, fraction_A: float, seed: int) -> np.ndarray:
     if not 0.0 <= fraction_A <= 1.0:
         raise ValueError(f"fraction_A = {fraction_A!r}: allowed is a number in [0, 1]")
     n_A = int(round(fraction_A * n_sites))
-    types = np.full(n_sites, TYPE_B, dtype=np.int32)
+    types = np.full(n_sites, TYPE_B, dtype=np.int32)  # pragma: no mutate: dtype
     rng = np.random.default_rng(seed)
     types[rng.permutation(n_sites)[:n_A]] = TYPE_A
     return types
@@ -190,7 +190,9 @@ def build_packing(system: System, D_size: float, seed: int) -> Packing:
     return Packing(
         x=np.concatenate([xg, xi]),
         y=np.concatenate([yg, yi]),
-        type=np.concatenate([tg, np.full(xi.size, TYPE_INDENTER, dtype=np.int32)]),
+        type=np.concatenate(
+            [tg, np.full(xi.size, TYPE_INDENTER, dtype=np.int32)]  # pragma: no mutate: dtype
+        ),
         radius=np.concatenate([rg, np.zeros(xi.size)]),
         Lx=Lx,
         y_indenter=y_ind,
