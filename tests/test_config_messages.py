@@ -137,3 +137,55 @@ def test_each_schema_keyword_is_written_as_what_it_allows(schema, value, allowed
 
     error = next(iter(jsonschema.Draft202012Validator(schema).iter_errors(value)))
     assert allowed_by(error) == allowed
+
+
+def test_whole_floats_of_integer_keys_are_handed_on_as_ints(default_config):
+    """JSON Schema takes 10.0 as an integer; validate hands it on as the int 10, in a section,
+    in an integer list at the top and in a nested one; numbers of number keys stay floats."""
+    cfg = copy.deepcopy(default_config)
+    cfg["system"]["rows"] = 40.0
+    cfg["seeds"] = [1.0, 2.0]
+    cfg["order_reference"] = {"seeds": [3.0]}
+    out = validate(cfg, SCHEMA)
+    assert type(out["system"]["rows"]) is int and out["system"]["rows"] == 40
+    assert [type(s) for s in out["seeds"]] == [int, int] and out["seeds"] == [1, 2]
+    assert [type(s) for s in out["order_reference"]["seeds"]] == [int]
+    assert type(out["physics"]["pressure"]) is float
+
+
+def test_yaml_1_2_exponent_floats_are_read_as_numbers_and_nothing_else_is():
+    """PyYAML (YAML 1.1) reads 1.0e5 or 1e-4 as strings; validate reads every such string as
+    its number, in sections and lists, and leaves other strings as they are."""
+    from forcechains.config.validate import _coerce_exponent_floats
+
+    given = {"a": ["1.0e5", "1e-4", "-2E+3", ".5e1", "+3.e2"], "b": {"c": "7e0"}}
+    assert _coerce_exponent_floats(given) == {"a": [1e5, 1e-4, -2e3, 5.0, 300.0], "b": {"c": 7.0}}
+    for text in ("1e", "e5", "abc1e5", "1.0", "1e5x", "plate"):
+        assert _coerce_exponent_floats(text) == text, text
+
+
+def test_defaults_fill_what_a_section_leaves_out_as_copies_of_the_schemas(default_config):
+    """A section left out gets its defaults, nested ones included; a section given keeps its
+    values and gets only the defaults it lacks; each default is a copy (editing one leaves the
+    schema, and the next config, as they were)."""
+    def config():
+        cfg = copy.deepcopy(default_config)
+        cfg.pop("order_reference", None)
+        cfg["analysis"] = {"rdf_r_max": 3.0}
+        return cfg
+
+    out = validate(config(), SCHEMA)
+    reference = PROPS["order_reference"]["properties"]["D_size"]["default"]
+    assert out["order_reference"]["D_size"] == reference
+    assert out["analysis"]["rdf_r_max"] == 3.0
+    assert out["analysis"]["claim_margin"] == PROPS["analysis"]["properties"]["claim_margin"]["default"]
+    out["order_reference"]["D_size"].append(0.5)
+    again = validate(config(), SCHEMA)
+    assert again["order_reference"]["D_size"] == reference
+
+
+def test_of_several_faults_the_shallowest_is_named(default_config):
+    """The first fault by depth, then by path, is the one named: an unknown top-level key
+    before a bad value inside a section."""
+    cfg = edited(default_config, "physics", "pressure", -1.0) | {"colour": "red"}
+    assert refusal(cfg).startswith("config key colour is unknown")
