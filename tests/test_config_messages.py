@@ -168,6 +168,7 @@ def test_defaults_fill_what_a_section_leaves_out_as_copies_of_the_schemas(defaul
     """A section left out gets its defaults, nested ones included; a section given keeps its
     values and gets only the defaults it lacks; each default is a copy (editing one leaves the
     schema, and the next config, as they were)."""
+
     def config():
         cfg = copy.deepcopy(default_config)
         cfg.pop("order_reference", None)
