@@ -211,3 +211,37 @@ def test_integers_are_handed_on_as_ints_at_every_depth_of_any_schema():
     assert [type(v) for v in (inst["n"], inst["x"], inst["free"]["k"], *inst["free"]["ks"])] == [
         int, float, int, int, int,
     ]  # fmt: skip
+
+
+def test_the_largest_pressure_itself_is_inside_the_small_overlap_model(default_config):
+    """The bound is inclusive: at D_size 1 the pressure whose mean overlap is exactly 1 % of
+    R_B (K_rep 1e5: 708.566...) is accepted; the next float above it is not."""
+    R_A, R_B = radii(1.0)
+    K = 1.0e5
+    P = MAX_MEAN_OVERLAP * R_B * math.sqrt(3) * K / (2 * R_A)
+    assert P * 2 * R_A / (math.sqrt(3) * K) == MAX_MEAN_OVERLAP * R_B  # exactly on it in floats
+    cfg = copy.deepcopy(default_config)
+    cfg["physics"] |= {"K_rep": K, "pressure": P}
+    cfg["sweeps"] = {"only": {"D_size": [1.0], "D_cohesion": [0.0]}}
+    validate(copy.deepcopy(cfg), SCHEMA)
+    cfg["physics"]["pressure"] = math.nextafter(P, math.inf)
+    assert refusal(cfg).startswith("config key physics.pressure")
+
+
+def test_check_axes_checks_each_points_lengths_unless_told_it_is_no_sweep(default_config):
+    """check_axes refuses a point of a sweep's extra axes whose packing cannot fit g(r),
+    naming every axis value of the point, joined by ", "; with sweep=False (a config read only
+    for its parameters) the lengths are not checked."""
+    from forcechains.config.validate import check_axes
+
+    schema = yaml.safe_load(SCHEMA.read_text())
+    cfg = validate(copy.deepcopy(default_config), SCHEMA)
+    cfg["sweeps"] = {
+        "x": {"D_size": [1.0], "D_cohesion": [0.0], "system.rows": [10], "physics.pressure": [2.0]}
+    }
+    with pytest.raises(ConfigError) as err:
+        check_axes(cfg, schema)
+    assert str(err.value).startswith(
+        "at the sweep point physics.pressure = 2.0, system.rows = 10: config key analysis.rdf_r_max"
+    )
+    check_axes(cfg, schema, sweep=False)
