@@ -245,3 +245,13 @@ def test_check_axes_checks_each_points_lengths_unless_told_it_is_no_sweep(defaul
         "at the sweep point physics.pressure = 2.0, system.rows = 10: config key analysis.rdf_r_max"
     )
     check_axes(cfg, schema, sweep=False)
+
+
+def test_an_unknown_key_of_a_section_without_listed_keys_allows_none(tmp_path):
+    """A schema object that refuses extra keys and lists none: the unknown key is named and
+    the keys allowed are none."""
+    tiny = tmp_path / "schema.yaml"
+    tiny.write_text("type: object\nadditionalProperties: false\n")
+    with pytest.raises(ConfigError) as err:
+        validate({"c": 1}, tiny)
+    assert str(err.value) == "config key c is unknown: allowed keys in <top level> are []"
