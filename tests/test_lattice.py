@@ -389,3 +389,6 @@ def test_a_case_refuses_each_parameter_out_of_range_by_name():
             Case(**({"D_size": 0.1, "D_cohesion": 0.0, "seed": 1} | kw))
         assert str(err.value) == message
     assert Case(D_size=1.0, D_cohesion=D_COHESION_MAX, seed=0).name
+    with pytest.raises(ValueError) as err:
+        radii(-0.5)
+    assert str(err.value) == "D_size = -0.5: allowed is a number in [0.0, 1.0]"
