@@ -79,6 +79,8 @@ REASONS = {
     " reading changes nothing",
     "boolschema": "equivalent: a schema that is no dict is a boolean one, whose error names no keyword, so"
     " no branch reads it",
+    "validated": "equivalent: a validated integer list holds ints and whole floats only, and int() of an"
+    " int is that int",
     "pairs": "equivalent: cKDTree's set of index pairs serves as its array (each pair read once, in any"
     " order)",
 }
@@ -131,40 +133,75 @@ def pragmas(package: Path = PACKAGE) -> list[tuple[str, int, str]]:
     return found
 
 
-def pragma_lines(package: Path = PACKAGE) -> dict[str, list[str]]:
-    """Module -> the stripped lines mutmut leaves alone: every pragma line and every line of a
-    ``start``/``end`` region, in order (what a pragma change changes)."""
-    out: dict[str, list[str]] = {}
+def _functions(text: str) -> list[tuple[int, int, str]]:
+    """(first line, last line, mutmut's name) of every top-level function and method."""
+    import ast
+
+    spans = []
+    for node in ast.parse(text).body:
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            spans.append((node.lineno, node.end_lineno, f"x_{node.name}"))
+        elif isinstance(node, ast.ClassDef):
+            for sub in node.body:
+                if isinstance(sub, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                    spans.append((sub.lineno, sub.end_lineno, f"x\u01c1{node.name}\u01c1{sub.name}"))
+    return spans
+
+
+def pragma_lines(package: Path = PACKAGE) -> dict[str, dict[str, list[str]]]:
+    """Module -> function (mutmut's name; "" outside any) -> the stripped lines mutmut leaves
+    alone there: every pragma line and every line of a ``start``/``end`` region, in order."""
+    out: dict[str, dict[str, list[str]]] = {}
     for path in sorted(package.rglob("*.py")):
-        lines, inside = [], False
-        for line in path.read_text().splitlines():
+        text = path.read_text()
+        spans, found, inside = _functions(text), {}, False
+        for n, line in enumerate(text.splitlines(), 1):
             m = PRAGMA.search(line)
             tail = m.group("tail").lstrip(" :,").strip() if m else ""
             if m or inside:
-                lines.append(line.strip())
+                where = next((name for a, b, name in spans if a <= n <= b), "")
+                found.setdefault(where, []).append(line.strip())
             if m and tail.startswith("start"):
                 inside = True
             elif m and tail == "end":
                 inside = False
-        out[path.relative_to(package).as_posix()] = lines
+        out[path.relative_to(package).as_posix()] = found
     return out
 
 
 def forget_changed_pragmas(work: Path, package: Path = PACKAGE) -> list[str]:
-    """Delete mutmut's results of every module whose pragmas changed since ``work``'s last run.
+    """Forget mutmut's results of every function whose pragmas changed since ``work``'s last
+    run (of the whole module when a pragma outside a function changed).
 
     mutmut 3.8.1 keeps a function's results while its syntax tree (``ast.dump``) is unchanged,
     and comments are not in it: a pragma added or removed renumbers the function's mutants
-    under the results of the old numbers. Returns the modules forgotten."""
+    under the results of the old numbers. Returns what was forgotten, ``module`` or
+    ``module::function``."""
     record = work / "pragma_lines.json"
     now = pragma_lines(package)
     before = json.loads(record.read_text()) if record.exists() else {}
-    changed = sorted(m for m in now if before.get(m) != now[m])
-    for module in changed:
-        (work / "mutants" / "src" / "forcechains" / f"{module}.meta").unlink(missing_ok=True)
+    forgotten = []
+    for module, functions in now.items():
+        old = before.get(module)
+        if old == functions or (isinstance(old, list) and old == sum(functions.values(), [])):
+            continue  # unchanged (a record of the old per-module form compared as one list)
+        meta = work / "mutants" / "src" / "forcechains" / f"{module}.meta"
+        old = old if isinstance(old, dict) else {"": ["(unknown)"]}
+        changed = sorted(f for f in set(functions) | set(old) if old.get(f) != functions.get(f))
+        if "" in changed or not meta.exists():
+            meta.unlink(missing_ok=True)
+            forgotten.append(module)
+            continue
+        data = json.loads(meta.read_text())
+        prefix = "forcechains." + module.removesuffix(".py").replace("/", ".") + "."
+        gone = tuple(f"{prefix}{f}__mutmut_" for f in changed)
+        codes = data["exit_code_by_key"]
+        data["exit_code_by_key"] = {k: v for k, v in codes.items() if not k.startswith(gone)}
+        meta.write_text(json.dumps(data, indent=4))
+        forgotten += [f"{module}::{f}" for f in changed]
     work.mkdir(parents=True, exist_ok=True)
     record.write_text(json.dumps(now, indent=1))
-    return changed
+    return forgotten
 
 
 def row(name: str, c: Counter) -> str:

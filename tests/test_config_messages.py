@@ -195,19 +195,23 @@ def test_of_several_faults_the_shallowest_is_named(default_config):
 def test_integers_are_handed_on_as_ints_at_every_depth_of_any_schema():
     """_integers_as_int walks the schema: a key it lacks is skipped (the next still read),
     integer keys and integer lists become ints, entries of a mapping with free keys
-    (additionalProperties) are walked with that schema; other numbers stay as they are."""
+    (additionalProperties) are walked with that schema and listed keys with their own; other
+    numbers, and lists of no item type, stay as they are."""
     from forcechains.config.validate import _integers_as_int
 
+    listed = {"absent": {"type": "integer"}, "n": {"type": "integer"}, "x": {"type": "number"}}
+    listed |= {"any": {"type": "array"}, "fixed": {"type": "object", "properties": {"k": {"type": "number"}}}}
     schema = {
-        "properties": {"absent": {"type": "integer"}, "n": {"type": "integer"}, "x": {"type": "number"}},
+        "properties": listed,
         "additionalProperties": {
             "type": "object",
             "properties": {"k": {"type": "integer"}, "ks": {"type": "array", "items": {"type": "integer"}}},
         },
     }
-    inst = {"n": 3.0, "x": 2.0, "free": {"k": 2.0, "ks": [1.0, 2], "other": 1.5}}
+    inst = {"n": 3.0, "x": 2.0, "any": [1.0], "fixed": {"k": 2.0}, "free": {"k": 2.0, "ks": [1.0, 2]}}
     _integers_as_int(inst, schema)
-    assert inst == {"n": 3, "x": 2.0, "free": {"k": 2, "ks": [1, 2], "other": 1.5}}
+    assert inst == {"n": 3, "x": 2.0, "any": [1.0], "fixed": {"k": 2.0}, "free": {"k": 2, "ks": [1, 2]}}
+    assert type(inst["fixed"]["k"]) is float and type(inst["any"][0]) is float, "a listed key: its own schema"
     assert [type(v) for v in (inst["n"], inst["x"], inst["free"]["k"], *inst["free"]["ks"])] == [
         int, float, int, int, int,
     ]  # fmt: skip

@@ -93,27 +93,37 @@ def test_ci_mutates_only_the_kernels_against_their_unit_tests():
     }
 
 
-def test_a_pragma_change_forgets_that_modules_results_and_only_its(tmp_path):
-    """mutmut keys results by a function's syntax tree, blind to comments; so a module whose
-    pragma lines (or a region's lines) changed loses its results (.meta) before the next run,
-    and a module whose pragmas did not change keeps them."""
+def test_a_pragma_change_forgets_the_results_of_its_function_and_only_its(tmp_path):
+    """mutmut keys results by a function's syntax tree, blind to comments; so the results of a
+    function whose pragma lines (or a region's lines) changed are forgotten before the next
+    run, those of the module's other functions and of unchanged modules kept; a change
+    outside any function, or a record of the old per-module form, forgets the whole module."""
     from mutmut_report import forget_changed_pragmas
 
     package, work = tmp_path / "forcechains", tmp_path / "work"
     package.mkdir()
-    (package / "a.py").write_text("x = 1  # pragma: no mutate: dtype\n")
+    a = "def f():\n    return 1  # pragma: no mutate: dtype\n\n\ndef g():\n    return 2\n"
+    (package / "a.py").write_text(a)
     (package / "b.py").write_text("# pragma: no mutate start, order\ny = 2\n# pragma: no mutate end\n")
     metas = work / "mutants" / "src" / "forcechains"
     metas.mkdir(parents=True)
+    keys = {f"forcechains.a.x_{f}__mutmut_{n}": 1 for f in "fg" for n in (1, 2)}
 
     def touch():
-        for m in ("a", "b"):
-            (metas / f"{m}.py.meta").write_text("{}")
+        (metas / "a.py.meta").write_text(json.dumps({"exit_code_by_key": keys}))
+        (metas / "b.py.meta").write_text("{}")
 
     touch()
     assert forget_changed_pragmas(work, package) == ["a.py", "b.py"]  # no record yet: all unknown
     touch()
     assert forget_changed_pragmas(work, package) == [] and (metas / "a.py.meta").exists()
+    (package / "a.py").write_text(a.replace("return 2", "return 2  # pragma: no mutate: dtype"))
+    assert forget_changed_pragmas(work, package) == ["a.py::x_g"]
+    kept = json.loads((metas / "a.py.meta").read_text())["exit_code_by_key"]
+    assert sorted(kept) == ["forcechains.a.x_f__mutmut_1", "forcechains.a.x_f__mutmut_2"]
     (package / "b.py").write_text("# pragma: no mutate start, order\ny = 3\n# pragma: no mutate end\n")
-    assert forget_changed_pragmas(work, package) == ["b.py"]
-    assert (metas / "a.py.meta").exists() and not (metas / "b.py.meta").exists()
+    assert forget_changed_pragmas(work, package) == ["b.py"] and not (metas / "b.py.meta").exists()
+    touch()
+    same = {"a.py": ["return 1  # pragma: no mutate: dtype", "return 2  # pragma: no mutate: dtype"]}
+    (work / "pragma_lines.json").write_text(json.dumps(same | {"b.py": ["y = 3"]}))
+    assert forget_changed_pragmas(work, package) == ["b.py"]  # the old form, a.py unchanged in it

@@ -48,7 +48,9 @@ def _integers_as_int(instance: Any, schema: dict) -> None:
             if sub.get("type") == "integer" and isinstance(instance[key], float):
                 instance[key] = int(instance[key])
             elif sub.get("type") == "array" and sub.get("items", {}).get("type") == "integer":
+                # pragma: no mutate start, validated
                 instance[key] = [int(v) if isinstance(v, float) else v for v in instance[key]]
+                # pragma: no mutate end
             else:
                 _integers_as_int(instance[key], sub)
         extra = schema.get("additionalProperties")
