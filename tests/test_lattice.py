@@ -389,6 +389,11 @@ def test_a_case_refuses_each_parameter_out_of_range_by_name():
             Case(**({"D_size": 0.1, "D_cohesion": 0.0, "seed": 1} | kw))
         assert str(err.value) == message
     assert Case(D_size=1.0, D_cohesion=D_COHESION_MAX, seed=0).name
+
+
+def test_the_radii_refuse_a_size_disorder_outside_0_to_1_by_name():
+    """radii (paper eq. 2.2) of D_size in [0, 1]; another is refused naming key and range."""
+    assert radii(1.0) == (0.55, 0.45)
     with pytest.raises(ValueError) as err:
         radii(-0.5)
     assert str(err.value) == "D_size = -0.5: allowed is a number in [0.0, 1.0]"
