@@ -159,16 +159,25 @@ def science(out: Path, keep: Path | None) -> int:
     from mutmut_report import pragmas, report
 
     tmp = keep or Path(tempfile.mkdtemp(prefix="mutmut-science-"))
+    resumed = (tmp / "mutants").is_dir()
+    mutmut = str(Path(sys.executable).with_name("mutmut"))
     try:
         copy_tree(tmp)
         text = narrowed((ROOT / "pyproject.toml").read_text(), SCIENCE, SCIENCE_TESTS)
         (tmp / "pyproject.toml").write_text(text)
-        run = subprocess.run([str(Path(sys.executable).with_name("mutmut")), "run"], cwd=tmp)
+        run = subprocess.run([mutmut, "run"], cwd=tmp)
         if run.returncode != 0 and not results(tmp / "mutants"):
             return run.returncode
+        # a kept run re-judges its survivors: mutmut keeps a result until the function changes,
+        # so a test added since would not be tried on them otherwise
+        res = results(tmp / "mutants")
+        left = [n for codes in res.values() for n, v in codes.items() if status(v) in UNKILLED]
+        if resumed and left:
+            subprocess.run([mutmut, "run", *left], cwd=tmp)
         commit = describe()
+        kept = f" --keep {keep}" if keep else ""
         made = (
-            "`.venv/bin/python tests/mutmut_fast.py --science docs/mutations.md`",
+            f"`.venv/bin/python tests/mutmut_fast.py --science docs/mutations.md{kept}`",
             "the science modules (SCIENCE in tests/mutmut_fast.py) against their unit tests"
             " (SCIENCE_TESTS); the whole package's run is `make mutations`",
         )
