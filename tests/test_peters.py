@@ -392,6 +392,21 @@ def test_round_off_forces_and_cohesive_pairs_make_no_contact():
     assert pk.chains().n_chains == 0
 
 
+def column_across_y(angle: float, y0: float, Ly: float) -> Packing:
+    """Six grains in contact along the axis at ``angle`` degrees from x, from (10, y0), each
+    compressed along it, and the background, all wrapped into 0 <= y < Ly."""
+    pk = Packing()
+    stress = uniaxial(10.0, angle, 1.0)
+    u = np.array([np.cos(np.radians(angle)), np.sin(np.radians(angle))])
+    ids = [pk.grain(float(10.0 + k * u[0]), float((y0 + k * u[1]) % Ly), stress) for k in range(6)]
+    for a, b in zip(ids, ids[1:], strict=False):
+        pk.contact(a, b)
+    pk.background()
+    for k, (x, y) in enumerate(pk.xy[6:], start=6):
+        pk.xy[k] = (x, y % Ly)
+    return pk
+
+
 def test_a_packing_periodic_in_y_links_across_its_y_boundary():
     """Translation invariance in y where the box is periodic in y (``Ly``): a column across
     y = Ly is found and oriented as the same column inside; read as bounded in y (no Ly),
@@ -399,16 +414,7 @@ def test_a_packing_periodic_in_y_links_across_its_y_boundary():
     LY = 30.0
 
     def tilted(y0: float, Ly):
-        pk = Packing()
-        stress = uniaxial(10.0, 80.0, 1.0)
-        u = np.array([np.cos(np.radians(80.0)), np.sin(np.radians(80.0))])
-        ids = [pk.grain(float(10.0 + k * u[0]), float((y0 + k * u[1]) % LY), stress) for k in range(6)]
-        for a, b in zip(ids, ids[1:], strict=False):
-            pk.contact(a, b)
-        pk.background()
-        for k, (x, y) in enumerate(pk.xy[6:], start=6):
-            pk.xy[k] = (x, y % LY)
-        return pk.chains(Ly=Ly)
+        return column_across_y(80.0, y0, LY).chains(Ly=Ly)
 
     inside, across = tilted(5.0, LY), tilted(LY - 2.5, LY)
     assert inside.chain_sizes == across.chain_sizes == [6]
@@ -436,13 +442,7 @@ def test_the_peters_reading_of_a_state_is_peters_chains_with_its_box():
     from forcechains.analyse.readings import MODEL, chains_under
 
     LY = 30.0
-    pk = Packing()
-    stress = uniaxial(10.0, 80.0, 1.0)
-    u = np.array([np.cos(np.radians(80.0)), np.sin(np.radians(80.0))])
-    ids = [pk.grain(float(10.0 + k * u[0]), float((LY - 2.5 + k * u[1]) % LY), stress) for k in range(6)]
-    for a, b in zip(ids, ids[1:], strict=False):
-        pk.contact(a, b)
-    pk.background()
+    pk = column_across_y(80.0, LY - 2.5, LY)
     xy, s = np.array(pk.xy), np.array(pk.stress)
     pi, pj, f = (np.array(c) for c in zip(*pk.pairs, strict=True))
     grains = {"id": np.arange(1, len(xy) + 1), "x": xy[:, 0], "y": xy[:, 1]}
@@ -464,17 +464,6 @@ def test_a_branch_across_the_y_boundary_is_judged_by_its_image():
     points along -y, 62 degrees off the column's axis, so the column splits."""
     LY = 30.0
 
-    def column_at_30(Ly):
-        pk = Packing()
-        stress = uniaxial(10.0, 30.0, 1.0)
-        u = np.array([np.cos(np.radians(30.0)), np.sin(np.radians(30.0))])
-        ids = [pk.grain(float(10.0 + k * u[0]), float((LY - 1.2 + k * u[1]) % LY), stress) for k in range(6)]
-        for a, b in zip(ids, ids[1:], strict=False):
-            pk.contact(a, b)
-        pk.background()
-        for k, (x, y) in enumerate(pk.xy[6:], start=6):
-            pk.xy[k] = (x, y % LY)
-        return pk.chains(Ly=Ly)
-
-    assert column_at_30(LY).chain_sizes == [6]
-    assert column_at_30(None).chain_sizes == [3, 3]
+    pk = column_across_y(30.0, LY - 1.2, LY)
+    assert pk.chains(Ly=LY).chain_sizes == [6]
+    assert pk.chains(Ly=None).chain_sizes == [3, 3]
