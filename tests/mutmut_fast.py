@@ -135,7 +135,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def copy_tree(tmp: Path) -> None:
     """The files the tests need (COPY) into ``tmp``, over an earlier copy if kept (forgetting
-    the results of modules whose pragmas changed: ``mutmut_report.forget_changed_pragmas``)."""
+    the results of functions whose pragmas changed: ``mutmut_report.forget_changed_pragmas``)."""
     from mutmut_report import forget_changed_pragmas
 
     forget_changed_pragmas(tmp)
@@ -166,11 +166,11 @@ def science(out: Path, keep: Path | None) -> int:
         text = narrowed((ROOT / "pyproject.toml").read_text(), SCIENCE, SCIENCE_TESTS)
         (tmp / "pyproject.toml").write_text(text)
         run = subprocess.run([mutmut, "run"], cwd=tmp)
-        if run.returncode != 0 and not results(tmp / "mutants"):
+        res = results(tmp / "mutants")
+        if run.returncode != 0 and not res:
             return run.returncode
         # a kept run re-judges its survivors: mutmut keeps a result until the function changes,
         # so a test added since would not be tried on them otherwise
-        res = results(tmp / "mutants")
         left = [n for codes in res.values() for n, v in codes.items() if status(v) in UNKILLED]
         if resumed and left:
             subprocess.run([mutmut, "run", *left], cwd=tmp)

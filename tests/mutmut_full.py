@@ -6,7 +6,7 @@ docs/mutations.md from its results.
 mutmut re-copies sources that change while it runs, so it works in ``.mutmut/`` (git ignores
 it), not in the tree: edit freely meanwhile. The copy persists, so a later call re-tests only
 the functions that changed (mutmut keeps its results beside the mutated files), and every
-function of a module whose pragmas changed (mutmut itself does not see comments). The report
+function whose pragmas changed (mutmut itself does not see comments). The report
 names the commit the copy was made from (``git describe --always --dirty``)."""
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ WORK = ROOT / ".mutmut"
 
 def sync(work: Path) -> None:
     """The tree's files into ``work`` (over an earlier copy; mutmut's own folder stays, less the
-    results of modules whose pragmas changed: ``mutmut_report.forget_changed_pragmas``)."""
+    results of functions whose pragmas changed: ``mutmut_report.forget_changed_pragmas``)."""
     work.mkdir(exist_ok=True)
     forget_changed_pragmas(work)
     for item in COPY:

@@ -110,18 +110,30 @@ def counts(codes: dict[str, int | None]) -> Counter:
     return c
 
 
+def _marked(text: str) -> list[tuple[int, str, str | None]]:
+    """(line number, line, the pragma's tail) of every line mutmut leaves alone: each pragma
+    line (its tail after ``no mutate``) and each line inside a ``start``/``end`` region (None)."""
+    out, inside = [], False
+    for n, line in enumerate(text.splitlines(), 1):
+        m = PRAGMA.search(line)
+        tail = m.group("tail").lstrip(" :,").strip() if m else None
+        if m or inside:
+            out.append((n, line, tail))
+        if tail is not None and tail.startswith("start"):
+            inside = True
+        elif tail == "end":
+            inside = False
+    return out
+
+
 def pragmas(package: Path = PACKAGE) -> list[tuple[str, int, str]]:
     """(module, line, reason) of every ``# pragma: no mutate`` in the package (a region's
     ``start`` line with its reason; its ``end`` line is not listed); a pragma without a reason
     raises ValueError naming the file and line."""
     found, bare = [], []
     for path in sorted(package.rglob("*.py")):
-        for n, line in enumerate(path.read_text().splitlines(), 1):
-            m = PRAGMA.search(line)
-            if m is None:
-                continue
-            tail = m.group("tail").lstrip(" :,").strip()
-            if tail == "end":
+        for n, _, tail in _marked(path.read_text()):
+            if tail is None or tail == "end":
                 continue
             reason = tail.removeprefix("start").lstrip(" :,").strip() if tail.startswith("start") else tail
             where = path.relative_to(package).as_posix()
@@ -154,17 +166,10 @@ def pragma_lines(package: Path = PACKAGE) -> dict[str, dict[str, list[str]]]:
     out: dict[str, dict[str, list[str]]] = {}
     for path in sorted(package.rglob("*.py")):
         text = path.read_text()
-        spans, found, inside = _functions(text), {}, False
-        for n, line in enumerate(text.splitlines(), 1):
-            m = PRAGMA.search(line)
-            tail = m.group("tail").lstrip(" :,").strip() if m else ""
-            if m or inside:
-                where = next((name for a, b, name in spans if a <= n <= b), "")
-                found.setdefault(where, []).append(line.strip())
-            if m and tail.startswith("start"):
-                inside = True
-            elif m and tail == "end":
-                inside = False
+        spans, found = _functions(text), {}
+        for n, line, _ in _marked(text):
+            where = next((name for a, b, name in spans if a <= n <= b), "")
+            found.setdefault(where, []).append(line.strip())
         out[path.relative_to(package).as_posix()] = found
     return out
 
