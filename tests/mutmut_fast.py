@@ -67,7 +67,7 @@ def narrowed(pyproject: str, modules: tuple[str, ...] = KERNELS, tests: tuple[st
             'also_copy = ["workflow", "config", "docs", "README.md", "Snakefile", "Makefile"]',
             "pytest_add_cli_args_test_selection = ["
             + ", ".join(f'"{t}"' for t in tests)
-            + ', "-m", "not lammps and not pipeline and not slurm"]',
+            + ', "-m", "not lammps and not pipeline and not slurm and not source"]',
             'pytest_add_cli_args = ["-q", "-p", "no:cacheprovider"]',
             "",
         ]

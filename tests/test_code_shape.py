@@ -11,6 +11,10 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
+import pytest
+
+pytestmark = pytest.mark.source
+
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "forcechains"
 MAX_LINES = 60
 

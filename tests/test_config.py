@@ -89,6 +89,7 @@ def test_delta_cohesion_only_for_cohesive_cases(default_config):
     assert case_physics(default_config, 0.5)["delta_cohesion"] == 0.01
 
 
+@pytest.mark.source
 def test_code_fingerprints_track_the_files_of_each_step(monkeypatch, tmp_path):
     """A step's fingerprint covers every package module its entry imports (transitively)
     and the LAMMPS templates where it renders them: editing a file changes exactly the

@@ -15,6 +15,7 @@ from __future__ import annotations
 import ast
 import re
 
+import pytest
 import yaml
 
 from tests.conftest import ROOT, SCHEMA
@@ -153,6 +154,7 @@ def test_leaf_keys_are_the_schemas_settings():
     assert not {"system", "protocol", "analysis", "execution", "study"} & keys
 
 
+@pytest.mark.source
 def test_no_code_default_for_a_config_key():
     names = checked_names()
     found = []
@@ -164,6 +166,7 @@ def test_no_code_default_for_a_config_key():
     assert not found, "defaults of config keys in code (the schema holds them):\n" + "\n".join(found)
 
 
+@pytest.mark.source
 def test_no_get_default_for_a_config_key():
     names = leaf_keys()
     found = []
@@ -174,6 +177,7 @@ def test_no_get_default_for_a_config_key():
     assert not found, "fallback defaults of config keys (the schema holds them):\n" + "\n".join(found)
 
 
+@pytest.mark.source
 def test_the_checks_see_a_default():
     """The scans find each kind of default they look for (so a clean run means none)."""
     src = (

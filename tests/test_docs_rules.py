@@ -182,6 +182,7 @@ def listings_of_cases(path: Path) -> list[str]:
     return found
 
 
+@pytest.mark.source
 def test_nothing_outside_a_rule_globs_case_directories():
     """No module of the package (the benchmarks among them) or workflow script lists case
     directories (glob, rglob, iterdir ... whose text mentions cases or results/**): each reads

@@ -122,6 +122,7 @@ def cited_sections() -> dict[str, set[str]]:
     return found
 
 
+@pytest.mark.source
 def test_every_cited_section_of_the_model_exists():
     """Every section of docs/model.md that a doc, docstring, config or rule cites by name is a
     heading of docs/model.md (the spec's sections live there, in the project's words)."""

@@ -7,6 +7,8 @@ import pytest
 
 from tests.conftest import ROOT
 
+pytestmark = pytest.mark.source
+
 PACKAGE = ROOT / "src" / "forcechains"
 #: Most lines a module may have.
 MAX_LINES = 300
