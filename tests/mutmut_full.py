@@ -18,11 +18,13 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from mutmut_fast import COPY, IGNORE, describe  # noqa: E402
-from mutmut_report import forget_changed_pragmas, pragmas, report, results  # noqa: E402
+from mutmut_fast import COPY, IGNORE, SCIENCE, describe  # noqa: E402
+from mutmut_report import WHOLE, forget_changed_pragmas, pragmas, report, results  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 WORK = ROOT / ".mutmut"
+#: The subtotal the report gives beside the package's: the science scope of issue 38.
+SCIENCE_NAME = "the science modules (SCIENCE in tests/mutmut_fast.py)"
 
 
 def sync(work: Path) -> None:
@@ -54,7 +56,9 @@ def main(argv: list[str] | None = None) -> int:
     if not res:
         print("mutmut wrote no results", file=sys.stderr)
         return 2
-    text = report(res, pragmas(), commit)
+    text = report(
+        res, pragmas(), commit, WHOLE, {"the science modules (SCIENCE in tests/mutmut_fast.py)": SCIENCE}
+    )
     out = ROOT / "docs" / "mutations.md"
     out.with_suffix(".md.new").write_text(text)
     out.with_suffix(".md.new").replace(out)

@@ -46,6 +46,24 @@ def test_the_report_counts_each_modules_mutants_by_mutmuts_exit_codes(tmp_path):
     )
 
 
+def test_a_scope_subtotals_only_the_modules_its_patterns_match(tmp_path):
+    """A named scope's line sums the modules its fnmatch patterns match (here one of two), with
+    its own share not killed; the package's line still sums all."""
+    write_meta(
+        tmp_path,
+        "analyse/chains.py",
+        {"a__mutmut_1": 1, "a__mutmut_2": 0, "a__mutmut_3": 1, "a__mutmut_4": 1},
+    )
+    write_meta(tmp_path, "cli/run.py", {"b__mutmut_1": 0, "b__mutmut_2": 0})
+    text = mr.report(mr.results(tmp_path), [], "abc", mr.WHOLE, {"the kernels": ("analyse/*", "model/*")})
+    assert "6 mutants: 3 killed, 0 timed out, 3 survived, 0 reached by no test (50.0 % not killed)" in text
+    assert (
+        "Of these, the kernels: 4 mutants: 3 killed, 0 timed out, 1 survived, 0 reached by no test"
+        " (25.0 % not killed)." in text
+    )
+    assert "Of these" not in mr.report(mr.results(tmp_path), [], "abc")
+
+
 def test_a_pragma_needs_its_reason(tmp_path):
     """A line left to mutmut's pragma carries its reason, which the report quotes; a bare
     pragma is refused, naming its file and line."""
