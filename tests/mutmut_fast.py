@@ -147,6 +147,14 @@ def copy_tree(tmp: Path) -> None:
             shutil.copy(src, tmp / item)
 
 
+def rejudge(work: Path, res: dict[str, dict[str, int | None]]) -> None:
+    """mutmut again on every mutant of a kept run that no test killed: mutmut keeps a result
+    until its function changes, so a test added since would not be tried on them otherwise."""
+    left = [n for codes in res.values() for n, v in codes.items() if status(v) in UNKILLED]
+    if left:
+        subprocess.run([str(Path(sys.executable).with_name("mutmut")), "run", *left], cwd=work)
+
+
 def describe() -> str:
     """The commit the tree is at (``git describe --always --dirty``)."""
     return subprocess.run(
@@ -169,11 +177,8 @@ def science(out: Path, keep: Path | None) -> int:
         res = results(tmp / "mutants")
         if run.returncode != 0 and not res:
             return run.returncode
-        # a kept run re-judges its survivors: mutmut keeps a result until the function changes,
-        # so a test added since would not be tried on them otherwise
-        left = [n for codes in res.values() for n, v in codes.items() if status(v) in UNKILLED]
-        if resumed and left:
-            subprocess.run([mutmut, "run", *left], cwd=tmp)
+        if resumed:
+            rejudge(tmp, res)
         commit = describe()
         kept = f" --keep {keep}" if keep else ""
         made = (

@@ -195,3 +195,99 @@ def test_the_fixture_input_is_what_the_code_renders_for_the_fixture_case(fixture
     from tests.fixtures.make_fixtures import fixture_input
 
     assert (fixtures / "small_in.lmp").read_text() == fixture_input()
+
+
+#: A LAMMPS log in miniature: it opens at a thermo header, a warning interrupts the second
+#: block, and the second block (a resumed run) repeats step 10 with its own values.
+TWO_BLOCKS = """Step v_a v_b
+0 1.0 2.0
+10 1.5 2.5
+Loop time of 0.1 on 1 procs for 10 steps with 3 atoms
+Performance: 4386172.514 tau/day, 101531.771 timesteps/s
+Step v_a v_b
+10 9.0 9.5
+20 3.0 4.0
+WARNING: a warning of four words
+30 5.0 6.0
+Loop time of 0.1 on 1 procs for 20 steps with 3 atoms
+"""
+
+
+def test_thermo_keeps_every_step_once_and_a_repeated_step_from_the_later_block(tmp_path):
+    """Every thermo line of every block is read, from a log's first line on; a step printed
+    by two blocks (the end of a run and the start of the next) keeps the later block's values;
+    the rows are numbered 0, 1, ... and carry only the header's columns."""
+    log = tmp_path / "log.lammps"
+    log.write_text(TWO_BLOCKS)
+    t = read_thermo(log)
+    assert list(t.columns) == ["Step", "v_a", "v_b"]
+    assert t["Step"].tolist() == [0, 10, 20, 30]
+    assert t["v_a"].tolist() == [1.0, 9.0, 3.0, 5.0] and t["v_b"].tolist() == [2.0, 9.5, 4.0, 6.0]
+    assert t.index.tolist() == [0, 1, 2, 3]
+
+
+def test_thermo_of_a_killed_run_and_a_block_cut_by_a_text_line(tmp_path):
+    """A log that ends inside a block (a killed run) yields the lines it has; a line of text
+    with as many words as the header ends its block, and the blocks after it are still read; a
+    log without a thermo header is refused by name."""
+    log = tmp_path / "log.lammps"
+    log.write_text("Step v_a v_b\n0 1 2\n10 3 4")
+    assert read_thermo(log)["Step"].tolist() == [0, 10]
+    log.write_text("Step v_a v_b\n0 1 2\nERROR: lost atoms\n10 3 4\nLoop time of 1\nStep v_a v_b\n20 5 6\n")
+    assert read_thermo(log)["Step"].tolist() == [0, 20]
+    log.write_text("LAMMPS (22 Jul 2025)\nERROR: Unknown command\n")
+    with pytest.raises(ReadError) as err:
+        read_thermo(log)
+    assert str(err.value) == f"{log}: no thermo output found"
+
+
+def test_thermo_of_the_fixture_log_has_every_printed_line(fixtures):
+    """The fixture's log (settle, compaction, two zero-step runs): one row per distinct printed
+    step, counted here from the log's text: the lines of as many numbers as the header."""
+    text = (fixtures / "small_log.lammps").read_text().splitlines()
+    width = len(next(line for line in text if line.split()[:1] == ["Step"]).split())
+    steps = set()
+    for line in text:
+        parts = line.split()
+        if len(parts) == width and all(
+            p.replace(".", "").replace("e-", "").replace("-", "").isdigit() for p in parts
+        ):
+            steps.add(float(parts[0]))
+    t = read_thermo(fixtures / "small_log.lammps")
+    assert t["Step"].tolist() == sorted(steps) and len(steps) > 80
+
+
+def test_a_run_summary_names_exactly_the_keys_it_lacks(tmp_path):
+    """A run summary lacking keys is refused naming those keys and no other; an unreadable one
+    names its file and says it is not a readable run summary; a whole one reads back as written."""
+    from forcechains.simulate.readers import SUMMARY_KEYS
+
+    whole = {k: 1.0 for k in SUMMARY_KEYS}
+    path = tmp_path / "run.json"
+    path.write_text(json.dumps(whole))
+    assert read_summary(path) == whole
+    path.write_text(json.dumps({k: v for k, v in whole.items() if k not in SUMMARY_KEYS[1:3]}))
+    with pytest.raises(ReadError) as err:
+        read_summary(path)
+    assert str(err.value) == f"{path}: run summary lacks {list(SUMMARY_KEYS[1:3])}"
+    path.write_text("{not json")
+    with pytest.raises(ReadError, match=rf"^{path}: not a readable run summary \("):
+        read_summary(path)
+
+
+def test_the_front_arrives_strictly_within_the_tolerance_and_a_resumed_log_judges_its_first_line():
+    """front_step: the first line past ``after`` (0 unless given) with the wall's residual
+    strictly below FRONT_TOL; a run resumed from a step > 0 (not one that started at 0) gives
+    NaN only when its first loaded line already has the load."""
+    import math
+
+    import pandas as pd
+
+    from forcechains.simulate.readers import FRONT_TOL, front_step
+
+    t = pd.DataFrame({"Step": [0.0, 1.0, 2.0, 3.0], "v_wall_res": [0.5, 0.001, 0.001, 0.001]})
+    assert front_step(t) == 1.0 and front_step(t, resumed_from=0) == 1.0
+    assert math.isnan(front_step(t, resumed_from=1)) and math.isnan(front_step(t, resumed_from=5))
+    late = t.assign(v_wall_res=[0.5, 0.5, 0.001, 0.001])
+    assert front_step(late, resumed_from=1) == 2.0
+    assert math.isnan(front_step(t.assign(v_wall_res=FRONT_TOL)))

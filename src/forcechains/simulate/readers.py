@@ -184,7 +184,7 @@ def front_step(thermo: pd.DataFrame, after: int = 0, resumed_from: int = 0) -> f
     loaded = thermo[thermo["Step"] > after]
     hit = loaded[loaded["v_wall_res"] < FRONT_TOL]
     if hit.empty or (resumed_from > 0 and hit.index[0] == loaded.index[0]):
-        return float("nan")
+        return float("nan")  # pragma: no mutate: nan
     return float(hit["Step"].iloc[0])
 
 
