@@ -45,6 +45,10 @@ REASONS = {
     "continuous": "equivalent: at a breakpoint both branches give the same force (the law is continuous)",
     "default": "equivalent: the argument restates the function's default",
     "nan": "equivalent: `float()` reads 'NAN' as it reads 'nan'",
+    "isel": "equivalent: `isel(drop=...)` of the reference's one D_cohesion: assigned into the sweep's"
+    " dataset, its variables take the sweep's D_cohesion coordinate either way (identical datasets)",
+    "attrs": "equivalent: a DataArray assigned into a Dataset keeps its attributes, so updating them"
+    " again with the same ones changes nothing",
     "import": "not judged: the call runs once, at import, before mutmut switches a mutant on",
     "fallback": "equivalent: a fallback value only has to differ from the one it is compared with",
     "injective": "equivalent: any one-to-one integer key of an unordered id pair serves",

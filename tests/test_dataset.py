@@ -301,3 +301,37 @@ def test_a_named_axis_is_a_text_dimension_in_its_listed_order_and_the_claims_rea
     y = ax.get_lines()[0].get_ydata()
     assert y == pytest.approx([0.1 + 0.01 + 0.0015, 0.1 + 0.0015, 0.1 + 0.02 + 0.0015])
     plt.close(fig)
+
+
+def test_each_reference_variable_keeps_its_attributes_and_the_dataset_names_its_reference():
+    """attach_reference's metadata: each ref_<name> keeps its variable's attributes (units)
+    under the description 'amorphous reference: <its description, else its name>', has no
+    D_cohesion left, and the reference's coordinates say what they are; the dataset records
+    the amorphous start and the reference's config hash when the reference has one. Bins that
+    differ are refused in words."""
+    from forcechains.study.dataset import REFERENCE_VARIABLES, attach_reference
+
+    sweep = assemble([record(0.0, 0.0, 1, 0.0), record(1.0, 0.0, 1, 0.4)])
+    ref = assemble([record(1.0, 0.0, s, 0.39) for s in (1, 2)])
+    ref["psi6"].attrs = {"units": "1", "description": "local order"}
+    ref["steps"].attrs = {"units": "steps"}
+    ref["D_size"].attrs = {}
+    out = attach_reference(sweep, ref)
+    assert out["ref_psi6"].attrs == {"units": "1", "description": "amorphous reference: local order"}
+    assert out["ref_steps"].attrs == {"units": "steps", "description": "amorphous reference: steps"}
+    for name in REFERENCE_VARIABLES:
+        assert "D_cohesion" not in out[f"ref_{name}"].coords, name
+    assert out["ref_D_size"].attrs == {
+        "description": "D_size of the amorphous reference's packings",
+        "units": "1",
+    }
+    assert (
+        out["ref_seed"].attrs["description"] == "seed of an amorphous reference packing (A/B and positions)"
+    )
+    assert out.attrs["reference_start"] == "amorphous" and "reference_config_hash" not in out.attrs
+    ref.attrs["config_hash"] = "abc123"
+    assert attach_reference(sweep, ref).attrs["reference_config_hash"] == "abc123"
+    ref["r"] = ref["r"] + 0.25
+    with pytest.raises(AggregationError) as err:
+        attach_reference(sweep, ref)
+    assert str(err.value) == "the amorphous reference's g(r) bins differ from the sweep's"

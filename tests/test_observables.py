@@ -196,3 +196,36 @@ def test_the_peters_summaries_are_the_means_of_the_chains_and_nan_without_any(
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert math.isnan(observables._mean([]))
+
+
+def test_a_case_record_names_its_directory_reason_and_reading_and_fills_what_old_files_lack(
+    fixture_state_file, tmp_path
+):
+    """load_case: the record is named by its case directory, carries the state's reason for not
+    converging ('' when it has none) and the chain reading the chains file records; an optional
+    observable that an older file lacks is NaN (a scalar) or None (a per-reading one), while
+    a required one that is missing is an error."""
+    from forcechains.study.dataset import CHAIN_READING
+
+    c, r = _write_steps(fixture_state_file, tmp_path)
+    written = json.loads(c.read_text())
+    with xr.open_dataset(fixture_state_file) as st:
+        state = st.load()
+    assert state.attrs.pop("not_converged_reason") == ""  # a converged case; older states lack it
+    case_dir = tmp_path / "Dsize1.0_Dcoh0.0_seed7"
+    case_dir.mkdir()
+    state.to_netcdf(case_dir / "state.nc")
+    rec = dataset.load_case(case_dir / "state.nc", c, r)
+    assert rec["name"] == "Dsize1.0_Dcoh0.0_seed7" and rec["reason"] == ""
+    assert rec["reading"] == {k: written[k] for k in CHAIN_READING} and set(CHAIN_READING) <= set(written)
+    state.attrs["not_converged_reason"] = "kinetic energy above its bound"
+    state.to_netcdf(case_dir / "state.nc")
+    assert dataset.load_case(case_dir / "state.nc", c, r)["reason"] == "kinetic energy above its bound"
+    old = {k: v for k, v in written.items() if k not in ("contact_number", "N_F_reading", "peters_tolerance")}
+    c.write_text(json.dumps(old))
+    rec = dataset.load_case(case_dir / "state.nc", c, r)
+    assert np.isnan(rec["contact_number"]) and rec["N_F_reading"] is None
+    assert rec["reading"] == {k: written[k] for k in CHAIN_READING if k != "peters_tolerance"}
+    c.write_text(json.dumps({k: v for k, v in written.items() if k != "N_F"}))
+    with pytest.raises(KeyError, match="N_F"):
+        dataset.load_case(case_dir / "state.nc", c, r)

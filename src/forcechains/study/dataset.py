@@ -225,13 +225,19 @@ def attach_reference(ds: xr.Dataset, reference: xr.Dataset) -> xr.Dataset:
         raise AggregationError(
             f"the amorphous reference has D_cohesion {list(reference['D_cohesion'].values)}: allowed is [0.0]"
         )
-    ref = reference.isel(D_cohesion=0, drop=True).rename(D_size="ref_D_size", seed="ref_seed")
+    ref = reference.isel(
+        D_cohesion=0,
+        drop=True,  # pragma: no mutate: isel
+    ).rename(D_size="ref_D_size", seed="ref_seed")
     out = ds.copy()
     for name in REFERENCE_VARIABLES:
         var = ref[name]
         out[f"ref_{name}"] = var
         desc = var.attrs.get("description", name)
-        out[f"ref_{name}"].attrs.update(var.attrs, description=f"amorphous reference: {desc}")
+        out[f"ref_{name}"].attrs.update(
+            var.attrs,  # pragma: no mutate: attrs
+            description=f"amorphous reference: {desc}",
+        )
     out["ref_D_size"].attrs.update(description="D_size of the amorphous reference's packings", units="1")
     out["ref_seed"].attrs.update(description="seed of an amorphous reference packing (A/B and positions)")
     out.attrs["reference_start"] = "amorphous"
