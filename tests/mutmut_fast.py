@@ -11,6 +11,7 @@ the tool must leave alone carries ``# pragma: no mutate: <why>`` in the code its
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import shutil
 import subprocess
@@ -147,10 +148,24 @@ def copy_tree(tmp: Path) -> None:
             shutil.copy(src, tmp / item)
 
 
-def rejudge(work: Path, res: dict[str, dict[str, int | None]]) -> None:
-    """mutmut again on every mutant of a kept run that no test killed: mutmut keeps a result
-    until its function changes, so a test added since would not be tried on them otherwise."""
+def tests_by_function(work: Path) -> dict[str, set[str]]:
+    """mutmut's record of which tests reach each function (``x_name``, by module), empty
+    before its first stats pass."""
+    stats = work / "mutants" / "mutmut-stats.json"
+    if not stats.is_file():
+        return {}
+    return {f: set(ts) for f, ts in json.loads(stats.read_text())["tests_by_mangled_function_name"].items()}
+
+
+def rejudge(work: Path, res: dict[str, dict[str, int | None]], known: set[str] | None = None) -> None:
+    """mutmut again on the mutants of a kept run that no test killed: mutmut keeps a result
+    until its function changes, so a test added since would not be tried on them otherwise.
+    With ``known`` (the tests of the kept run), only those whose function a test outside it
+    reaches."""
     left = [n for codes in res.values() for n, v in codes.items() if status(v) in UNKILLED]
+    if known is not None:
+        reach = tests_by_function(work)
+        left = [n for n in left if reach.get(n.rsplit("__mutmut_", 1)[0], set()) - known]
     if left:
         subprocess.run([str(Path(sys.executable).with_name("mutmut")), "run", *left], cwd=work)
 

@@ -7,7 +7,7 @@ mutmut re-copies sources that change while it runs, so it works in ``.mutmut/`` 
 it), not in the tree: edit freely meanwhile. The copy persists, so a later call re-tests only
 the functions that changed (mutmut keeps its results beside the mutated files), and every
 function whose pragmas changed (mutmut itself does not see comments); a kept run then
-re-judges every mutant no test killed, against the tests as they are now. The report
+re-judges each mutant no test killed whose function a test new since that run reaches. The report
 names the commit the copy was made from (``git describe --always --dirty``)."""
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from mutmut_fast import COPY, IGNORE, SCIENCE, describe, rejudge  # noqa: E402
+from mutmut_fast import COPY, IGNORE, SCIENCE, describe, rejudge, tests_by_function  # noqa: E402
 from mutmut_report import WHOLE, forget_changed_pragmas, pragmas, report, results  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -47,13 +47,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--timeout", type=float, default=None, help="stop mutmut after this long (it resumes)")
     args = ap.parse_args(argv)
     commit = describe()
-    kept = results(WORK / "mutants") if (WORK / "mutants").is_dir() else {}
+    known = {t for ts in tests_by_function(WORK).values() for t in ts}
     sync(WORK)
     mutmut = Path(sys.executable).with_name("mutmut")
     try:
         subprocess.run([str(mutmut), "run"], cwd=WORK, timeout=args.timeout)
-        if any(v is not None for codes in kept.values() for v in codes.values()):
-            rejudge(WORK, results(WORK / "mutants"))
+        if known:
+            rejudge(WORK, results(WORK / "mutants"), known)
     except subprocess.TimeoutExpired:
         print(f"mutmut stopped after {args.timeout} s; the report counts the mutants not yet run")
     res = results(WORK / "mutants")

@@ -145,3 +145,25 @@ def test_a_pragma_change_forgets_the_results_of_its_function_and_only_its(tmp_pa
     same = {"a.py": ["return 1  # pragma: no mutate: dtype", "return 2  # pragma: no mutate: dtype"]}
     (work / "pragma_lines.json").write_text(json.dumps(same | {"b.py": ["y = 3"]}))
     assert forget_changed_pragmas(work, package) == ["b.py"]  # the old form, a.py unchanged in it
+
+
+def test_a_kept_run_rejudges_only_what_no_test_killed_and_a_new_test_reaches(tmp_path, monkeypatch):
+    """mutmut_fast.rejudge hands mutmut the unkilled mutants (survived, no tests, not run) of a
+    kept run; given the kept run's tests, only those whose function a new test reaches (mutmut's
+    stats); killed and timed-out mutants never; nothing to re-judge runs nothing."""
+    calls = []
+    monkeypatch.setattr(mutmut_fast.subprocess, "run", lambda args, cwd: calls.append(args[2:]))
+    stats = {"tests_by_mangled_function_name": {"m.x_f": ["t1"], "m.x_g": ["t1", "t2"]}}
+    (tmp_path / "mutants").mkdir()
+    (tmp_path / "mutants" / "mutmut-stats.json").write_text(json.dumps(stats))
+    assert mutmut_fast.tests_by_function(tmp_path) == {"m.x_f": {"t1"}, "m.x_g": {"t1", "t2"}}
+    codes = {"m.x_f__mutmut_1": 0, "m.x_f__mutmut_2": 1, "m.x_g__mutmut_1": 0, "m.x_g__mutmut_2": 33}
+    res = {"m.py": codes | {"m.x_g__mutmut_3": 36, "m.x_g__mutmut_4": None, "m.x_g__mutmut_5": 1}}
+    mutmut_fast.rejudge(tmp_path, res)
+    mutmut_fast.rejudge(tmp_path, res, known={"t1"})
+    mutmut_fast.rejudge(tmp_path, res, known={"t1", "t2"})
+    assert calls == [
+        ["m.x_f__mutmut_1", "m.x_g__mutmut_1", "m.x_g__mutmut_2", "m.x_g__mutmut_4"],
+        ["m.x_g__mutmut_1", "m.x_g__mutmut_2", "m.x_g__mutmut_4"],
+    ]
+    assert mutmut_fast.tests_by_function(tmp_path / "none") == {}
