@@ -13,7 +13,9 @@ names the commit the copy was made from (``git describe --always --dirty``)."""
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -42,6 +44,19 @@ def sync(work: Path) -> None:
             shutil.copy2(src, work / item)
 
 
+def run_for(cmd: list[str], cwd: Path, timeout: float | None) -> bool:
+    """``cmd`` in its own process group; True if it ended within ``timeout`` s, else the whole
+    group (mutmut and the workers it forked) is stopped and False."""
+    proc = subprocess.Popen(cmd, cwd=cwd, start_new_session=True)
+    try:
+        proc.wait(timeout=timeout)
+        return True
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGTERM)
+        proc.wait()
+        return False
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--timeout", type=float, default=None, help="stop mutmut after this long (it resumes)")
@@ -50,19 +65,16 @@ def main(argv: list[str] | None = None) -> int:
     known = {t for ts in tests_by_function(WORK).values() for t in ts}
     sync(WORK)
     mutmut = Path(sys.executable).with_name("mutmut")
-    try:
-        subprocess.run([str(mutmut), "run"], cwd=WORK, timeout=args.timeout)
+    if run_for([str(mutmut), "run"], WORK, args.timeout):
         if known:
             rejudge(WORK, results(WORK / "mutants"), known)
-    except subprocess.TimeoutExpired:
+    else:
         print(f"mutmut stopped after {args.timeout} s; the report counts the mutants not yet run")
     res = results(WORK / "mutants")
     if not res:
         print("mutmut wrote no results", file=sys.stderr)
         return 2
-    text = report(
-        res, pragmas(), commit, WHOLE, {"the science modules (SCIENCE in tests/mutmut_fast.py)": SCIENCE}
-    )
+    text = report(res, pragmas(), commit, WHOLE, {SCIENCE_NAME: SCIENCE})
     out = ROOT / "docs" / "mutations.md"
     out.with_suffix(".md.new").write_text(text)
     out.with_suffix(".md.new").replace(out)

@@ -167,3 +167,30 @@ def test_a_kept_run_rejudges_only_what_no_test_killed_and_a_new_test_reaches(tmp
         ["m.x_g__mutmut_1", "m.x_g__mutmut_2", "m.x_g__mutmut_4"],
     ]
     assert mutmut_fast.tests_by_function(tmp_path / "none") == {}
+
+
+def test_a_run_past_its_timeout_is_stopped_with_the_processes_it_forked(tmp_path):
+    """mutmut_full.run_for: a command that ends in time reports True; one past its timeout is
+    stopped with its whole process group (a child it forked too, as mutmut forks its workers),
+    and reports False."""
+    import os
+    import time
+
+    import mutmut_full
+
+    assert mutmut_full.run_for([sys.executable, "-c", "pass"], tmp_path, timeout=60)
+    sleeper = "import time; time.sleep(60)"
+    script = f"import subprocess, sys, time; p = subprocess.Popen([sys.executable, '-c', {sleeper!r}])"
+    script += "; open('child', 'w').write(str(p.pid)); time.sleep(60)"
+    started = time.monotonic()
+    assert not mutmut_full.run_for([sys.executable, "-c", script], tmp_path, timeout=5)
+    assert time.monotonic() - started < 30
+    child = int((tmp_path / "child").read_text())
+    for _ in range(100):
+        try:
+            os.kill(child, 0)
+        except ProcessLookupError:
+            break
+        time.sleep(0.1)
+    else:
+        pytest.fail(f"the forked child {child} outlived its group's timeout")
