@@ -8,7 +8,8 @@ it), not in the tree: edit freely meanwhile. The copy persists, so a later call 
 the functions that changed (mutmut keeps its results beside the mutated files), and every
 function whose pragmas changed (mutmut itself does not see comments); a kept run then
 re-judges each mutant no test killed whose function a test new since that run reaches. The report
-names the commit the copy was made from (``git describe --always --dirty``)."""
+names the commit the copy was made from (``git describe --always --dirty``, kept in
+``.mutmut/made_at``); ``--report-only`` writes it again from the kept run, running nothing."""
 
 from __future__ import annotations
 
@@ -60,21 +61,31 @@ def run_for(cmd: list[str], cwd: Path, timeout: float | None) -> bool:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--timeout", type=float, default=None, help="stop mutmut after this long (it resumes)")
+    ap.add_argument("--report-only", action="store_true", help="the report of the kept run, running nothing")
     args = ap.parse_args(argv)
-    commit = describe()
+    if args.report_only:
+        return write_report()
     known = {t for ts in tests_by_function(WORK).values() for t in ts}
     sync(WORK)
+    (WORK / "made_at").write_text(describe())
     mutmut = Path(sys.executable).with_name("mutmut")
     if run_for([str(mutmut), "run"], WORK, args.timeout):
         if known:
             rejudge(WORK, results(WORK / "mutants"), known)
     else:
         print(f"mutmut stopped after {args.timeout} s; the report counts the mutants not yet run")
+    return write_report()
+
+
+def write_report() -> int:
+    """docs/mutations.md from the kept run's results, with the pragmas of the copy it ran on
+    and the commit that copy was made from (``made_at``)."""
     res = results(WORK / "mutants")
     if not res:
         print("mutmut wrote no results", file=sys.stderr)
         return 2
-    text = report(res, pragmas(), commit, WHOLE, {SCIENCE_NAME: SCIENCE})
+    made_at = (WORK / "made_at").read_text().strip()
+    text = report(res, pragmas(WORK / "src" / "forcechains"), made_at, WHOLE, {SCIENCE_NAME: SCIENCE})
     out = ROOT / "docs" / "mutations.md"
     out.with_suffix(".md.new").write_text(text)
     out.with_suffix(".md.new").replace(out)

@@ -194,3 +194,25 @@ def test_a_run_past_its_timeout_is_stopped_with_the_processes_it_forked(tmp_path
         time.sleep(0.1)
     else:
         pytest.fail(f"the forked child {child} outlived its group's timeout")
+
+
+def test_the_report_of_a_kept_run_names_its_commit_and_the_pragmas_of_its_copy(tmp_path, monkeypatch):
+    """mutmut_full --report-only: docs/mutations.md from the kept run alone, naming the commit
+    its copy was made from (made_at) and the pragmas of that copy, not of the tree; the science
+    scope's subtotal beside the package's."""
+    import mutmut_full
+
+    work, root = tmp_path / "work", tmp_path / "root"
+    write_meta(work / "mutants", "analyse/chains.py", {"a__mutmut_1": 1, "a__mutmut_2": 0})
+    write_meta(work / "mutants", "cli.py", {"b__mutmut_1": 33})
+    (work / "src" / "forcechains").mkdir(parents=True)
+    (work / "src" / "forcechains" / "a.py").write_text("x = 1  # pragma: no mutate: dtype\n")
+    (work / "made_at").write_text("abc1234\n")
+    (root / "docs").mkdir(parents=True)
+    monkeypatch.setattr(mutmut_full, "WORK", work)
+    monkeypatch.setattr(mutmut_full, "ROOT", root)
+    assert mutmut_full.main(["--report-only"]) == 0
+    page = (root / "docs" / "mutations.md").read_text()
+    assert "at commit abc1234:" in page and f"| `a.py:1` | {mr.REASONS['dtype']} |" in page
+    assert "3 mutants: 1 killed, 0 timed out, 1 survived, 1 reached by no test (66.7 % not killed)" in page
+    assert f"Of these, {mutmut_full.SCIENCE_NAME}: 2 mutants: 1 killed" in page
