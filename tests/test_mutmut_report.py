@@ -48,7 +48,8 @@ def test_the_report_counts_each_modules_mutants_by_mutmuts_exit_codes(tmp_path):
 
 def test_a_scope_subtotals_only_the_modules_its_patterns_match(tmp_path):
     """A named scope's line sums the modules its fnmatch patterns match (here one of two), with
-    its own share not killed; the package's line still sums all."""
+    its own share not killed, and only its survivors are listed by name; the package's line
+    still sums all."""
     write_meta(
         tmp_path,
         "analyse/chains.py",
@@ -56,12 +57,17 @@ def test_a_scope_subtotals_only_the_modules_its_patterns_match(tmp_path):
     )
     write_meta(tmp_path, "cli/run.py", {"b__mutmut_1": 0, "b__mutmut_2": 0})
     text = mr.report(mr.results(tmp_path), [], "abc", mr.WHOLE, {"the kernels": ("analyse/*", "model/*")})
-    assert "6 mutants: 3 killed, 0 timed out, 3 survived, 0 reached by no test (50.0 % not killed)" in text
+    assert (
+        "6 mutants: 3 killed, 0 timed out, 3 survived, 0 reached by no test (50.0 % not killed), 0 not run"
+        in text
+    )
     assert (
         "Of these, the kernels: 4 mutants: 3 killed, 0 timed out, 1 survived, 0 reached by no test"
-        " (25.0 % not killed)." in text
+        " (25.0 % not killed), 0 not run yet." in text
     )
-    assert "Of these" not in mr.report(mr.results(tmp_path), [], "abc")
+    assert "- `a__mutmut_2` (survived)" in text and "b__mutmut_1" not in text
+    whole = mr.report(mr.results(tmp_path), [], "abc")
+    assert "Of these" not in whole and "- `b__mutmut_1` (survived)" in whole
 
 
 def test_a_pragma_needs_its_reason(tmp_path):
