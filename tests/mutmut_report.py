@@ -246,13 +246,15 @@ def report(
 ) -> str:
     """The Markdown page; ``made``: (the command, what it mutated against which tests);
     ``scopes``: a subtotal line for each named group of modules (``fnmatch`` patterns)."""
-    total, lines, part = Counter(), [], {name: Counter() for name in scopes or {}}
+    scopes = scopes or {}
+    within = {name: {m for m in res if any(fnmatch(m, p) for p in ps)} for name, ps in scopes.items()}
+    total, lines, part = Counter(), [], {name: Counter() for name in scopes}
     for module, codes in res.items():
         c = counts(codes)
         total.update(c)
         lines.append(row(f"`{module}`", c))
-        for name, patterns in (scopes or {}).items():
-            if any(fnmatch(module, p) for p in patterns):
+        for name, modules in within.items():
+            if module in modules:
                 part[name].update(c)
     out = [
         "# Mutation testing: what the tests catch",
@@ -290,7 +292,7 @@ def report(
     survivors = [
         f"- `{name}` ({status(code)})"
         for module, codes in res.items()
-        if not scopes or any(fnmatch(module, p) for ps in scopes.values() for p in ps)
+        if not scopes or any(module in modules for modules in within.values())
         for name, code in codes.items()
         if status(code) in ("survived", "no tests")
     ]
