@@ -14,11 +14,6 @@ without cohesion, seed 101, which no sweep uses), from each case's initial latti
    and the production input in alternation.
 3. Two side by side: the production inputs of two cases as two LAMMPS processes at once
    against each alone, in alternation.
-4. A tabulated cohesive law (``pair_style table linear N``, one table per type pair, knots
-   uniform in r^2 with r_rep, r_mid and r_cut on knots) against the hybrid/overlay of
-   harmonic/cut terms: forces of both checked against ``contact.force`` in LAMMPS, then the
-   cohesive bare input timed with each, in alternation. Measured only, not adopted
-   (``bench.law_table``).
 
     .venv/bin/python -m forcechains.bench throughput     # about 50 min
 """
@@ -49,10 +44,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--steps", type=int, default=20_000, help="steps of every run")
     p.add_argument("--repeats", type=int, default=3, help="rounds of every alternation")
     p.add_argument("--seed", type=int, default=101)
-    p.add_argument("--refine", type=int, default=10, help="table knots of the timed table (section 4)")
-    p.add_argument(
-        "--verify-refine", type=int, nargs="*", default=[1, 10, 100], help="also checked (first case)"
-    )
 
 
 def run(args: argparse.Namespace) -> Report:
@@ -73,8 +64,7 @@ def run(args: argparse.Namespace) -> Report:
             "loop time.",
             "",
         ]
-        md += b.production() + [""] + b.fixes() + b.side_by_side() + [""]
-        md += b.law_table(args.refine, args.verify_refine)
+        md += b.production() + [""] + b.fixes() + b.side_by_side()
     steal = steal_fraction(j0, cpu_jiffies()) if j0 else math.nan
     md += [
         "",

@@ -1,6 +1,5 @@
-"""The four sections of the throughput benchmark (``throughput``) on the cases' packings: the
-production input, the cost of each fix, two compressions side by side, and the cohesive law as
-one table."""
+"""The three sections of the throughput benchmark (``throughput``) on the cases' packings: the
+production input, the cost of each fix, and two compressions side by side."""
 
 from __future__ import annotations
 
@@ -11,7 +10,6 @@ from ..model.lattice import build_packing, write_data_file
 from ..model.params import Case, Physics
 from ..simulate.lammps_input import SCRATCH_FILES, render
 from .lammps_text import SECTIONS, fix_ids, without_fix
-from .law_table import force_errors, hybrid_block, law_tables, probe_forces, with_table
 from .throughput_runs import fmt, med, med_pct, row, run_text, table, timed
 from .timing import alternating
 
@@ -151,80 +149,4 @@ class Bench:
             "and over the longer of the together times.",
             "",
             *table(["case", "beside", "alone loop s", "together loop s", "slowdown"], body),
-        ]
-
-    def law_checks(self, c: Case, refines: list[int]) -> list[list]:
-        """Section 4's check of case ``c``: the forces of the hybrid/overlay and of the table at
-        each of ``refines`` against contact.force; the table's rows."""
-        p, work = self.pack[c], self.work[c]
-        hyb = force_errors(
-            probe_forces(work, p.R_A, p.R_B, hybrid_block(self.bare[c]), self.physics, c.D_cohesion)
-        )
-        checks = {"hybrid/overlay (production)": hyb}
-        for k in refines:
-            n, text = law_tables(p.R_A, p.R_B, self.physics, c.D_cohesion, k)
-            (work / "law.table").write_text(text)
-            block = with_table("pair_style\n", n, "law.table")
-            checks[f"table linear {n} (refine {k})"] = force_errors(
-                probe_forces(work, p.R_A, p.R_B, block, self.physics, c.D_cohesion)
-            )
-        verify = []
-        for style, e in checks.items():
-            verify.append([c.name, style, f"{e['rel']:.2e}", f"{e['r']!r} ({e['pair']})", f"{e['abs']:.2e}"])
-            status = f"max rel {e['rel']:.3e} at r={e['r']!r}; max abs {e['abs']:.3e}"
-            self.rows.append(row("4 law check", c.name, style, 0, 0, 0, status=status))
-        return verify
-
-    def law_timing(self, c: Case, refine: int) -> list:
-        """Section 4's timing of case ``c``: its bare input with the hybrid/overlay and with the
-        table at ``refine``, in alternation; the table's row."""
-        p, work = self.pack[c], self.work[c]
-        n, text = law_tables(p.R_A, p.R_B, self.physics, c.D_cohesion, refine)
-        (work / "law.table").write_text(text)
-        inputs = {
-            "hybrid/overlay": self.bare[c],
-            f"table linear {n}": with_table(self.bare[c], n, "law.table"),
-        }
-        logs, failed = timed(work, inputs, self.R, "4 table", c, self.grains[c], self.N, self.rows)
-        h, t = (med(logs[k]) for k in inputs)
-        tab = list(inputs)[1]
-        t_text = "failed: " + failed[tab][:90] if tab in failed else fmt(t)
-        return [c.name, fmt(h), t_text, fmt(t / h), *(fmt(med_pct(logs[k], "Pair")) for k in inputs)]
-
-    def law_table(self, refine: int, verify_refine: list[int]) -> list[str]:
-        """Section 4: the tabulated law, checked against contact.force, timed against the
-        hybrid/overlay on the cohesive bare inputs (the first also checked at ``verify_refine``)."""
-        cohesive = [c for c in self.cases if c.D_cohesion > 0]
-        verify, timing = [], []
-        for k, c in enumerate(cohesive):
-            verify += self.law_checks(c, sorted(set(verify_refine if k == 0 else []) | {refine}))
-            timing.append(self.law_timing(c, refine))
-        head = [
-            "case",
-            "hybrid/overlay loop s",
-            "table loop s",
-            "table / hybrid",
-            "Pair % hybrid",
-            "Pair % table",
-        ]
-        return [
-            "## 4. Cohesive law as one table (measured, not adopted)",
-            "",
-            "`pair_style table linear N`, one table per type pair, knots uniform in r² (RSQ spacing,",
-            "N entries, rhi = the cutoff: LAMMPS uses the file's values as given), r_rep, r_mid and",
-            "r_cut on knots, the first knot at 0.98 r_rep (a pair closer than that stops LAMMPS:",
-            '"Pair distance < table inner cutoff"); refine k: N = (1584 + 804) k + 1 at δ = 0.01.',
-            "LAMMPS interpolates F/r linearly in r², not F in r: the law, linear in r, is exact at the",
-            "knots only. Forces from LAMMPS (`run 0`, the force on one atom of each of 56 isolated pairs",
-            "per type pair: every branch, each breakpoint and 1e-6, 1e-5 r_rep either side of it)",
-            "against `contact.force`; relative error |ΔF| / |F| off the breakpoints, |ΔF| over every point:",
-            "",
-            *table(
-                ["case", "pair law", "largest relative error", "at r (type pair)", "largest abs error"],
-                verify,
-            ),
-            "",
-            f"The bare cohesive input with each law (the table at refine {refine}), in alternation:",
-            "",
-            *table(head, timing),
         ]
