@@ -15,6 +15,7 @@ from matplotlib.collections import PolyCollection  # noqa: E402
 from forcechains.model.contact import distances, force  # noqa: E402
 from forcechains.model.params import radii  # noqa: E402
 from forcechains.study import dataset_figures as dfig  # noqa: E402
+from forcechains.study.axis_figures import nf_vs_axis, observable_vs_disorder  # noqa: E402
 from forcechains.study.claim_statistics import t_interval  # noqa: E402
 
 DIMS = ("D_size", "D_cohesion", "seed")
@@ -274,3 +275,89 @@ def test_a_variant_study_places_each_variant_on_its_own_tick():
     expected = sorted(float(v) for v in ds["N_F"].mean("seed").values.ravel())
     assert means == pytest.approx(expected, rel=1e-12)
     plt.close(fig)
+
+
+def pressure_sweep() -> xr.Dataset:
+    """A sweep along the extra axis ``pressure`` (values 1, 4, 16; default 4) and ``rows``
+    (values 10, 20; default 20), two groups, three seeds."""
+    rng = np.random.default_rng(7)
+    dims = ("D_size", "D_cohesion", "pressure", "rows", "seed")
+    shape = (2, 1, 3, 2, 3)
+    ds = xr.Dataset(
+        {"N_F": (dims, rng.uniform(0.2, 0.5, shape)), "converged": (dims, np.ones(shape, int))},
+        coords={
+            "D_size": [0.1, 1.0],
+            "D_cohesion": [0.0],
+            "pressure": [1.0, 4.0, 16.0],
+            "rows": [10, 20],
+            "seed": [1, 2, 3],
+        },
+    )
+    ds["pressure"].attrs = {"config_key": "physics.pressure", "units": "force / d", "default": 4.0}
+    ds["rows"].attrs = {"config_key": "system.rows", "units": "", "default": 20}
+    return ds
+
+
+def test_nf_against_an_axis_is_the_mean_of_converged_seeds_with_the_other_axes_at_their_defaults():
+    """N_F against one extra axis: one curve per (D_size, D_cohesion), each point the mean of the
+    converged seeds at that value and at every other axis' default (rows 20, not 10); an
+    unconverged case a red cross; ticks at the values, a log axis where they span over 10x; the
+    title names the seeds and the default."""
+    ds = pressure_sweep()
+    ds["converged"].loc[{"D_size": 1.0, "pressure": 16.0, "rows": 20, "seed": 2}] = 0
+    ds["N_F"].loc[{"rows": 10}] = 10.0
+    fig = nf_vs_axis(ds, "pressure")
+    ax = fig.axes[0]
+    curves = [ln for ln in ax.lines if len(ln.get_xdata())]
+    assert len(curves) == 2
+    for line, s in zip(curves, (0.1, 1.0), strict=True):
+        assert line.get_xdata().tolist() == [1.0, 4.0, 16.0]
+        expected = [mean_of_converged(ds, D_size=s, D_cohesion=0.0, rows=20, pressure=p) for p in (1, 4, 16)]
+        np.testing.assert_allclose(line.get_ydata(), expected, rtol=1e-12)
+    bad = float(ds["N_F"].sel(D_size=1.0, D_cohesion=0.0, pressure=16.0, rows=20, seed=2))
+    assert labelled(ax, "not converged (excluded)") == [[[16.0, bad]]]
+    assert ax.get_xscale() == "log" and ax.get_xticks().tolist() == [1.0, 4.0, 16.0]
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["1", "4", "16"]
+    assert ax.get_xlabel() == "physics.pressure [force / d]"
+    assert ax.get_title() == "N_F against pressure (3 seeds: mean and 95 % t-interval; default 4)"
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+        "D_size 0.1, D_coh 0",
+        "D_size 1, D_coh 0",
+        "not converged (excluded)",
+    ]
+    plt.close(fig)
+    fig = nf_vs_axis(ds, "rows")  # 10 to 20: a linear axis, no unit
+    assert fig.axes[0].get_xscale() == "linear" and fig.axes[0].get_xlabel() == "rows"
+    plt.close(fig)
+    with pytest.raises(
+        ValueError, match=r"N_F against 'seed': the dataset's extra axes are \['pressure', 'rows'\]"
+    ):
+        nf_vs_axis(ds, "seed")
+
+
+def test_an_observable_against_disorder_draws_one_curve_per_cohesion_in_its_units():
+    """An observable against D_size: one curve per D_cohesion ("D_coh <value>"), the mean over
+    converged seeds; symlog from the smallest positive D_size when the sizes span over 10x; the
+    y label carries the units, the title the description up to its first parenthesis."""
+    ds = sweep([0.0, 0.01, 1.0], [0.0, 0.5])
+    ds["z"] = ds["N_F"] * 6
+    ds["z"].attrs = {"units": "contacts per grain", "description": "mean contact number (Z, rattlers in)"}
+    ds["converged"].loc[{"D_size": 1.0, "D_cohesion": 0.5, "seed": 1}] = 0
+    fig = observable_vs_disorder(ds, "z")
+    ax = fig.axes[0]
+    curves = [ln for ln in ax.lines if len(ln.get_xdata())]
+    for line, c in zip(curves, (0.0, 0.5), strict=True):
+        assert line.get_xdata().tolist() == [0.0, 0.01, 1.0]
+        expected = [mean_of_converged(ds, "z", D_size=s, D_cohesion=c) for s in (0.0, 0.01, 1.0)]
+        np.testing.assert_allclose(line.get_ydata(), expected, rtol=1e-12)
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["D_coh 0", "D_coh 0.5"]
+    assert ax.get_xscale() == "symlog" and ax.xaxis.get_transform().linthresh == 0.01
+    assert ax.get_ylabel() == "z [contacts per grain]" and ax.get_xlabel() == "D_size (size disorder)"
+    assert ax.get_title() == "mean contact number (3 seeds)"
+    plt.close(fig)
+    del ds["z"].attrs["units"]
+    fig = observable_vs_disorder(ds.sel(D_size=[0.0, 0.01]), "z")
+    assert fig.axes[0].get_ylabel() == "z" and fig.axes[0].get_xscale() == "linear"
+    plt.close(fig)
+    with pytest.raises(ValueError, match="figure psi against D_size: the dataset has no variable 'psi'"):
+        observable_vs_disorder(ds, "psi")
