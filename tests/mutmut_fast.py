@@ -12,8 +12,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -157,17 +159,37 @@ def tests_by_function(work: Path) -> dict[str, set[str]]:
     return {f: set(ts) for f, ts in json.loads(stats.read_text())["tests_by_mangled_function_name"].items()}
 
 
-def rejudge(work: Path, res: dict[str, dict[str, int | None]], known: set[str] | None = None) -> None:
+def run_for(cmd: list[str], cwd: Path, timeout: float | None) -> bool:
+    """``cmd`` in its own process group; True if it ended within ``timeout`` s (None: no limit),
+    else the whole group (mutmut and the workers it forked) is stopped and False."""
+    proc = subprocess.Popen(cmd, cwd=cwd, start_new_session=True)
+    try:
+        proc.wait(timeout=timeout)
+        return True
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGTERM)
+        proc.wait()
+        return False
+
+
+def rejudge(
+    work: Path,
+    res: dict[str, dict[str, int | None]],
+    known: set[str] | None = None,
+    timeout: float | None = None,
+) -> bool:
     """mutmut again on the mutants of a kept run that no test killed: mutmut keeps a result
     until its function changes, so a test added since would not be tried on them otherwise.
     With ``known`` (the tests of the kept run), only those whose function a test outside it
-    reaches."""
+    reaches. False if ``timeout`` s stopped it (``run_for``)."""
     left = [n for codes in res.values() for n, v in codes.items() if status(v) in UNKILLED]
     if known is not None:
         reach = tests_by_function(work)
         left = [n for n in left if reach.get(n.rsplit("__mutmut_", 1)[0], set()) - known]
-    if left:
-        subprocess.run([str(Path(sys.executable).with_name("mutmut")), "run", *left], cwd=work)
+    if not left:
+        return True
+    print(f"re-judging {len(left)} mutants that no test killed, for the tests new since the kept run")
+    return run_for([str(Path(sys.executable).with_name("mutmut")), "run", *left], work, timeout)
 
 
 def describe() -> str:

@@ -158,16 +158,16 @@ def test_a_kept_run_rejudges_only_what_no_test_killed_and_a_new_test_reaches(tmp
     kept run; given the kept run's tests, only those whose function a new test reaches (mutmut's
     stats); killed and timed-out mutants never; nothing to re-judge runs nothing."""
     calls = []
-    monkeypatch.setattr(mutmut_fast.subprocess, "run", lambda args, cwd: calls.append(args[2:]))
+    monkeypatch.setattr(mutmut_fast, "run_for", lambda args, cwd, timeout: calls.append(args[2:]) or True)
     stats = {"tests_by_mangled_function_name": {"m.x_f": ["t1"], "m.x_g": ["t1", "t2"]}}
     (tmp_path / "mutants").mkdir()
     (tmp_path / "mutants" / "mutmut-stats.json").write_text(json.dumps(stats))
     assert mutmut_fast.tests_by_function(tmp_path) == {"m.x_f": {"t1"}, "m.x_g": {"t1", "t2"}}
     codes = {"m.x_f__mutmut_1": 0, "m.x_f__mutmut_2": 1, "m.x_g__mutmut_1": 0, "m.x_g__mutmut_2": 33}
     res = {"m.py": codes | {"m.x_g__mutmut_3": 36, "m.x_g__mutmut_4": None, "m.x_g__mutmut_5": 1}}
-    mutmut_fast.rejudge(tmp_path, res)
-    mutmut_fast.rejudge(tmp_path, res, known={"t1"})
-    mutmut_fast.rejudge(tmp_path, res, known={"t1", "t2"})
+    assert mutmut_fast.rejudge(tmp_path, res)
+    assert mutmut_fast.rejudge(tmp_path, res, known={"t1"})
+    assert mutmut_fast.rejudge(tmp_path, res, known={"t1", "t2"})  # nothing to do: done
     assert calls == [
         ["m.x_f__mutmut_1", "m.x_g__mutmut_1", "m.x_g__mutmut_2", "m.x_g__mutmut_4"],
         ["m.x_g__mutmut_1", "m.x_g__mutmut_2", "m.x_g__mutmut_4"],
@@ -176,20 +176,18 @@ def test_a_kept_run_rejudges_only_what_no_test_killed_and_a_new_test_reaches(tmp
 
 
 def test_a_run_past_its_timeout_is_stopped_with_the_processes_it_forked(tmp_path):
-    """mutmut_full.run_for: a command that ends in time reports True; one past its timeout is
+    """mutmut_fast.run_for: a command that ends in time reports True; one past its timeout is
     stopped with its whole process group (a child it forked too, as mutmut forks its workers),
     and reports False."""
     import os
     import time
 
-    import mutmut_full
-
-    assert mutmut_full.run_for([sys.executable, "-c", "pass"], tmp_path, timeout=60)
+    assert mutmut_fast.run_for([sys.executable, "-c", "pass"], tmp_path, timeout=60)
     sleeper = "import time; time.sleep(60)"
     script = f"import subprocess, sys, time; p = subprocess.Popen([sys.executable, '-c', {sleeper!r}])"
     script += "; open('child', 'w').write(str(p.pid)); time.sleep(60)"
     started = time.monotonic()
-    assert not mutmut_full.run_for([sys.executable, "-c", script], tmp_path, timeout=5)
+    assert not mutmut_fast.run_for([sys.executable, "-c", script], tmp_path, timeout=5)
     assert time.monotonic() - started < 30
     child = int((tmp_path / "child").read_text())
     for _ in range(100):
@@ -222,3 +220,74 @@ def test_the_report_of_a_kept_run_names_its_commit_and_the_pragmas_of_its_copy(t
     assert "at commit abc1234:" in page and f"| `a.py:1` | {mr.REASONS['dtype']} |" in page
     assert "3 mutants: 1 killed, 0 timed out, 1 survived, 1 reached by no test (66.7 % not killed)" in page
     assert f"Of these, {mutmut_full.SCIENCE_NAME}: 2 mutants: 1 killed" in page
+
+
+def kept_run(work: Path) -> None:
+    """A kept run: two modules' results and the stats of the tests t1 (1 s) and t2 (5 s)."""
+    write_meta(work / "mutants", "analyse/chains.py", {"forcechains.analyse.chains.x_f__mutmut_1": 1})
+    write_meta(
+        work / "mutants",
+        "bench/gone.py",
+        {"forcechains.bench.gone.x_g__mutmut_1": 1, "forcechains.bench.gone.x_g__mutmut_2": 0},
+    )
+    (work / "mutants" / "src" / "forcechains" / "bench" / "gone.py").write_text("mutated\n")
+    reach = {"forcechains.analyse.chains.x_f": ["t2"], "forcechains.bench.gone.x_g": ["t1"]}
+    stats = {"tests_by_mangled_function_name": reach, "duration_by_test": {"t1": 1.0, "t2": 5.0}}
+    (work / "mutants" / "mutmut-stats.json").write_text(json.dumps(stats))
+
+
+def test_a_module_the_package_lost_leaves_the_kept_run(tmp_path):
+    """mutmut_full.forget_removed: the mutated copy and the results of a module the package no
+    longer has are removed (mutmut would keep counting them); a module it has stays."""
+    import mutmut_full
+
+    work, package = tmp_path / "work", tmp_path / "package"
+    kept_run(work)
+    (package / "analyse").mkdir(parents=True)
+    (package / "analyse" / "chains.py").write_text("x = 1\n")
+    assert mutmut_full.forget_removed(work, package) == ["bench/gone.py"]
+    assert list(mr.results(work / "mutants")) == ["analyse/chains.py"]
+    assert not (work / "mutants" / "src" / "forcechains" / "bench" / "gone.py").exists()
+    assert mutmut_full.forget_removed(work, package) == []
+
+
+def test_a_kept_run_judges_the_new_tests_first_then_the_mutants_not_yet_run(tmp_path, monkeypatch):
+    """mutmut_full.main on a kept run: first mutmut on its cheapest killed mutant (by its tests'
+    seconds: it traces the new tests), then the re-judging of what they reach, then the whole
+    run; each within what is left of --timeout; a step stopped by it ends the run there, and the
+    report is written either way."""
+    import mutmut_full
+
+    work = tmp_path / "work"
+    kept_run(work)
+    assert mutmut_full.cheapest_killed(work) == "forcechains.bench.gone.x_g__mutmut_1"
+    assert mutmut_full.cheapest_killed(tmp_path / "none") is None
+    calls = []
+    monkeypatch.setattr(mutmut_full, "WORK", work)
+    monkeypatch.setattr(mutmut_full, "sync", lambda w: calls.append("sync"))
+    monkeypatch.setattr(mutmut_full, "describe", lambda: "abc1234")
+    monkeypatch.setattr(mutmut_full, "write_report", lambda: calls.append("report") or 0)
+    monkeypatch.setattr(
+        mutmut_full,
+        "rejudge",
+        lambda w, res, known, timeout: calls.append(("rejudge", sorted(known), timeout <= 100)) or True,
+    )
+    outcome = {}
+    monkeypatch.setattr(
+        mutmut_full,
+        "run_for",
+        lambda cmd, cwd, timeout: calls.append(cmd[2:]) or outcome.get(len(calls), True),
+    )
+    assert mutmut_full.main(["--timeout", "100"]) == 0
+    assert calls == [
+        "sync",
+        ["forcechains.bench.gone.x_g__mutmut_1"],
+        ("rejudge", ["t1", "t2"], True),
+        [],
+        "report",
+    ]
+    assert (work / "made_at").read_text() == "abc1234"
+    calls.clear()
+    outcome[2] = False  # the first step stopped by the timeout: nothing more runs
+    assert mutmut_full.main(["--timeout", "100"]) == 0
+    assert calls == ["sync", ["forcechains.bench.gone.x_g__mutmut_1"], "report"]
