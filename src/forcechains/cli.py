@@ -42,7 +42,7 @@ def _defaults() -> dict:
 def parser() -> argparse.ArgumentParser:
     """The command line of ``forcechains`` and its ``chains`` subcommand."""
     a = _defaults()
-    top = argparse.ArgumentParser(prog="forcechains", description=__doc__.splitlines()[0])
+    top = argparse.ArgumentParser(prog="forcechains", description=" ".join(__doc__.split("\n\n")[0].split()))
     sub = top.add_subparsers(dest="command", required=True)
     p = sub.add_parser(
         "chains",

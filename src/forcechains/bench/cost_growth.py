@@ -135,8 +135,12 @@ def read_rows(path: Path) -> list[dict]:
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--sizes", type=int, nargs="*", default=[20, 30, 50, 70, 100], help="sites per row = rows")
-    p.add_argument("--d-size", type=float, nargs="+", default=[0.1, 1.0])
-    p.add_argument("--protocols", nargs="*", choices=list(SHORT), default=list(SHORT))
+    p.add_argument(
+        "--d-size", type=float, nargs="+", default=[0.1, 1.0], help="D_size of the cases (D_cohesion 0)"
+    )
+    p.add_argument(
+        "--protocols", nargs="*", choices=list(SHORT), default=list(SHORT), help="protocols to run"
+    )
     p.add_argument("--reference-max", type=int, default=2500, help="largest disc count the reference runs")
     p.add_argument(
         "--from-runs",

@@ -37,8 +37,8 @@ LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps",
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--configfile", default=None)
-    p.add_argument("--cores", type=int, default=2)
+    p.add_argument("--configfile", default=None, help="the sweep's config (default: config/config.yaml)")
+    p.add_argument("--cores", type=int, default=2, help="snakemake --cores of the sweep")
     p.add_argument("--label", required=True, help="the record's name, e.g. before / after")
 
 

@@ -44,7 +44,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="a *_cases.csv (D_size, D_cohesion, seed, wall_seconds) and the config its cases ran "
         f"under; repeat for more runs (default: {'; '.join(' '.join(r) for r in RUNS)})",
     )
-    p.add_argument("--cores", type=int, default=2)
+    p.add_argument("--cores", type=int, default=2, help="cores the cases are scheduled on")
 
 
 def orders(cases: pd.DataFrame, configfile: str, cores: int) -> dict[str, float]:

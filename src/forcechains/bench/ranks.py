@@ -33,7 +33,7 @@ RANKS = {1: SERIAL, 2: Execution(tasks=2, omp_threads=1)}
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--sizes", type=int, nargs="+", default=[20, 50, 100], help="sites per row = rows")
-    p.add_argument("--repeats", type=int, default=2)
+    p.add_argument("--repeats", type=int, default=2, help="rounds of 1 and 2 ranks in alternation")
     p.add_argument(
         "--max-steps", type=int, default=None, help="cap of each run (default: the default protocol's)"
     )

@@ -51,15 +51,20 @@ OUT = "docs/benchmarks/start_order.md"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--configfile", default="config/config.yaml")
-    p.add_argument("--rounds", type=int, default=1)
+    p.add_argument("--configfile", default="config/config.yaml", help="the sweep's config")
+    p.add_argument("--rounds", type=int, default=1, help="rounds, each value once per round in alternation")
     p.add_argument(
         "--first-round",
         type=int,
         default=None,
         help="number of the first round (default: after the kept rows)",
     )
-    p.add_argument("--setting", choices=list(SETTINGS), default="longest_first")
+    p.add_argument(
+        "--setting",
+        choices=list(SETTINGS),
+        default="longest_first",
+        help="the execution setting timed on and off",
+    )
     p.add_argument(
         "--values",
         nargs="+",

@@ -66,7 +66,7 @@ def module(name: str):
 
 def parser() -> argparse.ArgumentParser:
     """The suite's command line: one subcommand per benchmark, each with ``--out``."""
-    top = argparse.ArgumentParser(prog=PROG, description=__doc__.splitlines()[0])
+    top = argparse.ArgumentParser(prog=PROG, description=" ".join(__doc__.split("\n\n")[0].split()))
     top.add_argument("--list", action="store_true", help="name every benchmark and what it measures")
     sub = top.add_subparsers(dest="benchmark", metavar="NAME")
     for name in BENCHMARKS:

@@ -43,7 +43,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--size", type=int, default=100, help="sites per row = rows of the lattice")
     p.add_argument("--steps", type=int, default=20_000, help="steps of every run")
     p.add_argument("--repeats", type=int, default=3, help="rounds of every alternation")
-    p.add_argument("--seed", type=int, default=101)
+    p.add_argument("--seed", type=int, default=101, help="the lattices' seed (no sweep uses 101)")
 
 
 def run(args: argparse.Namespace) -> Report:

@@ -95,7 +95,7 @@ def compare(a: Path, b: Path) -> dict:
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--before", required=True, help="the commit to compare with")
     p.add_argument("--pair-style", required=True, choices=["plugin", "hybrid"], help="this tree's pair style")
-    p.add_argument("--sites", type=int, default=30)
+    p.add_argument("--sites", type=int, default=30, help="sites per row = rows of each case's lattice")
     p.add_argument("--seeds", type=int, nargs="+", required=True, help="seeds no sweep uses")
     p.add_argument("--out", required=True, type=Path, help="the Markdown table to write")
 
