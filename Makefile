@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup run paper paper-check plugin-check hold-check stages benchmark robustness makespan indenter docs reference mutations template-mutations mutations-fast test lint clean
+.PHONY: setup run paper paper-check plugin-check hold-check stages benchmark robustness makespan indenter docs reference mutations mutations-lammps template-mutations mutations-fast test lint clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -110,6 +110,12 @@ reference: $(STAMP)
 # re-tests only what changed); docs/mutations.md from its results (tests/mutmut_full.py)
 mutations: $(STAMP)
 	$(BIN)/python tests/mutmut_full.py
+
+# the modules only LAMMPS tests reach (LAMMPS in tests/mutmut_full.py: the runner, its probe, the
+# engine's command, the plugin's build) against the tests with real LAMMPS too, in .mutmut-lammps/
+# (kept); make mutations' report takes their results from it (hours from nothing)
+mutations-lammps: $(STAMP)
+	$(BIN)/python tests/mutmut_full.py --lammps
 
 # the hand-written mutants of the LAMMPS templates and the schema's defaults, which mutmut
 # cannot reach, against the suite with real LAMMPS (docs/template_mutations.md, ~30 min)

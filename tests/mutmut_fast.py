@@ -60,8 +60,14 @@ SCIENCE_TESTS = TESTS + tuple(
 )  # fmt: skip
 
 
-def narrowed(pyproject: str, modules: tuple[str, ...] = KERNELS, tests: tuple[str, ...] = TESTS) -> str:
-    """``pyproject`` with its ``[tool.mutmut]`` table mutating only ``modules`` against ``tests``."""
+def narrowed(
+    pyproject: str,
+    modules: tuple[str, ...] = KERNELS,
+    tests: tuple[str, ...] = TESTS,
+    markers: str = "not lammps and not pipeline and not slurm and not source",
+) -> str:
+    """``pyproject`` with its ``[tool.mutmut]`` table mutating only ``modules`` against ``tests``
+    (pytest arguments) of the ``markers`` expression."""
     table = "\n".join(
         [
             "[tool.mutmut]",
@@ -70,7 +76,7 @@ def narrowed(pyproject: str, modules: tuple[str, ...] = KERNELS, tests: tuple[st
             'also_copy = ["workflow", "config", "docs", "README.md", "Snakefile", "Makefile"]',
             "pytest_add_cli_args_test_selection = ["
             + ", ".join(f'"{t}"' for t in tests)
-            + ', "-m", "not lammps and not pipeline and not slurm and not source"]',
+            + f', "-m", "{markers}"]',
             'pytest_add_cli_args = ["-q", "-p", "no:cacheprovider"]',
             "",
         ]

@@ -10,7 +10,9 @@ function whose pragmas changed (mutmut itself does not see comments). A kept run
 re-judges each mutant no test killed whose function a test new since that run reaches, then
 runs the mutants not yet judged, slowest last; ``--timeout`` bounds the whole. The report
 names the commit the copy was made from (``git describe --always --dirty``, kept in
-``.mutmut/made_at``); ``--report-only`` writes it again from the kept run, running nothing."""
+``.mutmut/made_at``); ``--report-only`` writes it again from the kept run, running nothing.
+``--lammps`` (``make mutations-lammps``) judges the modules only LAMMPS tests reach (``LAMMPS``)
+in ``.mutmut-lammps/`` against those tests too; the report takes their results from there."""
 
 from __future__ import annotations
 
@@ -22,13 +24,26 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from mutmut_fast import COPY, IGNORE, SCIENCE, describe, rejudge, run_for, tests_by_function  # noqa: E402
+from mutmut_fast import COPY, IGNORE, SCIENCE, describe, narrowed, rejudge, run_for, tests_by_function  # noqa: E402
 from mutmut_report import WHOLE, forget_changed_pragmas, pragmas, report, results, status  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 WORK = ROOT / ".mutmut"
 #: The subtotal the report gives beside the package's: the science scope of issue 38.
 SCIENCE_NAME = "the science modules (SCIENCE in tests/mutmut_fast.py)"
+#: The modules only tests that run LAMMPS reach (the simulation runner, its probe, the engine's
+#: command and the pair plugin's build): ``--lammps`` judges them in LANE against those tests too.
+LAMMPS = ("simulate/runner.py", "simulate/probe.py", "simulate/engine.py", "simulate/pair_plugin.py")
+LAMMPS_NAME = "LAMMPS in tests/mutmut_full.py"
+LANE = ROOT / ".mutmut-lammps"
+#: Every test but Snakemake's, SLURM's and the source-text ones; the longest LAMMPS test (37 s,
+#: a timestep study whose engine paths the others run) is left out.
+LAMMPS_TESTS = (
+    "tests",
+    "--deselect",
+    "tests/test_plate.py::test_default_timestep_quenches_a_case_that_locks_at_a_larger_one",
+)
+LAMMPS_MARKERS = "not pipeline and not slurm and not source"
 
 
 def sync(work: Path) -> None:
@@ -80,25 +95,39 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--timeout", type=float, default=None, help="stop mutmut after this long (it resumes)")
     ap.add_argument("--report-only", action="store_true", help="the report of the kept run, running nothing")
+    ap.add_argument(
+        "--lammps",
+        action="store_true",
+        help="the modules only LAMMPS tests reach (LAMMPS), against every test but Snakemake's and"
+        " SLURM's, in .mutmut-lammps/; the report takes their results from it",
+    )
     args = ap.parse_args(argv)
-    if args.report_only:
-        return write_report()
-    end = None if args.timeout is None else time.monotonic() + args.timeout
-    known = {t for ts in tests_by_function(WORK).values() for t in ts}
-    sync(WORK)
-    (WORK / "made_at").write_text(describe())
+    if not args.report_only:
+        end = None if args.timeout is None else time.monotonic() + args.timeout
+        if not judge(LANE if args.lammps else WORK, end, LAMMPS if args.lammps else None):
+            print(f"mutmut stopped after {args.timeout} s; the report counts the mutants not yet run")
+    return write_report()
+
+
+def judge(work: Path, end: float | None, only: tuple[str, ...] | None = None) -> bool:
+    """mutmut in ``work`` until ``end`` (``time.monotonic``): the tree synced into it (with
+    ``only``, a pyproject mutating only those modules against the LAMMPS tests too); on a kept
+    run the tests new since it first, then every mutant not yet judged. False if stopped."""
+    known = {t for ts in tests_by_function(work).values() for t in ts}
+    sync(work)
+    if only:
+        text = narrowed((ROOT / "pyproject.toml").read_text(), only, LAMMPS_TESTS, LAMMPS_MARKERS)
+        (work / "pyproject.toml").write_text(text)
+    (work / "made_at").write_text(describe())
     mutmut = str(Path(sys.executable).with_name("mutmut"))
     done = True
-    if known and (first := cheapest_killed(WORK)):
+    if known and (first := cheapest_killed(work)):
         # the new tests first: one cheap mutant makes mutmut trace them (its stats), then what
         # they reach that no test killed is judged again, before the mutants not yet run
-        done = run_for([mutmut, "run", first], WORK, left(end)) and rejudge(
-            WORK, results(WORK / "mutants"), known, timeout=left(end)
+        done = run_for([mutmut, "run", first], work, left(end)) and rejudge(
+            work, results(work / "mutants"), known, timeout=left(end)
         )
-    done = done and run_for([mutmut, "run"], WORK, left(end))
-    if not done:
-        print(f"mutmut stopped after {args.timeout} s; the report counts the mutants not yet run")
-    return write_report()
+    return done and run_for([mutmut, "run"], work, left(end))
 
 
 def left(end: float | None) -> float | None:
@@ -108,13 +137,25 @@ def left(end: float | None) -> float | None:
 
 def write_report() -> int:
     """docs/mutations.md from the kept run's results, with the pragmas of the copy it ran on
-    and the commit that copy was made from (``made_at``)."""
+    and the commit that copy was made from (``made_at``); the LAMMPS modules' from the LAMMPS
+    run (``--lammps``) where it has them."""
     res = results(WORK / "mutants")
     if not res:
         print("mutmut wrote no results", file=sys.stderr)
         return 2
+    made, scopes = WHOLE, {SCIENCE_NAME: SCIENCE}
+    lane = {m: codes for m, codes in results(LANE / "mutants").items() if m in LAMMPS}
+    if lane:
+        res |= lane
+        lane_at = (LANE / "made_at").read_text().strip()
+        made = (
+            made[0],
+            f"{made[1]}; the LAMMPS modules ({LAMMPS_NAME}) by `make mutations-lammps` at commit {lane_at},"
+            " against those tests and the LAMMPS tests too",
+        )
+        scopes[LAMMPS_NAME] = LAMMPS
     made_at = (WORK / "made_at").read_text().strip()
-    text = report(res, pragmas(WORK / "src" / "forcechains"), made_at, WHOLE, {SCIENCE_NAME: SCIENCE})
+    text = report(res, pragmas(WORK / "src" / "forcechains"), made_at, made, scopes)
     out = ROOT / "docs" / "mutations.md"
     out.with_suffix(".md.new").write_text(text)
     out.with_suffix(".md.new").replace(out)

@@ -291,3 +291,49 @@ def test_a_kept_run_judges_the_new_tests_first_then_the_mutants_not_yet_run(tmp_
     outcome[2] = False  # the first step stopped by the timeout: nothing more runs
     assert mutmut_full.main(["--timeout", "100"]) == 0
     assert calls == ["sync", ["forcechains.bench.gone.x_g__mutmut_1"], "report"]
+
+
+def test_the_lammps_run_judges_the_modules_only_lammps_tests_reach_and_the_report_takes_them(
+    tmp_path, monkeypatch
+):
+    """mutmut_full --lammps: its copy mutates only the LAMMPS modules, against every test but
+    Snakemake's, SLURM's and the source-text ones (LAMMPS tests included), the longest LAMMPS test
+    left out; the report takes those modules' results from it (the main run's "no tests" become
+    judged), names its commit, and subtotals them."""
+    import tomllib
+
+    import mutmut_full
+
+    work, lane, root = tmp_path / "work", tmp_path / "lane", tmp_path / "root"
+    write_meta(work / "mutants", "simulate/runner.py", {"r__mutmut_1": 33, "r__mutmut_2": 33})
+    write_meta(work / "mutants", "cli.py", {"c__mutmut_1": 1})
+    write_meta(lane / "mutants", "simulate/runner.py", {"r__mutmut_1": 1, "r__mutmut_2": 0})
+    write_meta(lane / "mutants", "cli.py", {"c__mutmut_1": 33})  # not a LAMMPS module: ignored
+    (work / "src" / "forcechains").mkdir(parents=True)
+    (work / "made_at").write_text("abc1234\n")
+    (lane / "made_at").write_text("def5678\n")
+    (root / "docs").mkdir(parents=True)
+    for name, value in (("WORK", work), ("LANE", lane), ("ROOT", root)):
+        monkeypatch.setattr(mutmut_full, name, value)
+    assert mutmut_full.main(["--report-only"]) == 0
+    page = (root / "docs" / "mutations.md").read_text()
+    assert "by `make mutations-lammps` at commit def5678" in page
+    assert "| `simulate/runner.py` | 2 | 1 | 0 | 1 | 0 | 0 | 0 |" in page
+    assert "| `cli.py` | 1 | 1 | 0 | 0 | 0 | 0 | 0 |" in page
+    assert f"Of these, {mutmut_full.LAMMPS_NAME}: 2 mutants: 1 killed" in page
+
+    calls = []
+    monkeypatch.setattr(mutmut_full, "ROOT", Path(mutmut_full.__file__).resolve().parents[1])
+    monkeypatch.setattr(mutmut_full, "sync", lambda w: w.mkdir(parents=True, exist_ok=True))
+    monkeypatch.setattr(mutmut_full, "describe", lambda: "def5678")
+    monkeypatch.setattr(
+        mutmut_full, "run_for", lambda cmd, cwd, timeout: calls.append((cmd[2:], cwd)) or True
+    )
+    fresh = tmp_path / "fresh"
+    assert mutmut_full.judge(fresh, None, mutmut_full.LAMMPS)
+    assert calls == [([], fresh)]  # no kept run: the whole run only
+    table = tomllib.loads((fresh / "pyproject.toml").read_text())["tool"]["mutmut"]
+    assert table["only_mutate"] == [f"src/forcechains/{m}" for m in mutmut_full.LAMMPS]
+    selection = table["pytest_add_cli_args_test_selection"]
+    assert selection[-2:] == ["-m", "not pipeline and not slurm and not source"]
+    assert "--deselect" in selection and "tests" in selection
