@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -208,3 +209,44 @@ def test_pair_plugin_groups_choose_among_its_cases():
         SystemExit, match=r"\['2:0'\] not among \['0.1:0.0', '0.1:0.1', '1.0:0.0', '1.0:0.1'\]"
     ):
         pair_plugin.chosen(["2:0"])
+
+
+@pytest.mark.parametrize(
+    ("argv", "committed"),
+    [
+        (["makespan"], "docs/benchmarks/makespan.md"),
+        (
+            [
+                "roundoff",
+                "--protocol",
+                "plugin",
+                "--cases",
+                "docs/benchmarks/plugin_check/speed_vs_error_cases.csv",
+            ]
+            + ["--choose", "51", "52", "--confirm", "53", "54"],
+            "docs/benchmarks/plugin_check/roundoff.md",
+        ),
+        (
+            ["study_gain", "--old", "1d9f834", "--configfile", "config/studies/paper.yaml"],
+            "docs/benchmarks/paper_study_gain.md",
+        ),
+    ],
+    ids=["makespan", "roundoff", "study_gain"],
+)
+def test_a_committed_table_is_what_its_command_makes_of_its_committed_inputs(
+    argv, committed, tmp_path, monkeypatch
+):
+    """The benchmarks whose inputs are committed (case tables, a paired-cases table, a former
+    commit's docs): their committed Markdown, below its header, and their CSV are what the suite
+    makes of those inputs now, byte for byte; the header names the command."""
+    monkeypatch.chdir(ROOT)
+    out = tmp_path / Path(committed).name
+    assert suite.main([*argv, "--out", str(out)]) == 0
+    made, kept = out.read_text().split("\n", 3), (ROOT / committed).read_text().split("\n", 3)
+    assert made[2].startswith(
+        f"Made by `python -m forcechains.bench {' '.join(argv)} --out {out}` at commit "
+    )
+    assert made[3] == kept[3]
+    csv = (ROOT / committed).with_suffix(".csv")
+    if csv.exists():
+        assert out.with_suffix(".csv").read_text() == csv.read_text()
