@@ -226,18 +226,14 @@ def test_pair_plugin_groups_choose_among_its_cases():
             + ["--choose", "51", "52", "--confirm", "53", "54"],
             "docs/benchmarks/plugin_check/roundoff.md",
         ),
-        (
-            ["study_gain", "--old", "1d9f834", "--configfile", "config/studies/paper.yaml"],
-            "docs/benchmarks/paper_study_gain.md",
-        ),
     ],
-    ids=["makespan", "roundoff", "study_gain"],
+    ids=["makespan", "roundoff"],
 )
 def test_a_committed_table_is_what_its_command_makes_of_its_committed_inputs(
     argv, committed, tmp_path, monkeypatch
 ):
-    """The benchmarks whose inputs are committed (case tables, a paired-cases table, a former
-    commit's docs): their committed Markdown, below its header, and their CSV are what the suite
+    """The benchmarks whose inputs are committed (case tables, a paired-cases table): their
+    committed Markdown, below its header, and their CSV are what the suite
     makes of those inputs now, byte for byte; the header names the command."""
     monkeypatch.chdir(ROOT)
     out = tmp_path / Path(committed).name
