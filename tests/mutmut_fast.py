@@ -167,15 +167,19 @@ def tests_by_function(work: Path) -> dict[str, set[str]]:
 
 def run_for(cmd: list[str], cwd: Path, timeout: float | None) -> bool:
     """``cmd`` in its own process group; True if it ended within ``timeout`` s (None: no limit),
-    else the whole group (mutmut and the workers it forked) is stopped and False."""
+    else the whole group (mutmut and the workers it forked) is stopped and False. A command
+    that fails (mutmut's clean tests or stats) raises, naming it and its status: no report is
+    made of a run that did not judge."""
     proc = subprocess.Popen(cmd, cwd=cwd, start_new_session=True)
     try:
-        proc.wait(timeout=timeout)
-        return True
+        code = proc.wait(timeout=timeout)
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGTERM)
         proc.wait()
         return False
+    if code != 0:
+        raise RuntimeError(f"{' '.join(cmd[:2])} in {cwd} exited with status {code} (its output says why)")
+    return True
 
 
 def rejudge(

@@ -36,12 +36,15 @@ SCIENCE_NAME = "the science modules (SCIENCE in tests/mutmut_fast.py)"
 LAMMPS = ("simulate/runner.py", "simulate/probe.py", "simulate/engine.py", "simulate/pair_plugin.py")
 LAMMPS_NAME = "LAMMPS in tests/mutmut_full.py"
 LANE = ROOT / ".mutmut-lammps"
-#: Every test but Snakemake's, SLURM's and the source-text ones; the longest LAMMPS test (37 s,
-#: a timestep study whose engine paths the others run) is left out.
+#: Every test but Snakemake's, SLURM's and the source-text ones; left out: the longest LAMMPS test
+#: (37 s, a timestep study whose engine paths the others run) and the kill-and-resume test, whose
+#: kill lands by wall time (under mutmut's tracing it came before the first checkpoint).
 LAMMPS_TESTS = (
     "tests",
     "--deselect",
     "tests/test_plate.py::test_default_timestep_quenches_a_case_that_locks_at_a_larger_one",
+    "--deselect",
+    "tests/test_faults.py::test_killed_run_leaves_no_result_and_resumes",
 )
 LAMMPS_MARKERS = "not pipeline and not slurm and not source"
 

@@ -7,6 +7,7 @@ the suite timing's kernels."""
 from __future__ import annotations
 
 import argparse
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -226,17 +227,21 @@ def test_pair_plugin_groups_choose_among_its_cases():
             + ["--choose", "51", "52", "--confirm", "53", "54"],
             "docs/benchmarks/plugin_check/roundoff.md",
         ),
+        (["cost_growth", "--sizes", "--protocols"], "docs/benchmarks/cost_growth.md"),
     ],
-    ids=["makespan", "roundoff"],
+    ids=["makespan", "roundoff", "cost_growth"],
 )
 def test_a_committed_table_is_what_its_command_makes_of_its_committed_inputs(
     argv, committed, tmp_path, monkeypatch
 ):
-    """The benchmarks whose inputs are committed (case tables, a paired-cases table): their
-    committed Markdown, below its header, and their CSV are what the suite
-    makes of those inputs now, byte for byte; the header names the command."""
+    """The benchmarks whose inputs are committed (case tables, a paired-cases table, the kept
+    rows of the cost growth's runs, rewritten without a new run): their committed Markdown,
+    below its header, and their CSV are what the suite makes of those inputs now, byte for
+    byte; the header names the command."""
     monkeypatch.chdir(ROOT)
     out = tmp_path / Path(committed).name
+    if argv[0] == "cost_growth":  # it keeps the rows of the CSV beside its output
+        shutil.copy(ROOT / committed.replace(".md", ".csv"), out.with_suffix(".csv"))
     assert suite.main([*argv, "--out", str(out)]) == 0
     made, kept = out.read_text().split("\n", 3), (ROOT / committed).read_text().split("\n", 3)
     assert made[2].startswith(

@@ -178,11 +178,13 @@ def test_a_kept_run_rejudges_only_what_no_test_killed_and_a_new_test_reaches(tmp
 def test_a_run_past_its_timeout_is_stopped_with_the_processes_it_forked(tmp_path):
     """mutmut_fast.run_for: a command that ends in time reports True; one past its timeout is
     stopped with its whole process group (a child it forked too, as mutmut forks its workers),
-    and reports False."""
+    and reports False; one that fails raises with its status."""
     import os
     import time
 
     assert mutmut_fast.run_for([sys.executable, "-c", "pass"], tmp_path, timeout=60)
+    with pytest.raises(RuntimeError, match="exited with status 3"):  # a failed run is no result
+        mutmut_fast.run_for([sys.executable, "-c", "raise SystemExit(3)"], tmp_path, timeout=60)
     sleeper = "import time; time.sleep(60)"
     script = f"import subprocess, sys, time; p = subprocess.Popen([sys.executable, '-c', {sleeper!r}])"
     script += "; open('child', 'w').write(str(p.pid)); time.sleep(60)"
@@ -214,6 +216,7 @@ def test_the_report_of_a_kept_run_names_its_commit_and_the_pragmas_of_its_copy(t
     (work / "made_at").write_text("abc1234\n")
     (root / "docs").mkdir(parents=True)
     monkeypatch.setattr(mutmut_full, "WORK", work)
+    monkeypatch.setattr(mutmut_full, "LANE", tmp_path / "no-lammps-run")
     monkeypatch.setattr(mutmut_full, "ROOT", root)
     assert mutmut_full.main(["--report-only"]) == 0
     page = (root / "docs" / "mutations.md").read_text()
