@@ -361,3 +361,72 @@ def test_an_observable_against_disorder_draws_one_curve_per_cohesion_in_its_unit
     plt.close(fig)
     with pytest.raises(ValueError, match="figure psi against D_size: the dataset has no variable 'psi'"):
         observable_vs_disorder(ds, "psi")
+
+
+def test_the_rdf_panel_of_the_references_size_draws_its_converged_seeds_mean_g():
+    """Fig. 4.2 with the amorphous reference: at its D_size a dashed curve, the mean g(r) of the
+    reference's converged seeds (an unconverged one left out) at r over the same largest
+    diameter, its legend counting them; two sizes sit side by side in two columns."""
+    ds = sweep([0.1, 1.0], [0.0])
+    rng = np.random.default_rng(3)
+    ds = ds.assign_coords(ref_D_size=[1.0], ref_seed=[1, 2, 3])
+    ds["ref_converged"] = (("ref_D_size", "ref_seed"), [[1, 1, 0]])
+    ds["ref_g_r"] = (("ref_D_size", "ref_seed", "r"), rng.uniform(0, 3, (1, 3, ds.sizes["r"])))
+    fig = dfig.rdf_panels(ds, [0.1, 1.0])
+    small, large = fig.axes
+    assert small.get_position().y0 == pytest.approx(large.get_position().y0)  # one row
+    (ref,) = [ln for ln in large.lines if ln.get_label().startswith("amorphous")]
+    assert ref.get_label() == "amorphous reference (2 seeds)" and ref.get_linestyle() == "--"
+    np.testing.assert_allclose(ref.get_xdata(), ds["r"].values / (2 * max(radii(1.0))), rtol=1e-12)
+    np.testing.assert_allclose(ref.get_ydata(), ds["ref_g_r"].values[0, :2].mean(axis=0), rtol=1e-12)
+    assert not [ln for ln in small.lines if ln.get_label().startswith("amorphous")]
+    plt.close(fig)
+
+
+def test_the_axis_and_size_figures_band_each_point_with_its_seeds_t_interval():
+    """N_F against an extra axis and against grains per case: the band at each point is the
+    t-interval of its converged seeds (claim_statistics.t_interval), each point marked."""
+    ds = pressure_sweep()
+    fig = nf_vs_axis(ds, "pressure")
+    ax = fig.axes[0]
+    sub = ds.sel(D_size=0.1, D_cohesion=0.0, rows=20)
+    bands = [c for c in ax.collections if isinstance(c, PolyCollection)]
+    assert len(bands) == 2
+    for p in (1.0, 4.0, 16.0):
+        ys = [v[1] for v in bands[0].get_paths()[0].vertices if v[0] == p]
+        assert (min(ys), max(ys)) == pytest.approx(t_interval(sub["N_F"].sel(pressure=p).values), rel=1e-12)
+    assert [ln.get_marker() for ln in ax.lines if len(ln.get_xdata())] == ["o", "o"]
+    plt.close(fig)
+    study = size_study()
+    fig = dfig.study(study, "n_grains", "size study")
+    a1 = fig.axes[0]
+    sub = study.sel(D_size=1.0, D_cohesion=0.0)
+    bands = [c for c in a1.collections if isinstance(c, PolyCollection)]
+    for v, n in zip(study["variant"].values, (100, 400, 1600), strict=True):
+        ys = [y for x, y in bands[1].get_paths()[0].vertices if x == n]
+        assert (min(ys), max(ys)) == pytest.approx(t_interval(sub["N_F"].sel(variant=v).values), rel=1e-12)
+    assert a1.get_xlabel() == "grains per case" and fig.axes[1].get_legend() is None
+    assert [t.get_text() for t in a1.get_xticklabels()] == ["100", "400", "1600"]
+    plt.close(fig)
+
+
+def test_the_order_figure_keys_sizes_once_and_names_the_references_sizes():
+    """N_F against order: the D_size legend on the local panel only; an unconverged case a red
+    x; the reference's stars name its D_size."""
+    ds = sweep([0.0, 1.0], [0.0], n_seeds=2)
+    ds["converged"].loc[{"D_size": 1.0, "seed": 2}] = 0
+    ds = ds.assign_coords(ref_D_size=[1.0], ref_seed=[1, 2])
+    ds["ref_converged"] = (("ref_D_size", "ref_seed"), [[1, 1]])
+    for var in ("N_F", "psi6", "psi6_global"):
+        ds[f"ref_{var}"] = (("ref_D_size", "ref_seed"), [[0.5, 0.6]])
+    fig = dfig.nf_vs_order(ds)
+    local, whole = fig.axes
+    texts = [t.get_text() for t in local.get_legend().get_texts()]
+    assert texts[:3] == ["0", "1", "not converged"] and "amorphous reference (D_size 1)" in texts
+    assert [t.get_text() for t in whole.get_legend().get_texts()] == [
+        "not converged",
+        "amorphous reference (D_size 1)",
+    ]
+    (cross,) = [c for c in local.collections if c.get_label() == "not converged"]
+    assert tuple(cross.get_facecolor()[0]) == pytest.approx(matplotlib.colors.to_rgba("red"))
+    plt.close(fig)
