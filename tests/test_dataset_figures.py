@@ -15,6 +15,7 @@ from matplotlib.collections import PolyCollection  # noqa: E402
 from forcechains.model.contact import distances, force  # noqa: E402
 from forcechains.model.params import radii  # noqa: E402
 from forcechains.study import dataset_figures as dfig  # noqa: E402
+from forcechains.study import definition_figures as defs  # noqa: E402
 from forcechains.study.axis_figures import nf_vs_axis, observable_vs_disorder  # noqa: E402
 from forcechains.study.claim_statistics import t_interval  # noqa: E402
 
@@ -429,4 +430,80 @@ def test_the_order_figure_keys_sizes_once_and_names_the_references_sizes():
     ]
     (cross,) = [c for c in local.collections if c.get_label() == "not converged"]
     assert tuple(cross.get_facecolor()[0]) == pytest.approx(matplotlib.colors.to_rgba("red"))
+    plt.close(fig)
+
+
+def readings_sweep(sizes, cohesions, n_seeds=3) -> xr.Dataset:
+    """N_F under every compared definition (``N_F_reading``) of every case, at random."""
+    from forcechains.analyse.readings import compared_definitions, label
+
+    names = [label(r) for r in compared_definitions().values()]
+    dims = ("D_size", "D_cohesion", "seed", "reading")
+    shape = (len(sizes), len(cohesions), n_seeds)
+    nf = np.random.default_rng(5).uniform(0.2, 0.5, (*shape, len(names)))
+    return xr.Dataset(
+        {"N_F_reading": (dims, nf), "converged": (dims[:3], np.ones(shape, int))},
+        coords={
+            "D_size": sizes,
+            "D_cohesion": cohesions,
+            "seed": np.arange(1, n_seeds + 1),
+            "reading": names,
+        },
+    )
+
+
+def test_nf_by_definition_is_each_definitions_mean_without_cohesion_and_against_it_at_the_largest_size():
+    """N_F by definition: left, against D_size at D_cohesion 0 (cohesive cases left out), right,
+    against D_cohesion at the largest D_size that has two or more (here 1, not 0.1, which has
+    one); each curve the converged seeds' mean of one definition with its t-interval band; an
+    unconverged case left out; symlog axes from -0.001 and from 0 to 1.3 x the largest."""
+    from forcechains.analyse.readings import compared_definitions, label
+
+    ds = readings_sweep([0.0, 0.1, 1.0], [0.0, 0.01, 1.0])
+    ds["converged"].loc[{"D_size": 0.1, "D_cohesion": [0.01, 1.0]}] = -1  # not run: one cohesion
+    ds["converged"].loc[{"D_size": 1.0, "D_cohesion": 0.0, "seed": 1}] = 0
+    fig = defs.nf_by_definition(ds)
+    left, right = fig.axes
+    names = list(compared_definitions())
+    for ax, x, at in ((left, "D_size", {"D_cohesion": 0.0}), (right, "D_cohesion", {"D_size": 1.0})):
+        curves = [ln for ln in ax.lines if len(ln.get_xdata())]
+        assert len(curves) == len(names)
+        for line, name in zip(curves, names, strict=True):
+            sub = ds.sel(reading=label(compared_definitions()[name]), **at)
+            expected = sub["N_F_reading"].where(sub["converged"] == 1).mean("seed").dropna(x)
+            assert line.get_xdata().tolist() == expected[x].values.tolist()
+            np.testing.assert_allclose(line.get_ydata(), expected.values, rtol=1e-12)
+    assert left.get_xscale() == "symlog" and left.get_xlim()[0] == -0.001
+    assert right.get_xscale() == "symlog" and right.xaxis.get_transform().linthresh == 0.01
+    assert right.get_xlim() == pytest.approx((0.0, 1.3))
+    assert right.get_xlabel() == r"$D_\mathrm{cohesion}$ at $D_\mathrm{size} = 1$"
+    assert (
+        left.get_ylabel() == r"$N_F$ (fraction of grains in force chains)" and right.get_ylabel() == "$N_F$"
+    )
+    assert right.get_legend() is None
+    assert fig.get_suptitle() == "N_F under each chain definition; 3 seed(s), mean and 95 % t-interval"
+    plt.close(fig)
+    fig = defs.nf_by_definition(ds.sel(D_cohesion=[0.0]))
+    assert len(fig.axes) == 1  # no cohesion: one panel
+    plt.close(fig)
+
+
+def test_the_front_door_figure_leaves_out_cohesive_cases_and_bands_each_reading():
+    """The README's figure: the paper's and the prototype's readings against D_size at
+    D_cohesion 0 only, each point the converged seeds' mean with its t-interval band."""
+    from forcechains.analyse.readings import compared_definitions, label
+
+    ds = readings_sweep([0.0, 0.01, 1.0], [0.0, 0.5])
+    ds["N_F_reading"].loc[{"D_cohesion": 0.5}] = 10.0
+    fig = defs.nf_paper_and_prototype(ds)
+    ax = fig.axes[0]
+    curves = [ln for ln in ax.lines if len(ln.get_xdata())]
+    bands = [c for c in ax.collections if isinstance(c, PolyCollection)]
+    for line, band, name in zip(curves, bands, defs.PAPER_AND_PROTOTYPE, strict=True):
+        sub = ds.sel(reading=label(compared_definitions()[name]), D_cohesion=0.0)["N_F_reading"]
+        np.testing.assert_allclose(line.get_ydata(), sub.mean("seed").values, rtol=1e-12)
+        ys = [v[1] for v in band.get_paths()[0].vertices if v[0] == 1.0]
+        assert (min(ys), max(ys)) == pytest.approx(t_interval(sub.sel(D_size=1.0).values), rel=1e-12)
+    assert ax.get_xscale() == "symlog" and ax.get_xlim()[0] == -0.001
+    assert ax.get_title() == "N_F under two readings of the paper; 3 seed(s), mean and 95 % t-interval"
     plt.close(fig)
