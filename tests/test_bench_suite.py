@@ -228,19 +228,24 @@ def test_pair_plugin_groups_choose_among_its_cases():
             "docs/benchmarks/plugin_check/roundoff.md",
         ),
         (["cost_growth", "--sizes", "--protocols"], "docs/benchmarks/cost_growth.md"),
+        (["start_order", "--rounds", "0"], "docs/benchmarks/start_order.md"),
+        (
+            ["start_order", "--configfile", "config/studies/paper.yaml", "--rounds", "0"],
+            "docs/benchmarks/start_order_paper.md",
+        ),
     ],
-    ids=["makespan", "roundoff", "cost_growth"],
+    ids=["makespan", "roundoff", "cost_growth", "start_order", "start_order_paper"],
 )
 def test_a_committed_table_is_what_its_command_makes_of_its_committed_inputs(
     argv, committed, tmp_path, monkeypatch
 ):
     """The benchmarks whose inputs are committed (case tables, a paired-cases table, the kept
-    rows of the cost growth's runs, rewritten without a new run): their committed Markdown,
-    below its header, and their CSV are what the suite makes of those inputs now, byte for
-    byte; the header names the command."""
+    rows of the cost growth's and the start order's runs, rewritten without a new run): their
+    committed Markdown, below its header, and their CSV are what the suite makes of those
+    inputs now, byte for byte; the header names the command."""
     monkeypatch.chdir(ROOT)
     out = tmp_path / Path(committed).name
-    if argv[0] == "cost_growth":  # it keeps the rows of the CSV beside its output
+    if argv[0] in ("cost_growth", "start_order"):  # they keep the rows of the CSV beside their output
         shutil.copy(ROOT / committed.replace(".md", ".csv"), out.with_suffix(".csv"))
     assert suite.main([*argv, "--out", str(out)]) == 0
     made, kept = out.read_text().split("\n", 3), (ROOT / committed).read_text().split("\n", 3)
