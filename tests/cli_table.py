@@ -57,36 +57,63 @@ def _default(action: argparse.Action) -> str:
     return f"`{default}`"
 
 
+def _kind(action: argparse.Action) -> str:
+    if action.nargs == 0:
+        return "flag"
+    return getattr(action.type, "__name__", "str") if action.type else "str"
+
+
+#: argparse's own groups, whose titles say nothing of the command.
+PLAIN_GROUPS = ("positional arguments", "options")
+
+
 def options(parser: argparse.ArgumentParser) -> list[str]:
-    """The table of a parser's own options (not --help, not its subcommands)."""
-    rows = [
-        f"| {_name(a)} | {_default(a)} | {_cell(a.help or '')} |"
-        for a in parser._actions
-        if not isinstance(a, argparse._HelpAction | argparse._SubParsersAction)
-    ]
-    return ["| option | default | what it sets |", "|---|---|---|", *rows] if rows else []
+    """A parser's own options (not --help, not its subcommands), one table per argument group,
+    a named group under its title and description."""
+    out = []
+    for group in parser._action_groups:
+        actions = [
+            a
+            for a in group._group_actions
+            if not isinstance(a, argparse._HelpAction | argparse._SubParsersAction)
+        ]
+        if not actions:
+            continue
+        if group.title not in PLAIN_GROUPS:
+            out += [f"**{group.title}**" + (f": {_cell(group.description)}" if group.description else ""), ""]
+        out += ["| option | type | default | what it sets |", "|---|---|---|---|"]
+        out += [f"| {_name(a)} | {_kind(a)} | {_default(a)} | {_cell(a.help or '')} |" for a in actions]
+        out += [""]
+    return out
 
 
-def subcommands(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:
-    """A parser's subcommands by name, in the order they were added."""
+def subcommands(parser: argparse.ArgumentParser) -> tuple[dict[str, argparse.ArgumentParser], list[str]]:
+    """A parser's subcommands by name, in the order they were added, and their table (each
+    name with its help; whether one is required)."""
     found = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
-    return dict(found[0].choices) if found else {}
+    if not found:
+        return {}, []
+    helps = {a.dest: a.help for a in found[0]._choices_actions}
+    need = "One of these is required:" if found[0].required else "Optionally one of these:"
+    table = ["| command | what it does |", "|---|---|"]
+    table += [f"| `{name}` | {_cell(helps.get(name) or '')} |" for name in found[0].choices]
+    return dict(found[0].choices), [need, "", *table, ""]
 
 
-def section(title: str, parser: argparse.ArgumentParser, level: int = 2) -> list[str]:
-    """A command's heading, its description's first paragraph, its options, then its
-    subcommands' sections one level down."""
+def section(parser: argparse.ArgumentParser, level: int = 2) -> list[str]:
+    """A command's heading (its prog), its description's first paragraph, its options, its
+    subcommands' table, then their sections one level down."""
     first = (parser.description or "").split("\n\n")[0]
-    out = ["#" * level + f" `{title}`", "", _cell(first), "", *options(parser)]
-    out += [""] if out[-1] else []
-    for name, child in subcommands(parser).items():
-        out += section(f"{title} {name}", child, level + 1)
+    children, table = subcommands(parser)
+    out = ["#" * level + f" `{parser.prog}`", "", _cell(first), "", *options(parser), *table]
+    for child in children.values():
+        out += section(child, level + 1)
     return out
 
 
 def render() -> str:
     """The whole of docs/cli.md."""
-    lines = [HEADER, *section("forcechains", cli.parser()), *section(suite.PROG, suite.parser())]
+    lines = [HEADER, *section(cli.parser()), *section(suite.parser())]
     return "\n".join(lines).rstrip("\n") + "\n"
 
 

@@ -1,8 +1,8 @@
 """The ``forcechains`` command. ``forcechains chains``: the force chains of any packing from
 its LAMMPS dumps (``analyse.dumps``), under the paper's definition, the authors' prototype or
 Peters et al. (2005), with the same code and defaults as the pipeline. ``forcechains same
-inputs|analysis|dataset``: whether a change of code keeps what a run made (``equivalence``;
-exit status 1 where something differs).
+inputs|analysis|dataset|identity|states``: whether a change of code keeps what a run made
+(``equivalence``; exit status 1 where something differs).
 
 Bad input gets one line on stderr and exit status 2; no output file is written unless every
 one of them could be made.
