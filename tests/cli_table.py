@@ -23,8 +23,8 @@ HEADER = """# The command line: every option
 Generated from the parsers by `.venv/bin/python tests/cli_table.py > docs/cli.md`
 (`tests/test_suite_docs.py` fails when it is stale). `forcechains chains` reads a user's own
 LAMMPS dumps; `forcechains same` checks that a change of code keeps what a run made; the
-benchmark suite regenerates the tables of `docs/benchmarks/`. `.venv/bin/forcechains ... --help`
-prints the same text.
+benchmark suite regenerates the tables of `docs/benchmarks/`. Each command's `--help` lists the
+same options.
 """
 
 

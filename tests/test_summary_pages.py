@@ -12,7 +12,8 @@ import xarray as xr
 
 from forcechains.analyse.observables import reading_labels
 from forcechains.study import summary
-from forcechains.study.dataset import SCALARS, assemble
+from forcechains.study.dataset import assemble
+from tests.test_dataset import record as dataset_record
 
 SIZES, COHESIONS, SEEDS = (0.1, 1.0), (0.0, 0.5), (1, 2, 3)
 
@@ -21,31 +22,18 @@ def record(D_size, D_cohesion, seed):
     """One case: N_F and the step counts vary with the case, seed 3 of (1, 0.5) did not converge."""
     k = SIZES.index(D_size) * 6 + COHESIONS.index(D_cohesion) * 3 + seed
     converged = 0 if (D_size, D_cohesion, seed) == (1.0, 0.5, 3) else 1
-    rec = {name: 0.0 for name in SCALARS}
+    rec = dataset_record(D_size, D_cohesion, seed, 0.1 + 0.01 * k, converged)
+    rec["attrs"].update(protocol_timestep=0.001, protocol_damping=1.0)
     rec.update(
         name=f"case{k}",
-        D_size=D_size,
-        D_cohesion=D_cohesion,
-        seed=seed,
-        N_F=0.1 + 0.01 * k,
-        converged=converged,
         reason="" if converged else "the kinetic energy did not fall below its tolerance",
         steps=1000.0 * k,
         settle_steps=10.0 * k,
         front_steps=500.0 * k,
         wall_seconds=2.0 * k,
         contact_force_residual=1e-4 * k,
-        r=np.array([0.5, 1.5]),
-        g_r=np.array([0.0, 1.0]),
         N_F_reading={label: 0.1 + 0.01 * k + 0.001 * i for i, label in enumerate(reading_labels())},
         reading={"edge_mean": "magnitude", "tie_tol": 1e-9, "min_chain_size": 4},
-        attrs={
-            "K_rep": 1e5,
-            "pressure": 4.0,
-            "indenter": "plate",
-            "protocol_timestep": 0.001,
-            "protocol_damping": 1.0,
-        },
     )
     return rec
 
