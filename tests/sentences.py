@@ -21,7 +21,13 @@ ROOT = Path(__file__).resolve().parents[1]
 #: Most words a sentence may have.
 LIMIT = 30
 #: Pages a command writes, under docs/ but outside the hand-written set.
-GENERATED = ("docs/tests.md", "docs/mutations.md", "docs/template_mutations.md", "docs/cli.md")
+GENERATED = (
+    "docs/tests.md",
+    "docs/mutations.md",
+    "docs/template_mutations.md",
+    "docs/cli.md",
+    "docs/figures.md",
+)
 #: Abbreviations whose full stop ends no sentence.
 ABBREVIATIONS = (
     "e.g.", "i.e.", "et al.", "vs.", "cf.", "Fig.", "fig.", "Figs.", "Eq.", "eq.", "No.", "Phys.",

@@ -50,9 +50,10 @@ def _dataset_row(label: str, shows: str, axes: tuple, params: dict, **extra) -> 
 
 
 def figure_table(config: dict, cases: list) -> dict[str, dict]:
-    """The figures of a validated config whose cases are ``cases`` (``config.variants.cases``)."""
+    """The figures of a validated config whose cases are ``cases`` (``config.variants.cases``;
+    a case off an extra axis' default has ``axes``)."""
     seeds = sorted(int(s) for s in config["seeds"])
-    plain = [c for c in cases if not getattr(c, "axes", ())]
+    plain = [c for c in cases if not c.axes]
     cohesionless = sorted({c.D_size for c in plain if c.D_cohesion == 0.0})
     cohesions: dict[float, set] = {}
     for c in plain:
@@ -139,8 +140,8 @@ def axis_figures(config: dict) -> dict[str, dict]:
 def picture_figures(config: dict, cohesionless: list[float], first: int) -> dict[str, dict]:
     """The per-case pictures (figs. 2.2-2.4, the chains under two definitions) of the first
     seed's cohesionless cases nearest D_size 0.1 and 1, and N_F against packing order."""
-    pictures = sorted({nearest(cohesionless, t) for t in (0.1, 1.0)})
-    network = [case_file(nearest(cohesionless, 1.0), 0.0, first, f) for f in ("state.nc", "chains.graphml")]
+    pictures = sorted({nearest(cohesionless, 0.1), max(cohesionless)})  # D_size <= 1: max is nearest 1
+    network = [case_file(max(cohesionless), 0.0, first, f) for f in ("state.nc", "chains.graphml")]
     return {
         "fig2_2_initial_packings": dict(
             label="Fig. 2.2",
@@ -185,7 +186,7 @@ def distribution_figures(plain: list, cohesion_sizes: list[float], seeds: list[i
     D_cohesion or more) nearest 0.1 and 1."""
     if not cohesion_sizes:
         return {}
-    cdf_sizes = sorted({nearest(cohesion_sizes, t) for t in (0.1, 1.0)})
+    cdf_sizes = sorted({nearest(cohesion_sizes, 0.1), max(cohesion_sizes)})  # D_size <= 1
     cdf_cases = [c for c in plain if c.D_size in cdf_sizes]
     return {
         "fig_chain_sizes": dict(
