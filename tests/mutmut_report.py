@@ -78,6 +78,7 @@ REASONS = {
     "unreachable": "equivalent: the schema's least packing (4 rows) still takes a range of 0.70, so no"
     " bound is 0 or less and this branch never runs",
     "zeros": "equivalent: the largest of one zero or of two is 0",
+    "backend": "equivalent: matplotlib reads a backend's name in any letter case",
     "freudnn": "equivalent: freud's Hexatic(k=6) takes the 6 nearest neighbours itself when given none"
     " (the same psi_6 to 1e-7, its single precision)",
     "half": "equivalent: `resplit_sigma_yy` by `half` returns sigma_yy itself, so resplitting a `half`"

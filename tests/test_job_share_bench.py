@@ -42,3 +42,19 @@ def test_jobs_per_rule_and_the_table_name_every_rule_of_either_record():
     md = job_share.to_markdown(table)
     assert "| jobs: chains | 3 | 0 |" in md and "| jobs: analyse | 0 | 3 |" in md
     assert "| | before | after |" in md
+
+
+def test_the_committed_page_is_the_markdown_of_its_kept_records():
+    """docs/benchmarks/job_share.md, below its header, is ``to_markdown`` of the committed
+    job_share.json: every record's numbers, every rule's jobs, the one-process analysis line."""
+    folder = Path(__file__).resolve().parents[1] / "docs" / "benchmarks"
+    table = json.loads((folder / "job_share.json").read_text())
+    page = (folder / "job_share.md").read_text().split("\n", 4)
+    assert page[2].startswith("Made by `python -m forcechains.bench job_share --label <label>`")
+    assert page[4] == "\n".join(job_share.to_markdown(table)) + "\n"
+    rows = page[4].splitlines()
+    split = [[c.strip() for c in r.strip("|").split("|")] for r in rows if r.startswith("| ")]
+    for column, rec in enumerate(table.values(), start=1):
+        cells = {r[0]: r[column] for r in split}
+        assert cells["wall time (s)"] == str(rec["wall_seconds"]) and cells["jobs"] == str(rec["jobs_total"])
+        assert all(cells[f"jobs: {r}"] == str(n) for r, n in rec["jobs"].items())

@@ -7,6 +7,7 @@ import math
 from dataclasses import replace
 
 import numpy as np
+import pandas as pd
 import pytest
 import xarray as xr
 
@@ -408,3 +409,113 @@ def test_the_figure_draws_every_protocol_and_seed_set():
     fig = speed_report.pareto_figure(summary, "ref")
     points = sum(len(c.get_offsets()) for c in fig.axes[0].collections)
     assert points == len(summary) + int(summary["chosen"].sum()) == 6 + 2
+
+
+def pareto_summary(**changes):
+    """A hand-made summary of four protocols on two seed sets: the reference, an accepted and
+    chosen one, a rejected one, one with an unconverged case (finite ratio, drawn at the top)."""
+    rows = []
+    for set_name, seeds in (("choose", "1 2 3"), ("confirm", "4 5 6")):
+        for name, ratio, accepted, chosen, converged, cost in (
+            ("ref", 0.0, True, False, 6, 1.0),
+            ("fast", 0.8, True, True, 6, 30.0),
+            ("bad", 4.0, False, False, 6, 50.0),
+            ("stuck", 0.3, False, False, 5, 80.0),
+        ):
+            bump = 1.5 if set_name == "confirm" else 1.0
+            rows.append(
+                dict(protocol=name, seed_set=set_name, seeds=seeds, cases=6, converged=converged,
+                     pooled_ratio=ratio * bump, accepted=accepted, chosen=chosen,
+                     speedup=cost * bump, speedup_seconds=cost * bump * 0.7)
+            )  # fmt: skip
+    frame = pd.DataFrame(rows)
+    for key, value in changes.items():
+        frame[key] = value
+    return frame
+
+
+def _marker_vertices(marker: str) -> np.ndarray:
+    from matplotlib.markers import MarkerStyle
+
+    style = MarkerStyle(marker)
+    return style.get_path().transformed(style.get_transform()).vertices
+
+
+def test_the_pareto_figure_draws_each_point_at_its_cost_and_ratio_in_its_verdicts_colour():
+    """Each cost panel (steps x particles; seconds) has each protocol and seed set at (its
+    speed-up, its pooled ratio, 0 drawn at 0.01; an unconverged one at 2.5 x the largest
+    converged ratio): filled circles for the choose seeds, hollow squares held out, green
+    accepted, red rejected, grey unconverged; rings only round the chosen; each point
+    numbered by its protocol, the numbers keyed in the third panel; the ratio limit
+    ERROR_FACTOR and the target drawn; log axes from 5e-3 to twice the top."""
+    from matplotlib.colors import to_rgba
+
+    summary = pareto_summary()
+    fig = speed_report.pareto_figure(summary, "ref", target=12.0)
+    top = 4.0 * 1.5 * 2.5
+    colour = {"ref": "tab:green", "fast": "tab:green", "bad": "tab:red", "stuck": "0.5"}
+    number = {"ref": 0, "fast": 1, "bad": 2, "stuck": 3}
+    for ax, xkey in zip(fig.axes[:2], ("speedup", "speedup_seconds"), strict=True):
+        drawn = [c for c in ax.collections if len(c.get_offsets())]
+        rings = [c for c in drawn if np.allclose(c.get_edgecolor(), to_rgba("k"))]
+        points = [c for c in drawn if c not in rings]
+        assert len(points) == len(summary)
+        for (_, row), c in zip(summary.iterrows(), points, strict=True):
+            y = top if row["protocol"] == "stuck" else max(row["pooled_ratio"], 1e-2)
+            assert np.asarray(c.get_offsets()[0]).tolist() == pytest.approx([row[xkey], y])
+            want = to_rgba(colour[row["protocol"]])
+            if row["seed_set"] == "choose":
+                assert np.allclose(c.get_facecolor(), want)
+                assert np.allclose(c.get_paths()[0].vertices, _marker_vertices("o"))
+            else:
+                assert not np.asarray(c.get_facecolor()).size or np.asarray(c.get_facecolor())[0][3] == 0
+                assert np.allclose(c.get_edgecolor(), want)
+                assert np.allclose(c.get_paths()[0].vertices, _marker_vertices("s"))
+        chosen = summary[summary["chosen"]]
+        assert sorted(tuple(np.asarray(c.get_offsets()[0]).tolist()) for c in rings) == sorted(
+            zip(chosen[xkey], chosen["pooled_ratio"].clip(lower=1e-2), strict=True)
+        )
+        assert all(
+            not np.asarray(c.get_facecolor()).size or np.asarray(c.get_facecolor())[0][3] == 0 for c in rings
+        )
+        labels = [(t.get_text(), t.xy) for t in ax.texts]
+        assert len(labels) == len(summary)
+        for (_, row), (text, xy) in zip(summary.iterrows(), labels, strict=True):
+            assert text == str(number[row["protocol"]]) and xy[0] == row[xkey]
+        lines = {ln.get_label(): ln for ln in ax.lines}
+        limit = lines[f"{speed.ERROR_FACTOR:g} x the round-off floor"]
+        assert set(limit.get_ydata()) == {speed.ERROR_FACTOR} and limit.get_linestyle() == "--"
+        assert np.allclose(to_rgba(limit.get_color()), to_rgba("k"))
+        target = lines["target 12x"]
+        assert set(target.get_xdata()) == {12.0} and target.get_linestyle() == ":"
+        assert np.allclose(to_rgba(target.get_color()), to_rgba("tab:blue"))
+        legend = [t.get_text() for t in ax.get_legend().get_texts()]
+        assert sorted(legend) == sorted(["choose seeds 1 2 3", "confirm seeds 4 5 6", *lines])
+        assert ax.get_xscale() == ax.get_yscale() == "log"
+        assert ax.get_ylim() == pytest.approx((5e-3, 2 * top))
+        assert "speed-up over the reference" in ax.get_xlabel()
+    assert (
+        "LAMMPS steps x particles" in fig.axes[0].get_xlabel() and "wall seconds" in fig.axes[1].get_xlabel()
+    )
+    assert "round-off floor" in fig.axes[0].get_ylabel()
+    assert not fig.axes[2].axison
+    assert [t.get_text() for t in fig.axes[2].texts] == ["\n".join(f"{k:2d}  {n}" for n, k in number.items())]
+    assert "vs 'ref'" in fig.texts[0].get_text() or "vs 'ref'" in fig._suptitle.get_text()
+
+
+def test_with_no_converged_ratio_the_pareto_figure_draws_every_point_at_10():
+    """Where no seed set of any protocol converged, every point sits at the fallback top, 10."""
+    fig = speed_report.pareto_figure(pareto_summary(converged=5), "ref")
+    heights = {c.get_offsets()[0][1] for c in fig.axes[0].collections if len(c.get_offsets())}
+    assert heights == {10.0} and fig.axes[0].get_ylim() == pytest.approx((5e-3, 20.0))
+
+
+def test_the_committed_speed_against_error_page_is_its_csvs_markdown():
+    """docs/benchmarks/speed_vs_error: the summary page is ``markdown`` of the committed summary
+    and per-group CSVs, the reference and its twin left out of the groups, byte for byte."""
+    folder = ROOT / "docs" / "benchmarks" / "speed_vs_error"
+    summary = pd.read_csv(folder / "speed_vs_error_summary.csv", dtype={"seeds": str, "confirmed": str})
+    summary["confirmed"] = summary["confirmed"].astype(object).where(summary["confirmed"].notna(), "")
+    table = pd.read_csv(folder / "speed_vs_error.csv")
+    text = speed_report.markdown(summary, table, ("reference", "reference_skin0.6"))
+    assert text == (folder / "speed_vs_error_summary.md").read_text()

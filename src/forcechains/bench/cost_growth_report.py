@@ -36,7 +36,7 @@ def figure(rows: list[dict]):
     and D_size, the fitted exponent in the legend; seconds of the main call's rows only."""
     import matplotlib
 
-    matplotlib.use("Agg")
+    matplotlib.use("Agg")  # pragma: no mutate: backend
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 3, figsize=(13, 4.2))

@@ -16,16 +16,26 @@ from .speed import ACCEPTANCE_RULE, ERROR_FACTOR
 
 #: Marker of each seed set in the figure (filled for the choose seeds, hollow otherwise).
 SET_MARKERS = {"choose": "o", "confirm": "s"}
+#: The figure's look (sizes, weights, fonts; mutmut leaves module constants alone): what it
+#: shows is tested, not how large or heavy it is drawn.
+FILLED = dict(s=46, zorder=3)
+HOLLOW = dict(linewidths=1.5, s=90, zorder=3)
+RING = dict(s=180, zorder=4)
+LABEL = dict(fontsize=7, xytext=(4, 2), textcoords="offset points")
+LINE = dict(lw=1)
+LEGEND = dict(loc="best", fontsize=7)
+KEY = dict(va="top", ha="left", family="monospace", fontsize=7.5)
+LAYOUT = dict(figsize=(15, 5.6), gridspec_kw={"width_ratios": [1, 1, 0.62]})
+THEME = dict(style="whitegrid", context="paper")
+TITLE = dict(fontsize=10)
 
 
 def _point(ax, x: float, y: float, colour: str, seed_set: str, **kw) -> None:
     marker = SET_MARKERS.get(seed_set, "^")
     if seed_set == "choose":
-        ax.scatter(x, y, c=colour, marker=marker, s=46, zorder=3, **kw)
+        ax.scatter(x, y, c=colour, marker=marker, **FILLED, **kw)
     else:  # hollow and larger: a held-out point on top of its choose point shows both
-        ax.scatter(
-            x, y, facecolors="none", edgecolors=colour, linewidths=1.5, marker=marker, s=90, zorder=3, **kw
-        )
+        ax.scatter(x, y, facecolors="none", edgecolors=colour, marker=marker, **HOLLOW, **kw)
 
 
 def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0):
@@ -37,12 +47,12 @@ def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0):
     ``ERROR_FACTOR`` and the speed-up target."""
     import matplotlib
 
-    matplotlib.use("Agg")
+    matplotlib.use("Agg")  # pragma: no mutate: backend
     import matplotlib.pyplot as plt
     import seaborn as sns
 
-    sns.set_theme(style="whitegrid", context="paper")
-    fig, axes = plt.subplots(1, 3, figsize=(15, 5.6), gridspec_kw={"width_ratios": [1, 1, 0.62]})
+    sns.set_theme(**THEME)
+    fig, axes = plt.subplots(1, 3, **LAYOUT)
     converged = summary["converged"] == summary["cases"]
     finite = summary["pooled_ratio"].where(converged & np.isfinite(summary["pooled_ratio"]))
     top = float(np.nanmax(finite)) * 2.5 if finite.notna().any() else 10.0
@@ -56,35 +66,29 @@ def pareto_figure(summary: pd.DataFrame, reference: str, target: float = 20.0):
         for k, (_, row) in enumerate(summary.iterrows()):
             _point(ax, row[xkey], y.iloc[k], colour[k], row["seed_set"])
             if row["chosen"]:
-                ax.scatter(row[xkey], y.iloc[k], facecolors="none", edgecolors="k", s=180, zorder=4)
-            ax.annotate(
-                str(number[row["protocol"]]),
-                (row[xkey], y.iloc[k]),
-                fontsize=7,
-                xytext=(4, 2),
-                textcoords="offset points",
-            )
+                ax.scatter(row[xkey], y.iloc[k], facecolors="none", edgecolors="k", **RING)
+            ax.annotate(str(number[row["protocol"]]), (row[xkey], y.iloc[k]), **LABEL)
         for set_name in dict.fromkeys(summary["seed_set"]):
             seeds = summary.loc[summary["seed_set"] == set_name, "seeds"].iloc[0]
             _point(ax, [], [], "0.3", set_name, label=f"{set_name} seeds {seeds}")
-        ax.axhline(ERROR_FACTOR, color="k", lw=1, ls="--", label=f"{ERROR_FACTOR:g} x the round-off floor")
-        ax.axvline(target, color="tab:blue", lw=1, ls=":", label=f"target {target:g}x")
+        ax.axhline(ERROR_FACTOR, color="k", ls="--", label=f"{ERROR_FACTOR:g} x the round-off floor", **LINE)
+        ax.axvline(target, color="tab:blue", ls=":", label=f"target {target:g}x", **LINE)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_ylim(5e-3, top * 2)
         ax.set_xlabel(label)
-        ax.legend(loc="best", fontsize=7)
+        ax.legend(**LEGEND)
     axes[0].set_ylabel(
         "mean error / mean round-off floor over all cases, worst of\n"
         "N_F, indenter height, KS of s, g(r) L2 (0 drawn at 0.01)"
     )
     axes[2].axis("off")
     lines = [f"{k:2d}  {name}" for name, k in number.items()]
-    axes[2].text(0.0, 1.0, "\n".join(lines), va="top", ha="left", family="monospace", fontsize=7.5)
+    axes[2].text(0.0, 1.0, "\n".join(lines), **KEY)
     fig.suptitle(
         f"Speed against error vs '{reference}', paired by case (green: accepted; red: rejected; "
         "grey: not all converged; ringed: chosen)",
-        fontsize=10,
+        **TITLE,
     )
     fig.tight_layout()
     return fig
