@@ -14,6 +14,7 @@ from pathlib import Path
 import forcechains
 from forcechains import cli
 from forcechains.bench import suite
+from forcechains.study import axis_summary, figures, matrix, summary, verdict_table
 
 #: The checkout the package was imported from: defaults below it are shown relative to it.
 ROOT = Path(forcechains.__file__).resolve().parents[2]
@@ -23,8 +24,9 @@ HEADER = """# The command line: every option
 Generated from the parsers by `.venv/bin/python tests/cli_table.py > docs/cli.md`
 (`tests/test_suite_docs.py` fails when it is stale). `forcechains chains` reads a user's own
 LAMMPS dumps; `forcechains same` checks that a change of code keeps what a run made; the
-benchmark suite regenerates the tables of `docs/benchmarks/`. Each command's `--help` lists the
-same options.
+benchmark suite regenerates the tables of `docs/benchmarks/`. The study's own commands follow:
+the summary pages, the claims matrix, the README's verdict table, an axis' table, a figure by
+hand. Each command's `--help` lists the same options.
 """
 
 
@@ -114,6 +116,8 @@ def section(parser: argparse.ArgumentParser, level: int = 2) -> list[str]:
 def render() -> str:
     """The whole of docs/cli.md."""
     lines = [HEADER, *section(cli.parser()), *section(suite.parser())]
+    for module in (summary, matrix, verdict_table, axis_summary, figures):
+        lines += section(module.parser())
     return "\n".join(lines).rstrip("\n") + "\n"
 
 

@@ -519,3 +519,32 @@ def test_the_committed_speed_against_error_page_is_its_csvs_markdown():
     table = pd.read_csv(folder / "speed_vs_error.csv")
     text = speed_report.markdown(summary, table, ("reference", "reference_skin0.6"))
     assert text == (folder / "speed_vs_error_summary.md").read_text()
+
+
+def test_the_page_gives_a_chosen_protocols_speedups_verdict_and_sentence_in_full():
+    """With a viscous reference and a chosen, confirmed protocol: its rows give the speed-ups
+    to one decimal (20.0 and 20.0 over the reference, 10.0 and 8.0 over the viscous one),
+    "yes" in accepted and chosen, "confirmed"; the last line is the whole choice sentence."""
+    ref = reference_cases()
+    cand = {k: replace(c, steps=5_000, wall_seconds=0.5) for k, c in ref.items()}
+    visc = {k: replace(c, steps=50_000, wall_seconds=4.0) for k, c in ref.items()}
+    variants = {"ref": ref, "twin": twin_of(ref), "cand": cand, "visc": visc}
+    _, summary = compare(variants, "ref", "twin", SETS, "visc")
+    lines = speed_report.markdown(summary).splitlines()
+    rows = [ln for ln in lines if ln.startswith("| cand |")]
+    assert len(rows) == 2
+    for row, seeds in zip(rows, ("choose 1 2 3", "confirm 4 5 6"), strict=True):
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        assert cells[1:7] == [seeds, "20.0", "20.0", "10.0", "8.0", "6/6"]
+        assert cells[-3:] == ["yes", "yes", "confirmed"]
+    assert lines[-1] == (
+        "Chosen on seeds 1 2 3: cand (the cheapest accepted; speed-up 20.0 in steps x particles, "
+        "20.0 in seconds); on the held-out seeds 4 5 6: confirmed."
+    )
+    summary.loc[summary["protocol"] == "ref", "accepted"] = False
+    summary["chosen"] = False
+    assert speed_report.choice_line(summary, "ref") == (
+        "No candidate (a protocol other than the reference and its twin) is accepted on seeds 1 2 3; the "
+        "reference itself, with zero error, is not accepted against its own floor: on these few cases the "
+        "floor's own spread puts rule (b)'s bound above its limit."
+    )

@@ -68,12 +68,20 @@ def summary(ds: xr.Dataset, axis: str, command: str = "", source: str = "") -> s
     return "\n".join(lines) + "\n"
 
 
-def main(argv: list[str] | None = None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("dataset", type=Path)
-    ap.add_argument("axis")
+def parser() -> argparse.ArgumentParser:
+    """The command line of ``python -m forcechains.study.axis_summary`` (docs/cli.md lists it)."""
+    ap = argparse.ArgumentParser(
+        prog="python -m forcechains.study.axis_summary",
+        description=" ".join(__doc__.split("\n\n")[0].split()),
+    )
+    ap.add_argument("dataset", type=Path, help="a run's dataset (forcechains.nc)")
+    ap.add_argument("axis", help="the extra axis' name, as the sweep's key ends")
     ap.add_argument("--command", default="", help="the command that made the dataset (written in the table)")
-    a = ap.parse_args(argv)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> None:
+    a = parser().parse_args(argv)
     with xr.open_dataset(a.dataset) as ds:
         print(summary(ds.load(), a.axis, a.command, str(a.dataset)), end="")
 

@@ -5,6 +5,7 @@ metadata; the per-case figures' file readers and the chain-size distribution.
 
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 
 import matplotlib
@@ -171,20 +172,28 @@ def draw(name: str, inputs: dict, params: dict) -> plt.Figure:
     return FIGURES[name](inputs, params)
 
 
+def parser() -> argparse.ArgumentParser:
+    """The command line of ``python -m forcechains.study.figures`` (docs/cli.md lists it)."""
+    ap = argparse.ArgumentParser(
+        prog="python -m forcechains.study.figures",
+        description="one figure of FIGURES from a run's dataset (forcechains.nc)",
+    )
+    ap.add_argument(
+        "name",
+        choices=sorted(n for n in FIGURES if n.startswith("fig_nf_") or n.startswith("fig4_1")),
+        help="the figure",
+    )
+    ap.add_argument("--dataset", type=Path, required=True, help="a run's dataset (forcechains.nc)")
+    ap.add_argument("--out", type=Path, required=True, help="the PNG; a PDF is written beside it")
+    return ap
+
+
 def main(argv: list[str] | None = None) -> None:
     """A dataset figure by hand, as the figure rule draws it, from any run's dataset:
     ``python -m forcechains.study.figures NAME --dataset DATASET --out STEM.png``."""
-    import argparse
-
     from ..infra.provenance import project_version
 
-    ap = argparse.ArgumentParser(description="one figure of FIGURES from a run's dataset (forcechains.nc)")
-    ap.add_argument(
-        "name", choices=sorted(n for n in FIGURES if n.startswith("fig_nf_") or n.startswith("fig4_1"))
-    )
-    ap.add_argument("--dataset", type=Path, required=True)
-    ap.add_argument("--out", type=Path, required=True, help="the PNG; a PDF is written beside it")
-    args = ap.parse_args(argv)
+    args = parser().parse_args(argv)
     fig = draw(args.name, {"dataset": [str(args.dataset)]}, {})
     prov = {"project_version": project_version(), "figure": args.name}
     with xr.open_dataset(args.dataset) as ds:

@@ -171,18 +171,23 @@ def definitions_section(wide: pd.DataFrame, claims: list[str]) -> list[str]:
     return lines
 
 
-def main(argv: list[str] | None = None) -> None:
+def parser() -> argparse.ArgumentParser:
+    """The command line of ``python -m forcechains.study.matrix`` (docs/cli.md lists it)."""
     ap = argparse.ArgumentParser(
-        prog="python -m forcechains.study.matrix", description=__doc__.splitlines()[0]
+        prog="python -m forcechains.study.matrix", description=" ".join(__doc__.split("\n\n")[0].split())
     )
-    ap.add_argument("--results", type=Path, default=Path("results"))
+    ap.add_argument("--results", type=Path, default=Path("results"), help="the run's results folder")
     ap.add_argument(
         "--out", type=Path, default=Path("results/claims_matrix"), help="stem of the .md and .csv"
     )
     ap.add_argument("--alpha", type=float, help="test level (default: the schema's analysis.claim_alpha)")
     ap.add_argument("--margin", type=float, help="equivalence margin (default: analysis.claim_margin's)")
     ap.add_argument("--study", type=Path, help="a study dataset: the claims per variant instead")
-    args = ap.parse_args(argv)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = parser().parse_args(argv)
     from ..config.build import default_config
 
     levels = default_config()["analysis"]

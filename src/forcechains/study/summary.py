@@ -238,21 +238,30 @@ def _moved(value, root: Path, to: Path):
     return to / Path(value).relative_to(root)
 
 
-def main(argv: list[str] | None = None) -> None:
+def parser() -> argparse.ArgumentParser:
+    """The command line of ``python -m forcechains.study.summary`` (docs/cli.md lists it)."""
     ap = argparse.ArgumentParser(
-        prog="python -m forcechains.study.summary", description=__doc__.splitlines()[0]
+        prog="python -m forcechains.study.summary", description=" ".join(__doc__.split("\n\n")[0].split())
     )
     sub = ap.add_subparsers(dest="what", required=True)
     run = sub.add_parser("run", help="the summary a config declares (docs), from its run's files")
-    run.add_argument("--configfile", type=Path, default=Path("config/config.yaml"))
+    run.add_argument("--configfile", type=Path, default=Path("config/config.yaml"), help="the run's config")
     run.add_argument("--directory", type=Path, default=Path("."), help="the run's working directory")
     run.add_argument("--out", type=Path, default=None, help="default: <directory>/results/docs/<stem>")
     rc = sub.add_parser(
         "recheck", help="the paper study's claims under the current rules, from its cases table"
     )
-    rc.add_argument("--cases", type=Path, default=Path("docs/results/paper/paper_run_cases.csv"))
-    rc.add_argument("--out", type=Path, default=Path("docs/results/paper/claims_recheck.md"))
-    args = ap.parse_args(argv)
+    rc.add_argument(
+        "--cases", type=Path, default=Path("docs/results/paper/paper_run_cases.csv"), help="the cases table"
+    )
+    rc.add_argument(
+        "--out", type=Path, default=Path("docs/results/paper/claims_recheck.md"), help="the page written"
+    )
+    return ap
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = parser().parse_args(argv)
     if args.what == "recheck":
         from ..config.build import default_config
 

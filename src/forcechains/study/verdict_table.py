@@ -74,11 +74,23 @@ def with_table(readme: str, table: str) -> str:
     return f"{head}{BEGIN}\n{table}\n{END}{tail}"
 
 
+def parser() -> argparse.ArgumentParser:
+    """The command line of ``python -m forcechains.study.verdict_table`` (docs/cli.md lists it)."""
+    ap = argparse.ArgumentParser(
+        prog="python -m forcechains.study.verdict_table",
+        description="rewrite the README's verdict table from a claims matrix",
+    )
+    ap.add_argument(
+        "--readme", type=Path, default=Path("README.md"), help="the page whose table is rewritten"
+    )
+    ap.add_argument(
+        "--matrix", type=Path, default=Path("docs/results/paper/claims_matrix.csv"), help="the claims matrix"
+    )
+    return ap
+
+
 def main(argv: list[str] | None = None) -> None:
-    ap = argparse.ArgumentParser(description="rewrite the README's verdict table from a claims matrix")
-    ap.add_argument("--readme", type=Path, default=Path("README.md"))
-    ap.add_argument("--matrix", type=Path, default=Path("docs/results/paper/claims_matrix.csv"))
-    args = ap.parse_args(argv)
+    args = parser().parse_args(argv)
     args.readme.write_text(with_table(args.readme.read_text(), verdict_table(args.matrix)))
 
 
