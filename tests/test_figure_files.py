@@ -143,3 +143,27 @@ def test_a_dataset_figure_by_hand_carries_the_datasets_provenance(tmp_path, caps
     comment = Image.open(tmp_path / "f.png").info["Comment"]
     assert "config_hash=abc123" in comment and "figure=fig4_1_nf_vs_disorder" in comment
     assert "lammps_version=22Jul" in comment
+
+
+def test_the_figure_step_saves_what_the_rule_names_with_the_datasets_provenance(tmp_path):
+    """``steps.make_figure`` (the figure rule's script): the named figure from its inputs, saved
+    as the rule's PNG and a PDF beside it; a dataset figure carries the dataset's config hash
+    and LAMMPS version, the contact law (no inputs) the project's version and its name."""
+    from PIL import Image
+
+    from forcechains.steps import make_figure
+    from tests.test_dataset_figures import sweep
+
+    ds = sweep([0.0, 1.0], [0.0]).assign_attrs(config_hash="abc123", lammps_version="22Jul")
+    ds.to_netcdf(tmp_path / "forcechains.nc")
+    paths = make_figure(
+        "fig4_1_nf_vs_disorder", {"dataset": [str(tmp_path / "forcechains.nc")]}, tmp_path / "a.png", {}
+    )
+    assert paths == [tmp_path / "a.png", tmp_path / "a.pdf"]
+    comment = Image.open(paths[0]).info["Comment"]
+    assert "config_hash=abc123" in comment and "lammps_version=22Jul" in comment
+    assert "figure=fig4_1_nf_vs_disorder" in comment and "project_version=" in comment
+    law = make_figure("fig2_1_contact_law", {}, str(tmp_path / "law.png"), {"delta_cohesion": 0.01})
+    assert law == [tmp_path / "law.png", tmp_path / "law.pdf"]
+    info = Image.open(law[0]).info["Comment"]
+    assert "figure=fig2_1_contact_law" in info and "config_hash" not in info

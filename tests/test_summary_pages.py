@@ -13,6 +13,7 @@ import xarray as xr
 from forcechains.analyse.observables import reading_labels
 from forcechains.study import summary
 from forcechains.study.dataset import assemble
+from tests.conftest import ROOT
 from tests.test_dataset import record as dataset_record
 
 SIZES, COHESIONS, SEEDS = (0.1, 1.0), (0.0, 0.5), (1, 2, 3)
@@ -225,3 +226,22 @@ def test_the_size_page_compares_two_sizes_in_standard_errors(tmp_path):
     )
     table = pd.read_csv(outputs["csv"])
     assert table["difference_in_se"].tolist() == pytest.approx([0.3 / se])  # 3.7: beyond 2
+
+
+def test_by_hand_a_configs_summary_reads_its_run_and_writes_where_its_docs_rule_would(tmp_path, capsys):
+    """``summary run --configfile <study> --directory D`` reads D/results/study/<name>.nc and
+    writes the docs rule's pages under D/results/docs/<stem>/ (or ``--out``), the same pages as
+    the page function on the same inputs; it prints where it wrote."""
+    run = tmp_path / "run"
+    (run / "results" / "study").mkdir(parents=True)
+    variant_study(("plate", "points"), (0.0, -0.02)).to_netcdf(run / "results" / "study" / "indenter.nc")
+    config = ROOT / "config" / "studies" / "indenter.yaml"
+    summary.main(["run", "--configfile", str(config), "--directory", str(run)])
+    where = run / "results" / "docs" / "indenter"
+    assert capsys.readouterr().out.strip() == str(where)
+    direct = {"md": tmp_path / "direct.md", "csv": tmp_path / "direct.csv"}
+    summary.indenter_study({"study": run / "results" / "study" / "indenter.nc"}, direct)
+    assert (where / "indenter.md").read_text() == direct["md"].read_text()
+    assert (where / "indenter.csv").read_text() == direct["csv"].read_text()
+    assert summary.from_config(config, run, tmp_path / "elsewhere") == tmp_path / "elsewhere"
+    assert (tmp_path / "elsewhere" / "indenter.md").read_text() == direct["md"].read_text()
