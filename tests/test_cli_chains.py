@@ -361,3 +361,25 @@ def test_each_refusal_of_user_dumps_names_its_file_and_cause(fixtures, tmp_path)
     assert refusal(atoms, pairs, exclude_types=(1, 2, 3)) == (
         f"{atoms}: no grain left once types [1, 2, 3] are excluded"
     )
+
+
+def test_the_json_record_names_what_was_read_and_what_was_found(fixtures, capsys):
+    """The JSON result of the fixture's dumps (the plate excluded): the definition, the grains
+    and pair rows read, chains whose sizes add up to the grains in chains, the x period (the
+    box is periodic in x) and the dump's timestep, the files, columns, excluded types and the
+    stress reading as given."""
+    atoms, pairs = fixtures / "small_atoms.dump", fixtures / "small_pairs.dump"
+    got = chains_json(capsys, "--atoms", atoms, "--pairs", pairs, "--exclude-types", "3")
+    head = atoms.read_text().splitlines()
+    assert got["definition"] == "paper"
+    assert got["n_grains"] == int(head[3]) - 1  # less the plate
+    assert got["n_pairs"] == len(pairs.read_text().splitlines()) - 9
+    assert sum(got["chain_sizes"]) == got["grains_in_chains"] and len(got["chain_sizes"]) == got["n_chains"]
+    assert got["N_F"] == pytest.approx(got["grains_in_chains"] / got["n_grains"], abs=0)
+    low, high = map(float, head[5].split())
+    assert head[4].split()[3] == "pp" and got["Lx"] == pytest.approx(high - low, abs=1e-12)
+    assert got["timestep"] == int(head[1])
+    assert (got["atoms"], got["pairs"]) == (str(atoms), str(pairs))
+    assert got["exclude_types"] == [3] and "orientations_deg" not in got
+    assert set(got["columns"]) == {o.lstrip("-").replace("-", "_") for o in EVERY_OPTION[3:14]}
+    assert got["stress"] == "virial"  # the default: compute stress/atom's virial columns
