@@ -12,6 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from forcechains.bench import suite
@@ -256,3 +257,33 @@ def test_a_committed_table_is_what_its_command_makes_of_its_committed_inputs(
     csv = (ROOT / committed).with_suffix(".csv")
     if csv.exists():
         assert out.with_suffix(".csv").read_text() == csv.read_text()
+
+
+def test_the_plugins_probe_separations_cover_every_branch_and_each_breakpoint_closely():
+    """41 points from 0.985 r_rep to 1.002 r_cut, then each breakpoint itself and 1e-6, 1e-5
+    (relative) to either side of it: 41 + 3 x 5 separations, all floats."""
+    from forcechains.bench import pair_plugin
+
+    rs = pair_plugin.separations(1.0, 1.005, 1.01)
+    assert len(rs) == 41 + 15 and all(type(r) is float for r in rs)
+    assert rs[0] == pytest.approx(0.985, rel=1e-15) and rs[40] == pytest.approx(1.01 * 1.002, rel=1e-15)
+    assert np.diff(rs[:41]) == pytest.approx(np.full(40, (1.01 * 1.002 - 0.985) / 40), rel=1e-9)
+    for k, b in enumerate((1.0, 1.005, 1.01)):
+        near = rs[41 + 5 * k : 46 + 5 * k]
+        assert near == pytest.approx(
+            [b, b * (1 - 1e-6), b * (1 - 1e-5), b * (1 + 1e-6), b * (1 + 1e-5)], rel=1e-15
+        )
+
+
+def test_the_largest_moves_are_taken_across_the_x_period():
+    """|Δx| is the nearer image's (a grain that crossed the periodic edge moved a little, not
+    Lx), |Δy| is plain; each the largest over the grains."""
+    import pandas as pd
+
+    from forcechains.bench import pair_plugin
+
+    a = pd.DataFrame({"x": [0.1, 5.0, 9.95], "y": [1.0, 2.0, 3.0]})
+    b = pd.DataFrame({"x": [0.1 + 2e-3, 5.0, 0.05], "y": [1.0, 2.0 - 5e-3, 3.0]})
+    dx, dy = pair_plugin.largest_moves(a, b, Lx=10.0)
+    assert dx == pytest.approx(0.1, rel=1e-9) and dy == pytest.approx(5e-3, rel=1e-9)
+    assert pair_plugin.largest_moves(a, a, Lx=10.0) == (0.0, 0.0)

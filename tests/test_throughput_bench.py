@@ -108,3 +108,46 @@ def test_parse_log_sums_the_runs_with_steps_and_their_breakdown():
     for name in lt.SECTIONS:
         lammps_pct = float(re.search(rf"^{name}\s*\|.*\|\s*(\S+)\s*$", first_chunk, re.M)[1])
         assert first["percent"][name] == pytest.approx(lammps_pct, abs=0.006)
+
+
+def test_a_timing_row_carries_the_logs_throughput_and_flags_a_short_run():
+    """``throughput_runs.row`` of the fixture's log: its steps, loop seconds and builds, the
+    throughput n_grains x steps / loop seconds in millions per second, each section's share;
+    a run of other than the wanted steps says so in its status; a failure keeps only its keys."""
+    from forcechains.bench import throughput_runs as tr
+
+    log = lt.parse_log((FIXTURES / "small_log.lammps").read_text())
+    r = tr.row("s", "c", "v", 2, 36, log["steps"], log)
+    assert list(r) == list(tr.ROW_KEYS)
+    assert (r["section"], r["case"], r["variant"], r["round"], r["n_grains"]) == ("s", "c", "v", 2, 36)
+    assert (r["steps"], r["loop_seconds"], r["neigh_builds"], r["status"]) == (
+        log["steps"], log["loop"], log["neigh_builds"], "ok"
+    )  # fmt: skip
+    assert r["Mps_per_s"] == pytest.approx(36 * log["steps"] / log["loop"] / 1e6, rel=1e-12)
+    assert all(r[f"{s}_pct"] == log["percent"][s] for s in lt.SECTIONS)
+    short = tr.row("s", "c", "v", 0, 36, log["steps"] + 5, log)
+    assert short["status"] == f"ran {log['steps']} steps, not {log['steps'] + 5}"
+    failed = tr.row("s", "c", "v", 0, 36, 100, None, status="failed: lost atoms")
+    assert failed["status"] == "failed: lost atoms" and failed["steps"] == failed["Mps_per_s"] == ""
+
+
+def test_medians_formats_and_tables_of_the_throughput_pages():
+    """Medians over parsed logs (NaN for none), a number to its significant digits ("–" where
+    missing), a Markdown table with one row per body row."""
+    import math
+
+    from forcechains.bench import throughput_runs as tr
+
+    logs = [{"loop": 3.0, "percent": {"Pair": 50.0}}, {"loop": 1.0, "percent": {"Pair": 70.0}},
+            {"loop": 2.0, "percent": {"Pair": 60.0}}]  # fmt: skip
+    assert tr.med(logs) == 2.0 and tr.med_pct(logs, "Pair") == 60.0
+    assert math.isnan(tr.med([])) and math.isnan(tr.med_pct([], "Pair"))
+    assert tr.med([{"x": 4.0}], "x") == 4.0
+    assert tr.fmt(3.14159) == "3.14" and tr.fmt(3.14159, 2) == "3.1" and tr.fmt(12345.0) == "1.23e+04"
+    assert tr.fmt(None) == tr.fmt(math.nan) == "–"
+    assert tr.table(["a", "b"], [[1, 2], ["x", None]]) == [
+        "| a | b |",
+        "|---|---|",
+        "| 1 | 2 |",
+        "| x | None |",
+    ]
