@@ -144,3 +144,99 @@ def test_lattice_shortcut_equals_the_full_run(tmp_path, D_coh):
     assert short_chains["chain_sizes"] == full_chains["chain_sizes"]
     if D_coh == 0.0:
         assert full_chains["N_F"] == 0.0
+
+
+def net_forces(p, R):
+    """Each grain's net contact force (fx, fy) with the wall K (R - y)_+ and the indenter's
+    particles K (R - r)_+ (a plate: K (R - (y_I - y))_+), minimum image in x."""
+    grain = p.type != TYPE_INDENTER
+    x, y = p.x[grain], p.y[grain]
+
+    def pushes(x1, y1, x2, y2, reach):
+        dx = x1[:, None] - x2[None, :]
+        dx -= p.Lx * np.round(dx / p.Lx)
+        dy = y1[:, None] - y2[None, :]
+        r = np.hypot(dx, dy)
+        r[r == 0] = np.inf
+        f = K * np.clip(reach - r, 0.0, None)
+        return (f * dx / r).sum(axis=1), (f * dy / r).sum(axis=1)
+
+    fx, fy = pushes(x, y, x, y, 2 * R)
+    fy += K * np.clip(R - y, 0.0, None)
+    if p.indenter == "plate":
+        fy -= K * np.clip(R - (p.y_indenter - y), 0.0, None)
+    else:
+        ix, iy = pushes(x, y, p.x[~grain], p.y[~grain], R)
+        fx, fy = fx + ix, fy + iy
+    return fx, fy
+
+
+@pytest.mark.parametrize("spacing", [0.1, 0.05])
+def test_under_a_point_row_every_grain_is_in_equilibrium_and_each_top_grain_carries_p_a(spacing):
+    """Under the point row (spacing 0.1 and 0.05: every top grain sees the same points), every
+    grain's net force is below 1e-6 P a; the row sits at one height above the top row, at which
+    the points push each top grain down with P a; no grain moves in x."""
+    start = build_packing(system_of(12, 12, indenter="points", indenter_spacing=spacing), 0.0, 1)
+    p = lattice_equilibrium(start, physics_of())
+    grain = p.type != TYPE_INDENTER
+    fx, fy = net_forces(p, 0.5)
+    assert np.hypot(fx, fy).max() < 1e-6 * P * p.a
+    assert np.unique(p.y[~grain]).size == 1 and p.y_indenter == p.y[~grain][0]
+    assert np.array_equal(p.x, start.x)
+    top = grain & (p.y == p.y[grain].max())
+    ix, iy = p.x[~grain], p.y[~grain]
+    for x, y in zip(p.x[top], p.y[top], strict=True):
+        dx = (ix - x + 0.5 * p.Lx) % p.Lx - 0.5 * p.Lx
+        r = np.hypot(dx, iy - y)
+        assert float(np.sum(K * np.clip(0.5 - r, 0.0, None) * (iy - y) / r)) == pytest.approx(
+            P * p.a, rel=1e-9
+        )
+
+
+def test_the_shortcut_holds_at_any_grain_diameter():
+    """The same lattice at twice the size (a = 2, R = 1): each column still carries F = P a, so
+    the bottom row sits at R - P a / K and wall and plate carry P L_x, every grain balanced."""
+    from dataclasses import replace
+
+    s = build_packing(system_of(12, 12), 0.0, 1)
+    big = replace(s, x=2 * s.x, y=2 * s.y, radius=2 * s.radius, Lx=2 * s.Lx, y_indenter=2 * s.y_indenter,
+                  y_box_hi=2 * s.y_box_hi, a=2 * s.a, R_A=2 * s.R_A, R_B=2 * s.R_B)  # fmt: skip
+    p = lattice_equilibrium(big, physics_of())
+    fx, fy = net_forces(p, 1.0)
+    grain = p.type != TYPE_INDENTER
+    assert np.hypot(fx, fy).max() < 1e-6 * P * p.a
+    assert p.y[grain].min() == pytest.approx(1.0 - P * 2.0 / K, rel=1e-12)
+    assert K * np.clip(1.0 - p.y[grain], 0.0, None).sum() == pytest.approx(P * p.Lx, rel=1e-9)
+
+
+def test_no_shortcut_off_the_lattice_for_one_row_or_an_amorphous_start():
+    """A grain 5e-9 off its lattice site (the tolerance is 1e-9), a single row, or an amorphous
+    start: None, the case runs in full; two rows already have the symmetry."""
+    from dataclasses import replace
+
+    phys = physics_of()
+    s = build_packing(system_of(12, 12), 0.0, 1)
+    y = s.y.copy()
+    y[5] += 5e-9
+    assert lattice_equilibrium(replace(s, y=y), phys) is None
+    y[5] = s.y[5] + 5e-10
+    assert lattice_equilibrium(replace(s, y=y), phys) is not None
+    assert lattice_equilibrium(replace(s, start="amorphous"), phys) is None
+    grain = s.type != TYPE_INDENTER
+    rows = np.rint((s.y[grain] - 0.5) / (s.a * math.sqrt(3) / 2)).astype(int)
+    for kept, want in ((0, None), (1, "a packing")):
+        keep = np.concatenate([rows <= kept, np.ones(np.count_nonzero(~grain), bool)])
+        one = replace(s, x=s.x[keep], y=s.y[keep], type=s.type[keep], radius=s.radius[keep])
+        got = lattice_equilibrium(one, phys)
+        assert (got is None) == (want is None), kept
+
+
+def test_the_root_search_refuses_a_root_it_does_not_bracket():
+    """A decreasing f with f(lo) > 0 > f(hi) gets its root; a bracket whose end is the root
+    itself, or that holds none, is refused by name."""
+    from forcechains.simulate.shortcut import _bisect
+
+    assert _bisect(lambda v: 2.0 - v, 0.0, 3.0) == pytest.approx(2.0, abs=1e-12)
+    for lo, hi in ((2.0, 3.0), (0.0, 2.0), (3.0, 4.0)):
+        with pytest.raises(ValueError, match="^lattice_equilibrium: root not bracketed$"):
+            _bisect(lambda v: 2.0 - v, lo, hi)
