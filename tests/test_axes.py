@@ -267,3 +267,94 @@ def test_a_named_value_means_one_set_and_does_not_set_an_axis_of_its_sweep():
     )
     assert axes.listed(c, "variant") == [axes.BASE, "soft"]
     assert [k.name for k in cases(c)] == ["Dsize0.5_Dcoh0.0_seed1", "Dsize1.0_Dcoh0.0_seed1_variantsoft"]
+
+
+BASE = {"D_size": [1.0], "D_cohesion": [0.0]}
+
+
+@pytest.mark.parametrize(
+    ("sweeps", "message"),
+    [
+        ({"s": BASE | {"physics.pressure": [True]}},
+         "config key sweeps.s.physics.pressure[0] = True: allowed is a value of type number > 0"),
+        ({"s": BASE | {"variant": {"v": {"pressure": 2.0}}}},
+         "config key sweeps.s.variant.v.pressure = 2.0: allowed are settings of ['physics', 'system', "
+         "'protocol'], nested (system: {indenter: points}) or dotted (system.indenter: points)"),
+        ({"s": BASE | {"variant": {"v": {"physics": 3}}}},
+         "config key sweeps.s.variant.v.physics = 3: allowed are settings of ['physics', 'system', "
+         "'protocol'], nested (system: {indenter: points}) or dotted (system.indenter: points)"),
+        ({"s": BASE | {"variant": {"v": {"physics.pressure": 2.0}}, "physics.pressure": [1.0]}},
+         "config key sweeps.s.variant.v sets physics.pressure, an axis of the sweep: allowed is one of them"),
+        ({"s": BASE | {"variant": {"v": {"physics.pressure": 2.0}}},
+          "t": BASE | {"variant": {"v": {"physics.pressure": 3.0}}}},
+         "config key sweeps.t.variant.v: allowed is the same settings in every sweep"),
+        ({"s": BASE | {"variant": {"v": {"protocol": {"preset": "nope"}}}}},
+         "config key sweeps.s.variant.v.protocol = 'nope': allowed is one of the named protocols "
+         "['fast', 'paper']"),
+    ],
+)  # fmt: skip
+def test_each_refused_axis_is_named_with_its_value_and_what_is_allowed_in_full(sweeps, message):
+    with pytest.raises(ConfigError) as err:
+        default_config(sweeps=sweeps)
+    assert str(err.value) == message
+
+
+def test_a_key_that_is_no_axis_setting_lists_every_allowed_key():
+    with pytest.raises(ConfigError) as err:
+        default_config(sweeps={"s": BASE | {"system.pressure": [1.0]}})
+    allowed = axes_schema.allowed_keys(read_yaml(SCHEMA))
+    assert (
+        str(err.value)
+        == f"config key sweeps.s.system.pressure is not an axis setting: allowed keys are {allowed}"
+    )
+
+
+def test_two_axes_of_one_name_are_refused():
+    """The axis' name (the key's last part) names its coordinate, so two keys of one name cannot
+    both be axes (no two settings of the shipped schema share one; here a schema that has both)."""
+    import copy
+
+    schema = copy.deepcopy(read_yaml(SCHEMA))
+    schema["properties"]["system"]["properties"]["pressure"] = {"type": "number"}
+    config = {
+        "sweeps": {"s": BASE | {"physics.pressure": [1.0, 2.0]}, "t": BASE | {"system.pressure": [3.0]}}
+    }
+    with pytest.raises(ConfigError) as err:
+        axes_schema.check(config, schema)
+    assert str(err.value) == (
+        "config key sweeps.t.system.pressure: its axis name is that of physics.pressure; "
+        "allowed is one of them"
+    )
+
+
+def test_each_axis_is_described_with_its_schema_description_and_units():
+    """A numeric key without its own units says where they are; a choice has none; a named set
+    lists each value's settings away from the config's; the coordinate's attributes carry them,
+    the default as a number for a number, as text otherwise."""
+    c = default_config(
+        sweeps={"s": BASE | {"protocol.thermostat": ["viscous", "langevin"],
+                             "protocol.check_every": [100, 200],
+                             "variant": {"model": {}, "d3": {"protocol": {"damping": 3.0}}}}}
+    )  # fmt: skip
+    schema = read_yaml(SCHEMA)
+    found = {a.key: a for a in axes_schema.axes(c, schema)}
+    props = schema["properties"]["protocol"]["properties"]
+    every = found["protocol.check_every"]
+    assert (every.units, every.description, every.sets) == (
+        "see config/README.md", props["check_every"]["description"], ("protocol.check_every",)
+    )  # fmt: skip
+    assert axes_schema.coords_attrs(every) == {
+        "description": props["check_every"]["description"], "units": "see config/README.md",
+        "config_key": "protocol.check_every", "default": 100, "sets": "protocol.check_every",
+    }  # fmt: skip
+    thermostat = found["protocol.thermostat"]
+    assert (thermostat.units, thermostat.description) == ("", props["thermostat"]["description"])
+    variant = found["variant"]
+    assert variant.description == (
+        "named sets of settings (sweeps.<name>.variant), away from the config's: "
+        "model: the config's own; d3: protocol.damping = 3.0"
+    )
+    assert axes_schema.coords_attrs(variant) == {
+        "description": variant.description, "units": "", "config_key": "variant", "default": "model",
+        "sets": "protocol.damping",
+    }  # fmt: skip
