@@ -3,7 +3,7 @@
 import pytest
 
 from forcechains.config import axes, axes_schema
-from forcechains.config.build import SCHEMA, default_config, packing_params, simulate_params
+from forcechains.config.build import SCHEMA, default_config, simulate_params
 from forcechains.config.errors import ConfigError
 from forcechains.config.variants import cases, read_yaml
 from forcechains.study.figure_table import figure_table
@@ -38,7 +38,7 @@ def test_a_case_at_the_default_is_the_plain_case_and_the_others_carry_a_reversib
         )
     plain = cases(c)[0]
     assert axes.case_config(c, plain) is c  # the same params as without the axis
-    assert packing_params(axes.case_config(c, plain), plain) == packing_params(
+    assert simulate_params(axes.case_config(c, plain), plain) == simulate_params(
         default_config(seeds=[1]), plain
     )
     with pytest.raises(ValueError, match="not made of the axes"):
@@ -198,8 +198,8 @@ def test_named_values_are_values_of_an_axis_each_a_set_of_settings():
 
 def test_a_variant_in_a_sweep_runs_what_the_same_top_level_variant_runs():
     """One concept: each variant of config/studies/robustness.yaml, given as a value of the in-sweep
-    axis, makes every case's packing and simulation params exactly those of the same case
-    of the whole-sweep variant (results/variants/<name>/)."""
+    axis, makes every case's simulation params (system, case, physics, protocol) exactly those
+    of the same case of the whole-sweep variant (results/variants/<name>/)."""
     from forcechains.config.build import DEFAULT_CONFIG, validated
     from forcechains.config.variants import layered, variant_configs
 
@@ -217,7 +217,6 @@ def test_a_variant_in_a_sweep_runs_what_the_same_top_level_variant_runs():
         ref = whole[f"variants/{name}/"]
         mine = axes.case_config(inline, k)
         assert simulate_params(mine, k) == simulate_params(ref, plain), k.name
-        assert packing_params(mine, k) == packing_params(ref, plain), k.name
         checked += 1
     # the study dataset's variant coordinate describes the same axis as the in-sweep one
     from forcechains.config.variants import variant_axis

@@ -109,11 +109,6 @@ def execution(config: dict) -> Execution:
     return Execution(tasks=e["tasks"], omp_threads=e["omp_threads"])
 
 
-def packing_params(config: dict, case: Case) -> dict:
-    """Everything the initial packing depends on (system, D_size, seed)."""
-    return fcv.canonical({"system": config["system"], "D_size": case.D_size, "seed": case.seed})
-
-
 def case_protocol(config: dict) -> dict:
     """The protocol values a compression reads: the keys of its stop
     (``protocol.read_keys``), so editing another (e.g. velocity_tol under the force stop)
