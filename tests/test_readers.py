@@ -291,3 +291,59 @@ def test_the_front_arrives_strictly_within_the_tolerance_and_a_resumed_log_judge
     late = t.assign(v_wall_res=[0.5, 0.5, 0.001, 0.001])
     assert front_step(late, resumed_from=1) == 2.0
     assert math.isnan(front_step(t.assign(v_wall_res=FRONT_TOL)))
+
+
+def _edited(fixtures, path, edit):
+    """``path``: the fixture atoms dump with ``edit`` applied to its lines."""
+    path.write_text("\n".join(edit((fixtures / "small_atoms.dump").read_text().splitlines())) + "\n")
+    return path
+
+
+def test_each_refusal_of_a_dump_names_the_file_the_row_and_what_is_wrong_in_full(fixtures, tmp_path):
+    """Not a dump, a triclinic box, no box, unreadable bounds, a row not a number (counted from 1
+    below the header, by its column), a dump without ids: each refusal is one message naming
+    the file; a dump of no rows reads as no rows of the dump's columns."""
+    from forcechains.simulate.readers import read_box
+
+    def refused(call, path, message):
+        with pytest.raises(ReadError) as err:
+            call(path)
+        assert str(err.value) == message
+
+    plain = tmp_path / "plain.txt"
+    plain.write_text("hello\n")
+    refused(read_atoms_dump, plain, f"{plain}: not a LAMMPS dump with NUMBER OF ATOMS and ATOMS "
+            "('ITEM: TIMESTEP' is not in list)")  # fmt: skip
+    tri = _edited(fixtures, tmp_path / "tri.dump", lambda ls: [*ls[:4], ls[4] + " xy", *ls[5:]])
+    refused(
+        read_box,
+        tri,
+        f"{tri}: a triclinic box (ITEM: BOX BOUNDS pp ff pp xy); only orthogonal boxes are read",
+    )
+    refused(read_box, plain, f"{plain}: no 'ITEM: BOX BOUNDS' (not a LAMMPS dump?)")
+    none = tmp_path / "none.dump"
+    refused(read_box, none, f"{none}: no 'ITEM: BOX BOUNDS' (not a LAMMPS dump?)")
+    cut = tmp_path / "bounds.dump"
+    cut.write_text("ITEM: BOX BOUNDS pp ff pp\n0 1\nnot numbers\n")
+    with pytest.raises(
+        ReadError, match=rf"^{cut}: unreadable box bounds after 'ITEM: BOX BOUNDS pp ff pp' \("
+    ):
+        read_box(cut)
+    word = _edited(
+        fixtures, tmp_path / "word.dump", lambda ls: [*ls[:11], "x " + ls[11].split(" ", 1)[1], *ls[12:]]
+    )
+    refused(read_atoms_dump, word, f"{word}: non-finite or non-numeric value in row 3, column 'id'")
+    flags, bounds = read_box(fixtures / "small_atoms.dump")
+    assert (
+        flags == ["pp", "ff", "pp"]
+        and bounds.shape == (3, 2)
+        and bounds[0].tolist() == [0.0, 6.6000000000000005]
+    )
+    noid = _edited(
+        fixtures, tmp_path / "noid.dump", lambda ls: [*ls[:8], ls[8].replace(" id ", " ident "), *ls[9:]]
+    )
+    refused(read_atoms_dump, noid, f"{noid}: no 'id' column")
+    empty = _edited(fixtures, tmp_path / "empty.dump", lambda ls: [*ls[:3], "0", *ls[4:9]])
+    head = (fixtures / "small_atoms.dump").read_text().splitlines()
+    step, table = read_atoms_dump(empty)
+    assert step == int(head[1]) and len(table) == 0 and list(table.columns) == head[8].split()[2:]
