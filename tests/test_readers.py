@@ -347,3 +347,18 @@ def test_each_refusal_of_a_dump_names_the_file_the_row_and_what_is_wrong_in_full
     head = (fixtures / "small_atoms.dump").read_text().splitlines()
     step, table = read_atoms_dump(empty)
     assert step == int(head[1]) and len(table) == 0 and list(table.columns) == head[8].split()[2:]
+
+
+def test_a_record_from_before_the_failure_fields_reads_as_a_run_that_did_not_fail(fixtures, tmp_path):
+    """A run.json without ``failed`` and ``reason`` (written before they existed) reads as a run
+    that did not fail, with no reason; the record is written one key per line (indent 1); an
+    unreadable record names its file."""
+    data = json.loads((fixtures / "small_run.json").read_text())
+    old = {k: v for k, v in data.items() if k not in ("failed", "reason")}
+    (tmp_path / "old.json").write_text(json.dumps(old))
+    back = RunRecord.read(tmp_path / "old.json")
+    assert (back.failed, back.reason) == (0, "")
+    assert back.to_json().splitlines()[1] == ' "failed": 0,'
+    (tmp_path / "bad.json").write_text("{")
+    with pytest.raises(ReadError, match=rf"^{tmp_path / 'bad.json'}: not a readable run record \("):
+        RunRecord.read(tmp_path / "bad.json")
