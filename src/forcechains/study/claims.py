@@ -51,7 +51,9 @@ from .claim_statistics import paired
 from .order_claims import packing_order_claims
 from .verdicts import (
     FAILS,
+    FALLS,
     HOLDS,
+    RISES,
     UNCHECKED,
     Claim,
     Sweep,
@@ -104,7 +106,7 @@ def rise_claim(sw: Sweep, sizes: list[float]) -> Claim:
     s0 = min(small)
     d = paired(_nf(sw, s0), _nf(sw, 0.0))
     peak = max(_mean_nf(sw, s) for s in sizes)
-    v = sw.direction(d, +1)
+    v = sw.direction(d, RISES)
     if v == HOLDS and _mean_nf(sw, s0) < 0.5 * peak:
         v = FAILS
     return Claim(
@@ -153,7 +155,7 @@ def decrease_claim(sw: Sweep, sizes: list[float]) -> Claim:
     return Claim(
         "decrease",
         f"N_F decreases beyond D_size = 0.1 (0.1 -> {top:g})",
-        sw.direction(d, -1),
+        sw.direction(d, FALLS),
         f"N_F({top:g}) - N_F(0.1) = {paired_text(d)}",
         1,
         seeds_to_resolve_all([d], sw.alpha),
@@ -163,9 +165,9 @@ def decrease_claim(sw: Sweep, sizes: list[float]) -> Claim:
 def cohesion_claims(ds: xr.Dataset, sw: Sweep) -> list[Claim]:
     """5 and 6. Cohesion: N_F decreases, tension grows (0 -> largest D_cohesion), every D_size."""
     return [
-        _cohesion_claim(ds, sw, "N_F", "cohesion", "N_F decreases with D_cohesion", -1),
+        _cohesion_claim(ds, sw, "N_F", "cohesion", "N_F decreases with D_cohesion", FALLS),
         _cohesion_claim(
-            ds, sw, "fraction_tension", "tension", "more grains in tension (s < 0) as D_cohesion grows", +1
+            ds, sw, "fraction_tension", "tension", "more grains in tension (s < 0) as D_cohesion grows", RISES
         ),
     ]
 

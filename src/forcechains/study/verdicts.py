@@ -21,6 +21,8 @@ HOLDS, FAILS, UNRESOLVED, UNCHECKED, MEASURED = (
     "measured",
 )
 ONE_SEED = "not testable (1 seed)"
+#: The direction a claim tests (``Sweep.direction`` reads only its sign).
+RISES, FALLS = +1, -1
 
 #: Where the default equivalence margin in N_F (the schema's ``analysis.claim_margin``)
 #: comes from.
