@@ -42,21 +42,17 @@ def test_without_a_reference_or_a_measure_or_a_case_each_row_says_so():
         dataset(**PAPER).drop_vars(["ref_psi6", "ref_psi6_global", "ref_g_first_min"]),
     ):
         got = rows(ds)
-        assert [(got[n].statement, got[n].verdict, got[n].numbers) for n in ("order", "disorder", "transition")] == [
+        names = ("order", "disorder", "transition")
+        assert [(got[n].statement, got[n].verdict, got[n].numbers) for n in names] == [
             (oc.NEAR, UNCHECKED, why), (oc.DISORDERED, UNCHECKED, why), (oc.TRANSITION, UNCHECKED, why)
         ]  # fmt: skip
     no_one = rows(dataset(**PAPER).sel(D_size=[0.0, 0.005, 0.05, 0.1]))["disorder"]
     assert (no_one.verdict, no_one.numbers, no_one.tests) == (UNCHECKED, "cases missing", 0)
     only = dataset(**PAPER).drop_vars(["psi6_global", "g_first_min"])
     assert rows(only)["disorder"].tests == 1 and rows(only)["order"].tests == 4
-    assert (
-        oc.NEAR
-        == "near-hexagonal up to D_size 0.1 (beyond 90% of the way from the amorphous reference to the lattice)"
-    )
-    assert (
-        oc.DISORDERED
-        == "disordered at D_size 1 (short of 50% of the way from the amorphous reference to the lattice)"
-    )
+    way = "of the way from the amorphous reference to the lattice"
+    assert oc.NEAR == f"near-hexagonal up to D_size 0.1 (beyond 90% {way})"
+    assert oc.DISORDERED == f"disordered at D_size 1 (short of 50% {way})"
 
 
 def test_the_transition_row_in_full_and_without_a_crossing():
