@@ -170,3 +170,34 @@ def test_two_runs_states_compare_case_by_case(tmp_path, capsys):
     assert text.splitlines()[2].startswith(f"{n - 2} of {n - 1} cases")
     assert f"| {first.parent.name} | " in text
     assert main(["same", "states", str(TINY), str(runs["a"]), str(tmp_path / "none")]) == 2
+
+
+def test_the_dataset_comparison_prints_every_outcome_in_full(tmp_path, capsys):
+    """The printed comparison: one line per outcome with its count and names (or "-"), one line
+    per differing variable with its largest difference, one per attribute changed, gained or
+    lost; integer variables compare exactly and an integer and a float variable NaN-free too."""
+    a, b, ds = two_datasets(tmp_path)
+    ds = ds.assign(steps=(("D_size", "seed"), np.array([[10, 20], [30, 40]])))
+    ds.to_netcdf(a)
+    other = ds.copy(deep=True)
+    other["steps"][0, 1] = 23
+    other["N_F"][0, 0] = 0.25
+    other.attrs = {"config_hash": "x"}
+    other.to_netcdf(b)
+    assert main(["same", "dataset", str(a), str(b)]) == 1
+    assert capsys.readouterr().out.splitlines() == [
+        "same (0): -",
+        "different (2): N_F, steps",
+        "missing (0): -",
+        "new (0): -",
+        "timing (1): wall_seconds",
+        "  N_F: largest difference 0.15",
+        "  steps: largest difference 3",
+        "attribute config_hash: None -> 'x'",
+        "attribute project_version: 'a' -> None",
+    ]
+    text = xr.DataArray(np.array(["a", "b"]), dims="k")
+    assert dataset.largest_difference(text, text) == "?"
+    assert dataset.largest_difference(ds["N_F"], ds["N_F"].isel(seed=[0])) == "?"
+    assert dataset.largest_difference(ds["N_F"], ds["N_F"]) == "0"
+    assert dataset.same_values(ds["steps"], ds["steps"].astype(float))
