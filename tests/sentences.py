@@ -27,6 +27,7 @@ GENERATED = (
     "docs/template_mutations.md",
     "docs/cli.md",
     "docs/figures.md",
+    "docs/dataset.md",
 )
 #: Abbreviations whose full stop ends no sentence.
 ABBREVIATIONS = (

@@ -136,6 +136,10 @@ def _describe(out: xr.Dataset, axes: Sequence[dict]) -> None:
     out["converged"].attrs.update(
         description="1 = equilibrium reached and checked, 0 = not converged, -1 = not run"
     )
+    out["not_converged_reason"].attrs.update(description="why a case did not converge (empty where it did)")
+    out["seed"].attrs.update(
+        description="the case's seed: its A/B assignment (and an amorphous start's positions)"
+    )
     out["g_r"].attrs.update(description=BY_NAME["g_r"].description, units=BY_NAME["g_r"].units)
     out["r"].attrs.update(description="centre distance", units="d")
     out["D_size"].attrs.update(description="size disorder: R_A,B = 0.5 (1 +- 0.1 D_size)", units="1")
