@@ -47,6 +47,7 @@ import xarray as xr
 
 from ..config.build import physics_of, protocol_of, system_of
 from ..model.params import Case, case_name
+from ..model.protocol import read_keys
 from ..simulate.runner import simulate_in
 from .cost_growth_report import HERE, PROTOCOLS, SHARED, figure, summary
 from .distance import resumed_run
@@ -91,14 +92,17 @@ def imported_row(name: str, variant_dir: Path, D_size: float) -> dict:
     if not (d / "state.nc").exists():
         raise SystemExit(f"cost_growth: --from-runs {name}={variant_dir}: no finished case {d}")
     with xr.open_dataset(d / "state.nc") as st:
-        attrs = dict(st.attrs)
+        # numpy scalars as Python numbers, so that a refusal prints them plainly
+        attrs = {k: v.item() if hasattr(v, "item") else v for k, v in st.attrs.items()}
     run = json.loads((d / "run.json").read_text())
     meta = json.loads((d / "packing.json").read_text())
     if int(run["steps"]) < 0:
         raise SystemExit(f"cost_growth: {d}: the simulation failed ({run.get('reason')}): no steps to import")
     system = system_of(int(attrs["system_sites_per_row"]), int(attrs["system_rows"]))
     protocol = dataclasses.asdict(protocol_of(PROTOCOLS[name]))
-    expected = {f"protocol_{k}": v for k, v in protocol.items() if k not in NOT_COMPARED}
+    # a case records the protocol keys its stop reads (config.build.case_protocol)
+    read = set(read_keys(protocol["stop"])) - set(NOT_COMPARED)
+    expected = {f"protocol_{k}": v for k, v in protocol.items() if k in read}
     expected |= {f"system_{k}": v for k, v in dataclasses.asdict(system).items()}
     # delta_cohesion is not a case value where D_cohesion = 0 (state.nc leaves it out)
     expected |= {k: v for k, v in dataclasses.asdict(physics_of()).items() if k != "delta_cohesion"}
