@@ -32,8 +32,13 @@ WORK = ROOT / ".mutmut"
 #: The subtotal the report gives beside the package's: the science scope of issue 38.
 SCIENCE_NAME = "the science modules (SCIENCE in tests/mutmut_fast.py)"
 #: The modules only tests that run LAMMPS reach (the simulation runner, its probe, the engine's
-#: command and the pair plugin's build): ``--lammps`` judges them in LANE against those tests too.
-LAMMPS = ("simulate/runner.py", "simulate/probe.py", "simulate/engine.py", "simulate/pair_plugin.py")
+#: command, the pair plugin's build, and the benchmarks that run LAMMPS at a tiny size in their
+#: tests): ``--lammps`` judges them in LANE against those tests too.
+LAMMPS = (
+    "simulate/runner.py", "simulate/probe.py", "simulate/engine.py", "simulate/pair_plugin.py",
+    "bench/throughput.py", "bench/throughput_sections.py", "bench/throughput_runs.py",
+    "bench/pair_plugin.py", "bench/cost_growth.py", "bench/ranks.py",
+)  # fmt: skip
 LAMMPS_NAME = "LAMMPS in tests/mutmut_full.py"
 LANE = ROOT / ".mutmut-lammps"
 #: Every test but Snakemake's, SLURM's and the source-text ones; left out: the longest LAMMPS test
