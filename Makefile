@@ -107,13 +107,15 @@ reference: $(STAMP)
 
 # every mutant mutmut makes of the package, against the tests without LAMMPS, Snakemake and
 # SLURM ([tool.mutmut] in pyproject.toml), in a copy of the tree (.mutmut/, kept: a later call
-# re-tests only what changed); docs/mutations.md from its results (tests/mutmut_full.py)
+# re-tests only what changed; its record is committed, docs/mutations/mutmut.json.gz, and a fresh
+# clone resumes from it); docs/mutations.md from its results (tests/mutmut_full.py)
 mutations: $(STAMP)
 	$(BIN)/python tests/mutmut_full.py
 
 # the modules only LAMMPS tests reach (LAMMPS in tests/mutmut_full.py: the runner, its probe, the
-# engine's command, the plugin's build) against the tests with real LAMMPS too, in .mutmut-lammps/
-# (kept); make mutations' report takes their results from it (hours from nothing)
+# engine's command, the plugin's build, the benchmarks that run LAMMPS) against the tests with real
+# LAMMPS too, in .mutmut-lammps/ (kept, and committed as docs/mutations/mutmut-lammps.json.gz);
+# make mutations' report takes their results from it (hours from nothing)
 mutations-lammps: $(STAMP)
 	$(BIN)/python tests/mutmut_full.py --lammps
 

@@ -11,12 +11,15 @@ re-judges each mutant no test killed whose function a test new since that run re
 runs the mutants not yet judged, slowest last; ``--timeout`` bounds the whole. The report
 names the commit the copy was made from (``git describe --always --dirty``, kept in
 ``.mutmut/made_at``); ``--report-only`` writes it again from the kept run, running nothing.
+Each run's record is committed (``keep``: docs/mutations/mutmut.json.gz, mutmut-lammps.json.gz);
+a fresh clone resumes from it (``restore``), re-judging only the functions that changed.
 ``--lammps`` (``make mutations-lammps``) judges the modules only LAMMPS tests reach (``LAMMPS``)
 in ``.mutmut-lammps/`` against those tests too; the report takes their results from there."""
 
 from __future__ import annotations
 
 import argparse
+import gzip
 import json
 import shutil
 import sys
@@ -52,6 +55,69 @@ LAMMPS_TESTS = (
     "tests/test_faults.py::test_killed_run_leaves_no_result_and_resumes",
 )
 LAMMPS_MARKERS = "not pipeline and not slurm and not source"
+
+
+#: Where a run's record is kept in the repository (``keep``), so that a fresh clone resumes it
+#: (``restore``) and writes its report again (``--report-only``): mutmut's copy is not committed.
+KEPT = ROOT / "docs" / "mutations"
+
+
+def kept_file(work: Path) -> Path:
+    """The committed record of the run in ``work`` (``.mutmut`` or ``.mutmut-lammps``)."""
+    return KEPT / f"{work.name.lstrip('.')}.json.gz"
+
+
+def keep(work: Path, path: Path | None = None) -> Path:
+    """mutmut's record of the run in ``work`` as one gzip'd JSON file: every module's results and
+    function hashes (``*.py.meta``), its stats (which tests reach which function), the commit
+    the copy was made from, its pragmas and their lines. Returns the file written."""
+    path = path or kept_file(work)
+    base = work / "mutants" / "src" / "forcechains"
+    stats = work / "mutants" / "mutmut-stats.json"
+    record = {
+        "made_at": (work / "made_at").read_text().strip(),
+        "pragma_lines": json.loads(lines.read_text())
+        if (lines := work / "pragma_lines.json").is_file()
+        else {},
+        "pragmas": copy_pragmas(work),
+        "stats": json.loads(stats.read_text()) if stats.is_file() else None,
+        "meta": {
+            m.relative_to(base).as_posix(): json.loads(m.read_text()) for m in sorted(base.rglob("*.meta"))
+        },
+    }
+    path.parent.mkdir(parents=True, exist_ok=True)
+    # mtime=0: the same record makes the same bytes
+    path.write_bytes(gzip.compress(json.dumps(record, sort_keys=True).encode(), mtime=0))
+    return path
+
+
+def restore(work: Path, path: Path | None = None) -> bool:
+    """A committed record (``keep``) into ``work`` when it holds no run of its own: mutmut then
+    re-makes its mutants and keeps the results of every function whose code is unchanged.
+    False (nothing done) if ``work`` has a run or there is no record."""
+    path = path or kept_file(work)
+    if (work / "mutants").is_dir() or not path.is_file():
+        return False
+    record = json.loads(gzip.decompress(path.read_bytes()))
+    base = work / "mutants" / "src" / "forcechains"
+    for module, meta in record["meta"].items():
+        (base / module).parent.mkdir(parents=True, exist_ok=True)
+        (base / module).write_text(json.dumps(meta))
+    if record["stats"] is not None:
+        (work / "mutants" / "mutmut-stats.json").write_text(json.dumps(record["stats"]))
+    (work / "made_at").write_text(record["made_at"] + "\n")
+    (work / "pragma_lines.json").write_text(json.dumps(record["pragma_lines"], indent=1))
+    (work / "pragmas.json").write_text(json.dumps(record["pragmas"]))
+    return True
+
+
+def copy_pragmas(work: Path) -> list:
+    """The pragmas of the copy the run in ``work`` judged: its sources, or the record's where a
+    restored run has no copy yet (none without either)."""
+    if (work / "src" / "forcechains").is_dir():
+        return pragmas(work / "src" / "forcechains")
+    record = work / "pragmas.json"
+    return [tuple(p) for p in json.loads(record.read_text())] if record.is_file() else []
 
 
 def sync(work: Path) -> None:
@@ -110,7 +176,10 @@ def main(argv: list[str] | None = None) -> int:
         " SLURM's, in .mutmut-lammps/; the report takes their results from it",
     )
     args = ap.parse_args(argv)
-    if not args.report_only:
+    if args.report_only:
+        restore(WORK)
+        restore(LANE)
+    else:
         end = None if args.timeout is None else time.monotonic() + args.timeout
         if not judge(LANE if args.lammps else WORK, end, LAMMPS if args.lammps else None):
             print(f"mutmut stopped after {args.timeout} s; the report counts the mutants not yet run")
@@ -121,6 +190,7 @@ def judge(work: Path, end: float | None, only: tuple[str, ...] | None = None) ->
     """mutmut in ``work`` until ``end`` (``time.monotonic``): the tree synced into it (with
     ``only``, a pyproject mutating only those modules against the LAMMPS tests too); on a kept
     run the tests new since it first, then every mutant not yet judged. False if stopped."""
+    restore(work)
     known = {t for ts in tests_by_function(work).values() for t in ts}
     sync(work)
     if only:
@@ -129,13 +199,17 @@ def judge(work: Path, end: float | None, only: tuple[str, ...] | None = None) ->
     (work / "made_at").write_text(describe())
     mutmut = str(Path(sys.executable).with_name("mutmut"))
     done = True
-    if known and (first := cheapest_killed(work)):
-        # the new tests first: one cheap mutant makes mutmut trace them (its stats), then what
-        # they reach that no test killed is judged again, before the mutants not yet run
-        done = run_for([mutmut, "run", first], work, left(end)) and rejudge(
-            work, results(work / "mutants"), known, timeout=left(end)
-        )
-    return done and run_for([mutmut, "run"], work, left(end))
+    try:
+        if known and (first := cheapest_killed(work)):
+            # the new tests first: one cheap mutant makes mutmut trace them (its stats), then what
+            # they reach that no test killed is judged again, before the mutants not yet run
+            done = run_for([mutmut, "run", first], work, left(end)) and rejudge(
+                work, results(work / "mutants"), known, timeout=left(end)
+            )
+        return done and run_for([mutmut, "run"], work, left(end))
+    finally:
+        if results(work / "mutants"):
+            keep(work)
 
 
 def left(end: float | None) -> float | None:
@@ -163,7 +237,7 @@ def write_report() -> int:
         )
         scopes[LAMMPS_NAME] = LAMMPS
     made_at = (WORK / "made_at").read_text().strip()
-    text = report(res, pragmas(WORK / "src" / "forcechains"), made_at, made, scopes)
+    text = report(res, copy_pragmas(WORK), made_at, made, scopes)
     out = ROOT / "docs" / "mutations.md"
     out.with_suffix(".md.new").write_text(text)
     out.with_suffix(".md.new").replace(out)

@@ -3,6 +3,7 @@ narrowed run (tests/mutmut_fast.py) mutates only the kernels against their unit 
 
 from __future__ import annotations
 
+import gzip
 import json
 import sys
 import tomllib
@@ -267,6 +268,7 @@ def test_a_kept_run_judges_the_new_tests_first_then_the_mutants_not_yet_run(tmp_
     assert mutmut_full.cheapest_killed(tmp_path / "none") is None
     calls = []
     monkeypatch.setattr(mutmut_full, "WORK", work)
+    monkeypatch.setattr(mutmut_full, "KEPT", tmp_path / "kept")
     monkeypatch.setattr(mutmut_full, "sync", lambda w: calls.append("sync"))
     monkeypatch.setattr(mutmut_full, "describe", lambda: "abc1234")
     monkeypatch.setattr(mutmut_full, "write_report", lambda: calls.append("report") or 0)
@@ -290,10 +292,14 @@ def test_a_kept_run_judges_the_new_tests_first_then_the_mutants_not_yet_run(tmp_
         "report",
     ]
     assert (work / "made_at").read_text() == "abc1234"
+    record = tmp_path / "kept" / "work.json.gz"
+    assert json.loads(gzip.decompress(record.read_bytes()))["made_at"] == "abc1234"
+    record.unlink()
     calls.clear()
     outcome[2] = False  # the first step stopped by the timeout: nothing more runs
     assert mutmut_full.main(["--timeout", "100"]) == 0
     assert calls == ["sync", ["forcechains.bench.gone.x_g__mutmut_1"], "report"]
+    assert record.is_file()  # a stopped run's results are kept too
 
 
 def test_the_lammps_run_judges_the_modules_only_lammps_tests_reach_and_the_report_takes_them(
@@ -333,6 +339,7 @@ def test_the_lammps_run_judges_the_modules_only_lammps_tests_reach_and_the_repor
         mutmut_full, "run_for", lambda cmd, cwd, timeout: calls.append((cmd[2:], cwd)) or True
     )
     fresh = tmp_path / "fresh"
+    monkeypatch.setattr(mutmut_full, "KEPT", tmp_path / "kept")
     assert mutmut_full.judge(fresh, None, mutmut_full.LAMMPS)
     assert calls == [([], fresh)]  # no kept run: the whole run only
     table = tomllib.loads((fresh / "pyproject.toml").read_text())["tool"]["mutmut"]
@@ -340,3 +347,47 @@ def test_the_lammps_run_judges_the_modules_only_lammps_tests_reach_and_the_repor
     selection = table["pytest_add_cli_args_test_selection"]
     assert selection[-2:] == ["-m", "not pipeline and not slurm and not source"]
     assert "--deselect" in selection and "tests" in selection
+
+
+def test_a_kept_run_is_committed_and_a_fresh_clone_resumes_it(tmp_path, monkeypatch):
+    """mutmut_full.keep and restore: a run's record (every module's results and function hashes,
+    mutmut's stats, the commit, the copy's pragmas and their lines) in one file, the same bytes
+    each time; restored into an empty folder it gives back each file mutmut and the report read,
+    the copy's pragmas included; a folder with a run of its own or no record is left alone."""
+    import mutmut_full
+
+    work = tmp_path / ".mutmut"
+    kept_run(work)
+    meta = work / "mutants" / "src" / "forcechains" / "analyse" / "chains.py.meta"
+    meta.write_text(json.dumps(json.loads(meta.read_text()) | {"hash_by_function_name": {"x_f": "h1"}}))
+    (work / "src" / "forcechains").mkdir(parents=True)
+    (work / "src" / "forcechains" / "a.py").write_text("x = 1  # pragma: no mutate: dtype\n")
+    (work / "made_at").write_text("abc1234\n")
+    (work / "pragma_lines.json").write_text(json.dumps({"a.py": {"": ["x = 1  # pragma: no mutate: dtype"]}}))
+    monkeypatch.setattr(mutmut_full, "KEPT", tmp_path / "docs" / "mutations")
+    path = mutmut_full.keep(work)
+    assert path == tmp_path / "docs" / "mutations" / "mutmut.json.gz"
+    first = path.read_bytes()
+    assert mutmut_full.keep(work).read_bytes() == first
+
+    fresh = tmp_path / "clone" / ".mutmut"
+    assert mutmut_full.restore(fresh)
+    for name in ("analyse/chains.py.meta", "bench/gone.py.meta"):
+        mine = work / "mutants" / "src" / "forcechains" / name
+        theirs = fresh / "mutants" / "src" / "forcechains" / name
+        assert json.loads(theirs.read_text()) == json.loads(mine.read_text())
+    assert mr.results(fresh / "mutants") == mr.results(work / "mutants")
+    stats = "mutants/mutmut-stats.json"
+    assert json.loads((fresh / stats).read_text()) == json.loads((work / stats).read_text())
+    assert (fresh / "made_at").read_text() == "abc1234\n"
+    assert json.loads((fresh / "pragma_lines.json").read_text()) == json.loads(
+        (work / "pragma_lines.json").read_text()
+    )
+    assert (
+        mutmut_full.copy_pragmas(fresh)
+        == mutmut_full.copy_pragmas(work)
+        == [("a.py", 1, "dtype")]
+    )
+    assert not mutmut_full.restore(fresh)  # it has a run now
+    assert not mutmut_full.restore(tmp_path / "other")  # no record of it
+    assert not (tmp_path / "other").exists()
