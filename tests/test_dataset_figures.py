@@ -412,8 +412,8 @@ def test_the_axis_and_size_figures_band_each_point_with_its_seeds_t_interval():
 
 
 def test_the_order_figure_keys_sizes_once_and_names_the_references_sizes():
-    """N_F against order: the D_size legend on the local panel only; an unconverged case a red
-    x; the reference's stars name its D_size."""
+    """N_F against order: the D_size legend, under its title, on the local panel only; an
+    unconverged case a red x; the reference's stars name its D_size."""
     ds = sweep([0.0, 1.0], [0.0], n_seeds=2)
     ds["converged"].loc[{"D_size": 1.0, "seed": 2}] = 0
     ds = ds.assign_coords(ref_D_size=[1.0], ref_seed=[1, 2])
@@ -424,6 +424,8 @@ def test_the_order_figure_keys_sizes_once_and_names_the_references_sizes():
     local, whole = fig.axes
     texts = [t.get_text() for t in local.get_legend().get_texts()]
     assert texts[:3] == ["0", "1", "not converged"] and "amorphous reference (D_size 1)" in texts
+    assert local.get_legend().get_title().get_text() == r"$D_\mathrm{size}$"
+    assert whole.get_legend().get_title().get_text() == ""
     assert [t.get_text() for t in whole.get_legend().get_texts()] == [
         "not converged",
         "amorphous reference (D_size 1)",

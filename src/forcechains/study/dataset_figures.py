@@ -24,6 +24,25 @@ from .claim_statistics import t_interval  # noqa: E402
 
 HEX_PEAKS = (1.0, math.sqrt(3.0), 2.0, math.sqrt(7.0), 3.0)
 
+#: The figures' look (inches, points, font sizes, drawing order): a style sheet, not a law.
+#: mutmut leaves module constants alone; the tests check what each figure shows.
+PANEL = dict(figsize=(5, 3.6))
+LAW_PANEL = dict(figsize=(5, 3.4))
+ORDER_PANELS = dict(figsize=(9, 3.6))
+SIZE_PANELS = dict(figsize=(10, 3.8))
+RDF_PANEL = (5, 2.8)  # inches per panel
+MARK = dict(s=40, zorder=5)  # a non-converged case's cross, a failed case's triangle
+POINT = dict(s=30)
+STAR = dict(s=70)
+CURVE = dict(lw=1)
+REFERENCE = dict(lw=0.8, ls="--")
+GUIDE = dict(lw=0.6, ls=":")  # the hex peaks, the law's breakpoints
+ZERO = dict(color="0.6", lw=0.6)
+TITLE = dict(fontsize=9)
+TEXT = dict(fontsize=8)  # legends and labels
+SMALL = dict(fontsize=7)
+OUTSIDE = dict(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+
 
 def _table(ds: xr.Dataset, var: str) -> pd.DataFrame:
     df = ds[[var, "converged"]].to_dataframe().reset_index()
@@ -36,9 +55,7 @@ def _mark_unconverged(ax: plt.Axes, df: pd.DataFrame, x: str, var: str) -> None:
     ran = df["converged"] == 0
     bad = df[ran & np.isfinite(df[var])]
     if len(bad):
-        ax.scatter(
-            bad[x], bad[var], marker="x", color="red", s=40, zorder=5, label="not converged (excluded)"
-        )
+        ax.scatter(bad[x], bad[var], marker="x", color="red", **MARK, label="not converged (excluded)")
     failed = df[ran & ~np.isfinite(df[var])]
     if len(failed):
         ax.scatter(
@@ -46,8 +63,7 @@ def _mark_unconverged(ax: plt.Axes, df: pd.DataFrame, x: str, var: str) -> None:
             np.zeros(len(failed)),
             marker="v",
             color="red",
-            s=40,
-            zorder=5,
+            **MARK,
             clip_on=False,
             label="failed: no result (see dataset)",
         )
@@ -61,7 +77,7 @@ def _seeds_note(ds: xr.Dataset) -> str:
 def nf_vs_disorder(ds: xr.Dataset) -> plt.Figure:
     """Paper fig. 4.1: N_F against D_size, cohesionless (the cases at D_cohesion 0)."""
     D_cohesion = 0.0
-    fig, ax = plt.subplots(figsize=(5, 3.6))
+    fig, ax = plt.subplots(**PANEL)
     df = _table(ds.sel(D_cohesion=D_cohesion), "N_F")
     good = df[df["converged"] == 1]
     sns.lineplot(data=good, x="D_size", y="N_F", marker="o", errorbar=t_interval, ax=ax, label="converged")
@@ -70,14 +86,14 @@ def nf_vs_disorder(ds: xr.Dataset) -> plt.Figure:
     ax.set_xlim(left=-0.001)
     ax.set_xlabel(r"$D_\mathrm{size}$ (symlog axis)")
     ax.set_ylabel(r"$N_F$ (fraction of grains in force chains)")
-    ax.set_title(rf"$D_\mathrm{{cohesion}} = {D_cohesion:g}$; {_seeds_note(ds)}", fontsize=9)
-    ax.legend(fontsize=8)
+    ax.set_title(rf"$D_\mathrm{{cohesion}} = {D_cohesion:g}$; {_seeds_note(ds)}", **TITLE)
+    ax.legend(**TEXT)
     return fig
 
 
 def nf_vs_cohesion(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
     """Paper fig. 4.3: N_F against D_cohesion, one curve per D_size."""
-    fig, ax = plt.subplots(figsize=(5, 3.6))
+    fig, ax = plt.subplots(**PANEL)
     df = _table(ds.sel(D_size=D_sizes), "N_F")
     good = df[df["converged"] == 1].copy()
     good["D_size"] = good["D_size"].map(lambda v: f"{v:g}")
@@ -91,8 +107,8 @@ def nf_vs_cohesion(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
         ax.set_xlim(left=0.0, right=positive[-1] * 1.3)
     ax.set_xlabel(r"$D_\mathrm{cohesion} = K_\mathrm{att}/K_\mathrm{rep}$")
     ax.set_ylabel(r"$N_F$")
-    ax.set_title(_seeds_note(ds), fontsize=9)
-    ax.legend(title=r"$D_\mathrm{size}$", fontsize=8)
+    ax.set_title(_seeds_note(ds), **TITLE)
+    ax.legend(title=r"$D_\mathrm{size}$", **TEXT)
     return fig
 
 
@@ -104,7 +120,12 @@ def rdf_panels(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
     cols = 2 if n > 1 else 1
     rows = math.ceil(n / cols)
     fig, axes = plt.subplots(
-        rows, cols, figsize=(5 * cols, 2.8 * rows), squeeze=False, sharex=True, layout="constrained"
+        rows,
+        cols,
+        figsize=(RDF_PANEL[0] * cols, RDF_PANEL[1] * rows),
+        squeeze=False,
+        sharex=True,
+        layout="constrained",
     )
     for ax, dsz in zip(axes.flat, D_sizes, strict=False):
         sub = ds.sel(D_size=dsz, D_cohesion=D_cohesion)
@@ -112,21 +133,21 @@ def rdf_panels(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
         a = 2 * max(radii(dsz))
         if int(ok.sum()):
             g = sub["g_r"].where(ok).mean("seed")
-            ax.plot(sub["r"] / a, g, lw=1, color="k")
+            ax.plot(sub["r"] / a, g, **CURVE, color="k")
             if "ref_g_r" in ds and bool(np.isclose(ds["ref_D_size"].values, dsz).any()):
                 ref = ds.sel(ref_D_size=dsz, method="nearest")
                 n_ref = int((ref["ref_converged"] == 1).sum())
                 g_ref = ref["ref_g_r"].where(ref["ref_converged"] == 1).mean("ref_seed")
                 label = f"amorphous reference ({n_ref} seeds)"
-                ax.plot(ds["r"] / a, g_ref, lw=0.8, ls="--", color="tab:blue", label=label)
-                ax.legend(fontsize=7)
+                ax.plot(ds["r"] / a, g_ref, **REFERENCE, color="tab:blue", label=label)
+                ax.legend(**SMALL)
         else:
             ax.text(0.5, 0.5, "no converged case", transform=ax.transAxes, ha="center", color="red")
         for p in HEX_PEAKS:
-            ax.axvline(p, color="tab:orange", lw=0.6, ls=":")
+            ax.axvline(p, color="tab:orange", **GUIDE)
         n_bad = int((sub["converged"] == 0).sum())
         note = f", {n_bad} not converged (excluded)" if n_bad else ""
-        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$ ({int(ok.sum())} seeds{note})", fontsize=9)
+        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$ ({int(ok.sum())} seeds{note})", **TITLE)
         ax.set_ylabel("g(r)")
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
@@ -148,16 +169,16 @@ def contact_law(delta: float) -> plt.Figure:
 
     r_rep, r_mid, r_cut = distances(0.5, 0.5, delta)
     r = np.linspace(r_rep - 3 * (r_cut - r_rep), r_cut + (r_cut - r_rep), 1201)
-    fig, ax = plt.subplots(figsize=(5, 3.4))
+    fig, ax = plt.subplots(**LAW_PANEL)
     ax.plot(r, force(r, 0.5, 0.5, 1.0, 1.0, delta), color="k")
-    ax.axhline(0, color="0.6", lw=0.6)
+    ax.axhline(0, **ZERO)
     for v, name in ((r_rep, r"$r_\mathrm{rep}$"), (r_mid, r"$r_\mathrm{mid}$"), (r_cut, r"$r_\mathrm{cut}$")):
-        ax.axvline(v, color="tab:orange", lw=0.6, ls=":")
-        ax.annotate(name, (v, ax.get_ylim()[1]), ha="center", va="bottom", fontsize=8)
+        ax.axvline(v, color="tab:orange", **GUIDE)
+        ax.annotate(name, (v, ax.get_ylim()[1]), ha="center", va="bottom", **TEXT)
     ax.set_xlabel(r"centre distance $r_{ij}$  [d]")
     ax.set_ylabel(r"normal force $F$ (repulsion > 0)  [$K$ d]")
     ax.set_title(
-        rf"$R_i = R_j = 0.5$, $K_\mathrm{{rep}} = K_\mathrm{{att}} = 1$, $\delta = {delta:g}$", fontsize=9
+        rf"$R_i = R_j = 0.5$, $K_\mathrm{{rep}} = K_\mathrm{{att}} = 1$, $\delta = {delta:g}$", **TITLE
     )
     return fig
 
@@ -174,7 +195,7 @@ def nf_vs_order(ds: xr.Dataset) -> plt.Figure:
     """N_F against the packing order (cohesionless cases), one colour per D_size: the local
     |psi_6| (mean of |psi_6,i|) and the global |<psi_6>| (modulus of the mean); the amorphous
     reference's packings as black stars, the perfect lattice at 1."""
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharey=True, layout="constrained")
+    fig, axes = plt.subplots(1, 2, **ORDER_PANELS, sharey=True, layout="constrained")
     cols = ["N_F", "psi6", "converged"] + (["psi6_global"] if "psi6_global" in ds else [])
     df = ds.sel(D_cohesion=0.0)[cols].to_dataframe().reset_index()
     good = df[df["converged"] == 1].copy()
@@ -188,17 +209,18 @@ def nf_vs_order(ds: xr.Dataset) -> plt.Figure:
         if var not in df:
             ax.set_visible(False)
             continue
-        sns.scatterplot(data=good, x=var, y="N_F", hue="D_size", ax=ax, s=30, legend=var == "psi6")
+        sns.scatterplot(data=good, x=var, y="N_F", hue="D_size", ax=ax, **POINT, legend=var == "psi6")
         if len(bad):
             ax.scatter(bad[var], bad["N_F"], marker="x", color="red", label="not converged")
         rx, ry = _reference_points(ds, var)
         if rx.size:
             sizes = ", ".join(f"{v:g}" for v in ds["ref_D_size"].values)
-            ax.scatter(rx, ry, marker="*", s=70, color="k", label=f"amorphous reference (D_size {sizes})")
-            ax.legend(fontsize=7)
+            ax.scatter(rx, ry, marker="*", **STAR, color="k", label=f"amorphous reference (D_size {sizes})")
+            # a legend made again keeps the D_size key's title only if given it again
+            ax.legend(title=r"$D_\mathrm{size}$" if var == "psi6" else None, **SMALL)
         ax.set_xlabel(label)
     axes[0].set_ylabel(r"$N_F$")
-    fig.suptitle(rf"$D_\mathrm{{cohesion}} = 0$; {_seeds_note(ds)}", fontsize=9)
+    fig.suptitle(rf"$D_\mathrm{{cohesion}} = 0$; {_seeds_note(ds)}", **TITLE)
     return fig
 
 
@@ -212,11 +234,11 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
     n_bad = int((ds["converged"] == 0).sum())
     note = f"; {n_bad} not converged (excluded)" if n_bad else ""
     if x == "n_grains":
-        fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.8))
+        fig, (a1, a2) = plt.subplots(1, 2, **SIZE_PANELS)
         sns.lineplot(data=df, x="n_grains", y="N_F", hue="case", marker="o", errorbar=t_interval, ax=a1)
         a1.set_xscale("log")
         a1.set_xlabel("grains per case")
-        a1.set_title(f"{title}: mean and 95 % t-interval over seeds{note}", fontsize=9)
+        a1.set_title(f"{title}: mean and 95 % t-interval over seeds{note}", **TITLE)
         spread = df.groupby(["case", "n_grains"])["N_F"].std(ddof=1).reset_index()
         sns.lineplot(data=spread, x="n_grains", y="N_F", hue="case", marker="o", ax=a2, legend=False)
         a2.set_xscale("log")
@@ -227,7 +249,7 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
         for ax in (a1, a2):
             ax.set_xticks(sizes, [str(n) for n in sizes])
             ax.minorticks_off()
-        a2.set_title("seed spread", fontsize=9)
+        a2.set_title("seed spread", **TITLE)
     else:
         fig, a1 = plt.subplots(figsize=(max(5, 0.9 * ds.sizes["variant"] + 2) + 2.2, 3.8))
         sns.pointplot(
@@ -242,9 +264,9 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
             markersize=4,
         )
         a1.tick_params(axis="x", rotation=30)
-        a1.set_title(f"{title}: mean and 95 % t-interval over seeds{note}", fontsize=9)
+        a1.set_title(f"{title}: mean and 95 % t-interval over seeds{note}", **TITLE)
     a1.set_ylabel(r"$N_F$")
     # outside the axes, right: with many groups a legend inside covers the last variants
-    a1.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    a1.legend(**OUTSIDE)
     fig.tight_layout()
     return fig
