@@ -111,6 +111,8 @@ def test_the_speed_table_and_its_ratios_are_the_medians_of_its_rows(page):
 
 
 def test_the_header_names_the_machine_the_size_and_the_plugins_build(page):
+    """The page says what it ran on: the lattice, the seed, the plugin's compiler and flags, and
+    the CPU steal meanwhile (a shared machine's timings compare only beside it)."""
     lines, _ = page
     assert lines[0] == "# The pair style plugin against the hybrid/overlay"
     assert lines[4].startswith("Run on ") and lines[4].endswith(", one MPI rank")

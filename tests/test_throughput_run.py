@@ -77,6 +77,8 @@ def test_every_run_does_all_its_steps_and_its_row_carries_its_throughput(page):
 
 
 def test_the_header_names_the_size_the_steps_the_rounds_and_the_seed(page):
+    """The page says what it ran: the lattice and its grains, the steps, the rounds and the
+    seed asked for, and the CPU steal meanwhile."""
     lines, _ = page
     assert lines[0] == "# Throughput of the production input"
     assert f"run; {SIZE} x {SIZE} sites ({SIZE * SIZE} grains), {STEPS} steps per" in lines

@@ -16,6 +16,7 @@ import numpy as np  # noqa: E402
 import seaborn as sns  # noqa: E402
 import xarray as xr  # noqa: E402
 
+from . import look  # noqa: E402
 from .axis_select import at_default, extra_dims, is_numeric  # noqa: E402
 from .claim_statistics import t_interval  # noqa: E402
 
@@ -45,12 +46,12 @@ def nf_vs_axis(ds: xr.Dataset, axis: str) -> plt.Figure:
     where = (lambda v: v) if numeric else {str(v): i for i, v in enumerate(coord.values)}.get
     for frame in (df, good):
         frame["x"] = [where(v) for v in frame[axis]]
-    fig, ax = plt.subplots(figsize=(5.6, 3.8))
+    fig, ax = plt.subplots(**look.WIDE_PANEL)
     sns.lineplot(data=good, x="x", y="N_F", hue="group", marker="o", errorbar=t_interval, ax=ax)
     bad = df[df["converged"] == 0]
     if len(bad):
         ax.scatter(
-            bad["x"], bad["N_F"], marker="x", color="red", s=40, zorder=5, label="not converged (excluded)"
+            bad["x"], bad["N_F"], marker="x", color="red", **look.MARK, label="not converged (excluded)"
         )
     positive = coord.values[coord.values > 0].astype(float) if numeric else np.array([])
     if positive.size and positive.max() / positive.min() > 10:
@@ -65,8 +66,8 @@ def nf_vs_axis(ds: xr.Dataset, axis: str) -> plt.Figure:
     note = f"{n} seed{'s' if n > 1 else ''}" + (": mean and 95 % t-interval" if n > 1 else "")
     default = coord.attrs.get("default")
     extra = f"; default {default:g}" if numeric else f"; default {default}"
-    ax.set_title(f"N_F against {axis} ({note}{extra})", fontsize=9)
-    ax.legend(fontsize=7)
+    ax.set_title(f"N_F against {axis} ({note}{extra})", **look.TITLE)
+    ax.legend(**look.SMALL)
     fig.tight_layout()
     return fig
 
@@ -79,7 +80,7 @@ def observable_vs_disorder(ds: xr.Dataset, name: str) -> plt.Figure:
     df = at_default(ds[[name, "converged"]]).to_dataframe().reset_index()
     good = df[df["converged"] == 1].copy()
     good["D_cohesion"] = [f"D_coh {v:g}" for v in good["D_cohesion"]]
-    fig, ax = plt.subplots(figsize=(5.6, 3.8))
+    fig, ax = plt.subplots(**look.WIDE_PANEL)
     sns.lineplot(data=good, x="D_size", y=name, hue="D_cohesion", marker="o", errorbar=t_interval, ax=ax)
     positive = ds["D_size"].values[ds["D_size"].values > 0]
     if positive.size > 1 and positive.max() / positive.min() > 10:
@@ -89,7 +90,7 @@ def observable_vs_disorder(ds: xr.Dataset, name: str) -> plt.Figure:
     ax.set_xlabel("D_size (size disorder)")
     n = ds.sizes["seed"]
     title = str(ds[name].attrs.get("description", name)).split(" (")[0]
-    ax.set_title(f"{title} ({n} seed{'s' if n > 1 else ''})", fontsize=8)
-    ax.legend(fontsize=7)
+    ax.set_title(f"{title} ({n} seed{'s' if n > 1 else ''})", **look.SMALL_TITLE)
+    ax.legend(**look.SMALL)
     fig.tight_layout()
     return fig

@@ -15,6 +15,7 @@ from matplotlib.colors import Normalize, TwoSlopeNorm  # noqa: E402
 
 from ..analyse.periodic import minimum_image  # noqa: E402
 from ..model.lattice import TYPE_A, TYPE_B, TYPE_INDENTER, Packing  # noqa: E402
+from . import look  # noqa: E402
 
 COLOURS = {TYPE_A: "tab:red", TYPE_B: "tab:blue"}
 
@@ -43,7 +44,7 @@ def discs(ax: plt.Axes, x, y, radius, colors=None, values=None, cmap=None, norm=
 
 
 def _frame(ax: plt.Axes, Lx: float, top: float) -> None:
-    ax.axhline(0.0, color="k", lw=1.5)
+    ax.axhline(0.0, **look.FLOOR)
     ax.set_xlim(0, Lx)
     ax.set_ylim(-0.5, top + 0.5)
     ax.set_aspect("equal")
@@ -60,9 +61,10 @@ def packing_picture(ax: plt.Axes, packing: Packing, title: str = "") -> None:
     g = packing.type != TYPE_INDENTER
     colors = [COLOURS[int(t)] for t in packing.type[g]]
     discs(ax, packing.x[g], packing.y[g], packing.radius[g], colors=colors, lw=_edge_lw(int(g.sum())))
-    ax.fill_between([0, packing.Lx], packing.y_indenter, packing.y_indenter + 0.6, color="gold", lw=0)
-    _frame(ax, packing.Lx, packing.y_indenter + 0.6)
-    ax.set_title(title, fontsize=9)
+    top = packing.y_indenter + look.INDENTER_BAND
+    ax.fill_between([0, packing.Lx], packing.y_indenter, top, color="gold", lw=0)
+    _frame(ax, packing.Lx, top)
+    ax.set_title(title, **look.TITLE)
 
 
 def stress_map(ax: plt.Axes, state, pressure: float, vlim: float | None = None):
@@ -80,8 +82,8 @@ def stress_map(ax: plt.Axes, state, pressure: float, vlim: float | None = None):
         ax, state["x"].values, state["y"].values, state["radius"].values, values=s, cmap=cmap, norm=norm
     )
     y_ind = state.attrs["y_indenter"]
-    ax.fill_between([0, state.attrs["Lx"]], y_ind, y_ind + 0.6, color="gold", lw=0)
-    _frame(ax, state.attrs["Lx"], y_ind + 0.6)
+    ax.fill_between([0, state.attrs["Lx"]], y_ind, y_ind + look.INDENTER_BAND, color="gold", lw=0)
+    _frame(ax, state.attrs["Lx"], y_ind + look.INDENTER_BAND)
     return coll
 
 
@@ -102,7 +104,9 @@ def network_picture(ax: plt.Axes, state, graph: nx.Graph, kept_only: bool, smax:
         widths.append(d["force"])
     if widths:
         w = np.asarray(widths)
-        ax.add_collection(LineCollection(segs, linewidths=0.3 + 2.5 * w / w.max(), colors="0.35", zorder=1))
+        ax.add_collection(
+            LineCollection(segs, linewidths=0.3 + 2.5 * w / w.max(), colors="0.35", **look.EDGES)
+        )
     s = np.array([sub.nodes[n]["s"] for n in sub.nodes])
     xy = np.array([pos[int(n)] for n in sub.nodes]).reshape(-1, 2)
     sc = ax.scatter(
@@ -113,8 +117,7 @@ def network_picture(ax: plt.Axes, state, graph: nx.Graph, kept_only: bool, smax:
         vmin=1.0,
         vmax=smax or max(float(s.max(initial=1.0)), 1.01),
         s=6 if len(s) > 3000 else 14,
-        zorder=2,
-        linewidths=0,
+        **look.NODES,
     )
     _frame(ax, Lx, state.attrs["y_indenter"])
     return sc
@@ -123,7 +126,7 @@ def network_picture(ax: plt.Axes, state, graph: nx.Graph, kept_only: bool, smax:
 def cumulative(ax: plt.Axes, values: np.ndarray, label: str) -> None:
     """Empirical cumulative distribution of ``values``."""
     v = np.sort(np.asarray(values))
-    ax.step(v, np.arange(1, v.size + 1) / v.size, where="post", label=label, lw=1.2)
+    ax.step(v, np.arange(1, v.size + 1) / v.size, where="post", label=label, **look.STEP)
 
 
 # ---------------------------------------------------------------------------------
@@ -157,8 +160,9 @@ def _first_y_label_only(axes: list) -> None:
 
 def initial_packings(packings: list[tuple[float, object]]) -> plt.Figure:
     """Paper fig. 2.2: initial packings (A red, B blue, indenter yellow)."""
-    aspect = max((p.y_indenter + 0.6) / p.Lx for _, p in packings)
-    fig, axes = _grid(len(packings), 5.0, _height(5.0, aspect), sharey=True)
+    aspect = max((p.y_indenter + look.INDENTER_BAND) / p.Lx for _, p in packings)
+    w = look.PICTURE_WIDTH
+    fig, axes = _grid(len(packings), w, _height(w, aspect), sharey=True)
     for ax, (dsz, p) in zip(axes, packings, strict=True):
         packing_picture(ax, p, rf"$D_\mathrm{{size}} = {dsz:g}$: {p.n_grains} discs (A red, B blue)")
     _first_y_label_only(axes)
@@ -167,23 +171,25 @@ def initial_packings(packings: list[tuple[float, object]]) -> plt.Figure:
 
 def stress_maps(states: list, pressure: float) -> plt.Figure:
     """Paper fig. 2.3: sigma_yy / P at equilibrium, tension positive."""
-    aspect = max((s.attrs["y_indenter"] + 0.6) / s.attrs["Lx"] for s in states)
-    fig, axes = _grid(len(states), 5.0, _height(5.0, aspect), sharey=True)
+    aspect = max((s.attrs["y_indenter"] + look.INDENTER_BAND) / s.attrs["Lx"] for s in states)
+    w = look.PICTURE_WIDTH
+    fig, axes = _grid(len(states), w, _height(w, aspect), sharey=True)
     lim = max(float(np.percentile(np.abs(s["sigma_yy"].values / pressure), 99)) for s in states)
     coll = None
     for ax, s in zip(axes, states, strict=True):
         coll = stress_map(ax, s, pressure, vlim=lim)
-        ax.set_title(case_title(s.attrs), fontsize=9)
+        ax.set_title(case_title(s.attrs), **look.TITLE)
     _first_y_label_only(axes)
-    cb = fig.colorbar(coll, ax=axes, shrink=0.8)
+    cb = fig.colorbar(coll, ax=axes, **look.COLORBAR)
     cb.set_label(r"$\sigma_{yy}/P$ (tension positive: compression < 0)")
     return fig
 
 
 def network(state, graph) -> plt.Figure:
     """Paper fig. 2.4: force-chain network before and after removing small subgraphs."""
-    aspect = (state.attrs["y_indenter"] + 0.6) / state.attrs["Lx"]
-    fig, axes = _grid(2, 5.0, _height(5.0, aspect, extra=1.3), sharey=True)
+    aspect = (state.attrs["y_indenter"] + look.INDENTER_BAND) / state.attrs["Lx"]
+    w = look.PICTURE_WIDTH
+    fig, axes = _grid(2, w, _height(w, aspect, extra=1.3), sharey=True)
     smax = float(np.percentile([d["s"] for _, d in graph.nodes(data=True)] or [1.0], 99))
     sc = None
     for ax, kept, title in (
@@ -191,26 +197,26 @@ def network(state, graph) -> plt.Figure:
         (axes[1], True, "after removing subgraphs < 4"),
     ):
         sc = network_picture(ax, state, graph, kept_only=kept, smax=smax)
-        ax.set_title(title, fontsize=9)
+        ax.set_title(title, **look.TITLE)
     _first_y_label_only(axes)
-    cb = fig.colorbar(sc, ax=axes, shrink=0.8)
+    cb = fig.colorbar(sc, ax=axes, **look.COLORBAR)
     cb.set_label(r"normalized stress $s = \sigma_{yy}/\langle\sigma_{yy}\rangle$ (black = highest)")
-    fig.suptitle(f"{case_title(state.attrs)}; edge width ∝ force", fontsize=9)
+    fig.suptitle(f"{case_title(state.attrs)}; edge width ∝ force", **look.TITLE)
     return fig
 
 
 def stress_cdfs(groups: dict[float, dict[float, np.ndarray]], n_seeds: int) -> plt.Figure:
     """Paper fig. 4.4: cumulative distribution of s per cohesion, one panel per D_size.
     ``groups[D_size][D_cohesion]`` holds s of all converged seeds pooled."""
-    fig, axes = _grid(len(groups), 4.6, 3.6, sharey=True)
+    fig, axes = _grid(len(groups), *look.DISTRIBUTION_PANEL, sharey=True)
     for ax, (dsz, by_coh) in zip(axes, sorted(groups.items()), strict=True):
         for dc, s in sorted(by_coh.items()):
             cumulative(ax, s, rf"$D_\mathrm{{cohesion}} = {dc:g}$")
-        ax.axvline(1.0, color="0.5", lw=0.6, ls="--")
-        ax.axvline(0.0, color="0.5", lw=0.6, ls=":")
+        ax.axvline(1.0, color="0.5", **look.MARKER)
+        ax.axvline(0.0, color="0.5", **look.GUIDE)
         ax.set_xlabel(r"normalized stress $s$ ($s < 0$: tension; $s > 1$: chain candidates)")
         ax.set_ylabel("cumulative fraction of grains")
-        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$ ({n_seeds} seeds pooled)", fontsize=9)
-        ax.legend(fontsize=7)
+        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$ ({n_seeds} seeds pooled)", **look.TITLE)
+        ax.legend(**look.SMALL)
     _first_y_label_only(axes)
     return fig

@@ -13,6 +13,7 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
 from ..analyse.periodic import minimum_image  # noqa: E402
+from . import look  # noqa: E402
 from .case_pictures import discs  # noqa: E402
 
 
@@ -30,20 +31,21 @@ def draw_chains(ax: plt.Axes, state, graph: nx.Graph, title: str = "") -> None:
         a, b = row[int(i)], row[int(j)]
         segs.append([(x[a], y[a]), (x[a] + minimum_image(x[b] - x[a], Lx), y[b])])
     if segs:
-        ax.add_collection(LineCollection(segs, linewidths=0.8, colors="tab:orange", zorder=3))
+        ax.add_collection(LineCollection(segs, colors="tab:orange", **look.LINKS))
     ax.set_xlim(float((x - radius).min()), float((x + radius).max()))
     ax.set_ylim(float((y - radius).min()), float((y + radius).max()))
     ax.set_aspect("equal")
     ax.set_xlabel("x")
     ax.set_ylabel("y")
-    ax.set_title(title, fontsize=9)
+    ax.set_title(title, **look.TITLE)
 
 
 def chains_picture(state, graph: nx.Graph, title: str) -> plt.Figure:
     """One packing and its chains."""
     width = float(np.ptp(state["x"].values)) or 1.0
     height = float(np.ptp(state["y"].values)) or 1.0
-    fig, ax = plt.subplots(figsize=(6.0, max(2.0, 6.0 * height / width)), layout="constrained")
+    w = look.CHAINS_WIDTH
+    fig, ax = plt.subplots(figsize=(w, max(2.0, w * height / width)), layout="constrained")
     draw_chains(ax, state, graph, title)
     return fig
 
@@ -57,12 +59,12 @@ def chains_side_by_side(state, graphs: dict[str, nx.Graph], suptitle: str) -> pl
     fig, axes = plt.subplots(
         1,
         n,
-        figsize=(5.0 * n, max(2.0, 5.0 * height / width) + 0.6),
+        figsize=(look.PICTURE_WIDTH * n, max(2.0, look.PICTURE_WIDTH * height / width) + 0.6),
         squeeze=False,
         sharey=True,
         layout="constrained",
     )
     for ax, (title, graph) in zip(axes.flat, graphs.items(), strict=True):
         draw_chains(ax, state, graph, title)
-    fig.suptitle(suptitle, fontsize=9)
+    fig.suptitle(suptitle, **look.TITLE)
     return fig

@@ -20,28 +20,10 @@ import seaborn as sns  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from ..model.params import radii  # noqa: E402
+from . import look  # noqa: E402
 from .claim_statistics import t_interval  # noqa: E402
 
 HEX_PEAKS = (1.0, math.sqrt(3.0), 2.0, math.sqrt(7.0), 3.0)
-
-#: The figures' look (inches, points, font sizes, drawing order): a style sheet, not a law.
-#: mutmut leaves module constants alone; the tests check what each figure shows.
-PANEL = dict(figsize=(5, 3.6))
-LAW_PANEL = dict(figsize=(5, 3.4))
-ORDER_PANELS = dict(figsize=(9, 3.6))
-SIZE_PANELS = dict(figsize=(10, 3.8))
-RDF_PANEL = (5, 2.8)  # inches per panel
-MARK = dict(s=40, zorder=5)  # a non-converged case's cross, a failed case's triangle
-POINT = dict(s=30)
-STAR = dict(s=70)
-CURVE = dict(lw=1)
-REFERENCE = dict(lw=0.8, ls="--")
-GUIDE = dict(lw=0.6, ls=":")  # the hex peaks, the law's breakpoints
-ZERO = dict(color="0.6", lw=0.6)
-TITLE = dict(fontsize=9)
-TEXT = dict(fontsize=8)  # legends and labels
-SMALL = dict(fontsize=7)
-OUTSIDE = dict(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
 
 
 def _table(ds: xr.Dataset, var: str) -> pd.DataFrame:
@@ -55,7 +37,7 @@ def _mark_unconverged(ax: plt.Axes, df: pd.DataFrame, x: str, var: str) -> None:
     ran = df["converged"] == 0
     bad = df[ran & np.isfinite(df[var])]
     if len(bad):
-        ax.scatter(bad[x], bad[var], marker="x", color="red", **MARK, label="not converged (excluded)")
+        ax.scatter(bad[x], bad[var], marker="x", color="red", **look.MARK, label="not converged (excluded)")
     failed = df[ran & ~np.isfinite(df[var])]
     if len(failed):
         ax.scatter(
@@ -63,7 +45,7 @@ def _mark_unconverged(ax: plt.Axes, df: pd.DataFrame, x: str, var: str) -> None:
             np.zeros(len(failed)),
             marker="v",
             color="red",
-            **MARK,
+            **look.MARK,
             clip_on=False,
             label="failed: no result (see dataset)",
         )
@@ -77,7 +59,7 @@ def _seeds_note(ds: xr.Dataset) -> str:
 def nf_vs_disorder(ds: xr.Dataset) -> plt.Figure:
     """Paper fig. 4.1: N_F against D_size, cohesionless (the cases at D_cohesion 0)."""
     D_cohesion = 0.0
-    fig, ax = plt.subplots(**PANEL)
+    fig, ax = plt.subplots(**look.PANEL)
     df = _table(ds.sel(D_cohesion=D_cohesion), "N_F")
     good = df[df["converged"] == 1]
     sns.lineplot(data=good, x="D_size", y="N_F", marker="o", errorbar=t_interval, ax=ax, label="converged")
@@ -86,14 +68,14 @@ def nf_vs_disorder(ds: xr.Dataset) -> plt.Figure:
     ax.set_xlim(left=-0.001)
     ax.set_xlabel(r"$D_\mathrm{size}$ (symlog axis)")
     ax.set_ylabel(r"$N_F$ (fraction of grains in force chains)")
-    ax.set_title(rf"$D_\mathrm{{cohesion}} = {D_cohesion:g}$; {_seeds_note(ds)}", **TITLE)
-    ax.legend(**TEXT)
+    ax.set_title(rf"$D_\mathrm{{cohesion}} = {D_cohesion:g}$; {_seeds_note(ds)}", **look.TITLE)
+    ax.legend(**look.TEXT)
     return fig
 
 
 def nf_vs_cohesion(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
     """Paper fig. 4.3: N_F against D_cohesion, one curve per D_size."""
-    fig, ax = plt.subplots(**PANEL)
+    fig, ax = plt.subplots(**look.PANEL)
     df = _table(ds.sel(D_size=D_sizes), "N_F")
     good = df[df["converged"] == 1].copy()
     good["D_size"] = good["D_size"].map(lambda v: f"{v:g}")
@@ -107,8 +89,8 @@ def nf_vs_cohesion(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
         ax.set_xlim(left=0.0, right=positive[-1] * 1.3)
     ax.set_xlabel(r"$D_\mathrm{cohesion} = K_\mathrm{att}/K_\mathrm{rep}$")
     ax.set_ylabel(r"$N_F$")
-    ax.set_title(_seeds_note(ds), **TITLE)
-    ax.legend(title=r"$D_\mathrm{size}$", **TEXT)
+    ax.set_title(_seeds_note(ds), **look.TITLE)
+    ax.legend(title=r"$D_\mathrm{size}$", **look.TEXT)
     return fig
 
 
@@ -122,7 +104,7 @@ def rdf_panels(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
     fig, axes = plt.subplots(
         rows,
         cols,
-        figsize=(RDF_PANEL[0] * cols, RDF_PANEL[1] * rows),
+        figsize=(look.RDF_PANEL[0] * cols, look.RDF_PANEL[1] * rows),
         squeeze=False,
         sharex=True,
         layout="constrained",
@@ -133,21 +115,21 @@ def rdf_panels(ds: xr.Dataset, D_sizes: list[float]) -> plt.Figure:
         a = 2 * max(radii(dsz))
         if int(ok.sum()):
             g = sub["g_r"].where(ok).mean("seed")
-            ax.plot(sub["r"] / a, g, **CURVE, color="k")
+            ax.plot(sub["r"] / a, g, **look.CURVE, color="k")
             if "ref_g_r" in ds and bool(np.isclose(ds["ref_D_size"].values, dsz).any()):
                 ref = ds.sel(ref_D_size=dsz, method="nearest")
                 n_ref = int((ref["ref_converged"] == 1).sum())
                 g_ref = ref["ref_g_r"].where(ref["ref_converged"] == 1).mean("ref_seed")
                 label = f"amorphous reference ({n_ref} seeds)"
-                ax.plot(ds["r"] / a, g_ref, **REFERENCE, color="tab:blue", label=label)
-                ax.legend(**SMALL)
+                ax.plot(ds["r"] / a, g_ref, **look.REFERENCE, color="tab:blue", label=label)
+                ax.legend(**look.SMALL)
         else:
             ax.text(0.5, 0.5, "no converged case", transform=ax.transAxes, ha="center", color="red")
         for p in HEX_PEAKS:
-            ax.axvline(p, color="tab:orange", **GUIDE)
+            ax.axvline(p, color="tab:orange", **look.GUIDE)
         n_bad = int((sub["converged"] == 0).sum())
         note = f", {n_bad} not converged (excluded)" if n_bad else ""
-        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$ ({int(ok.sum())} seeds{note})", **TITLE)
+        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$ ({int(ok.sum())} seeds{note})", **look.TITLE)
         ax.set_ylabel("g(r)")
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
@@ -169,16 +151,16 @@ def contact_law(delta: float) -> plt.Figure:
 
     r_rep, r_mid, r_cut = distances(0.5, 0.5, delta)
     r = np.linspace(r_rep - 3 * (r_cut - r_rep), r_cut + (r_cut - r_rep), 1201)
-    fig, ax = plt.subplots(**LAW_PANEL)
+    fig, ax = plt.subplots(**look.LAW_PANEL)
     ax.plot(r, force(r, 0.5, 0.5, 1.0, 1.0, delta), color="k")
-    ax.axhline(0, **ZERO)
+    ax.axhline(0, **look.ZERO)
     for v, name in ((r_rep, r"$r_\mathrm{rep}$"), (r_mid, r"$r_\mathrm{mid}$"), (r_cut, r"$r_\mathrm{cut}$")):
-        ax.axvline(v, color="tab:orange", **GUIDE)
-        ax.annotate(name, (v, ax.get_ylim()[1]), ha="center", va="bottom", **TEXT)
+        ax.axvline(v, color="tab:orange", **look.GUIDE)
+        ax.annotate(name, (v, ax.get_ylim()[1]), ha="center", va="bottom", **look.TEXT)
     ax.set_xlabel(r"centre distance $r_{ij}$  [d]")
     ax.set_ylabel(r"normal force $F$ (repulsion > 0)  [$K$ d]")
     ax.set_title(
-        rf"$R_i = R_j = 0.5$, $K_\mathrm{{rep}} = K_\mathrm{{att}} = 1$, $\delta = {delta:g}$", **TITLE
+        rf"$R_i = R_j = 0.5$, $K_\mathrm{{rep}} = K_\mathrm{{att}} = 1$, $\delta = {delta:g}$", **look.TITLE
     )
     return fig
 
@@ -195,7 +177,7 @@ def nf_vs_order(ds: xr.Dataset) -> plt.Figure:
     """N_F against the packing order (cohesionless cases), one colour per D_size: the local
     |psi_6| (mean of |psi_6,i|) and the global |<psi_6>| (modulus of the mean); the amorphous
     reference's packings as black stars, the perfect lattice at 1."""
-    fig, axes = plt.subplots(1, 2, **ORDER_PANELS, sharey=True, layout="constrained")
+    fig, axes = plt.subplots(1, 2, **look.ORDER_PANELS, sharey=True, layout="constrained")
     cols = ["N_F", "psi6", "converged"] + (["psi6_global"] if "psi6_global" in ds else [])
     df = ds.sel(D_cohesion=0.0)[cols].to_dataframe().reset_index()
     good = df[df["converged"] == 1].copy()
@@ -209,18 +191,19 @@ def nf_vs_order(ds: xr.Dataset) -> plt.Figure:
         if var not in df:
             ax.set_visible(False)
             continue
-        sns.scatterplot(data=good, x=var, y="N_F", hue="D_size", ax=ax, **POINT, legend=var == "psi6")
+        sns.scatterplot(data=good, x=var, y="N_F", hue="D_size", ax=ax, **look.POINT, legend=var == "psi6")
         if len(bad):
             ax.scatter(bad[var], bad["N_F"], marker="x", color="red", label="not converged")
         rx, ry = _reference_points(ds, var)
         if rx.size:
             sizes = ", ".join(f"{v:g}" for v in ds["ref_D_size"].values)
-            ax.scatter(rx, ry, marker="*", **STAR, color="k", label=f"amorphous reference (D_size {sizes})")
+            label = f"amorphous reference (D_size {sizes})"
+            ax.scatter(rx, ry, marker="*", **look.STAR, color="k", label=label)
             # a legend made again keeps the D_size key's title only if given it again
-            ax.legend(title=r"$D_\mathrm{size}$" if var == "psi6" else None, **SMALL)
+            ax.legend(title=r"$D_\mathrm{size}$" if var == "psi6" else None, **look.SMALL)
         ax.set_xlabel(label)
     axes[0].set_ylabel(r"$N_F$")
-    fig.suptitle(rf"$D_\mathrm{{cohesion}} = 0$; {_seeds_note(ds)}", **TITLE)
+    fig.suptitle(rf"$D_\mathrm{{cohesion}} = 0$; {_seeds_note(ds)}", **look.TITLE)
     return fig
 
 
@@ -234,11 +217,11 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
     n_bad = int((ds["converged"] == 0).sum())
     note = f"; {n_bad} not converged (excluded)" if n_bad else ""
     if x == "n_grains":
-        fig, (a1, a2) = plt.subplots(1, 2, **SIZE_PANELS)
+        fig, (a1, a2) = plt.subplots(1, 2, **look.SIZE_PANELS)
         sns.lineplot(data=df, x="n_grains", y="N_F", hue="case", marker="o", errorbar=t_interval, ax=a1)
         a1.set_xscale("log")
         a1.set_xlabel("grains per case")
-        a1.set_title(f"{title}: mean and 95 % t-interval over seeds{note}", **TITLE)
+        a1.set_title(f"{title}: mean and 95 % t-interval over seeds{note}", **look.TITLE)
         spread = df.groupby(["case", "n_grains"])["N_F"].std(ddof=1).reset_index()
         sns.lineplot(data=spread, x="n_grains", y="N_F", hue="case", marker="o", ax=a2, legend=False)
         a2.set_xscale("log")
@@ -249,7 +232,7 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
         for ax in (a1, a2):
             ax.set_xticks(sizes, [str(n) for n in sizes])
             ax.minorticks_off()
-        a2.set_title("seed spread", **TITLE)
+        a2.set_title("seed spread", **look.TITLE)
     else:
         fig, a1 = plt.subplots(figsize=(max(5, 0.9 * ds.sizes["variant"] + 2) + 2.2, 3.8))
         sns.pointplot(
@@ -264,9 +247,9 @@ def study(ds: xr.Dataset, x: str, title: str) -> plt.Figure:
             markersize=4,
         )
         a1.tick_params(axis="x", rotation=30)
-        a1.set_title(f"{title}: mean and 95 % t-interval over seeds{note}", **TITLE)
+        a1.set_title(f"{title}: mean and 95 % t-interval over seeds{note}", **look.TITLE)
     a1.set_ylabel(r"$N_F$")
     # outside the axes, right: with many groups a legend inside covers the last variants
-    a1.legend(**OUTSIDE)
+    a1.legend(**look.OUTSIDE)
     fig.tight_layout()
     return fig

@@ -14,6 +14,7 @@ import seaborn as sns  # noqa: E402
 import xarray as xr  # noqa: E402
 
 from ..analyse.readings import compared_definitions, label, peters_of  # noqa: E402
+from . import look  # noqa: E402
 from .chain_maps import chains_side_by_side  # noqa: E402
 from .claim_statistics import t_interval  # noqa: E402
 
@@ -37,7 +38,8 @@ def nf_by_definition(ds: xr.Dataset) -> plt.Figure:
     df = _long(ds)
     sizes = sorted({d for d in df["D_size"] if (df[df["D_size"] == d]["D_cohesion"].nunique() > 1)})
     panels = 2 if sizes else 1
-    fig, axes = plt.subplots(1, panels, figsize=(5.4 * panels, 3.8), squeeze=False, layout="constrained")
+    width, height = look.DEFINITION_PANEL
+    fig, axes = plt.subplots(1, panels, figsize=(width * panels, height), squeeze=False, layout="constrained")
     left = df[df["D_cohesion"] == 0.0]
     sns.lineplot(
         data=left, x="D_size", y="N_F", hue="definition", marker="o", errorbar=t_interval, ax=axes[0, 0]
@@ -46,7 +48,7 @@ def nf_by_definition(ds: xr.Dataset) -> plt.Figure:
     axes[0, 0].set_xlim(left=-0.001)
     axes[0, 0].set_xlabel(r"$D_\mathrm{size}$ (symlog axis); $D_\mathrm{cohesion} = 0$")
     axes[0, 0].set_ylabel(r"$N_F$ (fraction of grains in force chains)")
-    axes[0, 0].legend(fontsize=7)
+    axes[0, 0].legend(**look.SMALL)
     if sizes:
         right = df[df["D_size"] == sizes[-1]]
         ax = axes[0, 1]
@@ -61,7 +63,7 @@ def nf_by_definition(ds: xr.Dataset) -> plt.Figure:
         ax.set_ylabel(r"$N_F$")
         ax.get_legend().remove()
     n = ds.sizes["seed"]
-    fig.suptitle(f"N_F under each chain definition; {n} seed(s), mean and 95 % t-interval", fontsize=9)
+    fig.suptitle(f"N_F under each chain definition; {n} seed(s), mean and 95 % t-interval", **look.TITLE)
     return fig
 
 
@@ -71,7 +73,7 @@ def nf_paper_and_prototype(ds: xr.Dataset) -> plt.Figure:
     N_F constant shaded: the README's figure."""
     df = _long(ds, PAPER_AND_PROTOTYPE)
     df = df[df["D_cohesion"] == 0.0]
-    fig, ax = plt.subplots(figsize=(5.6, 3.6), layout="constrained")
+    fig, ax = plt.subplots(**look.FRONT_PANEL, layout="constrained")
     positive = sorted(d for d in df["D_size"].unique() if d > 0)
     if positive:
         ax.axvspan(positive[0], 0.1, color="0.92", zorder=0, label="the paper: N_F constant here")
@@ -80,9 +82,11 @@ def nf_paper_and_prototype(ds: xr.Dataset) -> plt.Figure:
     ax.set_xlim(left=-0.001)
     ax.set_xlabel(r"$D_\mathrm{size}$ (symlog axis); $D_\mathrm{cohesion} = 0$")
     ax.set_ylabel(r"$N_F$ (fraction of grains in force chains)")
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(**look.SMALL, loc="lower right")
     n = ds.sizes["seed"]
-    ax.set_title(f"N_F under two readings of the paper; {n} seed(s), mean and 95 % t-interval", fontsize=8)
+    ax.set_title(
+        f"N_F under two readings of the paper; {n} seed(s), mean and 95 % t-interval", **look.SMALL_TITLE
+    )
     return fig
 
 

@@ -15,6 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
+from . import look  # noqa: E402
 from .axis_figures import load_at_default, nf_vs_axis, observable_vs_disorder  # noqa: E402
 from .dataset_figures import contact_law, nf_vs_cohesion, nf_vs_disorder, nf_vs_order, rdf_panels
 
@@ -114,7 +115,12 @@ def chain_sizes(groups: dict[float, dict[float, list[int]]], title: str) -> plt.
     of all seeds, one panel per D_size, one curve per D_cohesion, log-log.
     ``groups[D_size][D_cohesion]`` holds the chain sizes."""
     fig, axes = plt.subplots(
-        1, len(groups), figsize=(4.6 * len(groups), 3.6), squeeze=False, sharey=True, layout="constrained"
+        1,
+        len(groups),
+        figsize=(look.DISTRIBUTION_PANEL[0] * len(groups), look.DISTRIBUTION_PANEL[1]),
+        squeeze=False,
+        sharey=True,
+        layout="constrained",
     )
     for ax, (dsz, by_coh) in zip(axes.flat, sorted(groups.items()), strict=True):
         for dc, sizes in sorted(by_coh.items()):
@@ -124,8 +130,8 @@ def chain_sizes(groups: dict[float, dict[float, list[int]]], title: str) -> plt.
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("chain size n (grains)")
-        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$; {title}", fontsize=9)
-        ax.legend(title=r"$D_\mathrm{cohesion}$", fontsize=7)
+        ax.set_title(rf"$D_\mathrm{{size}} = {dsz:g}$; {title}", **look.TITLE)
+        ax.legend(title=r"$D_\mathrm{cohesion}$", **look.SMALL)
     axes.flat[0].set_ylabel(r"fraction of chains with size $\geq n$")
     return fig
 
