@@ -43,6 +43,13 @@ LAMMPS = (
     "bench/pair_plugin.py", "bench/cost_growth.py", "bench/ranks.py",
 )  # fmt: skip
 LAMMPS_NAME = "LAMMPS in tests/mutmut_full.py"
+#: The benchmarks apart: several run whole Snakemake sweeps, which only the pipeline tests that
+#: mutmut leaves out reach (their cost per mutant is minutes).
+BENCH_NAME = "the benchmarks (bench/)"
+BENCH = ("bench/*",)
+REST_NAME = "the package less the benchmarks"
+REST = ("__init__.py", "cli.py", "steps.py", "analyse/*", "config/*", "equivalence/*", "infra/*", "model/*")
+REST += ("simulate/*", "study/*")
 LANE = ROOT / ".mutmut-lammps"
 #: Every test but Snakemake's, SLURM's and the source-text ones; left out: the longest LAMMPS test
 #: (37 s, a timestep study whose engine paths the others run) and the kill-and-resume test, whose
@@ -225,7 +232,7 @@ def write_report() -> int:
     if not res:
         print("mutmut wrote no results", file=sys.stderr)
         return 2
-    made, scopes = WHOLE, {SCIENCE_NAME: SCIENCE}
+    made, scopes = WHOLE, {SCIENCE_NAME: SCIENCE, BENCH_NAME: BENCH, REST_NAME: REST}
     lane = {m: codes for m, codes in results(LANE / "mutants").items() if m in LAMMPS}
     if lane:
         res |= lane
@@ -237,7 +244,8 @@ def write_report() -> int:
         )
         scopes[LAMMPS_NAME] = LAMMPS
     made_at = (WORK / "made_at").read_text().strip()
-    text = report(res, copy_pragmas(WORK), made_at, made, scopes)
+    named = (SCIENCE_NAME,)  # the page lists the science's survivors by name, the others by count
+    text = report(res, copy_pragmas(WORK), made_at, made, scopes, named)
     out = ROOT / "docs" / "mutations.md"
     out.with_suffix(".md.new").write_text(text)
     out.with_suffix(".md.new").replace(out)

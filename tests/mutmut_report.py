@@ -244,10 +244,13 @@ def report(
     commit: str,
     made: tuple[str, str] = WHOLE,
     scopes: dict[str, tuple[str, ...]] | None = None,
+    named: tuple[str, ...] | None = None,
 ) -> str:
     """The Markdown page; ``made``: (the command, what it mutated against which tests);
-    ``scopes``: a subtotal line for each named group of modules (``fnmatch`` patterns)."""
+    ``scopes``: a subtotal line for each named group of modules (``fnmatch`` patterns);
+    ``named``: the scopes whose survivors are listed by name (all if None)."""
     scopes = scopes or {}
+    named = tuple(scopes) if named is None else named
     within = {name: {m for m in res if any(fnmatch(m, p) for p in ps)} for name, ps in scopes.items()}
     total, lines, part = Counter(), [], {name: Counter() for name in scopes}
     for module, codes in res.items():
@@ -267,6 +270,9 @@ def report(
         *(f"Of these, {name}: {summary(c)}." for name, c in part.items()),
         "The hand-written mutants of the LAMMPS templates and the schema's defaults are in"
         " [`template_mutations.md`](template_mutations.md).",
+        "The figures' look (sizes, widths, fonts) sits in module constants (`study/look.py`, the speed"
+        " figure's module), which mutmut does not mutate; the tests check what each figure shows.",
+        "The run's record is committed ([`mutations/`](mutations/)), so that a fresh clone resumes it.",
         "",
         "| module | " + " | ".join(COLUMNS) + " |",
         "|---" * (len(COLUMNS) + 1) + "|",
@@ -286,14 +292,14 @@ def report(
     out += ["", "## Survivors", ""]
     if scopes:
         out += [
-            f"Those of {', '.join(scopes)}, by name; the others are counted in the table above"
+            f"Those of {', '.join(named)}, by name; the others are counted in the table above"
             " (`mutmut results` in the run's directory names them).",
             "",
         ]
     survivors = [
         f"- `{name}` ({status(code)})"
         for module, codes in res.items()
-        if not scopes or any(module in modules for modules in within.values())
+        if not scopes or any(module in within[n] for n in named)
         for name, code in codes.items()
         if status(code) in ("survived", "no tests")
     ]

@@ -205,8 +205,8 @@ def test_a_run_past_its_timeout_is_stopped_with_the_processes_it_forked(tmp_path
 
 def test_the_report_of_a_kept_run_names_its_commit_and_the_pragmas_of_its_copy(tmp_path, monkeypatch):
     """mutmut_full --report-only: docs/mutations.md from the kept run alone, naming the commit
-    its copy was made from (made_at) and the pragmas of that copy, not of the tree; the science
-    scope's subtotal beside the package's."""
+    its copy was made from (made_at) and the pragmas of that copy, not of the tree; the science's,
+    the benchmarks' and the rest's subtotals beside the package's; the science's survivors named."""
     import mutmut_full
 
     work, root = tmp_path / "work", tmp_path / "root"
@@ -224,6 +224,10 @@ def test_the_report_of_a_kept_run_names_its_commit_and_the_pragmas_of_its_copy(t
     assert "at commit abc1234:" in page and f"| `a.py:1` | {mr.REASONS['dtype']} |" in page
     assert "3 mutants: 1 killed, 0 timed out, 1 survived, 1 reached by no test (66.7 % not killed)" in page
     assert f"Of these, {mutmut_full.SCIENCE_NAME}: 2 mutants: 1 killed" in page
+    assert f"Of these, {mutmut_full.REST_NAME}: 3 mutants: 1 killed" in page
+    assert f"Of these, {mutmut_full.BENCH_NAME}: 0 mutants: 0 killed" in page
+    # survivors by name for the science only; the others by count
+    assert "- `a__mutmut_2` (survived)" in page and "b__mutmut_1" not in page
 
 
 def kept_run(work: Path) -> None:
@@ -383,11 +387,22 @@ def test_a_kept_run_is_committed_and_a_fresh_clone_resumes_it(tmp_path, monkeypa
     assert json.loads((fresh / "pragma_lines.json").read_text()) == json.loads(
         (work / "pragma_lines.json").read_text()
     )
-    assert (
-        mutmut_full.copy_pragmas(fresh)
-        == mutmut_full.copy_pragmas(work)
-        == [("a.py", 1, "dtype")]
-    )
+    assert mutmut_full.copy_pragmas(fresh) == mutmut_full.copy_pragmas(work) == [("a.py", 1, "dtype")]
     assert not mutmut_full.restore(fresh)  # it has a run now
     assert not mutmut_full.restore(tmp_path / "other")  # no record of it
     assert not (tmp_path / "other").exists()
+
+
+def test_every_module_is_in_the_benchmarks_or_the_rest_and_only_one():
+    """The report's two subtotals (the benchmarks, the package less them) split the package: a
+    new module or folder not in the patterns would be counted in neither."""
+    import mutmut_full
+
+    package = ROOT / "src" / "forcechains"
+    modules = [p.relative_to(package).as_posix() for p in sorted(package.rglob("*.py"))]
+    for module in modules:
+        where = [
+            any(mr.fnmatch(module, p) for p in patterns) for patterns in (mutmut_full.BENCH, mutmut_full.REST)
+        ]
+        assert where.count(True) == 1, module
+    assert any(m.startswith("bench/") for m in modules) and "cli.py" in modules
