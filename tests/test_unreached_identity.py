@@ -29,7 +29,7 @@ def refusal(n: int) -> str:
 
 
 def worktrees() -> list[str]:
-    """The repository's worktrees (``git worktree list --porcelain``)."""
+    """The repository's worktrees (``git worktree list --porcelain``: "worktree PATH" lines)."""
     out = subprocess.run(["git", "worktree", "list", "--porcelain"], cwd=ROOT, capture_output=True, text=True)
     return [ln for ln in out.stdout.splitlines() if ln.startswith("worktree ")]
 
@@ -74,7 +74,6 @@ def test_a_revision_git_does_not_know_stops_before_any_run(tmp_path):
     """An unknown --before: git refuses the worktree, the command stops there.
     No table is written and no worktree is left."""
     out = tmp_path / "table.md"
-    known = worktrees()
     args = args_of(
         "--before", "no-such-revision-0", "--pair-style", "hybrid", "--seeds", "11", "--out", str(out)
     )
@@ -83,14 +82,14 @@ def test_a_revision_git_does_not_know_stops_before_any_run(tmp_path):
     before = Path(err.value.cmd[4])
     assert err.value.cmd == ["git", "worktree", "add", "--detach", str(before), "no-such-revision-0"]
     assert before.name == "before" and before.parent.name.startswith("identity-")
-    assert not before.parent.exists() and not out.exists() and worktrees() == known
+    # only this test's worktree is looked for: another test may hold one of its own meanwhile
+    assert not before.parent.exists() and not out.exists() and f"worktree {before}" not in worktrees()
 
 
 def test_a_case_the_former_code_refuses_stops_the_command_and_removes_its_worktree(tmp_path):
     """The first case (D_size 0.1, D_cohesion 0, the first seed) runs the former tree's code first.
     Its refusal of the lattice stops the command; the former tree's worktree is removed."""
     out = tmp_path / "table.md"
-    known = worktrees()
     argv = ("--before", "HEAD", "--pair-style", "hybrid", "--sites", "3", "--seeds", "11", "12")
     with pytest.raises(subprocess.CalledProcessError) as err:
         identity.main(args_of(*argv, "--out", str(out)))
@@ -101,4 +100,4 @@ def test_a_case_the_former_code_refuses_stops_the_command_and_removes_its_worktr
     assert case == dict(n=3, D_size=0.1, D_cohesion=0.0, seed=11, pair_style="hybrid", library=None)
     assert err.value.stderr.splitlines()[-1] == refusal(3)
     assert f'File "{before}/src/forcechains/config/build.py"' in err.value.stderr
-    assert not before.parent.exists() and not out.exists() and worktrees() == known
+    assert not before.parent.exists() and not out.exists() and f"worktree {before}" not in worktrees()
