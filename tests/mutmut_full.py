@@ -227,7 +227,7 @@ def left(end: float | None) -> float | None:
 def write_report() -> int:
     """docs/mutations.md from the kept run's results, with the pragmas of the copy it ran on
     and the commit that copy was made from (``made_at``); the LAMMPS modules' from the LAMMPS
-    run (``--lammps``) where it has them."""
+    run (``--lammps``) where it has them, and said so where it has not."""
     res = results(WORK / "mutants")
     if not res:
         print("mutmut wrote no results", file=sys.stderr)
@@ -242,7 +242,13 @@ def write_report() -> int:
             f"{made[1]}; the LAMMPS modules ({LAMMPS_NAME}) by `make mutations-lammps` at commit {lane_at},"
             " against those tests and the LAMMPS tests too",
         )
-        scopes[LAMMPS_NAME] = LAMMPS
+    else:
+        made = (
+            made[0],
+            f"{made[1]}; `make mutations-lammps` has not judged the LAMMPS modules ({LAMMPS_NAME}) at"
+            " this commit, so their rows count the tests without LAMMPS only",
+        )
+    scopes[LAMMPS_NAME] = LAMMPS
     made_at = (WORK / "made_at").read_text().strip()
     named = (SCIENCE_NAME,)  # the page lists the science's survivors by name, the others by count
     text = report(res, copy_pragmas(WORK), made_at, made, scopes, named)

@@ -228,6 +228,8 @@ def test_the_report_of_a_kept_run_names_its_commit_and_the_pragmas_of_its_copy(t
     assert f"Of these, {mutmut_full.BENCH_NAME}: 0 mutants: 0 killed" in page
     # survivors by name for the science only; the others by count
     assert "- `a__mutmut_2` (survived)" in page and "b__mutmut_1" not in page
+    assert "`make mutations-lammps` has not judged the LAMMPS modules" in page
+    assert f"Of these, {mutmut_full.LAMMPS_NAME}: 0 mutants" in page
 
 
 def kept_run(work: Path) -> None:
@@ -330,7 +332,7 @@ def test_the_lammps_run_judges_the_modules_only_lammps_tests_reach_and_the_repor
         monkeypatch.setattr(mutmut_full, name, value)
     assert mutmut_full.main(["--report-only"]) == 0
     page = (root / "docs" / "mutations.md").read_text()
-    assert "by `make mutations-lammps` at commit def5678" in page
+    assert "by `make mutations-lammps` at commit def5678" in page and "has not judged" not in page
     assert "| `simulate/runner.py` | 2 | 1 | 0 | 1 | 0 | 0 | 0 |" in page
     assert "| `cli.py` | 1 | 1 | 0 | 0 | 0 | 0 | 0 |" in page
     assert f"Of these, {mutmut_full.LAMMPS_NAME}: 2 mutants: 1 killed" in page
