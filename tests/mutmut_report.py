@@ -78,6 +78,8 @@ REASONS = {
     "unreachable": "equivalent: the schema's least packing (4 rows) still takes a range of 0.70, so no"
     " bound is 0 or less and this branch never runs",
     "zeros": "equivalent: the largest of one zero or of two is 0",
+    "colour": "equivalent: matplotlib reads a colour's name in any letter case; the look's keywords"
+    " (widths, drawing order) are the style sheet's",
     "backend": "equivalent: matplotlib reads a backend's name in any letter case",
     "freudnn": "equivalent: freud's Hexatic(k=6) takes the 6 nearest neighbours itself when given none"
     " (the same psi_6 to 1e-7, its single precision)",

@@ -21,7 +21,7 @@ def draw_chains(ax: plt.Axes, state, graph: nx.Graph, title: str = "") -> None:
     """The packing of ``state`` with the chains of ``graph`` (nodes: grain ids) on ``ax``."""
     ids = state["id"].values
     x, y, radius = (state[v].values for v in ("x", "y", "radius"))
-    in_chain = np.isin(ids, np.fromiter(graph.nodes, dtype=np.int64, count=graph.number_of_nodes()))
+    in_chain = np.isin(ids, list(graph.nodes))
     lw = 0.2 if ids.size <= 3000 else 0.0
     discs(ax, x, y, radius, colors=np.where(in_chain, "0.25", "0.88"), lw=lw)
     row = {int(i): k for k, i in enumerate(ids)}
@@ -31,7 +31,8 @@ def draw_chains(ax: plt.Axes, state, graph: nx.Graph, title: str = "") -> None:
         a, b = row[int(i)], row[int(j)]
         segs.append([(x[a], y[a]), (x[a] + minimum_image(x[b] - x[a], Lx), y[b])])
     if segs:
-        ax.add_collection(LineCollection(segs, colors="tab:orange", **look.LINKS))
+        links = LineCollection(segs, colors="tab:orange", **look.LINKS)  # pragma: no mutate: colour
+        ax.add_collection(links)
     ax.set_xlim(float((x - radius).min()), float((x + radius).max()))
     ax.set_ylim(float((y - radius).min()), float((y + radius).max()))
     ax.set_aspect("equal")
@@ -60,11 +61,11 @@ def chains_side_by_side(state, graphs: dict[str, nx.Graph], suptitle: str) -> pl
         1,
         n,
         figsize=(look.PICTURE_WIDTH * n, max(2.0, look.PICTURE_WIDTH * height / width) + 0.6),
-        squeeze=False,
+        squeeze=False,  # pragma: no mutate: equivalent: matplotlib reads squeeze=None as False
         sharey=True,
         layout="constrained",
     )
-    for ax, (title, graph) in zip(axes.flat, graphs.items(), strict=True):
+    for ax, (title, graph) in zip(axes.flat, graphs.items(), strict=True):  # pragma: no mutate: strict
         draw_chains(ax, state, graph, title)
     fig.suptitle(suptitle, **look.TITLE)
     return fig
