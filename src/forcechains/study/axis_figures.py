@@ -38,9 +38,11 @@ def nf_vs_axis(ds: xr.Dataset, axis: str) -> plt.Figure:
     df = sub.to_dataframe().reset_index()
     df = df[df["converged"] >= 0]
     good = df[df["converged"] == 1].copy()
+    # pragma: no mutate start, strict
     good["group"] = [
         f"D_size {a:g}, D_coh {b:g}" for a, b in zip(good["D_size"], good["D_cohesion"], strict=True)
     ]
+    # pragma: no mutate end
     numeric = is_numeric(coord)
     # a named value (a choice, a variant) sits at its position in the listed order
     where = (lambda v: v) if numeric else {str(v): i for i, v in enumerate(coord.values)}.get
