@@ -375,3 +375,19 @@ def test_the_claims_page_tables_the_order_of_every_group_the_lattice_and_the_ref
     assert "| D_size 1, D_cohesion 0 | 3 | 0.660 ± 0.003 | 0.100 ± 0.003 | 0.330 ± 0.003 |" in table
     assert "| amorphous reference, D_size 1 | 3 | 0.640 ± 0.010 | 0.060 ± 0.010 | 0.360 ± 0.015 |" in table
     assert table.count("\n| D_size ") == 5 + 2 * 2  # cohesionless D_size, and 0.1, 1 at two cohesions
+
+
+def test_the_claims_page_names_the_extra_axes_it_read_at_and_a_measure_the_reference_lacks():
+    """A dataset read at its extra axes' defaults says so on the page's third line, below the
+    title and above the rules; a dataset without extra axes has no such line. A reference
+    without one order measure shows "—" for it, the others as mean ± sd."""
+    ds = dataset(**PAPER)
+    plain = to_markdown(check(ds), ds).splitlines()
+    assert plain[2].startswith("3 seed(s) per point.") and not any("extra axes" in ln for ln in plain)
+    ds.attrs["axes_selected"] = "pressure = 4 (the default)"
+    lines = to_markdown(check(ds), ds).splitlines()
+    assert lines[:2] == plain[:2] and lines[4:] == plain[2:]
+    assert lines[2:4] == ["Read at the extra axes' defaults: pressure = 4 (the default).", ""]
+    partial = dataset(**PAPER).drop_vars("ref_g_first_min")
+    (row,) = [ln for ln in to_markdown(check(partial), partial).splitlines() if ln.startswith("| amorphous")]
+    assert row == "| amorphous reference, D_size 1 | 3 | 0.640 ± 0.010 | 0.060 ± 0.010 | — |"

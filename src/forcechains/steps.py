@@ -85,7 +85,8 @@ def chains(
     }
     g = nx.Graph()
     if case.failed:
-        summary.update(chain_sizes=[], peters_chain_sizes=[], n_nodes_before_pruning=float("nan"), **reading)
+        nan = float("nan")  # pragma: no mutate: nan
+        summary.update(chain_sizes=[], peters_chain_sizes=[], n_nodes_before_pruning=nan, **reading)
     else:
         res = case.chains
         summary.update(chain_sizes=res.chain_sizes, n_nodes_before_pruning=res.n_nodes_before, **reading)
@@ -96,7 +97,7 @@ def chains(
         g.add_edges_from(res.graph_before.edges(data=True))
     with replacing(graph_file) as tmp:
         nx.write_graphml(g, tmp)
-    write_text_atomic(json.dumps(summary, indent=1), out_file)
+    write_text_atomic(json.dumps(summary, indent=1), out_file)  # pragma: no mutate: format
     return summary
 
 
