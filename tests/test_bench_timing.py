@@ -43,6 +43,16 @@ def test_other_load_is_the_busy_time_not_spent_by_the_measured_processes():
     )
     assert timing.other_load(j0, j1, own_cpu_s=2.0, seconds=10.0) == pytest.approx((7 - 2) / (10 * cpus))
     assert timing.other_load(j0, j1, own_cpu_s=20.0, seconds=10.0) == 0.0
+    # counters that started above zero: only their growth between the readings counts
+    start, later = {k: 100 * hz for k in j0}, {k: v + 100 * hz for k, v in j1.items()}
+    assert timing.other_load(start, later, 2.0, 10.0) == pytest.approx((7 - 2) / (10 * cpus))
+
+
+def test_a_single_jiffy_of_steal_is_all_of_that_interval():
+    """One tick passed and the host took it: the steal is 1 (the floor of the divisor is one
+    tick, which only guards an interval of none)."""
+    before = reading(user=5)
+    assert timing.steal_fraction(before, before | {"steal": 1}) == 1.0
 
 
 def test_alternating_times_each_setting_once_per_round_in_turn():

@@ -383,3 +383,14 @@ def test_the_json_record_names_what_was_read_and_what_was_found(fixtures, capsys
     assert got["exclude_types"] == [3] and "orientations_deg" not in got
     assert set(got["columns"]) == {o.lstrip("-").replace("-", "_") for o in EVERY_OPTION[3:14]}
     assert got["stress"] == "virial"  # the default: compute stress/atom's virial columns
+
+
+def test_bad_input_is_one_line_naming_the_command_and_the_errors_kind_when_it_has_no_words(capsys):
+    """``cli.bad_input``: the error's first line only, or its kind's name when it says nothing;
+    the exit status of bad input either way."""
+    from forcechains import cli
+
+    assert cli.bad_input("same states", ValueError("first line\nsecond line")) == cli.EXIT_BAD_INPUT
+    assert capsys.readouterr().err == "forcechains same states: error: first line\n"
+    assert cli.bad_input("chains", KeyError()) == cli.EXIT_BAD_INPUT
+    assert capsys.readouterr().err == "forcechains chains: error: KeyError\n"
