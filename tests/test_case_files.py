@@ -72,3 +72,21 @@ def test_the_rdf_file_is_g_of_r_on_its_bins_with_units_and_the_states_attributes
         assert (
             provenance(dict(state.attrs)) and provenance(dict(state.attrs)).items() <= dict(rdf.attrs).items()
         )
+
+
+def test_the_state_records_its_packing_its_run_and_the_hash_of_its_params(fixture_state):
+    """state.nc's attributes beside the case's: the packing's box, spacing and radii
+    (packing.json), the versions that ran it (run.json), and the hash of the case's params (the
+    attributes given), which identifies the result across runs."""
+    from forcechains.infra.provenance import params_hash
+    from tests.conftest import FIXTURE_ATTRS, FIXTURES
+
+    packing = json.loads((FIXTURES / "small_packing.json").read_text())
+    run = json.loads((FIXTURES / "small_run.json").read_text())
+    a = fixture_state.attrs
+    assert (a["Lx"], a["lattice_spacing"], a["R_A"], a["R_B"]) == tuple(
+        packing[k] for k in ("Lx", "a", "R_A", "R_B")
+    )
+    assert (a["lammps_version"], a["project_version"]) == (run["lammps_version"], run["project_version"])
+    assert a["params_hash"] == params_hash(dict(FIXTURE_ATTRS))
+    assert params_hash(dict(FIXTURE_ATTRS)) != params_hash(dict(FIXTURE_ATTRS, seed=8))

@@ -539,3 +539,30 @@ def test_shipped_configs_choose_their_order_reference():
     off += ("studies/size", "studies/sensitivity", "studies/indenter", "studies/size_default")
     for name in off:
         assert reference_config(load(config_dir / f"{name}.yaml"), SCHEMA) is None, name
+
+
+def test_the_references_config_has_no_study_benchmark_or_docs_of_its_own():
+    """The amorphous reference of a study variant runs one sweep named order_reference; the
+    sweep's variants, study, benchmark and docs blocks are not carried over (its docs are the
+    schema's defaults, not the study's stem); a config with no order_reference block has none."""
+    from forcechains.config.build import SCHEMA, default_config
+    from forcechains.config.variants import reference_config
+
+    study = default_config(
+        study={"name": "s", "x": "variant"},
+        variants={"a": {}, "b": {}},
+        docs={"summary": "none", "stem": "mine"},
+    )
+    ref = reference_config(study, SCHEMA)
+    assert ref["sweeps"] == {"order_reference": {"D_size": [1.0], "D_cohesion": [0.0]}}
+    assert "variants" not in ref and "study" not in ref
+    assert ref["docs"] == default_config()["docs"] and ref["docs"]["stem"] != "mine"
+    from forcechains.config.build import load
+
+    bench = load(pathlib.Path(__file__).resolve().parents[1] / "config" / "benchmarks" / "benchmark.yaml")
+    bench["order_reference"] = {"D_size": [1.0], "seeds": [1, 2, 3]}  # the benchmark config has none
+    assert "benchmark" in bench and "benchmark" not in reference_config(bench, SCHEMA)
+    assert (
+        reference_config({k: v for k, v in default_config().items() if k != "order_reference"}, SCHEMA)
+        is None
+    )
