@@ -11,6 +11,7 @@ from forcechains.simulate.readers import (
     ReadError,
     read_atoms,
     read_atoms_dump,
+    read_atoms_table,
     read_local_dump,
     read_pairs,
     read_summary,
@@ -362,3 +363,53 @@ def test_a_record_from_before_the_failure_fields_reads_as_a_run_that_did_not_fai
     (tmp_path / "bad.json").write_text("{")
     with pytest.raises(ReadError, match=rf"^{tmp_path / 'bad.json'}: not a readable run record \("):
         RunRecord.read(tmp_path / "bad.json")
+
+
+def test_a_dump_of_one_row_and_one_of_none_read_with_their_kinds(fixtures, tmp_path):
+    """One atom: read as one row (ids int64, types int32, the rest floats); no atom: no rows,
+    the dump's columns as floats; a row of too few columns is refused naming the file, the row
+    and the first column it lacks."""
+    lines = (fixtures / "small_atoms.dump").read_text().splitlines()
+    one = _edited(fixtures, tmp_path / "one.dump", lambda ls: [*ls[:3], "1", *ls[4:10]])
+    _, table = read_atoms_dump(one)
+    assert len(table) == 1 and table["id"].tolist() == [int(lines[9].split()[0])]
+    assert (table["id"].dtype, table["type"].dtype, table["x"].dtype) == (np.int64, np.int32, np.float64)
+    none = _edited(fixtures, tmp_path / "none.dump", lambda ls: [*ls[:3], "0", *ls[4:9]])
+    _, empty = read_atoms_table(none)
+    assert empty.dtypes.tolist() == [np.float64] * len(lines[8].split()[2:])
+    short = _edited(fixtures, tmp_path / "short.dump", lambda ls: [*ls[:9], "1 1 0.5", *ls[10:]])
+    with pytest.raises(ReadError) as err:
+        read_atoms_dump(short)
+    assert str(err.value) == f"{short}: non-finite or non-numeric value in row 1, column 'x'"
+
+
+def test_a_pair_force_may_be_nan_in_any_spelling_and_a_missing_column_names_the_file(fixtures, tmp_path):
+    """The pair force column (c_pl[2]) may read nan, -nan or +nan (LAMMPS prints a force it
+    could not compute so; the state repairs it), in any case; another column may not. A pair
+    dump without a column the reader needs is refused naming the file and the columns."""
+    lines = (fixtures / "small_pairs.dump").read_text().splitlines()
+    for k, spelling in enumerate(("nan", "-nan", "+nan", "+NaN")):
+        edited = list(lines)
+        edited[9 + k] = " ".join(edited[9 + k].split()[:-1] + [spelling])
+        path = tmp_path / f"nan{k}.dump"
+        path.write_text("\n".join(edited) + "\n")
+        _, pairs = read_pairs(path)
+        assert np.isnan(pairs["force"].iloc[k]) and pairs["i"].dtype == np.int64
+    edited = list(lines)
+    edited[9] = " ".join(["nan", *edited[9].split()[1:]])
+    bad = tmp_path / "badid.dump"
+    bad.write_text("\n".join(edited) + "\n")
+    with pytest.raises(ReadError) as err:
+        read_pairs(bad)
+    assert str(err.value) == f"{bad}: non-finite or non-numeric value in row 1, column 'c_pa[1]'"
+    dropped = tmp_path / "dropped.dump"
+    dropped.write_text("\n".join([*lines[:8], lines[8].replace(" c_pl[2]", " other"), *lines[9:]]) + "\n")
+    with pytest.raises(ReadError) as err:
+        read_pairs(dropped)
+    assert str(err.value) == f"{dropped}: missing columns ['c_pl[2]']"
+    noradius = _edited(
+        fixtures, tmp_path / "norad.dump", lambda ls: [*ls[:8], ls[8].replace("v_radius", "v_r"), *ls[9:]]
+    )
+    with pytest.raises(ReadError) as err:
+        read_atoms(noradius)
+    assert str(err.value) == f"{noradius}: missing columns ['v_radius']"

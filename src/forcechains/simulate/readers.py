@@ -51,7 +51,9 @@ def _read_dump(
     numeric = table.apply(pd.to_numeric, errors="coerce")
     values = numeric.to_numpy(dtype=float)
     bad = ~np.isfinite(values)
-    for col in nan_ok:  # literal "nan"/"-nan" tolerated where the caller repairs it
+    # literal "nan"/"-nan" tolerated where the caller repairs it (a column the dump lacks is the
+    # caller's to refuse, naming it)
+    for col in (c for c in nan_ok if c in names):
         k = names.index(col)
         text = table[col].astype(str).str.strip().str.lower()
         bad[:, k] &= ~text.isin(["nan", "-nan", "+nan"]).to_numpy()
