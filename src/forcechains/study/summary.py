@@ -89,7 +89,7 @@ def copy_figures(figures: list[Path], copies: list[Path]) -> None:
     """Each figure to its copy (the same file name, in the summary's figures/)."""
     if [f.name for f in figures] != [c.name for c in copies]:
         raise ValueError(f"figure copies {[c.name for c in copies]} do not match {[f.name for f in figures]}")
-    for fig, copy in zip(figures, copies, strict=True):
+    for fig, copy in zip(figures, copies, strict=True):  # pragma: no mutate: strict
         copy.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy(fig, copy)
 
