@@ -287,3 +287,34 @@ def test_the_largest_moves_are_taken_across_the_x_period():
     dx, dy = pair_plugin.largest_moves(a, b, Lx=10.0)
     assert dx == pytest.approx(0.1, rel=1e-9) and dy == pytest.approx(5e-3, rel=1e-9)
     assert pair_plugin.largest_moves(a, a, Lx=10.0) == (0.0, 0.0)
+
+
+def test_the_list_in_process_is_each_name_padded_then_its_first_line_and_no_name_lists_too(
+    capsys, monkeypatch
+):
+    """``--list`` (or no benchmark at all, as typed on the command line: sys.argv) prints each
+    benchmark's name in 12 columns, then the first line of its module's docstring, and exits 0."""
+    expected = "".join(f"{n:12s} {suite.module(n).__doc__.splitlines()[0]}\n" for n in suite.BENCHMARKS)
+    assert suite.main(["--list"]) == 0
+    assert capsys.readouterr().out == expected
+    monkeypatch.setattr(sys, "argv", ["python -m forcechains.bench"])
+    assert suite.main() == 0
+    assert capsys.readouterr().out == expected
+
+
+def test_the_page_has_a_blank_line_under_its_title_and_rows_keep_their_own_order(tmp_path):
+    """The title, a blank line, the "Made by" line with today's date, a blank line, the text;
+    rows without a column order keep the first row's keys; a folder two levels down is made."""
+    from datetime import date
+
+    report = suite.Report("T", ["text"], records=[{"z": 1, "a": 2}, {"z": 3, "a": 4}])
+    out = tmp_path / "a" / "b" / "t.md"
+    suite.write(report, out, "cmd", "c0")
+    assert out.read_text().splitlines() == [
+        "# T",
+        "",
+        f"Made by `cmd` at commit c0 on {date.today().isoformat()}.",
+        "",
+        "text",
+    ]
+    assert out.with_suffix(".csv").read_text().splitlines() == ["z,a", "1,2", "3,4"]
