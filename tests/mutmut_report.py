@@ -222,13 +222,15 @@ def row(name: str, c: Counter) -> str:
 
 
 def summary(c: Counter) -> str:
-    """``c``'s mutants in words, with the share not killed (survived or reached by no test) and
-    those mutmut has not judged yet."""
+    """``c``'s mutants in words, with the share not killed (survived or reached by no test) of
+    those mutmut judged (a stopped run's "not run" are counted apart), and those not judged yet."""
     unkilled = c["survived"] + c["no tests"]
-    share = 100 * unkilled / c["mutants"] if c["mutants"] else 0.0
+    judged = c["mutants"] - c["not run"]
+    share = 100 * unkilled / judged if judged else 0.0
     return (
         f"{c['mutants']} mutants: {c['killed']} killed, {c['timeout']} timed out, {c['survived']} survived,"
-        f" {c['no tests']} reached by no test ({share:.1f} % not killed), {c['not run']} not run yet"
+        f" {c['no tests']} reached by no test ({share:.1f} % of the {judged} judged not killed),"
+        f" {c['not run']} not run yet"
     )
 
 

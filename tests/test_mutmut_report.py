@@ -27,8 +27,8 @@ def write_meta(mutants: Path, module: str, codes: dict) -> None:
 
 def test_the_report_counts_each_modules_mutants_by_mutmuts_exit_codes(tmp_path):
     """mutmut's exit codes (1 killed, 0 survived, 36 timeout, 33 no tests, None not run: a run
-    stopped before it) fold into the columns; the totals are the modules' sums; every survivor
-    is listed by name."""
+    stopped before it) fold into the columns; the totals are the modules' sums; the share not
+    killed is of the mutants judged; every survivor is listed by name."""
     write_meta(tmp_path, "analyse/chains.py", {"a__mutmut_1": 1, "a__mutmut_2": 0, "a__mutmut_3": 36})
     write_meta(tmp_path, "model/contact.py", {"b__mutmut_1": 1, "b__mutmut_2": 33, "b__mutmut_3": None})
     res = mr.results(tmp_path)
@@ -42,8 +42,8 @@ def test_the_report_counts_each_modules_mutants_by_mutmuts_exit_codes(tmp_path):
     assert "- `a__mutmut_2` (survived)" in text and "- `b__mutmut_2` (no tests)" in text
     assert "a__mutmut_1" not in text and "commit abc1234" in text
     assert (
-        "6 mutants: 2 killed, 1 timed out, 1 survived, 1 reached by no test (33.3 % not killed), 1 not run"
-        in text
+        "6 mutants: 2 killed, 1 timed out, 1 survived, 1 reached by no test (40.0 % of the 5 judged not"
+        " killed), 1 not run" in text
     )
 
 
@@ -59,12 +59,12 @@ def test_a_scope_subtotals_only_the_modules_its_patterns_match(tmp_path):
     write_meta(tmp_path, "cli/run.py", {"b__mutmut_1": 0, "b__mutmut_2": 0})
     text = mr.report(mr.results(tmp_path), [], "abc", mr.WHOLE, {"the kernels": ("analyse/*", "model/*")})
     assert (
-        "6 mutants: 3 killed, 0 timed out, 3 survived, 0 reached by no test (50.0 % not killed), 0 not run"
-        in text
+        "6 mutants: 3 killed, 0 timed out, 3 survived, 0 reached by no test (50.0 % of the 6 judged not"
+        " killed), 0 not run" in text
     )
     assert (
         "Of these, the kernels: 4 mutants: 3 killed, 0 timed out, 1 survived, 0 reached by no test"
-        " (25.0 % not killed), 0 not run yet." in text
+        " (25.0 % of the 4 judged not killed), 0 not run yet." in text
     )
     assert "- `a__mutmut_2` (survived)" in text and "b__mutmut_1" not in text
     whole = mr.report(mr.results(tmp_path), [], "abc")
@@ -222,7 +222,9 @@ def test_the_report_of_a_kept_run_names_its_commit_and_the_pragmas_of_its_copy(t
     assert mutmut_full.main(["--report-only"]) == 0
     page = (root / "docs" / "mutations.md").read_text()
     assert "at commit abc1234:" in page and f"| `a.py:1` | {mr.REASONS['dtype']} |" in page
-    assert "3 mutants: 1 killed, 0 timed out, 1 survived, 1 reached by no test (66.7 % not killed)" in page
+    assert (
+        "3 mutants: 1 killed, 0 timed out, 1 survived, 1 reached by no test (66.7 % of the 3 judged" in page
+    )
     assert f"Of these, {mutmut_full.SCIENCE_NAME}: 2 mutants: 1 killed" in page
     assert f"Of these, {mutmut_full.REST_NAME}: 3 mutants: 1 killed" in page
     assert f"Of these, {mutmut_full.BENCH_NAME}: 0 mutants: 0 killed" in page
