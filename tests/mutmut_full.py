@@ -24,6 +24,7 @@ import json
 import shutil
 import sys
 import time
+from fnmatch import fnmatch
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -47,9 +48,14 @@ LAMMPS_NAME = "LAMMPS in tests/mutmut_full.py"
 #: mutmut leaves out reach (their cost per mutant is minutes).
 BENCH_NAME = "the benchmarks (bench/)"
 BENCH = ("bench/*",)
-REST_NAME = "the package less the benchmarks"
-REST = ("__init__.py", "cli.py", "steps.py", "analyse/*", "config/*", "equivalence/*", "infra/*", "model/*")
-REST += ("simulate/*", "study/*")
+REST_NAME = "the package less the benchmarks and the LAMMPS modules"
+
+
+def rest(modules) -> tuple[str, ...]:
+    """The modules neither in the benchmarks (BENCH) nor among the LAMMPS modules (LAMMPS)."""
+    return tuple(m for m in modules if m not in LAMMPS and not any(fnmatch(m, p) for p in BENCH))
+
+
 LANE = ROOT / ".mutmut-lammps"
 #: Every test but Snakemake's, SLURM's and the source-text ones; left out: the longest LAMMPS test
 #: (37 s, a timestep study whose engine paths the others run) and the kill-and-resume test, whose
@@ -232,7 +238,7 @@ def write_report() -> int:
     if not res:
         print("mutmut wrote no results", file=sys.stderr)
         return 2
-    made, scopes = WHOLE, {SCIENCE_NAME: SCIENCE, BENCH_NAME: BENCH, REST_NAME: REST}
+    made, scopes = WHOLE, {SCIENCE_NAME: SCIENCE, BENCH_NAME: BENCH, REST_NAME: rest(res)}
     lane = {m: codes for m, codes in results(LANE / "mutants").items() if m in LAMMPS}
     if lane:
         res |= lane

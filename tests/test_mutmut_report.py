@@ -397,16 +397,20 @@ def test_a_kept_run_is_committed_and_a_fresh_clone_resumes_it(tmp_path, monkeypa
     assert not (tmp_path / "other").exists()
 
 
-def test_every_module_is_in_the_benchmarks_or_the_rest_and_only_one():
-    """The report's two subtotals (the benchmarks, the package less them) split the package: a
-    new module or folder not in the patterns would be counted in neither."""
+def test_every_module_is_in_the_benchmarks_the_lammps_modules_or_the_rest():
+    """The report's subtotals (the benchmarks, the LAMMPS modules, the package less both) cover
+    the package: a module in none would be counted in no subtotal; only a benchmark that runs
+    LAMMPS in its tests is in two."""
     import mutmut_full
 
     package = ROOT / "src" / "forcechains"
     modules = [p.relative_to(package).as_posix() for p in sorted(package.rglob("*.py"))]
-    for module in modules:
-        where = [
-            any(mr.fnmatch(module, p) for p in patterns) for patterns in (mutmut_full.BENCH, mutmut_full.REST)
-        ]
-        assert where.count(True) == 1, module
-    assert any(m.startswith("bench/") for m in modules) and "cli.py" in modules
+    rest = set(mutmut_full.rest(modules))
+    bench = {m for m in modules if any(mr.fnmatch(m, p) for p in mutmut_full.BENCH)}
+    assert set(mutmut_full.LAMMPS) <= set(modules)
+    assert rest | bench | set(mutmut_full.LAMMPS) == set(modules)
+    assert not rest & (bench | set(mutmut_full.LAMMPS))
+    assert {m for m in mutmut_full.LAMMPS if m in bench} == {
+        m for m in mutmut_full.LAMMPS if m.startswith("bench/")
+    }
+    assert "cli.py" in rest and "simulate/runner.py" not in rest and "simulate/readers.py" in rest
