@@ -197,11 +197,14 @@ def test_an_extra_axis_is_a_dimension_with_its_units_and_the_claims_read_its_def
         assemble([{k: v for k, v in r.items() if k != "axes"} for r in recs])
 
 
-def test_the_nf_against_an_axis_figure_names_the_axis_and_its_units():
-    from forcechains.study.axis_figures import nf_vs_axis
+#: An extra axis of the tests' sweeps: the load.
+PRESSURE = {"name": "pressure", "config_key": "physics.pressure", "units": "force / d", "description": "load"}
 
-    axis = {"name": "pressure", "config_key": "physics.pressure", "units": "force / d", "description": "load"}
-    recs = [
+
+def pressure_records(seeds) -> list[dict]:
+    """Case records over D_size 0.1 and 1 at pressure 1, 4 and 16 (the extra axis PRESSURE),
+    N_F = 0.1 pressure + 0.01 seed."""
+    return [
         {
             **record(d, 0.0, s, 0.1 * p + 0.01 * s),
             "attrs": {"K_rep": 1e5, "pressure": p, "indenter": "plate"},
@@ -209,14 +212,19 @@ def test_the_nf_against_an_axis_figure_names_the_axis_and_its_units():
         }
         for d in (0.1, 1.0)
         for p in (1.0, 4.0, 16.0)
-        for s in (1, 2, 3)
+        for s in seeds
     ]
-    fig = nf_vs_axis(assemble(recs, axes=[{**axis, "default": 4.0}]), "pressure")
+
+
+def test_the_nf_against_an_axis_figure_names_the_axis_and_its_units():
+    from forcechains.study.axis_figures import nf_vs_axis
+
+    fig = nf_vs_axis(assemble(pressure_records((1, 2, 3)), axes=[{**PRESSURE, "default": 4.0}]), "pressure")
     ax = fig.axes[0]
     assert ax.get_xlabel() == "physics.pressure [force / d]" and ax.get_xscale() == "log"
     assert len(ax.get_legend().get_texts()) == 2
     with pytest.raises(ValueError, match="extra axes"):
-        nf_vs_axis(assemble(recs, axes=[{**axis, "default": 4.0}]), "rows")
+        nf_vs_axis(assemble(pressure_records((1, 2, 3)), axes=[{**PRESSURE, "default": 4.0}]), "rows")
 
 
 def test_the_axis_summary_table_has_a_row_per_value_and_names_its_command():

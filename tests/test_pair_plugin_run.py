@@ -12,6 +12,7 @@ import pytest
 from forcechains.bench import suite
 from forcechains.bench.pair_plugin import CASES
 from forcechains.bench.throughput_runs import fmt
+from tests.page_tables import body
 
 pytestmark = pytest.mark.lammps
 
@@ -30,17 +31,6 @@ def run(out, *extra) -> tuple[list[str], list[dict]]:
 @pytest.fixture(scope="module")
 def page(tmp_path_factory):
     return run(tmp_path_factory.mktemp("plugin") / "pair_plugin.md", "--traj-steps", STEPS)
-
-
-def body(lines: list[str], after: str) -> list[list[str]]:
-    """The cells of the body rows of the first table after the line ``after``."""
-    head = next(i for i in range(lines.index(after), len(lines)) if lines[i].startswith("|---"))
-    rows = []
-    for line in lines[head + 1 :]:
-        if not line.startswith("| "):
-            break
-        rows.append([c.strip() for c in line[2:-2].split(" | ")])
-    return rows
 
 
 def test_both_laws_are_the_packages_law_to_round_off_on_every_branch(page):

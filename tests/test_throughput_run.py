@@ -17,6 +17,7 @@ from forcechains.bench.throughput_sections import FILES
 from forcechains.config.build import physics_of, protocol_of, system_of
 from forcechains.model.lattice import build_packing
 from forcechains.simulate.lammps_input import render
+from tests.page_tables import body
 
 pytestmark = pytest.mark.lammps
 
@@ -31,18 +32,6 @@ def page(tmp_path_factory):
     assert suite.main([str(a) for a in argv]) == 0
     with out.with_suffix(".csv").open(newline="") as fh:
         return out.read_text().splitlines(), list(csv.DictReader(fh))
-
-
-def body(lines: list[str], after: str) -> list[list[str]]:
-    """The cells of the body rows of the first table after the line ``after``."""
-    start = lines.index(after)
-    head = next(i for i in range(start, len(lines)) if lines[i].startswith("|---"))
-    rows = []
-    for line in lines[head + 1 :]:
-        if not line.startswith("| "):
-            break
-        rows.append([c.strip() for c in line[2:-2].split(" | ")])
-    return rows
 
 
 def loops(rows, section, case, variant, key="loop_seconds") -> list[float]:

@@ -20,7 +20,7 @@ from forcechains.steps import chains  # noqa: E402
 from forcechains.study import definition_figures as defs  # noqa: E402
 from forcechains.study import figures  # noqa: E402
 from forcechains.study.dataset import assemble  # noqa: E402
-from tests.test_dataset import record  # noqa: E402
+from tests.test_dataset import PRESSURE, pressure_records  # noqa: E402
 from tests.test_dataset_figures import readings_sweep  # noqa: E402
 
 SETTINGS = {"peters_tolerance": 30.0, "peters_min_length": 3, "tie_tol": 1e-3}
@@ -70,18 +70,7 @@ def test_n_f_by_definition_is_drawn_from_the_dataset_file(tmp_path, name, direct
 
 def pressure_sweep(path):
     """N_F over D_size 0.1 and 1, pressure 1, 4 and 16 (an extra axis, default 4), 2 seeds."""
-    axis = {"name": "pressure", "config_key": "physics.pressure", "units": "force / d", "description": "load"}
-    recs = [
-        {
-            **record(d, 0.0, s, 0.1 * p + 0.01 * s),
-            "attrs": {"K_rep": 1e5, "pressure": p, "indenter": "plate"},
-            "axes": {"pressure": p},
-        }
-        for d in (0.1, 1.0)
-        for p in (1.0, 4.0, 16.0)
-        for s in (1, 2)
-    ]
-    assemble(recs, axes=[{**axis, "default": 4.0}]).to_netcdf(path)
+    assemble(pressure_records((1, 2)), axes=[{**PRESSURE, "default": 4.0}]).to_netcdf(path)
     return {"dataset": [str(path)]}
 
 
