@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from forcechains.study import order_claims as oc
-from forcechains.study.verdicts import MEASURED, ONE_SEED, UNCHECKED
+from forcechains.study.verdicts import MEASURED, ONE_SEED, UNCHECKED, Sweep
 from tests.test_claims import PAPER, check, dataset
 
 
@@ -85,3 +85,39 @@ def test_a_rows_text_names_every_measure_with_its_fraction_and_p(name):
     assert all("of the way, " in p and ", lattice " in p for p in parts)
     assert all((", largest p " in p) == (name == "order") for p in parts)
     assert all(p.endswith(": holds") for p in parts)
+
+
+def sweep(seeds=(1, 2, 3)) -> Sweep:
+    """A sweep of the PAPER dataset with ``seeds``, at alpha 0.05."""
+    return Sweep(dataset(**PAPER, seeds=seeds), 0.05, 0.02)
+
+
+def test_two_seeds_each_are_enough_for_a_placement_and_fewer_are_one_seed_or_unresolved():
+    """With two finite cases and two reference seeds the placement is tested (here it holds:
+    the cases sit at the lattice, far beyond 90 % of the way); one case among three seeds is not
+    resolved; one seed in the sweep or in the reference is "one seed"."""
+    from forcechains.study.claim_statistics import between
+    from forcechains.study.verdicts import HOLDS, UNRESOLVED
+
+    ref = oc.AmorphousReference(dataset(**PAPER))
+    placed = between([0.999, 1.0], [0.64, 0.65], 1.0)
+    assert placed.n_cases == 2 and placed.n_reference == 2
+    assert oc._placed(sweep(), ref, placed, 0.9, True, 1) == HOLDS
+    lone = between([1.0, np.nan], [0.64, 0.65, 0.66], 1.0)
+    assert oc._placed(sweep(), ref, lone, 0.9, True, 1) == UNRESOLVED
+    assert oc._placed(sweep(seeds=(1,)), ref, lone, 0.9, True, 1) == ONE_SEED
+
+
+def test_the_opposite_fails_a_placement_only_below_alpha_over_the_number_of_tests():
+    """Cases clearly short of 90 % fail "beyond 90 %" as one test; as one of m tests they fail
+    only if the opposite's p is below alpha / m (Bonferroni), else the row is not resolved."""
+    from forcechains.study.claim_statistics import between
+    from forcechains.study.verdicts import FAILS, UNRESOLVED
+
+    ref = oc.AmorphousReference(dataset(**PAPER))
+    short = between([0.90, 0.93, 0.87], [0.64, 0.65, 0.63], 1.0)  # 0.9 is 72 % of the way
+    p = short.p_short(0.9)
+    assert 0.0 < p < 0.05
+    assert oc._placed(sweep(), ref, short, 0.9, True, 1) == FAILS
+    m = int(0.05 / p) + 1  # alpha / m < p < alpha
+    assert oc._placed(sweep(), ref, short, 0.9, True, m) == UNRESOLVED
