@@ -121,3 +121,17 @@ def test_the_opposite_fails_a_placement_only_below_alpha_over_the_number_of_test
     assert oc._placed(sweep(), ref, short, 0.9, True, 1) == FAILS
     m = int(0.05 / p) + 1  # alpha / m < p < alpha
     assert oc._placed(sweep(), ref, short, 0.9, True, m) == UNRESOLVED
+
+
+def test_the_transition_needs_the_local_order_of_the_cases_and_of_the_reference():
+    """Without the cases' local |psi6|, or with no finite local |psi6| of the reference, the
+    transition row is unchecked, saying which is missing; the placement rows still read the
+    other measures."""
+    why = "no local |psi6| of the reference"
+    blank = dataset(**PAPER)
+    blank["ref_psi6"] = blank["ref_psi6"] * np.nan
+    no_cases = dataset(**PAPER).drop_vars("psi6")
+    for ds in (blank, no_cases):
+        t = rows(ds)["transition"]
+        assert (t.name, t.statement, t.verdict, t.numbers) == ("transition", oc.TRANSITION, UNCHECKED, why)
+    assert rows(no_cases)["order"].verdict != UNCHECKED
