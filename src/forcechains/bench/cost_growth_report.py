@@ -52,7 +52,8 @@ def figure(rows: list[dict]):
                 n, y = [r["discs"] for r in sel], [r[key] for r in sel]
                 ax.plot(n, y, ls, marker="o", label=f"{proto}, D_size {D_size:g}: n^{exponent(n, y):.2f}")
         ax.set(xscale="log", yscale="log", xlabel="discs", ylabel=label)
-        ax.legend(fontsize=7)
+        if ax.lines:  # a panel with no fit (fewer than two sizes) has nothing to key
+            ax.legend(fontsize=7)
     fig.suptitle("Cost of one compression to equilibrium against the number of discs (seed 1, D_cohesion 0)")
     fig.tight_layout()
     return fig
